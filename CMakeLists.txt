@@ -1,0 +1,53 @@
+cmake_minimum_required(VERSION 3.25)
+project(komorebi VERSION 0.1.0 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
+set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/lib)
+set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/lib)
+
+option(KOMOREBI_BUILD_TESTS "Build the test suite" ON)
+option(KOMOREBI_BUILD_SAMPLES "Build the sample programs" ON)
+
+find_program(CCACHE_PROGRAM ccache)
+if(CCACHE_PROGRAM)
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${CCACHE_PROGRAM})
+  set(CMAKE_C_COMPILER_LAUNCHER ${CCACHE_PROGRAM})
+endif()
+
+# Every dependency is a Debian 12 package, found through its own CMake config or
+# CMake's find module (see README.md for the package list).
+find_package(Vulkan 1.3 REQUIRED)
+find_package(glm REQUIRED)
+find_package(OpenImageIO REQUIRED)
+find_package(embree 3 REQUIRED)
+find_package(CLI11 QUIET)
+find_program(GLSLANG_VALIDATOR glslangValidator REQUIRED)
+
+include(cmake/KomorebiWarnings.cmake)
+include(cmake/KomorebiShaders.cmake)
+
+add_subdirectory(shaders)
+add_subdirectory(engine/vk)
+add_subdirectory(engine/profile)
+add_subdirectory(engine/graph)
+add_subdirectory(engine/scene)
+add_subdirectory(engine/sun)
+add_subdirectory(engine/reference)
+add_subdirectory(engine/komorebi)
+
+if(KOMOREBI_BUILD_SAMPLES)
+  add_subdirectory(samples)
+endif()
+
+if(KOMOREBI_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

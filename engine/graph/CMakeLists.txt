@@ -1,0 +1,3 @@
+# placeholder until the module lands
+add_library(komorebi_graph INTERFACE)
+add_library(komorebi::graph ALIAS komorebi_graph)

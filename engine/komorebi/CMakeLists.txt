@@ -1,0 +1,3 @@
+# placeholder until the module lands
+add_library(komorebi_komorebi INTERFACE)
+add_library(komorebi::komorebi ALIAS komorebi_komorebi)

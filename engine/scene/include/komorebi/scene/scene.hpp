@@ -1,0 +1,77 @@
+#pragma once
+// CPU-side scene description shared by the GPU passes and the CPU reference.
+// World units are metres, +Y up, ground plane y = 0, North = -Z, East = +X (glTF).
+// Geometry is flattened: every mesh primitive is already transformed to world space,
+// so consumers never walk a node hierarchy.
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+namespace kmr::scene {
+
+/// glTF alpha modes. OPAQUE casts fully; MASK casts where alpha >= cutoff; BLEND casts
+/// with opacity alpha. Both faces of every triangle cast regardless of doubleSided.
+enum class AlphaMode : uint8_t { Opaque, Mask, Blend };
+
+/// An RGBA8 texture in linear memory order (row 0 = first row of the file).
+struct Texture {
+    std::string name;
+    uint32_t width = 0;
+    uint32_t height = 0;
+    std::vector<uint8_t> rgba; ///< width * height * 4 bytes
+};
+
+/// The subset of a glTF material that decides how a surface casts and is lit.
+struct Material {
+    std::string name;
+    AlphaMode alpha_mode = AlphaMode::Opaque;
+    float alpha_cutoff = 0.5f;
+    glm::vec4 base_color_factor{1.0f};
+    int32_t base_color_texture = -1; ///< index into Scene::textures, -1 if none
+    bool double_sided = false;       ///< kept for shading; casting ignores it
+};
+
+/// Per-vertex wind data (see shaders/wind.glsl). Zero weights mean "does not move".
+struct WindVertex {
+    glm::vec3 pivot{0.0f}; ///< world-space point the vertex's branch bends around
+    float branch_weight = 0.0f;
+    float flutter_weight = 0.0f;
+    float phase = 0.0f; ///< per-leaf phase in [0, 1)
+};
+
+/// A triangle list in world space with one material.
+struct Mesh {
+    std::string name;
+    std::vector<glm::vec3> positions;
+    std::vector<glm::vec3> normals;   ///< empty, or one per position
+    std::vector<glm::vec2> uvs;       ///< empty, or one per position
+    std::vector<WindVertex> wind;     ///< empty, or one per position
+    std::vector<uint32_t> indices;    ///< 3 per triangle
+    uint32_t material = 0;            ///< index into Scene::materials
+    bool casts = true;                ///< occludes the sun
+    bool receives = true;             ///< is lit with dappled visibility
+};
+
+/// Axis-aligned bounding box; empty when min > max.
+struct Bounds {
+    glm::vec3 min{1e30f};
+    glm::vec3 max{-1e30f};
+    bool empty() const { return min.x > max.x; }
+    void extend(const glm::vec3& p) { min = glm::min(min, p); max = glm::max(max, p); }
+};
+
+/// A whole scene: meshes, their materials and textures. Materials and textures are
+/// referenced by index; a mesh's material index is always valid.
+struct Scene {
+    std::vector<Mesh> meshes;
+    std::vector<Material> materials;
+    std::vector<Texture> textures;
+
+    /// Bounds of every position of every casting mesh.
+    Bounds caster_bounds() const;
+};
+
+} // namespace kmr::scene

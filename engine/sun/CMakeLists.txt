@@ -1,0 +1,3 @@
+# placeholder until the module lands
+add_library(komorebi_sun INTERFACE)
+add_library(komorebi::sun ALIAS komorebi_sun)

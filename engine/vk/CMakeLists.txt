@@ -1,0 +1,3 @@
+# placeholder until the module lands
+add_library(komorebi_vk INTERFACE)
+add_library(komorebi::vk ALIAS komorebi_vk)

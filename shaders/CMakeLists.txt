@@ -1,0 +1,1 @@
+# shaders: filled in by the vk module work
