@@ -35,6 +35,7 @@ include(cmake/KomorebiWarnings.cmake)
 include(cmake/KomorebiShaders.cmake)
 
 add_subdirectory(shaders)
+add_subdirectory(engine/base)
 add_subdirectory(engine/vk)
 add_subdirectory(engine/profile)
 add_subdirectory(engine/graph)

@@ -1,5 +1,5 @@
 add_library(komorebi_scene src/scene.cpp)
 add_library(komorebi::scene ALIAS komorebi_scene)
 target_include_directories(komorebi_scene PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
-target_link_libraries(komorebi_scene PUBLIC glm::glm)
+target_link_libraries(komorebi_scene PUBLIC glm::glm komorebi::base)
 komorebi_warnings(komorebi_scene)
