@@ -1,5 +1,17 @@
-add_library(komorebi_scene src/scene.cpp)
+# Scene data, glTF input/output and the procedural test scenes.
+find_package(TinyGLTF REQUIRED)
+find_library(KOMOREBI_STB_LIBRARY stb REQUIRED)
+find_path(KOMOREBI_STB_INCLUDE stb/stb_image_write.h REQUIRED)
+
+add_library(komorebi_scene
+  src/scene.cpp
+  src/gltf_accessor.cpp
+  src/gltf_load.cpp
+  src/gltf_save.cpp
+)
 add_library(komorebi::scene ALIAS komorebi_scene)
 target_include_directories(komorebi_scene PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
-target_link_libraries(komorebi_scene PUBLIC glm::glm komorebi::base)
+target_include_directories(komorebi_scene SYSTEM PRIVATE ${KOMOREBI_STB_INCLUDE})
+target_link_libraries(komorebi_scene PUBLIC glm::glm komorebi::base
+  PRIVATE TinyGLTF::TinyGLTF ${KOMOREBI_STB_LIBRARY})
 komorebi_warnings(komorebi_scene)

@@ -1,0 +1,186 @@
+// save_gltf: builds a tinygltf::Model from a flattened Scene (one node per mesh, identity
+// transforms, PNG textures in the binary buffer) and lets tinygltf serialise it.
+
+#include <algorithm>
+#include <cctype>
+#include <filesystem>
+
+#include <stb/stb_image_write.h>
+#include <tiny_gltf.h>
+
+#include "komorebi/base/error.hpp"
+#include "komorebi/scene/gltf.hpp"
+
+namespace kmr::scene {
+namespace {
+
+/// Accumulates one binary buffer and the views and accessors into it.
+struct ModelBuilder {
+    tinygltf::Model model;
+
+    /// Appends `bytes` (4-byte aligned) as a new bufferView; returns its index.
+    int add_view(const void* data, size_t bytes, int target) {
+        std::vector<unsigned char>& buf = model.buffers[0].data;
+        buf.resize((buf.size() + 3) / 4 * 4, 0);
+        tinygltf::BufferView view;
+        view.buffer = 0;
+        view.byteOffset = buf.size();
+        view.byteLength = bytes;
+        view.target = target;
+        const auto* p = static_cast<const unsigned char*>(data);
+        buf.insert(buf.end(), p, p + bytes);
+        model.bufferViews.push_back(view);
+        return static_cast<int>(model.bufferViews.size() - 1);
+    }
+
+    /// Adds a tightly packed float accessor of `components` per element.
+    template <typename Vec>
+    int add_floats(const std::vector<Vec>& data, int type, bool with_bounds = false) {
+        constexpr int n = sizeof(Vec) / sizeof(float);
+        tinygltf::Accessor acc;
+        acc.bufferView = add_view(data.data(), data.size() * sizeof(Vec), TINYGLTF_TARGET_ARRAY_BUFFER);
+        acc.componentType = TINYGLTF_COMPONENT_TYPE_FLOAT;
+        acc.count = data.size();
+        acc.type = type;
+        if (with_bounds) { // required by the spec for POSITION
+            acc.minValues.assign(n, 1e30);
+            acc.maxValues.assign(n, -1e30);
+            for (const Vec& v : data)
+                for (int c = 0; c < n; ++c) {
+                    acc.minValues[c] = std::min<double>(acc.minValues[c], v[c]);
+                    acc.maxValues[c] = std::max<double>(acc.maxValues[c], v[c]);
+                }
+        }
+        model.accessors.push_back(acc);
+        return static_cast<int>(model.accessors.size() - 1);
+    }
+
+    int add_indices(const std::vector<uint32_t>& idx) {
+        tinygltf::Accessor acc;
+        acc.bufferView = add_view(idx.data(), idx.size() * 4, TINYGLTF_TARGET_ELEMENT_ARRAY_BUFFER);
+        acc.componentType = TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT;
+        acc.count = idx.size();
+        acc.type = TINYGLTF_TYPE_SCALAR;
+        model.accessors.push_back(acc);
+        return static_cast<int>(model.accessors.size() - 1);
+    }
+};
+
+void append_bytes(void* context, void* data, int size) {
+    auto* out = static_cast<std::vector<unsigned char>*>(context);
+    const auto* p = static_cast<const unsigned char*>(data);
+    out->insert(out->end(), p, p + size);
+}
+
+void validate(const Scene& scene, const std::string& path) {
+    auto fail = [&](const std::string& what) { throw InputError(path + ": cannot save: " + what); };
+    for (size_t t = 0; t < scene.textures.size(); ++t) {
+        const Texture& tex = scene.textures[t];
+        if (tex.width == 0 || tex.height == 0 || tex.rgba.size() != size_t(tex.width) * tex.height * 4)
+            fail("texture " + std::to_string(t) + " has " + std::to_string(tex.rgba.size()) +
+                 " bytes for " + std::to_string(tex.width) + "x" + std::to_string(tex.height));
+    }
+    for (size_t m = 0; m < scene.materials.size(); ++m) {
+        const int t = scene.materials[m].base_color_texture;
+        if (t >= 0 && static_cast<size_t>(t) >= scene.textures.size())
+            fail("material " + std::to_string(m) + ": texture " + std::to_string(t) + " out of range");
+    }
+    for (size_t i = 0; i < scene.meshes.size(); ++i) {
+        const Mesh& mesh = scene.meshes[i];
+        const std::string where = "mesh " + std::to_string(i) + " ('" + mesh.name + "')";
+        const size_t n = mesh.positions.size();
+        if (mesh.material >= scene.materials.size()) fail(where + ": material out of range");
+        if ((!mesh.normals.empty() && mesh.normals.size() != n) || (!mesh.uvs.empty() && mesh.uvs.size() != n) ||
+            (!mesh.wind.empty() && mesh.wind.size() != n))
+            fail(where + ": attribute count differs from position count");
+        if (mesh.indices.size() % 3 != 0) fail(where + ": index count is not a multiple of 3");
+        for (uint32_t idx : mesh.indices)
+            if (idx >= n) fail(where + ": index " + std::to_string(idx) + " out of range");
+    }
+}
+
+} // namespace
+
+void save_gltf(const Scene& scene, const std::string& path) {
+    std::string ext = std::filesystem::path(path).extension().string();
+    std::transform(ext.begin(), ext.end(), ext.begin(),
+                   [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+    if (ext != ".gltf" && ext != ".glb")
+        throw InputError(path + ": cannot save: extension must be .gltf or .glb");
+    const bool binary = ext == ".glb";
+    validate(scene, path);
+
+    ModelBuilder b;
+    tinygltf::Model& m = b.model;
+    m.asset.version = "2.0";
+    m.asset.generator = "Komorebi kmr::scene::save_gltf";
+    m.buffers.emplace_back();
+
+    for (size_t t = 0; t < scene.textures.size(); ++t) {
+        const Texture& tex = scene.textures[t];
+        std::vector<unsigned char> png;
+        if (!stbi_write_png_to_func(append_bytes, &png, static_cast<int>(tex.width), static_cast<int>(tex.height), 4,
+                                    tex.rgba.data(), static_cast<int>(tex.width * 4)))
+            throw InputError(path + ": cannot save: texture " + std::to_string(t) + " failed to encode as PNG");
+        tinygltf::Image img;
+        img.name = tex.name;
+        img.mimeType = "image/png";
+        img.bufferView = b.add_view(png.data(), png.size(), 0);
+        m.images.push_back(img);
+        tinygltf::Texture gt;
+        gt.source = static_cast<int>(t);
+        m.textures.push_back(gt);
+    }
+
+    for (const Material& src : scene.materials) {
+        tinygltf::Material mat;
+        mat.name = src.name;
+        mat.alphaMode = src.alpha_mode == AlphaMode::Mask ? "MASK" : src.alpha_mode == AlphaMode::Blend ? "BLEND" : "OPAQUE";
+        mat.alphaCutoff = src.alpha_cutoff;
+        mat.doubleSided = src.double_sided;
+        const glm::vec4& f = src.base_color_factor;
+        mat.pbrMetallicRoughness.baseColorFactor = {f.r, f.g, f.b, f.a};
+        mat.pbrMetallicRoughness.baseColorTexture.index = src.base_color_texture;
+        m.materials.push_back(mat);
+    }
+
+    tinygltf::Scene gscene;
+    for (const Mesh& src : scene.meshes) {
+        tinygltf::Primitive prim;
+        prim.mode = TINYGLTF_MODE_TRIANGLES;
+        prim.material = static_cast<int>(src.material);
+        prim.attributes["POSITION"] = b.add_floats(src.positions, TINYGLTF_TYPE_VEC3, true);
+        if (!src.normals.empty()) prim.attributes["NORMAL"] = b.add_floats(src.normals, TINYGLTF_TYPE_VEC3);
+        if (!src.uvs.empty()) prim.attributes["TEXCOORD_0"] = b.add_floats(src.uvs, TINYGLTF_TYPE_VEC2);
+        if (!src.wind.empty()) {
+            std::vector<glm::vec3> pivot, params;
+            for (const WindVertex& w : src.wind) {
+                pivot.push_back(w.pivot);
+                params.emplace_back(w.branch_weight, w.flutter_weight, w.phase);
+            }
+            prim.attributes["_WIND_PIVOT"] = b.add_floats(pivot, TINYGLTF_TYPE_VEC3);
+            prim.attributes["_WIND_PARAMS"] = b.add_floats(params, TINYGLTF_TYPE_VEC3);
+        }
+        prim.indices = b.add_indices(src.indices);
+        tinygltf::Mesh mesh;
+        mesh.name = src.name;
+        mesh.primitives.push_back(prim);
+        mesh.extras = tinygltf::Value(tinygltf::Value::Object{
+            {"komorebi_casts", tinygltf::Value(src.casts)}, {"komorebi_receives", tinygltf::Value(src.receives)}});
+        m.meshes.push_back(mesh);
+        tinygltf::Node node;
+        node.name = src.name;
+        node.mesh = static_cast<int>(m.meshes.size() - 1);
+        m.nodes.push_back(node);
+        gscene.nodes.push_back(node.mesh);
+    }
+    m.scenes.push_back(gscene);
+    m.defaultScene = 0;
+
+    tinygltf::TinyGLTF gltf;
+    if (!gltf.WriteGltfSceneToFile(&m, path, /*embedImages=*/true, /*embedBuffers=*/true,
+                                   /*prettyPrint=*/!binary, binary))
+        throw InputError(path + ": cannot write file");
+}
+
+} // namespace kmr::scene
