@@ -1,0 +1,74 @@
+#pragma once
+// Binary decompositions of a sun kernel for the summed-area-table method: a binary kernel
+// is exact as a set of row spans over row prefix sums; a graded one is a weighted sum of
+// nested iso-level binary layers. Everything is flat (ints and floats) for upload.
+//
+// Span coordinates are texel offsets from the kernel centre in kernel-image order:
+// dy < 0 is the top (+U, zenith side), dx > 0 is +R. The gather form of DESIGN.md,
+// V(x) = sum S(delta) T(x + t delta), reads T at light-space offset dx R - dy U.
+
+#include <cstdint>
+#include <vector>
+
+#include "komorebi/sun/shape.hpp"
+
+namespace kmr::sun {
+
+/// The covered intervals of each row of a binary (2r+1)^2 kernel. A row may hold several
+/// spans (a crescent's horns) or none.
+struct RowSpans {
+    int radius = 0;             ///< kernel is (2 radius + 1)^2 texels
+    std::vector<int32_t> spans; ///< 3 per span: dy, x0, x1 (inclusive), each in [-r, r]
+    int texel_count = 0;        ///< covered texels: sum of x1 - x0 + 1
+
+    /// Number of spans.
+    size_t count() const { return spans.size() / 3; }
+};
+
+/// Row spans of a binary mask of n x n texels (n odd, row-major, non-zero = covered).
+/// Throws kmr::InputError when n is even or < 1 or the mask size is not n*n.
+RowSpans row_spans(const std::vector<uint8_t>& mask, int n);
+
+/// Row spans of `kernel` thresholded at `threshold` times its peak weight (0.5: cells at
+/// least half covered for a disk). Throws kmr::InputError for an even n or a threshold
+/// outside (0, 1].
+RowSpans row_spans(const KernelImage& kernel, double threshold = 0.5);
+
+/// A graded kernel as nested binary layers: K ~ sum_l weights[l] * masks_l, where layer l
+/// covers the cells with K >= thresholds[l]. Weights are least-squares fitted, then scaled
+/// so the layers' total weight is exactly 1 (the method must not change the mean).
+struct IsoLayers {
+    int n = 0;
+    int levels = 0;                 ///< non-empty layers kept
+    std::vector<double> thresholds; ///< per layer, in kernel weight units, ascending
+    std::vector<float> weights;     ///< per layer: weight of each covered texel
+    std::vector<uint8_t> masks;     ///< levels * n * n, layer-major
+    double frobenius_error = 0.0;   ///< vs kernel.values
+    double max_abs_error = 0.0;
+};
+
+/// Splits `kernel` into `levels` iso layers at thresholds (l - 1/2) / levels * peak.
+/// Throws kmr::InputError for levels outside [1, 64].
+IsoLayers iso_layers(const KernelImage& kernel, int levels);
+
+/// Spans for every integer kernel radius 0..max_radius, ready for one storage buffer:
+/// radius r owns spans [offsets[r], offsets[r+1]); span i is (dy, x0, x1, layer) at
+/// spans[4i..4i+3] with per-texel weight weights[i]; per radius,
+/// sum weights[i] * (x1 - x0 + 1) = 1 (so an open sky gives V = 1).
+struct SpanTable {
+    int max_radius = 0;
+    int levels = 0;               ///< layers requested (1 for binary shapes)
+    std::vector<int32_t> offsets; ///< max_radius + 2 entries
+    std::vector<int32_t> spans;   ///< 4 per span
+    std::vector<float> weights;   ///< 1 per span
+    std::vector<double> max_abs_error; ///< per radius, layered vs rasterized kernel
+
+    size_t count() const { return weights.size(); }
+};
+
+/// Builds the table; binary shapes use one layer (threshold 1/2), graded shapes `levels`.
+/// A fully eclipsed shape gives empty span lists. Throws kmr::InputError for max_radius
+/// outside [0, 1024] or levels outside [1, 64].
+SpanTable build_span_table(const Shape& shape, int max_radius, int levels = 4);
+
+} // namespace kmr::sun

@@ -1,0 +1,47 @@
+#include "image_io.hpp"
+
+#include <cmath>
+#include <memory>
+
+#include <OpenImageIO/imageio.h>
+
+#include "komorebi/base/error.hpp"
+
+namespace kmr::sun::detail {
+
+std::vector<float> load_sun_image(const std::string& path, int& size) {
+    const std::string what = "image_path '" + path + "': ";
+    // Keep alpha unassociated: OIIO would otherwise premultiply RGB by alpha on read.
+    OIIO::ImageSpec config;
+    config.attribute("oiio:UnassociatedAlpha", 1);
+    auto in = OIIO::ImageInput::open(path, &config);
+    if (!in) throw InputError(what + "cannot be read (" + OIIO::geterror() + ")");
+    const OIIO::ImageSpec& spec = in->spec();
+    if (spec.width <= 0 || spec.height <= 0 || spec.nchannels <= 0)
+        throw InputError(what + "is empty; a square image of at least 1x1 pixels is required");
+    if (spec.width != spec.height)
+        throw InputError(what + "must be square (it covers 2 alpha x 2 alpha), got " +
+                         std::to_string(spec.width) + "x" + std::to_string(spec.height));
+    const int w = spec.width;
+    const int nc = spec.nchannels;
+    std::vector<float> pixels(static_cast<size_t>(w) * w * nc);
+    if (!in->read_image(0, 0, 0, nc, OIIO::TypeDesc::FLOAT, pixels.data()))
+        throw InputError(what + "cannot be decoded (" + in->geterror() + ")");
+    in->close();
+
+    std::vector<float> lum(static_cast<size_t>(w) * w);
+    double total = 0.0;
+    for (size_t i = 0; i < lum.size(); ++i) {
+        const float* p = &pixels[i * nc];
+        const double y = nc >= 3 ? 0.2126 * p[0] + 0.7152 * p[1] + 0.0722 * p[2] : p[0];
+        if (!std::isfinite(y) || y < 0.0)
+            throw InputError(what + "pixel values must be finite and >= 0 (linear radiance)");
+        lum[i] = static_cast<float>(y);
+        total += y;
+    }
+    if (!(total > 0.0)) throw InputError(what + "is all black; some pixel must be > 0");
+    size = w;
+    return lum;
+}
+
+} // namespace kmr::sun::detail
