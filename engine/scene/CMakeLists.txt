@@ -8,6 +8,11 @@ add_library(komorebi_scene
   src/gltf_accessor.cpp
   src/gltf_load.cpp
   src/gltf_save.cpp
+  src/mesh_build.cpp
+  src/leaf_texture.cpp
+  src/procedural_plates.cpp
+  src/procedural_tree.cpp
+  src/procedural_garden.cpp
 )
 add_library(komorebi::scene ALIAS komorebi_scene)
 target_include_directories(komorebi_scene PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)

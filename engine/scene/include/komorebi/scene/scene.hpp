@@ -35,6 +35,11 @@ struct Material {
 };
 
 /// Per-vertex wind data (see shaders/wind.glsl). Zero weights mean "does not move".
+/// The procedural trees fill it so that a displacement proportional to the weights is
+/// continuous across branch junctions: branch_weight is cumulative flexibility, 0 at the
+/// trunk base, ~0.1 at the trunk top, rising along each branch level to 1 at twig tips;
+/// a leaf's four corners carry the weight of its attachment point. flutter_weight is 0
+/// at a leaf's petiole and 1 at its tip (0 on wood).
 struct WindVertex {
     glm::vec3 pivot{0.0f}; ///< world-space point the vertex's branch bends around
     float branch_weight = 0.0f;
@@ -72,6 +77,16 @@ struct Scene {
 
     /// Bounds of every position of every casting mesh.
     Bounds caster_bounds() const;
+
+    /// Bounds of every position of every mesh.
+    Bounds bounds() const;
+
+    /// Number of triangles over all meshes.
+    size_t triangle_count() const;
+
+    /// Moves `other`'s meshes, materials and textures into this scene, remapping the
+    /// material and texture indices they use.
+    void append(Scene other);
 };
 
 } // namespace kmr::scene

@@ -1,0 +1,102 @@
+#pragma once
+// Deterministic procedural scenes for tests, samples and benchmarks. World units are
+// metres, +Y up, ground y = 0, North = -Z, East = +X. The same arguments (and seed)
+// always give bit-identical geometry: randomness comes from a fixed PCG32 stream, never
+// from std:: distributions, whose output differs between standard libraries.
+
+#include <cstdint>
+#include <string>
+
+#include "komorebi/scene/scene.hpp"
+
+namespace kmr::scene {
+
+/// Shape of the opening in a pinhole plate.
+enum class HoleShape : uint8_t { Square, Circle };
+
+/// One opening: a square of side `size` or a circle of diameter `size` (metres),
+/// centred at (cx, cz) in world x/z. The circle is a 64-gon inscribed in it.
+struct Hole {
+    HoleShape shape = HoleShape::Circle;
+    float size = 0.02f;
+    float cx = 0.0f;
+    float cz = 0.0f;
+};
+
+/// A thin opaque horizontal plate at height `height` covering |x|, |z| <= half_size
+/// with `hole` left open. Single-sided triangles facing +Y (both faces cast). The hole,
+/// with the ring around a circle, must lie inside the plate or InputError is thrown.
+Scene pinhole_plate(float height, float half_size, const Hole& hole);
+
+/// Two pinhole plates at heights h1 and h2 (e.g. 3 m apart), each with its own hole,
+/// so light must pass both openings (offset holes test the layered kernel).
+Scene stacked_plates(float h1, float h2, const Hole& hole1, const Hole& hole2,
+                     float half_size = 1.0f);
+
+/// A plate at `height` over |x|, |z| <= half_size divided into square cells of side
+/// `cell_size`; exactly round(open_fraction * cells) cells, chosen by `seed`, are open,
+/// the rest opaque (merged into row runs). Cells that do not fit whole are dropped.
+Scene random_mask_plate(float height, float half_size, float open_fraction, float cell_size,
+                        uint32_t seed);
+
+/// Silhouettes the procedural leaf textures can draw.
+enum class LeafShape : uint8_t {
+    Lobed,  ///< maple-like, five pointed lobes
+    Ovate,  ///< birch-like, pointed oval with serrated edge
+    Needles ///< a fan of pine needles from one base point
+};
+
+/// Draws a `size` x `size` RGBA8 leaf texture whose alpha is the silhouette (edges
+/// anti-aliased by 4x4 supersampling). Row 0 is the leaf tip, the last row the petiole.
+Texture leaf_texture(LeafShape shape, uint32_t size = 64);
+
+/// Parameters of procedural_tree. Defaults describe a broad deciduous tree.
+struct TreeParams {
+    std::string name = "tree";
+    float height = 9.0f;         ///< top of the crown above the base, metres
+    float crown_base = 3.0f;     ///< height of the lowest branches
+    float crown_radius = 2.8f;   ///< horizontal radius of the crown envelope
+    bool conical = false;        ///< cone envelope (conifer) instead of an ellipsoid
+    float trunk_radius = 0.18f;  ///< at the base
+    int primary_branches = 16;   ///< branches leaving the trunk
+    int children = 3;            ///< sub-branches per branch
+    int depth = 3;               ///< branch levels below the trunk (1 = primaries only)
+    float branch_angle = 45.0f;  ///< degrees between a child and its parent
+    float droop = 0.0f;          ///< how far primaries bend down (0..1), conifer-like
+    int leaves = 12000;          ///< leaf cards
+    float leaf_min = 0.05f;      ///< card length range, metres (4-10 cm leaves)
+    float leaf_max = 0.09f;
+    float leaf_aspect = 0.85f;   ///< card width / length
+    float leaf_spread = 0.25f;   ///< how far leaves sit from their twig, metres
+    LeafShape leaf_shape = LeafShape::Lobed;
+    glm::vec3 leaf_color{0.25f, 0.45f, 0.12f};
+    glm::vec3 bark_color{0.30f, 0.23f, 0.17f};
+};
+
+/// Presets: "maple" (broad, dense), "birch" (tall, narrow, small leaves), "pine"
+/// (conical, needle clusters). InputError for other names.
+TreeParams tree_preset(const std::string& name);
+
+/// A tree standing at `base` (y should be 0): a tapered trunk, recursive branches
+/// (tapered cylinders) and params.leaves alpha-MASK leaf cards with a procedural leaf
+/// texture. Two meshes, "<name>/wood" (opaque) then "<name>/leaves" (MASK), with
+/// WindVertex filled for every vertex. Leaf card k occupies vertices 4k..4k+3 (petiole
+/// left, petiole right, tip right, tip left) and indices 6k..6k+5.
+Scene procedural_tree(const TreeParams& params, uint32_t seed, glm::vec3 base = glm::vec3(0.0f));
+
+/// A ground quad at y = 0 covering |x|, |z| <= half_size, facing up. Receives, casts.
+Scene ground_plane(float half_size);
+
+/// An axis-aligned box receiver with its bottom on y = 0 (or wherever centre - half
+/// puts it), 24 vertices with outward normals. Receives, casts.
+Scene box(glm::vec3 centre, glm::vec3 half_extents, const std::string& name = "box");
+
+/// A park bench (seat, backrest, four legs) 1.6 m long, seat 0.45 m high, standing on
+/// y = 0 at `position`, rotated `yaw_degrees` about +Y. Receives, casts.
+Scene bench(glm::vec3 position, float yaw_degrees);
+
+/// The default demo scene: a 40 m ground, a maple, a birch and a pine, a bench under the
+/// maple and a box beside the birch; under 100k triangles so a CPU Vulkan driver copes.
+Scene sample_garden();
+
+} // namespace kmr::scene

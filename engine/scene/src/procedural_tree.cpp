@@ -1,0 +1,277 @@
+// procedural_tree: a tapered trunk, recursively spawned branches that stay inside a
+// crown envelope, and leaf cards scattered around the outermost twigs.
+
+#include <algorithm>
+#include <cmath>
+
+#include <glm/gtc/constants.hpp>
+
+#include "komorebi/base/error.hpp"
+#include "komorebi/scene/procedural.hpp"
+#include "mesh_build.hpp"
+
+namespace kmr::scene {
+namespace {
+
+using namespace detail;
+
+/// One wooden segment; weights are WindVertex::branch_weight at its ends.
+struct Branch {
+    glm::vec3 a, b;
+    float ra, rb;
+    float wa, wb;
+    glm::vec3 pivot;
+    int level; ///< 0 trunk, 1 primaries, ... params.depth twigs
+};
+
+/// The crown volume branches grow into, relative to the tree base.
+struct Envelope {
+    const TreeParams& p;
+
+    bool inside(glm::vec3 q) const {
+        const float r2 = q.x * q.x + q.z * q.z;
+        if (p.conical) {
+            const float bottom = p.crown_base - 0.5f;
+            if (q.y > p.height || q.y < bottom) return false;
+            const float r = p.crown_radius * (p.height - q.y) / (p.height - bottom);
+            return r2 <= r * r;
+        }
+        // Ellipsoid with its top at the crown top, reaching a little below crown_base.
+        const float a = 0.55f * (p.height - p.crown_base);
+        const float cy = p.height - a;
+        const float dy = (q.y - cy) / a;
+        return r2 / (p.crown_radius * p.crown_radius) + dy * dy <= 1.0f;
+    }
+
+    /// Distance from q (inside) along unit d to the envelope surface, by bisection.
+    float distance(glm::vec3 q, glm::vec3 d) const {
+        if (!inside(q)) return 0.0f;
+        float lo = 0.0f, hi = 2.0f * (p.height + p.crown_radius);
+        for (int i = 0; i < 24; ++i) {
+            const float mid = 0.5f * (lo + hi);
+            (inside(q + mid * d) ? lo : hi) = mid;
+        }
+        return lo;
+    }
+};
+
+/// Unit vector from elevation (radians above horizontal) and azimuth.
+glm::vec3 direction(float elevation, float azimuth) {
+    return {std::cos(elevation) * std::cos(azimuth), std::sin(elevation),
+            std::cos(elevation) * std::sin(azimuth)};
+}
+
+class TreeBuilder {
+public:
+    TreeBuilder(const TreeParams& p, uint32_t seed) : p_(p), env_{p}, rng_(seed) {}
+
+    std::vector<Branch> grow() {
+        grow_trunk();
+        const size_t trunk_end = branches_.size();
+        const float golden = glm::pi<float>() * (3.0f - std::sqrt(5.0f));
+        const float top = p_.crown_base + 0.85f * (p_.height - p_.crown_base);
+        for (int k = 0; k < p_.primary_branches; ++k) {
+            const float f = (static_cast<float>(k) + rng_.uniform(0.1f, 0.9f)) / static_cast<float>(p_.primary_branches);
+            const float y = p_.crown_base + f * (top - p_.crown_base);
+            // Primaries rise steeply low on a broadleaf and flatten near the top; a
+            // conifer's stay near horizontal and droop.
+            float elev = p_.conical ? glm::radians(rng_.uniform(-5.0f, 20.0f)) - p_.droop * 0.4f
+                                    : glm::radians(rng_.uniform(25.0f, 55.0f) + 15.0f * f);
+            const glm::vec3 d = direction(elev, golden * static_cast<float>(k) + rng_.uniform(-0.3f, 0.3f));
+            const Branch* parent = trunk_at(y, trunk_end);
+            const float t = (y - parent->a.y) / (parent->b.y - parent->a.y);
+            const glm::vec3 start = glm::mix(parent->a, parent->b, t);
+            const float r = 0.55f * glm::mix(parent->ra, parent->rb, t);
+            grow_branch(start, d, 0.95f * env_.distance(start, d), r, glm::mix(parent->wa, parent->wb, t), 1);
+        }
+        return branches_;
+    }
+
+private:
+    void grow_trunk() {
+        constexpr int kSegments = 6;
+        const float top = p_.crown_base + 0.9f * (p_.height - p_.crown_base);
+        glm::vec3 lean(rng_.uniform(-0.04f, 0.04f), 1.0f, rng_.uniform(-0.04f, 0.04f));
+        glm::vec3 a(0.0f);
+        for (int i = 0; i < kSegments; ++i) {
+            const float f0 = static_cast<float>(i) / kSegments, f1 = static_cast<float>(i + 1) / kSegments;
+            glm::vec3 b = a + (top / kSegments) * glm::normalize(lean);
+            b.y = top * f1;
+            lean += glm::vec3(rng_.uniform(-0.05f, 0.05f), 0.0f, rng_.uniform(-0.05f, 0.05f));
+            auto radius = [&](float f) { return p_.trunk_radius * (1.0f - 0.8f * f); };
+            auto weight = [&](float f) { return 0.1f * f * f; };
+            branches_.push_back({a, b, radius(f0), radius(f1), weight(f0), weight(f1), glm::vec3(0.0f), 0});
+            a = b;
+        }
+    }
+
+    const Branch* trunk_at(float y, size_t trunk_end) const {
+        for (size_t i = 0; i < trunk_end; ++i)
+            if (y <= branches_[i].b.y) return &branches_[i];
+        return &branches_[trunk_end - 1];
+    }
+
+    void grow_branch(glm::vec3 a, glm::vec3 d, float length, float ra, float wa, int level) {
+        if (length < 0.08f) return;
+        const float end_weight = 0.1f + 0.9f * static_cast<float>(level) / static_cast<float>(p_.depth);
+        const glm::vec3 b = a + length * d;
+        const float rb = std::max(0.35f * ra, 0.004f);
+        branches_.push_back({a, b, ra, rb, wa, end_weight, a, level});
+        if (level >= p_.depth) return;
+        const Branch self = branches_.back();
+        for (int c = 0; c < p_.children; ++c) {
+            const float t = 0.3f + 0.65f * (static_cast<float>(c) + rng_.uniform(0.2f, 0.8f)) / static_cast<float>(p_.children);
+            const glm::vec3 start = glm::mix(self.a, self.b, t);
+            // Tilt away from the parent by branch_angle around a random roll, then pull
+            // slightly toward the light (up) and outward from the trunk.
+            const glm::vec3 e1 = perpendicular(d), e2 = glm::cross(d, e1);
+            const float roll = rng_.uniform(0.0f, glm::two_pi<float>());
+            const glm::vec3 side = std::cos(roll) * e1 + std::sin(roll) * e2;
+            const float angle = glm::radians(p_.branch_angle * rng_.uniform(0.7f, 1.2f));
+            glm::vec3 cd = std::cos(angle) * d + std::sin(angle) * side;
+            const glm::vec3 outward = glm::normalize(glm::vec3(start.x, 0.0f, start.z) + glm::vec3(1e-4f, 0, 0));
+            cd = glm::normalize(cd + 0.25f * glm::vec3(0, 1 - p_.droop, 0) + 0.2f * outward);
+            const float len = std::min(0.6f * length * rng_.uniform(0.8f, 1.1f), 0.95f * env_.distance(start, cd));
+            grow_branch(start, cd, len, 0.6f * glm::mix(self.ra, self.rb, t), glm::mix(self.wa, self.wb, t), level + 1);
+        }
+    }
+
+    const TreeParams& p_;
+    Envelope env_;
+    Rng rng_;
+    std::vector<Branch> branches_;
+
+public:
+    Rng& rng() { return rng_; }
+};
+
+void add_wood(Mesh& mesh, const std::vector<Branch>& branches, glm::vec3 base) {
+    for (const Branch& br : branches) {
+        const int sides = br.level == 0 ? 10 : std::max(3, 7 - 2 * br.level);
+        const uint32_t first = add_frustum(mesh, base + br.a, base + br.b, br.ra, br.rb, sides);
+        mesh.wind.resize(mesh.positions.size());
+        for (size_t v = first; v < mesh.positions.size(); ++v) {
+            const bool top = (v - first) % 2 == 1;
+            mesh.wind[v] = {base + br.pivot, top ? br.wb : br.wa, 0.0f, 0.0f};
+        }
+    }
+}
+
+void add_leaves(Mesh& mesh, const TreeParams& p, const std::vector<Branch>& branches, glm::vec3 base, Rng& rng) {
+    std::vector<const Branch*> twigs;
+    float total = 0.0f;
+    for (const Branch& br : branches)
+        if (br.level == p.depth) {
+            twigs.push_back(&br);
+            total += glm::length(br.b - br.a);
+        }
+    if (twigs.empty()) // a tree too small for its envelope: hang leaves on whatever there is
+        for (const Branch& br : branches)
+            if (br.level > 0 || branches.size() == 1) twigs.push_back(&br), total += glm::length(br.b - br.a);
+    if (twigs.empty() || total <= 0.0f) throw InputError("procedural_tree '" + p.name + "': crown too small for any branch");
+    // Walk the twigs with a cumulative length so leaves are spread by length.
+    std::vector<float> cumulative;
+    float acc = 0.0f;
+    for (const Branch* t : twigs) cumulative.push_back(acc += glm::length(t->b - t->a));
+    for (int k = 0; k < p.leaves; ++k) {
+        const float s = rng.unit() * acc;
+        const size_t ti = static_cast<size_t>(std::lower_bound(cumulative.begin(), cumulative.end(), s) - cumulative.begin());
+        const Branch& tw = *twigs[std::min(ti, twigs.size() - 1)];
+        const float t = rng.uniform(0.15f, 1.0f);
+        glm::vec3 offset;
+        do offset = glm::vec3(rng.uniform(-1, 1), rng.uniform(-1, 1), rng.uniform(-1, 1));
+        while (glm::dot(offset, offset) > 1.0f);
+        const glm::vec3 petiole = glm::mix(tw.a, tw.b, t) + p.leaf_spread * offset;
+        // Leaf blades face mostly up (toward the light) with a random tilt; the axis
+        // points away from the twig.
+        const glm::vec3 n = glm::normalize(glm::vec3(rng.uniform(-0.7f, 0.7f), 1.0f, rng.uniform(-0.7f, 0.7f)));
+        glm::vec3 axis = offset + glm::normalize(tw.b - tw.a) * 0.5f + glm::vec3(rng.uniform(-0.3f, 0.3f), 0, rng.uniform(-0.3f, 0.3f));
+        axis -= glm::dot(axis, n) * n;
+        axis = glm::length(axis) > 1e-4f ? glm::normalize(axis) : perpendicular(n);
+        const glm::vec3 side = glm::cross(axis, n); // side x axis = n: counter-clockwise from n
+        const float length = rng.uniform(p.leaf_min, p.leaf_max);
+        const glm::vec3 half_w = 0.5f * p.leaf_aspect * length * side;
+        const glm::vec3 q = base + petiole, tip = q + length * axis;
+        add_quad(mesh, q - half_w, q + half_w, tip + half_w, tip - half_w, n);
+        const float weight = glm::mix(tw.wa, tw.wb, t);
+        const float phase = rng.unit();
+        const glm::vec3 pivot = base + tw.pivot;
+        mesh.wind.insert(mesh.wind.end(), {{pivot, weight, 0.0f, phase}, {pivot, weight, 0.0f, phase},
+                                           {pivot, weight, 1.0f, phase}, {pivot, weight, 1.0f, phase}});
+    }
+}
+
+} // namespace
+
+TreeParams tree_preset(const std::string& name) {
+    TreeParams p;
+    p.name = name;
+    if (name == "maple") return p; // the defaults
+    if (name == "birch") {
+        p.height = 11.0f;
+        p.crown_base = 4.0f;
+        p.crown_radius = 2.0f;
+        p.trunk_radius = 0.13f;
+        p.primary_branches = 18;
+        p.branch_angle = 35.0f;
+        p.leaves = 10000;
+        p.leaf_min = 0.04f;
+        p.leaf_max = 0.07f;
+        p.leaf_aspect = 0.7f;
+        p.leaf_spread = 0.2f;
+        p.leaf_shape = LeafShape::Ovate;
+        p.leaf_color = {0.30f, 0.50f, 0.10f};
+        p.bark_color = {0.75f, 0.73f, 0.68f};
+        return p;
+    }
+    if (name == "pine") {
+        p.height = 8.0f;
+        p.crown_base = 2.0f;
+        p.crown_radius = 2.2f;
+        p.conical = true;
+        p.trunk_radius = 0.16f;
+        p.primary_branches = 28;
+        p.children = 3;
+        p.depth = 2;
+        p.branch_angle = 40.0f;
+        p.droop = 0.5f;
+        p.leaves = 8000;
+        p.leaf_min = 0.06f;
+        p.leaf_max = 0.10f;
+        p.leaf_aspect = 0.9f;
+        p.leaf_spread = 0.15f;
+        p.leaf_shape = LeafShape::Needles;
+        p.leaf_color = {0.10f, 0.28f, 0.10f};
+        p.bark_color = {0.35f, 0.22f, 0.15f};
+        return p;
+    }
+    throw InputError("tree preset '" + name + "' unknown (maple, birch, pine)");
+}
+
+Scene procedural_tree(const TreeParams& params, uint32_t seed, glm::vec3 base) {
+    if (!(params.height > params.crown_base && params.crown_base >= 0.0f && params.crown_radius > 0.0f &&
+          params.depth >= 1 && params.leaves >= 0 && params.leaf_min > 0.0f && params.leaf_max >= params.leaf_min))
+        throw InputError("procedural_tree '" + params.name + "': inconsistent TreeParams");
+    TreeBuilder builder(params, seed);
+    const std::vector<Branch> branches = builder.grow();
+
+    Scene scene;
+    scene.textures.push_back(leaf_texture(params.leaf_shape));
+    Material leaf;
+    leaf.name = params.name + "/leaf";
+    leaf.alpha_mode = AlphaMode::Mask;
+    leaf.alpha_cutoff = 0.5f;
+    leaf.base_color_factor = glm::vec4(params.leaf_color, 1.0f);
+    leaf.base_color_texture = 0;
+    leaf.double_sided = true;
+    const uint32_t bark = add_material(scene, flat_material(params.name + "/bark", params.bark_color));
+    const uint32_t leaf_mat = add_material(scene, leaf);
+
+    Mesh& wood = add_mesh(scene, params.name + "/wood", bark);
+    add_wood(wood, branches, base);
+    Mesh& leaves = add_mesh(scene, params.name + "/leaves", leaf_mat);
+    add_leaves(leaves, params, branches, base, builder.rng());
+    return scene;
+}
+
+} // namespace kmr::scene
