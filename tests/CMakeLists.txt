@@ -3,8 +3,8 @@ include(GoogleTest)
 
 # komorebi_add_test(NAME name SOURCES ... LIBS ... LABELS unit|vk|golden|stress|bench)
 # One gtest executable per call; every gtest case becomes a ctest test carrying LABELS.
-# GPU tiers (vk, golden, stress) run with validation and synchronization validation forced
-# on (KOMOREBI_VALIDATION=sync), and the tests assert that the messenger counted zero.
+# GPU tiers (vk, golden, stress) run with validation and synchronization validation on,
+# and each test asserts that the messenger counted zero messages.
 function(komorebi_add_test)
   cmake_parse_arguments(ARG "" "NAME;TIMEOUT" "SOURCES;LIBS;LABELS" ${ARGN})
   if(NOT ARG_TIMEOUT)
@@ -14,17 +14,16 @@ function(komorebi_add_test)
   target_link_libraries(${ARG_NAME} PRIVATE GTest::gtest GTest::gtest_main ${ARG_LIBS})
   target_include_directories(${ARG_NAME} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../common)
   komorebi_warnings(${ARG_NAME})
-  set(env "KOMOREBI_TEST_DATA=${PROJECT_SOURCE_DIR}/tests/data")
-  if(NOT "unit" IN_LIST ARG_LABELS)
-    list(APPEND env "KOMOREBI_VALIDATION=sync" "VK_DRIVER_FILES=${KOMOREBI_ICD}" "XDG_RUNTIME_DIR=/tmp")
-  endif()
+  # Paths are compiled in; GPU tests force synchronization validation in their fixture
+  # (tests/common/gpu_test.hpp) unless KOMOREBI_VALIDATION says otherwise.
+  target_compile_definitions(${ARG_NAME} PRIVATE
+    KOMOREBI_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data"
+    KOMOREBI_BINARY_DIR="${PROJECT_BINARY_DIR}")
   gtest_discover_tests(${ARG_NAME}
-    PROPERTIES LABELS "${ARG_LABELS}" ENVIRONMENT "${env}" TIMEOUT ${ARG_TIMEOUT}
+    PROPERTIES LABELS "${ARG_LABELS}" TIMEOUT ${ARG_TIMEOUT}
     DISCOVERY_TIMEOUT 60)
 endfunction()
 
-# Tests run on lavapipe unless the caller points VK_DRIVER_FILES elsewhere.
-set(KOMOREBI_ICD "/usr/share/vulkan/icd.d/lvp_icd.x86_64.json" CACHE STRING "Vulkan ICD JSON the GPU tests use")
 
 file(GLOB test_dirs LIST_DIRECTORIES true RELATIVE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/*)
 foreach(dir IN LISTS test_dirs)

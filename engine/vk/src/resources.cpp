@@ -1,0 +1,116 @@
+#include "komorebi/vk/resources.hpp"
+
+#include "komorebi/base/error.hpp"
+#include "komorebi/vk/check.hpp"
+#include "komorebi/vk/context.hpp"
+
+namespace kmr::vk {
+
+namespace {
+
+UniqueMemory allocate(const Context& ctx, const VkMemoryRequirements& req, VkMemoryPropertyFlags flags) {
+    VkMemoryAllocateInfo info{VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_INFO};
+    info.allocationSize = req.size;
+    info.memoryTypeIndex = ctx.find_memory_type(req.memoryTypeBits, flags);
+    VkDeviceMemory memory = VK_NULL_HANDLE;
+    KMR_VK_CHECK(vkAllocateMemory(ctx.device(), &info, nullptr, &memory));
+    return UniqueMemory(ctx.device(), memory);
+}
+
+} // namespace
+
+Buffer::Buffer(const Context& ctx, const BufferDesc& desc) : desc_(desc), device_(ctx.device()) {
+    if (desc.size == 0) throw RuntimeError("buffer '" + desc.name + "' has size 0");
+    VkBufferCreateInfo info{VK_STRUCTURE_TYPE_BUFFER_CREATE_INFO};
+    info.size = desc.size;
+    info.usage = desc.usage;
+    info.sharingMode = VK_SHARING_MODE_EXCLUSIVE;
+    VkBuffer buffer = VK_NULL_HANDLE;
+    KMR_VK_CHECK(vkCreateBuffer(device_, &info, nullptr, &buffer));
+    buffer_ = UniqueBuffer(device_, buffer);
+    VkMemoryRequirements req;
+    vkGetBufferMemoryRequirements(device_, buffer, &req);
+    memory_ = allocate(ctx, req,
+                       desc.host_visible ? VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_COHERENT_BIT
+                                         : VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT);
+    KMR_VK_CHECK(vkBindBufferMemory(device_, buffer, memory_.get(), 0));
+    if (desc.host_visible) KMR_VK_CHECK(vkMapMemory(device_, memory_.get(), 0, VK_WHOLE_SIZE, 0, &mapped_));
+    ctx.set_name(buffer, desc.name);
+}
+
+VkImageAspectFlags aspect_of(VkFormat format) {
+    switch (format) {
+    case VK_FORMAT_D16_UNORM:
+    case VK_FORMAT_D32_SFLOAT:
+    case VK_FORMAT_X8_D24_UNORM_PACK32: return VK_IMAGE_ASPECT_DEPTH_BIT;
+    case VK_FORMAT_D24_UNORM_S8_UINT:
+    case VK_FORMAT_D32_SFLOAT_S8_UINT: return VK_IMAGE_ASPECT_DEPTH_BIT | VK_IMAGE_ASPECT_STENCIL_BIT;
+    default: return VK_IMAGE_ASPECT_COLOR_BIT;
+    }
+}
+
+uint32_t texel_size(VkFormat format) {
+    switch (format) {
+    case VK_FORMAT_R8_UNORM: return 1;
+    case VK_FORMAT_R16_SFLOAT:
+    case VK_FORMAT_D16_UNORM: return 2;
+    case VK_FORMAT_R8G8B8A8_UNORM:
+    case VK_FORMAT_R8G8B8A8_SRGB:
+    case VK_FORMAT_B8G8R8A8_UNORM:
+    case VK_FORMAT_B8G8R8A8_SRGB:
+    case VK_FORMAT_R32_SFLOAT:
+    case VK_FORMAT_R32_UINT:
+    case VK_FORMAT_R16G16_SFLOAT:
+    case VK_FORMAT_D32_SFLOAT:
+    case VK_FORMAT_A2B10G10R10_UNORM_PACK32: return 4;
+    case VK_FORMAT_R32G32_SFLOAT:
+    case VK_FORMAT_R32G32_UINT:
+    case VK_FORMAT_R16G16B16A16_SFLOAT: return 8;
+    case VK_FORMAT_R32G32B32A32_SFLOAT:
+    case VK_FORMAT_R32G32B32A32_UINT: return 16;
+    default: throw RuntimeError("texel_size: format " + std::to_string(format) + " not in the table");
+    }
+}
+
+UniqueImage create_image_unbound(const Context& ctx, const ImageDesc& desc) {
+    if (desc.width == 0 || desc.height == 0)
+        throw RuntimeError("image '" + desc.name + "' has a zero extent");
+    VkImageCreateInfo info{VK_STRUCTURE_TYPE_IMAGE_CREATE_INFO};
+    info.imageType = VK_IMAGE_TYPE_2D;
+    info.format = desc.format;
+    info.extent = {desc.width, desc.height, 1};
+    info.mipLevels = desc.mip_levels;
+    info.arrayLayers = 1;
+    info.samples = VK_SAMPLE_COUNT_1_BIT;
+    info.tiling = VK_IMAGE_TILING_OPTIMAL;
+    info.usage = desc.usage;
+    info.sharingMode = VK_SHARING_MODE_EXCLUSIVE;
+    info.initialLayout = VK_IMAGE_LAYOUT_UNDEFINED;
+    VkImage image = VK_NULL_HANDLE;
+    KMR_VK_CHECK(vkCreateImage(ctx.device(), &info, nullptr, &image));
+    ctx.set_name(image, desc.name);
+    return UniqueImage(ctx.device(), image);
+}
+
+UniqueImageView create_view(const Context& ctx, VkImage image, const ImageDesc& desc) {
+    VkImageViewCreateInfo info{VK_STRUCTURE_TYPE_IMAGE_VIEW_CREATE_INFO};
+    info.image = image;
+    info.viewType = VK_IMAGE_VIEW_TYPE_2D;
+    info.format = desc.format;
+    info.subresourceRange = {aspect_of(desc.format), 0, desc.mip_levels, 0, 1};
+    VkImageView view = VK_NULL_HANDLE;
+    KMR_VK_CHECK(vkCreateImageView(ctx.device(), &info, nullptr, &view));
+    ctx.set_name(VK_OBJECT_TYPE_IMAGE_VIEW, (uint64_t)view, desc.name + ".view");
+    return UniqueImageView(ctx.device(), view);
+}
+
+Image::Image(const Context& ctx, const ImageDesc& desc) : desc_(desc) {
+    image_ = create_image_unbound(ctx, desc);
+    VkMemoryRequirements req;
+    vkGetImageMemoryRequirements(ctx.device(), image_.get(), &req);
+    memory_ = allocate(ctx, req, VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT);
+    KMR_VK_CHECK(vkBindImageMemory(ctx.device(), image_.get(), memory_.get(), 0));
+    view_ = create_view(ctx, image_.get(), desc);
+}
+
+} // namespace kmr::vk

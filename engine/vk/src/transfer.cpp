@@ -1,0 +1,141 @@
+#include "komorebi/vk/transfer.hpp"
+
+#include <cstring>
+
+#include "komorebi/vk/context.hpp"
+#include "komorebi/vk/resources.hpp"
+
+namespace kmr::vk {
+
+namespace {
+
+Buffer staging(const Context& ctx, VkDeviceSize bytes, VkBufferUsageFlags usage, const char* name) {
+    return Buffer(ctx, {bytes, usage, true, name});
+}
+
+VkBufferImageCopy whole_mip0(const Image& image) {
+    VkBufferImageCopy region{};
+    region.imageSubresource = {aspect_of(image.desc().format), 0, 0, 1};
+    region.imageExtent = {image.desc().width, image.desc().height, 1};
+    return region;
+}
+
+VkDeviceSize image_bytes(const Image& image) {
+    return VkDeviceSize(image.desc().width) * image.desc().height * texel_size(image.desc().format);
+}
+
+} // namespace
+
+void image_barrier(VkCommandBuffer cmd, VkImage image, VkImageAspectFlags aspect, ImageState from,
+                   ImageState to, uint32_t mip_levels) {
+    VkImageMemoryBarrier2 barrier{VK_STRUCTURE_TYPE_IMAGE_MEMORY_BARRIER_2};
+    barrier.srcStageMask = from.stage;
+    barrier.srcAccessMask = from.access;
+    barrier.dstStageMask = to.stage;
+    barrier.dstAccessMask = to.access;
+    barrier.oldLayout = from.layout;
+    barrier.newLayout = to.layout;
+    barrier.srcQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
+    barrier.dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
+    barrier.image = image;
+    barrier.subresourceRange = {aspect, 0, mip_levels, 0, 1};
+    VkDependencyInfo dep{VK_STRUCTURE_TYPE_DEPENDENCY_INFO};
+    dep.imageMemoryBarrierCount = 1;
+    dep.pImageMemoryBarriers = &barrier;
+    vkCmdPipelineBarrier2(cmd, &dep);
+}
+
+void upload_buffer(const Context& ctx, const Buffer& dst, const void* data, VkDeviceSize bytes,
+                   VkDeviceSize offset) {
+    if (bytes == 0) return;
+    Buffer stage = staging(ctx, bytes, VK_BUFFER_USAGE_TRANSFER_SRC_BIT, "staging.upload");
+    std::memcpy(stage.mapped(), data, bytes);
+    ctx.submit_and_wait([&](VkCommandBuffer cmd) {
+        VkBufferCopy copy{0, offset, bytes};
+        vkCmdCopyBuffer(cmd, stage.handle(), dst.handle(), 1, &copy);
+        // Make the copy visible to every later reader; set-up work runs before any frame.
+        VkMemoryBarrier2 barrier{VK_STRUCTURE_TYPE_MEMORY_BARRIER_2};
+        barrier.srcStageMask = VK_PIPELINE_STAGE_2_COPY_BIT;
+        barrier.srcAccessMask = VK_ACCESS_2_TRANSFER_WRITE_BIT;
+        barrier.dstStageMask = VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT;
+        barrier.dstAccessMask = VK_ACCESS_2_MEMORY_READ_BIT;
+        VkDependencyInfo dep{VK_STRUCTURE_TYPE_DEPENDENCY_INFO};
+        dep.memoryBarrierCount = 1;
+        dep.pMemoryBarriers = &barrier;
+        vkCmdPipelineBarrier2(cmd, &dep);
+    });
+}
+
+void upload_image(const Context& ctx, const Image& dst, const void* texels, ImageState after) {
+    const VkDeviceSize bytes = image_bytes(dst);
+    Buffer stage = staging(ctx, bytes, VK_BUFFER_USAGE_TRANSFER_SRC_BIT, "staging.upload");
+    std::memcpy(stage.mapped(), texels, bytes);
+    const VkImageAspectFlags aspect = aspect_of(dst.desc().format);
+    const ImageState transfer_dst{VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, VK_PIPELINE_STAGE_2_COPY_BIT,
+                                  VK_ACCESS_2_TRANSFER_WRITE_BIT};
+    ctx.submit_and_wait([&](VkCommandBuffer cmd) {
+        image_barrier(cmd, dst.handle(), aspect, {}, transfer_dst, dst.desc().mip_levels);
+        VkBufferImageCopy region = whole_mip0(dst);
+        vkCmdCopyBufferToImage(cmd, stage.handle(), dst.handle(), VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 1,
+                               &region);
+        image_barrier(cmd, dst.handle(), aspect, transfer_dst, after, dst.desc().mip_levels);
+    });
+}
+
+std::vector<uint8_t> download_image(const Context& ctx, const Image& src, ImageState before) {
+    const VkDeviceSize bytes = image_bytes(src);
+    Buffer stage = staging(ctx, bytes, VK_BUFFER_USAGE_TRANSFER_DST_BIT, "staging.readback");
+    const VkImageAspectFlags aspect = aspect_of(src.desc().format);
+    const ImageState transfer_src{VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, VK_PIPELINE_STAGE_2_COPY_BIT,
+                                  VK_ACCESS_2_TRANSFER_READ_BIT};
+    ctx.submit_and_wait([&](VkCommandBuffer cmd) {
+        image_barrier(cmd, src.handle(), aspect, before, transfer_src, src.desc().mip_levels);
+        VkBufferImageCopy region = whole_mip0(src);
+        vkCmdCopyImageToBuffer(cmd, src.handle(), VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, stage.handle(), 1,
+                               &region);
+        // Back to the caller's layout; the next user synchronises against the copy read.
+        ImageState back{before.layout, VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_NONE};
+        if (back.layout == VK_IMAGE_LAYOUT_UNDEFINED) back.layout = VK_IMAGE_LAYOUT_GENERAL;
+        image_barrier(cmd, src.handle(), aspect, transfer_src, back, src.desc().mip_levels);
+        VkMemoryBarrier2 host{VK_STRUCTURE_TYPE_MEMORY_BARRIER_2};
+        host.srcStageMask = VK_PIPELINE_STAGE_2_COPY_BIT;
+        host.srcAccessMask = VK_ACCESS_2_TRANSFER_WRITE_BIT;
+        host.dstStageMask = VK_PIPELINE_STAGE_2_HOST_BIT;
+        host.dstAccessMask = VK_ACCESS_2_HOST_READ_BIT;
+        VkDependencyInfo dep{VK_STRUCTURE_TYPE_DEPENDENCY_INFO};
+        dep.memoryBarrierCount = 1;
+        dep.pMemoryBarriers = &host;
+        vkCmdPipelineBarrier2(cmd, &dep);
+    });
+    const auto* p = static_cast<const uint8_t*>(stage.mapped());
+    return std::vector<uint8_t>(p, p + bytes);
+}
+
+std::vector<uint8_t> download_buffer(const Context& ctx, const Buffer& src, VkDeviceSize bytes,
+                                     VkPipelineStageFlags2 src_stage, VkAccessFlags2 src_access) {
+    Buffer stage = staging(ctx, bytes, VK_BUFFER_USAGE_TRANSFER_DST_BIT, "staging.readback");
+    ctx.submit_and_wait([&](VkCommandBuffer cmd) {
+        VkMemoryBarrier2 before{VK_STRUCTURE_TYPE_MEMORY_BARRIER_2};
+        before.srcStageMask = src_stage;
+        before.srcAccessMask = src_access;
+        before.dstStageMask = VK_PIPELINE_STAGE_2_COPY_BIT;
+        before.dstAccessMask = VK_ACCESS_2_TRANSFER_READ_BIT;
+        VkDependencyInfo dep{VK_STRUCTURE_TYPE_DEPENDENCY_INFO};
+        dep.memoryBarrierCount = 1;
+        dep.pMemoryBarriers = &before;
+        vkCmdPipelineBarrier2(cmd, &dep);
+        VkBufferCopy copy{0, 0, bytes};
+        vkCmdCopyBuffer(cmd, src.handle(), stage.handle(), 1, &copy);
+        VkMemoryBarrier2 host{VK_STRUCTURE_TYPE_MEMORY_BARRIER_2};
+        host.srcStageMask = VK_PIPELINE_STAGE_2_COPY_BIT;
+        host.srcAccessMask = VK_ACCESS_2_TRANSFER_WRITE_BIT;
+        host.dstStageMask = VK_PIPELINE_STAGE_2_HOST_BIT;
+        host.dstAccessMask = VK_ACCESS_2_HOST_READ_BIT;
+        dep.pMemoryBarriers = &host;
+        vkCmdPipelineBarrier2(cmd, &dep);
+    });
+    const auto* p = static_cast<const uint8_t*>(stage.mapped());
+    return std::vector<uint8_t>(p, p + bytes);
+}
+
+} // namespace kmr::vk
