@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <string>
+#include <vector>
 
 #include <Eigen/SVD>
 
@@ -80,12 +81,13 @@ int choose_rank(const KernelImage& kernel, double error_budget, int max_rank) {
     // The rank-k Frobenius error is the norm of the dropped singular values
     // (Eckart-Young), so one SVD ranks them all.
     const Eigen::VectorXd sigma = Eigen::JacobiSVD<Eigen::MatrixXd>(to_matrix(kernel)).singularValues();
-    const double norm2 = sigma.squaredNorm();
-    double tail2 = norm2;
-    for (int k = 1; k < top; ++k) {
-        tail2 -= sigma(k - 1) * sigma(k - 1);
-        if (norm2 <= 0.0 || std::sqrt(std::max(0.0, tail2) / norm2) <= error_budget) return k;
-    }
+    // Tails summed from the smallest value up, so tiny errors are not lost to rounding.
+    std::vector<double> tail(static_cast<size_t>(sigma.size()) + 1, 0.0);
+    for (long j = sigma.size() - 1; j >= 0; --j)
+        tail[static_cast<size_t>(j)] = tail[static_cast<size_t>(j) + 1] + sigma(j) * sigma(j);
+    for (int k = 1; k < top; ++k)
+        if (tail[0] <= 0.0 || std::sqrt(tail[static_cast<size_t>(k)] / tail[0]) <= error_budget)
+            return k;
     return top;
 }
 

@@ -28,24 +28,33 @@ void require_radius(double v, const char* name) {
 // Limb darkening I(mu)/I(1) = 1 - u (1 - mu) at squared relative radius q = (rho/R)^2.
 double limb(double u, double q) { return 1.0 - u * (1.0 - std::sqrt(std::max(0.0, 1.0 - q))); }
 
-// Radiance-weighted share of the disk (radius R) outside the moon (centre distance d,
-// radius m): ring by ring, the arc of each circle rho that the moon covers is analytic.
+// Fraction of the circle of radius rho (about the sun's centre) inside the moon
+// (centre distance d, radius m).
+double covered_arc(double rho, double d, double m) {
+    if (d <= 0.0) return rho < m ? 1.0 : 0.0;
+    const double c = (rho * rho + d * d - m * m) / (2.0 * rho * d);
+    return c <= -1.0 ? 1.0 : c >= 1.0 ? 0.0 : std::acos(c) / kPi;
+}
+
+// Radiance-weighted share of the disk (radius R) outside the moon: ring by ring, the arc
+// each circle loses to the moon is analytic. The arc fraction jumps or kinks at
+// rho = |d - m| and d + m, so each piece between them is integrated on its own.
 double visible_share(double R, double u, double d, double m) {
-    constexpr int kRings = 4096;
+    constexpr int kRings = 2048; // per piece
+    double cuts[4] = {0.0, std::min(R, std::abs(d - m)), std::min(R, d + m), R};
+    std::sort(cuts, cuts + 4);
     double total = 0.0;
     double visible = 0.0;
-    for (int i = 0; i < kRings; ++i) {
-        const double rho = (i + 0.5) * R / kRings;
-        const double w = limb(u, (rho / R) * (rho / R)) * rho;
-        double covered; // fraction of the circle of radius rho inside the moon
-        if (d <= 0.0) {
-            covered = rho < m ? 1.0 : 0.0;
-        } else {
-            const double c = (rho * rho + d * d - m * m) / (2.0 * rho * d);
-            covered = c <= -1.0 ? 1.0 : c >= 1.0 ? 0.0 : std::acos(c) / kPi;
+    for (int piece = 0; piece < 3; ++piece) {
+        const double a = cuts[piece];
+        const double step = (cuts[piece + 1] - a) / kRings;
+        if (step <= 0.0) continue;
+        for (int i = 0; i < kRings; ++i) {
+            const double rho = a + (i + 0.5) * step;
+            const double w = limb(u, (rho / R) * (rho / R)) * rho * step;
+            total += w;
+            visible += w * (1.0 - covered_arc(rho, d, m));
         }
-        total += w;
-        visible += w * (1.0 - covered);
     }
     return visible / total;
 }
