@@ -43,6 +43,11 @@ struct Envelope {
         return r2 / (p.crown_radius * p.crown_radius) + dy * dy <= 1.0f;
     }
 
+    /// Lowest point of the envelope.
+    float bottom() const {
+        return p.conical ? p.crown_base - 0.5f : p.height - 2.0f * 0.55f * (p.height - p.crown_base);
+    }
+
     /// Distance from q (inside) along unit d to the envelope surface, by bisection.
     float distance(glm::vec3 q, glm::vec3 d) const {
         if (!inside(q)) return 0.0f;
@@ -95,7 +100,8 @@ private:
         glm::vec3 a(0.0f);
         for (int i = 0; i < kSegments; ++i) {
             const float f0 = static_cast<float>(i) / kSegments, f1 = static_cast<float>(i + 1) / kSegments;
-            glm::vec3 b = a + (top / kSegments) * glm::normalize(lean);
+            // The first segment stands straight so its base ring lies on y = 0.
+            glm::vec3 b = a + (top / kSegments) * (i == 0 ? glm::vec3(0, 1, 0) : glm::normalize(lean));
             b.y = top * f1;
             lean += glm::vec3(rng_.uniform(-0.05f, 0.05f), 0.0f, rng_.uniform(-0.05f, 0.05f));
             auto radius = [&](float f) { return p_.trunk_radius * (1.0f - 0.8f * f); };
@@ -157,35 +163,46 @@ void add_wood(Mesh& mesh, const std::vector<Branch>& branches, glm::vec3 base) {
     }
 }
 
-void add_leaves(Mesh& mesh, const TreeParams& p, const std::vector<Branch>& branches, glm::vec3 base, Rng& rng) {
-    std::vector<const Branch*> twigs;
-    float total = 0.0f;
+/// Parameter in [0, 1] of the point of segment ab closest to q.
+float closest_t(glm::vec3 a, glm::vec3 b, glm::vec3 q) {
+    const glm::vec3 ab = b - a;
+    return std::clamp(glm::dot(q - a, ab) / std::max(glm::dot(ab, ab), 1e-12f), 0.0f, 1.0f);
+}
+
+/// Leaves fill the crown volume where there is wood to hang on: a point drawn
+/// uniformly in the envelope is kept when a twig lies within leaf_spread. Uniform
+/// volume sampling makes the overhead column densest at the centre, like a real crown.
+void add_leaves(Mesh& mesh, const TreeParams& p, const Envelope& env, const std::vector<Branch>& branches,
+                glm::vec3 base, Rng& rng) {
+    std::vector<const Branch*> twigs; // the two outermost levels carry leaves
     for (const Branch& br : branches)
-        if (br.level == p.depth) {
-            twigs.push_back(&br);
-            total += glm::length(br.b - br.a);
-        }
-    if (twigs.empty()) // a tree too small for its envelope: hang leaves on whatever there is
-        for (const Branch& br : branches)
-            if (br.level > 0 || branches.size() == 1) twigs.push_back(&br), total += glm::length(br.b - br.a);
-    if (twigs.empty() || total <= 0.0f) throw InputError("procedural_tree '" + p.name + "': crown too small for any branch");
-    // Walk the twigs with a cumulative length so leaves are spread by length.
-    std::vector<float> cumulative;
-    float acc = 0.0f;
-    for (const Branch* t : twigs) cumulative.push_back(acc += glm::length(t->b - t->a));
+        if (br.level >= std::max(1, p.depth - 1)) twigs.push_back(&br);
+    if (twigs.empty()) throw InputError("procedural_tree '" + p.name + "': crown too small for any branch");
+    const float bottom = env.bottom();
     for (int k = 0; k < p.leaves; ++k) {
-        const float s = rng.unit() * acc;
-        const size_t ti = static_cast<size_t>(std::lower_bound(cumulative.begin(), cumulative.end(), s) - cumulative.begin());
-        const Branch& tw = *twigs[std::min(ti, twigs.size() - 1)];
-        const float t = rng.uniform(0.15f, 1.0f);
-        glm::vec3 offset;
-        do offset = glm::vec3(rng.uniform(-1, 1), rng.uniform(-1, 1), rng.uniform(-1, 1));
-        while (glm::dot(offset, offset) > 1.0f);
-        const glm::vec3 petiole = glm::mix(tw.a, tw.b, t) + p.leaf_spread * offset;
+        glm::vec3 petiole(0.0f), offset(0.0f);
+        const Branch* tw = nullptr;
+        float t = 0.0f;
+        for (int attempt = 0; attempt < 64; ++attempt) {
+            glm::vec3 q;
+            do q = glm::vec3(rng.uniform(-p.crown_radius, p.crown_radius), rng.uniform(bottom, p.height),
+                             rng.uniform(-p.crown_radius, p.crown_radius));
+            while (!env.inside(q));
+            float best = 1e30f;
+            for (const Branch* b : twigs) {
+                const float bt = closest_t(b->a, b->b, q);
+                const float d = glm::length(q - glm::mix(b->a, b->b, bt));
+                if (d < best) best = d, tw = b, t = bt;
+            }
+            petiole = q;
+            offset = q - glm::mix(tw->a, tw->b, t);
+            if (best <= p.leaf_spread) break;
+        }
+        const Branch& twig = *tw;
         // Leaf blades face mostly up (toward the light) with a random tilt; the axis
         // points away from the twig.
         const glm::vec3 n = glm::normalize(glm::vec3(rng.uniform(-0.7f, 0.7f), 1.0f, rng.uniform(-0.7f, 0.7f)));
-        glm::vec3 axis = offset + glm::normalize(tw.b - tw.a) * 0.5f + glm::vec3(rng.uniform(-0.3f, 0.3f), 0, rng.uniform(-0.3f, 0.3f));
+        glm::vec3 axis = offset + glm::normalize(twig.b - twig.a) * 0.2f + glm::vec3(rng.uniform(-0.3f, 0.3f), 0, rng.uniform(-0.3f, 0.3f));
         axis -= glm::dot(axis, n) * n;
         axis = glm::length(axis) > 1e-4f ? glm::normalize(axis) : perpendicular(n);
         const glm::vec3 side = glm::cross(axis, n); // side x axis = n: counter-clockwise from n
@@ -193,9 +210,9 @@ void add_leaves(Mesh& mesh, const TreeParams& p, const std::vector<Branch>& bran
         const glm::vec3 half_w = 0.5f * p.leaf_aspect * length * side;
         const glm::vec3 q = base + petiole, tip = q + length * axis;
         add_quad(mesh, q - half_w, q + half_w, tip + half_w, tip - half_w, n);
-        const float weight = glm::mix(tw.wa, tw.wb, t);
+        const float weight = glm::mix(twig.wa, twig.wb, t);
         const float phase = rng.unit();
-        const glm::vec3 pivot = base + tw.pivot;
+        const glm::vec3 pivot = base + twig.pivot;
         mesh.wind.insert(mesh.wind.end(), {{pivot, weight, 0.0f, phase}, {pivot, weight, 0.0f, phase},
                                            {pivot, weight, 1.0f, phase}, {pivot, weight, 1.0f, phase}});
     }
@@ -210,15 +227,15 @@ TreeParams tree_preset(const std::string& name) {
     if (name == "birch") {
         p.height = 11.0f;
         p.crown_base = 4.0f;
-        p.crown_radius = 2.0f;
+        p.crown_radius = 1.8f;
         p.trunk_radius = 0.13f;
         p.primary_branches = 18;
         p.branch_angle = 35.0f;
-        p.leaves = 10000;
-        p.leaf_min = 0.04f;
-        p.leaf_max = 0.07f;
+        p.leaves = 14000;
+        p.leaf_min = 0.045f;
+        p.leaf_max = 0.075f;
         p.leaf_aspect = 0.7f;
-        p.leaf_spread = 0.2f;
+        p.leaf_spread = 0.3f;
         p.leaf_shape = LeafShape::Ovate;
         p.leaf_color = {0.30f, 0.50f, 0.10f};
         p.bark_color = {0.75f, 0.73f, 0.68f};
@@ -239,7 +256,7 @@ TreeParams tree_preset(const std::string& name) {
         p.leaf_min = 0.06f;
         p.leaf_max = 0.10f;
         p.leaf_aspect = 0.9f;
-        p.leaf_spread = 0.15f;
+        p.leaf_spread = 0.3f;
         p.leaf_shape = LeafShape::Needles;
         p.leaf_color = {0.10f, 0.28f, 0.10f};
         p.bark_color = {0.35f, 0.22f, 0.15f};
@@ -270,7 +287,7 @@ Scene procedural_tree(const TreeParams& params, uint32_t seed, glm::vec3 base) {
     Mesh& wood = add_mesh(scene, params.name + "/wood", bark);
     add_wood(wood, branches, base);
     Mesh& leaves = add_mesh(scene, params.name + "/leaves", leaf_mat);
-    add_leaves(leaves, params, branches, base, builder.rng());
+    add_leaves(leaves, params, Envelope{params}, branches, base, builder.rng());
     return scene;
 }
 

@@ -1,0 +1,155 @@
+// load_gltf on hand-written files: hierarchy, texture transform, primitive modes, errors.
+
+#include <fstream>
+#include <iterator>
+
+#include <gtest/gtest.h>
+
+#include "komorebi/base/error.hpp"
+#include "komorebi/scene/gltf.hpp"
+#include "komorebi/scene/procedural.hpp"
+#include "scene_test_util.hpp"
+
+namespace kmr::scene {
+namespace {
+
+using test::data_path;
+
+void expect_near(glm::vec3 got, glm::vec3 want, float tol = 1e-5f) {
+    EXPECT_NEAR(got.x, want.x, tol);
+    EXPECT_NEAR(got.y, want.y, tol);
+    EXPECT_NEAR(got.z, want.z, tol);
+}
+
+// +90 degrees about +Y maps +X to -Z; +90 degrees about +X maps +Y to +Z (right-handed).
+glm::vec3 rot_y90(glm::vec3 v) { return {v.z, v.y, -v.x}; }
+glm::vec3 rot_x90(glm::vec3 v) { return {v.x, -v.z, v.y}; }
+glm::vec3 parent_xf(glm::vec3 p) { return glm::vec3(1, 2, 3) + rot_y90(2.0f * p); }
+glm::vec3 child_xf(glm::vec3 p) { return glm::vec3(0, 1, 0) + rot_x90(p * glm::vec3(1, 1, 3)); }
+
+TEST(GltfLoad, NestedNodesComposeTranslationRotationScale) {
+    std::vector<std::string> warnings;
+    const Scene s = load_gltf(data_path("scene_nested_nodes.gltf"), &warnings);
+    EXPECT_TRUE(warnings.empty());
+    ASSERT_EQ(s.meshes.size(), 2u); // the same mesh under the parent and under the child
+    const glm::vec3 local[3] = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}};
+    for (int i = 0; i < 3; ++i) {
+        expect_near(s.meshes[0].positions[i], parent_xf(local[i]));
+        expect_near(s.meshes[1].positions[i], parent_xf(child_xf(local[i])));
+    }
+    expect_near(s.meshes[1].positions[2], {3, 4, 3}); // worked by hand
+    // Normals follow the inverse transpose: the child's z-scale of 3 must not tilt them.
+    expect_near(s.meshes[0].normals[0], {1, 0, 0});
+    expect_near(s.meshes[1].normals[0], {0, -1, 0});
+    EXPECT_EQ(s.meshes[0].indices, (std::vector<uint32_t>{0, 1, 2}));
+    EXPECT_EQ(s.materials.size(), 1u); // a default material for primitives without one
+    EXPECT_EQ(s.triangle_count(), 2u);
+}
+
+TEST(GltfLoad, KhrTextureTransformAppliedToUvs) {
+    const Scene s = load_gltf(data_path("scene_texture_transform.gltf"));
+    ASSERT_EQ(s.meshes.size(), 1u);
+    ASSERT_EQ(s.materials.size(), 1u);
+    const Material& m = s.materials[0];
+    EXPECT_EQ(m.alpha_mode, AlphaMode::Mask);
+    EXPECT_FLOAT_EQ(m.alpha_cutoff, 0.5f); // glTF default
+    EXPECT_TRUE(m.double_sided);
+    EXPECT_FLOAT_EQ(m.base_color_factor.g, 0.6f);
+    ASSERT_EQ(m.base_color_texture, 0);
+    ASSERT_EQ(s.textures[0].width, 2u);
+    EXPECT_EQ(s.textures[0].rgba[0], 255); // red top-left texel
+    EXPECT_EQ(s.textures[0].rgba[15], 0);  // transparent last texel
+    // KHR_texture_transform: uv' = T * R * S * uv with R = [cos sin; -sin cos] (rows).
+    const float ox = 0.5f, oy = 0.25f, r = 1.5707963267948966f, sx = 2, sy = 3;
+    const glm::vec2 file_uvs[4] = {{0, 0}, {1, 0}, {1, 1}, {0, 1}};
+    for (int i = 0; i < 4; ++i) {
+        const glm::vec2 uv = file_uvs[i];
+        const glm::vec2 want(ox + std::cos(r) * sx * uv.x + std::sin(r) * sy * uv.y,
+                             oy - std::sin(r) * sx * uv.x + std::cos(r) * sy * uv.y);
+        EXPECT_NEAR(s.meshes[0].uvs[i].x, want.x, 1e-5f) << i;
+        EXPECT_NEAR(s.meshes[0].uvs[i].y, want.y, 1e-5f) << i;
+    }
+    EXPECT_NEAR(s.meshes[0].uvs[1].y, -1.75f, 1e-5f); // (1, 0) -> (0.5, -1.75)
+}
+
+TEST(GltfLoad, StripsAndFansBecomeListsAndLinesAreSkippedWithAWarning) {
+    std::vector<std::string> warnings;
+    const Scene s = load_gltf(data_path("scene_modes.gltf"), &warnings);
+    ASSERT_EQ(s.meshes.size(), 2u);
+    EXPECT_EQ(s.meshes[0].indices, (std::vector<uint32_t>{0, 1, 2, 1, 3, 2})); // strip
+    EXPECT_EQ(s.meshes[1].indices, (std::vector<uint32_t>{1, 2, 0, 2, 3, 0})); // fan
+    ASSERT_EQ(warnings.size(), 1u);
+    EXPECT_NE(warnings[0].find("scene_modes.gltf: mesh 0 primitive 2: mode 1"), std::string::npos)
+        << warnings[0];
+}
+
+/// Runs load_gltf expecting an InputError whose message contains every `parts`.
+void expect_input_error(const std::string& path, std::vector<std::string> parts,
+                        const GltfLoadOptions& options = {}) {
+    try {
+        load_gltf(path, nullptr, options);
+        ADD_FAILURE() << path << " loaded without error";
+    } catch (const InputError& e) {
+        for (const std::string& part : parts)
+            EXPECT_NE(std::string(e.what()).find(part), std::string::npos)
+                << "'" << part << "' not in: " << e.what();
+    }
+}
+
+TEST(GltfLoadErrors, MissingFile) {
+    expect_input_error(data_path("scene_no_such_file.glb"), {"scene_no_such_file.glb", "not found"});
+}
+
+TEST(GltfLoadErrors, InvalidJson) {
+    expect_input_error(data_path("scene_invalid_json.gltf"), {"scene_invalid_json.gltf", "invalid glTF"});
+}
+
+TEST(GltfLoadErrors, TruncatedGlb) {
+    const auto dir = test::temp_dir();
+    const std::string whole = (dir / "plate.glb").string();
+    save_gltf(pinhole_plate(1.0f, 0.5f, Hole{}), whole);
+    std::ifstream in(whole, std::ios::binary);
+    const std::vector<char> bytes((std::istreambuf_iterator<char>(in)), {});
+    ASSERT_GT(bytes.size(), 100u);
+    for (size_t keep : {bytes.size() / 2, bytes.size() - 4, size_t(16)}) {
+        const std::string cut = (dir / ("plate_cut" + std::to_string(keep) + ".glb")).string();
+        std::ofstream(cut, std::ios::binary).write(bytes.data(), static_cast<std::streamsize>(keep));
+        expect_input_error(cut, {"plate_cut" + std::to_string(keep) + ".glb", "invalid GLB"});
+    }
+}
+
+TEST(GltfLoadErrors, NoMeshes) {
+    expect_input_error(data_path("scene_no_meshes.gltf"), {"scene_no_meshes.gltf", "no meshes"});
+}
+
+TEST(GltfLoadErrors, AccessorOutOfRange) {
+    expect_input_error(data_path("scene_bad_accessor.gltf"),
+                       {"scene_bad_accessor.gltf: mesh 0 primitive 0 POSITION: accessor 7 out of range"});
+}
+
+// Policy: a missing texture is an error by default (a MASK leaf without its alpha would
+// cast as an opaque card); allow_missing_textures turns it into a warning.
+TEST(GltfLoadErrors, MissingTextureIsAnErrorByDefault) {
+    expect_input_error(data_path("scene_missing_texture.gltf"),
+                       {"scene_missing_texture.gltf", "material 0", "scene_does_not_exist.png", "not found"});
+}
+
+TEST(GltfLoadErrors, MissingTextureCanBeAWarning) {
+    std::vector<std::string> warnings;
+    const Scene s = load_gltf(data_path("scene_missing_texture.gltf"), &warnings, {.allow_missing_textures = true});
+    ASSERT_EQ(s.materials.size(), 1u);
+    EXPECT_EQ(s.materials[0].base_color_texture, -1);
+    EXPECT_EQ(s.materials[0].alpha_mode, AlphaMode::Mask);
+    ASSERT_EQ(warnings.size(), 1u);
+    EXPECT_NE(warnings[0].find("scene_does_not_exist.png"), std::string::npos) << warnings[0];
+}
+
+TEST(GltfLoadErrors, UndecodableTexture) {
+    const auto dir = test::temp_dir();
+    std::filesystem::copy_file(data_path("scene_missing_texture.gltf"), dir / "bad_texture.gltf");
+    std::ofstream(dir / "scene_does_not_exist.png") << "this is not a PNG";
+    expect_input_error((dir / "bad_texture.gltf").string(), {"bad_texture.gltf", "material 0", "cannot be decoded"});
+}
+
+} // namespace
+} // namespace kmr::scene
