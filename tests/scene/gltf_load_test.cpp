@@ -1,14 +1,13 @@
 // load_gltf on hand-written files: hierarchy, texture transform, primitive modes, errors.
 
-#include <fstream>
-#include <iterator>
-
-#include <gtest/gtest.h>
-
 #include "komorebi/base/error.hpp"
 #include "komorebi/scene/gltf.hpp"
 #include "komorebi/scene/procedural.hpp"
 #include "scene_test_util.hpp"
+
+#include <fstream>
+#include <gtest/gtest.h>
+#include <iterator>
 
 namespace kmr::scene {
 namespace {
@@ -22,10 +21,18 @@ void expect_near(glm::vec3 got, glm::vec3 want, float tol = 1e-5f) {
 }
 
 // +90 degrees about +Y maps +X to -Z; +90 degrees about +X maps +Y to +Z (right-handed).
-glm::vec3 rot_y90(glm::vec3 v) { return {v.z, v.y, -v.x}; }
-glm::vec3 rot_x90(glm::vec3 v) { return {v.x, -v.z, v.y}; }
-glm::vec3 parent_xf(glm::vec3 p) { return glm::vec3(1, 2, 3) + rot_y90(2.0f * p); }
-glm::vec3 child_xf(glm::vec3 p) { return glm::vec3(0, 1, 0) + rot_x90(p * glm::vec3(1, 1, 3)); }
+glm::vec3 rot_y90(glm::vec3 v) {
+    return {v.z, v.y, -v.x};
+}
+glm::vec3 rot_x90(glm::vec3 v) {
+    return {v.x, -v.z, v.y};
+}
+glm::vec3 parent_xf(glm::vec3 p) {
+    return glm::vec3(1, 2, 3) + rot_y90(2.0f * p);
+}
+glm::vec3 child_xf(glm::vec3 p) {
+    return glm::vec3(0, 1, 0) + rot_x90(p * glm::vec3(1, 1, 3));
+}
 
 TEST(GltfLoad, NestedNodesComposeTranslationRotationScale) {
     std::vector<std::string> warnings;
@@ -97,11 +104,13 @@ void expect_input_error(const std::string& path, std::vector<std::string> parts,
 }
 
 TEST(GltfLoadErrors, MissingFile) {
-    expect_input_error(data_path("scene_no_such_file.glb"), {"scene_no_such_file.glb", "not found"});
+    expect_input_error(data_path("scene_no_such_file.glb"),
+                       {"scene_no_such_file.glb", "not found"});
 }
 
 TEST(GltfLoadErrors, InvalidJson) {
-    expect_input_error(data_path("scene_invalid_json.gltf"), {"scene_invalid_json.gltf", "invalid glTF"});
+    expect_input_error(data_path("scene_invalid_json.gltf"),
+                       {"scene_invalid_json.gltf", "invalid glTF"});
 }
 
 TEST(GltfLoadErrors, TruncatedGlb) {
@@ -113,7 +122,8 @@ TEST(GltfLoadErrors, TruncatedGlb) {
     ASSERT_GT(bytes.size(), 100u);
     for (size_t keep : {bytes.size() / 2, bytes.size() - 4, size_t(16)}) {
         const std::string cut = (dir / ("plate_cut" + std::to_string(keep) + ".glb")).string();
-        std::ofstream(cut, std::ios::binary).write(bytes.data(), static_cast<std::streamsize>(keep));
+        std::ofstream(cut, std::ios::binary)
+            .write(bytes.data(), static_cast<std::streamsize>(keep));
         expect_input_error(cut, {"plate_cut" + std::to_string(keep) + ".glb", "invalid GLB"});
     }
 }
@@ -123,20 +133,23 @@ TEST(GltfLoadErrors, NoMeshes) {
 }
 
 TEST(GltfLoadErrors, AccessorOutOfRange) {
-    expect_input_error(data_path("scene_bad_accessor.gltf"),
-                       {"scene_bad_accessor.gltf: mesh 0 primitive 0 POSITION: accessor 7 out of range"});
+    expect_input_error(
+        data_path("scene_bad_accessor.gltf"),
+        {"scene_bad_accessor.gltf: mesh 0 primitive 0 POSITION: accessor 7 out of range"});
 }
 
 // Policy: a missing texture is an error by default (a MASK leaf without its alpha would
 // cast as an opaque card); allow_missing_textures turns it into a warning.
 TEST(GltfLoadErrors, MissingTextureIsAnErrorByDefault) {
-    expect_input_error(data_path("scene_missing_texture.gltf"),
-                       {"scene_missing_texture.gltf", "material 0", "scene_does_not_exist.png", "not found"});
+    expect_input_error(
+        data_path("scene_missing_texture.gltf"),
+        {"scene_missing_texture.gltf", "material 0", "scene_does_not_exist.png", "not found"});
 }
 
 TEST(GltfLoadErrors, MissingTextureCanBeAWarning) {
     std::vector<std::string> warnings;
-    const Scene s = load_gltf(data_path("scene_missing_texture.gltf"), &warnings, {.allow_missing_textures = true});
+    const Scene s = load_gltf(data_path("scene_missing_texture.gltf"), &warnings,
+                              {.allow_missing_textures = true});
     ASSERT_EQ(s.materials.size(), 1u);
     EXPECT_EQ(s.materials[0].base_color_texture, -1);
     EXPECT_EQ(s.materials[0].alpha_mode, AlphaMode::Mask);
@@ -148,7 +161,8 @@ TEST(GltfLoadErrors, UndecodableTexture) {
     const auto dir = test::temp_dir();
     std::filesystem::copy_file(data_path("scene_missing_texture.gltf"), dir / "bad_texture.gltf");
     std::ofstream(dir / "scene_does_not_exist.png") << "this is not a PNG";
-    expect_input_error((dir / "bad_texture.gltf").string(), {"bad_texture.gltf", "material 0", "cannot be decoded"});
+    expect_input_error((dir / "bad_texture.gltf").string(),
+                       {"bad_texture.gltf", "material 0", "cannot be decoded"});
 }
 
 } // namespace

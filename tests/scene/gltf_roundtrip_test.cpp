@@ -1,11 +1,11 @@
 // save_gltf -> load_gltf keeps everything a Scene holds.
 
-#include <gtest/gtest.h>
-
 #include "komorebi/base/error.hpp"
 #include "komorebi/scene/gltf.hpp"
 #include "komorebi/scene/procedural.hpp"
 #include "scene_test_util.hpp"
+
+#include <gtest/gtest.h>
 
 namespace kmr::scene {
 namespace {

@@ -1,13 +1,12 @@
 // Procedural plates, trees and the garden: geometry checked against what was asked for.
 
-#include <cmath>
-#include <cstring>
-
-#include <gtest/gtest.h>
-
 #include "komorebi/base/error.hpp"
 #include "komorebi/scene/procedural.hpp"
 #include "scene_test_util.hpp"
+
+#include <cmath>
+#include <cstring>
+#include <gtest/gtest.h>
 
 namespace kmr::scene {
 namespace {
@@ -31,14 +30,16 @@ TEST(PinholePlate, SquareHoleIsExactlyOpen) {
     const Scene s = pinhole_plate(2.0f, 0.5f, hole);
     ASSERT_EQ(s.meshes.size(), 1u);
     const Mesh& m = s.meshes[0];
-    for (const glm::vec3& p : m.positions) EXPECT_EQ(p.y, 2.0f);
-    for (const glm::vec3& n : m.normals) EXPECT_EQ(n, glm::vec3(0, 1, 0));
-    EXPECT_EQ(coverage_xz(m, 0.1f, -0.05f), 0);               // hole centre
+    for (const glm::vec3& p : m.positions)
+        EXPECT_EQ(p.y, 2.0f);
+    for (const glm::vec3& n : m.normals)
+        EXPECT_EQ(n, glm::vec3(0, 1, 0));
+    EXPECT_EQ(coverage_xz(m, 0.1f, -0.05f), 0);                     // hole centre
     EXPECT_EQ(coverage_xz(m, 0.1f + 0.0199f, -0.05f + 0.0199f), 0); // inside, near a corner
-    EXPECT_EQ(coverage_xz(m, 0.1f + 0.0201f, -0.05f), 1);     // just east of it
-    EXPECT_EQ(coverage_xz(m, 0.1f, -0.05f - 0.0201f), 1);     // just north of it
+    EXPECT_EQ(coverage_xz(m, 0.1f + 0.0201f, -0.05f), 1);           // just east of it
+    EXPECT_EQ(coverage_xz(m, 0.1f, -0.05f - 0.0201f), 1);           // just north of it
     EXPECT_EQ(coverage_xz(m, -0.4f, 0.45f), 1);
-    EXPECT_EQ(coverage_xz(m, 0.6f, 0.0f), 0); // off the plate
+    EXPECT_EQ(coverage_xz(m, 0.6f, 0.0f), 0);         // off the plate
     EXPECT_NEAR(area_xz(m), 1.0 - 0.04 * 0.04, 1e-6); // positive: every triangle faces up
 }
 
@@ -49,8 +50,12 @@ TEST(PinholePlate, CircleHoleIsOpenAndEverythingElseCoveredOnce) {
     const float apothem = r * std::cos(3.14159265f / 64); // the 64-gon's inner radius
     for (int k = 0; k < 32; ++k) {
         const float a = 0.1963f * static_cast<float>(k) + 0.05f;
-        EXPECT_EQ(coverage_xz(m, cx + 0.999f * apothem * std::cos(a), cz + 0.999f * apothem * std::sin(a)), 0) << k;
-        EXPECT_EQ(coverage_xz(m, cx + 1.01f * r * std::cos(a), cz + 1.01f * r * std::sin(a)), 1) << k;
+        EXPECT_EQ(coverage_xz(m, cx + 0.999f * apothem * std::cos(a),
+                              cz + 0.999f * apothem * std::sin(a)),
+                  0)
+            << k;
+        EXPECT_EQ(coverage_xz(m, cx + 1.01f * r * std::cos(a), cz + 1.01f * r * std::sin(a)), 1)
+            << k;
     }
     EXPECT_EQ(coverage_xz(m, cx, cz), 0);
     // No overlaps or cracks on a coarse grid off the triangle edges.
@@ -64,11 +69,13 @@ TEST(PinholePlate, CircleHoleIsOpenAndEverythingElseCoveredOnce) {
 }
 
 TEST(PinholePlate, HoleOutsideThePlateIsAnInputError) {
-    EXPECT_THROW(pinhole_plate(1.0f, 0.1f, Hole{HoleShape::Circle, 0.05f, 0.09f, 0.0f}), InputError);
+    EXPECT_THROW(pinhole_plate(1.0f, 0.1f, Hole{HoleShape::Circle, 0.05f, 0.09f, 0.0f}),
+                 InputError);
 }
 
 TEST(StackedPlates, TwoPlatesWithTheirOwnHoles) {
-    const Hole lower{HoleShape::Circle, 0.02f, 0.0f, 0.0f}, upper{HoleShape::Square, 0.02f, 0.3f, 0.0f};
+    const Hole lower{HoleShape::Circle, 0.02f, 0.0f, 0.0f},
+        upper{HoleShape::Square, 0.02f, 0.3f, 0.0f};
     const Scene s = stacked_plates(2.0f, 5.0f, lower, upper);
     ASSERT_EQ(s.meshes.size(), 2u);
     EXPECT_EQ(s.meshes[0].positions[0].y, 2.0f);
@@ -128,7 +135,8 @@ TEST(ProceduralTree, PresetsHaveRealisticSizeAndThousandsOfLeaves) {
             ASSERT_GE(length, 0.04f - 1e-5f) << k;
             ASSERT_LE(length, 0.10f + 1e-5f) << k;
             ASSERT_LE(width, length + 1e-5f) << k;
-            ASSERT_GT(glm::dot(leaves.normals[4 * k], glm::vec3(0, 1, 0)), 0.0f) << "leaves face up";
+            ASSERT_GT(glm::dot(leaves.normals[4 * k], glm::vec3(0, 1, 0)), 0.0f)
+                << "leaves face up";
         }
     }
 }
@@ -139,9 +147,11 @@ TEST(ProceduralTree, SameSeedSameTreeOtherSeedOtherTree) {
     for (size_t i = 0; i < a.meshes.size(); ++i) {
         ASSERT_EQ(a.meshes[i].positions.size(), b.meshes[i].positions.size());
         EXPECT_EQ(std::memcmp(a.meshes[i].positions.data(), b.meshes[i].positions.data(),
-                              a.meshes[i].positions.size() * sizeof(glm::vec3)), 0);
+                              a.meshes[i].positions.size() * sizeof(glm::vec3)),
+                  0);
         EXPECT_EQ(std::memcmp(a.meshes[i].wind.data(), b.meshes[i].wind.data(),
-                              a.meshes[i].wind.size() * sizeof(WindVertex)), 0);
+                              a.meshes[i].wind.size() * sizeof(WindVertex)),
+                  0);
     }
     EXPECT_FALSE(a.meshes[1].positions == c.meshes[1].positions);
 }
@@ -160,7 +170,7 @@ TEST(ProceduralTree, WindDataOnEveryVertex) {
     EXPECT_EQ(s.meshes[0].wind[0].branch_weight, 0.0f); // the trunk base does not move
     const Mesh& leaves = s.meshes[1];
     for (size_t k = 0; k < leaves.positions.size() / 4; k += 97) {
-        EXPECT_EQ(leaves.wind[4 * k].flutter_weight, 0.0f); // petiole
+        EXPECT_EQ(leaves.wind[4 * k].flutter_weight, 0.0f);     // petiole
         EXPECT_EQ(leaves.wind[4 * k + 2].flutter_weight, 1.0f); // tip
         EXPECT_EQ(leaves.wind[4 * k].phase, leaves.wind[4 * k + 3].phase);
         EXPECT_GT(leaves.wind[4 * k].branch_weight, 0.15f); // more than the trunk top
@@ -172,7 +182,8 @@ TEST(LeafTexture, AlphaIsASilhouette) {
         const Texture t = leaf_texture(shape, 64);
         ASSERT_EQ(t.rgba.size(), 64u * 64u * 4u);
         size_t opaque = 0;
-        for (size_t i = 3; i < t.rgba.size(); i += 4) opaque += t.rgba[i] >= 128;
+        for (size_t i = 3; i < t.rgba.size(); i += 4)
+            opaque += t.rgba[i] >= 128;
         const double f = static_cast<double>(opaque) / (64 * 64);
         std::printf("%s: %.2f opaque\n", t.name.c_str(), f);
         EXPECT_GT(f, 0.1) << t.name;

@@ -1,13 +1,12 @@
 #pragma once
 // Helpers shared by the scene tests: test data paths, temporary files, 2D coverage.
 
+#include "komorebi/scene/scene.hpp"
+
 #include <cstdlib>
 #include <filesystem>
-#include <string>
-
 #include <gtest/gtest.h>
-
-#include "komorebi/scene/scene.hpp"
+#include <string>
 
 namespace kmr::scene::test {
 
@@ -20,7 +19,8 @@ inline std::string data_path(const std::string& name) {
 /// A fresh directory for this test's output files.
 inline std::filesystem::path temp_dir() {
     const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    const std::filesystem::path dir = std::filesystem::temp_directory_path() / "komorebi_scene_tests" /
+    const std::filesystem::path dir = std::filesystem::temp_directory_path() /
+                                      "komorebi_scene_tests" /
                                       (std::string(info->test_suite_name()) + "." + info->name());
     std::filesystem::remove_all(dir);
     std::filesystem::create_directories(dir);

@@ -1,9 +1,9 @@
 #include "gltf_accessor.hpp"
 
+#include "komorebi/base/error.hpp"
+
 #include <algorithm>
 #include <cstring>
-
-#include "komorebi/base/error.hpp"
 
 namespace kmr::scene::detail {
 namespace {
@@ -21,7 +21,8 @@ double read_component(const unsigned char* p, int type, bool normalized) {
         std::memcpy(&v, p, 4);
         return v;
     }
-    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE: return normalized ? *p / 255.0 : *p;
+    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE:
+        return normalized ? *p / 255.0 : *p;
     case TINYGLTF_COMPONENT_TYPE_BYTE: {
         const double v = static_cast<int8_t>(*p);
         return normalized ? std::max(v / 127.0, -1.0) : v;
@@ -41,7 +42,8 @@ double read_component(const unsigned char* p, int type, bool normalized) {
         std::memcpy(&v, p, 4);
         return normalized ? v / 4294967295.0 : v;
     }
-    default: return 0.0;
+    default:
+        return 0.0;
     }
 }
 
@@ -56,22 +58,25 @@ ByteView resolve(const tinygltf::Model& model, int view, size_t offset, size_t c
                  size_t elem_size, size_t stride_override, const std::string& file,
                  const std::string& where, int index) {
     if (view < 0 || static_cast<size_t>(view) >= model.bufferViews.size())
-        fail(file, where, index, "refers to bufferView " + std::to_string(view) +
-                                     " out of range (" +
-                                     std::to_string(model.bufferViews.size()) + " views)");
+        fail(file, where, index,
+             "refers to bufferView " + std::to_string(view) + " out of range (" +
+                 std::to_string(model.bufferViews.size()) + " views)");
     const tinygltf::BufferView& bv = model.bufferViews[view];
     if (bv.buffer < 0 || static_cast<size_t>(bv.buffer) >= model.buffers.size())
-        fail(file, where, index, "bufferView " + std::to_string(view) + " refers to buffer " +
-                                     std::to_string(bv.buffer) + " out of range");
+        fail(file, where, index,
+             "bufferView " + std::to_string(view) + " refers to buffer " +
+                 std::to_string(bv.buffer) + " out of range");
     const std::vector<unsigned char>& buf = model.buffers[bv.buffer].data;
     if (bv.byteOffset + bv.byteLength > buf.size())
-        fail(file, where, index, "bufferView " + std::to_string(view) +
-                                     " extends past the end of buffer " +
-                                     std::to_string(bv.buffer));
-    const size_t stride = stride_override ? stride_override : (bv.byteStride ? bv.byteStride : elem_size);
+        fail(file, where, index,
+             "bufferView " + std::to_string(view) + " extends past the end of buffer " +
+                 std::to_string(bv.buffer));
+    const size_t stride =
+        stride_override ? stride_override : (bv.byteStride ? bv.byteStride : elem_size);
     if (count > 0 && offset + stride * (count - 1) + elem_size > bv.byteLength)
-        fail(file, where, index, "out of range: " + std::to_string(count) +
-                                     " elements do not fit bufferView " + std::to_string(view));
+        fail(file, where, index,
+             "out of range: " + std::to_string(count) + " elements do not fit bufferView " +
+                 std::to_string(view));
     return {buf.data() + bv.byteOffset + offset, stride};
 }
 
@@ -85,9 +90,8 @@ const tinygltf::Accessor& get_accessor(const tinygltf::Model& model, int index,
 
 } // namespace
 
-std::vector<float> read_float_accessor(const tinygltf::Model& model, int index,
-                                       int components, const std::string& file,
-                                       const std::string& where) {
+std::vector<float> read_float_accessor(const tinygltf::Model& model, int index, int components,
+                                       const std::string& file, const std::string& where) {
     const tinygltf::Accessor& acc = get_accessor(model, index, file, where);
     const int n = tinygltf::GetNumComponentsInType(static_cast<uint32_t>(acc.type));
     const int csize = tinygltf::GetComponentSizeInBytes(static_cast<uint32_t>(acc.componentType));
@@ -100,12 +104,12 @@ std::vector<float> read_float_accessor(const tinygltf::Model& model, int index,
     auto read_elements = [&](const ByteView& v, size_t count, auto&& target) {
         for (size_t i = 0; i < count; ++i)
             for (int c = 0; c < n; ++c)
-                target(i)[c] = static_cast<float>(
-                    read_component(v.data + i * v.stride + c * csize, acc.componentType, acc.normalized));
+                target(i)[c] = static_cast<float>(read_component(
+                    v.data + i * v.stride + c * csize, acc.componentType, acc.normalized));
     };
     if (acc.bufferView >= 0) {
-        const ByteView v = resolve(model, acc.bufferView, acc.byteOffset, acc.count, elem, 0, file,
-                                   where, index);
+        const ByteView v =
+            resolve(model, acc.bufferView, acc.byteOffset, acc.count, elem, 0, file, where, index);
         read_elements(v, acc.count, [&](size_t i) { return &out[i * n]; });
     }
     if (acc.sparse.isSparse) {
@@ -114,17 +118,19 @@ std::vector<float> read_float_accessor(const tinygltf::Model& model, int index,
         const int isize = tinygltf::GetComponentSizeInBytes(static_cast<uint32_t>(itype));
         if (isize <= 0 || itype == TINYGLTF_COMPONENT_TYPE_FLOAT)
             fail(file, where, index, "has sparse indices of invalid type");
-        const ByteView iv = resolve(model, acc.sparse.indices.bufferView,
-                                    static_cast<size_t>(acc.sparse.indices.byteOffset), count,
-                                    static_cast<size_t>(isize), static_cast<size_t>(isize), file,
-                                    where, index);
+        const ByteView iv =
+            resolve(model, acc.sparse.indices.bufferView,
+                    static_cast<size_t>(acc.sparse.indices.byteOffset), count,
+                    static_cast<size_t>(isize), static_cast<size_t>(isize), file, where, index);
         const ByteView vv = resolve(model, acc.sparse.values.bufferView,
                                     static_cast<size_t>(acc.sparse.values.byteOffset), count, elem,
                                     elem, file, where, index);
         for (size_t s = 0; s < count; ++s) {
-            const auto target = static_cast<size_t>(read_component(iv.data + s * iv.stride, itype, false));
+            const auto target =
+                static_cast<size_t>(read_component(iv.data + s * iv.stride, itype, false));
             if (target >= acc.count)
-                fail(file, where, index, "has sparse index " + std::to_string(target) + " out of range");
+                fail(file, where, index,
+                     "has sparse index " + std::to_string(target) + " out of range");
             read_elements(ByteView{vv.data + s * vv.stride, vv.stride}, 1,
                           [&](size_t) { return &out[target * n]; });
         }
@@ -137,8 +143,8 @@ std::vector<uint32_t> read_index_accessor(const tinygltf::Model& model, int inde
     const tinygltf::Accessor& acc = get_accessor(model, index, file, where);
     const int t = acc.componentType;
     if (acc.type != TINYGLTF_TYPE_SCALAR ||
-        (t != TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE && t != TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT &&
-         t != TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT))
+        (t != TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE &&
+         t != TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT && t != TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT))
         fail(file, where, index, "is not a scalar unsigned-integer index accessor");
     // Indices are integers; read them through the float path only when sparse (rare),
     // otherwise directly so that 32-bit values stay exact.
@@ -148,8 +154,10 @@ std::vector<uint32_t> read_index_accessor(const tinygltf::Model& model, int inde
     }
     std::vector<uint32_t> out(acc.count);
     if (acc.bufferView < 0) return out;
-    const size_t size = static_cast<size_t>(tinygltf::GetComponentSizeInBytes(static_cast<uint32_t>(t)));
-    const ByteView v = resolve(model, acc.bufferView, acc.byteOffset, acc.count, size, 0, file, where, index);
+    const size_t size =
+        static_cast<size_t>(tinygltf::GetComponentSizeInBytes(static_cast<uint32_t>(t)));
+    const ByteView v =
+        resolve(model, acc.bufferView, acc.byteOffset, acc.count, size, 0, file, where, index);
     for (size_t i = 0; i < acc.count; ++i)
         out[i] = static_cast<uint32_t>(read_component(v.data + i * v.stride, t, false));
     return out;

@@ -1,19 +1,18 @@
 // load_gltf: tinygltf parses the file; this file validates what Komorebi uses and
 // flattens the node hierarchy into world-space triangle meshes.
 
-#include <algorithm>
-#include <filesystem>
-#include <fstream>
-#include <map>
-#include <sstream>
-
-#include <glm/gtc/matrix_transform.hpp>
-#include <glm/gtc/quaternion.hpp>
-#include <glm/gtc/type_ptr.hpp>
-
 #include "gltf_accessor.hpp"
 #include "komorebi/base/error.hpp"
 #include "komorebi/scene/gltf.hpp"
+
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <glm/gtc/matrix_transform.hpp>
+#include <glm/gtc/quaternion.hpp>
+#include <glm/gtc/type_ptr.hpp>
+#include <map>
+#include <sstream>
 
 namespace kmr::scene {
 namespace {
@@ -27,13 +26,14 @@ struct DecodeFailures {
     std::map<int, std::string> by_image;
 };
 
-bool decode_image(tinygltf::Image* image, const int index, std::string* /*err*/,
-                  std::string* warn, int req_width, int req_height, const unsigned char* bytes,
-                  int size, void* user_data) {
+bool decode_image(tinygltf::Image* image, const int index, std::string* /*err*/, std::string* warn,
+                  int req_width, int req_height, const unsigned char* bytes, int size,
+                  void* user_data) {
     std::string err;
     if (!tinygltf::LoadImageData(image, index, &err, warn, req_width, req_height, bytes, size,
                                  nullptr)) {
-        static_cast<DecodeFailures*>(user_data)->by_image[index] = err.empty() ? "cannot decode" : err;
+        static_cast<DecodeFailures*>(user_data)->by_image[index] =
+            err.empty() ? "cannot decode" : err;
         image->image.clear();
     }
     return true;
@@ -72,27 +72,30 @@ struct Loader {
         if (image_index < 0 || static_cast<size_t>(image_index) >= model.images.size())
             fail(where + ": image " + std::to_string(image_index) + " out of range");
         const tinygltf::Image& img = model.images[image_index];
-        const std::string label = "image " + std::to_string(image_index) +
-                                  (img.uri.empty() || img.uri.rfind("data:", 0) == 0 ? "" : " ('" + img.uri + "')");
+        const std::string label =
+            "image " + std::to_string(image_index) +
+            (img.uri.empty() || img.uri.rfind("data:", 0) == 0 ? "" : " ('" + img.uri + "')");
         if (img.image.empty() || img.width <= 0 || img.height <= 0) {
             auto f = failures.by_image.find(image_index);
             const std::string reason = f != failures.by_image.end() ? "cannot be decoded"
-                                       : img.uri.empty() ? "has no data"
-                                                         : "file not found";
+                                       : img.uri.empty()            ? "has no data"
+                                                                    : "file not found";
             if (!options.allow_missing_textures) fail(where + ": " + label + " " + reason);
             warn(where + ": " + label + " " + reason + "; material treated as untextured");
             return texture_of_image[image_index] = -1;
         }
         Texture tex;
-        tex.name = !img.name.empty() ? img.name : !img.uri.empty() && img.uri.rfind("data:", 0) != 0
-                                                      ? img.uri
-                                                      : "image " + std::to_string(image_index);
+        tex.name = !img.name.empty() ? img.name
+                   : !img.uri.empty() && img.uri.rfind("data:", 0) != 0
+                       ? img.uri
+                       : "image " + std::to_string(image_index);
         tex.width = static_cast<uint32_t>(img.width);
         tex.height = static_cast<uint32_t>(img.height);
         const size_t texels = size_t(tex.width) * tex.height;
         const size_t bytes = static_cast<size_t>(img.bits / 8);
         const size_t comp = static_cast<size_t>(img.component);
-        if (comp < 1 || comp > 4 || (bytes != 1 && bytes != 2) || img.image.size() < texels * comp * bytes)
+        if (comp < 1 || comp > 4 || (bytes != 1 && bytes != 2) ||
+            img.image.size() < texels * comp * bytes)
             fail(where + ": " + label + " has an unsupported pixel layout");
         tex.rgba.resize(texels * 4);
         for (size_t i = 0; i < texels; ++i) {
@@ -124,7 +127,8 @@ struct Loader {
         };
         const glm::vec2 offset = vec2("offset", glm::vec2(0.0f));
         const glm::vec2 scale = vec2("scale", glm::vec2(1.0f));
-        const float r = v.Has("rotation") ? static_cast<float>(v.Get("rotation").GetNumberAsDouble()) : 0.0f;
+        const float r =
+            v.Has("rotation") ? static_cast<float>(v.Get("rotation").GetNumberAsDouble()) : 0.0f;
         if (v.Has("texCoord")) m.texcoord = v.Get("texCoord").GetNumberAsInt();
         // Column-major glm: columns are (cos, -sin), (sin, cos) for the spec's rotation.
         const glm::mat3 t(1, 0, 0, 0, 1, 0, offset.x, offset.y, 1);
@@ -140,8 +144,10 @@ struct Loader {
             const std::string where = "material " + std::to_string(i);
             Material m;
             m.name = src.name;
-            if (src.alphaMode == "MASK") m.alpha_mode = AlphaMode::Mask;
-            else if (src.alphaMode == "BLEND") m.alpha_mode = AlphaMode::Blend;
+            if (src.alphaMode == "MASK")
+                m.alpha_mode = AlphaMode::Mask;
+            else if (src.alphaMode == "BLEND")
+                m.alpha_mode = AlphaMode::Blend;
             else if (src.alphaMode != "OPAQUE" && !src.alphaMode.empty())
                 warn(where + ": unknown alphaMode '" + src.alphaMode + "', treated as OPAQUE");
             m.alpha_cutoff = static_cast<float>(src.alphaCutoff);
@@ -155,7 +161,9 @@ struct Loader {
                 if (static_cast<size_t>(info.index) >= model.textures.size())
                     fail(tex_where + ": texture " + std::to_string(info.index) + " out of range");
                 const int source = model.textures[info.index].source;
-                if (source < 0) fail(tex_where + ": texture " + std::to_string(info.index) + " has no image source");
+                if (source < 0)
+                    fail(tex_where + ": texture " + std::to_string(info.index) +
+                         " has no image source");
                 m.base_color_texture = convert_image(source, tex_where);
                 uv = uv_mapping(info);
             }
@@ -182,7 +190,8 @@ struct Loader {
 
     /// Triangle-list indices for a primitive of `mode` over `in` (already validated).
     static std::vector<uint32_t> to_triangle_list(int mode, const std::vector<uint32_t>& in) {
-        if (mode == TINYGLTF_MODE_TRIANGLES) return {in.begin(), in.begin() + static_cast<std::ptrdiff_t>(in.size() / 3 * 3)};
+        if (mode == TINYGLTF_MODE_TRIANGLES)
+            return {in.begin(), in.begin() + static_cast<std::ptrdiff_t>(in.size() / 3 * 3)};
         std::vector<uint32_t> out;
         for (size_t i = 0; i + 2 < in.size(); ++i) {
             if (mode == TINYGLTF_MODE_TRIANGLE_STRIP) // glTF spec: {i, i+1+i%2, i+2-i%2}
@@ -196,7 +205,8 @@ struct Loader {
     void convert_primitive(const glm::mat4& world, int mesh_index, size_t prim_index) {
         const tinygltf::Mesh& src = model.meshes[mesh_index];
         const tinygltf::Primitive& prim = src.primitives[prim_index];
-        const std::string where = "mesh " + std::to_string(mesh_index) + " primitive " + std::to_string(prim_index);
+        const std::string where =
+            "mesh " + std::to_string(mesh_index) + " primitive " + std::to_string(prim_index);
         if (prim.mode != TINYGLTF_MODE_TRIANGLES && prim.mode != TINYGLTF_MODE_TRIANGLE_STRIP &&
             prim.mode != TINYGLTF_MODE_TRIANGLE_FAN) {
             warn(where + ": mode " + std::to_string(prim.mode) + " is not triangles, skipped");
@@ -215,13 +225,16 @@ struct Loader {
         mesh.material = material_for(prim.material, where);
         const UvMapping& uvmap = uv_mappings[mesh.material];
 
-        const std::vector<float> p = read_float_accessor(model, pos_acc, 3, file, where + " POSITION");
+        const std::vector<float> p =
+            read_float_accessor(model, pos_acc, 3, file, where + " POSITION");
         const size_t n = p.size() / 3;
         auto read_attr = [&](const std::string& name, int comps) {
             const int acc = attribute(name);
             if (acc < 0) return std::vector<float>{};
             std::vector<float> v = read_float_accessor(model, acc, comps, file, where + " " + name);
-            if (v.size() != n * comps) fail(where + " " + name + ": accessor " + std::to_string(acc) + " count differs from POSITION");
+            if (v.size() != n * comps)
+                fail(where + " " + name + ": accessor " + std::to_string(acc) +
+                     " count differs from POSITION");
             return v;
         };
         const std::vector<float> nrm = read_attr("NORMAL", 3);
@@ -233,10 +246,13 @@ struct Loader {
         if (prim.indices >= 0) {
             idx = read_index_accessor(model, prim.indices, file, where + " indices");
             for (uint32_t i : idx)
-                if (i >= n) fail(where + " indices: accessor " + std::to_string(prim.indices) + ": index " + std::to_string(i) + " out of range (" + std::to_string(n) + " vertices)");
+                if (i >= n)
+                    fail(where + " indices: accessor " + std::to_string(prim.indices) + ": index " +
+                         std::to_string(i) + " out of range (" + std::to_string(n) + " vertices)");
         } else {
             idx.resize(n);
-            for (size_t i = 0; i < n; ++i) idx[i] = static_cast<uint32_t>(i);
+            for (size_t i = 0; i < n; ++i)
+                idx[i] = static_cast<uint32_t>(i);
         }
         mesh.indices = to_triangle_list(prim.mode, idx);
         if (mesh.indices.empty()) {
@@ -246,16 +262,19 @@ struct Loader {
         }
         // A mirroring transform flips the winding; swap two corners to keep fronts front.
         if (glm::determinant(glm::mat3(world)) < 0.0f)
-            for (size_t t = 0; t < mesh.indices.size(); t += 3) std::swap(mesh.indices[t + 1], mesh.indices[t + 2]);
+            for (size_t t = 0; t < mesh.indices.size(); t += 3)
+                std::swap(mesh.indices[t + 1], mesh.indices[t + 2]);
 
         const glm::mat3 normal_matrix = glm::transpose(glm::inverse(glm::mat3(world)));
         mesh.positions.resize(n);
         for (size_t i = 0; i < n; ++i)
-            mesh.positions[i] = glm::vec3(world * glm::vec4(p[3 * i], p[3 * i + 1], p[3 * i + 2], 1.0f));
+            mesh.positions[i] =
+                glm::vec3(world * glm::vec4(p[3 * i], p[3 * i + 1], p[3 * i + 2], 1.0f));
         if (!nrm.empty()) {
             mesh.normals.resize(n);
             for (size_t i = 0; i < n; ++i) {
-                const glm::vec3 v = normal_matrix * glm::vec3(nrm[3 * i], nrm[3 * i + 1], nrm[3 * i + 2]);
+                const glm::vec3 v =
+                    normal_matrix * glm::vec3(nrm[3 * i], nrm[3 * i + 1], nrm[3 * i + 2]);
                 const float len = glm::length(v);
                 mesh.normals[i] = len > 0.0f ? v / len : glm::vec3(0, 1, 0);
             }
@@ -265,31 +284,40 @@ struct Loader {
         if (!uv.empty()) {
             mesh.uvs.resize(n);
             for (size_t i = 0; i < n; ++i)
-                mesh.uvs[i] = glm::vec2(uvmap.transform * glm::vec3(uv[2 * i], uv[2 * i + 1], 1.0f));
+                mesh.uvs[i] =
+                    glm::vec2(uvmap.transform * glm::vec3(uv[2 * i], uv[2 * i + 1], 1.0f));
         } else if (scene.materials[mesh.material].base_color_texture >= 0) {
-            warn(where + ": textured material without TEXCOORD_" + std::to_string(uvmap.texcoord) + ", texture ignored");
+            warn(where + ": textured material without TEXCOORD_" + std::to_string(uvmap.texcoord) +
+                 ", texture ignored");
         }
         if (!pivot.empty() && !wind.empty()) {
             mesh.wind.resize(n);
             for (size_t i = 0; i < n; ++i)
-                mesh.wind[i] = {glm::vec3(world * glm::vec4(pivot[3 * i], pivot[3 * i + 1], pivot[3 * i + 2], 1.0f)),
+                mesh.wind[i] = {glm::vec3(world * glm::vec4(pivot[3 * i], pivot[3 * i + 1],
+                                                            pivot[3 * i + 2], 1.0f)),
                                 wind[3 * i], wind[3 * i + 1], wind[3 * i + 2]};
         }
         if (src.extras.IsObject()) {
-            if (src.extras.Has("komorebi_casts")) mesh.casts = src.extras.Get("komorebi_casts").Get<bool>();
-            if (src.extras.Has("komorebi_receives")) mesh.receives = src.extras.Get("komorebi_receives").Get<bool>();
+            if (src.extras.Has("komorebi_casts"))
+                mesh.casts = src.extras.Get("komorebi_casts").Get<bool>();
+            if (src.extras.Has("komorebi_receives"))
+                mesh.receives = src.extras.Get("komorebi_receives").Get<bool>();
         }
         scene.meshes.push_back(std::move(mesh));
     }
 
-    static std::vector<glm::vec3> generate_normals(const std::vector<glm::vec3>& pos, const std::vector<uint32_t>& idx) {
+    static std::vector<glm::vec3> generate_normals(const std::vector<glm::vec3>& pos,
+                                                   const std::vector<uint32_t>& idx) {
         std::vector<glm::vec3> nrm(pos.size(), glm::vec3(0.0f));
         for (size_t t = 0; t + 2 < idx.size(); t += 3) {
             // Unnormalised cross product: area-weighted accumulation.
-            const glm::vec3 f = glm::cross(pos[idx[t + 1]] - pos[idx[t]], pos[idx[t + 2]] - pos[idx[t]]);
-            for (int k = 0; k < 3; ++k) nrm[idx[t + k]] += f;
+            const glm::vec3 f =
+                glm::cross(pos[idx[t + 1]] - pos[idx[t]], pos[idx[t + 2]] - pos[idx[t]]);
+            for (int k = 0; k < 3; ++k)
+                nrm[idx[t + k]] += f;
         }
-        for (glm::vec3& v : nrm) v = glm::length(v) > 0.0f ? glm::normalize(v) : glm::vec3(0, 1, 0);
+        for (glm::vec3& v : nrm)
+            v = glm::length(v) > 0.0f ? glm::normalize(v) : glm::vec3(0, 1, 0);
         return nrm;
     }
 
@@ -300,10 +328,12 @@ struct Loader {
         }
         glm::mat4 m(1.0f);
         if (node.translation.size() == 3)
-            m = glm::translate(m, glm::vec3(node.translation[0], node.translation[1], node.translation[2]));
+            m = glm::translate(
+                m, glm::vec3(node.translation[0], node.translation[1], node.translation[2]));
         if (node.rotation.size() == 4) // glTF stores x, y, z, w
-            m *= glm::mat4_cast(glm::quat(static_cast<float>(node.rotation[3]), static_cast<float>(node.rotation[0]),
-                                          static_cast<float>(node.rotation[1]), static_cast<float>(node.rotation[2])));
+            m *= glm::mat4_cast(glm::quat(
+                static_cast<float>(node.rotation[3]), static_cast<float>(node.rotation[0]),
+                static_cast<float>(node.rotation[1]), static_cast<float>(node.rotation[2])));
         if (node.scale.size() == 3)
             m = glm::scale(m, glm::vec3(node.scale[0], node.scale[1], node.scale[2]));
         return m;
@@ -313,24 +343,28 @@ struct Loader {
         if (node_index < 0 || static_cast<size_t>(node_index) >= model.nodes.size())
             fail("node " + std::to_string(node_index) + " out of range");
         if (std::find(path.begin(), path.end(), node_index) != path.end())
-            fail("node " + std::to_string(node_index) + " is its own ancestor (cycle in the node hierarchy)");
+            fail("node " + std::to_string(node_index) +
+                 " is its own ancestor (cycle in the node hierarchy)");
         const tinygltf::Node& node = model.nodes[node_index];
         const glm::mat4 world = parent * local_matrix(node);
         if (node.mesh >= 0) {
             if (static_cast<size_t>(node.mesh) >= model.meshes.size())
-                fail("node " + std::to_string(node_index) + ": mesh " + std::to_string(node.mesh) + " out of range");
+                fail("node " + std::to_string(node_index) + ": mesh " + std::to_string(node.mesh) +
+                     " out of range");
             for (size_t p = 0; p < model.meshes[node.mesh].primitives.size(); ++p)
                 convert_primitive(world, node.mesh, p);
         }
         path.push_back(node_index);
-        for (int child : node.children) visit(child, world, path);
+        for (int child : node.children)
+            visit(child, world, path);
         path.pop_back();
     }
 
     std::vector<int> root_nodes() const {
         if (!model.scenes.empty()) {
             const int s = model.defaultScene >= 0 ? model.defaultScene : 0;
-            if (static_cast<size_t>(s) >= model.scenes.size()) fail("default scene " + std::to_string(s) + " out of range");
+            if (static_cast<size_t>(s) >= model.scenes.size())
+                fail("default scene " + std::to_string(s) + " out of range");
             return model.scenes[s].nodes;
         }
         std::vector<bool> is_child(model.nodes.size(), false);
@@ -345,13 +379,15 @@ struct Loader {
 };
 
 std::string trim(std::string s) {
-    while (!s.empty() && (s.back() == '\n' || s.back() == ' ')) s.pop_back();
+    while (!s.empty() && (s.back() == '\n' || s.back() == ' '))
+        s.pop_back();
     return s;
 }
 
 } // namespace
 
-Scene load_gltf(const std::string& path, std::vector<std::string>* warnings, const GltfLoadOptions& options) {
+Scene load_gltf(const std::string& path, std::vector<std::string>* warnings,
+                const GltfLoadOptions& options) {
     std::error_code ec;
     if (!std::filesystem::is_regular_file(path, ec)) throw InputError(path + ": file not found");
     char magic[4] = {};
@@ -373,14 +409,17 @@ Scene load_gltf(const std::string& path, std::vector<std::string>* warnings, con
     std::istringstream lines(warn);
     // tinygltf's own warnings about missing images are re-reported per material.
     for (std::string line; std::getline(lines, line);)
-        if (!line.empty() && line.find("Failed to load external 'uri'") == std::string::npos && line.find("File not found") == std::string::npos)
+        if (!line.empty() && line.find("Failed to load external 'uri'") == std::string::npos &&
+            line.find("File not found") == std::string::npos)
             loader.warn(line);
 
     loader.convert_materials();
     std::vector<int> path_stack;
-    for (int root : loader.root_nodes()) loader.visit(root, glm::mat4(1.0f), path_stack);
+    for (int root : loader.root_nodes())
+        loader.visit(root, glm::mat4(1.0f), path_stack);
     if (loader.scene.meshes.empty())
-        loader.fail(loader.skipped_primitives ? "no triangle meshes (only points or lines)" : "no meshes");
+        loader.fail(loader.skipped_primitives ? "no triangle meshes (only points or lines)"
+                                              : "no meshes");
     return std::move(loader.scene);
 }
 

@@ -1,15 +1,14 @@
 // save_gltf: builds a tinygltf::Model from a flattened Scene (one node per mesh, identity
 // transforms, PNG textures in the binary buffer) and lets tinygltf serialise it.
 
+#include "komorebi/base/error.hpp"
+#include "komorebi/scene/gltf.hpp"
+
 #include <algorithm>
 #include <cctype>
 #include <filesystem>
-
 #include <stb/stb_image_write.h>
 #include <tiny_gltf.h>
-
-#include "komorebi/base/error.hpp"
-#include "komorebi/scene/gltf.hpp"
 
 namespace kmr::scene {
 namespace {
@@ -38,7 +37,8 @@ struct ModelBuilder {
     int add_floats(const std::vector<Vec>& data, int type, bool with_bounds = false) {
         constexpr int n = sizeof(Vec) / sizeof(float);
         tinygltf::Accessor acc;
-        acc.bufferView = add_view(data.data(), data.size() * sizeof(Vec), TINYGLTF_TARGET_ARRAY_BUFFER);
+        acc.bufferView =
+            add_view(data.data(), data.size() * sizeof(Vec), TINYGLTF_TARGET_ARRAY_BUFFER);
         acc.componentType = TINYGLTF_COMPONENT_TYPE_FLOAT;
         acc.count = data.size();
         acc.type = type;
@@ -76,21 +76,24 @@ void validate(const Scene& scene, const std::string& path) {
     auto fail = [&](const std::string& what) { throw InputError(path + ": cannot save: " + what); };
     for (size_t t = 0; t < scene.textures.size(); ++t) {
         const Texture& tex = scene.textures[t];
-        if (tex.width == 0 || tex.height == 0 || tex.rgba.size() != size_t(tex.width) * tex.height * 4)
+        if (tex.width == 0 || tex.height == 0 ||
+            tex.rgba.size() != size_t(tex.width) * tex.height * 4)
             fail("texture " + std::to_string(t) + " has " + std::to_string(tex.rgba.size()) +
                  " bytes for " + std::to_string(tex.width) + "x" + std::to_string(tex.height));
     }
     for (size_t m = 0; m < scene.materials.size(); ++m) {
         const int t = scene.materials[m].base_color_texture;
         if (t >= 0 && static_cast<size_t>(t) >= scene.textures.size())
-            fail("material " + std::to_string(m) + ": texture " + std::to_string(t) + " out of range");
+            fail("material " + std::to_string(m) + ": texture " + std::to_string(t) +
+                 " out of range");
     }
     for (size_t i = 0; i < scene.meshes.size(); ++i) {
         const Mesh& mesh = scene.meshes[i];
         const std::string where = "mesh " + std::to_string(i) + " ('" + mesh.name + "')";
         const size_t n = mesh.positions.size();
         if (mesh.material >= scene.materials.size()) fail(where + ": material out of range");
-        if ((!mesh.normals.empty() && mesh.normals.size() != n) || (!mesh.uvs.empty() && mesh.uvs.size() != n) ||
+        if ((!mesh.normals.empty() && mesh.normals.size() != n) ||
+            (!mesh.uvs.empty() && mesh.uvs.size() != n) ||
             (!mesh.wind.empty() && mesh.wind.size() != n))
             fail(where + ": attribute count differs from position count");
         if (mesh.indices.size() % 3 != 0) fail(where + ": index count is not a multiple of 3");
@@ -119,9 +122,11 @@ void save_gltf(const Scene& scene, const std::string& path) {
     for (size_t t = 0; t < scene.textures.size(); ++t) {
         const Texture& tex = scene.textures[t];
         std::vector<unsigned char> png;
-        if (!stbi_write_png_to_func(append_bytes, &png, static_cast<int>(tex.width), static_cast<int>(tex.height), 4,
-                                    tex.rgba.data(), static_cast<int>(tex.width * 4)))
-            throw InputError(path + ": cannot save: texture " + std::to_string(t) + " failed to encode as PNG");
+        if (!stbi_write_png_to_func(append_bytes, &png, static_cast<int>(tex.width),
+                                    static_cast<int>(tex.height), 4, tex.rgba.data(),
+                                    static_cast<int>(tex.width * 4)))
+            throw InputError(path + ": cannot save: texture " + std::to_string(t) +
+                             " failed to encode as PNG");
         tinygltf::Image img;
         img.name = tex.name;
         img.mimeType = "image/png";
@@ -135,7 +140,9 @@ void save_gltf(const Scene& scene, const std::string& path) {
     for (const Material& src : scene.materials) {
         tinygltf::Material mat;
         mat.name = src.name;
-        mat.alphaMode = src.alpha_mode == AlphaMode::Mask ? "MASK" : src.alpha_mode == AlphaMode::Blend ? "BLEND" : "OPAQUE";
+        mat.alphaMode = src.alpha_mode == AlphaMode::Mask    ? "MASK"
+                        : src.alpha_mode == AlphaMode::Blend ? "BLEND"
+                                                             : "OPAQUE";
         mat.alphaCutoff = src.alpha_cutoff;
         mat.doubleSided = src.double_sided;
         const glm::vec4& f = src.base_color_factor;
@@ -150,8 +157,10 @@ void save_gltf(const Scene& scene, const std::string& path) {
         prim.mode = TINYGLTF_MODE_TRIANGLES;
         prim.material = static_cast<int>(src.material);
         prim.attributes["POSITION"] = b.add_floats(src.positions, TINYGLTF_TYPE_VEC3, true);
-        if (!src.normals.empty()) prim.attributes["NORMAL"] = b.add_floats(src.normals, TINYGLTF_TYPE_VEC3);
-        if (!src.uvs.empty()) prim.attributes["TEXCOORD_0"] = b.add_floats(src.uvs, TINYGLTF_TYPE_VEC2);
+        if (!src.normals.empty())
+            prim.attributes["NORMAL"] = b.add_floats(src.normals, TINYGLTF_TYPE_VEC3);
+        if (!src.uvs.empty())
+            prim.attributes["TEXCOORD_0"] = b.add_floats(src.uvs, TINYGLTF_TYPE_VEC2);
         if (!src.wind.empty()) {
             std::vector<glm::vec3> pivot, params;
             for (const WindVertex& w : src.wind) {
@@ -165,8 +174,9 @@ void save_gltf(const Scene& scene, const std::string& path) {
         tinygltf::Mesh mesh;
         mesh.name = src.name;
         mesh.primitives.push_back(prim);
-        mesh.extras = tinygltf::Value(tinygltf::Value::Object{
-            {"komorebi_casts", tinygltf::Value(src.casts)}, {"komorebi_receives", tinygltf::Value(src.receives)}});
+        mesh.extras = tinygltf::Value(
+            tinygltf::Value::Object{{"komorebi_casts", tinygltf::Value(src.casts)},
+                                    {"komorebi_receives", tinygltf::Value(src.receives)}});
         m.meshes.push_back(mesh);
         tinygltf::Node node;
         node.name = src.name;

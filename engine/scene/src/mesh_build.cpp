@@ -1,7 +1,6 @@
 #include "mesh_build.hpp"
 
 #include <cmath>
-
 #include <glm/gtc/constants.hpp>
 
 namespace kmr::scene::detail {
@@ -59,7 +58,8 @@ uint32_t add_frustum(Mesh& mesh, glm::vec3 a, glm::vec3 b, float ra, float rb, i
     const auto base = static_cast<uint32_t>(mesh.positions.size());
     const float slope = (ra - rb) / glm::length(b - a); // tilts normals of a cone
     for (int i = 0; i <= sides; ++i) {
-        const float phi = glm::two_pi<float>() * static_cast<float>(i % sides) / static_cast<float>(sides);
+        const float phi =
+            glm::two_pi<float>() * static_cast<float>(i % sides) / static_cast<float>(sides);
         const glm::vec3 radial = std::cos(phi) * e1 + std::sin(phi) * e2;
         const glm::vec3 n = glm::normalize(radial + slope * axis);
         const float u = static_cast<float>(i) / static_cast<float>(sides);

@@ -1,17 +1,17 @@
 #pragma once
 // Small geometry builders shared by the procedural scenes. Internal to the scene module.
 
+#include "komorebi/scene/scene.hpp"
+
 #include <cstdint>
 #include <string>
-
-#include "komorebi/scene/scene.hpp"
 
 namespace kmr::scene::detail {
 
 /// PCG32 (O'Neill): a fixed, portable stream so procedural scenes are identical on every
 /// platform and standard library.
 class Rng {
-public:
+  public:
     explicit Rng(uint64_t seed) {
         next();
         state_ += seed;
@@ -30,7 +30,7 @@ public:
     /// Uniform integer in [0, n).
     uint32_t below(uint32_t n) { return static_cast<uint32_t>((uint64_t(next()) * n) >> 32); }
 
-private:
+  private:
     uint64_t state_ = 0;
 };
 
@@ -45,8 +45,7 @@ Material flat_material(const std::string& name, glm::vec3 color);
 
 /// Appends quad p0 p1 p2 p3 (counter-clockwise seen from the side `normal` points to)
 /// as two triangles with its own four vertices and UVs (0,1) (1,1) (1,0) (0,0).
-void add_quad(Mesh& mesh, glm::vec3 p0, glm::vec3 p1, glm::vec3 p2, glm::vec3 p3,
-              glm::vec3 normal);
+void add_quad(Mesh& mesh, glm::vec3 p0, glm::vec3 p1, glm::vec3 p2, glm::vec3 p3, glm::vec3 normal);
 
 /// Appends a box with centre (local origin) transformed by `xf`, half extents `half`.
 void add_box(Mesh& mesh, const glm::mat4& xf, glm::vec3 half);

@@ -1,9 +1,9 @@
 // Receivers (ground, box, bench) and the default garden scene.
 
-#include <glm/gtc/matrix_transform.hpp>
-
 #include "komorebi/scene/procedural.hpp"
 #include "mesh_build.hpp"
+
+#include <glm/gtc/matrix_transform.hpp>
 
 namespace kmr::scene {
 
@@ -11,32 +11,40 @@ using namespace detail;
 
 Scene ground_plane(float half_size) {
     Scene scene;
-    Mesh& m = add_mesh(scene, "ground", add_material(scene, flat_material("ground", {0.22f, 0.20f, 0.15f})));
+    Mesh& m = add_mesh(scene, "ground",
+                       add_material(scene, flat_material("ground", {0.22f, 0.20f, 0.15f})));
     const float h = half_size;
     add_quad(m, {-h, 0, h}, {h, 0, h}, {h, 0, -h}, {-h, 0, -h}, {0, 1, 0});
     // UVs in metres so a detail texture tiles at 1 m.
-    for (glm::vec2& uv : m.uvs) uv = (uv * 2.0f - 1.0f) * h;
+    for (glm::vec2& uv : m.uvs)
+        uv = (uv * 2.0f - 1.0f) * h;
     return scene;
 }
 
 Scene box(glm::vec3 centre, glm::vec3 half_extents, const std::string& name) {
     Scene scene;
-    Mesh& m = add_mesh(scene, name, add_material(scene, flat_material(name, {0.55f, 0.42f, 0.30f})));
+    Mesh& m =
+        add_mesh(scene, name, add_material(scene, flat_material(name, {0.55f, 0.42f, 0.30f})));
     add_box(m, glm::translate(glm::mat4(1.0f), centre), half_extents);
     return scene;
 }
 
 Scene bench(glm::vec3 position, float yaw_degrees) {
     Scene scene;
-    Mesh& m = add_mesh(scene, "bench", add_material(scene, flat_material("bench", {0.45f, 0.30f, 0.18f})));
-    const glm::mat4 xf = glm::rotate(glm::translate(glm::mat4(1.0f), position), glm::radians(yaw_degrees),
-                                     glm::vec3(0, 1, 0));
-    auto part = [&](glm::vec3 centre, glm::vec3 half) { add_box(m, glm::translate(xf, centre), half); };
-    part({0.0f, 0.43f, 0.0f}, {0.80f, 0.025f, 0.20f});     // seat
-    part({0.0f, 0.75f, 0.19f}, {0.80f, 0.12f, 0.015f});    // backrest
+    Mesh& m = add_mesh(scene, "bench",
+                       add_material(scene, flat_material("bench", {0.45f, 0.30f, 0.18f})));
+    const glm::mat4 xf = glm::rotate(glm::translate(glm::mat4(1.0f), position),
+                                     glm::radians(yaw_degrees), glm::vec3(0, 1, 0));
+    auto part = [&](glm::vec3 centre, glm::vec3 half) {
+        add_box(m, glm::translate(xf, centre), half);
+    };
+    part({0.0f, 0.43f, 0.0f}, {0.80f, 0.025f, 0.20f});  // seat
+    part({0.0f, 0.75f, 0.19f}, {0.80f, 0.12f, 0.015f}); // backrest
     for (float x : {-0.72f, 0.72f})
-        for (float z : {-0.16f, 0.16f}) part({x, 0.2025f, z}, {0.03f, 0.2025f, 0.03f}); // legs
-    for (float x : {-0.72f, 0.72f}) part({x, 0.59f, 0.19f}, {0.03f, 0.14f, 0.015f});   // back posts
+        for (float z : {-0.16f, 0.16f})
+            part({x, 0.2025f, z}, {0.03f, 0.2025f, 0.03f}); // legs
+    for (float x : {-0.72f, 0.72f})
+        part({x, 0.59f, 0.19f}, {0.03f, 0.14f, 0.015f}); // back posts
     return scene;
 }
 

@@ -1,13 +1,12 @@
 // Pinhole plates and random mask plates: flat analytic occluders for physics tests.
 
-#include <cmath>
-#include <numeric>
-
-#include <glm/gtc/constants.hpp>
-
 #include "komorebi/base/error.hpp"
 #include "komorebi/scene/procedural.hpp"
 #include "mesh_build.hpp"
+
+#include <cmath>
+#include <glm/gtc/constants.hpp>
+#include <numeric>
 
 namespace kmr::scene {
 namespace {
@@ -60,8 +59,9 @@ void add_pinhole_plate(Scene& scene, const std::string& name, float y, float hal
         mesh.positions.push_back({hole.cx + radius * d.x, y, hole.cz + radius * d.y});
         mesh.positions.push_back({hole.cx + sq.x, y, hole.cz + sq.y});
         mesh.normals.insert(mesh.normals.end(), 2, kUp);
-        mesh.uvs.insert(mesh.uvs.end(), {{0.5f + 0.5f * d.x * radius / r, 0.5f + 0.5f * d.y * radius / r},
-                                         {0.5f + 0.5f * sq.x / r, 0.5f + 0.5f * sq.y / r}});
+        mesh.uvs.insert(mesh.uvs.end(),
+                        {{0.5f + 0.5f * d.x * radius / r, 0.5f + 0.5f * d.y * radius / r},
+                         {0.5f + 0.5f * sq.x / r, 0.5f + 0.5f * sq.y / r}});
     }
     for (uint32_t i = 0; i < kSegments; ++i) {
         const uint32_t c0 = base + 2 * i, s0 = c0 + 1;
@@ -90,28 +90,36 @@ Scene stacked_plates(float h1, float h2, const Hole& hole1, const Hole& hole2, f
 
 Scene random_mask_plate(float height, float half_size, float open_fraction, float cell_size,
                         uint32_t seed) {
-    if (!(cell_size > 0.0f) || !(half_size >= cell_size) || !(open_fraction >= 0.0f && open_fraction <= 1.0f))
-        throw InputError("random_mask_plate: need 0 < cell_size <= half_size and open_fraction in [0, 1]");
+    if (!(cell_size > 0.0f) || !(half_size >= cell_size) ||
+        !(open_fraction >= 0.0f && open_fraction <= 1.0f))
+        throw InputError(
+            "random_mask_plate: need 0 < cell_size <= half_size and open_fraction in [0, 1]");
     const auto n = static_cast<uint32_t>(std::floor(2.0f * half_size / cell_size));
     const size_t cells = size_t(n) * n;
     // Exactly round(f * cells) open cells: a seeded Fisher-Yates shuffle picks which.
     std::vector<uint32_t> order(cells);
     std::iota(order.begin(), order.end(), 0u);
     Rng rng(seed);
-    for (size_t i = cells; i > 1; --i) std::swap(order[i - 1], order[rng.below(static_cast<uint32_t>(i))]);
+    for (size_t i = cells; i > 1; --i)
+        std::swap(order[i - 1], order[rng.below(static_cast<uint32_t>(i))]);
     std::vector<bool> open(cells, false);
     const auto n_open = static_cast<size_t>(std::lround(open_fraction * static_cast<float>(cells)));
-    for (size_t i = 0; i < n_open; ++i) open[order[i]] = true;
+    for (size_t i = 0; i < n_open; ++i)
+        open[order[i]] = true;
 
     Scene scene;
     Mesh& mesh = add_mesh(scene, "random_mask_plate", plate_material(scene));
     const float origin = -cell_size * static_cast<float>(n) / 2; // centred grid
-    for (uint32_t row = 0; row < n; ++row) { // row 0 at the north edge (-Z)
+    for (uint32_t row = 0; row < n; ++row) {                     // row 0 at the north edge (-Z)
         const float z0 = origin + cell_size * static_cast<float>(row), z1 = z0 + cell_size;
         for (uint32_t col = 0; col < n;) {
-            if (open[size_t(row) * n + col]) { ++col; continue; }
+            if (open[size_t(row) * n + col]) {
+                ++col;
+                continue;
+            }
             uint32_t end = col;
-            while (end < n && !open[size_t(row) * n + end]) ++end; // merge an opaque run
+            while (end < n && !open[size_t(row) * n + end])
+                ++end; // merge an opaque run
             add_rect(mesh, height, origin + cell_size * static_cast<float>(col), z0,
                      origin + cell_size * static_cast<float>(end), z1);
             col = end;

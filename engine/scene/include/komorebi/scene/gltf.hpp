@@ -2,10 +2,10 @@
 // glTF 2.0 input and output for Scene. Loading flattens the node hierarchy into
 // world-space meshes; saving writes those meshes back with identity nodes.
 
+#include "komorebi/scene/scene.hpp"
+
 #include <string>
 #include <vector>
-
-#include "komorebi/scene/scene.hpp"
 
 namespace kmr::scene {
 

@@ -4,10 +4,10 @@
 // always give bit-identical geometry: randomness comes from a fixed PCG32 stream, never
 // from std:: distributions, whose output differs between standard libraries.
 
+#include "komorebi/scene/scene.hpp"
+
 #include <cstdint>
 #include <string>
-
-#include "komorebi/scene/scene.hpp"
 
 namespace kmr::scene {
 
@@ -53,21 +53,21 @@ Texture leaf_texture(LeafShape shape, uint32_t size = 64);
 /// Parameters of procedural_tree. Defaults describe a broad deciduous tree.
 struct TreeParams {
     std::string name = "tree";
-    float height = 9.0f;         ///< top of the crown above the base, metres
-    float crown_base = 3.0f;     ///< height of the lowest branches
-    float crown_radius = 2.5f;   ///< horizontal radius of the crown envelope
-    bool conical = false;        ///< cone envelope (conifer) instead of an ellipsoid
-    float trunk_radius = 0.18f;  ///< at the base
-    int primary_branches = 16;   ///< branches leaving the trunk
-    int children = 3;            ///< sub-branches per branch
-    int depth = 3;               ///< branch levels below the trunk (1 = primaries only)
-    float branch_angle = 45.0f;  ///< degrees between a child and its parent
-    float droop = 0.0f;          ///< how far primaries bend down (0..1), conifer-like
-    int leaves = 14000;          ///< leaf cards
-    float leaf_min = 0.05f;      ///< card length range, metres (4-10 cm leaves)
+    float height = 9.0f;        ///< top of the crown above the base, metres
+    float crown_base = 3.0f;    ///< height of the lowest branches
+    float crown_radius = 2.5f;  ///< horizontal radius of the crown envelope
+    bool conical = false;       ///< cone envelope (conifer) instead of an ellipsoid
+    float trunk_radius = 0.18f; ///< at the base
+    int primary_branches = 16;  ///< branches leaving the trunk
+    int children = 3;           ///< sub-branches per branch
+    int depth = 3;              ///< branch levels below the trunk (1 = primaries only)
+    float branch_angle = 45.0f; ///< degrees between a child and its parent
+    float droop = 0.0f;         ///< how far primaries bend down (0..1), conifer-like
+    int leaves = 14000;         ///< leaf cards
+    float leaf_min = 0.05f;     ///< card length range, metres (4-10 cm leaves)
     float leaf_max = 0.09f;
-    float leaf_aspect = 0.85f;   ///< card width / length
-    float leaf_spread = 0.35f;   ///< how far a leaf may sit from the nearest twig, metres
+    float leaf_aspect = 0.85f; ///< card width / length
+    float leaf_spread = 0.35f; ///< how far a leaf may sit from the nearest twig, metres
     LeafShape leaf_shape = LeafShape::Lobed;
     glm::vec3 leaf_color{0.25f, 0.45f, 0.12f};
     glm::vec3 bark_color{0.30f, 0.23f, 0.17f};

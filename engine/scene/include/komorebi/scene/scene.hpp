@@ -5,10 +5,9 @@
 // so consumers never walk a node hierarchy.
 
 #include <cstdint>
+#include <glm/glm.hpp>
 #include <string>
 #include <vector>
-
-#include <glm/glm.hpp>
 
 namespace kmr::scene {
 
@@ -51,13 +50,13 @@ struct WindVertex {
 struct Mesh {
     std::string name;
     std::vector<glm::vec3> positions;
-    std::vector<glm::vec3> normals;   ///< empty, or one per position
-    std::vector<glm::vec2> uvs;       ///< empty, or one per position
-    std::vector<WindVertex> wind;     ///< empty, or one per position
-    std::vector<uint32_t> indices;    ///< 3 per triangle
-    uint32_t material = 0;            ///< index into Scene::materials
-    bool casts = true;                ///< occludes the sun
-    bool receives = true;             ///< is lit with dappled visibility
+    std::vector<glm::vec3> normals; ///< empty, or one per position
+    std::vector<glm::vec2> uvs;     ///< empty, or one per position
+    std::vector<WindVertex> wind;   ///< empty, or one per position
+    std::vector<uint32_t> indices;  ///< 3 per triangle
+    uint32_t material = 0;          ///< index into Scene::materials
+    bool casts = true;              ///< occludes the sun
+    bool receives = true;           ///< is lit with dappled visibility
 };
 
 /// Axis-aligned bounding box; empty when min > max.
@@ -65,7 +64,10 @@ struct Bounds {
     glm::vec3 min{1e30f};
     glm::vec3 max{-1e30f};
     bool empty() const { return min.x > max.x; }
-    void extend(const glm::vec3& p) { min = glm::min(min, p); max = glm::max(max, p); }
+    void extend(const glm::vec3& p) {
+        min = glm::min(min, p);
+        max = glm::max(max, p);
+    }
 };
 
 /// A whole scene: meshes, their materials and textures. Materials and textures are
