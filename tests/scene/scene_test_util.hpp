@@ -10,10 +10,16 @@
 
 namespace kmr::scene::test {
 
-/// Path of a file in tests/data (KOMOREBI_TEST_DATA, set by ctest).
+/// Path of a file in tests/data (compiled in by komorebi_add_test; KOMOREBI_TEST_DATA
+/// in the environment overrides it).
 inline std::string data_path(const std::string& name) {
-    const char* dir = std::getenv("KOMOREBI_TEST_DATA");
-    return (std::filesystem::path(dir ? dir : "tests/data") / name).string();
+    const char* env = std::getenv("KOMOREBI_TEST_DATA");
+#ifdef KOMOREBI_TEST_DATA_DIR
+    const std::string dir = env ? env : KOMOREBI_TEST_DATA_DIR;
+#else
+    const std::string dir = env ? env : "tests/data";
+#endif
+    return (std::filesystem::path(dir) / name).string();
 }
 
 /// A fresh directory for this test's output files.
