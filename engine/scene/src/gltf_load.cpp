@@ -298,10 +298,10 @@ struct Loader {
                                 wind[3 * i], wind[3 * i + 1], wind[3 * i + 2]};
         }
         if (src.extras.IsObject()) {
-            if (src.extras.Has("komorebi_casts"))
-                mesh.casts = src.extras.Get("komorebi_casts").Get<bool>();
-            if (src.extras.Has("komorebi_receives"))
-                mesh.receives = src.extras.Get("komorebi_receives").Get<bool>();
+            const tinygltf::Value& casts = src.extras.Get("komorebi_casts");
+            const tinygltf::Value& receives = src.extras.Get("komorebi_receives");
+            if (casts.IsBool()) mesh.casts = casts.Get<bool>();
+            if (receives.IsBool()) mesh.receives = receives.Get<bool>();
         }
         scene.meshes.push_back(std::move(mesh));
     }
@@ -331,9 +331,9 @@ struct Loader {
             m = glm::translate(
                 m, glm::vec3(node.translation[0], node.translation[1], node.translation[2]));
         if (node.rotation.size() == 4) // glTF stores x, y, z, w
-            m *= glm::mat4_cast(glm::quat(
+            m *= glm::mat4_cast(glm::normalize(glm::quat(
                 static_cast<float>(node.rotation[3]), static_cast<float>(node.rotation[0]),
-                static_cast<float>(node.rotation[1]), static_cast<float>(node.rotation[2])));
+                static_cast<float>(node.rotation[1]), static_cast<float>(node.rotation[2]))));
         if (node.scale.size() == 3)
             m = glm::scale(m, glm::vec3(node.scale[0], node.scale[1], node.scale[2]));
         return m;
@@ -418,8 +418,9 @@ Scene load_gltf(const std::string& path, std::vector<std::string>* warnings,
     for (int root : loader.root_nodes())
         loader.visit(root, glm::mat4(1.0f), path_stack);
     if (loader.scene.meshes.empty())
-        loader.fail(loader.skipped_primitives ? "no triangle meshes (only points or lines)"
-                                              : "no meshes");
+        loader.fail(model.meshes.empty()        ? "no meshes"
+                    : loader.skipped_primitives ? "no triangle meshes (only points or lines)"
+                                                : "no meshes in the scene's nodes");
     return std::move(loader.scene);
 }
 
