@@ -130,7 +130,7 @@ TEST(PinholeOrientation, LetterFLandsAsDesignSays) {
     kmr::sun::ShapeDesc d;
     d.kind = kmr::sun::ShapeKind::Image;
     const char* dir = std::getenv("KOMOREBI_TEST_DATA");
-    d.image_path = std::string(dir ? dir : "tests/data") + "/sun_F.png";
+    d.image_path = std::string(dir ? dir : KOMOREBI_TEST_DATA_DIR) + "/sun_F.png";
     const Shape shape = Shape::create(d);
 
     // Sun due south at 60 degrees: DESIGN.md says the F lands upside down, unmirrored, on

@@ -16,9 +16,10 @@ using kmr::sun::Shape;
 using kmr::sun::ShapeDesc;
 using kmr::sun::ShapeKind;
 
+// tests/data, compiled in by komorebi_add_test; KOMOREBI_TEST_DATA overrides it.
 std::string data_path(const std::string& name) {
     const char* dir = std::getenv("KOMOREBI_TEST_DATA");
-    return std::string(dir ? dir : "tests/data") + "/" + name;
+    return std::string(dir ? dir : KOMOREBI_TEST_DATA_DIR) + "/" + name;
 }
 
 std::string temp_path(const std::string& name) {

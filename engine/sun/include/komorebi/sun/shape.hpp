@@ -45,8 +45,9 @@ struct KernelImage {
 
     /// Double weight at (row, col).
     double at(int row, int col) const { return values[static_cast<size_t>(row) * n + col]; }
-    /// Offset (dr, du) of the centre of cell (row, col).
+    /// Right offset dr of the centre of column `col` (grows toward +R).
     double cell_dr(int col) const { return (col + 0.5 - 0.5 * n) * cell; }
+    /// Up offset du of the centre of row `row` (row 0 is the +U side).
     double cell_du(int row) const { return (0.5 * n - row - 0.5) * cell; }
 };
 

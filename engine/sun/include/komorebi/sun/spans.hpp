@@ -54,7 +54,9 @@ IsoLayers iso_layers(const KernelImage& kernel, int levels);
 /// Spans for every integer kernel radius 0..max_radius, ready for one storage buffer:
 /// radius r owns spans [offsets[r], offsets[r+1]); span i is (dy, x0, x1, layer) at
 /// spans[4i..4i+3] with per-texel weight weights[i]; per radius,
-/// sum weights[i] * (x1 - x0 + 1) = 1 (so an open sky gives V = 1).
+/// sum weights[i] * (x1 - x0 + 1) = 1 (so an open sky gives V = 1). A pixel whose sun
+/// radius is t tan(alpha) / texel = r texels uses the entry for round(r), clamped to
+/// max_radius; each span costs two reads of a row prefix sum.
 struct SpanTable {
     int max_radius = 0;
     int levels = 0;               ///< layers requested (1 for binary shapes)
