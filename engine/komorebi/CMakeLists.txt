@@ -1,3 +1,15 @@
-# placeholder until the module lands
-add_library(komorebi_komorebi INTERFACE)
-add_library(komorebi::komorebi ALIAS komorebi_komorebi)
+# komorebi_core: the dappled-light passes (sun map, summed-area tables, sun kernel,
+# ground map) and the light-space fit. Depends on vk, sun and scene.
+add_library(komorebi_core
+  src/light_space.cpp
+  src/gpu_scene.cpp
+  src/sun_map_pass.cpp
+  src/sun_kernel_pass.cpp
+  src/ground_map_pass.cpp
+  src/dappled_light.cpp
+  src/lighting_pass.cpp
+  src/image_io.cpp)
+add_library(komorebi::core ALIAS komorebi_core)
+target_include_directories(komorebi_core PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
+target_link_libraries(komorebi_core PUBLIC komorebi::vk komorebi::graph komorebi::sun komorebi::scene glm::glm PRIVATE komorebi::oiio)
+komorebi_warnings(komorebi_core)

@@ -62,6 +62,7 @@ std::string unsuitable_reason(VkPhysicalDevice pd, VkSurfaceKHR surface) {
     vkGetPhysicalDeviceFeatures2(pd, &f2);
     if (!f13.dynamicRendering) return "no dynamicRendering";
     if (!f13.synchronization2) return "no synchronization2";
+    if (!f2.features.independentBlend) return "no independentBlend";
     auto exts = device_extensions(pd);
     if (!has_extension(exts, VK_KHR_PUSH_DESCRIPTOR_EXTENSION_NAME)) return "no VK_KHR_push_descriptor";
     if (surface != VK_NULL_HANDLE && !has_extension(exts, VK_KHR_SWAPCHAIN_EXTENSION_NAME))
@@ -262,6 +263,7 @@ void Context::create_device(bool want_swapchain) {
     VkPhysicalDeviceVulkan12Features f12{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_2_FEATURES, &f13};
     f12.hostQueryReset = VK_TRUE;
     VkPhysicalDeviceFeatures2 features{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_FEATURES_2, &f12};
+    features.features.independentBlend = VK_TRUE; // the sun map blends its targets differently
 
     std::vector<const char*> extensions = {VK_KHR_PUSH_DESCRIPTOR_EXTENSION_NAME};
     if (want_swapchain) extensions.push_back(VK_KHR_SWAPCHAIN_EXTENSION_NAME);

@@ -33,6 +33,32 @@ UniquePipelineLayout create_layout(const Context& ctx, VkDescriptorSetLayout set
     return UniquePipelineLayout(ctx.device(), layout);
 }
 
+VkPipelineColorBlendAttachmentState blend_state(Blend mode) {
+    VkPipelineColorBlendAttachmentState b{};
+    b.colorWriteMask = VK_COLOR_COMPONENT_R_BIT | VK_COLOR_COMPONENT_G_BIT | VK_COLOR_COMPONENT_B_BIT |
+                       VK_COLOR_COMPONENT_A_BIT;
+    b.blendEnable = mode != Blend::None;
+    b.srcColorBlendFactor = b.srcAlphaBlendFactor = VK_BLEND_FACTOR_ONE;
+    b.dstColorBlendFactor = b.dstAlphaBlendFactor = VK_BLEND_FACTOR_ONE;
+    b.colorBlendOp = b.alphaBlendOp = VK_BLEND_OP_ADD;
+    switch (mode) {
+    case Blend::None:
+    case Blend::Add: break;
+    case Blend::Max: b.colorBlendOp = b.alphaBlendOp = VK_BLEND_OP_MAX; break;
+    case Blend::AddRgbMultiplyA:
+        b.srcAlphaBlendFactor = VK_BLEND_FACTOR_ZERO;
+        b.dstAlphaBlendFactor = VK_BLEND_FACTOR_SRC_ALPHA;
+        break;
+    case Blend::Alpha:
+        b.srcColorBlendFactor = VK_BLEND_FACTOR_SRC_ALPHA;
+        b.dstColorBlendFactor = VK_BLEND_FACTOR_ONE_MINUS_SRC_ALPHA;
+        b.srcAlphaBlendFactor = VK_BLEND_FACTOR_ONE;
+        b.dstAlphaBlendFactor = VK_BLEND_FACTOR_ONE_MINUS_SRC_ALPHA;
+        break;
+    }
+    return b;
+}
+
 } // namespace
 
 VkDescriptorSetLayoutBinding binding(uint32_t index, VkDescriptorType type, VkShaderStageFlags stages) {
@@ -123,24 +149,11 @@ Pipeline create_graphics_pipeline(const Context& ctx, const GraphicsPipelineDesc
     depth.depthWriteEnable = desc.depth_write;
     depth.depthCompareOp = desc.depth_compare;
 
-    std::vector<VkPipelineColorBlendAttachmentState> blends(desc.color_formats.size());
-    for (size_t i = 0; i < blends.size(); ++i) {
-        VkPipelineColorBlendAttachmentState& b = blends[i];
-        b.colorWriteMask = VK_COLOR_COMPONENT_R_BIT | VK_COLOR_COMPONENT_G_BIT |
-                           VK_COLOR_COMPONENT_B_BIT | VK_COLOR_COMPONENT_A_BIT;
-        if (desc.multiply_blend) {
-            b.blendEnable = VK_TRUE;
-            b.srcColorBlendFactor = b.srcAlphaBlendFactor = VK_BLEND_FACTOR_ZERO;
-            b.dstColorBlendFactor = b.dstAlphaBlendFactor = VK_BLEND_FACTOR_SRC_COLOR;
-            b.colorBlendOp = b.alphaBlendOp = VK_BLEND_OP_ADD;
-            b.dstAlphaBlendFactor = VK_BLEND_FACTOR_SRC_ALPHA;
-        }
-        if (i < desc.min_blend.size() && desc.min_blend[i]) {
-            b.blendEnable = VK_TRUE;
-            b.srcColorBlendFactor = b.srcAlphaBlendFactor = VK_BLEND_FACTOR_ONE;
-            b.dstColorBlendFactor = b.dstAlphaBlendFactor = VK_BLEND_FACTOR_ONE;
-            b.colorBlendOp = b.alphaBlendOp = VK_BLEND_OP_MIN;
-        }
+    std::vector<VkPipelineColorBlendAttachmentState> blends;
+    std::vector<VkFormat> formats;
+    for (const ColorTarget& target : desc.color_targets) {
+        blends.push_back(blend_state(target.blend));
+        formats.push_back(target.format);
     }
     VkPipelineColorBlendStateCreateInfo blend{VK_STRUCTURE_TYPE_PIPELINE_COLOR_BLEND_STATE_CREATE_INFO};
     blend.attachmentCount = static_cast<uint32_t>(blends.size());
@@ -152,8 +165,8 @@ Pipeline create_graphics_pipeline(const Context& ctx, const GraphicsPipelineDesc
     dynamic.pDynamicStates = dynamic_states;
 
     VkPipelineRenderingCreateInfo rendering{VK_STRUCTURE_TYPE_PIPELINE_RENDERING_CREATE_INFO};
-    rendering.colorAttachmentCount = static_cast<uint32_t>(desc.color_formats.size());
-    rendering.pColorAttachmentFormats = desc.color_formats.data();
+    rendering.colorAttachmentCount = static_cast<uint32_t>(formats.size());
+    rendering.pColorAttachmentFormats = formats.data();
     rendering.depthAttachmentFormat = desc.depth_format;
 
     VkGraphicsPipelineCreateInfo info{VK_STRUCTURE_TYPE_GRAPHICS_PIPELINE_CREATE_INFO, &rendering};

@@ -1,5 +1,6 @@
 #include "komorebi/vk/transfer.hpp"
 
+#include <algorithm>
 #include <cstring>
 
 #include "komorebi/vk/context.hpp"
@@ -67,18 +68,37 @@ void upload_buffer(const Context& ctx, const Buffer& dst, const void* data, VkDe
 }
 
 void upload_image(const Context& ctx, const Image& dst, const void* texels, ImageState after) {
-    const VkDeviceSize bytes = image_bytes(dst);
+    upload_image_levels(ctx, dst, {texels}, after);
+}
+
+void upload_image_levels(const Context& ctx, const Image& dst, const std::vector<const void*>& levels,
+                         ImageState after) {
+    const ImageDesc& d = dst.desc();
+    std::vector<VkBufferImageCopy> regions;
+    VkDeviceSize bytes = 0;
+    for (uint32_t m = 0; m < levels.size() && m < d.mip_levels; ++m) {
+        const uint32_t w = std::max(1u, d.width >> m), h = std::max(1u, d.height >> m);
+        VkBufferImageCopy region{};
+        region.bufferOffset = bytes;
+        region.imageSubresource = {aspect_of(d.format), m, 0, 1};
+        region.imageExtent = {w, h, 1};
+        regions.push_back(region);
+        bytes += VkDeviceSize(w) * h * texel_size(d.format);
+    }
     Buffer stage = staging(ctx, bytes, VK_BUFFER_USAGE_TRANSFER_SRC_BIT, "staging.upload");
-    std::memcpy(stage.mapped(), texels, bytes);
-    const VkImageAspectFlags aspect = aspect_of(dst.desc().format);
+    for (size_t m = 0; m < regions.size(); ++m) {
+        const VkExtent3D e = regions[m].imageExtent;
+        std::memcpy(static_cast<uint8_t*>(stage.mapped()) + regions[m].bufferOffset, levels[m],
+                    VkDeviceSize(e.width) * e.height * texel_size(d.format));
+    }
+    const VkImageAspectFlags aspect = aspect_of(d.format);
     const ImageState transfer_dst{VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, VK_PIPELINE_STAGE_2_COPY_BIT,
                                   VK_ACCESS_2_TRANSFER_WRITE_BIT};
     ctx.submit_and_wait([&](VkCommandBuffer cmd) {
-        image_barrier(cmd, dst.handle(), aspect, {}, transfer_dst, dst.desc().mip_levels);
-        VkBufferImageCopy region = whole_mip0(dst);
-        vkCmdCopyBufferToImage(cmd, stage.handle(), dst.handle(), VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 1,
-                               &region);
-        image_barrier(cmd, dst.handle(), aspect, transfer_dst, after, dst.desc().mip_levels);
+        image_barrier(cmd, dst.handle(), aspect, {}, transfer_dst, d.mip_levels);
+        vkCmdCopyBufferToImage(cmd, stage.handle(), dst.handle(), VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
+                               static_cast<uint32_t>(regions.size()), regions.data());
+        image_barrier(cmd, dst.handle(), aspect, transfer_dst, after, d.mip_levels);
     });
 }
 

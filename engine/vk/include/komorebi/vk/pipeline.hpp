@@ -40,6 +40,21 @@ Pipeline create_compute_pipeline(const Context& ctx, const std::string& shader,
                                  uint32_t push_constant_bytes,
                                  const std::vector<SpecConstant>& spec = {});
 
+/// How a colour target combines a fragment's output with what it holds.
+enum class Blend {
+    None,             ///< overwrite
+    Add,              ///< dst += src (all channels)
+    Max,              ///< dst = max(dst, src)
+    AddRgbMultiplyA,  ///< rgb: dst += src; alpha: dst *= src (sums plus a transmittance product)
+    Alpha,            ///< classic over: src * a + dst * (1 - a)
+};
+
+/// One colour attachment of a graphics pipeline.
+struct ColorTarget {
+    VkFormat format = VK_FORMAT_UNDEFINED;
+    Blend blend = Blend::None;
+};
+
 /// What a graphics pipeline needs beyond its shaders. Viewport and scissor are dynamic.
 struct GraphicsPipelineDesc {
     std::string vertex_shader;
@@ -48,16 +63,12 @@ struct GraphicsPipelineDesc {
     uint32_t push_constant_bytes = 0;
     std::vector<VkVertexInputBindingDescription> vertex_bindings;
     std::vector<VkVertexInputAttributeDescription> vertex_attributes;
-    std::vector<VkFormat> color_formats;
+    std::vector<ColorTarget> color_targets;
     VkFormat depth_format = VK_FORMAT_UNDEFINED;
     bool depth_test = false;
     bool depth_write = false;
     VkCompareOp depth_compare = VK_COMPARE_OP_LESS_OR_EQUAL;
     VkCullModeFlags cull_mode = VK_CULL_MODE_NONE;
-    /// Multiplicative blending (dst *= src) on every colour target, for transmittance.
-    bool multiply_blend = false;
-    /// Colour blend "min" on every colour target (keeps the nearest occluder depth).
-    std::vector<bool> min_blend; ///< per colour target; empty = none
 };
 
 Pipeline create_graphics_pipeline(const Context& ctx, const GraphicsPipelineDesc& desc);

@@ -29,6 +29,10 @@ void upload_buffer(const Context& ctx, const Buffer& dst, const void* data, VkDe
 /// Fills mip 0 of `dst` with tightly packed texels and leaves it in `after`.
 void upload_image(const Context& ctx, const Image& dst, const void* texels, ImageState after);
 
+/// Fills every mip of `dst`: levels[m] holds mip m's tightly packed texels.
+void upload_image_levels(const Context& ctx, const Image& dst, const std::vector<const void*>& levels,
+                         ImageState after);
+
 /// Reads mip 0 of `src` back as tightly packed texels; the image goes from `before` to
 /// TRANSFER_SRC and back to `before`'s layout.
 std::vector<uint8_t> download_image(const Context& ctx, const Image& src, ImageState before);

@@ -1,0 +1,73 @@
+#pragma once
+// A scene::Scene uploaded for drawing: one vertex buffer, one index buffer, the base
+// colour textures and a draw per mesh. Positions are stored relative to a local origin
+// so that scenes far from the world origin keep fp32 precision.
+
+#include <cstdint>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+#include "komorebi/scene/scene.hpp"
+#include "komorebi/vk/resources.hpp"
+
+namespace kmr {
+
+/// One interleaved vertex (shaders/sun_map.vert and lighting.vert locations 0-4).
+struct GpuVertex {
+    glm::vec3 position; ///< relative to GpuScene::origin
+    glm::vec3 normal;
+    glm::vec2 uv;
+    glm::vec3 pivot;    ///< relative to GpuScene::origin
+    glm::vec3 wind;     ///< branch weight, flutter weight, phase
+};
+static_assert(sizeof(GpuVertex) == 56);
+
+/// Material values a draw pushes (matches the `material` vec4 of the shaders).
+struct GpuMaterial {
+    float alpha_mode = 0; ///< 0 opaque, 1 mask, 2 blend
+    float alpha_cutoff = 0.5f;
+    float base_alpha = 1;
+    float has_texture = 0;
+    glm::vec4 base_color{1.0f};
+};
+
+/// One mesh's indices and material.
+struct GpuDraw {
+    uint32_t first_index = 0;
+    uint32_t index_count = 0;
+    int32_t vertex_offset = 0;
+    int32_t texture = -1; ///< index into GpuScene::textures, -1 = none
+    GpuMaterial material;
+    bool casts = true;
+    bool receives = true;
+};
+
+class GpuScene {
+public:
+    /// Uploads `scene`. `origin` becomes the local origin (use the receivers' centre).
+    GpuScene(const vk::Context& ctx, const scene::Scene& scene, glm::dvec3 origin);
+
+    glm::dvec3 origin() const { return origin_; }
+    const vk::Buffer& vertices() const { return vertices_; }
+    const vk::Buffer& indices() const { return indices_; }
+    const std::vector<GpuDraw>& draws() const { return draws_; }
+    /// Texture views; white_texture() stands in for untextured draws.
+    VkImageView texture_view(int32_t index) const;
+    VkSampler sampler() const { return sampler_.get(); }
+    /// Bounds of the casters in world space.
+    const scene::Bounds& caster_bounds() const { return caster_bounds_; }
+    bool empty() const { return draws_.empty(); }
+
+private:
+    glm::dvec3 origin_;
+    vk::Buffer vertices_;
+    vk::Buffer indices_;
+    std::vector<vk::Image> textures_;
+    vk::Image white_;
+    vk::UniqueSampler sampler_;
+    std::vector<GpuDraw> draws_;
+    scene::Bounds caster_bounds_;
+};
+
+} // namespace kmr

@@ -1,0 +1,33 @@
+#pragma once
+// CPU mirrors of the structs in shaders/common/*.glsl, packed as std430/push constants.
+
+#include <glm/glm.hpp>
+
+#include "komorebi/light_space.hpp"
+
+namespace kmr {
+
+/// shaders/common/light_space.glsl: LightSpaceGpu (64 bytes).
+struct LightSpaceGpu {
+    glm::vec4 R_a0;
+    glm::vec4 U_b0;
+    glm::vec4 L_texel;
+    glm::vec4 map; ///< width, height, d_min, d_range
+};
+static_assert(sizeof(LightSpaceGpu) == 64);
+
+/// Packs the light space in float; positions on the GPU are relative to ls.origin.
+inline LightSpaceGpu pack(const LightSpace& ls) {
+    return {glm::vec4(glm::vec3(ls.R), float(ls.a0)), glm::vec4(glm::vec3(ls.U), float(ls.b0)),
+            glm::vec4(glm::vec3(ls.L), float(ls.texel)),
+            glm::vec4(float(ls.width), float(ls.height), float(ls.d_min), float(ls.d_max - ls.d_min))};
+}
+
+/// shaders/common/wind.glsl: WindGpu (32 bytes).
+struct WindGpu {
+    glm::vec4 dir_strength{1, 0, 0, 0}; ///< dir.x, dir.z, strength, flutter
+    glm::vec4 time_gust{0, 6, 0, 0};    ///< wrapped time, gust cycles per period
+};
+static_assert(sizeof(WindGpu) == 32);
+
+} // namespace kmr

@@ -1,0 +1,27 @@
+#pragma once
+// Files the module writes and reads, through OpenImageIO: ground visibility maps as
+// single-channel float OpenEXR (DESIGN.md's raster convention), pictures as PNG.
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace kmr {
+
+/// A W x H single-channel float raster, row 0 first (the north edge for ground maps).
+struct FloatImage {
+    uint32_t width = 0;
+    uint32_t height = 0;
+    std::vector<float> values;
+    float at(uint32_t x, uint32_t y) const { return values[size_t(y) * width + x]; }
+};
+
+/// Writes `image` as one-channel float OpenEXR ("V"). Throws kmr::InputError naming the
+/// path when it cannot be written.
+void write_exr(const std::string& path, const FloatImage& image);
+/// Reads channel 0 of any image OpenImageIO reads, as float. Throws kmr::InputError.
+FloatImage read_float_image(const std::string& path);
+/// Writes tightly packed RGBA8 pixels as PNG. Throws kmr::InputError.
+void write_png(const std::string& path, uint32_t width, uint32_t height, const uint8_t* rgba);
+
+} // namespace kmr

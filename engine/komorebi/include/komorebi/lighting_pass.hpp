@@ -1,0 +1,64 @@
+#pragma once
+// The lighting pass: the camera's view of the scene, lit by sun irradiance x V x
+// max(0, n.L) plus a sky term in linear HDR, tonemapped into an sRGB colour target.
+
+#include <array>
+
+#include <glm/glm.hpp>
+#include <vulkan/vulkan.h>
+
+#include "komorebi/gpu_scene.hpp"
+#include "komorebi/gpu_types.hpp"
+#include "komorebi/light_space.hpp"
+#include "komorebi/vk/pipeline.hpp"
+#include "komorebi/vk/resources.hpp"
+
+namespace kmr {
+
+/// A pinhole camera in world space.
+struct Camera {
+    glm::dvec3 position{0, 6, 14};
+    glm::dvec3 target{0, 0, 0};
+    double vertical_fov_deg = 50.0;
+};
+
+/// How the picture is shown.
+enum class DisplayCurve { Srgb, ThesisGamma }; ///< sRGB, or the thesis's y = x^(1/2)
+
+/// Inputs of one lighting frame. Views are null when the sun is down (V = 0).
+struct LightingInputs {
+    bool sun_active = false;
+    LightSpace ls;
+    glm::dvec3 sun_direction{0, 1, 0};
+    float sun_scale = 0.0f;
+    WindGpu wind;
+    VkImageView visibility = VK_NULL_HANDLE; ///< SHADER_READ_ONLY_OPTIMAL
+    VkImageView sun_map = VK_NULL_HANDLE;    ///< SHADER_READ_ONLY_OPTIMAL
+    VkImageView nearest = VK_NULL_HANDLE;    ///< SHADER_READ_ONLY_OPTIMAL
+    Camera camera;
+    DisplayCurve curve = DisplayCurve::Srgb;
+};
+
+class LightingPass {
+public:
+    static constexpr VkFormat kColorFormat = VK_FORMAT_R8G8B8A8_SRGB;
+    static constexpr VkFormat kDepthFormat = VK_FORMAT_D32_SFLOAT;
+    static constexpr uint32_t kFramesInFlight = 3;
+
+    LightingPass(const vk::Context& ctx, const GpuScene& scene);
+
+    /// Records the pass into `color` (COLOR_ATTACHMENT_OPTIMAL) and `depth`
+    /// (DEPTH_ATTACHMENT_OPTIMAL), both cleared. `frame_index` picks the uniform slot.
+    void record(VkCommandBuffer cmd, uint64_t frame_index, const LightingInputs& in, VkImageView color,
+                VkImageView depth, VkExtent2D extent) const;
+
+private:
+    const vk::Context& ctx_;
+    const GpuScene& scene_;
+    vk::Pipeline pipeline_;
+    vk::UniqueSampler linear_, nearest_;
+    vk::Image dummy_; ///< bound where the sun is down
+    std::array<vk::Buffer, kFramesInFlight> uniforms_;
+};
+
+} // namespace kmr

@@ -1,0 +1,83 @@
+#pragma once
+// The sun-kernel compute work: V(x) = sum S(delta) T(x + t delta) / sum S with each
+// receiver's own kernel radius r = t tan(alpha). Every method first builds a uint32
+// summed-area table of the sun map (two dispatches), which gives each receiver its mean
+// occluder depth, and the sat method its O(1) box sums, exactly at any map size.
+//
+// Images (all width x height of the LightSpace):
+//   sun map    RGBA32F from SunMapPass
+//   row sums   RGBA32UI row prefix sums of the quantised map
+//   sat        RGBA32UI 2D summed-area table
+//   visibility R32F, the result, in [0, 1]
+
+#include <string>
+#include <vector>
+
+#include <vulkan/vulkan.h>
+
+#include "komorebi/gpu_types.hpp"
+#include "komorebi/light_space.hpp"
+#include "komorebi/sun/shape.hpp"
+#include "komorebi/vk/pipeline.hpp"
+#include "komorebi/vk/resources.hpp"
+
+namespace kmr {
+
+/// How the kernel pass computes V.
+enum class KernelMethod { Brute, Sat, Auto };
+
+/// "brute", "sat", "auto"; throws kmr::InputError listing the choices otherwise.
+KernelMethod parse_kernel_method(const std::string& name);
+const char* kernel_method_name(KernelMethod method);
+
+class SunKernelPass {
+public:
+    static constexpr VkFormat kSatFormat = VK_FORMAT_R32G32B32A32_UINT;
+    static constexpr VkFormat kVisibilityFormat = VK_FORMAT_R32_SFLOAT;
+    /// Largest kernel radius in texels: a (2r + 1)^2 box of 16-bit values fits in uint32.
+    static constexpr int kMaxRadius = 127;
+
+    SunKernelPass(const vk::Context& ctx, const sun::Shape& shape);
+
+    /// Makes the span tables cover kernels up to `ls.max_kernel_radius_texels` (clamped to
+    /// kMaxRadius). Uploads, so call it outside command recording, before record_*.
+    void prepare(const LightSpace& ls);
+
+    /// The method `auto` resolves to for this frame's radii, with the reason.
+    KernelMethod resolve(KernelMethod requested, std::string* reason = nullptr) const;
+
+    /// Step 1 and 2 of the SAT. Images in GENERAL layout.
+    void record_row_sums(VkCommandBuffer cmd, const LightSpace& ls, VkImageView sun_map, VkImageView row_sums) const;
+    void record_columns(VkCommandBuffer cmd, const LightSpace& ls, VkImageView row_sums, VkImageView sat) const;
+    /// The gather. `sun_map` and `sat` in GENERAL, `visibility` in GENERAL.
+    void record_brute(VkCommandBuffer cmd, const LightSpace& ls, VkImageView sat, VkImageView sun_map,
+                      VkImageView visibility) const;
+    /// Row spans over row sums; uniform footprints answered by one SAT box.
+    void record_sat(VkCommandBuffer cmd, const LightSpace& ls, VkImageView sat, VkImageView row_sums,
+                    VkImageView visibility) const;
+
+    /// Kernel radius limit the tables were built for.
+    int table_radius() const { return table_radius_; }
+    const sun::Shape& shape() const { return shape_; }
+
+private:
+    struct KernelPush {
+        LightSpaceGpu ls;
+        glm::vec4 sun;
+        glm::ivec4 table;
+    };
+    KernelPush push_for(const LightSpace& ls) const;
+    void dispatch_2d(VkCommandBuffer cmd, const vk::Pipeline& p, const LightSpace& ls,
+                     const std::vector<VkWriteDescriptorSet>& writes) const;
+
+    const vk::Context& ctx_;
+    sun::Shape shape_;
+    double tan_alpha_;
+    vk::Pipeline row_sums_pipeline_, columns_pipeline_, brute_pipeline_, sat_pipeline_;
+    vk::Image shape_image_;
+    vk::UniqueSampler shape_sampler_;
+    int table_radius_ = -1;
+    vk::Buffer span_offsets_, spans_, span_weights_;
+};
+
+} // namespace kmr

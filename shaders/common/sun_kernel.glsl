@@ -1,0 +1,68 @@
+// Shared by the sun-kernel methods: the push constants, summed-area-table box sums and
+// each receiver texel's distance t to its occluders.
+//
+// The SAT holds per texel, as 16-bit fixed point, (T, w, w * depth / d_range, 0) where
+// w = min(total opacity, 1): exact in uint32 with wrap-around differences while a box
+// holds at most 65536 texels (radius <= 127), whatever the map's size.
+#ifndef KOMOREBI_SUN_KERNEL_GLSL
+#define KOMOREBI_SUN_KERNEL_GLSL
+
+#include "light_space.glsl"
+
+const float kFixedOne = 65535.0;
+const int kMaxRadius = 127;
+
+layout(push_constant) uniform Push {
+    LightSpaceGpu ls;
+    vec4 sun;  // tan(alpha), max kernel radius (texels), 0, 0
+    ivec4 table; // span table: max radius, 0, 0, 0
+} pc;
+
+layout(set = 0, binding = 0, rgba32ui) uniform readonly uimage2D sat;
+
+ivec2 map_size() { return ivec2(pc.ls.map.xy); }
+
+uvec4 sat_at(ivec2 p) {
+    if (p.x < 0 || p.y < 0) return uvec4(0);
+    return imageLoad(sat, min(p, map_size() - 1));
+}
+
+// Sum over the texels of [lo, hi] (inclusive) that lie inside the map.
+uvec4 box_sum(ivec2 lo, ivec2 hi) {
+    lo = max(lo, ivec2(0));
+    hi = min(hi, map_size() - 1);
+    if (hi.x < lo.x || hi.y < lo.y) return uvec4(0);
+    return sat_at(hi) - sat_at(ivec2(lo.x - 1, hi.y)) - sat_at(ivec2(hi.x, lo.y - 1)) + sat_at(lo - 1);
+}
+
+uint box_area(ivec2 lo, ivec2 hi) {
+    lo = max(lo, ivec2(0));
+    hi = min(hi, map_size() - 1);
+    if (hi.x < lo.x || hi.y < lo.y) return 0u;
+    return uint(hi.x - lo.x + 1) * uint(hi.y - lo.y + 1);
+}
+
+// What a receiver texel needs: its kernel radius in texels (0 without occluders) and a
+// flag set when no caster lies within its largest possible kernel.
+struct Receiver {
+    float radius;
+    bool open;
+};
+
+// Ground receivers: depth of the ground on the texel's ray; the occluders' depth is the
+// opacity-weighted mean over the largest kernel the receiver could have (a blocker
+// search, as PCSS does, but exact and O(1) through the SAT).
+Receiver receiver_at(ivec2 p) {
+    float d_recv = ground_depth(pc.ls, texel_centre(pc.ls, p)) - pc.ls.map.z;
+    float t_max = max(pc.ls.map.w - d_recv, 0.0);
+    int search = clamp(int(ceil(t_max * pc.sun.x / pc.ls.L_texel.w)), 0, kMaxRadius);
+    uvec4 s = box_sum(p - search, p + search);
+    Receiver r;
+    r.open = s.y == 0u;
+    float d_occ = s.y == 0u ? d_recv : float(s.z) / float(s.y) * pc.ls.map.w;
+    float t = max(d_occ - d_recv, 0.0);
+    r.radius = min(t * pc.sun.x / pc.ls.L_texel.w, pc.sun.y);
+    return r;
+}
+
+#endif

@@ -1,0 +1,27 @@
+#version 460
+// Main view: the scene seen by the camera, casters moved by the same wind as in the sun pass.
+#extension GL_GOOGLE_include_directive : require
+#include "lighting.glsl"
+
+layout(location = 0) in vec3 in_position;
+layout(location = 1) in vec3 in_normal;
+layout(location = 2) in vec2 in_uv;
+layout(location = 3) in vec3 in_pivot;
+layout(location = 4) in vec3 in_wind;
+
+layout(set = 0, binding = 3) uniform Frame {
+    LightSpaceGpu ls;
+    WindGpu wind;
+} frame;
+
+layout(location = 0) out vec3 out_position;
+layout(location = 1) out vec3 out_normal;
+layout(location = 2) out vec2 out_uv;
+
+void main() {
+    vec3 p = wind_displace(in_position, in_pivot, in_wind, frame.wind);
+    gl_Position = pc.view_proj * vec4(p, 1.0);
+    out_position = p;
+    out_normal = in_normal;
+    out_uv = in_uv;
+}

@@ -1,0 +1,25 @@
+#version 460
+// Summed-area table, step 1: quantises each sun-map texel to 16-bit fixed point and writes
+// the prefix sums along each row. One invocation per row.
+layout(local_size_x = 64) in;
+
+layout(set = 0, binding = 0, rgba32f) uniform readonly image2D sun_map;
+layout(set = 0, binding = 1, rgba32ui) uniform writeonly uimage2D row_sums;
+
+layout(push_constant) uniform Push { vec4 map; } pc; // width, height, d_min, d_range
+
+void main() {
+    int y = int(gl_GlobalInvocationID.x);
+    ivec2 size = imageSize(sun_map);
+    if (y >= size.y) return;
+    uvec4 sum = uvec4(0);
+    for (int x = 0; x < size.x; ++x) {
+        vec4 s = imageLoad(sun_map, ivec2(x, y));
+        float w = min(s.y, 1.0);
+        float depth = s.y > 0.0 ? clamp(s.x / s.y / pc.map.w, 0.0, 1.0) : 0.0;
+        uvec4 q = uvec4(round(clamp(s.w, 0.0, 1.0) * 65535.0), round(w * 65535.0),
+                        round(w * depth * 65535.0), 0u);
+        sum += q;
+        imageStore(row_sums, ivec2(x, y), sum);
+    }
+}

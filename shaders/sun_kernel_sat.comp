@@ -1,0 +1,62 @@
+#version 460
+// sat: the sun shape as row spans (binary shapes exactly; graded shapes as weighted iso
+// layers) summed over row prefix sums, two taps a span. A receiver whose whole kernel
+// footprint is open or opaque is answered by one O(1) box sum of the SAT. Fractional
+// radii blend the tables of the two nearest whole radii.
+#extension GL_GOOGLE_include_directive : require
+#include "sun_kernel.glsl"
+
+layout(local_size_x = 8, local_size_y = 8) in;
+
+layout(set = 0, binding = 1, rgba32ui) uniform readonly uimage2D row_sums;
+layout(set = 0, binding = 2, std430) readonly buffer Offsets { int span_offsets[]; };
+layout(set = 0, binding = 3, std430) readonly buffer Spans { ivec4 spans[]; };   // dy, x0, x1, layer
+layout(set = 0, binding = 4, std430) readonly buffer Weights { float span_weights[]; };
+layout(set = 0, binding = 5, r32f) uniform writeonly image2D visibility;
+
+uint row_prefix(int x, int y) { return x < 0 ? 0u : imageLoad(row_sums, ivec2(min(x, map_size().x - 1), y)).x; }
+
+// V for the kernel of whole radius `radius`, normalised by the weight that fell inside
+// the map. Open sky gives num == den bit for bit, so V = 1 exactly.
+float spans_visibility(ivec2 p, int radius) {
+    float num = 0.0, den = 0.0;
+    for (int i = span_offsets[radius]; i < span_offsets[radius + 1]; ++i) {
+        ivec4 s = spans[i];
+        int y = p.y + s.x;
+        if (y < 0 || y >= map_size().y) continue;
+        int x0 = max(p.x + s.y, 0), x1 = min(p.x + s.z, map_size().x - 1);
+        if (x1 < x0) continue;
+        uint sum = row_prefix(x1, y) - row_prefix(x0 - 1, y);
+        uint full = uint(x1 - x0 + 1) * 65535u;
+        num += span_weights[i] * float(sum);
+        den += span_weights[i] * float(full);
+    }
+    return den > 0.0 ? num / den : 0.0;
+}
+
+void main() {
+    ivec2 p = ivec2(gl_GlobalInvocationID.xy);
+    if (any(greaterThanEqual(p, map_size()))) return;
+    Receiver rc = receiver_at(p);
+    float v;
+    if (rc.open || rc.radius < 0.5) {
+        v = float(box_sum(p, p).x) / kFixedOne;
+    } else {
+        int r0 = min(int(floor(rc.radius)), pc.table.x - 1);
+        float f = clamp(rc.radius - float(r0), 0.0, 1.0);
+        int reach = r0 + 1;
+        ivec2 lo = p - reach, hi = p + reach;
+        uint t_sum = box_sum(lo, hi).x;
+        uint full = box_area(lo, hi) * 65535u;
+        if (t_sum == 0u) {
+            v = 0.0;
+        } else if (t_sum == full) {
+            v = 1.0;
+        } else {
+            float v0 = spans_visibility(p, r0);
+            float v1 = f > 0.0 ? spans_visibility(p, r0 + 1) : v0;
+            v = mix(v0, v1, f);
+        }
+    }
+    imageStore(visibility, p, vec4(v));
+}
