@@ -20,6 +20,7 @@ target_include_directories(komorebi_graph_core PUBLIC $<BUILD_INTERFACE:${CMAKE_
 target_link_libraries(komorebi_graph_core PUBLIC komorebi::base Vulkan::Headers)
 komorebi_warnings(komorebi_graph_core)
 
-add_library(komorebi_graph INTERFACE)
+add_library(komorebi_graph src/executor.cpp)
 add_library(komorebi::graph ALIAS komorebi_graph)
-target_link_libraries(komorebi_graph INTERFACE komorebi_graph_core)
+target_link_libraries(komorebi_graph PUBLIC komorebi_graph_core komorebi::vk)
+komorebi_warnings(komorebi_graph)
