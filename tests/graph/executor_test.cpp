@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstring>
 #include <functional>
+#include <memory>
 
 #include "gpu_test.hpp"
 #include "komorebi/graph/dump.hpp"
@@ -39,22 +40,28 @@ struct Readback {
     }
 };
 
-/// A transfer pass copying mip 0 of `image` into `readback`.
-void add_copy_pass(RenderGraph& g, ImageHandle image, BufferHandle& readback) {
-    g.add_pass("copy_out", PassKind::Transfer,
-               [&](PassBuilder& b) {
-                   b.transfer_src(image);
-                   readback = b.transfer_dst(readback);
-               },
-               [image, &readback](PassContext& ctx) {
-                   VkExtent2D e = ctx.extent(image);
-                   VkBufferImageCopy region{};
-                   region.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
-                   region.imageExtent = {e.width, e.height, 1};
-                   vkCmdCopyImageToBuffer(ctx.cmd(), ctx.image(image), ctx.layout(image),
-                                          ctx.buffer(readback), 1, &region);
-               });
-    g.mark_output(readback);
+/// A transfer pass copying mip 0 of `image` into `readback`, which becomes an output.
+void add_copy_pass(RenderGraph& g, ImageHandle image, BufferHandle readback) {
+    struct Copy {
+        ImageHandle image;
+        BufferHandle readback;
+    };
+    const Copy& copy = g.add_pass<Copy>(
+        "copy_out", PassKind::Transfer,
+        [&](PassBuilder& b, Copy& d) {
+            d.image = image;
+            b.transfer_src(d.image);
+            d.readback = b.transfer_dst(readback);
+        },
+        [](const Copy& d, PassContext& ctx) {
+            VkExtent2D e = ctx.extent(d.image);
+            VkBufferImageCopy region{};
+            region.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
+            region.imageExtent = {e.width, e.height, 1};
+            vkCmdCopyImageToBuffer(ctx.cmd(), ctx.image(d.image), ctx.layout(d.image), ctx.buffer(d.readback), 1,
+                                   &region);
+        });
+    g.mark_output(copy.readback);
 }
 
 void dispatch(PassContext& ctx, const vk::Context& vkctx, const vk::Pipeline& pipeline,
@@ -86,15 +93,21 @@ TEST_F(GraphExecutorTest, TransferClearThenReadBackAndCacheAcrossFrames) {
                    });
         add_copy_pass(g, target, rb);
         CompiledGraph compiled = executor.compile(g);
-        ctx->submit_and_wait([&](VkCommandBuffer cmd) { executor.execute(compiled, cmd); });
+        ctx->submit_and_wait([&](VkCommandBuffer cmd) {
+            executor.execute(compiled, cmd);
+            // Recorded, not yet run: its timings cannot be there.
+            EXPECT_LT(executor.timings().frame, executor.frame());
+        });
+        // Finished: its timings are, without waiting for later frames.
+        EXPECT_EQ(executor.timings().frame, executor.frame());
 
         std::vector<float> texels = readback.values<float>(size * size);
         for (uint32_t i = 0; i < size * size; ++i) ASSERT_EQ(texels[i], value) << "frame " << frame << " texel " << i;
         EXPECT_EQ(executor.rebuilds(), frame < 3 ? 1u : 2u) << "frame " << frame;
     }
-    // Frame 3's timings are read back once frame 4 starts; frame 3 itself may be pending.
     const FrameTimings& t = executor.timings();
-    EXPECT_GE(t.frame, 3u);
+    EXPECT_EQ(t.frame, 4u);
+    EXPECT_EQ(executor.lost_timings(), 0u);
     ASSERT_EQ(t.passes.size(), 2u);
     EXPECT_EQ(t.passes[0].name, "clear");
     EXPECT_EQ(t.passes[1].name, "copy_out");
@@ -103,58 +116,87 @@ TEST_F(GraphExecutorTest, TransferClearThenReadBackAndCacheAcrossFrames) {
 
 namespace {
 
+struct ChainPipelines {
+    vk::Pipeline gradient, transform;
+    explicit ChainPipelines(const vk::Context& ctx)
+        : gradient(vk::create_compute_pipeline(
+              ctx, "selftest_gradient.comp",
+              {vk::binding(0, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, VK_SHADER_STAGE_COMPUTE_BIT)}, sizeof(float))),
+          transform(compute_pipeline(ctx, "graph_transform.comp",
+                                     {vk::binding(0, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, VK_SHADER_STAGE_COMPUTE_BIT),
+                                      vk::binding(1, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, VK_SHADER_STAGE_COMPUTE_BIT)})) {}
+};
+
 // gradient (embedded selftest shader) -> transform -> transform -> copy. The third image
-// has the first one's description and lifetime after it, so they share memory.
+// has the first one's description and lifetime after it, so they share memory. The
+// compiled graph holds everything its passes need (Filament's Data form), so it outlives
+// this function.
+CompiledGraph chain_graph(const vk::Context& vkctx, const Executor& executor, const ChainPipelines& pipes,
+                          const Readback& readback, uint32_t w, uint32_t h) {
+    const ImageDesc desc{w, h, VK_FORMAT_R32_SFLOAT};
+    RenderGraph g;
+    BufferHandle rb = readback.import(g);
+    struct Gradient {
+        ImageHandle out;
+    };
+    const Gradient& gradient = g.add_pass<Gradient>(
+        "gradient", PassKind::Compute,
+        [&](PassBuilder& b, Gradient& d) { d.out = b.write_storage(b.create_image("a", desc)); },
+        [&vkctx, &pipes, w, h](const Gradient& d, PassContext& ctx) {
+            VkDescriptorImageInfo info{VK_NULL_HANDLE, ctx.view(d.out), ctx.layout(d.out)};
+            const vk::Pipeline& p = pipes.gradient;
+            vkCmdBindPipeline(ctx.cmd(), VK_PIPELINE_BIND_POINT_COMPUTE, p.pipeline.get());
+            vkctx.push_descriptors(ctx.cmd(), VK_PIPELINE_BIND_POINT_COMPUTE, p.layout.get(), 0,
+                                   {image_write(0, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, &info)});
+            const float offset = 0.5f;
+            vkCmdPushConstants(ctx.cmd(), p.layout.get(), VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof offset, &offset);
+            vkCmdDispatch(ctx.cmd(), (w + 7) / 8, (h + 7) / 8, 1);
+        });
+    struct Transform {
+        ImageHandle in, out;
+    };
+    auto add_transform = [&](const char* name, ImageHandle in, const char* result) {
+        return g
+            .add_pass<Transform>(
+                name, PassKind::Compute,
+                [&](PassBuilder& b, Transform& d) {
+                    d.in = in;
+                    b.read_storage(d.in);
+                    d.out = b.write_storage(b.create_image(result, desc));
+                },
+                [&vkctx, &pipes](const Transform& d, PassContext& ctx) {
+                    VkDescriptorImageInfo src{VK_NULL_HANDLE, ctx.view(d.in), ctx.layout(d.in)};
+                    VkDescriptorImageInfo dst{VK_NULL_HANDLE, ctx.view(d.out), ctx.layout(d.out)};
+                    dispatch(ctx, vkctx, pipes.transform,
+                             {image_write(0, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, &src),
+                              image_write(1, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, &dst)},
+                             ctx.extent(d.out));
+                })
+            .out;
+    };
+    ImageHandle b = add_transform("transform1", gradient.out, "b");
+    ImageHandle c = add_transform("transform2", b, "c");
+    add_copy_pass(g, c, rb);
+    return executor.compile(g);
+}
+
 void compute_chain(const vk::Context& vkctx, Executor& executor, const Readback& readback, uint32_t w,
                    uint32_t h, CompiledGraph* out = nullptr,
                    const std::function<void(CompiledGraph&)>& tamper = {}) {
-    vk::Pipeline gradient = vk::create_compute_pipeline(
-        vkctx, "selftest_gradient.comp",
-        {vk::binding(0, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, VK_SHADER_STAGE_COMPUTE_BIT)}, sizeof(float));
-    vk::Pipeline transform = compute_pipeline(
-        vkctx, "graph_transform.comp",
-        {vk::binding(0, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, VK_SHADER_STAGE_COMPUTE_BIT),
-         vk::binding(1, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, VK_SHADER_STAGE_COMPUTE_BIT)});
-    const ImageDesc desc{w, h, VK_FORMAT_R32_SFLOAT};
-
-    RenderGraph g;
-    BufferHandle rb = readback.import(g);
-    ImageHandle a, b, c;
-    g.add_pass("gradient", PassKind::Compute,
-               [&](PassBuilder& builder) { a = builder.write_storage(builder.create_image("a", desc)); },
-               [&](PassContext& ctx) {
-                   VkDescriptorImageInfo info{VK_NULL_HANDLE, ctx.view(a), ctx.layout(a)};
-                   vkCmdBindPipeline(ctx.cmd(), VK_PIPELINE_BIND_POINT_COMPUTE, gradient.pipeline.get());
-                   vkctx.push_descriptors(ctx.cmd(), VK_PIPELINE_BIND_POINT_COMPUTE, gradient.layout.get(), 0,
-                                          {image_write(0, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, &info)});
-                   const float offset = 0.5f;
-                   vkCmdPushConstants(ctx.cmd(), gradient.layout.get(), VK_SHADER_STAGE_COMPUTE_BIT, 0,
-                                      sizeof offset, &offset);
-                   vkCmdDispatch(ctx.cmd(), (w + 7) / 8, (h + 7) / 8, 1);
-               });
-    auto add_transform = [&](const char* name, ImageHandle& in, ImageHandle& result, const char* result_name) {
-        g.add_pass(name, PassKind::Compute,
-                   [&](PassBuilder& builder) {
-                       builder.read_storage(in);
-                       result = builder.write_storage(builder.create_image(result_name, desc));
-                   },
-                   [&, in_h = &in, out_h = &result](PassContext& ctx) {
-                       VkDescriptorImageInfo src{VK_NULL_HANDLE, ctx.view(*in_h), ctx.layout(*in_h)};
-                       VkDescriptorImageInfo dst{VK_NULL_HANDLE, ctx.view(*out_h), ctx.layout(*out_h)};
-                       dispatch(ctx, vkctx, transform,
-                                {image_write(0, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, &src),
-                                 image_write(1, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, &dst)},
-                                {w, h});
-                   });
-    };
-    add_transform("transform1", a, b, "b");
-    add_transform("transform2", b, c, "c");
-    add_copy_pass(g, c, rb);
-
-    CompiledGraph compiled = executor.compile(g);
+    ChainPipelines pipes(vkctx);
+    CompiledGraph compiled = chain_graph(vkctx, executor, pipes, readback, w, h);
     if (tamper) tamper(compiled);
     vkctx.submit_and_wait([&](VkCommandBuffer cmd) { executor.execute(compiled, cmd); });
     if (out) *out = std::move(compiled);
+}
+
+void expect_chain_result(const Readback& readback, uint32_t w, uint32_t h) {
+    std::vector<float> v = readback.values<float>(w * h);
+    for (uint32_t y = 0; y < h; ++y)
+        for (uint32_t x = 0; x < w; ++x) {
+            const float g = float(x + w * y) + 0.5f;
+            ASSERT_EQ(v[y * w + x], 2.0f * (2.0f * g + 1.0f) + 1.0f) << x << "," << y;
+        }
 }
 
 } // namespace
@@ -172,12 +214,7 @@ TEST_F(GraphExecutorTest, ComputeWritesStorageImageThatComputeReads) {
             << to_text(compiled);
         EXPECT_LT(compiled.memory.aliased_bytes, compiled.memory.unaliased_bytes);
 
-        std::vector<float> v = readback.values<float>(w * h);
-        for (uint32_t y = 0; y < h; ++y)
-            for (uint32_t x = 0; x < w; ++x) {
-                const float g = float(x + w * y) + 0.5f;
-                ASSERT_EQ(v[y * w + x], 2.0f * (2.0f * g + 1.0f) + 1.0f) << x << "," << y;
-            }
+        expect_chain_result(readback, w, h);
     }
     EXPECT_EQ(executor.rebuilds(), 1u);
     const FrameTimings& t = executor.timings();
@@ -195,8 +232,49 @@ TEST_F(GraphExecutorTest, SerializeEverythingSwitchStaysCorrect) {
     CompiledGraph compiled;
     compute_chain(*ctx, executor, readback, w, h, &compiled);
     EXPECT_TRUE(compiled.serialized);
-    std::vector<float> v = readback.values<float>(w * h);
-    for (uint32_t i = 0; i < w * h; ++i) ASSERT_EQ(v[i], 2.0f * (2.0f * (float(i) + 0.5f) + 1.0f) + 1.0f) << i;
+    expect_chain_result(readback, w, h);
+}
+
+TEST_F(GraphExecutorTest, FramesInFlightReuseTransientsWithoutWaiting) {
+    // Three frames submitted back to back with no wait or semaphore between them: the
+    // cached transients are reused while earlier frames may still run, so each block's
+    // first use must wait for its last use in the previous frame.
+    const uint32_t w = 16, h = 8, frames = 3;
+    ChainPipelines pipes(*ctx);
+    std::vector<std::unique_ptr<Readback>> readbacks;
+    for (uint32_t f = 0; f < frames; ++f) readbacks.push_back(std::make_unique<Readback>(*ctx, w * h * 4));
+    VkCommandPoolCreateInfo pool_info{VK_STRUCTURE_TYPE_COMMAND_POOL_CREATE_INFO};
+    pool_info.queueFamilyIndex = ctx->queue_family();
+    VkCommandPool pool = VK_NULL_HANDLE;
+    KMR_VK_CHECK(vkCreateCommandPool(ctx->device(), &pool_info, nullptr, &pool));
+    vk::UniqueCommandPool pool_owner(ctx->device(), pool);
+    std::vector<VkCommandBuffer> cmds(frames);
+    VkCommandBufferAllocateInfo alloc{VK_STRUCTURE_TYPE_COMMAND_BUFFER_ALLOCATE_INFO};
+    alloc.commandPool = pool;
+    alloc.level = VK_COMMAND_BUFFER_LEVEL_PRIMARY;
+    alloc.commandBufferCount = frames;
+    KMR_VK_CHECK(vkAllocateCommandBuffers(ctx->device(), &alloc, cmds.data()));
+
+    Executor executor(*ctx, {frames, 64, false});
+    std::vector<CompiledGraph> compiled;
+    for (uint32_t f = 0; f < frames; ++f) {
+        compiled.push_back(chain_graph(*ctx, executor, pipes, *readbacks[f], w, h));
+        VkCommandBufferBeginInfo begin{VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO};
+        begin.flags = VK_COMMAND_BUFFER_USAGE_ONE_TIME_SUBMIT_BIT;
+        KMR_VK_CHECK(vkBeginCommandBuffer(cmds[f], &begin));
+        executor.execute(compiled.back(), cmds[f]);
+        KMR_VK_CHECK(vkEndCommandBuffer(cmds[f]));
+        VkCommandBufferSubmitInfo cmd_info{VK_STRUCTURE_TYPE_COMMAND_BUFFER_SUBMIT_INFO};
+        cmd_info.commandBuffer = cmds[f];
+        VkSubmitInfo2 submit{VK_STRUCTURE_TYPE_SUBMIT_INFO_2};
+        submit.commandBufferInfoCount = 1;
+        submit.pCommandBufferInfos = &cmd_info;
+        KMR_VK_CHECK(vkQueueSubmit2(ctx->queue(), 1, &submit, VK_NULL_HANDLE));
+    }
+    KMR_VK_CHECK(vkQueueWaitIdle(ctx->queue()));
+    EXPECT_EQ(executor.rebuilds(), 1u);
+    for (uint32_t f = 0; f < frames; ++f) expect_chain_result(*readbacks[f], w, h);
+    EXPECT_EQ(executor.timings().frame, uint64_t(frames));
 }
 
 TEST_F(GraphExecutorTest, SyncValidationCatchesAMissingDerivedBarrier) {

@@ -247,13 +247,21 @@ void Executor::execute(const CompiledGraph& graph, VkCommandBuffer cmd) {
     for (uint32_t p : graph.culled()) culled_.push_back(graph.passes[p].name);
 
     QuerySlot& slot = slots_[frame_ % slots_.size()];
-    if (slot.pending) ++lost_timings_; // its frame never became available in time
     const uint32_t timed = uint32_t(std::min<size_t>(graph.order.size(), options_.max_timed_passes));
+    if (!slot.pending) {
+        // Reset on the host: from now until the GPU writes them, polls see "not ready"
+        // instead of the values of the frame that used this slot before.
+        vkResetQueryPool(ctx_.device(), slot.pool.get(), 0, 2 * options_.max_timed_passes);
+    } else {
+        // That frame has not finished (more than frames_in_flight frames queued): its
+        // timings are lost, and only the GPU may reset queries it may still be writing.
+        ++lost_timings_;
+        vkCmdResetQueryPool(cmd, slot.pool.get(), 0, 2 * options_.max_timed_passes);
+    }
     slot.frame = frame_;
     slot.pending = timed > 0;
     slot.names.clear();
     slot.culled = culled_;
-    if (timed) vkCmdResetQueryPool(cmd, slot.pool.get(), 0, 2 * timed);
 
     for (size_t pos = 0; pos < graph.order.size(); ++pos) {
         const uint32_t p = graph.order[pos];
@@ -284,7 +292,6 @@ void Executor::poll_timings() {
         if (s.pending) pending.push_back(&s);
     std::sort(pending.begin(), pending.end(), [](auto* a, auto* b) { return a->frame < b->frame; });
     for (QuerySlot* s : pending) {
-        if (s->frame == frame_) continue; // recorded this frame, not submitted yet
         const uint32_t count = uint32_t(2 * s->names.size());
         std::vector<uint64_t> data(2 * size_t(count)); // (value, availability) per query
         VkResult result = KMR_VK_CHECK(vkGetQueryPoolResults(

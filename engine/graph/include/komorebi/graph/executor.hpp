@@ -58,7 +58,10 @@ struct FrameTimings {
 
 class Executor {
 public:
+    /// Creates the timestamp query pools (one per frame in flight); transients come later,
+    /// with the first graph.
     explicit Executor(const vk::Context& ctx, const ExecutorOptions& options = {});
+    /// Destroys every transient at once: the device must be idle.
     ~Executor();
     Executor(const Executor&) = delete;
     Executor& operator=(const Executor&) = delete;
@@ -72,8 +75,9 @@ public:
     /// Records `graph` into `cmd` (which must be recording, outside any rendering).
     void execute(const CompiledGraph& graph, VkCommandBuffer cmd);
 
-    /// The latest frame whose timestamps were available, read without waiting (so a few
-    /// frames behind the one being recorded). Polls first.
+    /// The latest frame whose timestamps are available, read without waiting: the frame
+    /// just submitted once the GPU has finished it, else an older one (a few frames late).
+    /// Polls first; never returns timings of a frame that has not finished.
     const FrameTimings& timings();
     /// The culled passes of the frame recorded last.
     const std::vector<std::string>& culled() const { return culled_; }
