@@ -2,9 +2,9 @@
 // and the first use of reused memory waits for its previous user. Includes randomised
 // graphs checked against those invariants.
 
-#include <random>
-
 #include "graph_test_util.hpp"
+
+#include <random>
 
 using namespace kmr::graph;
 using namespace kmr::graph::test;
@@ -15,26 +15,38 @@ namespace {
 CompiledGraph chain(const CompileOptions& options) {
     RenderGraph g;
     ImageHandle t1, t2, t3, out;
-    g.add_pass("a", PassKind::Compute,
-               [&](PassBuilder& b) { t1 = b.write_storage(b.create_image("t1", kColor)); }, no_op);
-    g.add_pass("b", PassKind::Compute, [&](PassBuilder& b) {
-        b.sample(t1, Shader::Compute);
-        t2 = b.write_storage(b.create_image("t2", kColor));
-    }, no_op);
-    g.add_pass("c", PassKind::Compute, [&](PassBuilder& b) {
-        b.sample(t2, Shader::Compute);
-        t3 = b.write_storage(b.create_image("t3", kColor));
-    }, no_op);
-    g.add_pass("d", PassKind::Compute, [&](PassBuilder& b) {
-        b.sample(t3, Shader::Compute);
-        out = b.write_storage(b.create_image("out", kColor));
-    }, no_op);
+    g.add_pass(
+        "a", PassKind::Compute,
+        [&](PassBuilder& b) { t1 = b.write_storage(b.create_image("t1", kColor)); }, no_op);
+    g.add_pass(
+        "b", PassKind::Compute,
+        [&](PassBuilder& b) {
+            b.sample(t1, Shader::Compute);
+            t2 = b.write_storage(b.create_image("t2", kColor));
+        },
+        no_op);
+    g.add_pass(
+        "c", PassKind::Compute,
+        [&](PassBuilder& b) {
+            b.sample(t2, Shader::Compute);
+            t3 = b.write_storage(b.create_image("t3", kColor));
+        },
+        no_op);
+    g.add_pass(
+        "d", PassKind::Compute,
+        [&](PassBuilder& b) {
+            b.sample(t3, Shader::Compute);
+            out = b.write_storage(b.create_image("out", kColor));
+        },
+        no_op);
     g.mark_output(out);
     return g.compile(options);
 }
 
 // "p3" (appending avoids a GCC 12 -Wrestrict false positive on "p" + std::to_string).
-std::string name(const char* prefix, int index) { return std::string(prefix).append(std::to_string(index)); }
+std::string name(const char* prefix, int index) {
+    return std::string(prefix).append(std::to_string(index));
+}
 
 // Checks every aliasing invariant of a compiled graph.
 void check_aliasing(const CompiledGraph& c) {
@@ -50,7 +62,8 @@ void check_aliasing(const CompiledGraph& c) {
         EXPECT_GE(block.size, r.requirements.size) << r.decl.name;
         EXPECT_EQ(block.alignment % r.requirements.alignment, 0u) << r.decl.name;
         EXPECT_NE(block.memory_type_bits & r.requirements.memory_type_bits, 0u) << r.decl.name;
-        EXPECT_NE(std::find(block.resources.begin(), block.resources.end(), i), block.resources.end());
+        EXPECT_NE(std::find(block.resources.begin(), block.resources.end(), i),
+                  block.resources.end());
         unaliased += r.requirements.size;
     }
     for (const MemoryBlock& block : c.blocks) {
@@ -60,8 +73,8 @@ void check_aliasing(const CompiledGraph& c) {
                 const CompiledResource& a = c.resources[block.resources[i]];
                 const CompiledResource& b = c.resources[block.resources[j]];
                 EXPECT_TRUE(a.last < b.first || b.last < a.first)
-                    << "'" << a.decl.name << "' [" << a.first << ", " << a.last << "] and '" << b.decl.name
-                    << "' [" << b.first << ", " << b.last << "] share a block";
+                    << "'" << a.decl.name << "' [" << a.first << ", " << a.last << "] and '"
+                    << b.decl.name << "' [" << b.first << ", " << b.last << "] share a block";
                 EXPECT_EQ(a.decl.type, b.decl.type);
             }
     }
@@ -152,33 +165,47 @@ TEST(GraphAliasing, IncompatibleMemoryTypesDoNotShare) {
 TEST(GraphAliasing, ExactSizeMatchIsPreferred) {
     RenderGraph g;
     ImageHandle big, small, reuse, out1, out2;
-    g.add_pass("a", PassKind::Compute, [&](PassBuilder& b) {
-        big = b.write_storage(b.create_image("big", {128, 128, VK_FORMAT_R32_SFLOAT}));
-        small = b.write_storage(b.create_image("small", {64, 64, VK_FORMAT_R32_SFLOAT}));
-    }, no_op);
-    g.add_pass("b", PassKind::Compute, [&](PassBuilder& b) {
-        b.sample(big, Shader::Compute);
-        b.sample(small, Shader::Compute);
-        out1 = b.write_storage(b.create_image("out1", {8, 8, VK_FORMAT_R32_SFLOAT}));
-    }, no_op);
-    g.add_pass("c", PassKind::Compute, [&](PassBuilder& b) {
-        b.sample(out1, Shader::Compute);
-        reuse = b.write_storage(b.create_image("reuse", {64, 64, VK_FORMAT_R32_SFLOAT}));
-    }, no_op);
-    g.add_pass("d", PassKind::Compute, [&](PassBuilder& b) {
-        b.sample(reuse, Shader::Compute);
-        out2 = b.write_storage(b.create_image("out2", {8, 8, VK_FORMAT_R32_SFLOAT}));
-    }, no_op);
+    g.add_pass(
+        "a", PassKind::Compute,
+        [&](PassBuilder& b) {
+            big = b.write_storage(b.create_image("big", {128, 128, VK_FORMAT_R32_SFLOAT}));
+            small = b.write_storage(b.create_image("small", {64, 64, VK_FORMAT_R32_SFLOAT}));
+        },
+        no_op);
+    g.add_pass(
+        "b", PassKind::Compute,
+        [&](PassBuilder& b) {
+            b.sample(big, Shader::Compute);
+            b.sample(small, Shader::Compute);
+            out1 = b.write_storage(b.create_image("out1", {8, 8, VK_FORMAT_R32_SFLOAT}));
+        },
+        no_op);
+    g.add_pass(
+        "c", PassKind::Compute,
+        [&](PassBuilder& b) {
+            b.sample(out1, Shader::Compute);
+            reuse = b.write_storage(b.create_image("reuse", {64, 64, VK_FORMAT_R32_SFLOAT}));
+        },
+        no_op);
+    g.add_pass(
+        "d", PassKind::Compute,
+        [&](PassBuilder& b) {
+            b.sample(reuse, Shader::Compute);
+            out2 = b.write_storage(b.create_image("out2", {8, 8, VK_FORMAT_R32_SFLOAT}));
+        },
+        no_op);
     g.mark_output(out2);
     CompiledGraph c = g.compile(mock_options());
     // 'reuse' fits in both freed blocks; it takes the one of exactly its size.
-    EXPECT_EQ(c.resources[c.find_resource("reuse")].block, c.resources[c.find_resource("small")].block);
+    EXPECT_EQ(c.resources[c.find_resource("reuse")].block,
+              c.resources[c.find_resource("small")].block);
     check_aliasing(c);
 }
 
 TEST(GraphAliasing, RandomGraphsNeverAliasLiveResources) {
     std::mt19937 rng(1234);
-    const VkFormat formats[] = {VK_FORMAT_R8_UNORM, VK_FORMAT_R16G16B16A16_SFLOAT, VK_FORMAT_R32_SFLOAT};
+    const VkFormat formats[] = {VK_FORMAT_R8_UNORM, VK_FORMAT_R16G16B16A16_SFLOAT,
+                                VK_FORMAT_R32_SFLOAT};
     const uint32_t sizes[] = {16, 32, 64};
     for (int trial = 0; trial < 200; ++trial) {
         RenderGraph g;
@@ -186,39 +213,41 @@ TEST(GraphAliasing, RandomGraphsNeverAliasLiveResources) {
         std::vector<BufferHandle> buffers;
         const int passes = 2 + int(rng() % 12);
         for (int p = 0; p < passes; ++p) {
-            g.add_pass(name("p", p), PassKind::Compute, [&](PassBuilder& b) {
-                std::vector<uint32_t> used;
-                auto fresh = [&](uint32_t index) {
-                    if (std::find(used.begin(), used.end(), index) != used.end()) return false;
-                    used.push_back(index);
-                    return true;
-                };
-                // Read a few earlier images and buffers (latest versions only).
-                for (int k = 0; k < 2 && !images.empty(); ++k) {
-                    ImageHandle& h = images[rng() % images.size()];
-                    if (fresh(h.index)) b.sample(h, Shader::Compute);
-                }
-                if (!buffers.empty() && rng() % 2) {
-                    BufferHandle& h = buffers[rng() % buffers.size()];
-                    if (fresh(h.index)) b.read_storage(h);
-                }
-                // Overwrite an earlier image now and then, else create a new one.
-                if (!images.empty() && rng() % 4 == 0) {
-                    ImageHandle& h = images[rng() % images.size()];
-                    if (fresh(h.index)) h = b.write_storage(h);
-                }
-                const uint32_t s = sizes[rng() % 3];
-                ImageHandle img = b.create_image(name("i", p),
-                                                 {s, s, formats[rng() % 3]});
-                used.push_back(img.index);
-                images.push_back(b.write_storage(img));
-                if (rng() % 3 == 0) {
-                    BufferHandle buf = b.create_buffer(name("b", p), {256u * (1 + rng() % 4)});
-                    used.push_back(buf.index);
-                    buffers.push_back(b.write_storage(buf));
-                }
-                if (rng() % 7 == 0) b.side_effect();
-            }, no_op);
+            g.add_pass(
+                name("p", p), PassKind::Compute,
+                [&](PassBuilder& b) {
+                    std::vector<uint32_t> used;
+                    auto fresh = [&](uint32_t index) {
+                        if (std::find(used.begin(), used.end(), index) != used.end()) return false;
+                        used.push_back(index);
+                        return true;
+                    };
+                    // Read a few earlier images and buffers (latest versions only).
+                    for (int k = 0; k < 2 && !images.empty(); ++k) {
+                        ImageHandle& h = images[rng() % images.size()];
+                        if (fresh(h.index)) b.sample(h, Shader::Compute);
+                    }
+                    if (!buffers.empty() && rng() % 2) {
+                        BufferHandle& h = buffers[rng() % buffers.size()];
+                        if (fresh(h.index)) b.read_storage(h);
+                    }
+                    // Overwrite an earlier image now and then, else create a new one.
+                    if (!images.empty() && rng() % 4 == 0) {
+                        ImageHandle& h = images[rng() % images.size()];
+                        if (fresh(h.index)) h = b.write_storage(h);
+                    }
+                    const uint32_t s = sizes[rng() % 3];
+                    ImageHandle img = b.create_image(name("i", p), {s, s, formats[rng() % 3]});
+                    used.push_back(img.index);
+                    images.push_back(b.write_storage(img));
+                    if (rng() % 3 == 0) {
+                        BufferHandle buf = b.create_buffer(name("b", p), {256u * (1 + rng() % 4)});
+                        used.push_back(buf.index);
+                        buffers.push_back(b.write_storage(buf));
+                    }
+                    if (rng() % 7 == 0) b.side_effect();
+                },
+                no_op);
         }
         g.mark_output(images.back());
         if (rng() % 2 && images.size() > 2) g.mark_output(images[images.size() / 2]);

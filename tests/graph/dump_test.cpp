@@ -1,11 +1,11 @@
 // to_text and to_dot. The DOT output is parsed back and its structure checked: a digraph
 // whose edges join declared pass and resource nodes, with culled passes greyed.
 
+#include "graph_test_util.hpp"
+
 #include <cctype>
 #include <map>
 #include <set>
-
-#include "graph_test_util.hpp"
 
 using namespace kmr::graph;
 using namespace kmr::graph::test;
@@ -16,21 +16,32 @@ CompiledGraph frame() {
     RenderGraph g;
     auto swap = g.import_image("swap", swapchain_image());
     ImageHandle depth, t, v, debug;
-    g.add_pass("sun", PassKind::Graphics,
-               [&](PassBuilder& b) { depth = b.depth_output(b.create_image("depth", kDepth)); }, no_op);
-    g.add_pass("kernel", PassKind::Compute, [&](PassBuilder& b) {
-        b.sample(depth, Shader::Compute);
-        v = b.write_storage(b.create_image("visibility", kMask));
-    }, no_op);
-    g.add_pass("refine", PassKind::Compute, [&](PassBuilder& b) { v = b.write_storage(v); }, no_op);
-    g.add_pass("debug", PassKind::Compute, [&](PassBuilder& b) {
-        b.sample(depth, Shader::Compute);
-        debug = b.write_storage(b.create_image("debug", kMask));
-    }, no_op);
-    g.add_pass("light", PassKind::Graphics, [&](PassBuilder& b) {
-        b.sample(v, Shader::Fragment);
-        swap = b.color_output(swap);
-    }, no_op);
+    g.add_pass(
+        "sun", PassKind::Graphics,
+        [&](PassBuilder& b) { depth = b.depth_output(b.create_image("depth", kDepth)); }, no_op);
+    g.add_pass(
+        "kernel", PassKind::Compute,
+        [&](PassBuilder& b) {
+            b.sample(depth, Shader::Compute);
+            v = b.write_storage(b.create_image("visibility", kMask));
+        },
+        no_op);
+    g.add_pass(
+        "refine", PassKind::Compute, [&](PassBuilder& b) { v = b.write_storage(v); }, no_op);
+    g.add_pass(
+        "debug", PassKind::Compute,
+        [&](PassBuilder& b) {
+            b.sample(depth, Shader::Compute);
+            debug = b.write_storage(b.create_image("debug", kMask));
+        },
+        no_op);
+    g.add_pass(
+        "light", PassKind::Graphics,
+        [&](PassBuilder& b) {
+            b.sample(v, Shader::Fragment);
+            swap = b.color_output(swap);
+        },
+        no_op);
     (void)t;
     g.present(swap);
     return g.compile(mock_options());
@@ -49,7 +60,7 @@ struct Dot {
 // A small parser for the DOT subset to_dot writes: statements `id [attrs];`,
 // `a -> b [attrs];`, and `node|edge|graph [attrs];` / `key=value;` defaults.
 class DotParser {
-public:
+  public:
     explicit DotParser(const std::string& text) : s_(text) {}
 
     Dot parse() {
@@ -74,7 +85,8 @@ public:
             } else {
                 auto a = peek() == '[' ? attrs() : std::map<std::string, std::string>{};
                 if (first != "node" && first != "edge" && first != "graph") {
-                    if (dot.nodes.count(first)) throw std::runtime_error("node declared twice: " + first);
+                    if (dot.nodes.count(first))
+                        throw std::runtime_error("node declared twice: " + first);
                     dot.nodes[first] = a;
                 }
             }
@@ -86,9 +98,10 @@ public:
         return dot;
     }
 
-private:
+  private:
     void skip() {
-        while (i_ < s_.size() && std::isspace(static_cast<unsigned char>(s_[i_]))) ++i_;
+        while (i_ < s_.size() && std::isspace(static_cast<unsigned char>(s_[i_])))
+            ++i_;
     }
     char peek() {
         skip();
@@ -96,14 +109,18 @@ private:
         return s_[i_];
     }
     void expect(char c) {
-        if (peek() != c) throw std::runtime_error(std::string("expected '") + c + "' at " + std::to_string(i_));
+        if (peek() != c)
+            throw std::runtime_error(std::string("expected '") + c + "' at " + std::to_string(i_));
         ++i_;
     }
     std::string ident() {
         skip();
         size_t start = i_;
-        while (i_ < s_.size() && (std::isalnum(static_cast<unsigned char>(s_[i_])) || s_[i_] == '_')) ++i_;
-        if (start == i_) throw std::runtime_error("expected an identifier at " + std::to_string(i_));
+        while (i_ < s_.size() &&
+               (std::isalnum(static_cast<unsigned char>(s_[i_])) || s_[i_] == '_'))
+            ++i_;
+        if (start == i_)
+            throw std::runtime_error("expected an identifier at " + std::to_string(i_));
         return s_.substr(start, i_ - start);
     }
     std::string id() {
@@ -151,9 +168,10 @@ TEST(GraphDump, TextListsOrderBarriersCulledAndResources) {
               std::string::npos);
     EXPECT_NE(text.find("final:\n    barrier image 'swap'"), std::string::npos);
     EXPECT_NE(text.find("culled:\n  debug: unused"), std::string::npos);
-    EXPECT_NE(text.find("'depth' image 64x64 D32_SFLOAT mips 1 usage SAMPLED|DEPTH_STENCIL_ATTACHMENT, "
-                        "transient, passes [0, 1], block 0"),
-              std::string::npos);
+    EXPECT_NE(
+        text.find("'depth' image 64x64 D32_SFLOAT mips 1 usage SAMPLED|DEPTH_STENCIL_ATTACHMENT, "
+                  "transient, passes [0, 1], block 0"),
+        std::string::npos);
     EXPECT_NE(text.find("memory: "), std::string::npos);
 }
 
@@ -194,7 +212,8 @@ TEST(GraphDump, DotParsesAsADigraphOfPassesAndResources) {
         if (e.attrs.at("label") != "keeps") ++access_edges;
     }
     size_t accesses = 0;
-    for (const CompiledPass& p : c.passes) accesses += p.accesses.size();
+    for (const CompiledPass& p : c.passes)
+        accesses += p.accesses.size();
     EXPECT_EQ(access_edges, accesses);
     EXPECT_TRUE(labels.count("depth_output"));
     EXPECT_TRUE(labels.count("sample(compute)"));

@@ -8,20 +8,24 @@ using namespace kmr::graph::test;
 TEST(GraphErrors, ReadOfAResourceNobodyWrites) {
     RenderGraph g;
     ImageHandle img = g.create_image("never_written", kColor);
-    g.add_pass("reader", PassKind::Compute, [&](PassBuilder& b) {
-        b.sample(img, Shader::Compute);
-        b.side_effect();
-    }, no_op);
-    std::string m = expect_graph_error([&] { (void)g.compile(mock_options()); }, "reader", "never_written");
+    g.add_pass(
+        "reader", PassKind::Compute,
+        [&](PassBuilder& b) {
+            b.sample(img, Shader::Compute);
+            b.side_effect();
+        },
+        no_op);
+    std::string m =
+        expect_graph_error([&] { (void)g.compile(mock_options()); }, "reader", "never_written");
     EXPECT_NE(m.find("no pass writes it"), std::string::npos) << m;
 }
 
 TEST(GraphErrors, LoadOfAResourceNobodyWrites) {
     RenderGraph g;
     ImageHandle img = g.create_image("fresh", kColor);
-    g.add_pass("blend", PassKind::Graphics, [&](PassBuilder& b) {
-        img = b.color_output(img, LoadOp::Load);
-    }, no_op);
+    g.add_pass(
+        "blend", PassKind::Graphics,
+        [&](PassBuilder& b) { img = b.color_output(img, LoadOp::Load); }, no_op);
     g.mark_output(img);
     expect_graph_error([&] { (void)g.compile(mock_options()); }, "blend", "fresh");
 }
@@ -43,13 +47,16 @@ TEST(GraphErrors, CycleBetweenAResourceAndADependency) {
     // 'consume' reads what 'produce' writes, but 'produce' was told to wait for 'consume'.
     RenderGraph g;
     ImageHandle img;
-    PassId produce = g.add_pass("produce", PassKind::Compute,
-                                [&](PassBuilder& b) { img = b.write_storage(b.create_image("img", kMask)); },
-                                no_op);
-    PassId consume = g.add_pass("consume", PassKind::Compute, [&](PassBuilder& b) {
-        b.read_storage(img);
-        b.side_effect();
-    }, no_op);
+    PassId produce = g.add_pass(
+        "produce", PassKind::Compute,
+        [&](PassBuilder& b) { img = b.write_storage(b.create_image("img", kMask)); }, no_op);
+    PassId consume = g.add_pass(
+        "consume", PassKind::Compute,
+        [&](PassBuilder& b) {
+            b.read_storage(img);
+            b.side_effect();
+        },
+        no_op);
     g.add_dependency(consume, produce);
     std::string m = expect_graph_error([&] { (void)g.compile(mock_options()); }, "", "");
     EXPECT_EQ(m, "Cycle detected: produce -> consume -> produce");
@@ -59,11 +66,13 @@ TEST(GraphErrors, TwoWritersOfTheSameVersion) {
     RenderGraph g;
     ImageHandle img = g.create_image("img", kMask);
     ImageHandle v1;
-    g.add_pass("first", PassKind::Compute, [&](PassBuilder& b) { v1 = b.write_storage(img); }, no_op);
+    g.add_pass(
+        "first", PassKind::Compute, [&](PassBuilder& b) { v1 = b.write_storage(img); }, no_op);
     std::string m = expect_graph_error(
         [&] {
-            g.add_pass("second", PassKind::Compute, [&](PassBuilder& b) { (void)b.write_storage(img); },
-                       no_op);
+            g.add_pass(
+                "second", PassKind::Compute, [&](PassBuilder& b) { (void)b.write_storage(img); },
+                no_op);
         },
         "second", "img");
     EXPECT_NE(m.find("'first'"), std::string::npos) << m;
@@ -73,10 +82,13 @@ TEST(GraphErrors, WritingTheSameResourceTwiceInOnePass) {
     RenderGraph g;
     expect_graph_error(
         [&] {
-            g.add_pass("twice", PassKind::Compute, [&](PassBuilder& b) {
-                ImageHandle h = b.write_storage(b.create_image("img", kMask));
-                (void)b.write_storage(h);
-            }, no_op);
+            g.add_pass(
+                "twice", PassKind::Compute,
+                [&](PassBuilder& b) {
+                    ImageHandle h = b.write_storage(b.create_image("img", kMask));
+                    (void)b.write_storage(h);
+                },
+                no_op);
         },
         "twice", "img");
 }
@@ -84,13 +96,16 @@ TEST(GraphErrors, WritingTheSameResourceTwiceInOnePass) {
 TEST(GraphErrors, StaleVersionRead) {
     RenderGraph g;
     ImageHandle v1, v2;
-    g.add_pass("w1", PassKind::Compute,
-               [&](PassBuilder& b) { v1 = b.write_storage(b.create_image("img", kMask)); }, no_op);
-    g.add_pass("w2", PassKind::Compute, [&](PassBuilder& b) { v2 = b.write_storage(v1); }, no_op);
+    g.add_pass(
+        "w1", PassKind::Compute,
+        [&](PassBuilder& b) { v1 = b.write_storage(b.create_image("img", kMask)); }, no_op);
+    g.add_pass(
+        "w2", PassKind::Compute, [&](PassBuilder& b) { v2 = b.write_storage(v1); }, no_op);
     std::string m = expect_graph_error(
         [&] {
-            g.add_pass("late_reader", PassKind::Compute, [&](PassBuilder& b) { b.sample(v1, Shader::Compute); },
-                       no_op);
+            g.add_pass(
+                "late_reader", PassKind::Compute,
+                [&](PassBuilder& b) { b.sample(v1, Shader::Compute); }, no_op);
         },
         "late_reader", "img");
     EXPECT_NE(m.find("stale"), std::string::npos) << m;
@@ -100,13 +115,17 @@ TEST(GraphErrors, StaleVersionRead) {
 TEST(GraphErrors, ReadModifyWriteInOnePassIsNotStale) {
     RenderGraph g;
     ImageHandle v1;
-    g.add_pass("w1", PassKind::Compute,
-               [&](PassBuilder& b) { v1 = b.write_storage(b.create_image("img", kMask)); }, no_op);
+    g.add_pass(
+        "w1", PassKind::Compute,
+        [&](PassBuilder& b) { v1 = b.write_storage(b.create_image("img", kMask)); }, no_op);
     ImageHandle v2;
-    g.add_pass("rmw", PassKind::Compute, [&](PassBuilder& b) {
-        v2 = b.write_storage(v1);
-        b.read_storage(v1); // imageLoad + imageStore on the same image
-    }, no_op);
+    g.add_pass(
+        "rmw", PassKind::Compute,
+        [&](PassBuilder& b) {
+            v2 = b.write_storage(v1);
+            b.read_storage(v1); // imageLoad + imageStore on the same image
+        },
+        no_op);
     g.mark_output(v2);
     EXPECT_NO_THROW((void)g.compile(mock_options()));
 }
@@ -114,44 +133,51 @@ TEST(GraphErrors, ReadModifyWriteInOnePassIsNotStale) {
 TEST(GraphErrors, StaleOutput) {
     RenderGraph g;
     ImageHandle v1, v2;
-    g.add_pass("w1", PassKind::Compute,
-               [&](PassBuilder& b) { v1 = b.write_storage(b.create_image("img", kMask)); }, no_op);
-    g.add_pass("w2", PassKind::Compute, [&](PassBuilder& b) { v2 = b.write_storage(v1); }, no_op);
+    g.add_pass(
+        "w1", PassKind::Compute,
+        [&](PassBuilder& b) { v1 = b.write_storage(b.create_image("img", kMask)); }, no_op);
+    g.add_pass(
+        "w2", PassKind::Compute, [&](PassBuilder& b) { v2 = b.write_storage(v1); }, no_op);
     g.mark_output(v1);
     expect_graph_error([&] { (void)g.compile(mock_options()); }, "w2", "img");
 }
 
 TEST(GraphErrors, ColorOutputOnADepthFormat) {
     RenderGraph g;
-    g.add_pass("draw", PassKind::Graphics, [&](PassBuilder& b) {
-        g.mark_output(b.color_output(b.create_image("depth", kDepth)));
-    }, no_op);
+    g.add_pass(
+        "draw", PassKind::Graphics,
+        [&](PassBuilder& b) { g.mark_output(b.color_output(b.create_image("depth", kDepth))); },
+        no_op);
     std::string m = expect_graph_error([&] { (void)g.compile(mock_options()); }, "draw", "depth");
     EXPECT_NE(m.find("D32_SFLOAT"), std::string::npos) << m;
 }
 
 TEST(GraphErrors, DepthOutputOnAColourFormat) {
     RenderGraph g;
-    g.add_pass("draw", PassKind::Graphics, [&](PassBuilder& b) {
-        g.mark_output(b.depth_output(b.create_image("color", kColor)));
-    }, no_op);
+    g.add_pass(
+        "draw", PassKind::Graphics,
+        [&](PassBuilder& b) { g.mark_output(b.depth_output(b.create_image("color", kColor))); },
+        no_op);
     expect_graph_error([&] { (void)g.compile(mock_options()); }, "draw", "color");
 }
 
 TEST(GraphErrors, StorageOnADepthFormat) {
     RenderGraph g;
-    g.add_pass("compute", PassKind::Compute, [&](PassBuilder& b) {
-        g.mark_output(b.write_storage(b.create_image("depth", kDepth)));
-    }, no_op);
+    g.add_pass(
+        "compute", PassKind::Compute,
+        [&](PassBuilder& b) { g.mark_output(b.write_storage(b.create_image("depth", kDepth))); },
+        no_op);
     expect_graph_error([&] { (void)g.compile(mock_options()); }, "compute", "depth");
 }
 
 TEST(GraphErrors, AccessTheKindOfPassCannotDo) {
     RenderGraph g;
-    g.add_pass("not_graphics", PassKind::Compute, [&](PassBuilder& b) {
-        g.mark_output(b.color_output(b.create_image("target", kColor)));
-    }, no_op);
-    std::string m = expect_graph_error([&] { (void)g.compile(mock_options()); }, "not_graphics", "target");
+    g.add_pass(
+        "not_graphics", PassKind::Compute,
+        [&](PassBuilder& b) { g.mark_output(b.color_output(b.create_image("target", kColor))); },
+        no_op);
+    std::string m =
+        expect_graph_error([&] { (void)g.compile(mock_options()); }, "not_graphics", "target");
     EXPECT_NE(m.find("compute pass"), std::string::npos) << m;
 }
 
@@ -163,11 +189,15 @@ TEST(GraphErrors, ImportedImageWithoutTheNeededUsage) {
                     VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL};
     host.final = host.initial;
     ImageHandle tex = g.import_image("host_tex", host);
-    g.add_pass("shade", PassKind::Compute, [&](PassBuilder& b) {
-        b.sample(tex, Shader::Compute);
-        g.mark_output(b.write_storage(b.create_image("out", kMask)));
-    }, no_op);
-    std::string m = expect_graph_error([&] { (void)g.compile(mock_options()); }, "shade", "host_tex");
+    g.add_pass(
+        "shade", PassKind::Compute,
+        [&](PassBuilder& b) {
+            b.sample(tex, Shader::Compute);
+            g.mark_output(b.write_storage(b.create_image("out", kMask)));
+        },
+        no_op);
+    std::string m =
+        expect_graph_error([&] { (void)g.compile(mock_options()); }, "shade", "host_tex");
     EXPECT_NE(m.find("SAMPLED"), std::string::npos) << m;
     EXPECT_NE(m.find("TRANSFER_DST"), std::string::npos) << m;
 }
@@ -177,20 +207,27 @@ TEST(GraphErrors, ImportedBufferWithoutTheNeededUsage) {
     ImportedBuffer buf;
     buf.desc = {256, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT};
     BufferHandle h = g.import_buffer("params", buf);
-    g.add_pass("shade", PassKind::Compute, [&](PassBuilder& b) {
-        b.uniform(h, Shader::Compute);
-        b.side_effect();
-    }, no_op);
+    g.add_pass(
+        "shade", PassKind::Compute,
+        [&](PassBuilder& b) {
+            b.uniform(h, Shader::Compute);
+            b.side_effect();
+        },
+        no_op);
     std::string m = expect_graph_error([&] { (void)g.compile(mock_options()); }, "shade", "params");
     EXPECT_NE(m.find("UNIFORM_BUFFER"), std::string::npos) << m;
 }
 
 TEST(GraphErrors, AttachmentsOfDifferentSizes) {
     RenderGraph g;
-    g.add_pass("draw", PassKind::Graphics, [&](PassBuilder& b) {
-        g.mark_output(b.color_output(b.create_image("color", {64, 64, VK_FORMAT_R8G8B8A8_UNORM})));
-        g.mark_output(b.depth_output(b.create_image("depth", {32, 32, VK_FORMAT_D32_SFLOAT})));
-    }, no_op);
+    g.add_pass(
+        "draw", PassKind::Graphics,
+        [&](PassBuilder& b) {
+            g.mark_output(
+                b.color_output(b.create_image("color", {64, 64, VK_FORMAT_R8G8B8A8_UNORM})));
+            g.mark_output(b.depth_output(b.create_image("depth", {32, 32, VK_FORMAT_D32_SFLOAT})));
+        },
+        no_op);
     std::string m = expect_graph_error([&] { (void)g.compile(mock_options()); }, "draw", "depth");
     EXPECT_NE(m.find("64x64"), std::string::npos) << m;
     EXPECT_NE(m.find("32x32"), std::string::npos) << m;
@@ -199,29 +236,43 @@ TEST(GraphErrors, AttachmentsOfDifferentSizes) {
 TEST(GraphErrors, SamplingAnImageThePassRendersTo) {
     RenderGraph g;
     ImageHandle img;
-    g.add_pass("init", PassKind::Graphics,
-               [&](PassBuilder& b) { img = b.color_output(b.create_image("feedback", kColor)); }, no_op);
-    g.add_pass("loop", PassKind::Graphics, [&](PassBuilder& b) {
-        b.sample(img, Shader::Fragment);
-        g.mark_output(b.color_output(img, LoadOp::Load));
-    }, no_op);
-    std::string m = expect_graph_error([&] { (void)g.compile(mock_options()); }, "loop", "feedback");
+    g.add_pass(
+        "init", PassKind::Graphics,
+        [&](PassBuilder& b) { img = b.color_output(b.create_image("feedback", kColor)); }, no_op);
+    g.add_pass(
+        "loop", PassKind::Graphics,
+        [&](PassBuilder& b) {
+            b.sample(img, Shader::Fragment);
+            g.mark_output(b.color_output(img, LoadOp::Load));
+        },
+        no_op);
+    std::string m =
+        expect_graph_error([&] { (void)g.compile(mock_options()); }, "loop", "feedback");
     EXPECT_NE(m.find("one layout"), std::string::npos) << m;
 }
 
 TEST(GraphErrors, PresentingATransient) {
     RenderGraph g;
     ImageHandle img;
-    g.add_pass("draw", PassKind::Graphics,
-               [&](PassBuilder& b) { img = b.color_output(b.create_image("offscreen", kColor)); }, no_op);
+    g.add_pass(
+        "draw", PassKind::Graphics,
+        [&](PassBuilder& b) { img = b.color_output(b.create_image("offscreen", kColor)); }, no_op);
     expect_graph_error([&] { g.present(img); }, "", "offscreen");
 }
 
 TEST(GraphErrors, InvalidHandlesAndDescriptions) {
     RenderGraph g;
     expect_graph_error(
-        [&] { g.add_pass("p", PassKind::Compute, [&](PassBuilder& b) { b.sample(ImageHandle{}, Shader::Compute); }, no_op); },
+        [&] {
+            g.add_pass(
+                "p", PassKind::Compute,
+                [&](PassBuilder& b) { b.sample(ImageHandle{}, Shader::Compute); }, no_op);
+        },
         "p", "");
-    expect_graph_error([&] { (void)g.create_image("empty", {0, 64, VK_FORMAT_R8_UNORM}); }, "", "empty");
+    expect_graph_error(
+        [&] {
+            (void)g.create_image("empty", {0, 64, VK_FORMAT_R8_UNORM});
+        },
+        "", "empty");
     expect_graph_error([&] { (void)g.create_buffer("nothing", {0}); }, "", "nothing");
 }

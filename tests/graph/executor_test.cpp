@@ -1,16 +1,16 @@
 // The executor on a real device, under validation and synchronization validation: every
 // barrier the graph derives must satisfy the layers, and the pixels must come out right.
 
-#include <cmath>
-#include <cstring>
-#include <functional>
-#include <memory>
-
 #include "gpu_test.hpp"
 #include "komorebi/graph/dump.hpp"
 #include "komorebi/graph/executor.hpp"
 #include "komorebi/vk/resources.hpp"
 #include "vk_test_util.hpp"
+
+#include <cmath>
+#include <cstring>
+#include <functional>
+#include <memory>
 
 using namespace kmr;
 using namespace kmr::graph;
@@ -58,8 +58,8 @@ void add_copy_pass(RenderGraph& g, ImageHandle image, BufferHandle readback) {
             VkBufferImageCopy region{};
             region.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
             region.imageExtent = {e.width, e.height, 1};
-            vkCmdCopyImageToBuffer(ctx.cmd(), ctx.image(d.image), ctx.layout(d.image), ctx.buffer(d.readback), 1,
-                                   &region);
+            vkCmdCopyImageToBuffer(ctx.cmd(), ctx.image(d.image), ctx.layout(d.image),
+                                   ctx.buffer(d.readback), 1, &region);
         });
     g.mark_output(copy.readback);
 }
@@ -67,7 +67,8 @@ void add_copy_pass(RenderGraph& g, ImageHandle image, BufferHandle readback) {
 void dispatch(PassContext& ctx, const vk::Context& vkctx, const vk::Pipeline& pipeline,
               const std::vector<VkWriteDescriptorSet>& writes, VkExtent2D extent) {
     vkCmdBindPipeline(ctx.cmd(), VK_PIPELINE_BIND_POINT_COMPUTE, pipeline.pipeline.get());
-    vkctx.push_descriptors(ctx.cmd(), VK_PIPELINE_BIND_POINT_COMPUTE, pipeline.layout.get(), 0, writes);
+    vkctx.push_descriptors(ctx.cmd(), VK_PIPELINE_BIND_POINT_COMPUTE, pipeline.layout.get(), 0,
+                           writes);
     vkCmdDispatch(ctx.cmd(), (extent.width + 7) / 8, (extent.height + 7) / 8, 1);
 }
 
@@ -84,13 +85,17 @@ TEST_F(GraphExecutorTest, TransferClearThenReadBackAndCacheAcrossFrames) {
         RenderGraph g;
         BufferHandle rb = readback.import(g);
         ImageHandle target;
-        g.add_pass("clear", PassKind::Transfer,
-                   [&](PassBuilder& b) { target = b.transfer_dst(b.create_image("target", {size, size, VK_FORMAT_R32_SFLOAT})); },
-                   [&](PassContext& c) {
-                       VkClearColorValue color{{value, 0, 0, 0}};
-                       VkImageSubresourceRange range{VK_IMAGE_ASPECT_COLOR_BIT, 0, 1, 0, 1};
-                       vkCmdClearColorImage(c.cmd(), c.image(target), c.layout(target), &color, 1, &range);
-                   });
+        g.add_pass(
+            "clear", PassKind::Transfer,
+            [&](PassBuilder& b) {
+                target =
+                    b.transfer_dst(b.create_image("target", {size, size, VK_FORMAT_R32_SFLOAT}));
+            },
+            [&](PassContext& c) {
+                VkClearColorValue color{{value, 0, 0, 0}};
+                VkImageSubresourceRange range{VK_IMAGE_ASPECT_COLOR_BIT, 0, 1, 0, 1};
+                vkCmdClearColorImage(c.cmd(), c.image(target), c.layout(target), &color, 1, &range);
+            });
         add_copy_pass(g, target, rb);
         CompiledGraph compiled = executor.compile(g);
         ctx->submit_and_wait([&](VkCommandBuffer cmd) {
@@ -102,7 +107,8 @@ TEST_F(GraphExecutorTest, TransferClearThenReadBackAndCacheAcrossFrames) {
         EXPECT_EQ(executor.timings().frame, executor.frame());
 
         std::vector<float> texels = readback.values<float>(size * size);
-        for (uint32_t i = 0; i < size * size; ++i) ASSERT_EQ(texels[i], value) << "frame " << frame << " texel " << i;
+        for (uint32_t i = 0; i < size * size; ++i)
+            ASSERT_EQ(texels[i], value) << "frame " << frame << " texel " << i;
         EXPECT_EQ(executor.rebuilds(), frame < 3 ? 1u : 2u) << "frame " << frame;
     }
     const FrameTimings& t = executor.timings();
@@ -111,7 +117,8 @@ TEST_F(GraphExecutorTest, TransferClearThenReadBackAndCacheAcrossFrames) {
     ASSERT_EQ(t.passes.size(), 2u);
     EXPECT_EQ(t.passes[0].name, "clear");
     EXPECT_EQ(t.passes[1].name, "copy_out");
-    for (const PassTiming& p : t.passes) EXPECT_GE(p.gpu_ms, 0.0);
+    for (const PassTiming& p : t.passes)
+        EXPECT_GE(p.gpu_ms, 0.0);
 }
 
 namespace {
@@ -121,18 +128,21 @@ struct ChainPipelines {
     explicit ChainPipelines(const vk::Context& ctx)
         : gradient(vk::create_compute_pipeline(
               ctx, "selftest_gradient.comp",
-              {vk::binding(0, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, VK_SHADER_STAGE_COMPUTE_BIT)}, sizeof(float))),
-          transform(compute_pipeline(ctx, "graph_transform.comp",
-                                     {vk::binding(0, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, VK_SHADER_STAGE_COMPUTE_BIT),
-                                      vk::binding(1, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, VK_SHADER_STAGE_COMPUTE_BIT)})) {}
+              {vk::binding(0, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, VK_SHADER_STAGE_COMPUTE_BIT)},
+              sizeof(float))),
+          transform(compute_pipeline(
+              ctx, "graph_transform.comp",
+              {vk::binding(0, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, VK_SHADER_STAGE_COMPUTE_BIT),
+               vk::binding(1, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, VK_SHADER_STAGE_COMPUTE_BIT)})) {}
 };
 
 // gradient (embedded selftest shader) -> transform -> transform -> copy. The third image
 // has the first one's description and lifetime after it, so they share memory. The
 // compiled graph holds everything its passes need (Filament's Data form), so it outlives
 // this function.
-CompiledGraph chain_graph(const vk::Context& vkctx, const Executor& executor, const ChainPipelines& pipes,
-                          const Readback& readback, uint32_t w, uint32_t h) {
+CompiledGraph chain_graph(const vk::Context& vkctx, const Executor& executor,
+                          const ChainPipelines& pipes, const Readback& readback, uint32_t w,
+                          uint32_t h) {
     const ImageDesc desc{w, h, VK_FORMAT_R32_SFLOAT};
     RenderGraph g;
     BufferHandle rb = readback.import(g);
@@ -149,7 +159,8 @@ CompiledGraph chain_graph(const vk::Context& vkctx, const Executor& executor, co
             vkctx.push_descriptors(ctx.cmd(), VK_PIPELINE_BIND_POINT_COMPUTE, p.layout.get(), 0,
                                    {image_write(0, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, &info)});
             const float offset = 0.5f;
-            vkCmdPushConstants(ctx.cmd(), p.layout.get(), VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof offset, &offset);
+            vkCmdPushConstants(ctx.cmd(), p.layout.get(), VK_SHADER_STAGE_COMPUTE_BIT, 0,
+                               sizeof offset, &offset);
             vkCmdDispatch(ctx.cmd(), (w + 7) / 8, (h + 7) / 8, 1);
         });
     struct Transform {
@@ -180,8 +191,8 @@ CompiledGraph chain_graph(const vk::Context& vkctx, const Executor& executor, co
     return executor.compile(g);
 }
 
-void compute_chain(const vk::Context& vkctx, Executor& executor, const Readback& readback, uint32_t w,
-                   uint32_t h, CompiledGraph* out = nullptr,
+void compute_chain(const vk::Context& vkctx, Executor& executor, const Readback& readback,
+                   uint32_t w, uint32_t h, CompiledGraph* out = nullptr,
                    const std::function<void(CompiledGraph&)>& tamper = {}) {
     ChainPipelines pipes(vkctx);
     CompiledGraph compiled = chain_graph(vkctx, executor, pipes, readback, w, h);
@@ -242,7 +253,8 @@ TEST_F(GraphExecutorTest, FramesInFlightReuseTransientsWithoutWaiting) {
     const uint32_t w = 16, h = 8, frames = 3;
     ChainPipelines pipes(*ctx);
     std::vector<std::unique_ptr<Readback>> readbacks;
-    for (uint32_t f = 0; f < frames; ++f) readbacks.push_back(std::make_unique<Readback>(*ctx, w * h * 4));
+    for (uint32_t f = 0; f < frames; ++f)
+        readbacks.push_back(std::make_unique<Readback>(*ctx, w * h * 4));
     VkCommandPoolCreateInfo pool_info{VK_STRUCTURE_TYPE_COMMAND_POOL_CREATE_INFO};
     pool_info.queueFamilyIndex = ctx->queue_family();
     VkCommandPool pool = VK_NULL_HANDLE;
@@ -273,7 +285,8 @@ TEST_F(GraphExecutorTest, FramesInFlightReuseTransientsWithoutWaiting) {
     }
     KMR_VK_CHECK(vkQueueWaitIdle(ctx->queue()));
     EXPECT_EQ(executor.rebuilds(), 1u);
-    for (uint32_t f = 0; f < frames; ++f) expect_chain_result(*readbacks[f], w, h);
+    for (uint32_t f = 0; f < frames; ++f)
+        expect_chain_result(*readbacks[f], w, h);
     EXPECT_EQ(executor.timings().frame, uint64_t(frames));
 }
 
@@ -310,45 +323,53 @@ TEST_F(GraphExecutorTest, GraphicsPassFeedsAComputePass) {
         RenderGraph g;
         BufferHandle rb = readback.import(g);
         ImageHandle color, inverted;
-        g.add_pass("draw", PassKind::Graphics,
-                   [&](PassBuilder& b) { color = b.color_output(b.create_image("color", {w, h, format}), LoadOp::Clear); },
-                   [&](PassContext& c) {
-                       VkRenderingAttachmentInfo attachment = c.attachment(color, {{{0.0f, 1.0f, 0.0f, 1.0f}}});
-                       VkRenderingInfo info{VK_STRUCTURE_TYPE_RENDERING_INFO};
-                       info.renderArea = {{0, 0}, c.extent(color)};
-                       info.layerCount = 1;
-                       info.colorAttachmentCount = 1;
-                       info.pColorAttachments = &attachment;
-                       vkCmdBeginRendering(c.cmd(), &info);
-                       VkViewport viewport{0, 0, float(w), float(h), 0, 1};
-                       VkRect2D scissor{{0, 0}, {w, h}};
-                       vkCmdSetViewport(c.cmd(), 0, 1, &viewport);
-                       vkCmdSetScissor(c.cmd(), 0, 1, &scissor);
-                       vkCmdBindPipeline(c.cmd(), VK_PIPELINE_BIND_POINT_GRAPHICS, triangle.pipeline.get());
-                       vkCmdPushConstants(c.cmd(), triangle.layout.get(), VK_SHADER_STAGE_VERTEX_BIT, 0,
-                                          sizeof corners, corners);
-                       vkCmdDraw(c.cmd(), 3, 1, 0, 0);
-                       vkCmdEndRendering(c.cmd());
-                   });
+        g.add_pass(
+            "draw", PassKind::Graphics,
+            [&](PassBuilder& b) {
+                color = b.color_output(b.create_image("color", {w, h, format}), LoadOp::Clear);
+            },
+            [&](PassContext& c) {
+                VkRenderingAttachmentInfo attachment =
+                    c.attachment(color, {{{0.0f, 1.0f, 0.0f, 1.0f}}});
+                VkRenderingInfo info{VK_STRUCTURE_TYPE_RENDERING_INFO};
+                info.renderArea = {{0, 0}, c.extent(color)};
+                info.layerCount = 1;
+                info.colorAttachmentCount = 1;
+                info.pColorAttachments = &attachment;
+                vkCmdBeginRendering(c.cmd(), &info);
+                VkViewport viewport{0, 0, float(w), float(h), 0, 1};
+                VkRect2D scissor{{0, 0}, {w, h}};
+                vkCmdSetViewport(c.cmd(), 0, 1, &viewport);
+                vkCmdSetScissor(c.cmd(), 0, 1, &scissor);
+                vkCmdBindPipeline(c.cmd(), VK_PIPELINE_BIND_POINT_GRAPHICS,
+                                  triangle.pipeline.get());
+                vkCmdPushConstants(c.cmd(), triangle.layout.get(), VK_SHADER_STAGE_VERTEX_BIT, 0,
+                                   sizeof corners, corners);
+                vkCmdDraw(c.cmd(), 3, 1, 0, 0);
+                vkCmdEndRendering(c.cmd());
+            });
         // A pass that runs only on odd frames and whose output nobody reads: culled either way.
-        g.add_pass("debug_overlay", PassKind::Compute, [&](PassBuilder& b) {
-            b.sample(color, Shader::Compute);
-            (void)b.write_storage(b.create_image("overlay", {w, h, format}));
-            b.enable_if(frame % 2 == 1);
-        }, {});
-        g.add_pass("invert", PassKind::Compute,
+        g.add_pass("debug_overlay", PassKind::Compute,
                    [&](PassBuilder& b) {
                        b.sample(color, Shader::Compute);
-                       inverted = b.write_storage(b.create_image("inverted", {w, h, format}));
+                       (void)b.write_storage(b.create_image("overlay", {w, h, format}));
+                       b.enable_if(frame % 2 == 1);
                    },
-                   [&](PassContext& c) {
-                       VkDescriptorImageInfo src{VK_NULL_HANDLE, c.view(color), c.layout(color)};
-                       VkDescriptorImageInfo dst{VK_NULL_HANDLE, c.view(inverted), c.layout(inverted)};
-                       dispatch(c, *ctx, invert,
-                                {image_write(0, VK_DESCRIPTOR_TYPE_SAMPLED_IMAGE, &src),
-                                 image_write(1, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, &dst)},
-                                {w, h});
-                   });
+                   {});
+        g.add_pass(
+            "invert", PassKind::Compute,
+            [&](PassBuilder& b) {
+                b.sample(color, Shader::Compute);
+                inverted = b.write_storage(b.create_image("inverted", {w, h, format}));
+            },
+            [&](PassContext& c) {
+                VkDescriptorImageInfo src{VK_NULL_HANDLE, c.view(color), c.layout(color)};
+                VkDescriptorImageInfo dst{VK_NULL_HANDLE, c.view(inverted), c.layout(inverted)};
+                dispatch(c, *ctx, invert,
+                         {image_write(0, VK_DESCRIPTOR_TYPE_SAMPLED_IMAGE, &src),
+                          image_write(1, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, &dst)},
+                         {w, h});
+            });
         add_copy_pass(g, inverted, rb);
         CompiledGraph compiled = executor.compile(g);
         ctx->submit_and_wait([&](VkCommandBuffer cmd) { executor.execute(compiled, cmd); });
@@ -372,11 +393,14 @@ TEST_F(GraphExecutorTest, GraphicsPassFeedsAComputePass) {
                 }
                 const float margin = std::min({std::abs(e[0]), std::abs(e[1]), std::abs(e[2])});
                 if (margin < 0.05f) continue; // a centre on an edge: either answer is right
-                const bool inside = (e[0] > 0 && e[1] > 0 && e[2] > 0) || (e[0] < 0 && e[1] < 0 && e[2] < 0);
+                const bool inside =
+                    (e[0] > 0 && e[1] > 0 && e[2] > 0) || (e[0] < 0 && e[1] < 0 && e[2] < 0);
                 inside_count += inside;
-                // Drawn magenta (1,0,1) inverts to (0,0,1); cleared green (0,1,0) to (1,1,0). RGBA8, little endian.
+                // Drawn magenta (1,0,1) inverts to (0,0,1); cleared green (0,1,0) to (1,1,0).
+                // RGBA8, little endian.
                 const uint32_t expected = inside ? 0xffff0000u : 0xff00ffffu;
-                ASSERT_EQ(pixels[y * w + x], expected) << "pixel " << x << "," << y << " inside=" << inside;
+                ASSERT_EQ(pixels[y * w + x], expected)
+                    << "pixel " << x << "," << y << " inside=" << inside;
             }
         EXPECT_GT(inside_count, 100);
         EXPECT_LT(inside_count, int(w * h) - 100);

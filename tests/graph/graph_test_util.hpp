@@ -2,13 +2,12 @@
 // Shared helpers for the graph's CPU tests: a mock memory-requirements callback and the
 // imported resources a frame typically has.
 
-#include <string>
-
-#include <gtest/gtest.h>
-
 #include "komorebi/graph/dump.hpp"
 #include "komorebi/graph/error.hpp"
 #include "komorebi/graph/graph.hpp"
+
+#include <gtest/gtest.h>
+#include <string>
 
 namespace kmr::graph::test {
 
@@ -16,7 +15,8 @@ namespace kmr::graph::test {
 inline CompileOptions mock_options() {
     CompileOptions options;
     options.image_requirements = [](const ImageDesc& d) {
-        return MemoryRequirements{VkDeviceSize(d.width) * d.height * texel_bytes(d.format), 256, 0x3};
+        return MemoryRequirements{VkDeviceSize(d.width) * d.height * texel_bytes(d.format), 256,
+                                  0x3};
     };
     options.buffer_requirements = [](const BufferDesc& d) {
         return MemoryRequirements{d.size, 256, 0x3};
@@ -56,8 +56,8 @@ std::string expect_graph_error(Fn&& fn, const std::string& pass, const std::stri
         }
         return message;
     }
-    ADD_FAILURE() << "expected a GraphError naming pass '" << pass << "' and resource '"
-                  << resource << "'";
+    ADD_FAILURE() << "expected a GraphError naming pass '" << pass << "' and resource '" << resource
+                  << "'";
     return {};
 }
 

@@ -3,9 +3,9 @@
 
 #include "komorebi/graph/access.hpp"
 
-#include <array>
-
 #include "komorebi/graph/resources.hpp"
+
+#include <array>
 
 namespace kmr::graph {
 
@@ -24,8 +24,8 @@ constexpr VkPipelineStageFlags2 kTests =
 constexpr VkAccessFlags2 kSampled = VK_ACCESS_2_SHADER_SAMPLED_READ_BIT;
 constexpr VkAccessFlags2 kStorageR = VK_ACCESS_2_SHADER_STORAGE_READ_BIT;
 constexpr VkAccessFlags2 kStorageW = VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT;
-constexpr VkAccessFlags2 kDepthRW = VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_READ_BIT |
-                                    VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT;
+constexpr VkAccessFlags2 kDepthRW =
+    VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_READ_BIT | VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT;
 
 constexpr VkImageLayout kReadOnly = VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL;
 constexpr VkImageLayout kGeneral = VK_IMAGE_LAYOUT_GENERAL;
@@ -94,14 +94,19 @@ constexpr std::array<AccessInfo, static_cast<size_t>(Access::Count)> kTable{{
 
 const char* pass_kind_name(PassKind kind) {
     switch (kind) {
-    case PassKind::Graphics: return "graphics";
-    case PassKind::Compute: return "compute";
-    case PassKind::Transfer: return "transfer";
+    case PassKind::Graphics:
+        return "graphics";
+    case PassKind::Compute:
+        return "compute";
+    case PassKind::Transfer:
+        return "transfer";
     }
     return "?";
 }
 
-const AccessInfo& access_info(Access access) { return kTable.at(static_cast<size_t>(access)); }
+const AccessInfo& access_info(Access access) {
+    return kTable.at(static_cast<size_t>(access));
+}
 
 VkImageLayout layout_for(Access access, VkFormat format) {
     VkImageLayout layout = access_info(access).layout;
@@ -115,9 +120,9 @@ VkImageLayout layout_for(Access access, VkFormat format) {
 
 VkAccessFlags2 write_access_mask() {
     return VK_ACCESS_2_SHADER_WRITE_BIT | VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT |
-           VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT |
-           VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT | VK_ACCESS_2_TRANSFER_WRITE_BIT |
-           VK_ACCESS_2_HOST_WRITE_BIT | VK_ACCESS_2_MEMORY_WRITE_BIT;
+           VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT | VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT |
+           VK_ACCESS_2_TRANSFER_WRITE_BIT | VK_ACCESS_2_HOST_WRITE_BIT |
+           VK_ACCESS_2_MEMORY_WRITE_BIT;
 }
 
 } // namespace kmr::graph

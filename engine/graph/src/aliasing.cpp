@@ -3,10 +3,10 @@
 // free block of exactly the right size, then the first free block that is large enough;
 // every member is bound at offset 0, so no offset alignment arises.
 
+#include "steps.hpp"
+
 #include <algorithm>
 #include <numeric>
-
-#include "steps.hpp"
 
 namespace kmr::graph::steps {
 
@@ -20,11 +20,14 @@ MemoryRequirements estimate(const ImageDesc& desc) {
     VkDeviceSize texel = std::max<uint32_t>(texel_bytes(desc.format), 4);
     VkDeviceSize bytes = 0;
     for (uint32_t mip = 0; mip < desc.mip_levels; ++mip)
-        bytes += VkDeviceSize(std::max(desc.width >> mip, 1u)) * std::max(desc.height >> mip, 1u) * texel;
+        bytes += VkDeviceSize(std::max(desc.width >> mip, 1u)) * std::max(desc.height >> mip, 1u) *
+                 texel;
     return {align_up(bytes, 65536), 65536, ~0u};
 }
 
-MemoryRequirements estimate(const BufferDesc& desc) { return {align_up(desc.size, 256), 256, ~0u}; }
+MemoryRequirements estimate(const BufferDesc& desc) {
+    return {align_up(desc.size, 256), 256, ~0u};
+}
 
 bool overlaps(const CompiledResource& a, const CompiledResource& b) {
     return !(a.last < b.first || b.last < a.first);
@@ -33,9 +36,8 @@ bool overlaps(const CompiledResource& a, const CompiledResource& b) {
 bool fits(const CompiledGraph& graph, const MemoryBlock& block, const CompiledResource& r) {
     if (block.type != r.decl.type || !(block.memory_type_bits & r.requirements.memory_type_bits))
         return false;
-    return std::none_of(block.resources.begin(), block.resources.end(), [&](uint32_t other) {
-        return overlaps(graph.resources[other], r);
-    });
+    return std::none_of(block.resources.begin(), block.resources.end(),
+                        [&](uint32_t other) { return overlaps(graph.resources[other], r); });
 }
 
 } // namespace
@@ -49,8 +51,9 @@ void allocate(CompiledGraph& graph, const CompileOptions& options) {
             r.requirements = options.image_requirements ? options.image_requirements(r.decl.image)
                                                         : estimate(r.decl.image);
         else
-            r.requirements = options.buffer_requirements ? options.buffer_requirements(r.decl.buffer)
-                                                         : estimate(r.decl.buffer);
+            r.requirements = options.buffer_requirements
+                                 ? options.buffer_requirements(r.decl.buffer)
+                                 : estimate(r.decl.buffer);
         graph.memory.unaliased_bytes += r.requirements.size;
         transients.push_back(i);
     }
@@ -89,9 +92,9 @@ void allocate(CompiledGraph& graph, const CompileOptions& options) {
         block.resources.push_back(index);
         r.block = chosen;
     }
-    graph.memory.aliased_bytes = std::accumulate(
-        graph.blocks.begin(), graph.blocks.end(), VkDeviceSize(0),
-        [](VkDeviceSize sum, const MemoryBlock& b) { return sum + b.size; });
+    graph.memory.aliased_bytes =
+        std::accumulate(graph.blocks.begin(), graph.blocks.end(), VkDeviceSize(0),
+                        [](VkDeviceSize sum, const MemoryBlock& b) { return sum + b.size; });
 }
 
 } // namespace kmr::graph::steps

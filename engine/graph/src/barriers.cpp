@@ -15,10 +15,10 @@
 // submissions on one queue may overlap). Imported resources start in their declared
 // initial state and end with a barrier to their declared final state.
 
+#include "steps.hpp"
+
 #include <map>
 #include <optional>
-
-#include "steps.hpp"
 
 namespace kmr::graph::steps {
 
@@ -59,8 +59,12 @@ std::optional<Sync> apply(Track& t, const Use& u, bool image) {
     std::optional<Sync> sync;
     t.touched = true;
     if (image && t.layout != u.layout) {
-        sync = Sync{t.write_stages | t.read_stages, u.stages, t.has_write ? t.write_access : 0,
-                    u.access, t.layout, u.layout};
+        sync = Sync{t.write_stages | t.read_stages,
+                    u.stages,
+                    t.has_write ? t.write_access : 0,
+                    u.access,
+                    t.layout,
+                    u.layout};
         t.layout = u.layout;
         // The transition itself is a write, ordered before u.stages and visible to u.access.
         t.has_write = true;
@@ -129,10 +133,12 @@ void emit(Barriers& out, const CompiledResource& r, uint32_t index, const Sync& 
 
 // One sweep over the frame. `previous_frame[r]`, when set, is the state of the memory a
 // block's first member inherits from the end of the previous frame. Returns final tracks.
-std::vector<Track> sweep(CompiledGraph& graph, const std::vector<std::optional<Track>>& previous_frame) {
+std::vector<Track> sweep(CompiledGraph& graph,
+                         const std::vector<std::optional<Track>>& previous_frame) {
     const size_t n = graph.resources.size();
     std::vector<Track> tracks(n);
-    for (size_t r = 0; r < n; ++r) tracks[r] = initial_track(graph.resources[r].decl);
+    for (size_t r = 0; r < n; ++r)
+        tracks[r] = initial_track(graph.resources[r].decl);
 
     // The member of the same block used just before each transient.
     std::vector<int64_t> alias_previous(n, -1);
@@ -155,14 +161,17 @@ std::vector<Track> sweep(CompiledGraph& graph, const std::vector<std::optional<T
             u.stages |= info.stages;
             u.access |= info.access;
             u.writes |= info.writes;
-            if (r.decl.type == ResourceType::Image) u.layout = layout_for(a.access, r.decl.image.format);
+            if (r.decl.type == ResourceType::Image)
+                u.layout = layout_for(a.access, r.decl.image.format);
         }
         for (uint32_t index : seen) {
             const CompiledResource& r = graph.resources[index];
             Track& t = tracks[index];
             if (!t.touched && !r.decl.imported) {
-                if (alias_previous[index] >= 0) t = after_alias(tracks[size_t(alias_previous[index])]);
-                else if (previous_frame[index]) t = *previous_frame[index];
+                if (alias_previous[index] >= 0)
+                    t = after_alias(tracks[size_t(alias_previous[index])]);
+                else if (previous_frame[index])
+                    t = *previous_frame[index];
             }
             if (auto sync = apply(t, uses[index], r.decl.type == ResourceType::Image))
                 emit(pass.barriers, r, index, *sync);
@@ -205,7 +214,8 @@ void barriers(CompiledGraph& graph, const CompileOptions& options) {
 
     graph.serialized = options.serialize_everything;
     if (!options.serialize_everything) return;
-    for (uint32_t p : graph.order) serialize(graph.passes[p].barriers);
+    for (uint32_t p : graph.order)
+        serialize(graph.passes[p].barriers);
     serialize(graph.final_barriers);
 }
 

@@ -1,12 +1,12 @@
 // RenderGraph::compile() as a chain of named steps, and the steps that need no Vulkan
 // knowledge: collect, cull, order, lifetimes.
 
+#include "komorebi/graph/error.hpp"
+#include "steps.hpp"
+
 #include <algorithm>
 #include <queue>
 #include <set>
-
-#include "komorebi/graph/error.hpp"
-#include "steps.hpp"
 
 namespace kmr::graph {
 
@@ -61,18 +61,22 @@ CompiledGraph collect(const RenderGraph& graph) {
         pass.execute = decl.execute;
         out.passes.push_back(std::move(pass));
     }
-    for (const ResourceDecl& decl : graph.resources()) out.resources.push_back({decl});
+    for (const ResourceDecl& decl : graph.resources())
+        out.resources.push_back({decl});
     for (const PassDecl& pass : graph.passes()) {
         for (const AccessDecl& a : pass.accesses) {
             ResourceDecl& r = out.resources[a.resource].decl;
             if (r.imported) continue; // imported usage is a fact, checked by validate
             const AccessInfo& info = access_info(a.access);
-            if (r.type == ResourceType::Image) r.image.usage |= info.image_usage;
-            else r.buffer.usage |= info.buffer_usage;
+            if (r.type == ResourceType::Image)
+                r.image.usage |= info.image_usage;
+            else
+                r.buffer.usage |= info.buffer_usage;
         }
     }
     out.outputs = graph.outputs();
-    for (auto [resource, version] : out.outputs) out.resources[resource].output = true;
+    for (auto [resource, version] : out.outputs)
+        out.resources[resource].output = true;
     return out;
 }
 
@@ -90,8 +94,8 @@ void cull(CompiledGraph& graph) {
                 if (v < 0) continue;
                 int32_t writer = graph.resources[a.resource].decl.writers[size_t(v)];
                 if (writer >= 0 && dead[size_t(writer)]) {
-                    pass.cull_reason = "needs '" + graph.resources[a.resource].decl.name +
-                                       "' v" + std::to_string(v) + " from culled pass '" +
+                    pass.cull_reason = "needs '" + graph.resources[a.resource].decl.name + "' v" +
+                                       std::to_string(v) + " from culled pass '" +
                                        graph.passes[size_t(writer)].name + "'";
                     break;
                 }
@@ -113,10 +117,10 @@ void cull(CompiledGraph& graph) {
         const ResourceDecl& r = graph.resources[resource].decl;
         int32_t writer = r.writers[version];
         if (writer >= 0 && dead[size_t(writer)])
-            graph.dropped_outputs.push_back("'" + r.name + "' v" + std::to_string(version) +
-                                            " (its writer '" + graph.passes[size_t(writer)].name +
-                                            "' is culled: " +
-                                            graph.passes[size_t(writer)].cull_reason + ")");
+            graph.dropped_outputs.push_back(
+                "'" + r.name + "' v" + std::to_string(version) + " (its writer '" +
+                graph.passes[size_t(writer)].name +
+                "' is culled: " + graph.passes[size_t(writer)].cull_reason + ")");
         need(writer);
     }
     for (uint32_t p = 0; p < graph.passes.size(); ++p)
@@ -144,7 +148,8 @@ namespace {
 std::string describe_cycle(const CompiledGraph& graph, const std::vector<std::set<uint32_t>>& preds,
                            const std::vector<bool>& remaining) {
     uint32_t start = 0;
-    while (!remaining[start]) ++start;
+    while (!remaining[start])
+        ++start;
     // Walk predecessors until a node repeats; every remaining node has a remaining pred.
     std::vector<uint32_t> path;
     std::vector<int> seen(graph.passes.size(), -1);
@@ -163,7 +168,8 @@ std::string describe_cycle(const CompiledGraph& graph, const std::vector<std::se
     // Start at the pass declared first, so the message does not depend on the walk.
     std::rotate(cycle.begin(), std::min_element(cycle.begin(), cycle.end()), cycle.end());
     std::string text = "Cycle detected: ";
-    for (uint32_t p : cycle) text += graph.passes[p].name + " -> ";
+    for (uint32_t p : cycle)
+        text += graph.passes[p].name + " -> ";
     return text + graph.passes[cycle.front()].name;
 }
 
@@ -183,7 +189,8 @@ void order(CompiledGraph& graph) {
         std::vector<std::vector<uint32_t>> readers(decl.writers.size());
         for (uint32_t p = 0; p < n; ++p)
             for (const AccessDecl& a : graph.passes[p].accesses)
-                if (a.resource == r && !access_info(a.access).writes) readers[a.version].push_back(p);
+                if (a.resource == r && !access_info(a.access).writes)
+                    readers[a.version].push_back(p);
         std::vector<uint32_t> previous;
         for (uint32_t v = 0; v < decl.writers.size(); ++v) {
             std::vector<uint32_t> writer;
@@ -195,14 +202,16 @@ void order(CompiledGraph& graph) {
                     if (!graph.passes[p].culled) current.push_back(p);
                 if (current.empty()) continue;
                 for (uint32_t from : previous)
-                    for (uint32_t to : current) edge(from, to);
+                    for (uint32_t to : current)
+                        edge(from, to);
                 previous = std::move(current);
             }
         }
     }
     // Explicit dependencies (add_dependency) order passes that share no resource.
     for (uint32_t p = 0; p < n; ++p)
-        for (uint32_t before : graph.passes[p].after) edge(before, p);
+        for (uint32_t before : graph.passes[p].after)
+            edge(before, p);
 
     // Kahn's algorithm, always taking the ready pass declared first.
     std::vector<size_t> indegree(n, 0);
@@ -213,7 +222,8 @@ void order(CompiledGraph& graph) {
         if (graph.passes[p].culled) continue;
         remaining[p] = true;
         indegree[p] = preds[p].size();
-        for (uint32_t pred : preds[p]) succs[pred].push_back(p);
+        for (uint32_t pred : preds[p])
+            succs[pred].push_back(p);
         if (indegree[p] == 0) ready.push(p);
     }
     graph.order.clear();
@@ -227,7 +237,8 @@ void order(CompiledGraph& graph) {
     }
     if (std::find(remaining.begin(), remaining.end(), true) != remaining.end()) {
         std::string message = describe_cycle(graph, preds, remaining);
-        uint32_t first = uint32_t(std::find(remaining.begin(), remaining.end(), true) - remaining.begin());
+        uint32_t first =
+            uint32_t(std::find(remaining.begin(), remaining.end(), true) - remaining.begin());
         throw GraphError(message, graph.passes[first].name);
     }
 }

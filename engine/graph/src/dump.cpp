@@ -1,10 +1,11 @@
 // to_text and to_dot: the compiled graph as a readable report and as a Graphviz digraph.
 
+#include "komorebi/graph/dump.hpp"
+
+#include "steps.hpp"
+
 #include <set>
 #include <sstream>
-
-#include "komorebi/graph/dump.hpp"
-#include "steps.hpp"
 
 namespace kmr::graph {
 
@@ -66,9 +67,12 @@ std::string to_string(const GlobalBarrier& b) {
 
 std::string to_string(const CompiledGraph& graph, const Barriers& barriers) {
     std::string out;
-    for (const GlobalBarrier& b : barriers.global) out += to_string(b) + "\n";
-    for (const ImageBarrier& b : barriers.images) out += "image " + to_string(graph, b) + "\n";
-    for (const BufferBarrier& b : barriers.buffers) out += "buffer " + to_string(graph, b) + "\n";
+    for (const GlobalBarrier& b : barriers.global)
+        out += to_string(b) + "\n";
+    for (const ImageBarrier& b : barriers.images)
+        out += "image " + to_string(graph, b) + "\n";
+    for (const BufferBarrier& b : barriers.buffers)
+        out += "buffer " + to_string(graph, b) + "\n";
     return out;
 }
 
@@ -79,7 +83,8 @@ std::string to_text(const CompiledGraph& graph) {
         << " resources" << (graph.serialized ? ", SERIALIZED (debug)" : "") << "\n";
     auto barrier_lines = [&](const Barriers& barriers) {
         std::istringstream lines(to_string(graph, barriers));
-        for (std::string line; std::getline(lines, line);) out << "    barrier " << line << "\n";
+        for (std::string line; std::getline(lines, line);)
+            out << "    barrier " << line << "\n";
     };
     out << "order:\n";
     for (size_t pos = 0; pos < graph.order.size(); ++pos) {
@@ -96,13 +101,16 @@ std::string to_text(const CompiledGraph& graph) {
     out << "culled:\n";
     for (uint32_t p : graph.culled())
         out << "  " << graph.passes[p].name << ": " << graph.passes[p].cull_reason << "\n";
-    for (const std::string& dropped : graph.dropped_outputs) out << "dropped output " << dropped << "\n";
+    for (const std::string& dropped : graph.dropped_outputs)
+        out << "dropped output " << dropped << "\n";
     out << "resources:\n";
     for (const CompiledResource& r : graph.resources) {
         out << "  '" << r.decl.name << "' " << describe(r)
             << (r.decl.imported ? ", imported" : ", transient") << (r.output ? ", output" : "");
-        if (!r.used()) out << ", unused";
-        else out << ", passes [" << r.first << ", " << r.last << "]";
+        if (!r.used())
+            out << ", unused";
+        else
+            out << ", passes [" << r.first << ", " << r.last << "]";
         if (r.block >= 0) out << ", block " << r.block << " (" << r.requirements.size << " bytes)";
         out << "\n";
     }
@@ -111,7 +119,8 @@ std::string to_text(const CompiledGraph& graph) {
         << graph.memory.saved_bytes() << ")\n";
     for (size_t b = 0; b < graph.blocks.size(); ++b) {
         out << "  block " << b << ": " << graph.blocks[b].size << " bytes:";
-        for (uint32_t r : graph.blocks[b].resources) out << " '" << name_of(graph, r) << "'";
+        for (uint32_t r : graph.blocks[b].resources)
+            out << " '" << name_of(graph, r) << "'";
         out << "\n";
     }
     return out.str();
@@ -124,7 +133,8 @@ std::string to_dot(const CompiledGraph& graph) {
         << "  node [fontname=\"Helvetica\", fontsize=10];\n"
         << "  edge [fontname=\"Helvetica\", fontsize=9];\n";
     std::vector<int> position(graph.passes.size(), -1);
-    for (size_t pos = 0; pos < graph.order.size(); ++pos) position[graph.order[pos]] = int(pos);
+    for (size_t pos = 0; pos < graph.order.size(); ++pos)
+        position[graph.order[pos]] = int(pos);
 
     for (uint32_t p = 0; p < graph.passes.size(); ++p) {
         const CompiledPass& pass = graph.passes[p];
@@ -134,7 +144,8 @@ std::string to_dot(const CompiledGraph& graph) {
             out << "\"filled,dashed\", fillcolor=\"#dddddd\", fontcolor=\"#888888\", label="
                 << quote(label + "\nculled");
         else
-            out << "filled, fillcolor=\"#ffe7a8\", label=" << quote(std::string("#").append(std::to_string(position[p])) + " " + label);
+            out << "filled, fillcolor=\"#ffe7a8\", label="
+                << quote(std::string("#").append(std::to_string(position[p])) + " " + label);
         out << "];\n";
     }
 
@@ -150,19 +161,22 @@ std::string to_dot(const CompiledGraph& graph) {
     std::set<std::pair<uint32_t, uint32_t>> outputs(graph.outputs.begin(), graph.outputs.end());
     for (auto [r, v] : versions) {
         const CompiledResource& res = graph.resources[r];
-        out << "  r" << r << "_v" << v << " [shape=ellipse, label="
-            << quote(res.decl.name + " v" + std::to_string(v)) << ", style=filled, fillcolor="
-            << (res.decl.imported ? "\"#c8e6ff\"" : "\"#e8f5e9\"")
+        out << "  r" << r << "_v" << v
+            << " [shape=ellipse, label=" << quote(res.decl.name + " v" + std::to_string(v))
+            << ", style=filled, fillcolor=" << (res.decl.imported ? "\"#c8e6ff\"" : "\"#e8f5e9\"")
             << (outputs.count({r, v}) ? ", peripheries=2" : "") << "];\n";
     }
 
     for (uint32_t p = 0; p < graph.passes.size(); ++p) {
-        const char* grey = graph.passes[p].culled ? ", color=\"#aaaaaa\", fontcolor=\"#aaaaaa\"" : "";
+        const char* grey =
+            graph.passes[p].culled ? ", color=\"#aaaaaa\", fontcolor=\"#aaaaaa\"" : "";
         for (const AccessDecl& a : graph.passes[p].accesses) {
             const AccessInfo& info = access_info(a.access);
-            std::string node = std::string("r").append(std::to_string(a.resource)) + "_v" + std::to_string(a.version);
+            std::string node = std::string("r").append(std::to_string(a.resource)) + "_v" +
+                               std::to_string(a.version);
             if (!info.writes) {
-                out << "  " << node << " -> p" << p << " [label=" << quote(info.name) << grey << "];\n";
+                out << "  " << node << " -> p" << p << " [label=" << quote(info.name) << grey
+                    << "];\n";
                 continue;
             }
             out << "  p" << p << " -> " << node << " [label=" << quote(info.name) << grey << "];\n";

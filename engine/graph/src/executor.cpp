@@ -3,13 +3,13 @@
 
 #include "komorebi/graph/executor.hpp"
 
-#include <algorithm>
-#include <sstream>
-
 #include "komorebi/graph/dump.hpp"
 #include "komorebi/vk/check.hpp"
 #include "komorebi/vk/context.hpp"
 #include "komorebi/vk/resources.hpp"
+
+#include <algorithm>
+#include <sstream>
 
 namespace kmr::graph {
 
@@ -40,7 +40,8 @@ VkBufferCreateInfo buffer_info(const BufferDesc& desc) {
 }
 
 vk::ImageDesc vk_desc(const ResourceDecl& r) {
-    return {r.image.width, r.image.height, r.image.format, r.image.usage, r.image.mip_levels, r.name};
+    return {r.image.width, r.image.height,     r.image.format,
+            r.image.usage, r.image.mip_levels, r.name};
 }
 
 // Everything the physical objects depend on; equal shapes can reuse them.
@@ -59,7 +60,8 @@ std::string shape_of(const CompiledGraph& graph) {
         else
             s << 'b' << d.buffer.size << 'u' << d.buffer.usage << ';';
     }
-    for (const MemoryBlock& b : graph.blocks) s << '|' << b.size << ':' << b.memory_type_bits;
+    for (const MemoryBlock& b : graph.blocks)
+        s << '|' << b.size << ':' << b.memory_type_bits;
     return s.str();
 }
 
@@ -87,7 +89,8 @@ Executor::Executor(const vk::Context& ctx, const ExecutorOptions& options)
         info.queryCount = 2 * options_.max_timed_passes;
         VkQueryPool pool = VK_NULL_HANDLE;
         KMR_VK_CHECK(vkCreateQueryPool(ctx.device(), &info, nullptr, &pool));
-        ctx.set_name(VK_OBJECT_TYPE_QUERY_POOL, (uint64_t)pool, "graph timestamps " + std::to_string(i));
+        ctx.set_name(VK_OBJECT_TYPE_QUERY_POOL, (uint64_t)pool,
+                     "graph timestamps " + std::to_string(i));
         QuerySlot slot;
         slot.pool = vk::UniqueQueryPool(ctx.device(), pool);
         slots_.push_back(std::move(slot));
@@ -122,7 +125,8 @@ CompileOptions Executor::compile_options() const {
     return options;
 }
 
-Executor::Transients Executor::create_transients(const CompiledGraph& graph, std::string shape) const {
+Executor::Transients Executor::create_transients(const CompiledGraph& graph,
+                                                 std::string shape) const {
     Transients t;
     t.shape = std::move(shape);
     VkDevice device = ctx_.device();
@@ -130,10 +134,12 @@ Executor::Transients Executor::create_transients(const CompiledGraph& graph, std
         const MemoryBlock& block = graph.blocks[b];
         VkMemoryAllocateInfo info{VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_INFO};
         info.allocationSize = block.size;
-        info.memoryTypeIndex = ctx_.find_memory_type(block.memory_type_bits, VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT);
+        info.memoryTypeIndex =
+            ctx_.find_memory_type(block.memory_type_bits, VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT);
         VkDeviceMemory memory = VK_NULL_HANDLE;
         KMR_VK_CHECK(vkAllocateMemory(device, &info, nullptr, &memory));
-        ctx_.set_name(VK_OBJECT_TYPE_DEVICE_MEMORY, (uint64_t)memory, "graph block " + std::to_string(b));
+        ctx_.set_name(VK_OBJECT_TYPE_DEVICE_MEMORY, (uint64_t)memory,
+                      "graph block " + std::to_string(b));
         t.blocks.emplace_back(device, memory);
     }
     const size_t n = graph.resources.size();
@@ -150,8 +156,9 @@ Executor::Transients Executor::create_transients(const CompiledGraph& graph, std
             KMR_VK_CHECK(vkBindImageMemory(device, t.images[i].get(), memory, 0));
             // Transfer-only images have no view (vkCreateImageView would be invalid).
             constexpr VkImageUsageFlags viewable =
-                VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_STORAGE_BIT | VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT |
-                VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT | VK_IMAGE_USAGE_INPUT_ATTACHMENT_BIT;
+                VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_STORAGE_BIT |
+                VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT |
+                VK_IMAGE_USAGE_INPUT_ATTACHMENT_BIT;
             if (desc.usage & viewable) t.views[i] = vk::create_view(ctx_, t.images[i].get(), desc);
         } else {
             VkBufferCreateInfo info = buffer_info(r.decl.buffer);
@@ -244,10 +251,12 @@ void Executor::execute(const CompiledGraph& graph, VkCommandBuffer cmd) {
     prepare_transients(graph);
 
     culled_.clear();
-    for (uint32_t p : graph.culled()) culled_.push_back(graph.passes[p].name);
+    for (uint32_t p : graph.culled())
+        culled_.push_back(graph.passes[p].name);
 
     QuerySlot& slot = slots_[frame_ % slots_.size()];
-    const uint32_t timed = uint32_t(std::min<size_t>(graph.order.size(), options_.max_timed_passes));
+    const uint32_t timed =
+        uint32_t(std::min<size_t>(graph.order.size(), options_.max_timed_passes));
     if (!slot.pending) {
         // Reset on the host: from now until the GPU writes them, polls see "not ready"
         // instead of the values of the frame that used this slot before.
@@ -271,7 +280,8 @@ void Executor::execute(const CompiledGraph& graph, VkCommandBuffer cmd) {
         const bool time = pos < timed;
         if (time) {
             slot.names.push_back(pass.name);
-            vkCmdWriteTimestamp2(cmd, VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT, slot.pool.get(), uint32_t(2 * pos));
+            vkCmdWriteTimestamp2(cmd, VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT, slot.pool.get(),
+                                 uint32_t(2 * pos));
         }
         if (pass.execute) {
             PassContext context(cmd, graph, p, physical_);
@@ -298,7 +308,8 @@ void Executor::poll_timings() {
             ctx_.device(), s->pool.get(), 0, count, data.size() * sizeof(uint64_t), data.data(),
             2 * sizeof(uint64_t), VK_QUERY_RESULT_64_BIT | VK_QUERY_RESULT_WITH_AVAILABILITY_BIT));
         bool ready = result == VK_SUCCESS;
-        for (uint32_t q = 0; q < count && ready; ++q) ready = data[2 * q + 1] != 0;
+        for (uint32_t q = 0; q < count && ready; ++q)
+            ready = data[2 * q + 1] != 0;
         if (!ready) break; // later frames are not ready either
         FrameTimings t;
         t.frame = s->frame;

@@ -11,8 +11,10 @@ bool is_depth_format(VkFormat format) {
     case VK_FORMAT_D32_SFLOAT:
     case VK_FORMAT_D16_UNORM_S8_UINT:
     case VK_FORMAT_D24_UNORM_S8_UINT:
-    case VK_FORMAT_D32_SFLOAT_S8_UINT: return true;
-    default: return false;
+    case VK_FORMAT_D32_SFLOAT_S8_UINT:
+        return true;
+    default:
+        return false;
     }
 }
 
@@ -21,8 +23,10 @@ bool has_stencil(VkFormat format) {
     case VK_FORMAT_S8_UINT:
     case VK_FORMAT_D16_UNORM_S8_UINT:
     case VK_FORMAT_D24_UNORM_S8_UINT:
-    case VK_FORMAT_D32_SFLOAT_S8_UINT: return true;
-    default: return false;
+    case VK_FORMAT_D32_SFLOAT_S8_UINT:
+        return true;
+    default:
+        return false;
     }
 }
 
@@ -37,11 +41,13 @@ uint32_t texel_bytes(VkFormat format) {
     switch (format) {
     case VK_FORMAT_R8_UNORM:
     case VK_FORMAT_R8_UINT:
-    case VK_FORMAT_S8_UINT: return 1;
+    case VK_FORMAT_S8_UINT:
+        return 1;
     case VK_FORMAT_R16_SFLOAT:
     case VK_FORMAT_R16_UNORM:
     case VK_FORMAT_R8G8_UNORM:
-    case VK_FORMAT_D16_UNORM: return 2;
+    case VK_FORMAT_D16_UNORM:
+        return 2;
     case VK_FORMAT_R8G8B8A8_UNORM:
     case VK_FORMAT_R8G8B8A8_SRGB:
     case VK_FORMAT_B8G8R8A8_UNORM:
@@ -53,14 +59,18 @@ uint32_t texel_bytes(VkFormat format) {
     case VK_FORMAT_R32_UINT:
     case VK_FORMAT_X8_D24_UNORM_PACK32:
     case VK_FORMAT_D24_UNORM_S8_UINT:
-    case VK_FORMAT_D32_SFLOAT: return 4;
+    case VK_FORMAT_D32_SFLOAT:
+        return 4;
     case VK_FORMAT_D32_SFLOAT_S8_UINT:
     case VK_FORMAT_R16G16B16A16_SFLOAT:
     case VK_FORMAT_R32G32_SFLOAT:
-    case VK_FORMAT_R32G32_UINT: return 8;
+    case VK_FORMAT_R32G32_UINT:
+        return 8;
     case VK_FORMAT_R32G32B32A32_SFLOAT:
-    case VK_FORMAT_R32G32B32A32_UINT: return 16;
-    default: return 0;
+    case VK_FORMAT_R32G32B32A32_UINT:
+        return 16;
+    default:
+        return 0;
     }
 }
 

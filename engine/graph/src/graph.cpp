@@ -9,13 +9,18 @@ namespace kmr::graph {
 
 namespace {
 
-const char* type_name(ResourceType type) { return type == ResourceType::Image ? "image" : "buffer"; }
+const char* type_name(ResourceType type) {
+    return type == ResourceType::Image ? "image" : "buffer";
+}
 
 Access shader_access(Shader stage, Access vertex, Access fragment, Access compute) {
     switch (stage) {
-    case Shader::Vertex: return vertex;
-    case Shader::Fragment: return fragment;
-    case Shader::Compute: return compute;
+    case Shader::Vertex:
+        return vertex;
+    case Shader::Fragment:
+        return fragment;
+    case Shader::Compute:
+        return compute;
     }
     return compute;
 }
@@ -23,8 +28,8 @@ Access shader_access(Shader stage, Access vertex, Access fragment, Access comput
 // Storage accesses exist for fragment and compute only.
 Access storage_access(Shader stage, Access fragment, Access compute, const std::string& pass) {
     if (stage == Shader::Vertex)
-        throw GraphError("pass '" + pass + "': storage access from the vertex stage is not supported",
-                         pass);
+        throw GraphError(
+            "pass '" + pass + "': storage access from the vertex stage is not supported", pass);
     return stage == Shader::Fragment ? fragment : compute;
 }
 
@@ -113,7 +118,8 @@ void RenderGraph::present(ImageHandle image) {
     add_output(image.index, image.version, ResourceType::Image, "present");
     ResourceDecl& r = resources_[image.index];
     if (!r.imported)
-        throw GraphError("present: '" + r.name + "' is a transient; only imported images can be presented",
+        throw GraphError("present: '" + r.name +
+                             "' is a transient; only imported images can be presented",
                          {}, r.name);
     const AccessInfo& info = access_info(Access::Present);
     r.final = {info.stages, info.access, info.layout};
@@ -131,7 +137,8 @@ void RenderGraph::add_dependency(PassId before, PassId after) {
     if (before.index >= passes_.size() || after.index >= passes_.size())
         throw GraphError("add_dependency: invalid pass id");
     if (before.index == after.index)
-        throw GraphError("add_dependency: pass '" + passes_[before.index].name + "' cannot depend on itself",
+        throw GraphError("add_dependency: pass '" + passes_[before.index].name +
+                             "' cannot depend on itself",
                          passes_[before.index].name);
     passes_[after.index].after.push_back(before.index);
 }
@@ -202,7 +209,8 @@ uint32_t PassBuilder::write(uint32_t resource, uint32_t version, ResourceType ty
 
 void PassBuilder::sample(ImageHandle image, Shader stage) {
     read(image.index, image.version, ResourceType::Image,
-         shader_access(stage, Access::SampledVertex, Access::SampledFragment, Access::SampledCompute));
+         shader_access(stage, Access::SampledVertex, Access::SampledFragment,
+                       Access::SampledCompute));
 }
 
 void PassBuilder::read_storage(ImageHandle image, Shader stage) {
@@ -219,14 +227,17 @@ void PassBuilder::read_storage(BufferHandle buffer, Shader stage) {
 
 ImageHandle PassBuilder::write_storage(ImageHandle image, Shader stage) {
     const std::string& name = graph_.passes_[pass_].name;
-    Access a = storage_access(stage, Access::StorageWriteFragment, Access::StorageWriteCompute, name);
+    Access a =
+        storage_access(stage, Access::StorageWriteFragment, Access::StorageWriteCompute, name);
     return {image.index, write(image.index, image.version, ResourceType::Image, a, LoadOp::Load)};
 }
 
 BufferHandle PassBuilder::write_storage(BufferHandle buffer, Shader stage) {
     const std::string& name = graph_.passes_[pass_].name;
-    Access a = storage_access(stage, Access::StorageWriteFragment, Access::StorageWriteCompute, name);
-    return {buffer.index, write(buffer.index, buffer.version, ResourceType::Buffer, a, LoadOp::Load)};
+    Access a =
+        storage_access(stage, Access::StorageWriteFragment, Access::StorageWriteCompute, name);
+    return {buffer.index,
+            write(buffer.index, buffer.version, ResourceType::Buffer, a, LoadOp::Load)};
 }
 
 ImageHandle PassBuilder::color_output(ImageHandle image, LoadOp load) {
@@ -252,8 +263,8 @@ void PassBuilder::transfer_src(BufferHandle buffer) {
 }
 
 ImageHandle PassBuilder::transfer_dst(ImageHandle image) {
-    return {image.index, write(image.index, image.version, ResourceType::Image,
-                               Access::TransferDst, LoadOp::Load)};
+    return {image.index, write(image.index, image.version, ResourceType::Image, Access::TransferDst,
+                               LoadOp::Load)};
 }
 
 BufferHandle PassBuilder::transfer_dst(BufferHandle buffer) {
@@ -263,7 +274,8 @@ BufferHandle PassBuilder::transfer_dst(BufferHandle buffer) {
 
 void PassBuilder::uniform(BufferHandle buffer, Shader stage) {
     read(buffer.index, buffer.version, ResourceType::Buffer,
-         shader_access(stage, Access::UniformVertex, Access::UniformFragment, Access::UniformCompute));
+         shader_access(stage, Access::UniformVertex, Access::UniformFragment,
+                       Access::UniformCompute));
 }
 
 void PassBuilder::vertex_buffer(BufferHandle buffer) {
@@ -278,10 +290,16 @@ void PassBuilder::indirect(BufferHandle buffer) {
     read(buffer.index, buffer.version, ResourceType::Buffer, Access::IndirectBuffer);
 }
 
-void PassBuilder::side_effect() { graph_.passes_[pass_].side_effect = true; }
+void PassBuilder::side_effect() {
+    graph_.passes_[pass_].side_effect = true;
+}
 
-void PassBuilder::enable_if(bool enabled) { graph_.passes_[pass_].enabled = enabled; }
+void PassBuilder::enable_if(bool enabled) {
+    graph_.passes_[pass_].enabled = enabled;
+}
 
-void PassBuilder::after(PassId before) { graph_.add_dependency(before, PassId{pass_}); }
+void PassBuilder::after(PassId before) {
+    graph_.add_dependency(before, PassId{pass_});
+}
 
 } // namespace kmr::graph

@@ -1,10 +1,10 @@
 // Names of the Vulkan flags and enums the graph prints (the Debian headers lack
 // vk_enum_string_helper.h).
 
+#include "komorebi/graph/dump.hpp"
+
 #include <cstdio>
 #include <utility>
-
-#include "komorebi/graph/dump.hpp"
 
 namespace kmr::graph {
 
@@ -23,7 +23,8 @@ std::string join(Flags flags, const std::pair<Flags, const char*> (&names)[N]) {
     if (flags) { // bits without a name
         char hex[32];
         std::snprintf(hex, sizeof hex, "0x%llx", static_cast<unsigned long long>(flags));
-        out += (out.empty() ? "" : "|") + std::string(hex);
+        if (!out.empty()) out += '|';
+        out.append(hex);
     }
     return out;
 }
@@ -84,53 +85,95 @@ std::string access_names(VkAccessFlags2 access) {
 
 std::string layout_name(VkImageLayout layout) {
     switch (layout) {
-    case VK_IMAGE_LAYOUT_UNDEFINED: return "UNDEFINED";
-    case VK_IMAGE_LAYOUT_GENERAL: return "GENERAL";
-    case VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL: return "COLOR_ATTACHMENT_OPTIMAL";
-    case VK_IMAGE_LAYOUT_DEPTH_STENCIL_ATTACHMENT_OPTIMAL: return "DEPTH_STENCIL_ATTACHMENT_OPTIMAL";
-    case VK_IMAGE_LAYOUT_DEPTH_STENCIL_READ_ONLY_OPTIMAL: return "DEPTH_STENCIL_READ_ONLY_OPTIMAL";
-    case VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL: return "SHADER_READ_ONLY_OPTIMAL";
-    case VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL: return "TRANSFER_SRC_OPTIMAL";
-    case VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL: return "TRANSFER_DST_OPTIMAL";
-    case VK_IMAGE_LAYOUT_PREINITIALIZED: return "PREINITIALIZED";
-    case VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL: return "DEPTH_ATTACHMENT_OPTIMAL";
-    case VK_IMAGE_LAYOUT_DEPTH_READ_ONLY_OPTIMAL: return "DEPTH_READ_ONLY_OPTIMAL";
-    case VK_IMAGE_LAYOUT_READ_ONLY_OPTIMAL: return "READ_ONLY_OPTIMAL";
-    case VK_IMAGE_LAYOUT_ATTACHMENT_OPTIMAL: return "ATTACHMENT_OPTIMAL";
-    case VK_IMAGE_LAYOUT_PRESENT_SRC_KHR: return "PRESENT_SRC_KHR";
-    default: return std::to_string(int(layout));
+    case VK_IMAGE_LAYOUT_UNDEFINED:
+        return "UNDEFINED";
+    case VK_IMAGE_LAYOUT_GENERAL:
+        return "GENERAL";
+    case VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL:
+        return "COLOR_ATTACHMENT_OPTIMAL";
+    case VK_IMAGE_LAYOUT_DEPTH_STENCIL_ATTACHMENT_OPTIMAL:
+        return "DEPTH_STENCIL_ATTACHMENT_OPTIMAL";
+    case VK_IMAGE_LAYOUT_DEPTH_STENCIL_READ_ONLY_OPTIMAL:
+        return "DEPTH_STENCIL_READ_ONLY_OPTIMAL";
+    case VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL:
+        return "SHADER_READ_ONLY_OPTIMAL";
+    case VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL:
+        return "TRANSFER_SRC_OPTIMAL";
+    case VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL:
+        return "TRANSFER_DST_OPTIMAL";
+    case VK_IMAGE_LAYOUT_PREINITIALIZED:
+        return "PREINITIALIZED";
+    case VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL:
+        return "DEPTH_ATTACHMENT_OPTIMAL";
+    case VK_IMAGE_LAYOUT_DEPTH_READ_ONLY_OPTIMAL:
+        return "DEPTH_READ_ONLY_OPTIMAL";
+    case VK_IMAGE_LAYOUT_READ_ONLY_OPTIMAL:
+        return "READ_ONLY_OPTIMAL";
+    case VK_IMAGE_LAYOUT_ATTACHMENT_OPTIMAL:
+        return "ATTACHMENT_OPTIMAL";
+    case VK_IMAGE_LAYOUT_PRESENT_SRC_KHR:
+        return "PRESENT_SRC_KHR";
+    default:
+        return std::to_string(int(layout));
     }
 }
 
 std::string format_name(VkFormat format) {
     switch (format) {
-    case VK_FORMAT_UNDEFINED: return "UNDEFINED";
-    case VK_FORMAT_R8_UNORM: return "R8_UNORM";
-    case VK_FORMAT_R8_UINT: return "R8_UINT";
-    case VK_FORMAT_R8G8_UNORM: return "R8G8_UNORM";
-    case VK_FORMAT_R8G8B8A8_UNORM: return "R8G8B8A8_UNORM";
-    case VK_FORMAT_R8G8B8A8_SRGB: return "R8G8B8A8_SRGB";
-    case VK_FORMAT_B8G8R8A8_UNORM: return "B8G8R8A8_UNORM";
-    case VK_FORMAT_B8G8R8A8_SRGB: return "B8G8R8A8_SRGB";
-    case VK_FORMAT_A2B10G10R10_UNORM_PACK32: return "A2B10G10R10_UNORM_PACK32";
-    case VK_FORMAT_B10G11R11_UFLOAT_PACK32: return "B10G11R11_UFLOAT_PACK32";
-    case VK_FORMAT_R16_SFLOAT: return "R16_SFLOAT";
-    case VK_FORMAT_R16_UNORM: return "R16_UNORM";
-    case VK_FORMAT_R16G16_SFLOAT: return "R16G16_SFLOAT";
-    case VK_FORMAT_R16G16B16A16_SFLOAT: return "R16G16B16A16_SFLOAT";
-    case VK_FORMAT_R32_SFLOAT: return "R32_SFLOAT";
-    case VK_FORMAT_R32_UINT: return "R32_UINT";
-    case VK_FORMAT_R32G32_SFLOAT: return "R32G32_SFLOAT";
-    case VK_FORMAT_R32G32_UINT: return "R32G32_UINT";
-    case VK_FORMAT_R32G32B32A32_SFLOAT: return "R32G32B32A32_SFLOAT";
-    case VK_FORMAT_R32G32B32A32_UINT: return "R32G32B32A32_UINT";
-    case VK_FORMAT_D16_UNORM: return "D16_UNORM";
-    case VK_FORMAT_X8_D24_UNORM_PACK32: return "X8_D24_UNORM_PACK32";
-    case VK_FORMAT_D32_SFLOAT: return "D32_SFLOAT";
-    case VK_FORMAT_S8_UINT: return "S8_UINT";
-    case VK_FORMAT_D24_UNORM_S8_UINT: return "D24_UNORM_S8_UINT";
-    case VK_FORMAT_D32_SFLOAT_S8_UINT: return "D32_SFLOAT_S8_UINT";
-    default: return std::to_string(int(format));
+    case VK_FORMAT_UNDEFINED:
+        return "UNDEFINED";
+    case VK_FORMAT_R8_UNORM:
+        return "R8_UNORM";
+    case VK_FORMAT_R8_UINT:
+        return "R8_UINT";
+    case VK_FORMAT_R8G8_UNORM:
+        return "R8G8_UNORM";
+    case VK_FORMAT_R8G8B8A8_UNORM:
+        return "R8G8B8A8_UNORM";
+    case VK_FORMAT_R8G8B8A8_SRGB:
+        return "R8G8B8A8_SRGB";
+    case VK_FORMAT_B8G8R8A8_UNORM:
+        return "B8G8R8A8_UNORM";
+    case VK_FORMAT_B8G8R8A8_SRGB:
+        return "B8G8R8A8_SRGB";
+    case VK_FORMAT_A2B10G10R10_UNORM_PACK32:
+        return "A2B10G10R10_UNORM_PACK32";
+    case VK_FORMAT_B10G11R11_UFLOAT_PACK32:
+        return "B10G11R11_UFLOAT_PACK32";
+    case VK_FORMAT_R16_SFLOAT:
+        return "R16_SFLOAT";
+    case VK_FORMAT_R16_UNORM:
+        return "R16_UNORM";
+    case VK_FORMAT_R16G16_SFLOAT:
+        return "R16G16_SFLOAT";
+    case VK_FORMAT_R16G16B16A16_SFLOAT:
+        return "R16G16B16A16_SFLOAT";
+    case VK_FORMAT_R32_SFLOAT:
+        return "R32_SFLOAT";
+    case VK_FORMAT_R32_UINT:
+        return "R32_UINT";
+    case VK_FORMAT_R32G32_SFLOAT:
+        return "R32G32_SFLOAT";
+    case VK_FORMAT_R32G32_UINT:
+        return "R32G32_UINT";
+    case VK_FORMAT_R32G32B32A32_SFLOAT:
+        return "R32G32B32A32_SFLOAT";
+    case VK_FORMAT_R32G32B32A32_UINT:
+        return "R32G32B32A32_UINT";
+    case VK_FORMAT_D16_UNORM:
+        return "D16_UNORM";
+    case VK_FORMAT_X8_D24_UNORM_PACK32:
+        return "X8_D24_UNORM_PACK32";
+    case VK_FORMAT_D32_SFLOAT:
+        return "D32_SFLOAT";
+    case VK_FORMAT_S8_UINT:
+        return "S8_UINT";
+    case VK_FORMAT_D24_UNORM_S8_UINT:
+        return "D24_UNORM_S8_UINT";
+    case VK_FORMAT_D32_SFLOAT_S8_UINT:
+        return "D32_SFLOAT_S8_UINT";
+    default:
+        return std::to_string(int(format));
     }
 }
 

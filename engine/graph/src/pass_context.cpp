@@ -11,7 +11,7 @@ const AccessDecl& PassContext::declared(uint32_t resource, ResourceType type) co
     for (const AccessDecl& a : pass.accesses)
         if (a.resource == resource && graph_.resources[resource].decl.type == type) return a;
     std::string name = resource < graph_.resources.size() ? graph_.resources[resource].decl.name
-                                                           : "#" + std::to_string(resource);
+                                                          : "#" + std::to_string(resource);
     throw GraphError("pass '" + pass.name + "' resolves '" + name +
                          "', which its setup did not declare",
                      pass.name, name);
@@ -59,8 +59,8 @@ VkRenderingAttachmentInfo PassContext::attachment(ImageHandle handle, VkClearVal
     info.imageLayout = layout(handle);
     const bool read_only = a.access == Access::DepthRead;
     info.loadOp = read_only || a.load == LoadOp::Load ? VK_ATTACHMENT_LOAD_OP_LOAD
-                  : a.load == LoadOp::Clear          ? VK_ATTACHMENT_LOAD_OP_CLEAR
-                                                     : VK_ATTACHMENT_LOAD_OP_DONT_CARE;
+                  : a.load == LoadOp::Clear           ? VK_ATTACHMENT_LOAD_OP_CLEAR
+                                                      : VK_ATTACHMENT_LOAD_OP_DONT_CARE;
     info.storeOp = read_only ? VK_ATTACHMENT_STORE_OP_NONE : VK_ATTACHMENT_STORE_OP_STORE;
     info.clearValue = clear;
     return info;

@@ -2,11 +2,11 @@
 // type, format and (for imported resources) usage allow; every read must have a writer;
 // the attachments of a graphics pass must agree in size; outputs must be the latest version.
 
-#include <map>
-
 #include "komorebi/graph/dump.hpp"
 #include "komorebi/graph/error.hpp"
 #include "steps.hpp"
+
+#include <map>
 
 namespace kmr::graph::steps {
 
@@ -44,9 +44,11 @@ void check_access(const CompiledGraph& graph, const CompiledPass& pass, const Ac
     if (image) {
         const bool depth = is_depth_format(r.image.format);
         if ((a.access == Access::ColorOutput || a.access == Access::ColorOutputLoad) && depth)
-            fail(pass, r, use + ", but its format " + format_name(r.image.format) + " is a depth format");
+            fail(pass, r,
+                 use + ", but its format " + format_name(r.image.format) + " is a depth format");
         if (is_depth_access(a.access) && !depth)
-            fail(pass, r, use + ", but its format " + format_name(r.image.format) + " has no depth");
+            fail(pass, r,
+                 use + ", but its format " + format_name(r.image.format) + " has no depth");
         if (is_storage_access(a.access) && depth)
             fail(pass, r, use + ", but storage access to a depth format is not supported");
     }
@@ -55,18 +57,20 @@ void check_access(const CompiledGraph& graph, const CompiledPass& pass, const Ac
         VkFlags have = image ? r.image.usage : r.buffer.usage;
         VkFlags need = image ? info.image_usage : info.buffer_usage;
         if ((have & need) != need)
-            fail(pass, r, use + ", which needs " +
-                              (image ? image_usage_names(need) : buffer_usage_names(need)) +
-                              ", but it was imported with usage " +
-                              (image ? image_usage_names(have) : buffer_usage_names(have)));
+            fail(pass, r,
+                 use + ", which needs " +
+                     (image ? image_usage_names(need) : buffer_usage_names(need)) +
+                     ", but it was imported with usage " +
+                     (image ? image_usage_names(have) : buffer_usage_names(have)));
     }
 
     // A read (or a load of an attachment) of contents nothing produced.
     int64_t needed = needed_version(a);
     bool loads = a.access == Access::ColorOutputLoad || a.access == Access::DepthOutputLoad;
     if (needed >= 0 && (!info.writes || loads) && r.writers[size_t(needed)] == kNoWriter)
-        fail(pass, r, std::string(loads ? "loads" : "reads") + " '" + r.name + "' (" + info.name +
-                          "), but no pass writes it before and it is not imported");
+        fail(pass, r,
+             std::string(loads ? "loads" : "reads") + " '" + r.name + "' (" + info.name +
+                 "), but no pass writes it before and it is not imported");
 }
 
 // One pass may use a resource several ways only if they share a layout (sampling a colour
@@ -81,9 +85,10 @@ void check_layouts(const CompiledGraph& graph, const CompiledPass& pass) {
         VkImageLayout l0 = layout_for(it->second->access, r.image.format);
         VkImageLayout l1 = layout_for(a.access, r.image.format);
         if (l0 != l1)
-            fail(pass, r, "uses '" + r.name + "' as both " + access_info(it->second->access).name +
-                              " (" + layout_name(l0) + ") and " + access_info(a.access).name +
-                              " (" + layout_name(l1) + "); one pass can hold an image in one layout");
+            fail(pass, r,
+                 "uses '" + r.name + "' as both " + access_info(it->second->access).name + " (" +
+                     layout_name(l0) + ") and " + access_info(a.access).name + " (" +
+                     layout_name(l1) + "); one pass can hold an image in one layout");
     }
 }
 
@@ -95,10 +100,11 @@ void check_extents(const CompiledGraph& graph, const CompiledPass& pass) {
         if (!first) {
             first = &r;
         } else if (r.image.width != first->image.width || r.image.height != first->image.height) {
-            fail(pass, r, "has attachments of different sizes: '" + first->name + "' is " +
-                              std::to_string(first->image.width) + "x" +
-                              std::to_string(first->image.height) + ", '" + r.name + "' is " +
-                              std::to_string(r.image.width) + "x" + std::to_string(r.image.height));
+            fail(pass, r,
+                 "has attachments of different sizes: '" + first->name + "' is " +
+                     std::to_string(first->image.width) + "x" +
+                     std::to_string(first->image.height) + ", '" + r.name + "' is " +
+                     std::to_string(r.image.width) + "x" + std::to_string(r.image.height));
         }
     }
 }
@@ -122,7 +128,8 @@ void check_outputs(const CompiledGraph& graph) {
 
 void validate(const CompiledGraph& graph) {
     for (const CompiledPass& pass : graph.passes) {
-        for (const AccessDecl& a : pass.accesses) check_access(graph, pass, a);
+        for (const AccessDecl& a : pass.accesses)
+            check_access(graph, pass, a);
         check_layouts(graph, pass);
         if (pass.kind == PassKind::Graphics) check_extents(graph, pass);
     }

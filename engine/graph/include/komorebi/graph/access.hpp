@@ -4,7 +4,6 @@
 // pass kinds that may use it. Barrier derivation reads nothing else.
 
 #include <cstdint>
-
 #include <vulkan/vulkan.h>
 
 namespace kmr::graph {

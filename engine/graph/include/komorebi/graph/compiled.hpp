@@ -3,13 +3,13 @@
 // needs before it, the culled passes and why, resource lifetimes, and the memory blocks
 // transients share. Self-contained: the RenderGraph may be destroyed afterwards.
 
+#include "komorebi/graph/declarations.hpp"
+
 #include <cstdint>
 #include <functional>
 #include <string>
 #include <utility>
 #include <vector>
-
-#include "komorebi/graph/declarations.hpp"
 
 namespace kmr::graph {
 
@@ -82,7 +82,7 @@ struct CompiledResource {
     /// uses it; -1 when no pass that runs uses it. Outputs live to the end of the frame.
     int32_t first = -1;
     int32_t last = -1;
-    bool output = false; ///< presented or marked as output
+    bool output = false;             ///< presented or marked as output
     MemoryRequirements requirements; ///< transients that are used
     int32_t block = -1;              ///< index into CompiledGraph::blocks, transients only
     bool used() const { return first >= 0; }
@@ -121,15 +121,15 @@ struct CompileOptions {
 
 /// A compiled frame graph.
 struct CompiledGraph {
-    std::vector<CompiledPass> passes;           ///< declaration order
-    std::vector<uint32_t> order;                ///< pass indices in execution order
-    std::vector<CompiledResource> resources;    ///< declaration order (= handle index)
+    std::vector<CompiledPass> passes;        ///< declaration order
+    std::vector<uint32_t> order;             ///< pass indices in execution order
+    std::vector<CompiledResource> resources; ///< declaration order (= handle index)
     std::vector<MemoryBlock> blocks;
     MemoryStats memory;
-    Barriers final_barriers;                    ///< after the last pass: imported -> final
+    Barriers final_barriers;                            ///< after the last pass: imported -> final
     std::vector<std::pair<uint32_t, uint32_t>> outputs; ///< (resource, version) roots
-    std::vector<std::string> dropped_outputs;   ///< outputs whose producer was disabled
-    bool serialized = false;                    ///< compiled with serialize_everything
+    std::vector<std::string> dropped_outputs;           ///< outputs whose producer was disabled
+    bool serialized = false;                            ///< compiled with serialize_everything
 
     /// Indices of the culled passes, in declaration order.
     std::vector<uint32_t> culled() const;

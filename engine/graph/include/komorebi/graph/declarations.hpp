@@ -2,13 +2,13 @@
 // What the builder records while passes are declared: each pass with its accesses, each
 // resource with its versions and their writers. compile() reads only these.
 
+#include "komorebi/graph/access.hpp"
+#include "komorebi/graph/resources.hpp"
+
 #include <cstdint>
 #include <functional>
 #include <string>
 #include <vector>
-
-#include "komorebi/graph/access.hpp"
-#include "komorebi/graph/resources.hpp"
 
 namespace kmr::graph {
 
@@ -49,13 +49,13 @@ struct ResourceDecl {
     std::string name;
     ResourceType type = ResourceType::Image;
     bool imported = false;
-    ImageDesc image;   ///< images
-    BufferDesc buffer; ///< buffers
-    VkImage vk_image = VK_NULL_HANDLE;     ///< imported images
-    VkImageView vk_view = VK_NULL_HANDLE;  ///< imported images
-    VkBuffer vk_buffer = VK_NULL_HANDLE;   ///< imported buffers
-    ResourceState initial;                 ///< imported: how it arrives
-    ResourceState final;                   ///< imported: how it must be left
+    ImageDesc image;                      ///< images
+    BufferDesc buffer;                    ///< buffers
+    VkImage vk_image = VK_NULL_HANDLE;    ///< imported images
+    VkImageView vk_view = VK_NULL_HANDLE; ///< imported images
+    VkBuffer vk_buffer = VK_NULL_HANDLE;  ///< imported buffers
+    ResourceState initial;                ///< imported: how it arrives
+    ResourceState final;                  ///< imported: how it must be left
     /// writers[v] is the pass index that produced version v, or kNoWriter / kImportWriter.
     std::vector<int32_t> writers{kNoWriter};
     /// The latest version (writers.size() - 1).

@@ -3,9 +3,9 @@
 // resources with lifetimes and aliasing) and as Graphviz DOT, plus the Vulkan flag names
 // both use ("COMPUTE_SHADER|FRAGMENT_SHADER", "SHADER_READ_ONLY_OPTIMAL").
 
-#include <string>
-
 #include "komorebi/graph/compiled.hpp"
+
+#include <string>
 
 namespace kmr::graph {
 

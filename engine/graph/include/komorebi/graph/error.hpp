@@ -3,17 +3,17 @@
 // resource does not allow. Its message names the pass and the resource at fault, e.g.
 // "pass 'blur' reads 'hdr' version 1, but pass 'tonemap' wrote version 2 after it".
 
+#include "komorebi/base/error.hpp"
+
 #include <string>
 #include <utility>
-
-#include "komorebi/base/error.hpp"
 
 namespace kmr::graph {
 
 /// A mistake in how passes and resources were declared. Derives from kmr::RuntimeError so a
 /// program's top-level handler reports it with exit code 1 instead of crashing.
 class GraphError : public kmr::RuntimeError {
-public:
+  public:
     /// `pass` and `resource` may be empty when the mistake is not about one of them.
     GraphError(const std::string& message, std::string pass = {}, std::string resource = {})
         : kmr::RuntimeError(message), pass_(std::move(pass)), resource_(std::move(resource)) {}
@@ -23,7 +23,7 @@ public:
     /// The resource at fault ("" when none).
     const std::string& resource() const { return resource_; }
 
-private:
+  private:
     std::string pass_;
     std::string resource_;
 };

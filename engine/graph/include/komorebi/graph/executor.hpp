@@ -18,13 +18,13 @@
 // then (resources retired by a shape change are destroyed only after that). Destroy the
 // executor only when the device is idle.
 
+#include "komorebi/graph/graph.hpp"
+#include "komorebi/vk/unique.hpp"
+
 #include <cstdint>
 #include <deque>
 #include <string>
 #include <vector>
-
-#include "komorebi/graph/graph.hpp"
-#include "komorebi/vk/unique.hpp"
 
 namespace kmr::vk {
 class Context;
@@ -57,7 +57,7 @@ struct FrameTimings {
 };
 
 class Executor {
-public:
+  public:
     /// Creates the timestamp query pools (one per frame in flight); transients come later,
     /// with the first graph.
     explicit Executor(const vk::Context& ctx, const ExecutorOptions& options = {});
@@ -70,7 +70,9 @@ public:
     /// (vkGetDeviceImageMemoryRequirements), restricted to device-local memory types.
     CompileOptions compile_options() const;
     /// graph.compile(compile_options()).
-    CompiledGraph compile(const RenderGraph& graph) const { return graph.compile(compile_options()); }
+    CompiledGraph compile(const RenderGraph& graph) const {
+        return graph.compile(compile_options());
+    }
 
     /// Records `graph` into `cmd` (which must be recording, outside any rendering).
     void execute(const CompiledGraph& graph, VkCommandBuffer cmd);
@@ -96,14 +98,14 @@ public:
     /// The VkBuffer behind any buffer of the graph executed last.
     VkBuffer buffer(BufferHandle handle) const { return physical_.buffers.at(handle.index); }
 
-private:
+  private:
     /// Transient objects of one graph shape.
     struct Transients {
         std::string shape;
         std::vector<vk::UniqueMemory> blocks;
-        std::vector<vk::UniqueImage> images;     // by resource index; empty for others
-        std::vector<vk::UniqueImageView> views;  // by resource index
-        std::vector<vk::UniqueBuffer> buffers;   // by resource index
+        std::vector<vk::UniqueImage> images;    // by resource index; empty for others
+        std::vector<vk::UniqueImageView> views; // by resource index
+        std::vector<vk::UniqueBuffer> buffers;  // by resource index
     };
     /// One frame's timestamp queries.
     struct QuerySlot {

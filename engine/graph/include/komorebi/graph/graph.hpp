@@ -17,14 +17,14 @@
 //   graph.present(swap);
 //   CompiledGraph compiled = graph.compile();
 
+#include "komorebi/graph/compiled.hpp"
+#include "komorebi/graph/handles.hpp"
+#include "komorebi/graph/pass_context.hpp"
+
 #include <memory>
 #include <string>
 #include <utility>
 #include <vector>
-
-#include "komorebi/graph/compiled.hpp"
-#include "komorebi/graph/handles.hpp"
-#include "komorebi/graph/pass_context.hpp"
 
 namespace kmr::graph {
 
@@ -34,7 +34,7 @@ class RenderGraph;
 /// version and are [[nodiscard]]: later passes must use the returned handle, and reading
 /// or writing an older one throws GraphError naming the pass and the resource.
 class PassBuilder {
-public:
+  public:
     /// A transient image the graph allocates (and may alias with others):
     ///   auto depth = b.create_image("depth", {w, h, VK_FORMAT_D32_SFLOAT});
     ImageHandle create_image(std::string name, const ImageDesc& desc);
@@ -87,7 +87,7 @@ public:
     ///   b.after(upload_pass);
     void after(PassId before);
 
-private:
+  private:
     friend class RenderGraph;
     PassBuilder(RenderGraph& graph, uint32_t pass) : graph_(graph), pass_(pass) {}
     void read(uint32_t resource, uint32_t version, ResourceType type, Access access);
@@ -100,14 +100,14 @@ private:
 
 /// A frame's passes and resources. Rebuild it every frame; compile() is cheap.
 class RenderGraph {
-public:
+  public:
     /// Declares a pass: `setup` runs now and declares its resource uses; `execute` runs when
     /// the compiled graph executes, unless the pass is culled.
     ///   graph.add_pass("clear", PassKind::Transfer,
     ///       [&](PassBuilder& b) { img = b.transfer_dst(img); },
     ///       [=](PassContext& ctx) { vkCmdClearColorImage(ctx.cmd(), ctx.image(img), ...); });
-    template <typename Setup> PassId add_pass(std::string name, PassKind kind, Setup&& setup,
-                                              ExecuteFn execute) {
+    template <typename Setup>
+    PassId add_pass(std::string name, PassKind kind, Setup&& setup, ExecuteFn execute) {
         PassId id = begin_pass(std::move(name), kind);
         PassBuilder builder(*this, id.index);
         setup(builder);
@@ -127,7 +127,8 @@ public:
         PassId id = begin_pass(std::move(name), kind);
         PassBuilder builder(*this, id.index);
         setup(builder, *data);
-        passes_[id.index].execute = [data, exec = std::forward<Execute>(execute)](PassContext& ctx) {
+        passes_[id.index].execute = [data,
+                                     exec = std::forward<Execute>(execute)](PassContext& ctx) {
             exec(static_cast<const Data&>(*data), ctx);
         };
         return *data;
@@ -165,7 +166,7 @@ public:
     /// The (resource, version) pairs rooting culling.
     const std::vector<std::pair<uint32_t, uint32_t>>& outputs() const { return outputs_; }
 
-private:
+  private:
     friend class PassBuilder;
     PassId begin_pass(std::string name, PassKind kind);
     uint32_t add_resource(ResourceDecl decl);

@@ -3,13 +3,12 @@
 // handles resolved to Vulkan objects. Resolving a resource the pass did not declare throws
 // GraphError, so an undeclared use (which would get no barrier) cannot slip through.
 
-#include <string>
-#include <vector>
-
-#include <vulkan/vulkan.h>
-
 #include "komorebi/graph/compiled.hpp"
 #include "komorebi/graph/handles.hpp"
+
+#include <string>
+#include <vector>
+#include <vulkan/vulkan.h>
 
 namespace kmr::graph {
 
@@ -21,7 +20,7 @@ struct PhysicalResources {
 };
 
 class PassContext {
-public:
+  public:
     PassContext(VkCommandBuffer cmd, const CompiledGraph& graph, uint32_t pass,
                 const PhysicalResources& physical)
         : cmd_(cmd), graph_(graph), pass_(pass), physical_(physical) {}
@@ -49,7 +48,7 @@ public:
     ///   VkRenderingAttachmentInfo color = ctx.attachment(out, {{{0, 0, 0, 1}}});
     VkRenderingAttachmentInfo attachment(ImageHandle handle, VkClearValue clear = {}) const;
 
-private:
+  private:
     const AccessDecl& declared(uint32_t resource, ResourceType type) const;
 
     VkCommandBuffer cmd_;

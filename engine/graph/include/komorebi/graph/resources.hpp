@@ -4,7 +4,6 @@
 // one state and must be left in another.
 
 #include <cstdint>
-
 #include <vulkan/vulkan.h>
 
 namespace kmr::graph {
