@@ -5,7 +5,6 @@
 #include "wind.glsl"
 
 layout(location = 0) in vec3 in_position;
-layout(location = 1) in vec3 in_normal;
 layout(location = 2) in vec2 in_uv;
 layout(location = 3) in vec3 in_pivot;
 layout(location = 4) in vec3 in_wind;

@@ -8,8 +8,9 @@ add_library(komorebi_core
   src/ground_map_pass.cpp
   src/dappled_light.cpp
   src/lighting_pass.cpp
-  src/image_io.cpp)
+  src/image_io.cpp
+  src/headless_renderer.cpp)
 add_library(komorebi::core ALIAS komorebi_core)
 target_include_directories(komorebi_core PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
-target_link_libraries(komorebi_core PUBLIC komorebi::vk komorebi::graph komorebi::sun komorebi::scene glm::glm PRIVATE komorebi::oiio)
+target_link_libraries(komorebi_core PUBLIC komorebi::vk komorebi::graph komorebi::profile komorebi::sun komorebi::scene glm::glm PRIVATE komorebi::oiio)
 komorebi_warnings(komorebi_core)

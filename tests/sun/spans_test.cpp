@@ -102,7 +102,7 @@ TEST(SpanTable, EveryRadiusSumsToOne) {
         d.kind = limb ? ShapeKind::LimbDarkened : ShapeKind::Disk;
         d.limb_u = limb ? 0.6 : 0.0;
         const auto t = build_span_table(Shape::create(d), 12, 4);
-        EXPECT_EQ(t.levels, limb ? 4 : 1);
+        EXPECT_EQ(t.levels, 4); // binary shapes use one layer only from kGradedEdgeBelowRadius up
         ASSERT_EQ(t.offsets.size(), 14u);
         EXPECT_EQ(t.spans.size(), 4 * t.count());
         for (int r = 0; r <= 12; ++r) {

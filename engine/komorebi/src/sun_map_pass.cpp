@@ -14,8 +14,8 @@ struct SunMapPush {
 static_assert(sizeof(SunMapPush) <= 128);
 
 std::vector<VkVertexInputAttributeDescription> vertex_attributes() {
+    // The sun pass needs no normals: location 1 is left out.
     return {{0, 0, VK_FORMAT_R32G32B32_SFLOAT, offsetof(GpuVertex, position)},
-            {1, 0, VK_FORMAT_R32G32B32_SFLOAT, offsetof(GpuVertex, normal)},
             {2, 0, VK_FORMAT_R32G32_SFLOAT, offsetof(GpuVertex, uv)},
             {3, 0, VK_FORMAT_R32G32B32_SFLOAT, offsetof(GpuVertex, pivot)},
             {4, 0, VK_FORMAT_R32G32B32_SFLOAT, offsetof(GpuVertex, wind)}};

@@ -118,11 +118,14 @@ SpanTable build_span_table(const Shape& shape, int max_radius, int levels) {
     require_levels(levels);
     SpanTable t;
     t.max_radius = max_radius;
-    t.levels = shape.binary() ? 1 : levels;
+    t.levels = levels;
     t.offsets.push_back(0);
     for (int r = 0; r <= max_radius; ++r) {
         const KernelImage k = shape.rasterize_texels(r);
-        const IsoLayers layers = iso_layers(k, t.levels);
+        // A binary shape is exact as one thresholded layer once its edge is a small share
+        // of its area; small kernels keep graded layers for the anti-aliased edge.
+        const int layer_count = shape.binary() && r >= kGradedEdgeBelowRadius ? 1 : levels;
+        const IsoLayers layers = iso_layers(k, layer_count);
         const size_t cells = k.values.size();
         for (int l = 0; l < layers.levels; ++l) {
             const std::vector<uint8_t> mask(layers.masks.begin() + static_cast<long>(l * cells),

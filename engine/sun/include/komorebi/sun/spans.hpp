@@ -68,7 +68,12 @@ struct SpanTable {
     size_t count() const { return weights.size(); }
 };
 
-/// Builds the table; binary shapes use one layer (threshold 1/2), graded shapes `levels`.
+/// Binary shapes at radii from this up are one thresholded layer; smaller kernels (and
+/// graded shapes at every radius) use iso layers of the anti-aliased rasterization.
+constexpr int kGradedEdgeBelowRadius = 8;
+
+/// Builds the table; binary shapes use one layer (threshold 1/2) from
+/// kGradedEdgeBelowRadius up, `levels` layers below it; graded shapes always `levels`.
 /// A fully eclipsed shape gives empty span lists. Throws kmr::InputError for max_radius
 /// outside [0, 1024] or levels outside [1, 64].
 SpanTable build_span_table(const Shape& shape, int max_radius, int levels = 4);

@@ -1,0 +1,52 @@
+#pragma once
+// Runs the module's frame graph offscreen (no window): dappled-light passes, the ground map and the lighting
+// pass, N frames in a row with GPU timestamps, then reads back what was asked for.
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "komorebi/dappled_light.hpp"
+#include "komorebi/gpu_scene.hpp"
+#include "komorebi/image_io.hpp"
+#include "komorebi/lighting_pass.hpp"
+#include "komorebi/profile/frame_profile.hpp"
+
+namespace kmr {
+
+/// What to render and what to read back.
+struct HeadlessRequest {
+    DappledSettings settings;
+    uint32_t frames = 1;
+    uint32_t ground_width = 0, ground_height = 0; ///< 0: no ground map
+    uint32_t view_width = 0, view_height = 0;     ///< 0: no picture
+    Camera camera;
+    DisplayCurve curve = DisplayCurve::Srgb;
+};
+
+/// What came back.
+struct HeadlessResult {
+    FloatImage ground;              ///< empty unless requested
+    std::vector<uint8_t> rgba;      ///< view_width * view_height * 4, empty unless requested
+    profile::FrameProfile profile;  ///< passes grouped as sun, kernel, ground_map, lighting
+    std::string graph_dot;          ///< the last frame's compiled graph
+    std::string graph_text;
+    DappledFrame last_frame;
+};
+
+class HeadlessRenderer {
+public:
+    HeadlessRenderer(const vk::Context& ctx, const scene::Scene& scene, const sun::Shape& shape, glm::dvec3 origin);
+    ~HeadlessRenderer();
+
+    HeadlessResult run(const HeadlessRequest& request);
+
+private:
+    struct Impl;
+    std::unique_ptr<Impl> impl_;
+};
+
+/// Groups a pass name into the profile's categories: "kernel.sat" -> "kernel".
+std::string profile_category(const std::string& pass);
+
+} // namespace kmr

@@ -1,0 +1,195 @@
+#include "komorebi/headless_renderer.hpp"
+
+#include <chrono>
+#include <cstring>
+#include <map>
+
+#include "komorebi/graph/dump.hpp"
+#include "komorebi/graph/executor.hpp"
+#include "komorebi/vk/check.hpp"
+#include "komorebi/vk/context.hpp"
+#include "komorebi/vk/transfer.hpp"
+
+namespace kmr {
+
+using graph::ImageHandle;
+using graph::PassBuilder;
+using graph::PassContext;
+using graph::PassKind;
+using graph::Shader;
+
+namespace {
+
+// How the graph leaves the read-back targets, and how the read-back finds them.
+const graph::ResourceState kReadyToCopy{VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_READ_BIT,
+                                        VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL};
+const vk::ImageState kCopySource{VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, VK_PIPELINE_STAGE_2_COPY_BIT,
+                                 VK_ACCESS_2_NONE};
+
+graph::ImportedImage import(const vk::Image& image) {
+    graph::ImportedImage imp;
+    imp.image = image.handle();
+    imp.view = image.view();
+    imp.desc = {image.desc().width, image.desc().height, image.desc().format, 1, image.desc().usage};
+    imp.initial = {VK_PIPELINE_STAGE_2_NONE, VK_ACCESS_2_NONE, VK_IMAGE_LAYOUT_UNDEFINED};
+    imp.final = kReadyToCopy;
+    return imp;
+}
+
+} // namespace
+
+std::string profile_category(const std::string& pass) { return pass.substr(0, pass.find('.')); }
+
+struct HeadlessRenderer::Impl {
+    const vk::Context& ctx;
+    GpuScene gpu_scene;
+    DappledLight dappled;
+    LightingPass lighting;
+    graph::Executor executor;
+    vk::UniqueCommandPool pool;
+    VkCommandBuffer cmd = VK_NULL_HANDLE;
+    vk::UniqueFence fence;
+
+    Impl(const vk::Context& c, const scene::Scene& scene, const sun::Shape& shape, glm::dvec3 origin)
+        : ctx(c), gpu_scene(c, scene, origin), dappled(c, gpu_scene, shape), lighting(c, gpu_scene), executor(c) {
+        VkCommandPoolCreateInfo pool_info{VK_STRUCTURE_TYPE_COMMAND_POOL_CREATE_INFO};
+        pool_info.flags = VK_COMMAND_POOL_CREATE_RESET_COMMAND_BUFFER_BIT;
+        pool_info.queueFamilyIndex = c.queue_family();
+        VkCommandPool p = VK_NULL_HANDLE;
+        KMR_VK_CHECK(vkCreateCommandPool(c.device(), &pool_info, nullptr, &p));
+        pool = vk::UniqueCommandPool(c.device(), p);
+        VkCommandBufferAllocateInfo alloc{VK_STRUCTURE_TYPE_COMMAND_BUFFER_ALLOCATE_INFO};
+        alloc.commandPool = p;
+        alloc.level = VK_COMMAND_BUFFER_LEVEL_PRIMARY;
+        alloc.commandBufferCount = 1;
+        KMR_VK_CHECK(vkAllocateCommandBuffers(c.device(), &alloc, &cmd));
+        VkFenceCreateInfo fence_info{VK_STRUCTURE_TYPE_FENCE_CREATE_INFO};
+        VkFence f = VK_NULL_HANDLE;
+        KMR_VK_CHECK(vkCreateFence(c.device(), &fence_info, nullptr, &f));
+        fence = vk::UniqueFence(c.device(), f);
+    }
+
+    ~Impl() { vkDeviceWaitIdle(ctx.device()); }
+
+    /// Declares one frame. Returns the compiled graph's frame description.
+    DappledFrame declare(graph::RenderGraph& g, const HeadlessRequest& r, uint64_t frame_index,
+                         const vk::Image* ground_image, const vk::Image* color_image) {
+        DappledFrame frame = dappled.add_passes(g, r.settings);
+        bool any_output = false;
+        if (ground_image) {
+            ImageHandle ground = g.import_image("ground_visibility", import(*ground_image));
+            g.mark_output(dappled.add_ground_map(g, frame, r.settings.receivers, ground));
+            any_output = true;
+        }
+        if (color_image) {
+            struct LightData { ImageHandle visibility, sun_map, nearest, color, depth; };
+            ImageHandle color = g.import_image("view", import(*color_image));
+            const LightData& light = g.add_pass<LightData>(
+                "lighting", PassKind::Graphics,
+                [&](PassBuilder& b, LightData& d) {
+                    if (frame.active) {
+                        d.visibility = frame.visibility;
+                        d.sun_map = frame.sun_map;
+                        d.nearest = frame.nearest;
+                        b.sample(d.visibility, Shader::Fragment);
+                        b.sample(d.sun_map, Shader::Fragment);
+                        b.sample(d.nearest, Shader::Fragment);
+                    }
+                    d.color = b.color_output(color);
+                    d.depth = b.depth_output(
+                        b.create_image("view_depth", {r.view_width, r.view_height, LightingPass::kDepthFormat}));
+                },
+                [this, &r, frame, frame_index](const LightData& d, PassContext& c) {
+                    LightingInputs in;
+                    in.sun_active = frame.active;
+                    in.ls = frame.ls;
+                    in.sun_direction = frame.ls.L;
+                    in.sun_scale = frame.sun_scale;
+                    in.wind = r.settings.wind;
+                    if (frame.active) {
+                        in.visibility = c.view(d.visibility);
+                        in.sun_map = c.view(d.sun_map);
+                        in.nearest = c.view(d.nearest);
+                    }
+                    in.camera = r.camera;
+                    in.curve = r.curve;
+                    lighting.record(c.cmd(), frame_index, in, c.view(d.color), c.view(d.depth), c.extent(d.color));
+                });
+            g.mark_output(light.color);
+            any_output = true;
+        }
+        if (!any_output && frame.active) g.mark_output(frame.visibility);
+        return frame;
+    }
+
+    void submit_and_wait() {
+        VkCommandBufferSubmitInfo cmd_info{VK_STRUCTURE_TYPE_COMMAND_BUFFER_SUBMIT_INFO};
+        cmd_info.commandBuffer = cmd;
+        VkSubmitInfo2 submit{VK_STRUCTURE_TYPE_SUBMIT_INFO_2};
+        submit.commandBufferInfoCount = 1;
+        submit.pCommandBufferInfos = &cmd_info;
+        VkFence f = fence.get();
+        KMR_VK_CHECK(vkResetFences(ctx.device(), 1, &f));
+        KMR_VK_CHECK(vkQueueSubmit2(ctx.queue(), 1, &submit, f));
+        KMR_VK_CHECK(vkWaitForFences(ctx.device(), 1, &f, VK_TRUE, UINT64_MAX));
+    }
+};
+
+HeadlessRenderer::HeadlessRenderer(const vk::Context& ctx, const scene::Scene& scene, const sun::Shape& shape,
+                                   glm::dvec3 origin)
+    : impl_(std::make_unique<Impl>(ctx, scene, shape, origin)) {}
+
+HeadlessRenderer::~HeadlessRenderer() = default;
+
+HeadlessResult HeadlessRenderer::run(const HeadlessRequest& r) {
+    Impl& m = *impl_;
+    HeadlessResult result;
+    std::unique_ptr<vk::Image> ground_image, color_image;
+    if (r.ground_width)
+        ground_image = std::make_unique<vk::Image>(
+            m.ctx, vk::ImageDesc{r.ground_width, r.ground_height, GroundMapPass::kFormat,
+                                 VK_IMAGE_USAGE_STORAGE_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT |
+                                     VK_IMAGE_USAGE_TRANSFER_DST_BIT,
+                                 1, "ground_visibility"});
+    if (r.view_width)
+        color_image = std::make_unique<vk::Image>(
+            m.ctx, vk::ImageDesc{r.view_width, r.view_height, LightingPass::kColorFormat,
+                                 VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT, 1, "view"});
+
+    for (uint32_t f = 0; f < r.frames; ++f) {
+        const auto start = std::chrono::steady_clock::now();
+        graph::RenderGraph g;
+        result.last_frame = m.declare(g, r, f, ground_image.get(), color_image.get());
+        graph::CompiledGraph compiled = m.executor.compile(g);
+        KMR_VK_CHECK(vkResetCommandBuffer(m.cmd, 0));
+        VkCommandBufferBeginInfo begin{VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO};
+        begin.flags = VK_COMMAND_BUFFER_USAGE_ONE_TIME_SUBMIT_BIT;
+        KMR_VK_CHECK(vkBeginCommandBuffer(m.cmd, &begin));
+        m.executor.execute(compiled, m.cmd);
+        KMR_VK_CHECK(vkEndCommandBuffer(m.cmd));
+        m.submit_and_wait();
+        const double cpu_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+        // The frame has finished, so its timestamps are ready; group them by category.
+        const graph::FrameTimings& timings = m.executor.timings();
+        std::map<std::string, double> by_category;
+        if (timings.frame == m.executor.frame())
+            for (const graph::PassTiming& t : timings.passes) by_category[profile_category(t.name)] += t.gpu_ms;
+        result.profile.add_frame(by_category, cpu_ms);
+        if (f + 1 == r.frames) {
+            result.graph_dot = graph::to_dot(compiled);
+            result.graph_text = graph::to_text(compiled);
+        }
+    }
+
+    if (ground_image) {
+        std::vector<uint8_t> bytes = vk::download_image(m.ctx, *ground_image, kCopySource);
+        result.ground.width = r.ground_width;
+        result.ground.height = r.ground_height;
+        result.ground.values.resize(size_t(r.ground_width) * r.ground_height);
+        std::memcpy(result.ground.values.data(), bytes.data(), bytes.size());
+    }
+    if (color_image) result.rgba = vk::download_image(m.ctx, *color_image, kCopySource);
+    return result;
+}
+
+} // namespace kmr

@@ -1,0 +1,58 @@
+#include "scene_setup.hpp"
+
+#include <algorithm>
+#include <cstdio>
+
+#include "komorebi/scene/gltf.hpp"
+#include "komorebi/scene/procedural.hpp"
+
+namespace kmr::samples {
+
+scene::Scene load_scene(const std::string& path) {
+    if (path.empty()) return scene::sample_garden();
+    std::vector<std::string> warnings;
+    scene::Scene s = scene::load_gltf(path, &warnings);
+    for (const auto& w : warnings) std::fprintf(stderr, "warning: %s\n", w.c_str());
+    return s;
+}
+
+scene::Bounds raised_caster_bounds(const scene::Scene& scene) {
+    scene::Bounds b;
+    for (const scene::Mesh& m : scene.meshes)
+        if (m.casts)
+            for (const glm::vec3& p : m.positions)
+                if (p.y > 1e-3f) b.extend(p);
+    return b;
+}
+
+GroundRect shadow_footprint(const scene::Scene& scene, const sun::SunFrame& sun) {
+    const scene::Bounds b = raised_caster_bounds(scene);
+    if (b.empty()) {
+        const scene::Bounds all = scene.bounds();
+        if (all.empty() || all.max.x <= all.min.x || all.max.z <= all.min.z) return {};
+        return {all.min.x, all.min.z, all.max.x, all.max.z};
+    }
+    double x0 = b.min.x, z0 = b.min.z, x1 = b.max.x, z1 = b.max.z;
+    if (sun.above_horizon()) {
+        for (int c = 0; c < 8; ++c) {
+            glm::dvec3 p(c & 1 ? b.max.x : b.min.x, c & 2 ? b.max.y : b.min.y, c & 4 ? b.max.z : b.min.z);
+            glm::dvec3 g = p - (p.y / sun.L.y) * sun.L; // along -L down to y = 0
+            x0 = std::min(x0, g.x), x1 = std::max(x1, g.x);
+            z0 = std::min(z0, g.z), z1 = std::max(z1, g.z);
+        }
+    }
+    const double margin = 0.05 * std::max(x1 - x0, z1 - z0);
+    return {x0 - margin, z0 - margin, x1 + margin, z1 + margin};
+}
+
+Camera default_camera(const GroundRect& rect, const scene::Bounds& casters) {
+    const glm::dvec3 centre(0.5 * (rect.x0 + rect.x1), 0.0, 0.5 * (rect.z0 + rect.z1));
+    const double size = std::max(rect.width(), rect.depth());
+    const double top = casters.empty() ? 2.0 : casters.max.y;
+    Camera c;
+    c.target = centre + glm::dvec3(0, 0.1 * top, 0);
+    c.position = centre + glm::dvec3(0.35 * size, std::max(0.45 * size, 1.3 * top), 0.75 * size);
+    return c;
+}
+
+} // namespace kmr::samples

@@ -1,0 +1,130 @@
+// komorebi-render: renders a scene's dappled sunlight headless and writes the ground
+// visibility map (OpenEXR), a picture (PNG), the frame-time profile (JSON) and the
+// compiled render graph (DOT). Exit codes: 0 success, 2 bad arguments or inputs, 1 a
+// failure at run time.
+
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+
+#include "komorebi/headless_renderer.hpp"
+#include "komorebi/base/error.hpp"
+#include "komorebi/reference/reference.hpp"
+#include "komorebi/vk/context.hpp"
+#include "render_options.hpp"
+#include "scene_setup.hpp"
+
+namespace {
+
+using namespace kmr;
+
+void write_text(const std::string& path, const std::string& text, const char* option) {
+    std::ofstream out(path);
+    if (!out || !(out << text)) throw InputError(std::string(option) + ": cannot write '" + path + "'");
+}
+
+int list_devices() {
+    const auto devices = vk::Context::list_devices();
+    std::printf("%s", vk::describe_devices(devices).c_str());
+    return 0;
+}
+
+/// The reference method: Embree ray tracing on the CPU, with a progress bar.
+FloatImage reference_ground_map(const scene::Scene& scene, const sun::Shape& shape, const sun::SunFrame& frame,
+                                const GroundRect& rect, const render::RenderOptions& o) {
+    reference::Options options;
+    options.samples = static_cast<int>(o.reference_samples);
+    int last = -1;
+    options.progress = [&last](double done) {
+        const int percent = static_cast<int>(done * 100.0);
+        if (percent == last) return;
+        last = percent;
+        std::fprintf(stderr, "\rreference: [%-50s] %3d%%", std::string(size_t(percent / 2), '#').c_str(), percent);
+        if (percent == 100) std::fprintf(stderr, "\n");
+    };
+    FloatImage image;
+    image.width = o.width;
+    image.height = o.height;
+    image.values = reference::ground_visibility(scene, shape, frame, rect.x0, rect.z0, rect.x1, rect.z1,
+                                                static_cast<int>(o.width), static_cast<int>(o.height), options);
+    return image;
+}
+
+int run(int argc, char** argv) {
+    const render::RenderOptions o = render::parse_render_options(argc, argv);
+    if (o.help) {
+        std::printf("%s", o.help_text.c_str());
+        return 0;
+    }
+    if (o.list_devices) return list_devices();
+
+    // Validate every input before touching the GPU.
+    const sun::Shape shape = sun::Shape::create(o.shape);
+    if (!shape.warning().empty()) std::fprintf(stderr, "warning: %s\n", shape.warning().c_str());
+    const sun::SunFrame sun = sun::make_sun_frame(o.sun_elevation, o.sun_azimuth);
+    if (!sun.above_horizon())
+        std::fprintf(stderr, "note: the sun is at or below the horizon; the dappled-light passes are skipped (V = 0)\n");
+    const scene::Scene scene = samples::load_scene(o.scene);
+    const GroundRect rect = o.ground_rect ? *o.ground_rect : samples::shadow_footprint(scene, sun);
+
+    vk::ContextOptions ctx_options{"komorebi-render"};
+    ctx_options.device = o.device;
+    vk::Context ctx(ctx_options);
+    std::fprintf(stderr, "device: %s\n", ctx.device_info().name.c_str());
+
+    // The local origin: the receivers' centre, snapped to whole metres.
+    const glm::dvec3 origin(std::round(0.5 * (rect.x0 + rect.x1)), 0.0, std::round(0.5 * (rect.z0 + rect.z1)));
+    HeadlessRenderer renderer(ctx, scene, shape, origin);
+
+    const bool reference = o.method == "reference";
+    HeadlessRequest request;
+    request.settings.sun_elevation_deg = o.sun_elevation;
+    request.settings.sun_azimuth_deg = o.sun_azimuth;
+    request.settings.method = reference ? KernelMethod::Auto : parse_kernel_method(o.method);
+    request.settings.receivers = rect;
+    request.settings.ground_texel = std::min(rect.width() / o.width, rect.depth() / o.height);
+    request.settings.sun_map_size = o.sun_map_size;
+    request.frames = o.frames;
+    if (!o.visibility_out.empty() && !reference) request.ground_width = o.width, request.ground_height = o.height;
+    if (!o.image_out.empty()) request.view_width = o.view_width, request.view_height = o.view_height;
+    request.camera = samples::default_camera(rect, samples::raised_caster_bounds(scene));
+    request.curve = o.display == "gamma" ? DisplayCurve::ThesisGamma : DisplayCurve::Srgb;
+
+    HeadlessResult result = renderer.run(request);
+    const DappledFrame& frame = result.last_frame;
+    if (frame.active)
+        std::fprintf(stderr, "sun map %ux%u, texel %.2f mm, kernel radius up to %.1f texels, method %s (%s)\n",
+                     frame.ls.width, frame.ls.height, frame.ls.texel * 1e3, frame.ls.max_kernel_radius_texels,
+                     kernel_method_name(frame.method), frame.method_reason.c_str());
+
+    if (!o.visibility_out.empty()) {
+        write_exr(o.visibility_out, reference ? reference_ground_map(scene, shape, sun, rect, o) : result.ground);
+        std::fprintf(stderr, "wrote %s (ground %ux%u over x %.3f..%.3f, z %.3f..%.3f)\n", o.visibility_out.c_str(),
+                     o.width, o.height, rect.x0, rect.x1, rect.z0, rect.z1);
+    }
+    if (!o.image_out.empty()) {
+        write_png(o.image_out, o.view_width, o.view_height, result.rgba.data());
+        std::fprintf(stderr, "wrote %s\n", o.image_out.c_str());
+    }
+    if (!o.profile_out.empty()) {
+        const std::string method = reference ? "reference" : frame.active ? kernel_method_name(frame.method) : "none";
+        result.profile.write_json(o.profile_out, ctx.device_info().name, method);
+        std::fprintf(stderr, "wrote %s\n", o.profile_out.c_str());
+    }
+    if (!o.graph_out.empty()) write_text(o.graph_out, result.graph_dot, "--graph-out");
+    return 0;
+}
+
+} // namespace
+
+int main(int argc, char** argv) {
+    try {
+        return run(argc, argv);
+    } catch (const kmr::InputError& e) {
+        std::fprintf(stderr, "komorebi-render: %s\n", e.what());
+        return 2;
+    } catch (const std::exception& e) {
+        std::fprintf(stderr, "komorebi-render: error: %s\n", e.what());
+        return 1;
+    }
+}

@@ -1,0 +1,137 @@
+#include "render_options.hpp"
+
+#include <cmath>
+#include <sstream>
+
+#include <CLI/CLI.hpp>
+
+#include "komorebi/base/error.hpp"
+
+namespace kmr::render {
+
+namespace {
+
+std::vector<double> numbers(const std::string& option, const std::string& text, size_t min_count, size_t max_count) {
+    std::vector<double> out;
+    std::stringstream ss(text);
+    std::string item;
+    while (std::getline(ss, item, ',')) {
+        size_t used = 0;
+        double v = 0;
+        try {
+            v = std::stod(item, &used);
+        } catch (const std::exception&) {
+            used = 0;
+        }
+        if (used == 0 || used != item.size() || !std::isfinite(v))
+            throw InputError(option + ": '" + item + "' is not a finite number (in '" + text + "')");
+        out.push_back(v);
+    }
+    if (out.size() < min_count || out.size() > max_count)
+        throw InputError(option + ": expected " +
+                         (min_count == max_count ? std::to_string(min_count)
+                                                 : std::to_string(min_count) + " or " + std::to_string(max_count)) +
+                         " comma-separated numbers, got '" + text + "'");
+    return out;
+}
+
+void require_finite(const char* option, double v) {
+    if (!std::isfinite(v)) throw InputError(std::string(option) + ": must be a finite number");
+}
+
+void parse_size(const std::string& text, uint32_t& w, uint32_t& h, const char* option, uint32_t max) {
+    const size_t x = text.find('x');
+    auto one = [&](const std::string& part) -> uint32_t {
+        size_t used = 0;
+        long v = 0;
+        try {
+            v = std::stol(part, &used);
+        } catch (const std::exception&) {
+            used = 0;
+        }
+        if (used == 0 || used != part.size() || v < 1 || v > long(max))
+            throw InputError(std::string(option) + ": '" + part + "' is not a whole number in [1, " +
+                             std::to_string(max) + "]");
+        return static_cast<uint32_t>(v);
+    };
+    w = one(x == std::string::npos ? text : text.substr(0, x));
+    h = x == std::string::npos ? w : one(text.substr(x + 1));
+}
+
+} // namespace
+
+RenderOptions parse_render_options(int argc, const char* const* argv) {
+    RenderOptions o;
+    CLI::App app{"komorebi-render: dappled sunlight under trees, rendered headless"};
+    std::string ground_rect, size, eclipse, view_size;
+    double radius = o.shape.radius_deg, limb = 0.0;
+    std::string sun_image;
+    app.add_option("--scene", o.scene, ".glb or .gltf scene (default: the built-in sample garden)");
+    app.add_option("--sun-elevation", o.sun_elevation, "degrees above the horizon, [-90, 90] (default 60)");
+    app.add_option("--sun-azimuth", o.sun_azimuth, "degrees clockwise from north (default 180)");
+    app.add_option("--sun-radius", radius, "angular radius in degrees, (0, 10] (default 0.2666)");
+    app.add_option("--limb-darkening", limb, "limb darkening coefficient u, [0, 1] (default 0)");
+    app.add_option("--sun-image", sun_image, "square image of the sun over its 2 alpha square");
+    app.add_option("--eclipse", eclipse, "moon offset DX,DY[,RM] in degrees (right, up, radius)");
+    app.add_option("--ground-rect", ground_rect, "X0,Z0,X1,Z1 metres (default: the shadow footprint)");
+    app.add_option("--size", size, "ground map W[xH] (default 1024)");
+    app.add_option("--sun-map-size", o.sun_map_size, "sun-map texels on its longer side (default: automatic)");
+    app.add_option("--method", o.method, "auto|brute|sat|reference (default auto)");
+    app.add_option("--visibility-out", o.visibility_out, "ground visibility map, OpenEXR");
+    app.add_option("--image-out", o.image_out, "rendered view, PNG");
+    app.add_option("--profile-out", o.profile_out, "frame-time profile, JSON");
+    app.add_option("--graph-out", o.graph_out, "compiled render graph, Graphviz DOT");
+    app.add_option("--frames", o.frames, "render the frame N times for timing (default 1)");
+    app.add_option("--view-size", view_size, "rendered view WxH (default 1280x720)");
+    app.add_option("--display", o.display, "srgb|gamma: display curve (gamma = the thesis's y = x^(1/2))");
+    app.add_option("--reference-samples", o.reference_samples, "sun samples per receiver for --method reference");
+    app.add_flag("--list-devices", o.list_devices, "list Vulkan devices and exit");
+    app.add_option("--device", o.device, "Vulkan device index or name substring");
+    app.set_help_flag("-h,--help", "print this help");
+    try {
+        app.parse(argc, argv);
+    } catch (const CLI::CallForHelp&) {
+        o.help = true;
+        o.help_text = app.help();
+        return o;
+    } catch (const CLI::ParseError& e) {
+        throw InputError(e.what());
+    }
+
+    require_finite("--sun-elevation", o.sun_elevation);
+    require_finite("--sun-azimuth", o.sun_azimuth);
+    if (o.sun_elevation < -90 || o.sun_elevation > 90)
+        throw InputError("--sun-elevation: " + std::to_string(o.sun_elevation) + " is outside [-90, 90]");
+    o.shape.radius_deg = radius;
+    o.shape.limb_u = limb;
+    o.shape.kind = limb > 0 ? sun::ShapeKind::LimbDarkened : sun::ShapeKind::Disk;
+    if (!eclipse.empty()) {
+        if (!sun_image.empty()) throw InputError("--eclipse and --sun-image exclude each other");
+        std::vector<double> e = numbers("--eclipse", eclipse, 2, 3);
+        o.shape.kind = sun::ShapeKind::Eclipse;
+        o.shape.moon_dx_deg = e[0];
+        o.shape.moon_dy_deg = e[1];
+        if (e.size() == 3) o.shape.moon_radius_deg = e[2];
+    }
+    if (!sun_image.empty()) {
+        o.shape.kind = sun::ShapeKind::Image;
+        o.shape.image_path = sun_image;
+    }
+    if (!ground_rect.empty()) {
+        std::vector<double> r = numbers("--ground-rect", ground_rect, 4, 4);
+        if (!(r[2] > r[0]) || !(r[3] > r[1]))
+            throw InputError("--ground-rect: need X0 < X1 and Z0 < Z1, got '" + ground_rect + "'");
+        o.ground_rect = GroundRect{r[0], r[1], r[2], r[3]};
+    }
+    if (!size.empty()) parse_size(size, o.width, o.height, "--size", 16384);
+    if (!view_size.empty()) parse_size(view_size, o.view_width, o.view_height, "--view-size", 8192);
+    if (o.frames < 1 || o.frames > 100000) throw InputError("--frames: must be in [1, 100000]");
+    if (o.sun_map_size > 16384) throw InputError("--sun-map-size: must be at most 16384");
+    if (o.display != "srgb" && o.display != "gamma") throw InputError("--display: '" + o.display + "' is not srgb or gamma");
+    if (o.reference_samples < 1 || o.reference_samples > 65536)
+        throw InputError("--reference-samples: must be in [1, 65536]");
+    if (o.method != "reference") parse_kernel_method(o.method); // validates the name
+    return o;
+}
+
+} // namespace kmr::render

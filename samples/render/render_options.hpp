@@ -1,0 +1,42 @@
+#pragma once
+// komorebi-render's command line, parsed and validated. The contract is fixed (see
+// README.md): other tools call it exactly.
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "komorebi/light_space.hpp"
+#include "komorebi/sun/shape.hpp"
+#include "komorebi/sun_kernel_pass.hpp"
+
+namespace kmr::render {
+
+struct RenderOptions {
+    std::string scene;                 ///< empty: the built-in sample garden
+    double sun_elevation = 60.0;
+    double sun_azimuth = 180.0;
+    sun::ShapeDesc shape;              ///< radius, limb darkening, eclipse or image
+    std::optional<GroundRect> ground_rect; ///< unset: fitted to the shadow footprint
+    uint32_t width = 1024, height = 1024;  ///< ground map
+    uint32_t sun_map_size = 0;         ///< 0: automatic
+    std::string method = "auto";
+    std::string visibility_out;
+    std::string image_out;
+    std::string profile_out;
+    std::string graph_out;             ///< DOT dump of the compiled graph
+    uint32_t frames = 1;
+    uint32_t view_width = 1280, view_height = 720;
+    std::string display = "srgb";      ///< srgb | gamma (the thesis's y = x^(1/2))
+    uint32_t reference_samples = 256;
+    bool list_devices = false;
+    std::string device;
+    bool help = false;
+    std::string help_text;
+};
+
+/// Parses argv. Throws kmr::InputError naming the option and what it accepts.
+RenderOptions parse_render_options(int argc, const char* const* argv);
+
+} // namespace kmr::render
