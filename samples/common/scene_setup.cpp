@@ -51,7 +51,7 @@ Camera default_camera(const GroundRect& rect, const scene::Bounds& casters) {
     const double top = casters.empty() ? 2.0 : casters.max.y;
     Camera c;
     c.target = centre + glm::dvec3(0, 0.1 * top, 0);
-    c.position = centre + glm::dvec3(0.35 * size, std::max(0.45 * size, 1.3 * top), 0.75 * size);
+    c.position = centre + glm::dvec3(0.22 * size, std::max(0.3 * size, 1.2 * top), 0.5 * size);
     return c;
 }
 
