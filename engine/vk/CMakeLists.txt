@@ -6,6 +6,7 @@ add_library(komorebi_vk
   src/device_select.cpp
   src/pipeline.cpp
   src/resources.cpp
+  src/swapchain.cpp
   src/transfer.cpp)
 add_library(komorebi::vk ALIAS komorebi_vk)
 target_include_directories(komorebi_vk PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)

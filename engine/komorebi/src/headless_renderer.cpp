@@ -82,40 +82,12 @@ struct HeadlessRenderer::Impl {
             any_output = true;
         }
         if (color_image) {
-            struct LightData { ImageHandle visibility, sun_map, nearest, color, depth; };
+            LightingInputs in;
+            in.wind = r.settings.wind;
+            in.camera = r.camera;
+            in.curve = r.curve;
             ImageHandle color = g.import_image("view", import(*color_image));
-            const LightData& light = g.add_pass<LightData>(
-                "lighting", PassKind::Graphics,
-                [&](PassBuilder& b, LightData& d) {
-                    if (frame.active) {
-                        d.visibility = frame.visibility;
-                        d.sun_map = frame.sun_map;
-                        d.nearest = frame.nearest;
-                        b.sample(d.visibility, Shader::Fragment);
-                        b.sample(d.sun_map, Shader::Fragment);
-                        b.sample(d.nearest, Shader::Fragment);
-                    }
-                    d.color = b.color_output(color);
-                    d.depth = b.depth_output(
-                        b.create_image("view_depth", {r.view_width, r.view_height, LightingPass::kDepthFormat}));
-                },
-                [this, &r, frame, frame_index](const LightData& d, PassContext& c) {
-                    LightingInputs in;
-                    in.sun_active = frame.active;
-                    in.ls = frame.ls;
-                    in.sun_direction = frame.ls.L;
-                    in.sun_scale = frame.sun_scale;
-                    in.wind = r.settings.wind;
-                    if (frame.active) {
-                        in.visibility = c.view(d.visibility);
-                        in.sun_map = c.view(d.sun_map);
-                        in.nearest = c.view(d.nearest);
-                    }
-                    in.camera = r.camera;
-                    in.curve = r.curve;
-                    lighting.record(c.cmd(), frame_index, in, c.view(d.color), c.view(d.depth), c.extent(d.color));
-                });
-            g.mark_output(light.color);
+            g.mark_output(lighting.add_to_graph(g, frame, color, {r.view_width, r.view_height}, in, frame_index));
             any_output = true;
         }
         if (!any_output && frame.active) g.mark_output(frame.visibility);

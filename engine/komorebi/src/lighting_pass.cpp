@@ -45,7 +45,8 @@ VkWriteDescriptorSet image_write(uint32_t binding, const VkDescriptorImageInfo* 
 
 } // namespace
 
-LightingPass::LightingPass(const vk::Context& ctx, const GpuScene& scene) : ctx_(ctx), scene_(scene) {
+LightingPass::LightingPass(const vk::Context& ctx, const GpuScene& scene, VkFormat color_format)
+    : ctx_(ctx), scene_(scene) {
     const VkShaderStageFlags fs = VK_SHADER_STAGE_FRAGMENT_BIT;
     vk::GraphicsPipelineDesc desc;
     desc.vertex_shader = "lighting.vert";
@@ -62,7 +63,7 @@ LightingPass::LightingPass(const vk::Context& ctx, const GpuScene& scene) : ctx_
                               {2, 0, VK_FORMAT_R32G32_SFLOAT, offsetof(GpuVertex, uv)},
                               {3, 0, VK_FORMAT_R32G32B32_SFLOAT, offsetof(GpuVertex, pivot)},
                               {4, 0, VK_FORMAT_R32G32B32_SFLOAT, offsetof(GpuVertex, wind)}};
-    desc.color_targets = {{kColorFormat, vk::Blend::None}};
+    desc.color_targets = {{color_format, vk::Blend::None}};
     desc.depth_format = kDepthFormat;
     desc.depth_test = true;
     desc.depth_write = true;
@@ -156,6 +157,41 @@ void LightingPass::record(VkCommandBuffer cmd, uint64_t frame_index, const Light
         }
     }
     vkCmdEndRendering(cmd);
+}
+
+graph::ImageHandle LightingPass::add_to_graph(graph::RenderGraph& graph, const DappledFrame& frame,
+                                             graph::ImageHandle color, VkExtent2D extent, const LightingInputs& inputs,
+                                             uint64_t frame_index) {
+    using graph::ImageHandle;
+    struct LightData { ImageHandle visibility, sun_map, nearest, color, depth; };
+    const LightData& light = graph.add_pass<LightData>(
+        "lighting", graph::PassKind::Graphics,
+        [&](graph::PassBuilder& b, LightData& d) {
+            if (frame.active) {
+                d.visibility = frame.visibility;
+                d.sun_map = frame.sun_map;
+                d.nearest = frame.nearest;
+                b.sample(d.visibility, graph::Shader::Fragment);
+                b.sample(d.sun_map, graph::Shader::Fragment);
+                b.sample(d.nearest, graph::Shader::Fragment);
+            }
+            d.color = b.color_output(color);
+            d.depth = b.depth_output(b.create_image("view_depth", {extent.width, extent.height, kDepthFormat}));
+        },
+        [this, inputs, frame, frame_index](const LightData& d, graph::PassContext& c) {
+            LightingInputs in = inputs;
+            in.sun_active = frame.active;
+            in.ls = frame.ls;
+            in.sun_direction = frame.ls.L;
+            in.sun_scale = frame.sun_scale;
+            if (frame.active) {
+                in.visibility = c.view(d.visibility);
+                in.sun_map = c.view(d.sun_map);
+                in.nearest = c.view(d.nearest);
+            }
+            record(c.cmd(), frame_index, in, c.view(d.color), c.view(d.depth), c.extent(d.color));
+        });
+    return light.color;
 }
 
 } // namespace kmr

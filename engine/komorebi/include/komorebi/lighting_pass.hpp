@@ -7,7 +7,9 @@
 #include <glm/glm.hpp>
 #include <vulkan/vulkan.h>
 
+#include "komorebi/dappled_light.hpp"
 #include "komorebi/gpu_scene.hpp"
+#include "komorebi/graph/graph.hpp"
 #include "komorebi/gpu_types.hpp"
 #include "komorebi/light_space.hpp"
 #include "komorebi/vk/pipeline.hpp"
@@ -45,7 +47,14 @@ public:
     static constexpr VkFormat kDepthFormat = VK_FORMAT_D32_SFLOAT;
     static constexpr uint32_t kFramesInFlight = 3;
 
-    LightingPass(const vk::Context& ctx, const GpuScene& scene);
+    /// `color_format` is the target's format (a swapchain's, or kColorFormat offscreen).
+    LightingPass(const vk::Context& ctx, const GpuScene& scene, VkFormat color_format = kColorFormat);
+
+    /// Adds the pass to `graph`: samples the frame's V and sun map (when the sun is up),
+    /// renders into `color` with a transient depth buffer, returns the written version.
+    /// `inputs` supplies everything but the views, which the graph resolves.
+    graph::ImageHandle add_to_graph(graph::RenderGraph& graph, const DappledFrame& frame, graph::ImageHandle color,
+                                    VkExtent2D extent, const LightingInputs& inputs, uint64_t frame_index);
 
     /// Records the pass into `color` (COLOR_ATTACHMENT_OPTIMAL) and `depth`
     /// (DEPTH_ATTACHMENT_OPTIMAL), both cleared. `frame_index` picks the uniform slot.

@@ -1,0 +1,88 @@
+#!/usr/bin/env bash
+# komorebi-render's contract: exit codes, messages that name the problem, the outputs it
+# promises, and no validation message in any run. Usage: cli_test.sh BIN_DIR SOURCE_DIR
+set -u
+bin="$1/komorebi-render"
+src="$2"
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+export KOMOREBI_VALIDATION=sync XDG_RUNTIME_DIR="${XDG_RUNTIME_DIR:-/tmp}"
+failures=0 passed=0
+
+# expect CODE PATTERN ARGS...: exit code CODE and stderr+stdout matching PATTERN.
+expect() {
+  local code="$1" pattern="$2"
+  shift 2
+  local out rc
+  out=$("$bin" "$@" 2>&1)
+  rc=$?
+  if [ "$rc" -ne "$code" ] || ! grep -qiE -- "$pattern" <<<"$out" || grep -q "\[vulkan" <<<"$out"; then
+    echo "FAIL: komorebi-render $* -> exit $rc (want $code), output:"
+    echo "$out" | head -5
+    failures=$((failures + 1))
+  else
+    passed=$((passed + 1))
+  fi
+}
+
+# Bad arguments: exit 2 and a message naming the option.
+expect 2 "convert.*sun-elevation" --sun-elevation abc
+expect 2 "sun-elevation.*\[-90, 90\]" --sun-elevation 95
+expect 2 "sun-elevation.*finite" --sun-elevation nan
+expect 2 "sun-azimuth.*finite" --sun-azimuth inf
+expect 2 "radius" --sun-radius 0
+expect 2 "radius" --sun-radius 11
+expect 2 "limb" --limb-darkening 2
+expect 2 "size" --size 0
+expect 2 "size" --size 10x
+expect 2 "ground-rect.*4" --ground-rect 1,2,3
+expect 2 "ground-rect.*X0 < X1" --ground-rect 1,0,0,1
+expect 2 "ground-rect.*'x'" --ground-rect 0,0,x,1
+expect 2 "method.*auto" --method fastest
+expect 2 "eclipse" --eclipse 0.1
+expect 2 "frames" --frames 0
+expect 2 "bogus" --bogus
+expect 2 "excl" --eclipse 0.1,0 --sun-image "$src/tests/data/sun_F.png"
+# Bad files: exit 2 and a message naming the file.
+expect 2 "nonexistent.glb" --scene "$work/nonexistent.glb"
+expect 2 "scene_invalid_json" --scene "$src/tests/data/scene_invalid_json.gltf"
+expect 2 "scene_no_meshes" --scene "$src/tests/data/scene_no_meshes.gltf"
+expect 2 "nonexistent.png" --sun-image "$work/nonexistent.png"
+expect 2 "cannot write" --visibility-out "$work/no/such/dir/v.exr" --size 16
+# Devices.
+expect 0 "llvmpipe" --list-devices
+expect 2 "no Vulkan device matches .no-such-gpu" --device no-such-gpu
+expect 2 "\[0\] llvmpipe" --device no-such-gpu
+out=$(VK_DRIVER_FILES=/nonexistent.json VK_ICD_FILENAMES=/nonexistent.json "$bin" --size 16 2>&1); rc=$?
+if [ "$rc" -ne 1 ] || ! grep -qiE "driver|device" <<<"$out"; then
+  echo "FAIL: no driver -> exit $rc: $out"; failures=$((failures + 1)); else passed=$((passed + 1)); fi
+
+# Negative values as option values, both spellings, and every output file.
+expect 0 "wrote" --ground-rect -2,-5,0,-3 --size 32x24 --visibility-out "$work/a.exr"
+expect 0 "wrote" --ground-rect=-2,-5,0,-3 --size 32 --visibility-out "$work/b.exr" --image-out "$work/b.png" \
+  --view-size 64x36 --profile-out "$work/b.json" --graph-out "$work/b.dot" --frames 2
+expect 0 "skipped" --sun-elevation -5 --ground-rect -1,-1,1,1 --size 8 --visibility-out "$work/night.exr"
+for f in a.exr b.exr b.png b.json b.dot night.exr; do
+  [ -s "$work/$f" ] || { echo "FAIL: $f was not written"; failures=$((failures + 1)); }
+done
+if command -v oiiotool >/dev/null; then
+  dims=$(oiiotool --info "$work/a.exr" | grep -oE "[0-9]+ x +[0-9]+" | head -1 | tr -d ' ')
+  [ "$dims" = "32x24" ] || { echo "FAIL: a.exr is $dims, want 32x24"; failures=$((failures + 1)); }
+  max=$(oiiotool "$work/night.exr" --printstats | awk '/Stats Max/ {print $3}')
+  [ "$max" = "0.000000" ] || { echo "FAIL: the night map is not all 0 (max $max)"; failures=$((failures + 1)); }
+fi
+python3 - "$work/b.json" <<'PY' || failures=$((failures + 1))
+import json, sys
+p = json.load(open(sys.argv[1]))
+for key in ("device", "frames", "method", "passes", "total_gpu_ms_median"):
+    assert key in p, key
+assert p["frames"] == 2, p["frames"]
+for name in ("sun", "kernel", "ground_map", "lighting"):
+    assert name in p["passes"], name
+    assert p["passes"][name]["gpu_ms_median"] > 0, name
+    assert "gpu_ms_min" in p["passes"][name], name
+PY
+grep -q "digraph" "$work/b.dot" || { echo "FAIL: b.dot is not DOT"; failures=$((failures + 1)); }
+
+echo "$passed passed, $failures failed"
+[ "$failures" -eq 0 ]
