@@ -8,6 +8,7 @@
 #include <CLI/CLI.hpp>
 
 #include "komorebi/base/error.hpp"
+#include "komorebi/camera.hpp"
 #include "komorebi/dappled_light.hpp"
 #include "komorebi/graph/executor.hpp"
 #include "komorebi/lighting_pass.hpp"
@@ -73,7 +74,15 @@ int run(int argc, char** argv) {
     vk::Swapchain swapchain(ctx, [&] { return window.framebuffer_size(); });
 
     const scene::Scene scene = samples::load_scene("");
-    const GroundRect rect = samples::shadow_footprint(scene, sun);
+    // Receivers that matter: the ground the camera sees, within the shadows' footprint.
+    const GroundRect footprint = samples::shadow_footprint(scene, sun);
+    const Camera camera = samples::default_camera(footprint, samples::raised_caster_bounds(scene));
+    GroundRect rect = footprint;
+    if (auto seen = view_ground_rect(camera, double(o.width) / o.height, 60.0)) {
+        rect = {std::max(seen->x0, footprint.x0), std::max(seen->z0, footprint.z0), std::min(seen->x1, footprint.x1),
+                std::min(seen->z1, footprint.z1)};
+        if (!(rect.x1 > rect.x0) || !(rect.z1 > rect.z0)) rect = footprint; // no shadow in view
+    }
     const glm::dvec3 origin(std::round(0.5 * (rect.x0 + rect.x1)), 0.0, std::round(0.5 * (rect.z0 + rect.z1)));
     GpuScene gpu_scene(ctx, scene, origin);
     const sun::Shape shape = sun::Shape::disk();
@@ -87,7 +96,7 @@ int run(int argc, char** argv) {
     settings.receivers = rect;
     settings.ground_texel = std::max(rect.width(), rect.depth()) / 1024.0;
     LightingInputs view;
-    view.camera = samples::default_camera(rect, samples::raised_caster_bounds(scene));
+    view.camera = camera;
 
     uint64_t frame_index = 0;
     while (!window.should_close() && (o.frames == 0 || frame_index < o.frames)) {

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "komorebi/base/error.hpp"
+#include "komorebi/camera.hpp"
 #include "komorebi/light_space.hpp"
 
 using namespace kmr;
@@ -95,4 +96,31 @@ TEST(LightSpace, RejectsSunsBelowTheHorizonAndBadRectangles) {
     q = request(45, 180);
     q.ground_texel = 0;
     EXPECT_THROW(fit_light_space(q), InputError);
+}
+
+TEST(ViewGroundRect, LookingStraightDownSeesTheFrustumFootprint) {
+    Camera c;
+    c.position = {1, 10, 2};
+    c.target = {1, 0, 2.000001};
+    c.vertical_fov_deg = 60;
+    auto rect = view_ground_rect(c, 2.0, 1000);
+    ASSERT_TRUE(rect);
+    const double half_v = 10 * std::tan(M_PI / 6), half_h = 2 * half_v;
+    EXPECT_NEAR(rect->width(), 2 * half_h, 1e-3);
+    EXPECT_NEAR(rect->depth(), 2 * half_v, 1e-3);
+    EXPECT_NEAR(0.5 * (rect->x0 + rect->x1), 1, 1e-3);
+}
+
+TEST(ViewGroundRect, HorizonIsCutAtTheMaximumDistanceAndTheSkyIsNone) {
+    Camera c;
+    c.position = {0, 2, 0};
+    c.target = {0, 2, -10}; // level: the upper half of the view is sky
+    auto rect = view_ground_rect(c, 16.0 / 9.0, 50);
+    ASSERT_TRUE(rect);
+    EXPECT_GE(rect->z0, -50.0 - 1e-9);
+    EXPECT_LT(rect->z0, -40.0);
+    c.target = {0, 12, -1}; // looking up: no ground
+    EXPECT_FALSE(view_ground_rect(c, 1.0, 50));
+    c.position.y = -1;
+    EXPECT_FALSE(view_ground_rect(c, 1.0, 50));
 }

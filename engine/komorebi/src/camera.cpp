@@ -1,0 +1,40 @@
+#include "komorebi/camera.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace kmr {
+
+std::optional<GroundRect> view_ground_rect(const Camera& camera, double aspect, double max_distance) {
+    const glm::dvec3 eye = camera.position;
+    if (eye.y <= 0.0) return std::nullopt;
+    const glm::dvec3 forward = glm::normalize(camera.target - eye);
+    glm::dvec3 right = glm::cross(forward, glm::dvec3(0, 1, 0));
+    right = glm::length(right) < 1e-9 ? glm::dvec3(1, 0, 0) : glm::normalize(right);
+    const glm::dvec3 up = glm::cross(right, forward);
+    const double ty = std::tan(camera.vertical_fov_deg * M_PI / 360.0), tx = ty * aspect;
+
+    double x0 = 1e300, z0 = 1e300, x1 = -1e300, z1 = -1e300;
+    bool any = false;
+    // Sample the frustum's border: corners and edge midpoints, where the footprint's
+    // extremes lie for a planar cut.
+    const int steps = 8;
+    for (int i = 0; i <= steps; ++i)
+        for (int j = 0; j <= steps; ++j) {
+            if (i != 0 && i != steps && j != 0 && j != steps) continue;
+            const double u = 2.0 * i / steps - 1.0, v = 2.0 * j / steps - 1.0;
+            const glm::dvec3 dir = glm::normalize(forward + u * tx * right + v * ty * up);
+            // Where the ray meets y = 0, or its point at max_distance pulled down to it.
+            double s = dir.y < 0 ? -eye.y / dir.y : max_distance;
+            s = std::min(s, max_distance);
+            const glm::dvec3 p = eye + s * dir;
+            if (dir.y >= 0 && s <= 0) continue;
+            any |= dir.y < 0;
+            x0 = std::min(x0, p.x), x1 = std::max(x1, p.x);
+            z0 = std::min(z0, p.z), z1 = std::max(z1, p.z);
+        }
+    if (!any || !(x1 > x0) || !(z1 > z0)) return std::nullopt;
+    return GroundRect{x0, z0, x1, z1};
+}
+
+} // namespace kmr
