@@ -7,6 +7,7 @@
 #include <glm/glm.hpp>
 #include <vulkan/vulkan.h>
 
+#include "komorebi/camera.hpp"
 #include "komorebi/dappled_light.hpp"
 #include "komorebi/gpu_scene.hpp"
 #include "komorebi/graph/graph.hpp"
@@ -16,13 +17,6 @@
 #include "komorebi/vk/resources.hpp"
 
 namespace kmr {
-
-/// A pinhole camera in world space.
-struct Camera {
-    glm::dvec3 position{0, 6, 14};
-    glm::dvec3 target{0, 0, 0};
-    double vertical_fov_deg = 50.0;
-};
 
 /// How the picture is shown.
 enum class DisplayCurve { Srgb, ThesisGamma }; ///< sRGB, or the thesis's y = x^(1/2)
