@@ -2,6 +2,7 @@
 # ground map) and the light-space fit. Depends on vk, sun and scene.
 add_library(komorebi_core
   src/light_space.cpp
+  src/camera.cpp
   src/gpu_scene.cpp
   src/sun_map_pass.cpp
   src/sun_kernel_pass.cpp
