@@ -6,13 +6,19 @@ add_library(komorebi_sun
   src/image_io.cpp
   src/rasterize.cpp
   src/separable.cpp
-  src/spans.cpp)
+  src/spans.cpp
+  src/solar_position.cpp)
 add_library(komorebi::sun ALIAS komorebi_sun)
 target_include_directories(komorebi_sun PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 target_link_libraries(komorebi_sun
   PUBLIC glm::glm komorebi::base
   PRIVATE Eigen3::Eigen komorebi::oiio)
+# libnova (Debian libnova-dev) for the solar ephemeris; it ships no CMake config.
+find_path(LIBNOVA_INCLUDE_DIR libnova/solar.h REQUIRED)
+find_library(LIBNOVA_LIBRARY nova REQUIRED)
+target_include_directories(komorebi_sun PRIVATE ${LIBNOVA_INCLUDE_DIR})
+target_link_libraries(komorebi_sun PRIVATE ${LIBNOVA_LIBRARY})
 komorebi_warnings(komorebi_sun)
 
 # Generator of the small shaped-sun assets shipped in samples/assets and tests/data.
