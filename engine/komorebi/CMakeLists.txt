@@ -6,6 +6,8 @@ add_library(komorebi_core
   src/gpu_scene.cpp
   src/sun_map_pass.cpp
   src/sun_kernel_pass.cpp
+  src/separable_kernel.cpp
+  src/layered_kernel.cpp
   src/ground_map_pass.cpp
   src/dappled_light.cpp
   src/lighting_pass.cpp

@@ -1,5 +1,8 @@
 #include "komorebi/dappled_light.hpp"
 
+#include <algorithm>
+#include <array>
+
 namespace kmr {
 
 using graph::ImageHandle;
@@ -71,8 +74,17 @@ DappledFrame DappledLight::add_passes(graph::RenderGraph& graph, const DappledSe
             kernel_.record_columns(c.cmd(), ls, c.view(d.in), c.view(d.out));
         });
 
-    struct KernelData { ImageHandle sat, second, visibility; };
     const KernelMethod method = frame.method;
+    if (method == KernelMethod::Separable) {
+        frame.visibility = add_separable(graph, frame, sat.out, s);
+        return frame;
+    }
+    if (method == KernelMethod::Layered) {
+        frame.visibility = add_layered(graph, frame, s); // the SAT above is culled: unused
+        return frame;
+    }
+
+    struct KernelData { ImageHandle sat, second, visibility; };
     const KernelData& kernel = graph.add_pass<KernelData>(
         std::string("kernel.") + kernel_method_name(method), PassKind::Compute,
         [&](PassBuilder& b, KernelData& d) {
@@ -92,7 +104,155 @@ DappledFrame DappledLight::add_passes(graph::RenderGraph& graph, const DappledSe
     return frame;
 }
 
-graph::ImageHandle DappledLight::add_ground_map(graph::RenderGraph& graph, const DappledFrame& frame,
+ImageHandle DappledLight::add_separable(graph::RenderGraph& graph, DappledFrame& frame, ImageHandle sat,
+                                        const DappledSettings& s) {
+    if (!separable_ || separable_->options().rank != s.separable.rank ||
+        separable_->options().error_budget != s.separable.error_budget)
+        separable_ = std::make_unique<SeparableKernelPass>(ctx_, kernel_.shape(), s.separable);
+    const sun::SeparableKernel& k = separable_->kernel();
+    double peak = 0.0;
+    for (int row = 0; row < k.n; ++row)
+        for (int col = 0; col < k.n; ++col) peak = std::max(peak, k.at(row, col));
+    frame.method_reason += "; " + ("rank " + std::to_string(k.rank) + ": kernel error " + std::to_string(k.relative_error) +
+                          ", negative lobe " + std::to_string(peak > 0 ? k.min_value / peak : 0.0) + " of the peak");
+
+    const LightSpace ls = frame.ls;
+    const uint32_t w = ls.width, h = ls.height;
+    const float max_radius = float(std::max(kernel_.table_radius(), 1));
+    const int images = separable_->row_images();
+    const SeparableKernelPass* pass = separable_.get();
+
+    struct RowsData { ImageHandle sat, map, lo, hi; };
+    const RowsData& rows = graph.add_pass<RowsData>(
+        "kernel.separable_h", PassKind::Compute,
+        [&](PassBuilder& b, RowsData& d) {
+            d.sat = sat;
+            d.map = frame.sun_map;
+            b.read_storage(d.sat);
+            b.read_storage(d.map);
+            d.lo = b.write_storage(b.create_image("separable_rows_lo", {w, h, SeparableKernelPass::kRowsFormat}));
+            if (images > 1)
+                d.hi = b.write_storage(b.create_image("separable_rows_hi", {w, h, SeparableKernelPass::kRowsFormat}));
+        },
+        [pass, ls, max_radius, images](const RowsData& d, PassContext& c) {
+            pass->record_horizontal(c.cmd(), ls, max_radius, c.view(d.sat), c.view(d.map), c.view(d.lo),
+                                    c.view(images > 1 ? d.hi : d.lo));
+        });
+
+    struct ColumnsData { ImageHandle sat, map, lo, hi, visibility; };
+    return graph
+        .add_pass<ColumnsData>(
+            "kernel.separable_v", PassKind::Compute,
+            [&](PassBuilder& b, ColumnsData& d) {
+                d.sat = sat;
+                d.map = frame.sun_map;
+                d.lo = rows.lo;
+                d.hi = rows.hi;
+                b.read_storage(d.sat);
+                b.read_storage(d.map);
+                b.read_storage(d.lo);
+                if (images > 1) b.read_storage(d.hi);
+                d.visibility = b.write_storage(b.create_image("visibility", {w, h, SunKernelPass::kVisibilityFormat}));
+            },
+            [pass, ls, max_radius, images](const ColumnsData& d, PassContext& c) {
+                pass->record_vertical(c.cmd(), ls, max_radius, c.view(d.sat), c.view(d.map), c.view(d.lo),
+                                      c.view(images > 1 ? d.hi : d.lo), c.view(d.visibility));
+            })
+        .visibility;
+}
+
+ImageHandle DappledLight::add_layered(graph::RenderGraph& graph, DappledFrame& frame, const DappledSettings& s) {
+    if (!layered_) layered_ = std::make_unique<LayeredKernelPass>(ctx_);
+    const SlabPlan plan = plan_slabs(scene_.caster_bounds(), s.layers);
+    layered_->prepare(plan);
+    frame.method_reason += "; " + (std::to_string(plan.count) + " height slabs from " + std::to_string(plan.lowest) + " m, " +
+                          (plan.per_metre > 0 ? std::to_string(1.0 / plan.per_metre) : std::string("all")) +
+                          " m each");
+
+    const LightSpace ls = frame.ls;
+    const uint32_t w = ls.width, h = ls.height;
+    const WindGpu wind = s.wind;
+    const int K = plan.count;
+    const LayeredKernelPass* pass = layered_.get();
+    using Views = std::array<VkImageView, LayeredKernelPass::kMaxSlabs>;
+
+    struct SlabsData { std::array<ImageHandle, LayeredKernelPass::kMaxSlabs> maps; };
+    const SlabsData& slabs = graph.add_pass<SlabsData>(
+        "sun.layers", PassKind::Graphics,
+        [&](PassBuilder& b, SlabsData& d) {
+            for (int k = 0; k < K; ++k)
+                d.maps[k] = b.color_output(
+                    b.create_image("sun_slab." + std::to_string(k), {w, h, LayeredKernelPass::kSlabFormat}));
+        },
+        [this, pass, ls, wind, plan](const SlabsData& d, PassContext& c) {
+            Views views{};
+            for (int k = 0; k < plan.count; ++k) views[k] = c.view(d.maps[k]);
+            pass->record_slabs(c.cmd(), scene_, ls, wind, plan, views);
+        });
+
+    // Slab by slab, the sat method exactly as the single-layer frame runs it.
+    struct StepData { ImageHandle in, out; };
+    struct SpansData { ImageHandle sat, rows, visibility; };
+    std::array<ImageHandle, LayeredKernelPass::kMaxSlabs> slab_v;
+    for (int k = 0; k < K; ++k) {
+        const std::string tag = "." + std::to_string(k);
+        const StepData& rows = graph.add_pass<StepData>(
+            "kernel.layered_rows" + tag, PassKind::Compute,
+            [&](PassBuilder& b, StepData& d) {
+                d.in = slabs.maps[k];
+                b.read_storage(d.in);
+                d.out = b.write_storage(b.create_image("slab_rows" + tag, {w, h, SunKernelPass::kSatFormat}));
+            },
+            [this, ls](const StepData& d, PassContext& c) {
+                kernel_.record_row_sums(c.cmd(), ls, c.view(d.in), c.view(d.out));
+            });
+        const StepData& table = graph.add_pass<StepData>(
+            "kernel.layered_columns" + tag, PassKind::Compute,
+            [&](PassBuilder& b, StepData& d) {
+                d.in = rows.out;
+                b.read_storage(d.in);
+                d.out = b.write_storage(b.create_image("slab_sat" + tag, {w, h, SunKernelPass::kSatFormat}));
+            },
+            [this, ls](const StepData& d, PassContext& c) {
+                kernel_.record_columns(c.cmd(), ls, c.view(d.in), c.view(d.out));
+            });
+        slab_v[k] = graph
+                        .add_pass<SpansData>(
+                            "kernel.layered_spans" + tag, PassKind::Compute,
+                            [&](PassBuilder& b, SpansData& d) {
+                                d.sat = table.out;
+                                d.rows = rows.out;
+                                b.read_storage(d.sat);
+                                b.read_storage(d.rows);
+                                d.visibility = b.write_storage(
+                                    b.create_image("slab_visibility" + tag, {w, h, SunKernelPass::kVisibilityFormat}));
+                            },
+                            [this, ls](const SpansData& d, PassContext& c) {
+                                kernel_.record_sat(c.cmd(), ls, c.view(d.sat), c.view(d.rows), c.view(d.visibility));
+                            })
+                        .visibility;
+    }
+
+    struct CombineData { std::array<ImageHandle, LayeredKernelPass::kMaxSlabs> slabs; ImageHandle visibility; };
+    return graph
+        .add_pass<CombineData>(
+            "kernel.layered_combine", PassKind::Compute,
+            [&](PassBuilder& b, CombineData& d) {
+                for (int k = 0; k < K; ++k) {
+                    d.slabs[k] = slab_v[k];
+                    b.read_storage(d.slabs[k]);
+                }
+                d.visibility = b.write_storage(b.create_image("visibility", {w, h, SunKernelPass::kVisibilityFormat}));
+            },
+            [pass, ls, K](const CombineData& d, PassContext& c) {
+                Views views{};
+                for (int k = 0; k < K; ++k) views[k] = c.view(d.slabs[k]);
+                pass->record_combine(c.cmd(), ls, K, views, c.view(d.visibility));
+            })
+        .visibility;
+}
+
+graph::ImageHandle DappledLight::add_ground_map(graph::RenderGraph& graph, DappledFrame& frame,
                                                 const GroundRect& rect, graph::ImageHandle ground) {
     struct GroundData { ImageHandle visibility, ground; };
     if (!frame.active) {

@@ -69,14 +69,18 @@ std::vector<std::vector<float>> shape_mips(const sun::Shape& shape) {
 KernelMethod parse_kernel_method(const std::string& name) {
     if (name == "brute") return KernelMethod::Brute;
     if (name == "sat") return KernelMethod::Sat;
+    if (name == "separable") return KernelMethod::Separable;
+    if (name == "layered") return KernelMethod::Layered;
     if (name == "auto") return KernelMethod::Auto;
-    throw InputError("--method: '" + name + "' is not a kernel method (auto, brute, sat)");
+    throw InputError("--method: '" + name + "' is not a kernel method (auto, brute, sat, separable, layered)");
 }
 
 const char* kernel_method_name(KernelMethod method) {
     switch (method) {
     case KernelMethod::Brute: return "brute";
     case KernelMethod::Sat: return "sat";
+    case KernelMethod::Separable: return "separable";
+    case KernelMethod::Layered: return "layered";
     case KernelMethod::Auto: return "auto";
     }
     return "?";

@@ -6,6 +6,9 @@
 //   kernel.sat_columns (compute)  row sums         -> summed-area table
 //   kernel.<method>    (compute)  SAT (+ map)      -> visibility V in light space
 //
+// separable runs kernel.separable_h and kernel.separable_v after the SAT; layered adds its
+// own sun.layers raster and per-slab SATs instead (separable_kernel.hpp, layered_kernel.hpp).
+//
 // A frame whose sun is at or below the horizon, or fully eclipsed, adds no pass and
 // reports V = 0 (DappledFrame::active is false).
 
@@ -15,7 +18,9 @@
 #include "komorebi/gpu_scene.hpp"
 #include "komorebi/graph/graph.hpp"
 #include "komorebi/ground_map_pass.hpp"
+#include "komorebi/layered_kernel.hpp"
 #include "komorebi/light_space.hpp"
+#include "komorebi/separable_kernel.hpp"
 #include "komorebi/sun/frame.hpp"
 #include "komorebi/sun/shape.hpp"
 #include "komorebi/sun_kernel_pass.hpp"
@@ -28,6 +33,8 @@ struct DappledSettings {
     double sun_elevation_deg = 60.0;
     double sun_azimuth_deg = 180.0;
     KernelMethod method = KernelMethod::Auto;
+    SeparableOptions separable;       ///< rank (0: from the error budget) for separable
+    int layers = 4;                   ///< height slabs for layered, [1, 8]
     GroundRect receivers;             ///< ground region whose visibility matters
     double ground_texel = 0.01;       ///< metres per ground sample wanted
     uint32_t sun_map_size = 0;        ///< 0: chosen from ground_texel and the sun
@@ -40,7 +47,7 @@ struct DappledFrame {
     bool active = false;             ///< false: no passes, V = 0 everywhere
     LightSpace ls;
     KernelMethod method = KernelMethod::Auto; ///< the method that ran (auto resolved)
-    std::string method_reason;
+    std::string method_reason;       ///< why auto chose it, plus the rank or slab count
     float sun_scale = 0.0f;          ///< eclipse dimming: visible share of the sun's light
     graph::ImageHandle sun_map;      ///< RGBA32F (sums, T)
     graph::ImageHandle nearest;      ///< R32F nearest-caster depth
@@ -58,17 +65,26 @@ public:
 
     /// Adds a pass that resamples V onto the ground raster [rect] into `ground`
     /// (R32F storage). Returns the written version.
-    graph::ImageHandle add_ground_map(graph::RenderGraph& graph, const DappledFrame& frame, const GroundRect& rect,
+    graph::ImageHandle add_ground_map(graph::RenderGraph& graph, DappledFrame& frame, const GroundRect& rect,
                                       graph::ImageHandle ground);
 
     const sun::Shape& shape() const { return kernel_.shape(); }
 
 private:
+    /// kernel.separable_h/_v from the SAT; returns V.
+    graph::ImageHandle add_separable(graph::RenderGraph& graph, DappledFrame& frame, graph::ImageHandle sat,
+                                     const DappledSettings& settings);
+    /// sun.layers and per-slab sat kernels, combined; returns V.
+    graph::ImageHandle add_layered(graph::RenderGraph& graph, DappledFrame& frame,
+                                   const DappledSettings& settings);
+
     const vk::Context& ctx_;
     const GpuScene& scene_;
     SunMapPass sun_pass_;
     SunKernelPass kernel_;
     GroundMapPass ground_pass_;
+    std::unique_ptr<SeparableKernelPass> separable_; ///< built on first use (one SVD)
+    std::unique_ptr<LayeredKernelPass> layered_;     ///< built on first use
 };
 
 } // namespace kmr

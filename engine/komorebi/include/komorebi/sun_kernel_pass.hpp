@@ -24,9 +24,16 @@
 namespace kmr {
 
 /// How the kernel pass computes V.
-enum class KernelMethod { Brute, Sat, Auto };
+enum class KernelMethod {
+    Brute,     ///< gather over the rasterized shape, O(r^2): the yardstick
+    Sat,       ///< row spans over row prefix sums, O(r)
+    Separable, ///< rank-k SVD of the shape in two 1D passes, O(k r) (separable_kernel.hpp)
+    Layered,   ///< K height slabs, each by sat at its own t, V = prod V_k (layered_kernel.hpp)
+    Auto,
+};
 
-/// "brute", "sat", "auto"; throws kmr::InputError listing the choices otherwise.
+/// "brute", "sat", "separable", "layered", "auto"; throws kmr::InputError listing the
+/// choices otherwise.
 KernelMethod parse_kernel_method(const std::string& name);
 const char* kernel_method_name(KernelMethod method);
 

@@ -1,0 +1,46 @@
+#version 460
+// sun.layers: the sun map split into K height slabs, one target per slab, each in the sun
+// map's format: (sum opacity * depth, sum opacity, 0, transmittance), rgb added and alpha
+// multiplied. A fragment adds to its own slab's target and leaves the others unchanged
+// (adds 0, multiplies by 1). Slabs are in height above the ground, not in depth along L:
+// for a ground receiver t = h / sin e, so a slab of heights is a slab of kernel radii, and
+// a horizontal plate is never cut into pieces at an oblique sun.
+#extension GL_GOOGLE_include_directive : require
+#include "light_space.glsl"
+#include "wind.glsl"
+
+layout(set = 0, binding = 0) uniform sampler2D base_color;
+
+layout(push_constant) uniform Push {
+    LightSpaceGpu ls;
+    WindGpu wind;
+    vec4 material;
+    vec4 slabs; // lowest caster height, slabs per metre, slab count K, 0
+} pc;
+
+layout(location = 0) in vec2 in_uv;
+layout(location = 1) in float in_depth;
+layout(location = 2) in float in_height;
+
+const int kMaxSlabs = 8;
+layout(location = 0) out vec4 out_slab[kMaxSlabs];
+
+// As sun_map.frag: casters at or below the receiver plane shadow nothing.
+const float kMinCasterHeight = 1e-3;
+
+void main() {
+    if (in_height <= kMinCasterHeight) discard;
+    float alpha = pc.material.z;
+    if (pc.material.w > 0.5) alpha *= texture(base_color, in_uv).a;
+    float opacity = 1.0;
+    if (pc.material.x == 1.0) {
+        if (alpha < pc.material.y) discard;
+    } else if (pc.material.x == 2.0) {
+        opacity = clamp(alpha, 0.0, 1.0);
+        if (opacity <= 0.0) discard;
+    }
+    int count = int(pc.slabs.z);
+    int slab = clamp(int(floor((in_height - pc.slabs.x) * pc.slabs.y)), 0, count - 1);
+    for (int k = 0; k < kMaxSlabs; ++k)
+        out_slab[k] = k == slab ? vec4(opacity * in_depth, opacity, 0.0, 1.0 - opacity) : vec4(0.0, 0.0, 0.0, 1.0);
+}
