@@ -76,7 +76,7 @@ RenderOptions parse_render_options(int argc, const char* const* argv) {
     app.add_option("--ground-rect", ground_rect, "X0,Z0,X1,Z1 metres (default: the shadow footprint)");
     app.add_option("--size", size, "ground map W[xH] (default 1024)");
     app.add_option("--sun-map-size", o.sun_map_size, "sun-map texels on its longer side (default: automatic)");
-    app.add_option("--method", o.method, "auto|brute|sat|reference (default auto)");
+    app.add_option("--method", o.method, "auto|brute|sat|separable|layered|reference (default auto)");
     app.add_option("--visibility-out", o.visibility_out, "ground visibility map, OpenEXR");
     app.add_option("--image-out", o.image_out, "rendered view, PNG");
     app.add_option("--profile-out", o.profile_out, "frame-time profile, JSON");
