@@ -1,7 +1,17 @@
 // The one wind displacement every caster-drawing pass applies (sun pass, main view), so
 // the shadows and the leaves move identically. Time arrives wrapped to [0, kWindPeriod)
-// in double on the CPU; every frequency here is a whole number of cycles per period, so
-// the motion is continuous across the wrap and fp32 keeps its precision after days.
+// in double on the CPU (engine/komorebi/wind.hpp); every frequency here is a whole number
+// of cycles per period, so the motion is continuous across the wrap and fp32 keeps its
+// precision after days of run time.
+//
+// Four motions, all scaled by the strength (0 = exactly still):
+//   lean     the whole tree bows downwind with the gust envelope (trunk and branches);
+//   sway     a slow oscillation along and across the wind, a wave that travels downwind;
+//   bend     faster, smaller bending of the outer branches (weight squared);
+//   flutter  leaf tips flap around their petioles at a few Hz, each leaf its own phase.
+// Displacements are proportional to the per-vertex branch weight (cumulative flexibility,
+// continuous across branch junctions) and take their spatial phase from the vertex
+// position, which is continuous too, so branches never tear apart.
 #ifndef KOMOREBI_WIND_GLSL
 #define KOMOREBI_WIND_GLSL
 
@@ -9,8 +19,8 @@ const float kWindPeriod = 120.0; // seconds; keep in sync with engine/komorebi/w
 const float kTau = 6.28318530718;
 
 struct WindGpu {
-    vec4 dir_strength; // direction (x, z, unit), strength (0 = still), flutter amount
-    vec4 time_gust;    // wrapped time, gust frequency (cycles per period), 0, 0
+    vec4 dir_strength; // direction the wind blows toward (x, z, unit), strength, flutter amount
+    vec4 time_gust;    // wrapped time in [0, kWindPeriod), gust cycles per period, 0, 0
 };
 
 // Sine with a frequency quantised to whole cycles per period.
@@ -25,15 +35,29 @@ vec3 wind_displace(vec3 p, vec3 pivot, vec3 w, WindGpu wind) {
     if (strength == 0.0) return p;
     float t = wind.time_gust.x;
     vec3 dir = vec3(wind.dir_strength.x, 0.0, wind.dir_strength.y);
-    float gust = 0.65 + 0.35 * periodic(wind.time_gust.y, t, 0.0) * periodic(wind.time_gust.y * 0.5 + 3.0, t, 0.3);
-    vec3 rel = p - pivot;
-    // Branches lean downwind and sway; the lean grows with the distance from the pivot.
-    float sway = w.x * strength * gust * (0.6 + 0.4 * periodic(60.0, t, w.z));
-    vec3 bend = dir * sway * 0.04 * length(rel);
-    // Leaves flutter fast and small around their own axis, each with its own phase.
-    float flutter = w.y * wind.dir_strength.w * strength * periodic(420.0, t, w.z * 7.0);
-    vec3 flap = vec3(0.25, 1.0, -0.35) * flutter * 0.015;
-    return p + bend + flap;
+    vec3 across = vec3(-dir.z, 0.0, dir.x);
+    // Gusts roll downwind: the phase falls by one cycle every 12 m along the wind.
+    float along = dot(p.xz, dir.xz) / 12.0;
+    float g = max(wind.time_gust.y, 1.0);
+    float gust = 0.55 + 0.45 * (0.5 + 0.5 * periodic(g, t, -along)) * (0.6 + 0.4 * periodic(2.0 * g + 1.0, t, 0.31 - along));
+    float weight = w.x * strength;
+
+    // Lean and sway of trunk and branches (metres at a twig tip for strength 1).
+    float lean = 0.18 * gust;
+    float sway_along = 0.06 * periodic(48.0, t, -1.7 * along);        // 0.4 Hz
+    float sway_across = 0.04 * periodic(37.0, t, 0.25 - 1.3 * along); // ~0.31 Hz
+    vec3 move = weight * gust * ((lean + sway_along) * dir + sway_across * across);
+    // Outer branches bend faster and on their own phase (from where their pivot sits).
+    float bend_phase = fract(dot(pivot, vec3(0.37, 0.11, 0.53)));
+    move += w.x * weight * gust * 0.05 * periodic(132.0, t, bend_phase) * (dir + vec3(0.0, 0.4, 0.0)); // 1.1 Hz
+    // Branches swing on arcs: what leans out drops a little.
+    move.y -= 0.5 * dot(move.xz, move.xz) / max(length(p - pivot), 0.5);
+
+    // Leaf flutter: the tip flaps up and down, plus a little twist across the wind.
+    float flutter = w.y * wind.dir_strength.w * strength * gust;
+    float flap = periodic(420.0, t, w.z) + 0.5 * periodic(557.0, t, 3.0 * w.z + 0.2); // 3.5 and 4.6 Hz
+    move += flutter * 0.012 * flap * (vec3(0.0, 1.0, 0.0) + 0.4 * across);
+    return p + move;
 }
 
 #endif
