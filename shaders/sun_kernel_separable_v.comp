@@ -17,23 +17,26 @@ layout(set = 0, binding = 4, rgba32f) uniform readonly image2D rows_hi;
 layout(set = 0, binding = 5, r32f) uniform writeonly image2D visibility;
 
 float separable_visibility(ivec2 p, float r) {
-    int reach = tap_reach(r), rank = factor_rank();
-    // The horizontal weight that falls inside the map at p's radius, per term.
-    float open_rows[kMaxRank] = float[](0, 0, 0, 0, 0, 0, 0, 0);
-    for (int dx = -reach; dx <= reach; ++dx) {
-        int x = p.x + dx;
-        if (x < 0 || x >= map_size().x) continue;
-        for (int j = 0; j < rank; ++j) open_rows[j] += tap_weight(j, kAxisColumns, dx, r);
+    int reach = tap_reach(r);
+    // The horizontal weight that falls inside the map at p's radius, per term, and the
+    // lower boundary of the first vertical tap inside the map.
+    int dx0 = max(-reach, -p.x), dx1 = min(reach, map_size().x - 1 - p.x);
+    int dy0 = max(-reach, -p.y), dy1 = min(reach, map_size().y - 1 - p.y);
+    float open_rows[kMaxRank], lower[kMaxRank];
+    for (int j = 0; j < kRank; ++j) {
+        open_rows[j] = taps_weight(j, kAxisColumns, dx0, dx1, r);
+        lower[j] = boundary_cdf(j, kAxisRows, float(dy0) - 0.5, r);
     }
     float num = 0.0, den = 0.0;
-    for (int dy = -reach; dy <= reach; ++dy) {
+    for (int dy = dy0; dy <= dy1; ++dy) {
         int y = p.y + dy;
-        if (y < 0 || y >= map_size().y) continue;
         vec4 lo = imageLoad(rows_lo, ivec2(p.x, y));
-        vec4 hi = rank > 4 ? imageLoad(rows_hi, ivec2(p.x, y)) : vec4(0.0);
+        vec4 hi = kRank > 4 ? imageLoad(rows_hi, ivec2(p.x, y)) : vec4(0.0);
         float h[kMaxRank] = float[](lo.x, lo.y, lo.z, lo.w, hi.x, hi.y, hi.z, hi.w);
-        for (int j = 0; j < rank; ++j) {
-            float w = tap_weight(j, kAxisRows, dy, r);
+        for (int j = 0; j < kRank; ++j) {
+            float upper = boundary_cdf(j, kAxisRows, float(dy) + 0.5, r);
+            float w = upper - lower[j];
+            lower[j] = upper;
             num += w * h[j];
             den += w * open_rows[j];
         }

@@ -76,7 +76,7 @@ DappledFrame DappledLight::add_passes(graph::RenderGraph& graph, const DappledSe
 
     const KernelMethod method = frame.method;
     if (method == KernelMethod::Separable) {
-        frame.visibility = add_separable(graph, frame, sat.out, s);
+        frame.visibility = add_separable(graph, frame, sat.out, rows.out, s);
         return frame;
     }
     if (method == KernelMethod::Layered) {
@@ -105,7 +105,7 @@ DappledFrame DappledLight::add_passes(graph::RenderGraph& graph, const DappledSe
 }
 
 ImageHandle DappledLight::add_separable(graph::RenderGraph& graph, DappledFrame& frame, ImageHandle sat,
-                                        const DappledSettings& s) {
+                                        ImageHandle row_sums, const DappledSettings& s) {
     if (!separable_ || separable_->options().rank != s.separable.rank ||
         separable_->options().error_budget != s.separable.error_budget)
         separable_ = std::make_unique<SeparableKernelPass>(ctx_, kernel_.shape(), s.separable);
@@ -122,21 +122,23 @@ ImageHandle DappledLight::add_separable(graph::RenderGraph& graph, DappledFrame&
     const int images = separable_->row_images();
     const SeparableKernelPass* pass = separable_.get();
 
-    struct RowsData { ImageHandle sat, map, lo, hi; };
+    struct RowsData { ImageHandle sat, row_sums, map, lo, hi; };
     const RowsData& rows = graph.add_pass<RowsData>(
         "kernel.separable_h", PassKind::Compute,
         [&](PassBuilder& b, RowsData& d) {
             d.sat = sat;
+            d.row_sums = row_sums;
             d.map = frame.sun_map;
             b.read_storage(d.sat);
+            b.read_storage(d.row_sums);
             b.read_storage(d.map);
             d.lo = b.write_storage(b.create_image("separable_rows_lo", {w, h, SeparableKernelPass::kRowsFormat}));
             if (images > 1)
                 d.hi = b.write_storage(b.create_image("separable_rows_hi", {w, h, SeparableKernelPass::kRowsFormat}));
         },
         [pass, ls, max_radius, images](const RowsData& d, PassContext& c) {
-            pass->record_horizontal(c.cmd(), ls, max_radius, c.view(d.sat), c.view(d.map), c.view(d.lo),
-                                    c.view(images > 1 ? d.hi : d.lo));
+            pass->record_horizontal(c.cmd(), ls, max_radius, c.view(d.sat), c.view(d.row_sums), c.view(d.map),
+                                    c.view(d.lo), c.view(images > 1 ? d.hi : d.lo));
         });
 
     struct ColumnsData { ImageHandle sat, map, lo, hi, visibility; };

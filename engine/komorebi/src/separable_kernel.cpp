@@ -63,17 +63,18 @@ SeparableKernelPass::SeparableKernelPass(const vk::Context& ctx, const sun::Shap
                                 "sun.separable_factors"});
     vk::upload_buffer(ctx, factors_, sums.data(), sums.size() * sizeof(float));
 
+    const std::vector<vk::SpecConstant> spec = {{0, uint32_t(kernel_.rank)}, {1, uint32_t(kernel_.n)}};
     const VkShaderStageFlags cs = VK_SHADER_STAGE_COMPUTE_BIT;
     const auto img = VK_DESCRIPTOR_TYPE_STORAGE_IMAGE;
     const auto buf = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
     horizontal_ = vk::create_compute_pipeline(ctx, "sun_kernel_separable_h.comp",
                                               {vk::binding(0, img, cs), vk::binding(1, img, cs), vk::binding(2, buf, cs),
-                                               vk::binding(3, img, cs), vk::binding(4, img, cs)},
-                                              sizeof(Push));
+                                               vk::binding(3, img, cs), vk::binding(4, img, cs), vk::binding(5, img, cs)},
+                                              sizeof(Push), spec);
     vertical_ = vk::create_compute_pipeline(ctx, "sun_kernel_separable_v.comp",
                                             {vk::binding(0, img, cs), vk::binding(1, img, cs), vk::binding(2, buf, cs),
                                              vk::binding(3, img, cs), vk::binding(4, img, cs), vk::binding(5, img, cs)},
-                                            sizeof(Push));
+                                            sizeof(Push), spec);
 }
 
 SeparableKernelPass::Push SeparableKernelPass::push_for(const LightSpace& ls, float max_radius) const {
@@ -81,16 +82,18 @@ SeparableKernelPass::Push SeparableKernelPass::push_for(const LightSpace& ls, fl
 }
 
 void SeparableKernelPass::record_horizontal(VkCommandBuffer cmd, const LightSpace& ls, float max_radius,
-                                            VkImageView sat, VkImageView sun_map, VkImageView rows_lo,
-                                            VkImageView rows_hi) const {
-    VkDescriptorImageInfo s = general(sat), m = general(sun_map), lo = general(rows_lo), hi = general(rows_hi);
+                                            VkImageView sat, VkImageView row_sums, VkImageView sun_map,
+                                            VkImageView rows_lo, VkImageView rows_hi) const {
+    VkDescriptorImageInfo s = general(sat), m = general(sun_map), lo = general(rows_lo), hi = general(rows_hi),
+                          rs = general(row_sums);
     VkDescriptorBufferInfo f{factors_.handle(), 0, VK_WHOLE_SIZE};
     VkWriteDescriptorSet fw = image_write(2, nullptr);
     fw.descriptorType = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
     fw.pBufferInfo = &f;
     vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, horizontal_.pipeline.get());
     ctx_.push_descriptors(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, horizontal_.layout.get(), 0,
-                          {image_write(0, &s), image_write(1, &m), fw, image_write(3, &lo), image_write(4, &hi)});
+                          {image_write(0, &s), image_write(1, &m), fw, image_write(3, &lo), image_write(4, &hi),
+                           image_write(5, &rs)});
     const Push push = push_for(ls, max_radius);
     vkCmdPushConstants(cmd, horizontal_.layout.get(), VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof push, &push);
     vkCmdDispatch(cmd, (ls.width + kGroup - 1) / kGroup, (ls.height + kGroup - 1) / kGroup, 1);

@@ -73,7 +73,7 @@ public:
 private:
     /// kernel.separable_h/_v from the SAT; returns V.
     graph::ImageHandle add_separable(graph::RenderGraph& graph, DappledFrame& frame, graph::ImageHandle sat,
-                                     const DappledSettings& settings);
+                                     graph::ImageHandle row_sums, const DappledSettings& settings);
     /// sun.layers and per-slab sat kernels, combined; returns V.
     graph::ImageHandle add_layered(graph::RenderGraph& graph, DappledFrame& frame,
                                    const DappledSettings& settings);

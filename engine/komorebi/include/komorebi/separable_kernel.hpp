@@ -6,7 +6,8 @@
 //   kernel.separable_h  sun map T           -> k row sums H_j (RGBA32F, 4 terms an image)
 //   kernel.separable_v  H_j along the column -> V (R32F)
 //
-// Cost per texel: (2r + 1) taps times k terms in each pass, against (2r + 1)^2 for brute.
+// Cost per texel: (2r + 1) taps times k terms in each pass, against (2r + 1)^2 for brute;
+// O(k) where the row segment (pass 1) or the whole footprint (pass 2) is uniform.
 // The approximation beyond the rank: pass 2 at receiver p reads row sums made at the
 // radius of the texel (x, y + dy) they belong to, not at p's; exact where the radius is
 // locally constant (a plate), blurred where the occluders' depth changes. Low ranks ring:
@@ -27,7 +28,9 @@ namespace kmr {
 /// How the separable method picks its rank.
 struct SeparableOptions {
     int rank = 0;               ///< 1..kMaxRank, or 0: the smallest rank within error_budget
-    double error_budget = 0.1;  ///< relative Frobenius error of the rasterized kernel, for rank 0
+    /// Relative Frobenius error of the 64^2 rasterized kernel, for rank 0. 0.15 gives the
+    /// disk rank 4: against brute the error stops falling there (separable_test.cpp).
+    double error_budget = 0.15;
 };
 
 class SeparableKernelPass {
@@ -47,10 +50,11 @@ public:
     int row_images() const { return kernel_.rank > 4 ? 2 : 1; }
     const SeparableOptions& options() const { return options_; }
 
-    /// Pass 1. `sat` is SunKernelPass's SAT (for each receiver's radius), `max_radius` its
-    /// table radius; `rows_hi` may equal `rows_lo` when row_images() is 1. GENERAL layouts.
+    /// Pass 1. `sat` and `row_sums` are SunKernelPass's (each receiver's radius; uniform
+    /// row segments), `max_radius` its table radius; `rows_hi` may equal `rows_lo` when
+    /// row_images() is 1. GENERAL layouts.
     void record_horizontal(VkCommandBuffer cmd, const LightSpace& ls, float max_radius, VkImageView sat,
-                           VkImageView sun_map, VkImageView rows_lo, VkImageView rows_hi) const;
+                           VkImageView row_sums, VkImageView sun_map, VkImageView rows_lo, VkImageView rows_hi) const;
     /// Pass 2: writes V into `visibility`.
     void record_vertical(VkCommandBuffer cmd, const LightSpace& ls, float max_radius, VkImageView sat,
                          VkImageView sun_map, VkImageView rows_lo, VkImageView rows_hi,
