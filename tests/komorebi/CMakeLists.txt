@@ -2,3 +2,12 @@ komorebi_add_test(NAME komorebi_unit_tests SOURCES light_space_test.cpp
   LIBS komorebi::core LABELS unit)
 komorebi_add_test(NAME komorebi_physics_tests SOURCES open_sky_test.cpp pinhole_test.cpp orientation_test.cpp
   methods_test.cpp separable_test.cpp layered_test.cpp LIBS komorebi::core komorebi::reference LABELS vk)
+
+# Accuracy against the Embree reference, SAT precision at 4096², materials and sun-direction
+# edge cases through the GPU path. The SAT test gathers box sums with a tiny shader of its own.
+komorebi_add_shaders(TARGET komorebi_accuracy_test_shaders SOURCES shaders/sat_gather_boxes.comp
+  INCLUDE_DIRS ${PROJECT_SOURCE_DIR}/shaders ${PROJECT_SOURCE_DIR}/shaders/common)
+komorebi_add_test(NAME komorebi_accuracy_tests
+  SOURCES sat_precision_test.cpp materials_test.cpp
+  LIBS komorebi::core komorebi::reference LABELS vk)
+add_dependencies(komorebi_accuracy_tests komorebi_accuracy_test_shaders)
