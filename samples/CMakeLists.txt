@@ -10,6 +10,24 @@ target_link_libraries(komorebi-render PRIVATE komorebi_samples_common komorebi::
   komorebi::profile komorebi::reference CLI11::CLI11)
 komorebi_warnings(komorebi-render)
 
-add_executable(komorebi-walkthrough walkthrough/main.cpp)
-target_link_libraries(komorebi-walkthrough PRIVATE komorebi_samples_common komorebi::core komorebi::graph CLI11::CLI11)
+# Dear ImGui from Debian (libimgui-dev, 1.86): the core from libimgui.a, the GLFW and
+# Vulkan backends compiled here from the sources the package ships.
+find_path(IMGUI_INCLUDE_DIR imgui.h PATH_SUFFIXES imgui REQUIRED)
+find_library(IMGUI_LIBRARY imgui REQUIRED)
+find_library(STB_LIBRARY stb REQUIRED) # libimgui.a's own dependency (imgui.pc: Requires stb)
+find_path(IMGUI_BACKENDS_DIR imgui_impl_vulkan.cpp
+  PATHS /usr/share/doc/libimgui-dev/examples/backends REQUIRED NO_DEFAULT_PATH)
+add_library(komorebi_imgui_backends STATIC
+  ${IMGUI_BACKENDS_DIR}/imgui_impl_glfw.cpp ${IMGUI_BACKENDS_DIR}/imgui_impl_vulkan.cpp)
+target_include_directories(komorebi_imgui_backends SYSTEM PUBLIC ${IMGUI_INCLUDE_DIR} ${IMGUI_INCLUDE_DIR}/backends)
+target_link_libraries(komorebi_imgui_backends PUBLIC ${IMGUI_LIBRARY} ${STB_LIBRARY} glfw Vulkan::Vulkan)
+
+add_executable(komorebi-walkthrough
+  walkthrough/main.cpp walkthrough/options.cpp walkthrough/walk_settings.cpp walkthrough/sun_setup.cpp
+  walkthrough/stage.cpp walkthrough/camera_path.cpp walkthrough/camera_controller.cpp walkthrough/frame_stats.cpp
+  walkthrough/readback.cpp walkthrough/contact_sheet.cpp walkthrough/scene_renderer.cpp walkthrough/hud.cpp
+  walkthrough/window_app.cpp walkthrough/headless_app.cpp)
+target_link_libraries(komorebi-walkthrough PRIVATE komorebi_samples_common komorebi_imgui_backends komorebi::core
+  komorebi::graph komorebi::profile CLI11::CLI11)
+target_compile_definitions(komorebi-walkthrough PRIVATE KOMOREBI_ASSETS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/assets")
 komorebi_warnings(komorebi-walkthrough)

@@ -1,6 +1,7 @@
 #include "scene_setup.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 
 #include "komorebi/scene/gltf.hpp"
@@ -52,6 +53,46 @@ Camera default_camera(const GroundRect& rect, const scene::Bounds& casters) {
     Camera c;
     c.target = centre + glm::dvec3(0, 0.1 * top, 0);
     c.position = centre + glm::dvec3(0.22 * size, std::max(0.3 * size, 1.2 * top), 0.5 * size);
+    return c;
+}
+
+CanopyView canopy_view(const scene::Scene& scene, const sun::SunFrame& sun) {
+    const scene::Mesh* best = nullptr;
+    for (const scene::Mesh& m : scene.meshes) {
+        const bool leaves = m.name.size() >= 7 && m.name.compare(m.name.size() - 7, 7, "/leaves") == 0;
+        if (m.casts && leaves && (!best || m.indices.size() > best->indices.size())) best = &m;
+    }
+    scene::Bounds b;
+    if (best)
+        for (const glm::vec3& p : best->positions) b.extend(p);
+    else
+        b = raised_caster_bounds(scene);
+    CanopyView v;
+    if (b.empty()) return v;
+    v.tree = glm::dvec3(0.5 * (b.min.x + b.max.x), 0.0, 0.5 * (b.min.z + b.max.z));
+    v.canopy_top = b.max.y;
+    const double mid_height = 0.5 * (double(b.min.y) + b.max.y);
+    glm::dvec3 shift(1.4, 0.0, 1.4);
+    if (sun.above_horizon()) {
+        // A gap at height h lights the ground h / tan(e) away from the sun (-H).
+        const glm::dvec3 H = glm::normalize(glm::dvec3(sun.L.x, 0.0, sun.L.z) + glm::dvec3(1e-9, 0, 0));
+        const double e = glm::radians(sun.elevation_deg);
+        shift = -H * std::min(mid_height / std::tan(e), 12.0);
+        if (glm::length(shift) < 0.5) shift = glm::dvec3(0.0, 0.0, 0.5); // sun near the zenith
+    }
+    v.focus = v.tree + shift;
+    v.away = glm::normalize(shift);
+    return v;
+}
+
+Camera close_up_camera(const CanopyView& view) {
+    Camera c;
+    // Eye height 1.7 m, 3.2 m beyond the spots, looking toward the trunk: the spots fill
+    // the lower half, the trunk and the crown's underside the top.
+    const double to_tree = glm::length(view.focus - view.tree);
+    c.position = view.focus + 3.2 * view.away + glm::dvec3(0.0, 1.7, 0.0);
+    c.target = view.focus - 0.8 * to_tree * view.away + glm::dvec3(0.0, 1.1, 0.0);
+    c.vertical_fov_deg = 65.0;
     return c;
 }
 

@@ -28,4 +28,21 @@ GroundRect shadow_footprint(const scene::Scene& scene, const sun::SunFrame& sun)
 /// canopy's height.
 Camera default_camera(const GroundRect& rect, const scene::Bounds& casters);
 
+/// Where to look to see sun images: the densest canopy's trunk and the middle of the
+/// spots it throws on the ground.
+struct CanopyView {
+    glm::dvec3 tree{0.0};  ///< the canopy's centre on the ground (its trunk)
+    glm::dvec3 focus{0.0}; ///< ground point in the middle of its spots (y = 0)
+    glm::dvec3 away{1, 0, 0}; ///< horizontal unit vector from the tree to the focus
+    double canopy_top = 0.0;
+};
+
+/// The canopy view of the leaf mesh with the most triangles (a mesh named ".../leaves",
+/// else every caster). With the sun down, the focus sits 2 m south-east of the trunk.
+CanopyView canopy_view(const scene::Scene& scene, const sun::SunFrame& sun);
+
+/// Standing at eye height beyond the spots, looking back down at them and at the trunk:
+/// the spots (~5 cm) fill the lower part of the frame, the canopy's underside the top.
+Camera close_up_camera(const CanopyView& view);
+
 } // namespace kmr::samples

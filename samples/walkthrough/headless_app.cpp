@@ -1,0 +1,161 @@
+// --headless: the camera path flown offscreen with a fixed time step; a PNG per frame, a
+// contact sheet and the profile JSON.
+
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <map>
+
+#include "apps.hpp"
+#include "camera_path.hpp"
+#include "contact_sheet.hpp"
+#include "komorebi/base/error.hpp"
+#include "komorebi/graph/executor.hpp"
+#include "komorebi/headless_renderer.hpp"
+#include "komorebi/image_io.hpp"
+#include "komorebi/profile/frame_profile.hpp"
+#include "komorebi/vk/check.hpp"
+#include "komorebi/vk/context.hpp"
+#include "readback.hpp"
+#include "scene_renderer.hpp"
+#include "stage.hpp"
+#include "walk_settings.hpp"
+
+namespace kmr::walkthrough {
+
+namespace {
+
+/// One command buffer and a fence: record, submit, wait.
+class Submitter {
+public:
+    explicit Submitter(const vk::Context& ctx) : ctx_(ctx) {
+        VkCommandPoolCreateInfo pool_info{VK_STRUCTURE_TYPE_COMMAND_POOL_CREATE_INFO};
+        pool_info.flags = VK_COMMAND_POOL_CREATE_RESET_COMMAND_BUFFER_BIT;
+        pool_info.queueFamilyIndex = ctx.queue_family();
+        VkCommandPool pool = VK_NULL_HANDLE;
+        KMR_VK_CHECK(vkCreateCommandPool(ctx.device(), &pool_info, nullptr, &pool));
+        pool_ = vk::UniqueCommandPool(ctx.device(), pool);
+        VkCommandBufferAllocateInfo alloc{VK_STRUCTURE_TYPE_COMMAND_BUFFER_ALLOCATE_INFO};
+        alloc.commandPool = pool;
+        alloc.level = VK_COMMAND_BUFFER_LEVEL_PRIMARY;
+        alloc.commandBufferCount = 1;
+        KMR_VK_CHECK(vkAllocateCommandBuffers(ctx.device(), &alloc, &cmd_));
+        VkFenceCreateInfo fence_info{VK_STRUCTURE_TYPE_FENCE_CREATE_INFO};
+        VkFence fence = VK_NULL_HANDLE;
+        KMR_VK_CHECK(vkCreateFence(ctx.device(), &fence_info, nullptr, &fence));
+        fence_ = vk::UniqueFence(ctx.device(), fence);
+    }
+
+    VkCommandBuffer begin() {
+        KMR_VK_CHECK(vkResetCommandBuffer(cmd_, 0));
+        VkCommandBufferBeginInfo begin{VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO};
+        begin.flags = VK_COMMAND_BUFFER_USAGE_ONE_TIME_SUBMIT_BIT;
+        KMR_VK_CHECK(vkBeginCommandBuffer(cmd_, &begin));
+        return cmd_;
+    }
+
+    void submit_and_wait() {
+        KMR_VK_CHECK(vkEndCommandBuffer(cmd_));
+        VkCommandBufferSubmitInfo cmd_info{VK_STRUCTURE_TYPE_COMMAND_BUFFER_SUBMIT_INFO};
+        cmd_info.commandBuffer = cmd_;
+        VkSubmitInfo2 submit{VK_STRUCTURE_TYPE_SUBMIT_INFO_2};
+        submit.commandBufferInfoCount = 1;
+        submit.pCommandBufferInfos = &cmd_info;
+        VkFence f = fence_.get();
+        KMR_VK_CHECK(vkResetFences(ctx_.device(), 1, &f));
+        KMR_VK_CHECK(vkQueueSubmit2(ctx_.queue(), 1, &submit, f));
+        KMR_VK_CHECK(vkWaitForFences(ctx_.device(), 1, &f, VK_TRUE, UINT64_MAX));
+    }
+
+private:
+    const vk::Context& ctx_;
+    vk::UniqueCommandPool pool_;
+    VkCommandBuffer cmd_ = VK_NULL_HANDLE;
+    vk::UniqueFence fence_;
+};
+
+std::string frame_path(const std::filesystem::path& dir, uint32_t f) {
+    char name[32];
+    std::snprintf(name, sizeof name, "frame_%04u.png", f);
+    return (dir / name).string();
+}
+
+} // namespace
+
+int run_headless(const Options& o) {
+    const std::filesystem::path out(o.out);
+    std::error_code ec;
+    std::filesystem::create_directories(out, ec);
+    if (ec) throw InputError("--out: cannot create '" + o.out + "': " + ec.message());
+
+    WalkSettings settings = settings_from(o);
+    Stage stage(settings.sun);
+    const CameraPath path = find_camera_path(o.camera_path);
+    vk::Context ctx(vk::ContextOptions{"komorebi-walkthrough"});
+    std::fprintf(stderr, "device: %s\n", ctx.device_info().name.c_str());
+    const VkFormat format = LightingPass::kColorFormat;
+    SceneRenderer renderer(ctx, stage.scene(), stage.origin(), format,
+                           sun::Shape::create(shape_desc(settings.sun, assets_dir())));
+    graph::Executor executor(ctx);
+    Submitter submitter(ctx);
+    ImageReadback readback(ctx);
+    const VkExtent2D extent{o.width, o.height};
+    vk::Image color_image(ctx, {o.width, o.height, format,
+                                VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT, 1, "view"});
+    ContactSheet sheet(o.width, o.height, o.frames);
+    profile::FrameProfile profile;
+
+    const GroundRect& footprint = stage.footprint(settings.sun.elevation_deg, settings.sun.azimuth_deg);
+    for (uint32_t f = 0; f < o.frames; ++f) {
+        const auto start = std::chrono::steady_clock::now();
+        const double seconds = f * o.time_step; // fixed step: the same frames every run
+        const Camera camera = path(stage.canopy(), seconds);
+        const DappledSettings dappled =
+            dappled_settings(settings, receivers_for_view(camera, double(o.width) / o.height, footprint), seconds);
+
+        graph::RenderGraph g;
+        graph::ImportedImage imported;
+        imported.image = color_image.handle();
+        imported.view = color_image.view();
+        imported.desc = {o.width, o.height, format, 1, color_image.desc().usage};
+        imported.initial = {VK_PIPELINE_STAGE_2_NONE, VK_ACCESS_2_NONE, VK_IMAGE_LAYOUT_UNDEFINED};
+        imported.final = {VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_READ_BIT,
+                          VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL};
+        graph::ImageHandle color = g.import_image("view", imported);
+        color = renderer.add(g, color, extent, dappled, camera, f);
+        readback.add_copy(g, color, extent, format);
+        executor.execute(executor.compile(g), submitter.begin());
+        submitter.submit_and_wait();
+        const double cpu_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+
+        std::map<std::string, double> groups; // the frame has finished: its timings are in
+        const graph::FrameTimings& timings = executor.timings();
+        if (timings.frame == executor.frame())
+            for (const graph::PassTiming& t : timings.passes) groups[profile_category(t.name)] += t.gpu_ms;
+        profile.add_frame(groups, cpu_ms);
+
+        const std::vector<uint8_t> rgba = readback.rgba();
+        write_png(frame_path(out, f), o.width, o.height, rgba.data());
+        sheet.offer(f, rgba);
+    }
+    sheet.write((out / "contact_sheet.png").string());
+    const DappledFrame& last = renderer.last_frame();
+    profile.write_json((out / "profile.json").string(), ctx.device_info().name,
+                       last.active ? kernel_method_name(last.method) : "none");
+
+    if (last.active)
+        std::fprintf(stderr, "last frame: sun %.1f / %.1f deg, sun map %ux%u, texel %.1f mm, method %s (%s)\n",
+                     settings.sun.elevation_deg, settings.sun.azimuth_deg, last.ls.width, last.ls.height,
+                     last.ls.texel * 1e3, kernel_method_name(last.method), last.method_reason.c_str());
+    std::fprintf(stderr, "wrote %u frames, contact_sheet.png and profile.json to %s\n", o.frames, o.out.c_str());
+    for (const std::string& name : profile.pass_names())
+        std::fprintf(stderr, "  %-10s GPU %.2f ms median, %.2f ms p95\n", name.c_str(), profile.pass(name).median,
+                     profile.pass(name).p95);
+    std::fprintf(stderr, "  total GPU %.2f ms median; frame (CPU, with the wait) %.2f ms median\n",
+                 profile.total_gpu().median, profile.cpu().median);
+    std::fprintf(stderr, "frames %u, validation messages %u\n", o.frames, ctx.messages().total());
+    if (o.require_clean_validation && ctx.messages().total() != 0) return 1;
+    return 0;
+}
+
+} // namespace kmr::walkthrough

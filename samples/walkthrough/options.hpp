@@ -1,0 +1,45 @@
+#pragma once
+// komorebi-walkthrough's command line, parsed and validated (user errors are
+// kmr::InputError, exit code 2).
+
+#include <cstdint>
+#include <optional>
+#include <string>
+
+#include "komorebi/sun/solar_position.hpp"
+#include "komorebi/sun_kernel_pass.hpp"
+
+namespace kmr::walkthrough {
+
+/// The default place and time: Kyoto (35.0116 N, 135.7681 E, UTC+9), 21 June 2024, 10:00.
+sun::CivilTime default_time();
+sun::Observer default_place();
+
+struct Options {
+    uint32_t frames = 0;               ///< 0: until the window closes (windowed); 120 headless
+    uint32_t width = 1280, height = 720;
+    double wind = 1.0;                 ///< wind strength, 0 = still
+    std::string camera_path = "fixed"; ///< fixed | orbit | walk (see camera_path.hpp)
+    bool headless = false;
+    std::string out = "walkthrough-out"; ///< headless output folder
+    double time_step = 1.0 / 60.0;     ///< seconds of simulated time per frame (fixed, deterministic)
+    sun::CivilTime time = default_time();
+    sun::Observer place = default_place();
+    std::optional<double> sun_elevation, sun_azimuth; ///< set: fixed sun, no clock
+    KernelMethod method = KernelMethod::Auto;
+    uint32_t ground_map = 1024;        ///< ground samples on the receivers' longer side
+    std::string screenshot_dir = ".";  ///< where F12 / P screenshots go
+    std::string resize_at;             ///< "F:WxH": resize the window at frame F (tests)
+    uint32_t resize_frame = 0, resize_width = 0, resize_height = 0;
+    bool require_clean_validation = false;
+    bool help = false;
+    std::string help_text;
+};
+
+/// Parses argv. Throws kmr::InputError naming the option and what it accepts.
+Options parse_options(int argc, char** argv);
+
+/// Parses "WxH" with 1 <= W, H <= 8192; throws InputError naming `option`.
+void parse_size(const std::string& text, uint32_t& width, uint32_t& height, const char* option);
+
+} // namespace kmr::walkthrough

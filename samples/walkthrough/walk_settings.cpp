@@ -1,0 +1,36 @@
+#include "walk_settings.hpp"
+
+#include <algorithm>
+
+namespace kmr::walkthrough {
+
+WalkSettings settings_from(const Options& o) {
+    WalkSettings s;
+    s.sun.time = o.time;
+    s.sun.place = o.place;
+    if (o.sun_elevation) {
+        s.sun.use_clock = false;
+        s.sun.elevation_deg = *o.sun_elevation;
+        s.sun.azimuth_deg = *o.sun_azimuth;
+    }
+    update_sun_position(s.sun);
+    s.wind.strength = o.wind;
+    s.method = o.method;
+    s.ground_map = o.ground_map;
+    return s;
+}
+
+DappledSettings dappled_settings(const WalkSettings& s, const GroundRect& receivers, double seconds) {
+    DappledSettings d;
+    d.sun_elevation_deg = s.sun.elevation_deg;
+    d.sun_azimuth_deg = s.sun.azimuth_deg;
+    d.method = s.method;
+    d.layers = s.layers;
+    d.separable.rank = s.separable_rank;
+    d.receivers = receivers;
+    d.ground_texel = std::max(receivers.width(), receivers.depth()) / s.ground_map;
+    d.wind = make_wind_gpu(s.wind, seconds);
+    return d;
+}
+
+} // namespace kmr::walkthrough
