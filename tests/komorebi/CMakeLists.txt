@@ -8,6 +8,6 @@ komorebi_add_test(NAME komorebi_physics_tests SOURCES open_sky_test.cpp pinhole_
 komorebi_add_shaders(TARGET komorebi_accuracy_test_shaders SOURCES shaders/sat_gather_boxes.comp
   INCLUDE_DIRS ${PROJECT_SOURCE_DIR}/shaders ${PROJECT_SOURCE_DIR}/shaders/common)
 komorebi_add_test(NAME komorebi_accuracy_tests
-  SOURCES sat_precision_test.cpp materials_test.cpp
+  SOURCES accuracy_test.cpp sat_precision_test.cpp materials_test.cpp
   LIBS komorebi::core komorebi::reference LABELS vk)
 add_dependencies(komorebi_accuracy_tests komorebi_accuracy_test_shaders)
