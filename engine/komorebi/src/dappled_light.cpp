@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cstdio>
 
 namespace kmr {
 
@@ -10,6 +11,18 @@ using graph::PassBuilder;
 using graph::PassContext;
 using graph::PassKind;
 using graph::Shader;
+
+namespace {
+
+/// printf into a std::string, for the method notes.
+template <typename... Args>
+std::string format(const char* fmt, Args... args) {
+    char text[160];
+    std::snprintf(text, sizeof text, fmt, args...);
+    return text;
+}
+
+} // namespace
 
 DappledLight::DappledLight(const vk::Context& ctx, const GpuScene& scene, const sun::Shape& shape)
     : ctx_(ctx), scene_(scene), sun_pass_(ctx), kernel_(ctx, shape), ground_pass_(ctx) {}
@@ -113,8 +126,8 @@ ImageHandle DappledLight::add_separable(graph::RenderGraph& graph, DappledFrame&
     double peak = 0.0;
     for (int row = 0; row < k.n; ++row)
         for (int col = 0; col < k.n; ++col) peak = std::max(peak, k.at(row, col));
-    frame.method_reason += "; " + ("rank " + std::to_string(k.rank) + ": kernel error " + std::to_string(k.relative_error) +
-                          ", negative lobe " + std::to_string(peak > 0 ? k.min_value / peak : 0.0) + " of the peak");
+    frame.method_reason += format("; rank %d: kernel error %.3f, negative lobe %.0f %% of the peak", k.rank,
+                                  k.relative_error, peak > 0 ? 100.0 * k.min_value / peak : 0.0);
 
     const LightSpace ls = frame.ls;
     const uint32_t w = ls.width, h = ls.height;
@@ -167,9 +180,8 @@ ImageHandle DappledLight::add_layered(graph::RenderGraph& graph, DappledFrame& f
     if (!layered_) layered_ = std::make_unique<LayeredKernelPass>(ctx_);
     const SlabPlan plan = plan_slabs(scene_.caster_bounds(), s.layers);
     layered_->prepare(plan);
-    frame.method_reason += "; " + (std::to_string(plan.count) + " height slabs from " + std::to_string(plan.lowest) + " m, " +
-                          (plan.per_metre > 0 ? std::to_string(1.0 / plan.per_metre) : std::string("all")) +
-                          " m each");
+    frame.method_reason += format("; %d height slabs of %.2f m from %.2f m", plan.count,
+                                  plan.per_metre > 0 ? 1.0 / plan.per_metre : 0.0, double(plan.lowest));
 
     const LightSpace ls = frame.ls;
     const uint32_t w = ls.width, h = ls.height;
