@@ -1,8 +1,7 @@
 #version 460
 // Sun irradiance x V x max(0, n.L) plus a sky term, in linear HDR, tonemapped for display.
-// Ground receivers read V from the sun-kernel pass; receivers off the ground (trunks, the
-// bench) test the casters nearest the sun over a small footprint, since the kernel pass's
-// V holds for the ground's distance to the occluders, not theirs.
+// Ground receivers read V from the sun-kernel pass; receivers off the ground estimate
+// their own (off_ground_visibility).
 #extension GL_GOOGLE_include_directive : require
 #include "lighting.glsl"
 
@@ -13,6 +12,7 @@ layout(set = 0, binding = 4) uniform sampler2D sun_nearest; // nearest-caster de
 layout(set = 0, binding = 3) uniform Frame {
     LightSpaceGpu ls;
     WindGpu wind;
+    vec4 sun; // tan(alpha), output (0 shaded, 1 raw V for measurements), 0, 0
 } frame;
 
 layout(location = 0) in vec3 in_position;
@@ -24,20 +24,66 @@ layout(location = 0) out vec4 out_color;
 const vec3 kSunRadiance = vec3(1.0, 0.96, 0.9) * 3.0;
 const vec3 kSky = vec3(0.28, 0.36, 0.5);
 
+// Points of a Vogel (golden-angle) spiral filling the unit disk evenly.
+vec2 vogel(int i, int n, float rotation) {
+    float r = sqrt((float(i) + 0.5) / float(n));
+    float theta = float(i) * 2.39996323 + rotation;
+    return r * vec2(cos(theta), sin(theta));
+}
+
+const int kSearchTaps = 16;
+const int kKernelTaps = 64;
+
+// Receivers off the ground (trunks, the bench, a figure): the kernel pass's V holds for
+// the ground's distance to the occluders, not theirs. Here each receiver finds its own t:
+// a blocker search over its largest possible kernel that counts only casters nearer the
+// sun than itself, then a disk of taps of radius t tan(alpha) (a uniform disk, whatever
+// the sun's shape), each tap blocked only by what lies above the receiver.
 float off_ground_visibility(vec3 l) {
-    vec2 texel = light_to_texel(frame.ls, l.xy);
+    vec2 centre = light_to_texel(frame.ls, l.xy);
+    vec2 size = frame.ls.map.xy;
     float d = l.z - frame.ls.map.z;
-    float bias = 2.0 * frame.ls.L_texel.w + 0.02;
-    float sum = 0.0;
-    for (int y = -1; y <= 1; ++y) {
-        for (int x = -1; x <= 1; ++x) {
-            vec2 uv = (texel + vec2(x, y)) / frame.ls.map.xy;
-            float nearest = textureLod(sun_nearest, uv, 0.0).r;
-            float t = textureLod(sun_map, uv, 0.0).a;
-            sum += nearest > d + bias ? t : 1.0;
-        }
+    float texel = frame.ls.L_texel.w;
+    float bias = 1.5 * texel + 0.01; // metres along L: the receiver's own surface
+    float tan_alpha = frame.sun.x;
+    float search = clamp((frame.ls.map.w - d) * tan_alpha / texel, 1.0, 127.0);
+    // Interleaved gradient noise rotates the pattern per pixel (deterministic).
+    float rotation = 6.2831853 * fract(52.9829189 * fract(dot(gl_FragCoord.xy, vec2(0.06711056, 0.00583715))));
+
+    float blockers = 0.0, depth_sum = 0.0;
+    for (int i = 0; i < kSearchTaps; ++i) {
+        vec2 uv = (centre + vogel(i, kSearchTaps, rotation) * search) / size;
+        vec2 extremes = textureLod(sun_nearest, uv, 0.0).rg;
+        if (extremes.x <= d + bias) continue; // nothing above the receiver on this ray
+        vec4 sums = textureLod(sun_map, uv, 0.0);
+        // The opacity-weighted mean counts every caster on the ray. Use it when every caster
+        // lies above the receiver; when the lowest is the receiver's own surface, take one
+        // opaque layer at its depth out; when casters lie below the receiver too, the mean
+        // cannot be split, and the nearest caster's depth stands in (exact for one layer,
+        // too far for a deep canopy).
+        float lowest = -extremes.y;
+        float mean = sums.y > 0.0 ? sums.x / sums.y : extremes.x;
+        if (abs(lowest - d) <= bias && sums.y > 1.0)
+            mean = (sums.x - lowest) / (sums.y - 1.0);
+        else if (lowest < d - bias)
+            mean = extremes.x;
+        depth_sum += mean > d + bias ? mean : extremes.x;
+        blockers += 1.0;
     }
-    return sum / 9.0;
+    if (blockers == 0.0) return 1.0;
+    float t = depth_sum / blockers - d;
+    float radius = t * tan_alpha / texel;
+    if (radius < 0.5) {
+        vec2 uv = centre / size;
+        return textureLod(sun_nearest, uv, 0.0).r > d + bias ? textureLod(sun_map, uv, 0.0).a : 1.0;
+    }
+    float sum = 0.0;
+    for (int i = 0; i < kKernelTaps; ++i) {
+        vec2 uv = (centre + vogel(i, kKernelTaps, rotation) * radius) / size;
+        float nearest = textureLod(sun_nearest, uv, 0.0).r;
+        sum += nearest > d + bias ? textureLod(sun_map, uv, 0.0).a : 1.0;
+    }
+    return sum / float(kKernelTaps);
 }
 
 vec3 tonemap(vec3 hdr) { return hdr / (1.0 + hdr); }
@@ -58,9 +104,16 @@ void main() {
     float v = 0.0;
     if (pc.sun_dir_scale.w > 0.0) {
         vec3 l = to_light(frame.ls, in_position);
+        vec2 uv = light_to_texel(frame.ls, l.xy) / frame.ls.map.xy;
         bool ground = in_position.y < 1e-3;
-        v = ground ? texture(visibility, light_to_texel(frame.ls, l.xy) / frame.ls.map.xy).r
-                   : off_ground_visibility(l);
+        // Outside the sun map the module knows of no caster (the map covers every ray
+        // from the receivers it was fitted to): fully lit.
+        bool mapped = all(greaterThanEqual(uv, vec2(0.0))) && all(lessThanEqual(uv, vec2(1.0)));
+        v = !mapped ? 1.0 : ground ? texture(visibility, uv).r : off_ground_visibility(l);
+    }
+    if (frame.sun.y == 1.0) {
+        out_color = vec4(v, v, v, 1.0); // measurement mode: V itself, unlit
+        return;
     }
     float ndotl = max(dot(n, L), 0.0);
     vec3 hdr = albedo.rgb * (kSunRadiance * pc.sun_dir_scale.w * ndotl * v + kSky * (0.6 + 0.4 * n.y));

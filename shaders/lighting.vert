@@ -12,6 +12,7 @@ layout(location = 4) in vec3 in_wind;
 layout(set = 0, binding = 3) uniform Frame {
     LightSpaceGpu ls;
     WindGpu wind;
+    vec4 sun;
 } frame;
 
 layout(location = 0) out vec3 out_position;

@@ -1,8 +1,8 @@
 #version 460
 // Writes what the sun-kernel pass needs per texel, summed over every caster on the ray:
 // target 0 = (sum opacity * depth, sum opacity, 0, transmittance) with rgb added and alpha
-// multiplied (1 - opacity per layer); target 1 = the depth nearest the sun (max blend),
-// used for receivers off the ground.
+// multiplied (1 - opacity per layer); target 1 = the depths nearest and farthest from the
+// sun (max blend of d and -d), used for receivers off the ground.
 #extension GL_GOOGLE_include_directive : require
 #include "light_space.glsl"
 #include "wind.glsl"
@@ -20,7 +20,7 @@ layout(location = 1) in float in_depth;
 layout(location = 2) in float in_height;
 
 layout(location = 0) out vec4 out_sums;
-layout(location = 1) out float out_nearest;
+layout(location = 1) out vec2 out_extremes;
 
 // Casters at or below the receiver plane shadow nothing (t <= 0): the ground itself.
 const float kMinCasterHeight = 1e-3;
@@ -37,5 +37,5 @@ void main() {
         if (opacity <= 0.0) discard;
     }
     out_sums = vec4(opacity * in_depth, opacity, 0.0, 1.0 - opacity);
-    out_nearest = in_depth;
+    out_extremes = vec2(in_depth, -in_depth); // max blend: nearest and farthest from the sun
 }

@@ -63,7 +63,7 @@ void parse_size(const std::string& text, uint32_t& w, uint32_t& h, const char* o
 RenderOptions parse_render_options(int argc, const char* const* argv) {
     RenderOptions o;
     CLI::App app{"komorebi-render: dappled sunlight under trees, rendered headless"};
-    std::string ground_rect, size, eclipse, view_size;
+    std::string ground_rect, size, eclipse, view_size, camera;
     double radius = o.shape.radius_deg, limb = 0.0;
     std::string sun_image;
     app.add_option("--scene", o.scene, ".glb or .gltf scene (default: the built-in sample garden)");
@@ -83,6 +83,7 @@ RenderOptions parse_render_options(int argc, const char* const* argv) {
     app.add_option("--graph-out", o.graph_out, "compiled render graph, Graphviz DOT");
     app.add_option("--frames", o.frames, "render the frame N times for timing (default 1)");
     app.add_option("--view-size", view_size, "rendered view WxH (default 1280x720)");
+    app.add_option("--camera", camera, "X,Y,Z,TX,TY,TZ[,FOV]: eye, target (metres) and vertical field of view");
     app.add_option("--display", o.display, "srgb|gamma: display curve (gamma = the thesis's y = x^(1/2))");
     app.add_option("--reference-samples", o.reference_samples, "sun samples per receiver for --method reference");
     app.add_flag("--list-devices", o.list_devices, "list Vulkan devices and exit");
@@ -122,6 +123,16 @@ RenderOptions parse_render_options(int argc, const char* const* argv) {
         if (!(r[2] > r[0]) || !(r[3] > r[1]))
             throw InputError("--ground-rect: need X0 < X1 and Z0 < Z1, got '" + ground_rect + "'");
         o.ground_rect = GroundRect{r[0], r[1], r[2], r[3]};
+    }
+    if (!camera.empty()) {
+        std::vector<double> c = numbers("--camera", camera, 6, 7);
+        Camera cam;
+        cam.position = {c[0], c[1], c[2]};
+        cam.target = {c[3], c[4], c[5]};
+        if (c.size() == 7) cam.vertical_fov_deg = c[6];
+        if (glm::length(cam.target - cam.position) <= 0 || cam.vertical_fov_deg <= 0 || cam.vertical_fov_deg >= 180)
+            throw InputError("--camera: the target must differ from the eye and the field of view lie in (0, 180)");
+        o.camera = cam;
     }
     if (!size.empty()) parse_size(size, o.width, o.height, "--size", 16384);
     if (!view_size.empty()) parse_size(view_size, o.view_width, o.view_height, "--view-size", 8192);

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "komorebi/camera.hpp"
 #include "komorebi/light_space.hpp"
 #include "komorebi/sun/shape.hpp"
 #include "komorebi/sun_kernel_pass.hpp"
@@ -28,6 +29,7 @@ struct RenderOptions {
     std::string graph_out;             ///< DOT dump of the compiled graph
     uint32_t frames = 1;
     uint32_t view_width = 1280, view_height = 720;
+    std::optional<Camera> camera;      ///< unset: framing the receivers
     std::string display = "srgb";      ///< srgb | gamma (the thesis's y = x^(1/2))
     uint32_t reference_samples = 256;
     bool list_devices = false;

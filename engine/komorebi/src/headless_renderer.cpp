@@ -45,6 +45,7 @@ struct HeadlessRenderer::Impl {
     GpuScene gpu_scene;
     DappledLight dappled;
     LightingPass lighting;
+    std::unique_ptr<LightingPass> measuring; ///< float target for view_visibility, made on demand
     graph::Executor executor;
     vk::UniqueCommandPool pool;
     VkCommandBuffer cmd = VK_NULL_HANDLE;
@@ -86,8 +87,11 @@ struct HeadlessRenderer::Impl {
             in.wind = r.settings.wind;
             in.camera = r.camera;
             in.curve = r.curve;
+            in.sun_radius_deg = dappled.shape().desc().radius_deg;
+            in.output_visibility = r.view_visibility;
+            LightingPass& pass = r.view_visibility ? *measuring : lighting;
             ImageHandle color = g.import_image("view", import(*color_image));
-            g.mark_output(lighting.add_to_graph(g, frame, color, {r.view_width, r.view_height}, in, frame_index));
+            g.mark_output(pass.add_to_graph(g, frame, color, {r.view_width, r.view_height}, in, frame_index));
             any_output = true;
         }
         if (!any_output && frame.active) g.mark_output(frame.visibility);
@@ -123,9 +127,12 @@ HeadlessResult HeadlessRenderer::run(const HeadlessRequest& r) {
                                  VK_IMAGE_USAGE_STORAGE_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT |
                                      VK_IMAGE_USAGE_TRANSFER_DST_BIT,
                                  1, "ground_visibility"});
+    const VkFormat view_format = r.view_visibility ? VK_FORMAT_R32G32B32A32_SFLOAT : LightingPass::kColorFormat;
+    if (r.view_visibility && !m.measuring)
+        m.measuring = std::make_unique<LightingPass>(m.ctx, m.gpu_scene, view_format);
     if (r.view_width)
         color_image = std::make_unique<vk::Image>(
-            m.ctx, vk::ImageDesc{r.view_width, r.view_height, LightingPass::kColorFormat,
+            m.ctx, vk::ImageDesc{r.view_width, r.view_height, view_format,
                                  VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT, 1, "view"});
 
     for (uint32_t f = 0; f < r.frames; ++f) {
@@ -160,7 +167,15 @@ HeadlessResult HeadlessRenderer::run(const HeadlessRequest& r) {
         result.ground.values.resize(size_t(r.ground_width) * r.ground_height);
         std::memcpy(result.ground.values.data(), bytes.data(), bytes.size());
     }
-    if (color_image) result.rgba = vk::download_image(m.ctx, *color_image, kCopySource);
+    if (color_image && !r.view_visibility) result.rgba = vk::download_image(m.ctx, *color_image, kCopySource);
+    if (color_image && r.view_visibility) {
+        std::vector<uint8_t> bytes = vk::download_image(m.ctx, *color_image, kCopySource);
+        std::vector<float> rgba(bytes.size() / sizeof(float));
+        std::memcpy(rgba.data(), bytes.data(), bytes.size());
+        result.view_visibility.width = r.view_width;
+        result.view_visibility.height = r.view_height;
+        for (size_t i = 0; i < rgba.size(); i += 4) result.view_visibility.values.push_back(rgba[i]);
+    }
     return result;
 }
 

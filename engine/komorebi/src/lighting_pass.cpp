@@ -1,5 +1,6 @@
 #include "komorebi/lighting_pass.hpp"
 
+#include <cmath>
 #include <cstring>
 
 #include <glm/gtc/matrix_transform.hpp>
@@ -23,6 +24,7 @@ static_assert(sizeof(LightingPush) <= 128);
 struct FrameUniforms {
     LightSpaceGpu ls;
     WindGpu wind;
+    glm::vec4 sun; ///< tan(alpha), output mode
 };
 
 vk::UniqueSampler make_sampler(const vk::Context& ctx, VkFilter filter) {
@@ -85,7 +87,8 @@ LightingPass::LightingPass(const vk::Context& ctx, const GpuScene& scene, VkForm
 void LightingPass::record(VkCommandBuffer cmd, uint64_t frame_index, const LightingInputs& in, VkImageView color,
                           VkImageView depth, VkExtent2D extent) const {
     const vk::Buffer& ubo = uniforms_[frame_index % kFramesInFlight];
-    FrameUniforms u{in.sun_active ? pack(in.ls) : LightSpaceGpu{}, in.wind};
+    FrameUniforms u{in.sun_active ? pack(in.ls) : LightSpaceGpu{}, in.wind,
+                    glm::vec4(float(std::tan(in.sun_radius_deg * M_PI / 180.0)), in.output_visibility ? 1.0f : 0.0f, 0, 0)};
     if (!in.sun_active) u.ls.map = glm::vec4(1, 1, 0, 1), u.ls.L_texel = glm::vec4(0, 1, 0, 1);
     std::memcpy(ubo.mapped(), &u, sizeof u);
 
@@ -123,8 +126,10 @@ void LightingPass::record(VkCommandBuffer cmd, uint64_t frame_index, const Light
         const glm::dvec3 eye = in.camera.position - scene_.origin();
         const glm::dvec3 target = in.camera.target - scene_.origin();
         glm::mat4 view = glm::lookAt(glm::vec3(eye), glm::vec3(target), glm::vec3(0, 1, 0));
-        glm::mat4 proj = glm::perspective(glm::radians(float(in.camera.vertical_fov_deg)),
-                                          float(extent.width) / float(extent.height), 0.1f, 500.0f);
+        // Vulkan's clip depth is [0, 1]: the _ZO projection (glm's default is OpenGL's [-1, 1],
+        // which would clip everything nearer than twice the near plane).
+        glm::mat4 proj = glm::perspectiveRH_ZO(glm::radians(float(in.camera.vertical_fov_deg)),
+                                               float(extent.width) / float(extent.height), 0.05f, 500.0f);
         proj[1][1] *= -1.0f;
         LightingPush push{};
         push.view_proj = proj * view;

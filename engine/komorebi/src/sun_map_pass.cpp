@@ -47,7 +47,7 @@ void SunMapPass::record(VkCommandBuffer cmd, const GpuScene& scene, const LightS
     targets[0].clearValue.color = {{0.0f, 0.0f, 0.0f, 1.0f}};
     targets[1] = targets[0];
     targets[1].imageView = nearest;
-    targets[1].clearValue.color = {{-1.0f, 0.0f, 0.0f, 0.0f}};
+    targets[1].clearValue.color = {{-1.0f, -1e30f, 0.0f, 0.0f}};
 
     VkRenderingInfo info{VK_STRUCTURE_TYPE_RENDERING_INFO};
     info.renderArea = {{0, 0}, {ls.width, ls.height}};

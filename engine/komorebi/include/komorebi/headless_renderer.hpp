@@ -20,6 +20,8 @@ struct HeadlessRequest {
     uint32_t frames = 1;
     uint32_t ground_width = 0, ground_height = 0; ///< 0: no ground map
     uint32_t view_width = 0, view_height = 0;     ///< 0: no picture
+    /// Measurement mode: the view holds V per pixel (float, unlit) instead of a picture.
+    bool view_visibility = false;
     Camera camera;
     DisplayCurve curve = DisplayCurve::Srgb;
 };
@@ -28,6 +30,7 @@ struct HeadlessRequest {
 struct HeadlessResult {
     FloatImage ground;              ///< empty unless requested
     std::vector<uint8_t> rgba;      ///< view_width * view_height * 4, empty unless requested
+    FloatImage view_visibility;     ///< V per view pixel, with HeadlessRequest::view_visibility
     profile::FrameProfile profile;  ///< passes grouped as sun, kernel, ground_map, lighting
     std::string graph_dot;          ///< the last frame's compiled graph
     std::string graph_text;

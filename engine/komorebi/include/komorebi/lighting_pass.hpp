@@ -33,6 +33,9 @@ struct LightingInputs {
     VkImageView nearest = VK_NULL_HANDLE;    ///< SHADER_READ_ONLY_OPTIMAL
     Camera camera;
     DisplayCurve curve = DisplayCurve::Srgb;
+    double sun_radius_deg = 0.2666; ///< for receivers off the ground (their kernel radius)
+    /// Measurement mode: write V itself (unlit, no tonemap) into a float target.
+    bool output_visibility = false;
 };
 
 class LightingPass {

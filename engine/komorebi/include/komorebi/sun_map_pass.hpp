@@ -2,11 +2,12 @@
 // The orthographic sun pass: draws every caster along L into the sun map.
 // Outputs (both width x height of the LightSpace):
 //   sums    RGBA32F: (sum opacity * depth, sum opacity, 0, transmittance T)
-//   nearest R32F:    depth of the caster nearest the sun, -1 where none
+//   nearest RG32F:   (depth of the caster nearest the sun, -depth of the one farthest from
+//                    it); (-1, -1e30) where none
 // Depths are metres along L above LightSpace::d_min. The depth statistic the kernel pass
 // uses is the opacity-weighted mean (sum / count), because it is linear: the SAT turns it
 // into the mean occluder depth over any box in O(1). `nearest` serves receivers off the
-// ground, which must ignore casters below themselves.
+// ground, which must ignore casters below themselves and their own surface.
 
 #include <vulkan/vulkan.h>
 
@@ -20,7 +21,7 @@ namespace kmr {
 class SunMapPass {
 public:
     static constexpr VkFormat kSumsFormat = VK_FORMAT_R32G32B32A32_SFLOAT;
-    static constexpr VkFormat kNearestFormat = VK_FORMAT_R32_SFLOAT;
+    static constexpr VkFormat kNearestFormat = VK_FORMAT_R32G32_SFLOAT;
 
     explicit SunMapPass(const vk::Context& ctx);
 
