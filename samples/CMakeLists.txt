@@ -22,12 +22,18 @@ add_library(komorebi_imgui_backends STATIC
 target_include_directories(komorebi_imgui_backends SYSTEM PUBLIC ${IMGUI_INCLUDE_DIR} ${IMGUI_INCLUDE_DIR}/backends)
 target_link_libraries(komorebi_imgui_backends PUBLIC ${IMGUI_LIBRARY} ${STB_LIBRARY} glfw Vulkan::Vulkan)
 
-add_executable(komorebi-walkthrough
-  walkthrough/main.cpp walkthrough/options.cpp walkthrough/walk_settings.cpp walkthrough/sun_setup.cpp
-  walkthrough/stage.cpp walkthrough/camera_path.cpp walkthrough/camera_controller.cpp walkthrough/frame_stats.cpp
+# The walkthrough's parts as a library, so tests/walkthrough can check them without a window.
+add_library(komorebi_walkthrough STATIC
+  walkthrough/options.cpp walkthrough/walk_settings.cpp walkthrough/sun_setup.cpp walkthrough/stage.cpp
+  walkthrough/camera_path.cpp walkthrough/camera_controller.cpp walkthrough/frame_stats.cpp
   walkthrough/readback.cpp walkthrough/contact_sheet.cpp walkthrough/scene_renderer.cpp walkthrough/hud.cpp
   walkthrough/window_app.cpp walkthrough/headless_app.cpp)
-target_link_libraries(komorebi-walkthrough PRIVATE komorebi_samples_common komorebi_imgui_backends komorebi::core
-  komorebi::graph komorebi::profile CLI11::CLI11)
-target_compile_definitions(komorebi-walkthrough PRIVATE KOMOREBI_ASSETS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/assets")
+target_include_directories(komorebi_walkthrough PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/walkthrough)
+target_link_libraries(komorebi_walkthrough PUBLIC komorebi_samples_common komorebi_imgui_backends komorebi::core
+  komorebi::graph komorebi::profile PRIVATE CLI11::CLI11)
+target_compile_definitions(komorebi_walkthrough PRIVATE KOMOREBI_ASSETS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/assets")
+komorebi_warnings(komorebi_walkthrough)
+
+add_executable(komorebi-walkthrough walkthrough/main.cpp)
+target_link_libraries(komorebi-walkthrough PRIVATE komorebi_walkthrough)
 komorebi_warnings(komorebi-walkthrough)

@@ -2,6 +2,7 @@
 // The two ways the walkthrough runs. Both return the process exit code.
 
 #include "options.hpp"
+#include "sun_setup.hpp"
 
 namespace kmr::walkthrough {
 
@@ -11,8 +12,5 @@ int run_window(const Options& options);
 /// No window: flies the camera path for --frames frames with a fixed time step and writes
 /// frame_NNNN.png, contact_sheet.png and profile.json into --out.
 int run_headless(const Options& options);
-
-/// samples/assets, where the star-shaped sun lives.
-const char* assets_dir();
 
 } // namespace kmr::walkthrough

@@ -141,7 +141,8 @@ void kernel_panel(WalkSettings& s, const DappledFrame* frame) {
 }
 
 void profiler_panel(const FrameStats& stats) {
-    ImGui::Text("frame %.1f ms, GPU %.1f ms (medians of the last 60)", stats.cpu_median(), stats.gpu_median());
+    ImGui::Text("frame %.1f ms, GPU %.1f ms", stats.cpu_median(), stats.gpu_median());
+    ImGui::TextDisabled("medians of the last 60 frames");
     const std::vector<float> gpu = stats.gpu_history(), cpu = stats.cpu_history();
     const float top = std::max(1.0f, cpu.empty() ? 1.0f : *std::max_element(cpu.begin(), cpu.end()));
     ImGui::PlotLines("frame ms", cpu.data(), int(cpu.size()), 0, nullptr, 0.0f, top, ImVec2(0, 40));
@@ -218,15 +219,23 @@ HudActions Hud::build(WalkSettings& settings, const HudInfo& info) {
     ImGui::Begin("Komorebi");
     ImGui::Text("%s", info.device.c_str());
     ImGui::Text("camera %.2f %.2f %.2f  t = %.1f s", info.camera.x, info.camera.y, info.camera.z, info.sim_seconds);
-    ImGui::TextDisabled("WASD/QE move, right mouse look, shift fast, F12/P shot");
+    ImGui::TextDisabled("WASD/QE move, right mouse: look");
+    ImGui::TextDisabled("shift: fast, F12 or P: screenshot");
     if (ImGui::CollapsingHeader("Sun", ImGuiTreeNodeFlags_DefaultOpen)) actions.shape_changed = sun_panel(settings.sun);
     if (ImGui::CollapsingHeader("Wind", ImGuiTreeNodeFlags_DefaultOpen)) wind_panel(settings.wind);
     if (ImGui::CollapsingHeader("Sun kernel", ImGuiTreeNodeFlags_DefaultOpen)) kernel_panel(settings, info.frame);
-    if (ImGui::CollapsingHeader("Profiler", ImGuiTreeNodeFlags_DefaultOpen) && info.stats) profiler_panel(*info.stats);
     actions.screenshot = ImGui::Button("screenshot");
     ImGui::SameLine();
     actions.reset_camera = ImGui::Button("reset camera");
     if (!info.last_screenshot.empty()) ImGui::TextWrapped("wrote %s", info.last_screenshot.c_str());
+    ImGui::End();
+
+    // The profiler in its own window, top right.
+    const ImVec2 display = ImGui::GetIO().DisplaySize;
+    ImGui::SetNextWindowPos(ImVec2(std::max(8.0f, display.x - 328.0f), 8), ImGuiCond_FirstUseEver);
+    ImGui::SetNextWindowSize(ImVec2(320, 0), ImGuiCond_FirstUseEver);
+    ImGui::Begin("Profiler");
+    if (info.stats) profiler_panel(*info.stats);
     ImGui::End();
     return actions;
 }

@@ -8,10 +8,6 @@
 #include "apps.hpp"
 #include "komorebi/base/error.hpp"
 
-namespace kmr::walkthrough {
-const char* assets_dir() { return KOMOREBI_ASSETS_DIR; }
-} // namespace kmr::walkthrough
-
 int main(int argc, char** argv) {
     using namespace kmr::walkthrough;
     try {

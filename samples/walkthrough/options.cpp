@@ -83,9 +83,12 @@ Options parse_options(int argc, char** argv) {
     app.add_option("--longitude", o.place.longitude_deg, "degrees east (default 135.7681, Kyoto)");
     app.add_option("--sun-elevation", elevation, "fixed sun: degrees above the horizon (overrides the clock)");
     app.add_option("--sun-azimuth", azimuth, "fixed sun: degrees clockwise from north (with --sun-elevation)");
+    app.add_option("--sun-shape", o.sun_shape, "disk|eclipse|star (default disk)");
+    app.add_option("--eclipse", o.eclipse_percent, "percent of the sun the moon hides, [0, 95] (default 60)");
     app.add_option("--method", method, "auto|brute|sat|separable|layered: sun-kernel method (default auto)");
     app.add_option("--ground-map", o.ground_map, "ground samples on the receivers' longer side (default 1024)");
     app.add_option("--screenshot-dir", o.screenshot_dir, "where F12 / P screenshots go (default .)");
+    app.add_option("--screenshot-at", o.screenshot_at, "take a screenshot at frame F, as F12 would (for tests)");
     app.add_option("--resize-at", o.resize_at, "F:WxH: resize the window at frame F (for tests)");
     app.add_flag("--require-clean-validation", o.require_clean_validation,
                  "exit 1 if the validation layers reported anything");
@@ -119,6 +122,9 @@ Options parse_options(int argc, char** argv) {
         o.sun_elevation = elevation, o.sun_azimuth = azimuth;
     }
     o.method = parse_kernel_method(method);
+    if (o.sun_shape != "disk" && o.sun_shape != "eclipse" && o.sun_shape != "star")
+        throw InputError("--sun-shape: '" + o.sun_shape + "' is not one of disk, eclipse, star");
+    check_finite(o.eclipse_percent, 0.0, 95.0, "--eclipse");
     if (!find_camera_path(o.camera_path))
         throw InputError("--camera-path: '" + o.camera_path + "' is not one of " + camera_path_names());
     if (!o.resize_at.empty()) {

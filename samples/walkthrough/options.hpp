@@ -26,9 +26,12 @@ struct Options {
     sun::CivilTime time = default_time();
     sun::Observer place = default_place();
     std::optional<double> sun_elevation, sun_azimuth; ///< set: fixed sun, no clock
+    std::string sun_shape = "disk";    ///< disk | eclipse | star
+    double eclipse_percent = 60.0;     ///< share of the disk hidden, for eclipse
     KernelMethod method = KernelMethod::Auto;
     uint32_t ground_map = 1024;        ///< ground samples on the receivers' longer side
     std::string screenshot_dir = ".";  ///< where F12 / P screenshots go
+    std::optional<uint32_t> screenshot_at; ///< take a screenshot at this frame, as F12 would (tests)
     std::string resize_at;             ///< "F:WxH": resize the window at frame F (tests)
     uint32_t resize_frame = 0, resize_width = 0, resize_height = 0;
     bool require_clean_validation = false;

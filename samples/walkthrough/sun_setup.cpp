@@ -5,6 +5,8 @@
 
 namespace kmr::walkthrough {
 
+const char* assets_dir() { return KOMOREBI_ASSETS_DIR; }
+
 void update_sun_position(SunSettings& s) {
     if (!s.use_clock) return;
     const sun::SolarPosition p = sun::solar_position(s.time, s.place);
@@ -27,7 +29,7 @@ double overlap_distance(double fraction, double r) {
     return 0.5 * (lo + hi);
 }
 
-sun::ShapeDesc shape_desc(const SunSettings& s, const std::string& assets_dir) {
+sun::ShapeDesc shape_desc(const SunSettings& s, const std::string& dir) {
     sun::ShapeDesc d;
     switch (s.shape) {
     case SunShapeChoice::Disk:
@@ -40,7 +42,7 @@ sun::ShapeDesc shape_desc(const SunSettings& s, const std::string& assets_dir) {
     }
     case SunShapeChoice::Star:
         d.kind = sun::ShapeKind::Image;
-        d.image_path = assets_dir + "/sun_star.png";
+        d.image_path = dir + "/sun_star.png";
         break;
     }
     return d;

@@ -25,9 +25,12 @@ struct SunSettings {
 /// Fills elevation and azimuth from the clock when `use_clock`.
 void update_sun_position(SunSettings& sun);
 
-/// The shape to build: the star reads `assets_dir`/sun_star.png; the eclipse puts the
+/// The shape to build: the star reads `dir`/sun_star.png; the eclipse puts the
 /// moon (same radius) toward the upper right, as far out as hides `eclipse_percent`.
-sun::ShapeDesc shape_desc(const SunSettings& sun, const std::string& assets_dir);
+sun::ShapeDesc shape_desc(const SunSettings& sun, const std::string& dir);
+
+/// samples/assets (compiled in), where the star-shaped sun lives.
+const char* assets_dir();
 
 /// Distance between the centres of two disks of radius r that overlap by `fraction` of
 /// one disk's area (bisection on the lens area), in r's units.

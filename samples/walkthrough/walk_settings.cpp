@@ -14,6 +14,10 @@ WalkSettings settings_from(const Options& o) {
         s.sun.azimuth_deg = *o.sun_azimuth;
     }
     update_sun_position(s.sun);
+    s.sun.shape = o.sun_shape == "eclipse" ? SunShapeChoice::Eclipse
+                  : o.sun_shape == "star"  ? SunShapeChoice::Star
+                                           : SunShapeChoice::Disk;
+    s.sun.eclipse_percent = o.eclipse_percent;
     s.wind.strength = o.wind;
     s.method = o.method;
     s.ground_map = o.ground_map;

@@ -101,7 +101,8 @@ int run_window(const Options& o) {
         std::optional<vk::Swapchain::Frame> frame = swapchain.acquire();
         if (!frame) continue; // recreated; try again
         const Clock::time_point now = Clock::now();
-        const double real_dt = std::min(std::chrono::duration<double>(now - last).count(), 0.25);
+        const double interval = std::chrono::duration<double>(now - last).count();
+        const double real_dt = std::min(interval, 0.25); // no leaps after a stall
         last = now;
         const double dt = scripted ? o.time_step : real_dt;
 
@@ -117,7 +118,7 @@ int run_window(const Options& o) {
         }
         if (actions.reset_camera) fly = FlyCamera(path(stage.canopy(), sim_seconds));
         GLFWwindow* w = window.handle();
-        bool screenshot = actions.screenshot;
+        bool screenshot = actions.screenshot || (o.screenshot_at && frame_index == *o.screenshot_at);
         if (!hud.wants_keyboard()) {
             screenshot |= f12.pressed(w, GLFW_KEY_F12) | p_key.pressed(w, GLFW_KEY_P);
             if (glfwGetKey(w, GLFW_KEY_ESCAPE) == GLFW_PRESS) glfwSetWindowShouldClose(w, GLFW_TRUE);
@@ -144,7 +145,7 @@ int run_window(const Options& o) {
         g.present(color);
         executor.execute(executor.compile(g), frame->cmd);
         swapchain.present(*frame);
-        stats.add(executor.timings(), real_dt * 1e3); // wall-clock frame interval
+        stats.add(executor.timings(), interval * 1e3); // wall-clock frame interval
 
         if (screenshot) {
             vkQueueWaitIdle(ctx.queue()); // rare: wait for the copy rather than track it
