@@ -4,6 +4,7 @@ add_library(komorebi_core
   src/light_space.cpp
   src/camera.cpp
   src/wind.cpp
+  src/pcss_pass.cpp
   src/gpu_scene.cpp
   src/sun_map_pass.cpp
   src/sun_kernel_pass.cpp

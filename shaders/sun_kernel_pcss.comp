@@ -1,0 +1,70 @@
+#version 460
+// pcss: the soft-shadow baseline engines ship today (percentage-closer soft shadows,
+// Fernando 2005), run on the same sun map as the module's methods so the benchmark can
+// put both on one chart. Per receiver texel:
+//   1. blocker search: Poisson-disk taps of the nearest-caster depth over the largest
+//      kernel the receiver could have; the mean depth of the taps that lie between the
+//      receiver and the sun gives t, and the physically sized radius r = t tan(alpha);
+//   2. PCF: the share of Poisson-disk taps within r whose depth test passes.
+// Taps are rotated per texel (a hash), which turns banding into noise, as engines do.
+// The shape is always a disk: limb darkening, eclipses and sun images are ignored, and
+// partial opacity is a binary depth test. Both are what the baseline gives up.
+#extension GL_GOOGLE_include_directive : require
+#include "light_space.glsl"
+
+layout(local_size_x = 8, local_size_y = 8) in;
+
+layout(set = 0, binding = 0, r32f) uniform readonly image2D nearest; // -1 where no caster
+layout(set = 0, binding = 1, std430) readonly buffer Taps { vec2 taps[]; }; // unit-disk Poisson disks of every size
+layout(set = 0, binding = 2, r32f) uniform writeonly image2D visibility;
+
+layout(push_constant) uniform Push {
+    LightSpaceGpu ls;
+    vec4 sun;    // tan(alpha), largest radius (texels), depth bias (metres), 0
+    ivec4 count; // blocker taps, PCF taps, first blocker tap, first PCF tap
+} pc;
+
+ivec2 map_size() { return ivec2(pc.ls.map.xy); }
+
+float depth_at(ivec2 p) { return imageLoad(nearest, clamp(p, ivec2(0), map_size() - 1)).r; }
+
+// Interleaved gradient noise (Jimenez 2014): a cheap per-texel rotation angle.
+float rotation_angle(ivec2 p) {
+    return 6.2831853 * fract(52.9829189 * fract(dot(vec2(p), vec2(0.06711056, 0.00583715))));
+}
+
+void main() {
+    ivec2 p = ivec2(gl_GlobalInvocationID.xy);
+    if (any(greaterThanEqual(p, map_size()))) return;
+    float d_recv = ground_depth(pc.ls, texel_centre(pc.ls, p)) - pc.ls.map.z;
+    float limit = d_recv + pc.sun.z; // casters deeper than this lie toward the sun
+    float to_texels = pc.sun.x / pc.ls.L_texel.w;
+    float a = rotation_angle(p);
+    mat2 rot = mat2(cos(a), sin(a), -sin(a), cos(a));
+
+    // 1. Blocker search over the largest possible kernel.
+    float search = min(max(pc.ls.map.w - d_recv, 0.0) * to_texels, pc.sun.y);
+    float blocker_sum = 0.0;
+    int blockers = 0;
+    for (int i = 0; i < pc.count.x; ++i) {
+        float d = depth_at(p + ivec2(round(rot * taps[pc.count.z + i] * search)));
+        if (d > limit) {
+            blocker_sum += d;
+            ++blockers;
+        }
+    }
+    float v = 1.0;
+    if (blockers > 0) {
+        float r = min((blocker_sum / float(blockers) - d_recv) * to_texels, pc.sun.y);
+        if (r < 0.5) {
+            v = depth_at(p) > limit ? 0.0 : 1.0; // below half a texel: the hard shadow
+        } else {
+            // 2. Percentage-closer filtering at the physically sized radius.
+            int lit = 0;
+            for (int i = 0; i < pc.count.y; ++i)
+                lit += depth_at(p + ivec2(round(rot * taps[pc.count.w + i] * r))) > limit ? 0 : 1;
+            v = float(lit) / float(pc.count.y);
+        }
+    }
+    imageStore(visibility, p, vec4(v));
+}
