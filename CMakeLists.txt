@@ -15,6 +15,7 @@ set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/lib)
 
 option(KOMOREBI_BUILD_TESTS "Build the test suite" ON)
 option(KOMOREBI_BUILD_SAMPLES "Build the sample programs" ON)
+option(KOMOREBI_BUILD_BENCHMARKS "Build komorebi-bench" ON)
 
 find_program(CCACHE_PROGRAM ccache)
 if(CCACHE_PROGRAM)
@@ -54,6 +55,11 @@ add_subdirectory(engine/komorebi)
 if(KOMOREBI_BUILD_SAMPLES)
   add_subdirectory(samples)
 endif()
+if(KOMOREBI_BUILD_BENCHMARKS)
+  add_subdirectory(benchmarks)
+endif()
+
+include(cmake/KomorebiInstall.cmake)
 
 if(KOMOREBI_BUILD_TESTS)
   enable_testing()

@@ -1,0 +1,125 @@
+#!/usr/bin/env python3
+"""Charts of a komorebi-bench run: python3 plots.py OUT_DIR (reads OUT_DIR/bench.csv).
+
+time_vs_rmse.png   kernel time against RMSE per method, one panel per setting of the
+                   radius and shape slices, the Pareto front of each panel drawn as a line
+time_vs_pixels.png kernel time against sun-map texels (size slice), slope-1 guide
+time_vs_radius.png kernel time against kernel radius (radius slice)
+"""
+import csv
+import math
+import sys
+from collections import OrderedDict
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+
+FAMILY_STYLE = {"brute": ("tab:red", "s"), "sat": ("tab:blue", "o"), "auto": ("tab:cyan", "D"),
+                "separable": ("tab:green", "^"), "layered": ("tab:purple", "v"), "pcss": ("tab:orange", "x")}
+
+
+def style(row):
+    return FAMILY_STYLE.get(row["family"], ("gray", "."))
+
+
+def pareto(points):
+    """Indices of the points no other point beats on both time and error."""
+    front = []
+    for i, (t, e) in enumerate(points):
+        if not any((t2 <= t and e2 <= e) and (t2 < t or e2 < e) for j, (t2, e2) in enumerate(points) if j != i):
+            front.append(i)
+    return sorted(front, key=lambda i: points[i][0])
+
+
+def setting_key(r):
+    return (r["slice"], r["scene"], r["map_size"], r["radius_texels"], r["elevation"], r["shape"])
+
+
+def time_vs_rmse(rows, out):
+    settings = OrderedDict()
+    for r in rows:
+        if r["slice"] in ("radius", "shape", "stacked", "thesis"):
+            settings.setdefault(setting_key(r), []).append(r)
+    if not settings:
+        return
+    n = len(settings)
+    cols = min(4, n)
+    rows_n = math.ceil(n / cols)
+    fig, axes = plt.subplots(rows_n, cols, figsize=(4.2 * cols, 3.4 * rows_n), squeeze=False)
+    for ax, (key, runs) in zip(axes.flat, settings.items()):
+        pts = [(max(float(r["kernel_wall_ms"]), 1e-3), float(r["rmse"])) for r in runs]
+        seen = set()
+        for r, (t, e) in zip(runs, pts):
+            color, marker = style(r)
+            label = r["family"] if r["family"] not in seen else None
+            seen.add(r["family"])
+            ax.scatter(t, max(e, 1e-5), c=color, marker=marker, label=label, s=28)
+            if r["family"] in ("separable", "layered", "pcss"):
+                ax.annotate(r["params"].split("=")[-1], (t, max(e, 1e-5)), fontsize=6, xytext=(2, 2),
+                            textcoords="offset points")
+        front = pareto(pts)
+        ax.plot([pts[i][0] for i in front], [max(pts[i][1], 1e-5) for i in front], "k--", lw=0.8,
+                label="Pareto front")
+        ax.set_xscale("log")
+        ax.set_yscale("log")
+        ax.set_title(f"{key[0]}: {key[1]} {key[2]}² r={key[3]} e={key[4]} {key[5]}", fontsize=8)
+        ax.set_xlabel("kernel ms (median, CPU clock)", fontsize=8)
+        ax.set_ylabel("RMSE vs reference", fontsize=8)
+        ax.tick_params(labelsize=7)
+        ax.grid(True, which="both", alpha=0.2)
+    for ax in list(axes.flat)[n:]:
+        ax.axis("off")
+    axes.flat[0].legend(fontsize=7)
+    fig.tight_layout()
+    fig.savefig(f"{out}/time_vs_rmse.png", dpi=90)
+    plt.close(fig)
+
+
+def series(rows, slice_name, x_of, scene=None):
+    by_method = OrderedDict()
+    for r in rows:
+        if r["slice"] == slice_name and (scene is None or r["scene"] == scene):
+            by_method.setdefault(r["method"], []).append((x_of(r), max(float(r["kernel_wall_ms"]), 1e-3), r))
+    return by_method
+
+
+def line_chart(by_method, out, name, xlabel, guide_slope):
+    if not by_method:
+        return
+    fig, ax = plt.subplots(figsize=(7.5, 5))
+    for method, pts in by_method.items():
+        pts.sort(key=lambda p: p[0])
+        color, marker = style(pts[0][2])
+        ax.plot([p[0] for p in pts], [p[1] for p in pts], marker=marker, color=color, lw=1, ms=4, label=method,
+                alpha=0.9 if pts[0][2]["family"] in ("brute", "sat", "pcss") else 0.45)
+    xs = sorted({p[0] for pts in by_method.values() for p in pts})
+    ys = [p[1] for pts in by_method.values() for p in pts]
+    if len(xs) > 1 and guide_slope is not None:
+        y0 = min(ys)
+        ax.plot(xs, [y0 * (x / xs[0]) ** guide_slope for x in xs], "k:", lw=0.8, label=f"slope {guide_slope}")
+    ax.set_xscale("log")
+    ax.set_yscale("log")
+    ax.set_xlabel(xlabel)
+    ax.set_ylabel("kernel ms (median, CPU clock)")
+    ax.grid(True, which="both", alpha=0.2)
+    ax.legend(fontsize=6, ncol=2)
+    fig.tight_layout()
+    fig.savefig(f"{out}/{name}", dpi=90)
+    plt.close(fig)
+
+
+def main():
+    out = sys.argv[1]
+    with open(f"{out}/bench.csv", newline="") as f:
+        rows = list(csv.DictReader(f))
+    time_vs_rmse(rows, out)
+    line_chart(series(rows, "size", lambda r: int(r["map_w"]) * int(r["map_h"])), out, "time_vs_pixels.png",
+               "sun-map texels (random plate, fixed radius)", 1)
+    line_chart(series(rows, "radius", lambda r: float(r["radius_texels"]), "random_plate"), out, "time_vs_radius.png",
+               "kernel radius, texels (random plate, 1024² in full runs)", 2)
+
+
+if __name__ == "__main__":
+    main()

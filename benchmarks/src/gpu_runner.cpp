@@ -1,0 +1,187 @@
+#include "gpu_runner.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstring>
+
+#include "komorebi/base/error.hpp"
+#include "komorebi/graph/executor.hpp"
+#include "komorebi/pcss_pass.hpp"
+#include "komorebi/vk/check.hpp"
+#include "komorebi/vk/transfer.hpp"
+
+namespace kmr::bench {
+
+namespace {
+
+const graph::ResourceState kReadyToCopy{VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_READ_BIT,
+                                        VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL};
+const vk::ImageState kCopySource{VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, VK_PIPELINE_STAGE_2_COPY_BIT,
+                                 VK_ACCESS_2_NONE};
+
+} // namespace
+
+std::string pass_category(const std::string& pass) {
+    if (pass.rfind("kernel", 0) == 0) return "kernel";
+    if (pass.rfind("sun", 0) == 0) return "sun";
+    return pass;
+}
+
+struct GpuRunner::Impl {
+    const vk::Context& ctx;
+    const Stage& stage;
+    DappledSettings settings;
+    uint32_t ground_px;
+    GpuScene gpu_scene;
+    DappledLight dappled;
+    PcssPass pcss;
+    graph::Executor executor;
+    vk::Image ground;
+    vk::UniqueCommandPool pool;
+    VkCommandBuffer cmd = VK_NULL_HANDLE;
+    vk::UniqueFence fence;
+    double last_wall_ms = 0;
+    double baseline_wall_ms = 0;
+
+    Impl(const vk::Context& c, const Stage& st, const Setting& setting, uint32_t px)
+        : ctx(c), stage(st), ground_px(px), gpu_scene(c, st.scene, st.origin),
+          dappled(c, gpu_scene, sun::Shape::create(st.shape)), pcss(c, st.shape.radius_deg), executor(c),
+          ground(c, {px, px, GroundMapPass::kFormat,
+                     VK_IMAGE_USAGE_STORAGE_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT, 1, "bench.ground"}) {
+        settings.sun_elevation_deg = setting.elevation_deg;
+        settings.sun_azimuth_deg = setting.azimuth_deg;
+        settings.receivers = st.receivers;
+        settings.sun_map_size = setting.map_size;
+        settings.max_sun_map_size = std::max<uint32_t>(setting.map_size, 4096);
+        VkCommandPoolCreateInfo pool_info{VK_STRUCTURE_TYPE_COMMAND_POOL_CREATE_INFO};
+        pool_info.flags = VK_COMMAND_POOL_CREATE_RESET_COMMAND_BUFFER_BIT;
+        pool_info.queueFamilyIndex = c.queue_family();
+        VkCommandPool p = VK_NULL_HANDLE;
+        KMR_VK_CHECK(vkCreateCommandPool(c.device(), &pool_info, nullptr, &p));
+        pool = vk::UniqueCommandPool(c.device(), p);
+        VkCommandBufferAllocateInfo alloc{VK_STRUCTURE_TYPE_COMMAND_BUFFER_ALLOCATE_INFO};
+        alloc.commandPool = p;
+        alloc.level = VK_COMMAND_BUFFER_LEVEL_PRIMARY;
+        alloc.commandBufferCount = 1;
+        KMR_VK_CHECK(vkAllocateCommandBuffers(c.device(), &alloc, &cmd));
+        VkFenceCreateInfo fence_info{VK_STRUCTURE_TYPE_FENCE_CREATE_INFO};
+        VkFence f = VK_NULL_HANDLE;
+        KMR_VK_CHECK(vkCreateFence(c.device(), &fence_info, nullptr, &f));
+        fence = vk::UniqueFence(c.device(), f);
+    }
+
+    ~Impl() { vkDeviceWaitIdle(ctx.device()); }
+
+    /// Declares, records, submits and waits for one frame; returns its pass times.
+    std::map<std::string, double> frame(const MethodVariant& method, Measurement& m) {
+        DappledSettings s = settings;
+        method.apply(s);
+        graph::RenderGraph g;
+        DappledFrame frame = dappled.add_passes(g, s);
+        if (method.family == "none") {
+            // The baseline: no kernel pass at all; the ground map samples the sun map itself.
+            frame.visibility = frame.sun_map;
+            m.resolved = "none";
+        } else if (method.pcss_taps > 0) {
+            // The baseline reads the sun pass's nearest depths; the SAT passes go unused and are culled.
+            frame.visibility = pcss.add_to_graph(g, frame, {16, method.pcss_taps});
+            m.resolved = "pcss";
+        } else {
+            m.resolved = kernel_method_name(frame.method);
+        }
+        m.ls = frame.ls;
+        graph::ImportedImage imp;
+        imp.image = ground.handle();
+        imp.view = ground.view();
+        imp.desc = {ground_px, ground_px, GroundMapPass::kFormat, 1, ground.desc().usage};
+        imp.initial = {VK_PIPELINE_STAGE_2_NONE, VK_ACCESS_2_NONE, VK_IMAGE_LAYOUT_UNDEFINED};
+        imp.final = kReadyToCopy;
+        g.mark_output(dappled.add_ground_map(g, frame, stage.error_rect, g.import_image("ground", imp)));
+
+        graph::CompiledGraph compiled = executor.compile(g);
+        KMR_VK_CHECK(vkResetCommandBuffer(cmd, 0));
+        VkCommandBufferBeginInfo begin{VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO};
+        begin.flags = VK_COMMAND_BUFFER_USAGE_ONE_TIME_SUBMIT_BIT;
+        KMR_VK_CHECK(vkBeginCommandBuffer(cmd, &begin));
+        executor.execute(compiled, cmd);
+        KMR_VK_CHECK(vkEndCommandBuffer(cmd));
+        VkCommandBufferSubmitInfo cmd_info{VK_STRUCTURE_TYPE_COMMAND_BUFFER_SUBMIT_INFO};
+        cmd_info.commandBuffer = cmd;
+        VkSubmitInfo2 submit{VK_STRUCTURE_TYPE_SUBMIT_INFO_2};
+        submit.commandBufferInfoCount = 1;
+        submit.pCommandBufferInfos = &cmd_info;
+        VkFence f = fence.get();
+        KMR_VK_CHECK(vkResetFences(ctx.device(), 1, &f));
+        const auto start = std::chrono::steady_clock::now();
+        KMR_VK_CHECK(vkQueueSubmit2(ctx.queue(), 1, &submit, f));
+        KMR_VK_CHECK(vkWaitForFences(ctx.device(), 1, &f, VK_TRUE, UINT64_MAX));
+        last_wall_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+
+        std::map<std::string, double> times;
+        const graph::FrameTimings& t = executor.timings();
+        if (t.frame != executor.frame()) throw RuntimeError("komorebi-bench: the finished frame's timestamps are missing");
+        for (const graph::PassTiming& p : t.passes) times[p.name] += p.gpu_ms;
+        return times;
+    }
+};
+
+GpuRunner::GpuRunner(const vk::Context& ctx, const Stage& stage, const Setting& setting, uint32_t ground_px)
+    : impl_(std::make_unique<Impl>(ctx, stage, setting, ground_px)) {}
+
+GpuRunner::~GpuRunner() = default;
+
+double GpuRunner::baseline_wall_ms() const { return impl_->baseline_wall_ms; }
+
+Measurement GpuRunner::run(const MethodVariant& method, const FramePlan& plan) {
+    if (impl_->baseline_wall_ms == 0 && method.family != "none") {
+        MethodVariant none{"none", "none", "", KernelMethod::Sat};
+        FramePlan p = plan;
+        p.frames = std::max(plan.frames, 10);
+        impl_->baseline_wall_ms = std::max(run(none, p).wall.median, 1e-6);
+    }
+    Measurement m;
+    auto kernel_ms = [](const std::map<std::string, double>& t) {
+        double sum = 0;
+        for (const auto& [name, ms] : t) sum += pass_category(name) == "kernel" ? ms : 0.0;
+        return sum;
+    };
+    // The first warm-up frame decides how many frames a slow method gets.
+    const double first = kernel_ms(impl_->frame(method, m));
+    int warmup = plan.warmup - 1, frames = plan.frames;
+    if (first * plan.frames > plan.budget_ms) {
+        warmup = 0;
+        frames = std::clamp(int(plan.budget_ms / std::max(first, 1e-3)), plan.min_frames, plan.frames);
+    }
+    for (int i = 0; i < warmup; ++i) impl_->frame(method, m);
+
+    std::map<std::string, std::vector<double>> by_pass;
+    std::vector<double> kernel, sun, total, wall;
+    for (int i = 0; i < frames; ++i) {
+        const std::map<std::string, double> t = impl_->frame(method, m);
+        double k = 0, s = 0, all = 0;
+        for (const auto& [name, ms] : t) {
+            by_pass[name].push_back(ms);
+            const std::string c = pass_category(name);
+            k += c == "kernel" ? ms : 0.0;
+            s += c == "sun" ? ms : 0.0;
+            all += ms;
+        }
+        kernel.push_back(k), sun.push_back(s), total.push_back(all), wall.push_back(impl_->last_wall_ms);
+    }
+    m.frames = frames;
+    for (auto& [name, samples] : by_pass) m.passes[name] = profile::summarize(samples);
+    m.kernel = profile::summarize(kernel);
+    m.sun = profile::summarize(sun);
+    m.total = profile::summarize(total);
+    m.wall = profile::summarize(wall);
+    m.kernel_wall_ms = std::max(0.0, m.wall.median - impl_->baseline_wall_ms);
+    m.kernel_wall_p95 = std::max(0.0, m.wall.p95 - impl_->baseline_wall_ms);
+
+    const std::vector<uint8_t> bytes = vk::download_image(impl_->ctx, impl_->ground, kCopySource);
+    m.ground.resize(size_t(impl_->ground_px) * impl_->ground_px);
+    std::memcpy(m.ground.data(), bytes.data(), std::min(bytes.size(), m.ground.size() * sizeof(float)));
+    return m;
+}
+
+} // namespace kmr::bench

@@ -1,0 +1,88 @@
+#!/usr/bin/env python3
+"""Smoke check of a komorebi-bench --quick run: python3 check_outputs.py OUT_DIR BOUNDS_JSON
+
+Checks that bench.csv, bench.json and BENCHMARKS.section.md exist and are well formed,
+that the plots exist when matplotlib is importable, that validation reported nothing, and
+that every method's error stays inside its documented bound (benchmarks/error_bounds.json).
+Asserts no timings beyond their being finite and positive.
+"""
+import csv
+import importlib.util
+import json
+import math
+import os
+import sys
+
+COLUMNS = ["slice", "scene", "method", "family", "params", "map_size", "radius_texels", "elevation", "shape",
+           "gpu_ms_median", "gpu_ms_p95", "rmse", "p99_abs", "bias", "ref_noise", "frames"]
+FAMILIES = {"brute", "sat", "auto", "separable", "layered", "pcss"}
+failures = []
+
+
+def fail(msg):
+    failures.append(msg)
+    print("FAIL:", msg)
+
+
+def main():
+    out, bounds_path = sys.argv[1], sys.argv[2]
+    bounds = json.load(open(bounds_path))["families"]
+    with open(os.path.join(out, "bench.csv"), newline="") as f:
+        rows = list(csv.DictReader(f))
+    if not rows:
+        fail("bench.csv has no rows")
+    missing = [c for c in COLUMNS if rows and c not in rows[0]]
+    if missing:
+        fail(f"bench.csv lacks columns {missing}")
+    families = set()
+    for r in rows:
+        name = f"{r['slice']}/{r['scene']}/{r['map_size']}/r{r['radius_texels']}/e{r['elevation']}/{r['shape']}/{r['method']}"
+        families.add(r["family"])
+        nums = {k: float(r[k]) for k in ("gpu_ms_median", "gpu_ms_p95", "rmse", "p99_abs", "bias", "ref_noise")}
+        if not all(math.isfinite(v) for v in nums.values()):
+            fail(f"{name}: non-finite value in {nums}")
+            continue
+        if nums["gpu_ms_median"] <= 0 or nums["gpu_ms_p95"] < nums["gpu_ms_median"] or int(r["frames"]) < 1:
+            fail(f"{name}: timings not well formed ({nums['gpu_ms_median']}, {nums['gpu_ms_p95']}, {r['frames']} frames)")
+        b = bounds.get(r["family"])
+        if b is None:
+            fail(f"{name}: no documented bound for family {r['family']}")
+            continue
+        excess = math.sqrt(max(0.0, nums["rmse"] ** 2 - nums["ref_noise"] ** 2))
+        if excess > b["excess_rmse"]:
+            fail(f"{name}: excess RMSE {excess:.4f} > bound {b['excess_rmse']}")
+        if abs(nums["bias"]) > b["abs_bias"]:
+            fail(f"{name}: |bias| {abs(nums['bias']):.4f} > bound {b['abs_bias']}")
+    if not FAMILIES <= families:
+        fail(f"families missing from the sweep: {sorted(FAMILIES - families)}")
+
+    j = json.load(open(os.path.join(out, "bench.json")))
+    for key in ("device", "date", "bandwidth", "targets", "whole_frame", "rows", "validation"):
+        if key not in j:
+            fail(f"bench.json lacks '{key}'")
+    if j.get("validation", {}).get("mode") == "off":
+        fail("the smoke run must run with validation on")
+    if j.get("validation", {}).get("errors", 1) or j.get("validation", {}).get("warnings", 1):
+        fail(f"validation messages: {j.get('validation')}")
+    if len(j.get("rows", [])) != len(rows):
+        fail("bench.json and bench.csv disagree on the number of runs")
+    if not j.get("bandwidth", {}).get("copy_gbps", 0) > 0:
+        fail("no copy bandwidth measured")
+    if not j.get("whole_frame", {}).get("frames", 0) > 0:
+        fail("no whole frame measured")
+
+    section = open(os.path.join(out, "BENCHMARKS.section.md")).read()
+    for heading in ("#### Targets", "#### Whole frame", "#### Plots"):
+        if heading not in section:
+            fail(f"BENCHMARKS.section.md lacks '{heading}'")
+    if importlib.util.find_spec("matplotlib"):
+        for png in ("time_vs_rmse.png", "time_vs_pixels.png", "time_vs_radius.png"):
+            p = os.path.join(out, png)
+            if not os.path.exists(p) or open(p, "rb").read(8) != b"\x89PNG\r\n\x1a\n":
+                fail(f"{png} missing or not a PNG")
+    print(f"checked {len(rows)} runs, {len(families)} method families: {'FAILED' if failures else 'ok'}")
+    return 1 if failures else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
