@@ -241,12 +241,6 @@ HudActions Hud::build(WalkSettings& settings, const HudInfo& info) {
 }
 
 VkFramebuffer Hud::framebuffer(VkImageView view, VkExtent2D extent) {
-    if (extent.width != framebuffer_extent_.width || extent.height != framebuffer_extent_.height) {
-        // A new swapchain: its recreation waited for the device, and no frame since has
-        // used the old framebuffers.
-        framebuffers_.clear();
-        framebuffer_extent_ = extent;
-    }
     auto it = framebuffers_.find(view);
     if (it != framebuffers_.end()) return it->second.get();
     VkFramebufferCreateInfo info{VK_STRUCTURE_TYPE_FRAMEBUFFER_CREATE_INFO};
@@ -261,7 +255,13 @@ VkFramebuffer Hud::framebuffer(VkImageView view, VkExtent2D extent) {
     return framebuffers_.emplace(view, UniqueFramebuffer(ctx_.device(), fb)).first->second.get();
 }
 
-graph::ImageHandle Hud::add_pass(graph::RenderGraph& graph, graph::ImageHandle target) {
+graph::ImageHandle Hud::add_pass(graph::RenderGraph& graph, graph::ImageHandle target, uint32_t generation) {
+    if (generation != generation_) {
+        // A new swapchain: its recreation waited for the device, and no frame since has
+        // used the old framebuffers (whose views are gone, and whose handles may come back).
+        framebuffers_.clear();
+        generation_ = generation;
+    }
     ImGui::Render();
     ImDrawData* draw_data = ImGui::GetDrawData();
     struct HudData {

@@ -49,8 +49,9 @@ public:
 
     /// Starts an ImGui frame and lays out the panels, editing `settings`.
     HudActions build(WalkSettings& settings, const HudInfo& info);
-    /// Adds the "hud" pass drawing the panels over `target`; returns its written version.
-    graph::ImageHandle add_pass(graph::RenderGraph& graph, graph::ImageHandle target);
+    /// Adds the "hud" pass drawing the panels over `target`, a swapchain image of
+    /// `generation` (framebuffers of older swapchains are dropped); returns its written version.
+    graph::ImageHandle add_pass(graph::RenderGraph& graph, graph::ImageHandle target, uint32_t generation);
 
     /// True while ImGui uses the mouse or keyboard (the camera then leaves them alone).
     bool wants_mouse() const;
@@ -63,7 +64,7 @@ private:
     vk::UniqueDescriptorPool pool_;
     UniqueRenderPass render_pass_;
     std::unordered_map<VkImageView, UniqueFramebuffer> framebuffers_;
-    VkExtent2D framebuffer_extent_{};
+    uint32_t generation_ = 0; ///< the swapchain the framebuffers belong to
 };
 
 } // namespace kmr::walkthrough

@@ -140,7 +140,7 @@ int run_window(const Options& o) {
         graph::RenderGraph g;
         graph::ImageHandle color = g.import_image("swapchain", swapchain_import(*frame));
         color = renderer.add(g, color, frame->extent, dappled, camera, frame_index);
-        color = hud.add_pass(g, color);
+        color = hud.add_pass(g, color, swapchain.generation());
         if (screenshot) readback.add_copy(g, color, frame->extent, frame->format);
         g.present(color);
         executor.execute(executor.compile(g), frame->cmd);
