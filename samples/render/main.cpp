@@ -92,11 +92,16 @@ int run(int argc, char** argv) {
 
     HeadlessResult result = renderer.run(request);
     const DappledFrame& frame = result.last_frame;
-    if (frame.active)
+    if (frame.active) {
         std::fprintf(stderr, "sun map %ux%u, texel %.2f mm, kernel radius up to %.1f texels, method %s (%s)\n",
                      frame.ls.width, frame.ls.height, frame.ls.texel * 1e3, frame.ls.max_kernel_radius_texels,
                      kernel_method_name(frame.method), frame.method_reason.c_str());
-
+        if (frame.ls.kernel_capped)
+            std::fprintf(stderr, "note: texel coarsened so that no kernel exceeds %d texels (low sun: large, soft spots)\n",
+                         SunKernelPass::kMaxRadius - 1);
+        if (frame.ls.capped)
+            std::fprintf(stderr, "note: the sun map reached its size limit; the ground is sampled coarser than asked\n");
+    }
     if (!o.visibility_out.empty()) {
         write_exr(o.visibility_out, reference ? reference_ground_map(scene, shape, sun, rect, o) : result.ground);
         std::fprintf(stderr, "wrote %s (ground %ux%u over x %.3f..%.3f, z %.3f..%.3f)\n", o.visibility_out.c_str(),

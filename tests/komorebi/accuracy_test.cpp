@@ -355,9 +355,9 @@ TEST_F(GpuTest, GrazingSunGivesAFiniteMapInZeroOne) {
     std::printf("[ measured ] grazing sun e 0.5: V in [%.4f, %.4f], %zu values non-finite or outside [0, 1]; "
                 "mean V %.4f, reference %.4f\n",
                 lo, hi, bad, mean, ref.mean);
-    // Known gap (see KernelsWiderThanTheTableAreTruncated): the true kernel is ~1650
-    // texels wide, clamped to 127, so the GPU sees the sliver 13x too large.
-    EXPECT_NEAR(mean, ref.mean, 0.12) << "stated tolerance for the kernel-radius clamp";
+    // The true kernel would be ~1650 texels at the asked density; the coarsened map keeps it
+    // within the tables (see VeryWideKernelsCoarsenTheMapInsteadOfTruncating).
+    EXPECT_NEAR(mean, ref.mean, 0.005);
 }
 
 // The SAT's span tables and the blocker search stop at SunKernelPass::kMaxRadius = 127
@@ -365,7 +365,7 @@ TEST_F(GpuTest, GrazingSunGivesAFiniteMapInZeroOne) {
 // keep kernels within it: a fine ground texel under a lowish sun gives radii above 127,
 // and the kernel is silently truncated. Here: a 5 mm hole 2 m up, sun at 20 degrees, a
 // 3 cm crop in the middle of its 5 cm x 16 cm spot at 0.3 mm a pixel (kernel ~170 texels).
-TEST_F(GpuTest, KernelsWiderThanTheTableAreTruncated) {
+TEST_F(GpuTest, VeryWideKernelsCoarsenTheMapInsteadOfTruncating) {
     const sun::SunFrame frame = sun::make_sun_frame(20, 180);
     const sun::SpotPrediction spot = sun::predict_spot(frame, {0, 2.0, 0});
     const scene::Scene plate = scene::pinhole_plate(2.0f, 1.0f, {scene::HoleShape::Circle, 0.005f, 0, 0});
@@ -382,13 +382,8 @@ TEST_F(GpuTest, KernelsWiderThanTheTableAreTruncated) {
     const double ratio = mean / ref.mean;
     std::printf("[ measured ] kernel radius %.0f texels (table limit %d): mean V %.5f, reference %.5f, ratio %.3f\n",
                 f.ls.max_kernel_radius_texels, SunKernelPass::kMaxRadius, mean, ref.mean, ratio);
-    if (f.ls.max_kernel_radius_texels > SunKernelPass::kMaxRadius && std::abs(ratio - 1) > 0.05)
-        GTEST_SKIP() << "engine bug: kernel radius " << f.ls.max_kernel_radius_texels << " texels > kMaxRadius "
-                     << SunKernelPass::kMaxRadius
-                     << " is clamped (shaders/common/sun_kernel.glsl receiver_at: min(..., pc.sun.y); "
-                        "sun_kernel_pass.cpp prepare() clamps the table) instead of fit_light_space "
-                        "(light_space.cpp) coarsening the texel to t_max tan(alpha) / 127; the spot's middle "
-                        "is "
-                     << ratio << "x the reference";
+    // Needs ~296 texels at the asked density: fit_light_space coarsens the texel instead.
+    EXPECT_TRUE(f.ls.kernel_capped);
+    EXPECT_LE(f.ls.max_kernel_radius_texels, double(SunKernelPass::kMaxRadius));
     EXPECT_NEAR(ratio, 1.0, 0.05);
 }

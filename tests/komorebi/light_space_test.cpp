@@ -124,3 +124,15 @@ TEST(ViewGroundRect, HorizonIsCutAtTheMaximumDistanceAndTheSkyIsNone) {
     c.position.y = -1;
     EXPECT_FALSE(view_ground_rect(c, 1.0, 50));
 }
+
+TEST(LightSpace, CoarsensTheTexelRatherThanCutAKernelShort) {
+    LightSpaceRequest q = request(2, 180); // a low sun: t of ~170 m for the 6 m caster
+    q.ground_texel = 0.003;
+    q.max_map_size = 100000; // so that only the kernel limit coarsens the texel
+    q.max_kernel_radius = 126;
+    LightSpace ls = fit_light_space(q);
+    EXPECT_TRUE(ls.kernel_capped);
+    EXPECT_LE(ls.max_kernel_radius_texels, 126.0 + 1e-9);
+    LightSpace high = fit_light_space(request(60, 180));
+    EXPECT_FALSE(high.kernel_capped);
+}

@@ -42,6 +42,7 @@ DappledFrame DappledLight::add_passes(graph::RenderGraph& graph, const DappledSe
     request.local_origin = scene_.origin();
     request.max_map_size = s.max_sun_map_size;
     request.forced_map_size = s.sun_map_size;
+    request.max_kernel_radius = SunKernelPass::kMaxRadius - 1; // the fractional blend reads r0 + 1
     frame.ls = fit_light_space(request);
     frame.active = true;
     frame.sun_scale = static_cast<float>(shape.visible_fraction());

@@ -83,6 +83,12 @@ LightSpace fit_light_space(const LightSpaceRequest& q) {
         texel = extent / q.max_map_size;
         ls.capped = true;
     }
+    // Kernels wider than the kernel pass's limit would be cut short: coarsen instead.
+    const double min_texel = t_bound * tan_alpha / std::max(q.max_kernel_radius, 1.0);
+    if (texel < min_texel) {
+        texel = min_texel;
+        ls.kernel_capped = true;
+    }
     ls.texel = texel;
     // Snap the corner to whole texels from the local origin.
     ls.a0 = std::floor(lo.x / texel) * texel;
@@ -90,7 +96,7 @@ LightSpace fit_light_space(const LightSpaceRequest& q) {
     ls.b0 = b_top;
     ls.width = static_cast<uint32_t>(std::ceil((hi.x - ls.a0) / texel));
     ls.height = static_cast<uint32_t>(std::ceil((b_top - lo.y) / texel));
-    const uint32_t cap = q.forced_map_size ? q.forced_map_size + 1 : q.max_map_size + 1;
+    const uint32_t cap = q.forced_map_size && !ls.kernel_capped ? q.forced_map_size + 1 : q.max_map_size + 1;
     ls.width = std::clamp<uint32_t>(ls.width, 1, cap);
     ls.height = std::clamp<uint32_t>(ls.height, 1, cap);
     ls.max_kernel_radius_texels = t_bound * tan_alpha / texel;

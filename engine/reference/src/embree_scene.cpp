@@ -78,15 +78,25 @@ float GeometryInfo::alpha(unsigned prim, float u, float v) const {
     if (texture && !uvs.empty()) {
         const uint32_t* tri = &indices[3 * static_cast<size_t>(prim)];
         const glm::vec2 uv = (1.0f - u - v) * uvs[tri[0]] + u * uvs[tri[1]] + v * uvs[tri[2]];
-        // glTF: uv (0, 0) is the first texel of the first row; nearest, wrap repeat.
-        const auto wrap = [](float c, uint32_t n) {
-            const long t = static_cast<long>(std::floor(c * static_cast<float>(n)));
+        // glTF: uv (0, 0) is the first texel's corner; bilinear with wrap repeat, as the
+        // GPU's sampler (scene textures use LINEAR filtering and REPEAT), so that MASK
+        // cut-outs agree texel edge for texel edge.
+        const auto wrap = [](long t, uint32_t n) {
             const long m = t % static_cast<long>(n);
             return static_cast<size_t>(m < 0 ? m + static_cast<long>(n) : m);
         };
-        const size_t x = wrap(uv.x, texture->width);
-        const size_t y = wrap(uv.y, texture->height);
-        a *= static_cast<float>(texture->rgba[(y * texture->width + x) * 4 + 3]) / 255.0f;
+        const auto texel = [&](long x, long y) {
+            return static_cast<float>(
+                       texture->rgba[(wrap(y, texture->height) * texture->width + wrap(x, texture->width)) * 4 + 3]) /
+                   255.0f;
+        };
+        const float fx = uv.x * static_cast<float>(texture->width) - 0.5f;
+        const float fy = uv.y * static_cast<float>(texture->height) - 0.5f;
+        const long x0 = static_cast<long>(std::floor(fx)), y0 = static_cast<long>(std::floor(fy));
+        const float tx = fx - static_cast<float>(x0), ty = fy - static_cast<float>(y0);
+        const float top = (1 - tx) * texel(x0, y0) + tx * texel(x0 + 1, y0);
+        const float bottom = (1 - tx) * texel(x0, y0 + 1) + tx * texel(x0 + 1, y0 + 1);
+        a *= (1 - ty) * top + ty * bottom;
     }
     return a;
 }

@@ -35,6 +35,9 @@ struct LightSpaceRequest {
     glm::dvec3 local_origin{0.0};   ///< render relative to this (large worlds); y ignored
     uint32_t max_map_size = 4096;   ///< cap on either side of the map
     uint32_t forced_map_size = 0;   ///< non-zero: use exactly this many texels on the longer side
+    /// Largest kernel radius (texels) the kernel pass can evaluate exactly; the texel is
+    /// coarsened so that no receiver needs more (very low suns: spots are large and soft).
+    double max_kernel_radius = 126.0;
 };
 
 /// The fitted frame.
@@ -47,6 +50,7 @@ struct LightSpace {
     double d_min = 0, d_max = 1;    ///< depth range along L covering receivers and casters
     double max_kernel_radius_texels = 0; ///< t_max tan(alpha) / s over the receivers
     bool capped = false;            ///< the wanted texel density exceeded max_map_size
+    bool kernel_capped = false;     ///< the texel was coarsened to keep kernels <= max_kernel_radius
 
     /// Light coordinates (a, b, d) of a world point.
     glm::dvec3 to_light(const glm::dvec3& world) const;
@@ -61,7 +65,8 @@ struct LightSpace {
 /// Fits the sun map to the request: the lateral rectangle covers the receivers' projection
 /// grown by the largest kernel radius, the depth range covers receivers and casters; the
 /// texel is the ground texel times sin(e) (so low suns keep the ground sampling along the
-/// sun's azimuth), clamped so neither side exceeds max_map_size. Throws kmr::InputError
+/// sun's azimuth), clamped so neither side exceeds max_map_size and so that no kernel is
+/// wider than max_kernel_radius texels (which overrides forced_map_size). Throws kmr::InputError
 /// for a sun at or below the horizon, an empty or inverted rectangle, or a texel <= 0.
 LightSpace fit_light_space(const LightSpaceRequest& request);
 
