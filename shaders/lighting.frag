@@ -3,6 +3,7 @@
 // Ground receivers read V from the sun-kernel pass; receivers off the ground estimate
 // their own (off_ground_visibility).
 #extension GL_GOOGLE_include_directive : require
+#include "komorebi_visibility.glsl"
 #include "lighting.glsl"
 
 layout(set = 0, binding = 0) uniform sampler2D base_color;
@@ -103,13 +104,14 @@ void main() {
     vec3 L = pc.sun_dir_scale.xyz;
     float v = 0.0;
     if (pc.sun_dir_scale.w > 0.0) {
-        vec3 l = to_light(frame.ls, in_position);
-        vec2 uv = light_to_texel(frame.ls, l.xy) / frame.ls.map.xy;
-        bool ground = in_position.y < 1e-3;
         // Outside the sun map the module knows of no caster (the map covers every ray
         // from the receivers it was fitted to): fully lit.
+        vec2 uv = komorebi_visibility_uv(frame.ls, in_position);
         bool mapped = all(greaterThanEqual(uv, vec2(0.0))) && all(lessThanEqual(uv, vec2(1.0)));
-        v = !mapped ? 1.0 : ground ? texture(visibility, uv).r : off_ground_visibility(l);
+        bool ground = in_position.y < 1e-3;
+        v = !mapped ? 1.0
+            : ground ? komorebi_ground_visibility(frame.ls, visibility, in_position)
+                     : off_ground_visibility(to_light(frame.ls, in_position));
     }
     if (frame.sun.y == 1.0) {
         out_color = vec4(v, v, v, 1.0); // measurement mode: V itself, unlit

@@ -1,0 +1,52 @@
+# install() rules and the package config, so that an engine can use an installed tree:
+#   find_package(komorebi 0.1 REQUIRED)
+#   target_link_libraries(app PRIVATE komorebi::komorebi)
+# The libraries are static; their private dependencies (Debian packages) are found again
+# by komorebiConfig.cmake. The CPU reference (Embree) is a test tool and is not installed.
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+
+set(komorebi_install_targets
+  komorebi_base komorebi_oiio komorebi_shaders komorebi_vk komorebi_graph_core komorebi_graph
+  komorebi_profile komorebi_scene komorebi_sun komorebi_core)
+
+# komorebi::komorebi: everything an engine links.
+add_library(komorebi_all INTERFACE)
+target_link_libraries(komorebi_all INTERFACE komorebi_core)
+add_library(komorebi::komorebi ALIAS komorebi_all)
+list(APPEND komorebi_install_targets komorebi_all)
+
+foreach(target IN LISTS komorebi_install_targets)
+  string(REGEX REPLACE "^komorebi_" "" export_name ${target})
+  if(target STREQUAL "komorebi_all")
+    set(export_name komorebi)
+  endif()
+  set_target_properties(${target} PROPERTIES EXPORT_NAME ${export_name})
+  get_target_property(type ${target} TYPE)
+  if(type STREQUAL "INTERFACE_LIBRARY")
+    target_include_directories(${target} INTERFACE $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+  else()
+    target_include_directories(${target} PUBLIC $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+  endif()
+endforeach()
+
+install(TARGETS ${komorebi_install_targets} EXPORT komorebiTargets
+  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+foreach(module base vk graph profile scene sun komorebi)
+  install(DIRECTORY ${PROJECT_SOURCE_DIR}/engine/${module}/include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+endforeach()
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/shaders/include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+# The GLSL a receiver's shader includes to read dappled sun visibility.
+install(FILES ${PROJECT_SOURCE_DIR}/shaders/common/komorebi_visibility.glsl ${PROJECT_SOURCE_DIR}/shaders/common/light_space.glsl
+  DESTINATION ${CMAKE_INSTALL_DATADIR}/komorebi/glsl)
+
+install(EXPORT komorebiTargets NAMESPACE komorebi:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/komorebi)
+configure_package_config_file(${PROJECT_SOURCE_DIR}/cmake/komorebiConfig.cmake.in
+  ${PROJECT_BINARY_DIR}/komorebiConfig.cmake INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/komorebi
+  PATH_VARS CMAKE_INSTALL_DATADIR)
+write_basic_package_version_file(${PROJECT_BINARY_DIR}/komorebiConfigVersion.cmake
+  VERSION ${PROJECT_VERSION} COMPATIBILITY SameMinorVersion)
+install(FILES ${PROJECT_BINARY_DIR}/komorebiConfig.cmake ${PROJECT_BINARY_DIR}/komorebiConfigVersion.cmake
+  DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/komorebi)
