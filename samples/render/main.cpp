@@ -84,6 +84,8 @@ int run(int argc, char** argv) {
     request.settings.receivers = rect;
     request.settings.ground_texel = std::min(rect.width() / o.width, rect.depth() / o.height);
     request.settings.sun_map_size = o.sun_map_size;
+    request.settings.separable.rank = o.separable_rank;
+    request.settings.layers = o.layers;
     request.frames = o.frames;
     if (!o.visibility_out.empty() && !reference) request.ground_width = o.width, request.ground_height = o.height;
     if (!o.image_out.empty()) request.view_width = o.view_width, request.view_height = o.view_height;

@@ -77,6 +77,8 @@ RenderOptions parse_render_options(int argc, const char* const* argv) {
     app.add_option("--size", size, "ground map W[xH] (default 1024)");
     app.add_option("--sun-map-size", o.sun_map_size, "sun-map texels on its longer side (default: automatic)");
     app.add_option("--method", o.method, "auto|brute|sat|separable|layered|reference (default auto)");
+    app.add_option("--separable-rank", o.separable_rank, "rank for --method separable, [1, 8]; 0 = from the error budget");
+    app.add_option("--layers", o.layers, "height slabs for --method layered, [1, 8] (4)");
     app.add_option("--visibility-out", o.visibility_out, "ground visibility map, OpenEXR");
     app.add_option("--image-out", o.image_out, "rendered view, PNG");
     app.add_option("--profile-out", o.profile_out, "frame-time profile, JSON");
@@ -141,6 +143,10 @@ RenderOptions parse_render_options(int argc, const char* const* argv) {
     if (o.display != "srgb" && o.display != "gamma") throw InputError("--display: '" + o.display + "' is not srgb or gamma");
     if (o.reference_samples < 1 || o.reference_samples > 65536)
         throw InputError("--reference-samples: must be in [1, 65536]");
+    if (o.separable_rank < 0 || o.separable_rank > 8)
+        throw InputError("--separable-rank: must be in [0, 8] (0 = from the error budget), got " +
+                         std::to_string(o.separable_rank));
+    if (o.layers < 1 || o.layers > 8) throw InputError("--layers: must be in [1, 8], got " + std::to_string(o.layers));
     if (o.method != "reference") parse_kernel_method(o.method); // validates the name
     return o;
 }

@@ -23,6 +23,8 @@ struct RenderOptions {
     uint32_t width = 1024, height = 1024;  ///< ground map
     uint32_t sun_map_size = 0;         ///< 0: automatic
     std::string method = "auto";
+    int separable_rank = 0;            ///< 0: from the error budget
+    int layers = 4;                    ///< height slabs for --method layered
     std::string visibility_out;
     std::string image_out;
     std::string profile_out;

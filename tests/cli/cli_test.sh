@@ -41,6 +41,8 @@ expect 2 "ground-rect.*'x'" --ground-rect 0,0,x,1
 expect 2 "method.*auto" --method fastest
 expect 2 "eclipse" --eclipse 0.1
 expect 2 "frames" --frames 0
+expect 2 "separable-rank.*\[0, 8\]" --separable-rank 9
+expect 2 "layers.*\[1, 8\]" --layers 0
 expect 2 "bogus" --bogus
 expect 2 "excl" --eclipse 0.1,0 --sun-image "$src/tests/data/sun_F.png"
 # Bad files: exit 2 and a message naming the file.
@@ -61,6 +63,10 @@ if [ "$rc" -ne 1 ] || ! grep -qiE "driver|device" <<<"$out"; then
 expect 0 "wrote" --ground-rect -2,-5,0,-3 --size 32x24 --visibility-out "$work/a.exr"
 expect 0 "wrote" --ground-rect=-2,-5,0,-3 --size 32 --visibility-out "$work/b.exr" --image-out "$work/b.png" \
   --view-size 64x36 --profile-out "$work/b.json" --graph-out "$work/b.dot" --frames 2
+for m in brute sat separable layered auto; do
+  expect 0 "method $m|method sat|method brute" --method $m --ground-rect -4.5,-7,-1.5,-4 --size 32 --visibility-out "$work/$m.exr"
+done
+expect 0 "rank 2" --method separable --separable-rank 2 --ground-rect -1,-1,1,1 --size 16 --visibility-out "$work/s2.exr"
 expect 0 "skipped" --sun-elevation -5 --ground-rect -1,-1,1,1 --size 8 --visibility-out "$work/night.exr"
 for f in a.exr b.exr b.png b.json b.dot night.exr; do
   [ -s "$work/$f" ] || { echo "FAIL: $f was not written"; failures=$((failures + 1)); }
