@@ -146,8 +146,10 @@ Measurement GpuRunner::run(const MethodVariant& method, const FramePlan& plan) {
         for (const auto& [name, ms] : t) sum += pass_category(name) == "kernel" ? ms : 0.0;
         return sum;
     };
-    // The first warm-up frame decides how many frames a slow method gets.
-    const double first = kernel_ms(impl_->frame(method, m));
+    // The first warm-up frame decides how many frames a slow method gets: its kernel time by
+    // timestamps or by the clock, whichever is larger (timestamps can miss dispatches).
+    const double stamped = kernel_ms(impl_->frame(method, m));
+    const double first = std::max(stamped, impl_->last_wall_ms - impl_->baseline_wall_ms);
     int warmup = plan.warmup - 1, frames = plan.frames;
     if (first * plan.frames > plan.budget_ms) {
         warmup = 0;

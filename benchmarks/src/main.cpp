@@ -120,6 +120,23 @@ int run(int argc, char** argv) {
                 rep.bandwidth.copy_gbps, rep.bandwidth.copy_ms.median,
                 static_cast<unsigned long long>(rep.bandwidth.bytes >> 20), rep.bandwidth.fill_gbps);
 
+    if (wanted("frame")) {
+        rep.frame = run_whole_frame(ctx, frame_setting(o.quick), o.quick ? FramePlan{1, 4} : FramePlan{3, 20});
+        std::printf("whole frame %ux%u, sun map %ux%u (%s): median %.1f ms, p95 %.1f ms (CPU clock)\n", rep.frame.setting.view_width,
+                    rep.frame.setting.view_height, rep.frame.map_w, rep.frame.map_h, rep.frame.method.c_str(),
+                    rep.frame.wall.median, rep.frame.wall.p95);
+    }
+
+    // Everything is written after each setting, so an interrupted full run keeps what it measured.
+    auto write_outputs = [&] {
+        rep.load_after = load_average();
+        rep.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+        rep.validation_errors = ctx.messages().errors;
+        rep.validation_warnings = ctx.messages().warnings;
+        write_csv(o.out + "/bench.csv", rep.rows);
+        write_json(o.out + "/bench.json", rep);
+        write_markdown(o.out + "/BENCHMARKS.section.md", rep, "");
+    };
     ReferenceCache references(o.out + "/reference_cache", samples);
     bool fewer_frames = false;
     for (const Setting& setting : slices(o.quick)) {
@@ -157,27 +174,15 @@ int run(int argc, char** argv) {
             std::fflush(stdout);
             rep.rows.push_back(std::move(row));
         }
+        write_outputs();
     }
     if (fewer_frames)
         rep.notes.push_back("runs whose first frame exceeded " + std::to_string(int(plan.budget_ms / plan.frames)) +
                             " ms of kernel time (brute at large radii and maps) were timed over fewer frames "
                             "(the frames column, at least " + std::to_string(plan.min_frames) + ")");
 
-    if (wanted("frame")) {
-        rep.frame = run_whole_frame(ctx, frame_setting(o.quick), o.quick ? FramePlan{1, 4} : FramePlan{3, 20});
-        std::printf("whole frame %ux%u, sun map %ux%u (%s): median %.1f ms, p95 %.1f ms (CPU clock)\n", rep.frame.setting.view_width,
-                    rep.frame.setting.view_height, rep.frame.map_w, rep.frame.map_h, rep.frame.method.c_str(),
-                    rep.frame.wall.median, rep.frame.wall.p95);
-    }
-
     vkDeviceWaitIdle(ctx.device());
-    rep.validation_errors = ctx.messages().errors;
-    rep.validation_warnings = ctx.messages().warnings;
-    rep.load_after = load_average();
-    rep.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    write_csv(o.out + "/bench.csv", rep.rows);
-    write_json(o.out + "/bench.json", rep);
-    write_markdown(o.out + "/BENCHMARKS.section.md", rep, "");
+    write_outputs();
     for (const Target& t : evaluate_targets(rep))
         if (t.evaluated) std::printf("target %-70s %s  [%s]\n", t.name.c_str(), t.holds ? "holds " : "MISSES", t.measured.c_str());
     if (o.plots) {

@@ -147,11 +147,15 @@ Stage build_stage(const Setting& s, const std::string& source_dir) {
         const double spot = 2.0 * s.radius_texels * texel / sin_e; // spot length on the ground
         const glm::dvec3 c = shift(f, h);
         if (s.scene == SceneKind::RandomPlate) {
-            const double cell = kRandomCellTexels * kPlateTexel;
-            st.scene = scene::random_mask_plate(float(h), float(half_size(h)), kRandomOpenFraction, float(cell),
-                                                kRandomSeed);
+            // Cells of whole texels, their edges on texel edges (at e = 90): the sun pass then
+            // rasterizes the mask exactly and the error is the kernel's alone.
+            const double cell = kRandomCellTexels * texel;
+            const double half = std::ceil(half_size(h) / cell) * cell;
+            st.scene = scene::random_mask_plate(float(h), float(half), kRandomOpenFraction, float(cell), kRandomSeed);
             translate(st.scene, c);
-            st.error_rect = square(glm::dvec3(0.0), std::min(W, 256 * texel)); // 2 texels a pixel
+            // 256 texels square, shifted half a texel: with 64 or 128 pixels every pixel centre
+            // sits on a texel centre, so the error is the kernel's, not the bilinear resampling's.
+            st.error_rect = square(glm::dvec3(-0.5 * texel, 0.0, -0.5 * texel), 256 * texel);
         } else if (s.scene == SceneKind::Pinhole) {
             // A hole half the sun image's diameter: a sun-shaped spot of peak V ~ 1/4.
             const scene::Hole hole{scene::HoleShape::Circle, float(std::max(s.radius_texels, 2.0) * texel), 0, 0};

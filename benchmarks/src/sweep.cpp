@@ -38,16 +38,17 @@ MethodVariant layered(int layers) {
 std::vector<MethodVariant> method_variants(bool quick, const std::string& slice) {
     std::vector<MethodVariant> v{module_method("brute", KernelMethod::Brute), module_method("sat", KernelMethod::Sat),
                                  module_method("auto", KernelMethod::Auto)};
-    // Each slice sweeps the knob it is about in full and keeps a representative value of
-    // the others, so the full run stays under an hour on 2 cores. A new method is one line
+    // Each slice sweeps the knob it is about and keeps a representative value of the
+    // others, so the full run stays near an hour on 2 cores (separable k = 1..8 and layered
+    // K = 1..8 in full only where they matter: shapes and stacked plates). A new method is one line
     // here (and its knobs in MethodVariant::apply).
     using Ints = std::vector<int>;
     const Ints all{1, 2, 3, 4, 5, 6, 7, 8};
     Ints ranks{4}, slabs{4}, taps{32};
     if (quick) ranks = {2}, slabs = {2}, taps = {16, 32, 64};
-    else if (slice == "radius") ranks = all, slabs = {1, 2, 4, 8}, taps = {16, 32, 64};
+    else if (slice == "radius") ranks = {1, 2, 4, 8}, slabs = {1, 4, 8}, taps = {16, 32, 64};
     else if (slice == "size") taps = {16, 32, 64};
-    else if (slice == "shape") ranks = {1, 2, 4, 8};
+    else if (slice == "shape") ranks = all;
     else if (slice == "stacked") slabs = all;
     for (int k : ranks) v.push_back(separable(k));
     for (int K : slabs) v.push_back(layered(K));

@@ -57,9 +57,10 @@ struct Setting {
 struct FramePlan {
     int warmup = 3;
     int frames = 20;
-    /// A run whose first frame takes longer than budget_ms / frames keeps only
-    /// budget_ms / (first frame) frames, never fewer than min_frames (brute at large radii).
-    double budget_ms = 25000;
+    /// A run whose first frame's kernel takes longer than budget_ms / frames keeps only
+    /// budget_ms / (first frame) frames, never fewer than min_frames (brute at large radii,
+    /// every method at 4096^2 on a CPU device).
+    double budget_ms = 20000;
     int min_frames = 5;
 };
 
