@@ -54,6 +54,7 @@ add_subdirectory(engine/komorebi)
 
 if(KOMOREBI_BUILD_SAMPLES)
   add_subdirectory(samples)
+  add_subdirectory(samples/integration)
 endif()
 if(KOMOREBI_BUILD_BENCHMARKS)
   add_subdirectory(benchmarks)

@@ -3,6 +3,7 @@
 add_library(komorebi_core
   src/light_space.cpp
   src/camera.cpp
+  src/module.cpp
   src/wind.cpp
   src/pcss_pass.cpp
   src/gpu_scene.cpp

@@ -148,9 +148,61 @@ Context::Context(const ContextOptions& options) {
     }
 }
 
+Context::Context(const HostVulkan& host) : borrowed_(true) {
+    if (!host.instance || !host.physical_device || !host.device || !host.queue)
+        throw RuntimeError("HostVulkan: instance, physical device, device and queue must all be set");
+    instance_ = host.instance;
+    physical_device_ = host.physical_device;
+    device_ = host.device;
+    queue_ = host.queue;
+    queue_family_ = host.queue_family;
+    device_info_ = describe(physical_device_, VK_NULL_HANDLE);
+    if (!device_info_.unsuitable_reason.empty())
+        throw RuntimeError("the host's device '" + device_info_.name + "' cannot run Komorebi: " +
+                           device_info_.unsuitable_reason);
+    vkGetPhysicalDeviceProperties(physical_device_, &properties_);
+    vkGetPhysicalDeviceMemoryProperties(physical_device_, &memory_properties_);
+    // Debug names and labels only if the host enabled VK_EXT_debug_utils (null otherwise).
+    set_object_name_ = reinterpret_cast<PFN_vkSetDebugUtilsObjectNameEXT>(
+        vkGetInstanceProcAddr(instance_, "vkSetDebugUtilsObjectNameEXT"));
+    cmd_begin_label_ = reinterpret_cast<PFN_vkCmdBeginDebugUtilsLabelEXT>(
+        vkGetInstanceProcAddr(instance_, "vkCmdBeginDebugUtilsLabelEXT"));
+    cmd_end_label_ = reinterpret_cast<PFN_vkCmdEndDebugUtilsLabelEXT>(
+        vkGetInstanceProcAddr(instance_, "vkCmdEndDebugUtilsLabelEXT"));
+    cmd_push_descriptor_set_ = reinterpret_cast<PFN_vkCmdPushDescriptorSetKHR>(
+        vkGetDeviceProcAddr(device_, "vkCmdPushDescriptorSetKHR"));
+    if (!cmd_push_descriptor_set_)
+        throw RuntimeError("the host's device was created without VK_KHR_push_descriptor");
+    VkCommandPoolCreateInfo pool{VK_STRUCTURE_TYPE_COMMAND_POOL_CREATE_INFO};
+    pool.flags = VK_COMMAND_POOL_CREATE_TRANSIENT_BIT | VK_COMMAND_POOL_CREATE_RESET_COMMAND_BUFFER_BIT;
+    pool.queueFamilyIndex = queue_family_;
+    KMR_VK_CHECK(vkCreateCommandPool(device_, &pool, nullptr, &transient_pool_));
+}
+
+std::vector<const char*> Context::required_device_extensions() { return {VK_KHR_PUSH_DESCRIPTOR_EXTENSION_NAME}; }
+
+void Context::enable_required_features(VkPhysicalDeviceFeatures& f10, VkPhysicalDeviceVulkan12Features& f12,
+                                       VkPhysicalDeviceVulkan13Features& f13) {
+    f10.independentBlend = VK_TRUE; // the sun map blends its targets differently
+    f12.hostQueryReset = VK_TRUE;
+    f13.dynamicRendering = VK_TRUE;
+    f13.synchronization2 = VK_TRUE;
+    f13.maintenance4 = VK_TRUE; // glslang emits LocalSizeId for vulkan1.3 targets
+}
+
 Context::~Context() { destroy(); }
 
 void Context::destroy() {
+    if (borrowed_) {
+        if (device_ && transient_pool_) {
+            vkDeviceWaitIdle(device_);
+            vkDestroyCommandPool(device_, transient_pool_, nullptr);
+        }
+        transient_pool_ = VK_NULL_HANDLE;
+        device_ = VK_NULL_HANDLE;
+        instance_ = VK_NULL_HANDLE;
+        return;
+    }
     if (device_) {
         vkDeviceWaitIdle(device_);
         if (transient_pool_) vkDestroyCommandPool(device_, transient_pool_, nullptr);
@@ -257,15 +309,11 @@ void Context::create_device(bool want_swapchain) {
     queue_info.pQueuePriorities = &priority;
 
     VkPhysicalDeviceVulkan13Features f13{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_3_FEATURES};
-    f13.dynamicRendering = VK_TRUE;
-    f13.synchronization2 = VK_TRUE;
-    f13.maintenance4 = VK_TRUE; // glslang emits LocalSizeId for vulkan1.3 targets
     VkPhysicalDeviceVulkan12Features f12{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_2_FEATURES, &f13};
-    f12.hostQueryReset = VK_TRUE;
     VkPhysicalDeviceFeatures2 features{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_FEATURES_2, &f12};
-    features.features.independentBlend = VK_TRUE; // the sun map blends its targets differently
+    enable_required_features(features.features, f12, f13);
 
-    std::vector<const char*> extensions = {VK_KHR_PUSH_DESCRIPTOR_EXTENSION_NAME};
+    std::vector<const char*> extensions = required_device_extensions();
     if (want_swapchain) extensions.push_back(VK_KHR_SWAPCHAIN_EXTENSION_NAME);
 
     VkDeviceCreateInfo info{VK_STRUCTURE_TYPE_DEVICE_CREATE_INFO, &features};

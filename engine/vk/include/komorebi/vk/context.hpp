@@ -37,6 +37,16 @@ struct ContextOptions {
     std::function<VkSurfaceKHR(VkInstance)> create_surface;
 };
 
+/// Vulkan objects a host engine created itself. A Context made from them borrows them:
+/// it destroys none of them, and validation is whatever the host enabled.
+struct HostVulkan {
+    VkInstance instance = VK_NULL_HANDLE;
+    VkPhysicalDevice physical_device = VK_NULL_HANDLE;
+    VkDevice device = VK_NULL_HANDLE;
+    VkQueue queue = VK_NULL_HANDLE; ///< graphics + compute, with timestamps
+    uint32_t queue_family = 0;
+};
+
 /// Errors and warnings the validation messenger has seen since creation or the last reset.
 struct MessageCounts {
     uint32_t errors = 0;
@@ -47,6 +57,18 @@ struct MessageCounts {
 class Context {
 public:
     explicit Context(const ContextOptions& options = {});
+    /// Runs the module on a host's device. The host must have created it with Vulkan 1.3,
+    /// required_device_extensions() and the features enable_required_features() sets.
+    /// Throws kmr::RuntimeError naming what the physical device lacks.
+    explicit Context(const HostVulkan& host);
+
+    /// Device extensions the module needs (VK_KHR_push_descriptor).
+    static std::vector<const char*> required_device_extensions();
+    /// Sets the features the module needs in a host's feature chain before vkCreateDevice:
+    /// dynamicRendering, synchronization2, maintenance4 (1.3), hostQueryReset (1.2),
+    /// independentBlend (1.0).
+    static void enable_required_features(VkPhysicalDeviceFeatures& f10, VkPhysicalDeviceVulkan12Features& f12,
+                                         VkPhysicalDeviceVulkan13Features& f13);
     ~Context();
     Context(const Context&) = delete;
     Context& operator=(const Context&) = delete;
@@ -101,6 +123,7 @@ private:
                                                      const VkDebugUtilsMessengerCallbackDataEXT* data,
                                                      void* user);
 
+    bool borrowed_ = false; // made from a HostVulkan: destroy only our own objects
     Validation validation_ = Validation::Off;
     VkInstance instance_ = VK_NULL_HANDLE;
     VkDebugUtilsMessengerEXT messenger_ = VK_NULL_HANDLE;

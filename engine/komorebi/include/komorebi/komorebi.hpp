@@ -1,0 +1,105 @@
+#pragma once
+// Komorebi's integration API: the one header an engine includes.
+//
+//   kmr::vk::Context ctx(kmr::vk::HostVulkan{instance, physical, device, queue, family});
+//   kmr::Module komorebi(ctx, casters, kmr::sun::ShapeDesc{});      // upload once
+//   each frame:
+//     kmr::DappledSettings s;  s.sun_elevation_deg = ...;  s.receivers = {...};
+//     // a) inside the project's render graph:
+//     kmr::Module::GraphFrame f = komorebi.add_to_graph(graph, s);  // sample f.visibility
+//     // b) or into the host's own command buffer:
+//     kmr::Module::RecordedFrame r = komorebi.record(cmd, s);       // sample r.view
+//   receivers' shaders: #include "komorebi_visibility.glsl" and call
+//     komorebi_ground_visibility(ls, visibility, position)  with ls = the frame's shader_constants.
+//
+// GLSL includes: shaders/common in the source tree; ${KOMOREBI_GLSL_DIR} after
+// find_package(komorebi). docs/integration.md has the frame's passes and their costs.
+
+#include <array>
+#include <memory>
+
+#include <glm/glm.hpp>
+#include <vulkan/vulkan.h>
+
+#include "komorebi/dappled_light.hpp"
+#include "komorebi/gpu_scene.hpp"
+#include "komorebi/gpu_types.hpp"
+#include "komorebi/graph/executor.hpp"
+#include "komorebi/graph/graph.hpp"
+#include "komorebi/light_space.hpp"
+#include "komorebi/scene/scene.hpp"
+#include "komorebi/sun/shape.hpp"
+#include "komorebi/version.hpp"
+#include "komorebi/vk/context.hpp"
+#include "komorebi/vk/resources.hpp"
+
+namespace kmr {
+
+/// "0.1.0": the version this library was built as (KOMOREBI_VERSION_STRING).
+const char* version_string();
+
+/// The dappled-light module for one set of casters and one sun shape.
+class Module {
+public:
+    /// Frames the host may have in flight when it uses record(): the output image of a
+    /// frame is reused this many frames later.
+    static constexpr uint32_t kFramesInFlight = 3;
+
+    /// Uploads `casters` (positions relative to `local_origin`, which should lie near the
+    /// receivers; y is ignored) and validates `shape`. Throws kmr::InputError for a bad
+    /// shape or scene.
+    Module(const vk::Context& ctx, const scene::Scene& casters, const sun::ShapeDesc& shape,
+           glm::dvec3 local_origin = glm::dvec3(0.0));
+    ~Module();
+    Module(const Module&) = delete;
+    Module& operator=(const Module&) = delete;
+
+    /// What a frame gives a receiver's shader.
+    struct Lighting {
+        bool sun_up = false;          ///< false: V = 0 everywhere (sun down or fully eclipsed)
+        float sun_scale = 0.0f;       ///< multiply the sun's irradiance by this (eclipse dimming)
+        glm::dvec3 sun_direction{0, 1, 0};
+        LightSpace light_space;       ///< the sun map's frame (CPU, double)
+        LightSpaceGpu shader_constants{}; ///< what komorebi_visibility.glsl's functions take
+        /// World position -> (u, v, depth, 1): u, v in [0, 1] over the visibility image,
+        /// depth in metres along L above the map's near plane.
+        glm::dmat4 world_to_light{1.0};
+    };
+
+    /// The passes added to the caller's graph; `visibility` is R32F in light space,
+    /// written by the last kernel pass: declare b.sample(frame.visibility, ...) to read it.
+    struct GraphFrame : Lighting {
+        graph::ImageHandle visibility; ///< invalid when !sun_up
+        DappledFrame passes;           ///< every handle the module's passes produced
+    };
+    GraphFrame add_to_graph(graph::RenderGraph& graph, const DappledSettings& settings);
+
+    /// Records this frame's passes into the host's `cmd` (recording, outside any
+    /// rendering). The visibility lands in an image the module owns, in
+    /// SHADER_READ_ONLY_OPTIMAL and visible to fragment and compute shaders that run after
+    /// these commands; it is all zeros when the sun is down.
+    struct RecordedFrame : Lighting {
+        VkImage image = VK_NULL_HANDLE;
+        VkImageView view = VK_NULL_HANDLE;
+        VkImageLayout layout = VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL;
+        VkExtent2D extent{};
+    };
+    RecordedFrame record(VkCommandBuffer cmd, const DappledSettings& settings);
+
+    /// GPU time of record()'s passes, a few frames late (see graph::Executor::timings).
+    const graph::FrameTimings& timings() { return executor_.timings(); }
+    const GpuScene& scene() const { return *scene_; }
+    const sun::Shape& shape() const { return dappled_->shape(); }
+
+private:
+    Lighting lighting_of(const DappledFrame& frame) const;
+
+    const vk::Context& ctx_;
+    std::unique_ptr<GpuScene> scene_;
+    std::unique_ptr<DappledLight> dappled_;
+    graph::Executor executor_;
+    std::array<vk::Image, kFramesInFlight> outputs_;
+    uint64_t frame_ = 0;
+};
+
+} // namespace kmr

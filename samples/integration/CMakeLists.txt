@@ -1,0 +1,15 @@
+# Engine-integration samples: (a) inside the project's render graph, (b) a host that owns
+# its device and records its own command buffers. The host's ground shader includes the
+# public komorebi_visibility.glsl.
+komorebi_add_shaders(TARGET komorebi_integration_shaders SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/host_ground.comp
+  INCLUDE_DIRS ${PROJECT_SOURCE_DIR}/shaders/common)
+add_library(komorebi_integration_common STATIC host_ground.cpp)
+target_link_libraries(komorebi_integration_common PUBLIC komorebi::core)
+komorebi_warnings(komorebi_integration_common)
+foreach(kind graph host)
+  add_executable(komorebi-integration-${kind} integration_${kind}.cpp)
+  target_link_libraries(komorebi-integration-${kind} PRIVATE komorebi_integration_common)
+  target_compile_definitions(komorebi-integration-${kind} PRIVATE KOMOREBI_SAMPLE_SPIRV_DIR="${PROJECT_BINARY_DIR}/shaders")
+  add_dependencies(komorebi-integration-${kind} komorebi_integration_shaders)
+  komorebi_warnings(komorebi-integration-${kind})
+endforeach()
