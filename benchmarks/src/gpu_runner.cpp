@@ -154,6 +154,7 @@ Measurement GpuRunner::run(const MethodVariant& method, const FramePlan& plan) {
     if (first * plan.frames > plan.budget_ms) {
         warmup = 0;
         frames = std::clamp(int(plan.budget_ms / std::max(first, 1e-3)), plan.min_frames, plan.frames);
+        if (first > plan.slow_frame_ms) frames = plan.slow_frames; // brute at 1024^2 r >= 16: seconds a frame
     }
     for (int i = 0; i < warmup; ++i) impl_->frame(method, m);
 

@@ -157,6 +157,13 @@ int run(int argc, char** argv) {
         std::fflush(stdout);
         GpuRunner runner(ctx, stage, setting, uint32_t(ground_px));
         for (const MethodVariant& method : method_variants(o.quick, setting.slice)) {
+            // brute costs O(N r^2): ~4 minutes a frame at 1024^2 r = 64 or 4096^2 r = 16 here.
+            if (!o.quick && method.family == "brute" &&
+                double(setting.map_size) * setting.map_size * setting.radius_texels * setting.radius_texels >
+                    1024.0 * 1024.0 * 32.0 * 32.0) {
+                rep.notes.push_back(setting.key() + ": brute not run (over 1024^2 x 32^2 texel-taps, minutes a frame)");
+                continue;
+            }
             Row row;
             row.setting = setting;
             row.method = method;

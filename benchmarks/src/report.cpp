@@ -173,7 +173,7 @@ void write_markdown(const std::string& path, const Report& rep, const std::strin
       << "- load average before / after: " << rep.load_before << " / " << rep.load_after
       << " (the 2 cores were shared with other work when it is well above 0)\n"
       << "- validation: " << rep.validation << " (" << rep.validation_errors << " errors, " << rep.validation_warnings
-      << " warnings); timings are GPU timestamps per pass, medians over the timed frames after warm-up\n"
+      << " warnings); medians (and p95 in bench.csv) over the timed frames after warm-up\n"
       << "- kernel ms = a method's kernel passes (SAT passes included; PCSS needs none) by the CPU clock: median "
          "frame time (submit to fence) minus that of the same frame without kernel passes. The per-pass GPU "
          "timestamps (bench.csv gpu_ms_*, bench.json passes) miss the sat kernel's dispatch on lavapipe, see "

@@ -106,12 +106,12 @@ std::vector<Setting> slices(bool quick) {
         return out;
     }
     for (double r : {1.0, 2.0, 4.0, 8.0, 16.0, 32.0, 64.0}) add("radius", RandomPlate, 1024, r, 90, Disk);
-    for (double r : {4.0, 16.0, 64.0}) add("radius", Pinhole, 1024, r, 90, Disk);
     for (uint32_t n : {256u, 512u, 1024u, 2048u, 4096u}) add("size", RandomPlate, n, 16, 90, Disk);
     for (uint32_t n : {512u, 1024u})
         for (double e : {15.0, 30.0, 45.0, 60.0, 90.0}) add("thesis", Tree, n, 8, e, Disk);
     for (SunShape s : {Disk, LimbDarkened, Eclipse, Star}) add("shape", Pinhole, 1024, 16, 60, s);
     for (double e : {90.0, 45.0}) add("stacked", Stacked, 1024, 8, e, Disk);
+    for (double r : {4.0, 16.0, 64.0}) add("radius", Pinhole, 1024, r, 90, Disk);
     return out;
 }
 

@@ -62,10 +62,14 @@ struct FramePlan {
     /// every method at 4096^2 on a CPU device).
     double budget_ms = 20000;
     int min_frames = 5;
+    /// A first frame slower than this gets only slow_frames timed frames.
+    double slow_frame_ms = 8000;
+    int slow_frames = 2;
 };
 
 /// The slices. Full mode:
 ///   radius:  random 30 %-open plate and pinhole plate, 1024^2, disk, e = 90, r = 1..64
+///            (brute skipped at r = 64 and 4096^2: minutes a frame on a CPU device)
 ///   size:    random plate, r = 16, disk, e = 90, 256^2 .. 4096^2
 ///   thesis:  procedural maple, r = 8 (the thesis's 16 x 16 sun image), 512^2 and 1024^2,
 ///            e = 15, 30, 45, 60, 90 (the thesis's table 4.2)
