@@ -13,7 +13,7 @@ layout(set = 0, binding = 4) uniform sampler2D sun_nearest; // nearest-caster de
 layout(set = 0, binding = 3) uniform Frame {
     LightSpaceGpu ls;
     WindGpu wind;
-    vec4 sun; // tan(alpha), output (0 shaded, 1 raw V for measurements), 0, 0
+    vec4 sun; // tan(alpha), output (0 shaded, 1 raw V), uniform V (< 0: read the maps), 0
 } frame;
 
 layout(location = 0) in vec3 in_position;
@@ -103,7 +103,9 @@ void main() {
     if (!gl_FrontFacing) n = -n;
     vec3 L = pc.sun_dir_scale.xyz;
     float v = 0.0;
-    if (pc.sun_dir_scale.w > 0.0) {
+    if (pc.sun_dir_scale.w > 0.0 && frame.sun.z >= 0.0) {
+        v = frame.sun.z; // a skipped frame: the same V everywhere
+    } else if (pc.sun_dir_scale.w > 0.0) {
         // Outside the sun map the module knows of no caster (the map covers every ray
         // from the receivers it was fitted to): fully lit.
         vec2 uv = komorebi_visibility_uv(frame.ls, in_position);

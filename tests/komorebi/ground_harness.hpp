@@ -18,6 +18,8 @@ struct GroundRequest {
     uint32_t width = 128, height = 128;
     KernelMethod method = KernelMethod::Auto;
     uint32_t sun_map_size = 0;
+    bool skip_unneeded = true;
+    double wind_strength = 0.0;
 };
 
 inline FloatImage render_ground(const vk::Context& ctx, const scene::Scene& scene, const GroundRequest& q,
@@ -32,6 +34,8 @@ inline FloatImage render_ground(const vk::Context& ctx, const scene::Scene& scen
     r.settings.receivers = q.rect;
     r.settings.ground_texel = std::min(q.rect.width() / q.width, q.rect.depth() / q.height);
     r.settings.sun_map_size = q.sun_map_size;
+    r.settings.skip_unneeded = q.skip_unneeded;
+    r.settings.wind.dir_strength.z = float(q.wind_strength);
     r.ground_width = q.width;
     r.ground_height = q.height;
     HeadlessResult result = renderer.run(r);

@@ -31,7 +31,12 @@ DappledFrame DappledLight::add_passes(graph::RenderGraph& graph, const DappledSe
     DappledFrame frame;
     const sun::SunFrame sun = sun::make_sun_frame(s.sun_elevation_deg, s.sun_azimuth_deg);
     const sun::Shape& shape = kernel_.shape();
-    if (!sun.above_horizon() || shape.fully_eclipsed()) return frame; // V = 0, nothing to run
+    if (!sun.above_horizon() || shape.fully_eclipsed()) { // V = 0, nothing to run
+        frame.skipped = sun.above_horizon() ? "the sun is fully eclipsed" : "the sun is at or below the horizon";
+        return frame;
+    }
+    frame.sun_up = true;
+    frame.sun_scale = static_cast<float>(shape.visible_fraction());
 
     LightSpaceRequest request;
     request.sun = sun;
@@ -44,14 +49,29 @@ DappledFrame DappledLight::add_passes(graph::RenderGraph& graph, const DappledSe
     request.forced_map_size = s.sun_map_size;
     request.max_kernel_radius = SunKernelPass::kMaxRadius - 1; // the fractional blend reads r0 + 1
     frame.ls = fit_light_space(request);
+    std::vector<uint32_t> draws = SunMapPass::visible_casters(scene_, frame.ls);
+    if (!s.skip_unneeded) { // every casting mesh, culled or not
+        draws.clear();
+        for (uint32_t i = 0; i < scene_.draws().size(); ++i)
+            if (scene_.draws()[i].casts) draws.push_back(i);
+    }
+    frame.casters_drawn = static_cast<uint32_t>(draws.size());
+    for (const GpuDraw& d : scene_.draws()) frame.casters_culled += d.casts ? 1 : 0;
+    frame.casters_culled -= frame.casters_drawn;
+    if (draws.empty() && s.skip_unneeded) { // nothing can shadow the receivers: V = 1, nothing to run
+        frame.uniform_visibility = 1.0f;
+        frame.skipped = "no caster between the sun and the receivers";
+        return frame;
+    }
     frame.active = true;
-    frame.sun_scale = static_cast<float>(shape.visible_fraction());
     kernel_.prepare(frame.ls);
     frame.method = kernel_.resolve(s.method, &frame.method_reason);
 
     const LightSpace ls = frame.ls;
     const uint32_t w = ls.width, h = ls.height;
     const WindGpu wind = s.wind;
+    // Layered draws its own slabs; the other methods share the one sun pass.
+    const bool hard = s.skip_unneeded && ls.max_kernel_radius_texels < 0.5 && frame.method != KernelMethod::Layered;
 
     struct SunData { ImageHandle map, nearest; };
     const SunData& sun_data = graph.add_pass<SunData>(
@@ -60,11 +80,30 @@ DappledFrame DappledLight::add_passes(graph::RenderGraph& graph, const DappledSe
             d.map = b.color_output(b.create_image("sun_map", {w, h, SunMapPass::kSumsFormat}));
             d.nearest = b.color_output(b.create_image("sun_nearest", {w, h, SunMapPass::kNearestFormat}));
         },
-        [this, ls, wind](const SunData& d, PassContext& c) {
-            sun_pass_.record(c.cmd(), scene_, ls, wind, c.view(d.map), c.view(d.nearest));
+        [this, ls, wind, draws](const SunData& d, PassContext& c) {
+            sun_pass_.record(c.cmd(), scene_, draws, ls, wind, c.view(d.map), c.view(d.nearest));
         });
     frame.sun_map = sun_data.map;
     frame.nearest = sun_data.nearest;
+
+    if (hard) { // every kernel under half a texel: the hard shadow is exact enough
+        frame.skipped = "every kernel is under half a texel: hard visibility, no convolution";
+        struct HardData { ImageHandle map, visibility; };
+        frame.visibility = graph
+                               .add_pass<HardData>(
+                                   "kernel.hard", PassKind::Compute,
+                                   [&](PassBuilder& b, HardData& d) {
+                                       d.map = frame.sun_map;
+                                       b.read_storage(d.map);
+                                       d.visibility = b.write_storage(
+                                           b.create_image("visibility", {w, h, SunKernelPass::kVisibilityFormat}));
+                                   },
+                                   [this, ls](const HardData& d, PassContext& c) {
+                                       kernel_.record_hard(c.cmd(), ls, c.view(d.map), c.view(d.visibility));
+                                   })
+                               .visibility;
+        return frame;
+    }
 
     struct StepData { ImageHandle in, out; };
     const StepData& rows = graph.add_pass<StepData>(
@@ -271,13 +310,13 @@ graph::ImageHandle DappledLight::add_ground_map(graph::RenderGraph& graph, Dappl
                                                 const GroundRect& rect, graph::ImageHandle ground) {
     struct GroundData { ImageHandle visibility, ground; };
     if (!frame.active) {
-        // Sun below the horizon or fully eclipsed: V = 0 everywhere, no kernel work.
+        // A skipped frame (sun down: V = 0; no caster: V = 1): a clear, no kernel work.
         return graph
             .add_pass<GroundData>(
                 "ground_map", PassKind::Transfer,
                 [&](PassBuilder& b, GroundData& d) { d.ground = b.transfer_dst(ground); },
-                [](const GroundData& d, PassContext& c) {
-                    VkClearColorValue zero{};
+                [v = frame.uniform_visibility](const GroundData& d, PassContext& c) {
+                    VkClearColorValue zero{{v, v, v, v}};
                     VkImageSubresourceRange range{VK_IMAGE_ASPECT_COLOR_BIT, 0, 1, 0, 1};
                     vkCmdClearColorImage(c.cmd(), c.image(d.ground), c.layout(d.ground), &zero, 1, &range);
                 })

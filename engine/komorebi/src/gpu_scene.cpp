@@ -55,6 +55,8 @@ GpuScene::GpuScene(const vk::Context& ctx, const scene::Scene& scene, glm::dvec3
         }
         draw.casts = mesh.casts;
         draw.receives = mesh.receives;
+        for (const glm::vec3& p : mesh.positions) draw.bounds.extend(p);
+        draw.moves = !mesh.wind.empty();
         for (size_t i = 0; i < mesh.positions.size(); ++i) {
             GpuVertex v{};
             v.position = glm::vec3(glm::dvec3(mesh.positions[i]) - origin);

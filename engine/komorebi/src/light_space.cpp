@@ -26,6 +26,20 @@ double LightSpace::ground_depth(double a, double b) const {
     return -(origin.y + a * R.y + b * U.y) / L.y;
 }
 
+bool LightSpace::sees(const scene::Bounds& b, double margin) const {
+    if (b.empty() || b.max.y + margin <= 1e-3) return false; // at or below the receivers' plane
+    glm::dvec2 lo(1e300), hi(-1e300);
+    for (int c = 0; c < 8; ++c) {
+        const glm::dvec3 corner(c & 1 ? b.max.x + margin : b.min.x - margin, c & 2 ? b.max.y + margin : b.min.y - margin,
+                                c & 4 ? b.max.z + margin : b.min.z - margin);
+        const glm::dvec3 l = to_light(corner);
+        lo = glm::min(lo, glm::dvec2(l.x, l.y));
+        hi = glm::max(hi, glm::dvec2(l.x, l.y));
+    }
+    const double a1 = a0 + width * texel, b1 = b0 - height * texel;
+    return hi.x >= a0 && lo.x <= a1 && hi.y >= b1 && lo.y <= b0;
+}
+
 LightSpace fit_light_space(const LightSpaceRequest& q) {
     if (!q.sun.above_horizon())
         throw InputError("sun elevation " + std::to_string(q.sun.elevation_deg) +

@@ -87,9 +87,11 @@ LightingPass::LightingPass(const vk::Context& ctx, const GpuScene& scene, VkForm
 void LightingPass::record(VkCommandBuffer cmd, uint64_t frame_index, const LightingInputs& in, VkImageView color,
                           VkImageView depth, VkExtent2D extent) const {
     const vk::Buffer& ubo = uniforms_[frame_index % kFramesInFlight];
-    FrameUniforms u{in.sun_active ? pack(in.ls) : LightSpaceGpu{}, in.wind,
-                    glm::vec4(float(std::tan(in.sun_radius_deg * M_PI / 180.0)), in.output_visibility ? 1.0f : 0.0f, 0, 0)};
-    if (!in.sun_active) u.ls.map = glm::vec4(1, 1, 0, 1), u.ls.L_texel = glm::vec4(0, 1, 0, 1);
+    const bool maps = in.sun_active && in.uniform_visibility < 0.0f;
+    FrameUniforms u{maps ? pack(in.ls) : LightSpaceGpu{}, in.wind,
+                    glm::vec4(float(std::tan(in.sun_radius_deg * M_PI / 180.0)), in.output_visibility ? 1.0f : 0.0f,
+                              maps ? -1.0f : std::max(in.uniform_visibility, 0.0f), 0)};
+    if (!maps) u.ls.map = glm::vec4(1, 1, 0, 1), u.ls.L_texel = glm::vec4(0, 1, 0, 1);
     std::memcpy(ubo.mapped(), &u, sizeof u);
 
     VkRenderingAttachmentInfo color_info{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
@@ -185,7 +187,8 @@ graph::ImageHandle LightingPass::add_to_graph(graph::RenderGraph& graph, const D
         },
         [this, inputs, frame, frame_index](const LightData& d, graph::PassContext& c) {
             LightingInputs in = inputs;
-            in.sun_active = frame.active;
+            in.sun_active = frame.sun_up;
+            in.uniform_visibility = frame.active ? -1.0f : frame.uniform_visibility;
             in.ls = frame.ls;
             in.sun_direction = frame.ls.L;
             in.sun_scale = frame.sun_scale;

@@ -16,11 +16,13 @@ Module::~Module() { vkDeviceWaitIdle(ctx_.device()); }
 
 Module::Lighting Module::lighting_of(const DappledFrame& frame) const {
     Lighting l;
-    l.sun_up = frame.active;
+    l.sun_up = frame.sun_up;
+    l.mapped = frame.active;
+    l.uniform_visibility = frame.uniform_visibility;
+    l.sun_scale = frame.sun_up ? frame.sun_scale : 0.0f;
+    if (frame.sun_up) l.sun_direction = frame.ls.L; // fitted also when no caster is in the way
     if (!frame.active) return l;
     const LightSpace& ls = frame.ls;
-    l.sun_scale = frame.sun_scale;
-    l.sun_direction = ls.L;
     l.light_space = ls;
     l.shader_constants = pack(ls);
     // Rows of (u, v, depth): u = (a - a0) / width_m, v = (b0 - b) / height_m with
@@ -80,9 +82,9 @@ Module::RecordedFrame Module::record(VkCommandBuffer cmd, const DappledSettings&
             }
             d.to = b.transfer_dst(exported);
         },
-        [active = frame.active, w, h](const ExportData& d, graph::PassContext& c) {
-            if (!active) { // sun down: V = 0
-                VkClearColorValue zero{};
+        [active = frame.active, v = frame.uniform_visibility, w, h](const ExportData& d, graph::PassContext& c) {
+            if (!active) { // a skipped frame: V = 0 (sun down) or 1 (no caster)
+                VkClearColorValue zero{{v, v, v, v}};
                 VkImageSubresourceRange range{VK_IMAGE_ASPECT_COLOR_BIT, 0, 1, 0, 1};
                 vkCmdClearColorImage(c.cmd(), c.image(d.to), c.layout(d.to), &zero, 1, &range);
                 return;

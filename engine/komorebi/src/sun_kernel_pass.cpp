@@ -94,6 +94,8 @@ SunKernelPass::SunKernelPass(const vk::Context& ctx, const sun::Shape& shape)
     const auto buf = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
     row_sums_pipeline_ = vk::create_compute_pipeline(ctx, "sat_rows.comp",
                                                      {vk::binding(0, img, cs), vk::binding(1, img, cs)}, 16);
+    hard_pipeline_ = vk::create_compute_pipeline(ctx, "sun_kernel_hard.comp",
+                                                 {vk::binding(0, img, cs), vk::binding(1, img, cs)}, 0);
     columns_pipeline_ = vk::create_compute_pipeline(ctx, "sat_columns.comp",
                                                     {vk::binding(0, img, cs), vk::binding(1, img, cs)}, 0);
     brute_pipeline_ = vk::create_compute_pipeline(
@@ -192,6 +194,15 @@ void SunKernelPass::record_columns(VkCommandBuffer cmd, const LightSpace& ls, Vk
     ctx_.push_descriptors(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, columns_pipeline_.layout.get(), 0,
                           {storage_image(0, &in), storage_image(1, &out)});
     vkCmdDispatch(cmd, (ls.width + kGroup1d - 1) / kGroup1d, 1, 1);
+}
+
+void SunKernelPass::record_hard(VkCommandBuffer cmd, const LightSpace& ls, VkImageView sun_map,
+                                VkImageView visibility) const {
+    VkDescriptorImageInfo m = general(sun_map), v = general(visibility);
+    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, hard_pipeline_.pipeline.get());
+    ctx_.push_descriptors(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, hard_pipeline_.layout.get(), 0,
+                          {storage_image(0, &m), storage_image(1, &v)});
+    vkCmdDispatch(cmd, (ls.width + kGroup2d - 1) / kGroup2d, (ls.height + kGroup2d - 1) / kGroup2d, 1);
 }
 
 void SunKernelPass::record_brute(VkCommandBuffer cmd, const LightSpace& ls, VkImageView sat, VkImageView sun_map,

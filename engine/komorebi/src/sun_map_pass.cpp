@@ -36,8 +36,17 @@ SunMapPass::SunMapPass(const vk::Context& ctx) : ctx_(ctx) {
     pipeline_ = vk::create_graphics_pipeline(ctx, desc);
 }
 
-void SunMapPass::record(VkCommandBuffer cmd, const GpuScene& scene, const LightSpace& ls, const WindGpu& wind,
-                        VkImageView sums, VkImageView nearest) const {
+std::vector<uint32_t> SunMapPass::visible_casters(const GpuScene& scene, const LightSpace& ls) {
+    std::vector<uint32_t> out;
+    for (uint32_t i = 0; i < scene.draws().size(); ++i) {
+        const GpuDraw& d = scene.draws()[i];
+        if (d.casts && ls.sees(d.bounds, d.moves ? kWindReach : 0.0)) out.push_back(i);
+    }
+    return out;
+}
+
+void SunMapPass::record(VkCommandBuffer cmd, const GpuScene& scene, const std::vector<uint32_t>& draws,
+                        const LightSpace& ls, const WindGpu& wind, VkImageView sums, VkImageView nearest) const {
     VkRenderingAttachmentInfo targets[2] = {{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO},
                                             {VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO}};
     targets[0].imageView = sums;
@@ -55,7 +64,7 @@ void SunMapPass::record(VkCommandBuffer cmd, const GpuScene& scene, const LightS
     info.colorAttachmentCount = 2;
     info.pColorAttachments = targets;
     vkCmdBeginRendering(cmd, &info);
-    if (!scene.empty()) {
+    if (!draws.empty()) {
         VkViewport viewport{0, 0, float(ls.width), float(ls.height), 0, 1};
         VkRect2D scissor{{0, 0}, {ls.width, ls.height}};
         vkCmdSetViewport(cmd, 0, 1, &viewport);
@@ -66,8 +75,8 @@ void SunMapPass::record(VkCommandBuffer cmd, const GpuScene& scene, const LightS
         vkCmdBindVertexBuffers(cmd, 0, 1, &vb, &offset);
         vkCmdBindIndexBuffer(cmd, scene.indices().handle(), 0, VK_INDEX_TYPE_UINT32);
         SunMapPush push{pack(ls), wind, {}};
-        for (const GpuDraw& draw : scene.draws()) {
-            if (!draw.casts) continue;
+        for (uint32_t index : draws) {
+            const GpuDraw& draw = scene.draws()[index];
             VkDescriptorImageInfo image{scene.sampler(), scene.texture_view(draw.texture),
                                         VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
             VkWriteDescriptorSet write{VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};

@@ -9,8 +9,11 @@
 // separable runs kernel.separable_h and kernel.separable_v after the SAT; layered adds its
 // own sun.layers raster and per-slab SATs instead (separable_kernel.hpp, layered_kernel.hpp).
 //
-// A frame whose sun is at or below the horizon, or fully eclipsed, adds no pass and
-// reports V = 0 (DappledFrame::active is false).
+// Skipped when a scene does not need them (DappledFrame::skipped says why):
+//   sun at or below the horizon, or fully eclipsed: no pass, V = 0;
+//   no caster between the sun and the receivers:     no pass, V = 1;
+//   every kernel under half a texel:                 sun + kernel.hard (V = T), no SAT;
+//   casters outside the fitted light volume are not drawn (CPU culling per mesh).
 
 #include <memory>
 #include <string>
@@ -40,17 +43,25 @@ struct DappledSettings {
     uint32_t sun_map_size = 0;        ///< 0: chosen from ground_texel and the sun
     uint32_t max_sun_map_size = 4096;
     WindGpu wind;                     ///< strength 0 = still
+    /// Apply the skip rules above (except the sun-down one, which always applies). Off
+    /// only to measure what they save and that they change nothing.
+    bool skip_unneeded = true;
 };
 
 /// What a frame's passes produce, for the passes that consume it.
 struct DappledFrame {
-    bool active = false;             ///< false: no passes, V = 0 everywhere
+    bool active = false;             ///< false: no passes, V = uniform_visibility everywhere
+    bool sun_up = false;             ///< above the horizon and not fully eclipsed
+    float uniform_visibility = 0.0f; ///< V everywhere when !active (0: sun down, 1: no caster)
+    std::string skipped;             ///< which skip rule applied, empty when none
+    uint32_t casters_drawn = 0;      ///< meshes the sun pass draws
+    uint32_t casters_culled = 0;     ///< casting meshes outside the light volume
     LightSpace ls;
     KernelMethod method = KernelMethod::Auto; ///< the method that ran (auto resolved)
     std::string method_reason;       ///< why auto chose it, plus the rank or slab count
     float sun_scale = 0.0f;          ///< eclipse dimming: visible share of the sun's light
     graph::ImageHandle sun_map;      ///< RGBA32F (sums, T)
-    graph::ImageHandle nearest;      ///< R32F nearest-caster depth
+    graph::ImageHandle nearest;      ///< RG32F nearest and farthest caster depth
     graph::ImageHandle visibility;   ///< R32F V in light space
 };
 

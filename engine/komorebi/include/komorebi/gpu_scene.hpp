@@ -41,7 +41,12 @@ struct GpuDraw {
     GpuMaterial material;
     bool casts = true;
     bool receives = true;
+    scene::Bounds bounds; ///< world bounds of the mesh at rest
+    bool moves = false;   ///< has wind data: may leave `bounds` by up to kWindReach
 };
+
+/// How far wind may move a vertex from its rest position, metres (culling margin).
+constexpr double kWindReach = 0.5;
 
 class GpuScene {
 public:

@@ -57,6 +57,10 @@ public:
     /// What a frame gives a receiver's shader.
     struct Lighting {
         bool sun_up = false;          ///< false: V = 0 everywhere (sun down or fully eclipsed)
+        /// True when V lives in the visibility image; false when the frame was skipped and
+        /// V = uniform_visibility everywhere (0 sun down, 1 no caster in the way).
+        bool mapped = false;
+        float uniform_visibility = 0.0f;
         float sun_scale = 0.0f;       ///< multiply the sun's irradiance by this (eclipse dimming)
         glm::dvec3 sun_direction{0, 1, 0};
         LightSpace light_space;       ///< the sun map's frame (CPU, double)
@@ -69,7 +73,7 @@ public:
     /// The passes added to the caller's graph; `visibility` is R32F in light space,
     /// written by the last kernel pass: declare b.sample(frame.visibility, ...) to read it.
     struct GraphFrame : Lighting {
-        graph::ImageHandle visibility; ///< invalid when !sun_up
+        graph::ImageHandle visibility; ///< invalid when !mapped
         DappledFrame passes;           ///< every handle the module's passes produced
     };
     GraphFrame add_to_graph(graph::RenderGraph& graph, const DappledSettings& settings);
@@ -77,7 +81,7 @@ public:
     /// Records this frame's passes into the host's `cmd` (recording, outside any
     /// rendering). The visibility lands in an image the module owns, in
     /// SHADER_READ_ONLY_OPTIMAL and visible to fragment and compute shaders that run after
-    /// these commands; it is all zeros when the sun is down.
+    /// these commands; it holds uniform_visibility everywhere when the frame was skipped.
     struct RecordedFrame : Lighting {
         VkImage image = VK_NULL_HANDLE;
         VkImageView view = VK_NULL_HANDLE;

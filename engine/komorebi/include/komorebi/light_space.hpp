@@ -60,6 +60,9 @@ struct LightSpace {
     glm::dvec3 to_world(double a, double b, double d) const;
     /// Depth along L of the ground point (y = 0) on the ray through lateral (a, b).
     double ground_depth(double a, double b) const;
+    /// True when a caster inside `world_bounds` (grown by `margin` metres) can lie on a
+    /// ray of the map above the ground: it may shadow a receiver the map was fitted to.
+    bool sees(const scene::Bounds& world_bounds, double margin = 0.0) const;
 };
 
 /// Fits the sun map to the request: the lateral rectangle covers the receivers' projection

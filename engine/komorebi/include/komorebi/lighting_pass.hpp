@@ -23,7 +23,8 @@ enum class DisplayCurve { Srgb, ThesisGamma }; ///< sRGB, or the thesis's y = x^
 
 /// Inputs of one lighting frame. Views are null when the sun is down (V = 0).
 struct LightingInputs {
-    bool sun_active = false;
+    bool sun_active = false;          ///< the sun is up (n.L lighting applies)
+    float uniform_visibility = -1.0f; ///< >= 0: V everywhere (a skipped frame); < 0: read the maps
     LightSpace ls;
     glm::dvec3 sun_direction{0, 1, 0};
     float sun_scale = 0.0f;

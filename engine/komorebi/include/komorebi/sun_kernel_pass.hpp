@@ -59,6 +59,8 @@ public:
     /// The gather. `sun_map` and `sat` in GENERAL, `visibility` in GENERAL.
     void record_brute(VkCommandBuffer cmd, const LightSpace& ls, VkImageView sat, VkImageView sun_map,
                       VkImageView visibility) const;
+    /// Hard visibility V = T, for frames whose kernels are all under half a texel.
+    void record_hard(VkCommandBuffer cmd, const LightSpace& ls, VkImageView sun_map, VkImageView visibility) const;
     /// Row spans over row sums; uniform footprints answered by one SAT box.
     void record_sat(VkCommandBuffer cmd, const LightSpace& ls, VkImageView sat, VkImageView row_sums,
                     VkImageView visibility) const;
@@ -80,7 +82,7 @@ private:
     const vk::Context& ctx_;
     sun::Shape shape_;
     double tan_alpha_;
-    vk::Pipeline row_sums_pipeline_, columns_pipeline_, brute_pipeline_, sat_pipeline_;
+    vk::Pipeline row_sums_pipeline_, columns_pipeline_, brute_pipeline_, sat_pipeline_, hard_pipeline_;
     vk::Image shape_image_;
     vk::UniqueSampler shape_sampler_;
     int table_radius_ = -1;

@@ -9,6 +9,8 @@
 // into the mean occluder depth over any box in O(1). `nearest` serves receivers off the
 // ground, which must ignore casters below themselves and their own surface.
 
+#include <vector>
+
 #include <vulkan/vulkan.h>
 
 #include "komorebi/gpu_scene.hpp"
@@ -25,10 +27,14 @@ public:
 
     explicit SunMapPass(const vk::Context& ctx);
 
-    /// Records the pass. Both targets must be in COLOR_ATTACHMENT_OPTIMAL; they are
-    /// cleared (T = 1, nearest = -1) and drawn into.
-    void record(VkCommandBuffer cmd, const GpuScene& scene, const LightSpace& ls, const WindGpu& wind,
-                VkImageView sums, VkImageView nearest) const;
+    /// The casting draws of `scene` the light space sees (CPU culling against the fitted
+    /// light volume, with a margin for wind).
+    static std::vector<uint32_t> visible_casters(const GpuScene& scene, const LightSpace& ls);
+
+    /// Records the pass for `draws` (indices into scene.draws()). Both targets must be in
+    /// COLOR_ATTACHMENT_OPTIMAL; they are cleared (T = 1, nearest = -1) and drawn into.
+    void record(VkCommandBuffer cmd, const GpuScene& scene, const std::vector<uint32_t>& draws, const LightSpace& ls,
+                const WindGpu& wind, VkImageView sums, VkImageView nearest) const;
 
 private:
     const vk::Context& ctx_;
