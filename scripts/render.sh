@@ -11,5 +11,10 @@ mkdir -p "$root/out"
   --image-out "$root/out/komorebi.png" \
   --visibility-out "$root/out/visibility.exr" \
   --profile-out "$root/out/profile.json" \
-  --frames 5 "$@"
-echo "wrote $root/out/komorebi.png (rendered view), $root/out/visibility.exr (ground visibility) and $root/out/profile.json (frame-time profile)"
+  --trace-out "$root/out/trace.json" --frames 5 "$@"
+# The flicker: the walkthrough's fixed view for 8 frames in the wind, and their contact sheet.
+"$root/build/bin/komorebi-walkthrough" --headless --frames 8 --wind 1.5 --camera-path fixed --size 640x360 \
+  --out "$root/out/flicker"
+echo "wrote $root/out/komorebi.png (rendered view), $root/out/visibility.exr (ground visibility),"
+echo "      $root/out/profile.json and trace.json (frame-time profile; the trace opens in Perfetto),"
+echo "      $root/out/flicker/ (8 wind-blown frames, contact_sheet.png, profile.json, trace.json)"

@@ -118,6 +118,10 @@ int run(int argc, char** argv) {
         result.profile.write_json(o.profile_out, ctx.device_info().name, method);
         std::fprintf(stderr, "wrote %s\n", o.profile_out.c_str());
     }
+    if (!o.trace_out.empty()) {
+        result.profile.write_chrome_trace(o.trace_out, ctx.device_info().name);
+        std::fprintf(stderr, "wrote %s\n", o.trace_out.c_str());
+    }
     if (!o.graph_out.empty()) write_text(o.graph_out, result.graph_dot, "--graph-out");
     return 0;
 }

@@ -82,6 +82,7 @@ RenderOptions parse_render_options(int argc, const char* const* argv) {
     app.add_option("--visibility-out", o.visibility_out, "ground visibility map, OpenEXR");
     app.add_option("--image-out", o.image_out, "rendered view, PNG");
     app.add_option("--profile-out", o.profile_out, "frame-time profile, JSON");
+    app.add_option("--trace-out", o.trace_out, "per-pass GPU and CPU frame times as a Chrome trace (Perfetto)");
     app.add_option("--graph-out", o.graph_out, "compiled render graph, Graphviz DOT");
     app.add_option("--frames", o.frames, "render the frame N times for timing (default 1)");
     app.add_option("--view-size", view_size, "rendered view WxH (default 1280x720)");

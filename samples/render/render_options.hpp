@@ -28,6 +28,7 @@ struct RenderOptions {
     std::string visibility_out;
     std::string image_out;
     std::string profile_out;
+    std::string trace_out;             ///< Chrome trace-event JSON (Perfetto)
     std::string graph_out;             ///< DOT dump of the compiled graph
     uint32_t frames = 1;
     uint32_t view_width = 1280, view_height = 720;

@@ -128,11 +128,11 @@ int run_headless(const Options& o) {
         submitter.submit_and_wait();
         const double cpu_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
 
-        std::map<std::string, double> groups; // the frame has finished: its timings are in
+        std::vector<std::pair<std::string, double>> passes; // the frame has finished: its timings are in
         const graph::FrameTimings& timings = executor.timings();
         if (timings.frame == executor.frame())
-            for (const graph::PassTiming& t : timings.passes) groups[profile_category(t.name)] += t.gpu_ms;
-        profile.add_frame(groups, cpu_ms);
+            for (const graph::PassTiming& t : timings.passes) passes.emplace_back(t.name, t.gpu_ms);
+        profile.add_frame_passes(passes, cpu_ms);
 
         const std::vector<uint8_t> rgba = readback.rgba();
         write_png(frame_path(out, f), o.width, o.height, rgba.data());
@@ -142,12 +142,14 @@ int run_headless(const Options& o) {
     const DappledFrame& last = renderer.last_frame();
     profile.write_json((out / "profile.json").string(), ctx.device_info().name,
                        last.active ? kernel_method_name(last.method) : "none");
+    profile.write_chrome_trace((out / "trace.json").string(), ctx.device_info().name);
 
     if (last.active)
         std::fprintf(stderr, "last frame: sun %.1f / %.1f deg, sun map %ux%u, texel %.1f mm, method %s (%s)\n",
                      settings.sun.elevation_deg, settings.sun.azimuth_deg, last.ls.width, last.ls.height,
                      last.ls.texel * 1e3, kernel_method_name(last.method), last.method_reason.c_str());
-    std::fprintf(stderr, "wrote %u frames, contact_sheet.png and profile.json to %s\n", o.frames, o.out.c_str());
+    std::fprintf(stderr, "wrote %u frames, contact_sheet.png, profile.json and trace.json (Perfetto) to %s\n", o.frames,
+                 o.out.c_str());
     for (const std::string& name : profile.pass_names())
         std::fprintf(stderr, "  %-10s GPU %.2f ms median, %.2f ms p95\n", name.c_str(), profile.pass(name).median,
                      profile.pass(name).p95);

@@ -62,13 +62,13 @@ if [ "$rc" -ne 1 ] || ! grep -qiE "driver|device" <<<"$out"; then
 # Negative values as option values, both spellings, and every output file.
 expect 0 "wrote" --ground-rect -2,-5,0,-3 --size 32x24 --visibility-out "$work/a.exr"
 expect 0 "wrote" --ground-rect=-2,-5,0,-3 --size 32 --visibility-out "$work/b.exr" --image-out "$work/b.png" \
-  --view-size 64x36 --profile-out "$work/b.json" --graph-out "$work/b.dot" --frames 2
+  --view-size 64x36 --profile-out "$work/b.json" --graph-out "$work/b.dot" --trace-out "$work/b.trace.json" --frames 2
 for m in brute sat separable layered auto; do
   expect 0 "method $m|method sat|method brute" --method $m --ground-rect -4.5,-7,-1.5,-4 --size 32 --visibility-out "$work/$m.exr"
 done
 expect 0 "rank 2" --method separable --separable-rank 2 --ground-rect -1,-1,1,1 --size 16 --visibility-out "$work/s2.exr"
 expect 0 "skipped" --sun-elevation -5 --ground-rect -1,-1,1,1 --size 8 --visibility-out "$work/night.exr"
-for f in a.exr b.exr b.png b.json b.dot night.exr; do
+for f in a.exr b.exr b.png b.json b.dot b.trace.json night.exr; do
   [ -s "$work/$f" ] || { echo "FAIL: $f was not written"; failures=$((failures + 1)); }
 done
 if command -v oiiotool >/dev/null; then

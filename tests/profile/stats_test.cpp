@@ -33,3 +33,15 @@ TEST(FrameProfile, JsonHasTheContractKeys) {
         EXPECT_NE(j.find(key), std::string::npos) << key << "\n" << j;
     EXPECT_EQ(p.pass("lighting").count, 1u);
 }
+
+TEST(FrameProfile, ChromeTraceLaysPassesOutPerFrame) {
+    kmr::profile::FrameProfile p;
+    p.add_frame_passes(std::vector<std::pair<std::string, double>>{{"sun", 2.0}, {"kernel.sat_rows", 1.0}, {"kernel.sat", 3.0}}, 10.0);
+    p.add_frame_passes(std::vector<std::pair<std::string, double>>{{"sun", 2.5}, {"kernel.sat", 3.5}}, 12.0);
+    EXPECT_EQ(p.pass("kernel").count, 2u);
+    EXPECT_DOUBLE_EQ(p.pass("kernel").min, 3.5); // 1 + 3 in frame 0, 3.5 in frame 1
+    const std::string t = p.to_chrome_trace("llvmpipe");
+    for (const char* key : {"\"traceEvents\"", "\"ph\": \"X\"", "\"name\": \"kernel.sat_rows\"", "\"name\": \"frame 1\"",
+                            "\"ts\": 10000.0", "\"dur\": 3000.0"})
+        EXPECT_NE(t.find(key), std::string::npos) << key << "\n" << t;
+}

@@ -29,6 +29,17 @@ for name in ("sun", "kernel", "lighting"):
 assert p["total_gpu_ms_median"] > 0
 print("profile:", {k: round(v["gpu_ms_median"], 2) for k, v in p["passes"].items()})
 PY
+  python3 - "$work/run/trace.json" <<'PY' || fail "trace JSON"
+import json, sys
+t = json.load(open(sys.argv[1]))
+events = [e for e in t["traceEvents"] if e["ph"] == "X"]
+frames = [e for e in events if e["tid"] == 1]
+passes = [e for e in events if e["tid"] == 2]
+assert len(frames) == 3, len(frames)
+assert any(e["name"] == "sun" for e in passes) and any(e["name"].startswith("kernel.") for e in passes)
+assert all(e["dur"] >= 0 and "ts" in e for e in events)
+print("trace:", len(frames), "frames,", len(passes), "pass events")
+PY
   ;;
 still)
   "$bin" --headless --frames 3 --size 160x90 --wind 0 --out "$work/still" || fail "still run exited $?"

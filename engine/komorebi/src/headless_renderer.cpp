@@ -150,10 +150,10 @@ HeadlessResult HeadlessRenderer::run(const HeadlessRequest& r) {
         const double cpu_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
         // The frame has finished, so its timestamps are ready; group them by category.
         const graph::FrameTimings& timings = m.executor.timings();
-        std::map<std::string, double> by_category;
+        std::vector<std::pair<std::string, double>> passes;
         if (timings.frame == m.executor.frame())
-            for (const graph::PassTiming& t : timings.passes) by_category[profile_category(t.name)] += t.gpu_ms;
-        result.profile.add_frame(by_category, cpu_ms);
+            for (const graph::PassTiming& t : timings.passes) passes.emplace_back(t.name, t.gpu_ms);
+        result.profile.add_frame_passes(passes, cpu_ms);
         if (f + 1 == r.frames) {
             result.graph_dot = graph::to_dot(compiled);
             result.graph_text = graph::to_text(compiled);

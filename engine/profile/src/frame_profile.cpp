@@ -1,5 +1,6 @@
 #include "komorebi/profile/frame_profile.hpp"
 
+#include <algorithm>
 #include <fstream>
 
 #include <nlohmann/json.hpp>
@@ -17,6 +18,45 @@ void FrameProfile::add_frame(const std::map<std::string, double>& pass_gpu_ms, d
     total_gpu_ms_.push_back(total);
     cpu_ms_.push_back(cpu_ms);
     ++frames_;
+}
+
+void FrameProfile::add_frame_passes(const std::vector<std::pair<std::string, double>>& ordered, double cpu_ms) {
+    std::map<std::string, double> grouped;
+    for (const auto& [name, ms] : ordered) grouped[name.substr(0, name.find('.'))] += ms;
+    add_frame(grouped, cpu_ms);
+    traced_.push_back({ordered, cpu_ms});
+}
+
+std::string FrameProfile::to_chrome_trace(const std::string& device) const {
+    nlohmann::ordered_json events = nlohmann::ordered_json::array();
+    auto meta = [&](int tid, const char* name) {
+        events.push_back({{"name", "thread_name"}, {"ph", "M"}, {"pid", 1}, {"tid", tid}, {"args", {{"name", name}}}});
+    };
+    events.push_back({{"name", "process_name"}, {"ph", "M"}, {"pid", 1}, {"args", {{"name", "komorebi on " + device}}}});
+    meta(1, "CPU frame");
+    meta(2, "GPU passes");
+    double start_us = 0;
+    for (size_t f = 0; f < traced_.size(); ++f) {
+        const TracedFrame& frame = traced_[f];
+        events.push_back({{"name", "frame " + std::to_string(f)}, {"ph", "X"}, {"pid", 1}, {"tid", 1},
+                          {"ts", start_us}, {"dur", frame.cpu_ms * 1e3}});
+        double gpu_us = start_us;
+        for (const auto& [name, ms] : frame.passes) {
+            events.push_back({{"name", name}, {"cat", name.substr(0, name.find('.'))}, {"ph", "X"}, {"pid", 1},
+                              {"tid", 2}, {"ts", gpu_us}, {"dur", ms * 1e3}});
+            gpu_us += ms * 1e3;
+        }
+        start_us += std::max(frame.cpu_ms * 1e3, gpu_us - start_us);
+    }
+    nlohmann::ordered_json trace;
+    trace["traceEvents"] = events;
+    trace["displayTimeUnit"] = "ms";
+    return trace.dump(1) + "\n";
+}
+
+void FrameProfile::write_chrome_trace(const std::string& path, const std::string& device) const {
+    std::ofstream out(path);
+    if (!out || !(out << to_chrome_trace(device))) throw InputError("cannot write the trace '" + path + "'");
 }
 
 Stats FrameProfile::pass(const std::string& name) const {

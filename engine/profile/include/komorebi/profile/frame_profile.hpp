@@ -6,6 +6,7 @@
 
 #include <map>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "komorebi/profile/stats.hpp"
@@ -17,6 +18,9 @@ public:
     /// Records one frame: GPU milliseconds per pass (passes that did not run are absent)
     /// and the frame's CPU time.
     void add_frame(const std::map<std::string, double>& pass_gpu_ms, double cpu_ms);
+    /// Records one frame from its passes in execution order ("kernel.sat_rows", ...):
+    /// grouped by the name before the first '.' for the stats, kept whole for the trace.
+    void add_frame_passes(const std::vector<std::pair<std::string, double>>& ordered_pass_gpu_ms, double cpu_ms);
 
     size_t frames() const { return frames_; }
     /// Stats of one pass over the frames it ran in.
@@ -32,11 +36,23 @@ public:
     /// Writes to_json() to `path`; throws kmr::InputError if the file cannot be written.
     void write_json(const std::string& path, const std::string& device, const std::string& method) const;
 
+    /// Chrome trace-event JSON (opens in Perfetto and chrome://tracing): one "frame" event
+    /// per frame on the CPU track at its measured length, and the frame's passes on the GPU
+    /// track, back to back from the frame's start with their measured durations (the gaps
+    /// between passes are not measured). Frames recorded with add_frame_passes only.
+    std::string to_chrome_trace(const std::string& device) const;
+    void write_chrome_trace(const std::string& path, const std::string& device) const;
+
 private:
     size_t frames_ = 0;
     std::map<std::string, std::vector<double>> pass_ms_;
     std::vector<double> total_gpu_ms_;
     std::vector<double> cpu_ms_;
+    struct TracedFrame {
+        std::vector<std::pair<std::string, double>> passes;
+        double cpu_ms = 0;
+    };
+    std::vector<TracedFrame> traced_;
 };
 
 } // namespace kmr::profile
