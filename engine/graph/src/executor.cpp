@@ -15,20 +15,9 @@ namespace kmr::graph {
 
 namespace {
 
-// Must match kmr::vk::create_image_unbound, so the requirements are those of the image.
+// The same description kmr::vk::create_image_unbound uses, so the requirements are the image's.
 VkImageCreateInfo image_info(const ImageDesc& desc) {
-    VkImageCreateInfo info{VK_STRUCTURE_TYPE_IMAGE_CREATE_INFO};
-    info.imageType = VK_IMAGE_TYPE_2D;
-    info.format = desc.format;
-    info.extent = {desc.width, desc.height, 1};
-    info.mipLevels = desc.mip_levels;
-    info.arrayLayers = 1;
-    info.samples = VK_SAMPLE_COUNT_1_BIT;
-    info.tiling = VK_IMAGE_TILING_OPTIMAL;
-    info.usage = desc.usage;
-    info.sharingMode = VK_SHARING_MODE_EXCLUSIVE;
-    info.initialLayout = VK_IMAGE_LAYOUT_UNDEFINED;
-    return info;
+    return vk::image_create_info(desc.width, desc.height, desc.format, desc.mip_levels, desc.usage);
 }
 
 VkBufferCreateInfo buffer_info(const BufferDesc& desc) {

@@ -33,6 +33,13 @@ GpuMaterial material_of(const scene::Material& m) {
 
 } // namespace
 
+std::vector<VkVertexInputAttributeDescription> caster_vertex_attributes() {
+    return {{0, 0, VK_FORMAT_R32G32B32_SFLOAT, offsetof(GpuVertex, position)},
+            {2, 0, VK_FORMAT_R32G32_SFLOAT, offsetof(GpuVertex, uv)},
+            {3, 0, VK_FORMAT_R32G32B32_SFLOAT, offsetof(GpuVertex, pivot)},
+            {4, 0, VK_FORMAT_R32G32B32_SFLOAT, offsetof(GpuVertex, wind)}};
+}
+
 GpuScene::GpuScene(const vk::Context& ctx, const scene::Scene& scene, glm::dvec3 origin)
     : origin_(origin), caster_bounds_(scene.caster_bounds()) {
     std::vector<GpuVertex> vertices;

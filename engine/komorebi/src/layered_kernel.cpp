@@ -22,12 +22,6 @@ struct LayersPush {
 };
 static_assert(sizeof(LayersPush) <= 128);
 
-std::vector<VkVertexInputAttributeDescription> vertex_attributes() {
-    return {{0, 0, VK_FORMAT_R32G32B32_SFLOAT, offsetof(GpuVertex, position)},
-            {2, 0, VK_FORMAT_R32G32_SFLOAT, offsetof(GpuVertex, uv)},
-            {3, 0, VK_FORMAT_R32G32B32_SFLOAT, offsetof(GpuVertex, pivot)},
-            {4, 0, VK_FORMAT_R32G32B32_SFLOAT, offsetof(GpuVertex, wind)}};
-}
 
 } // namespace
 
@@ -59,7 +53,7 @@ void LayeredKernelPass::prepare(const SlabPlan& plan) {
     desc.bindings = {vk::binding(0, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_FRAGMENT_BIT)};
     desc.push_constant_bytes = sizeof(LayersPush);
     desc.vertex_bindings = {{0, sizeof(GpuVertex), VK_VERTEX_INPUT_RATE_VERTEX}};
-    desc.vertex_attributes = vertex_attributes();
+    desc.vertex_attributes = caster_vertex_attributes();
     desc.color_targets.assign(size_t(plan.count), {kSlabFormat, vk::Blend::AddRgbMultiplyA});
     desc.cull_mode = VK_CULL_MODE_NONE; // both faces of every triangle cast
     p = vk::create_graphics_pipeline(ctx_, desc);

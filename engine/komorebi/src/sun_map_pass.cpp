@@ -13,13 +13,6 @@ struct SunMapPush {
 };
 static_assert(sizeof(SunMapPush) <= 128);
 
-std::vector<VkVertexInputAttributeDescription> vertex_attributes() {
-    // The sun pass needs no normals: location 1 is left out.
-    return {{0, 0, VK_FORMAT_R32G32B32_SFLOAT, offsetof(GpuVertex, position)},
-            {2, 0, VK_FORMAT_R32G32_SFLOAT, offsetof(GpuVertex, uv)},
-            {3, 0, VK_FORMAT_R32G32B32_SFLOAT, offsetof(GpuVertex, pivot)},
-            {4, 0, VK_FORMAT_R32G32B32_SFLOAT, offsetof(GpuVertex, wind)}};
-}
 
 } // namespace
 
@@ -30,7 +23,7 @@ SunMapPass::SunMapPass(const vk::Context& ctx) : ctx_(ctx) {
     desc.bindings = {vk::binding(0, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_FRAGMENT_BIT)};
     desc.push_constant_bytes = sizeof(SunMapPush);
     desc.vertex_bindings = {{0, sizeof(GpuVertex), VK_VERTEX_INPUT_RATE_VERTEX}};
-    desc.vertex_attributes = vertex_attributes();
+    desc.vertex_attributes = caster_vertex_attributes();
     desc.color_targets = {{kSumsFormat, vk::Blend::AddRgbMultiplyA}, {kNearestFormat, vk::Blend::Max}};
     desc.cull_mode = VK_CULL_MODE_NONE; // both faces of every triangle cast
     pipeline_ = vk::create_graphics_pipeline(ctx, desc);

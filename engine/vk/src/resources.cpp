@@ -72,20 +72,26 @@ uint32_t texel_size(VkFormat format) {
     }
 }
 
-UniqueImage create_image_unbound(const Context& ctx, const ImageDesc& desc) {
-    if (desc.width == 0 || desc.height == 0)
-        throw RuntimeError("image '" + desc.name + "' has a zero extent");
+VkImageCreateInfo image_create_info(uint32_t width, uint32_t height, VkFormat format, uint32_t mip_levels,
+                                    VkImageUsageFlags usage) {
     VkImageCreateInfo info{VK_STRUCTURE_TYPE_IMAGE_CREATE_INFO};
     info.imageType = VK_IMAGE_TYPE_2D;
-    info.format = desc.format;
-    info.extent = {desc.width, desc.height, 1};
-    info.mipLevels = desc.mip_levels;
+    info.format = format;
+    info.extent = {width, height, 1};
+    info.mipLevels = mip_levels;
     info.arrayLayers = 1;
     info.samples = VK_SAMPLE_COUNT_1_BIT;
     info.tiling = VK_IMAGE_TILING_OPTIMAL;
-    info.usage = desc.usage;
+    info.usage = usage;
     info.sharingMode = VK_SHARING_MODE_EXCLUSIVE;
     info.initialLayout = VK_IMAGE_LAYOUT_UNDEFINED;
+    return info;
+}
+
+UniqueImage create_image_unbound(const Context& ctx, const ImageDesc& desc) {
+    if (desc.width == 0 || desc.height == 0)
+        throw RuntimeError("image '" + desc.name + "' has a zero extent");
+    const VkImageCreateInfo info = image_create_info(desc.width, desc.height, desc.format, desc.mip_levels, desc.usage);
     VkImage image = VK_NULL_HANDLE;
     KMR_VK_CHECK(vkCreateImage(ctx.device(), &info, nullptr, &image));
     ctx.set_name(image, desc.name);

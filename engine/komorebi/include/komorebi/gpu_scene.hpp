@@ -23,6 +23,10 @@ struct GpuVertex {
 };
 static_assert(sizeof(GpuVertex) == 56);
 
+/// Vertex inputs of the passes that draw casters (sun_map.vert and sun_layers): every
+/// GpuVertex attribute but the normal (location 1), which only lighting needs.
+std::vector<VkVertexInputAttributeDescription> caster_vertex_attributes();
+
 /// Material values a draw pushes (matches the `material` vec4 of the shaders).
 struct GpuMaterial {
     float alpha_mode = 0; ///< 0 opaque, 1 mask, 2 blend

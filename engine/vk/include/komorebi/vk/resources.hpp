@@ -80,6 +80,11 @@ private:
     UniqueImageView view_;
 };
 
+/// The one VkImageCreateInfo the module uses for 2D images (optimal tiling, exclusive);
+/// the render graph queries memory requirements with the same description.
+VkImageCreateInfo image_create_info(uint32_t width, uint32_t height, VkFormat format, uint32_t mip_levels,
+                                    VkImageUsageFlags usage);
+
 /// Creates a VkImage without memory (the render graph binds aliased memory to it).
 UniqueImage create_image_unbound(const Context& ctx, const ImageDesc& desc);
 /// A view of every mip of a 2D image.
