@@ -181,7 +181,7 @@ double expected_mask(const sun::SunFrame& f, glm::dvec2 g, double pixel, float f
     };
     const glm::dvec2 c = uv - 0.5;
     const long x0 = long(std::floor(c.x)), y0 = long(std::floor(c.y));
-    const double tx = c.x - x0, ty = c.y - y0;
+    const double tx = c.x - double(x0), ty = c.y - double(y0);
     const double alpha = (1 - ty) * ((1 - tx) * texel_alpha(x0, y0) + tx * texel_alpha(x0 + 1, y0)) +
                          ty * ((1 - tx) * texel_alpha(x0, y0 + 1) + tx * texel_alpha(x0 + 1, y0 + 1));
     // Filtered alpha changes by at most 1 per texel: skip pixels within three pixels of the
@@ -216,7 +216,7 @@ struct MaskCheck {
     double worst = 0;
 };
 
-MaskCheck check_mask(const MaskRun& run, float factor, float cutoff) {
+MaskCheck check_mask(const MaskRun& run) {
     MaskCheck m;
     const double pixel = run.rect.width() / run.v.width;
     for (uint32_t j = 0; j < run.v.height; ++j)
@@ -257,7 +257,7 @@ TEST_P(Mask, HardShadowOfTheCutOutsBothFaces) {
     FloatImage up_map;
     for (bool down : {false, true}) {
         const MaskRun run = render_mask(*ctx, c.factor, c.cutoff, down, c.elevation, c.azimuth);
-        const MaskCheck m = check_mask(run, c.factor, c.cutoff);
+        const MaskCheck m = check_mask(run);
         std::printf("[ measured ] mask %s, faces %s: %zu of %zu pixels away from texel edges wrong by > 0.01, "
                     "worst %.3g\n",
                     c.name, down ? "down" : "up", m.wrong, m.checked, m.worst);

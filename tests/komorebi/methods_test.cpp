@@ -28,8 +28,9 @@ Errors compare(const FloatImage& a, const FloatImage& b) {
         e.bias += d;
         e.max_abs = std::max(e.max_abs, std::abs(d));
     }
-    e.rmse = std::sqrt(e.rmse / a.values.size());
-    e.bias /= a.values.size();
+    const double n = double(a.values.size());
+    e.rmse = std::sqrt(e.rmse / n);
+    e.bias /= n;
     return e;
 }
 
@@ -73,7 +74,7 @@ TEST_F(GpuTest, SatMatchesBruteOnRandomMasks) {
             EXPECT_LT(std::abs(err.bias), 0.002) << label;
             double mean = 0;
             for (float v : brute.values) mean += v;
-            mean /= brute.values.size();
+            mean /= double(brute.values.size());
             EXPECT_GT(mean, 0.1) << label << ": the mask must let light through";
             EXPECT_LT(mean, 0.6) << label << ": the mask must block light";
         }

@@ -94,7 +94,7 @@ TEST_F(GpuTest, BoxTopReceiverFindsItsOwnDistance) {
             }
         centroid /= energy;
         centroid_ref /= energy_ref;
-        const double rmse = std::sqrt(err2 / v.values.size());
+        const double rmse = std::sqrt(err2 / double(v.values.size()));
         std::printf("[ measured ] box-top receiver, e %.0f: rmse %.4f (peak %.3f, %.1f %% of it), energy %.3g vs reference %.3g, "
                     "centroid %.2f mm from the reference's\n",
                     e, rmse, peak, 100 * rmse / peak, energy, energy_ref, 1e3 * glm::length(centroid - centroid_ref));

@@ -36,7 +36,7 @@ TEST_P(OpenSky, OpaquePlateGivesZeroBeneath) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Methods, OpenSky, ::testing::Values(KernelMethod::Brute, KernelMethod::Sat),
-                         [](const auto& info) { return std::string(kernel_method_name(info.param)); });
+                         [](const auto& p) { return std::string(kernel_method_name(p.param)); });
 
 TEST_F(GpuTest, SunBelowTheHorizonGivesZeroAndSkipsThePasses) {
     scene::Scene s = scene::box({0, 2, 0}, {0.2, 0.02, 0.2});

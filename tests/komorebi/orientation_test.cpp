@@ -89,4 +89,4 @@ INSTANTIATE_TEST_SUITE_P(
     ::testing::Values(Case{"south_moon_right", 180, eclipse(0.14, 0.0)}, Case{"south_moon_up", 180, eclipse(0.0, 0.14)},
                       Case{"north_moon_right", 0, eclipse(0.14, 0.05)}, Case{"east_moon_left_down", 90, eclipse(-0.12, -0.08)},
                       Case{"south_F", 180, letter_f()}, Case{"north_F", 0, letter_f()}, Case{"east_F", 90, letter_f()}),
-    [](const auto& info) { return std::string(info.param.name); });
+    [](const auto& p) { return std::string(p.param.name); });

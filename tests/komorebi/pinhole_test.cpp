@@ -96,10 +96,10 @@ INSTANTIATE_TEST_SUITE_P(Elevations, PinholeSpot,
                                            Case{90, 180, 128, 128, KernelMethod::Brute},
                                            Case{45, 120, 128, 128, KernelMethod::Sat},
                                            Case{15, 180, 64, 96, KernelMethod::Sat}),
-                         [](const auto& info) {
-                             return "e" + std::to_string(int(info.param.elevation)) + "_a" +
-                                    std::to_string(int(info.param.azimuth)) + "_" +
-                                    kernel_method_name(info.param.method);
+                         [](const auto& p) {
+                             return "e" + std::to_string(int(p.param.elevation)) + "_a" +
+                                    std::to_string(int(p.param.azimuth)) + "_" +
+                                    kernel_method_name(p.param.method);
                          });
 
 TEST_F(GpuTest, EnergyIsConservedWithinAThousandth) {

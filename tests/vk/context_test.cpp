@@ -16,7 +16,9 @@ TEST(ContextList, NamesLlvmpipe) {
 }
 
 TEST_F(GpuTest, RunsWithSynchronizationValidation) {
-    if (!std::getenv("KOMOREBI_VALIDATION")) EXPECT_EQ(ctx->validation(), kmr::vk::Validation::Sync);
+    if (!std::getenv("KOMOREBI_VALIDATION")) {
+        EXPECT_EQ(ctx->validation(), kmr::vk::Validation::Sync);
+    }
     EXPECT_NE(ctx->device(), VK_NULL_HANDLE);
     EXPECT_GT(ctx->timestamp_period_ns(), 0.0);
 }
@@ -59,6 +61,9 @@ TEST(ContextErrors, NoDriverIsAClearRuntimeError) {
         std::string msg = e.what();
         EXPECT_TRUE(msg.find("driver") != std::string::npos || msg.find("device") != std::string::npos) << msg;
     }
-    if (saved) setenv("VK_DRIVER_FILES", keep.c_str(), 1); else unsetenv("VK_DRIVER_FILES");
+    if (saved)
+        setenv("VK_DRIVER_FILES", keep.c_str(), 1);
+    else
+        unsetenv("VK_DRIVER_FILES");
     unsetenv("VK_ICD_FILENAMES");
 }
