@@ -98,6 +98,8 @@ int run(int argc, char** argv) {
         std::fprintf(stderr, "sun map %ux%u, texel %.2f mm, kernel radius up to %.1f texels, method %s (%s)\n",
                      frame.ls.width, frame.ls.height, frame.ls.texel * 1e3, frame.ls.max_kernel_radius_texels,
                      kernel_method_name(frame.method), frame.method_reason.c_str());
+        std::fprintf(stderr, "transient memory %.1f MiB with aliasing (%.1f MiB without)\n",
+                     double(result.transient_bytes) / (1 << 20), double(result.transient_bytes_unaliased) / (1 << 20));
         if (frame.ls.kernel_capped)
             std::fprintf(stderr, "note: texel coarsened so that no kernel exceeds %d texels (low sun: large, soft spots)\n",
                          SunKernelPass::kMaxRadius - 1);

@@ -157,6 +157,8 @@ HeadlessResult HeadlessRenderer::run(const HeadlessRequest& r) {
         if (f + 1 == r.frames) {
             result.graph_dot = graph::to_dot(compiled);
             result.graph_text = graph::to_text(compiled);
+            result.transient_bytes = compiled.memory.aliased_bytes;
+            result.transient_bytes_unaliased = compiled.memory.unaliased_bytes;
         }
     }
 

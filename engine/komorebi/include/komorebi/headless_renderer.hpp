@@ -34,6 +34,8 @@ struct HeadlessResult {
     profile::FrameProfile profile;  ///< passes grouped as sun, kernel, ground_map, lighting
     std::string graph_dot;          ///< the last frame's compiled graph
     std::string graph_text;
+    uint64_t transient_bytes = 0;           ///< the last frame's transient memory, aliased
+    uint64_t transient_bytes_unaliased = 0; ///< what it would take without aliasing
     DappledFrame last_frame;
 };
 
