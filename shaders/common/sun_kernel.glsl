@@ -52,17 +52,27 @@ struct Receiver {
 // Ground receivers: depth of the ground on the texel's ray; the occluders' depth is the
 // opacity-weighted mean over the largest kernel the receiver could have (a blocker
 // search, as PCSS does, but exact and O(1) through the SAT).
-Receiver receiver_at(ivec2 p) {
-    float d_recv = ground_depth(pc.ls, texel_centre(pc.ls, p)) - pc.ls.map.z;
+// Split in two so that a shader holding several SATs (layered's joint pass) can run the
+// same search on each: the search box's half-size, then the receiver from its box sum.
+int search_radius(ivec2 p, out float d_recv) {
+    d_recv = ground_depth(pc.ls, texel_centre(pc.ls, p)) - pc.ls.map.z;
     float t_max = max(pc.ls.map.w - d_recv, 0.0);
-    int search = clamp(int(ceil(t_max * pc.sun.x / pc.ls.L_texel.w)), 0, kMaxRadius);
-    uvec4 s = box_sum(p - search, p + search);
+    return clamp(int(ceil(t_max * pc.sun.x / pc.ls.L_texel.w)), 0, kMaxRadius);
+}
+
+Receiver receiver_from_search(uvec4 s, float d_recv) {
     Receiver r;
     r.open = s.y == 0u;
     float d_occ = s.y == 0u ? d_recv : float(s.z) / float(s.y) * pc.ls.map.w;
     float t = max(d_occ - d_recv, 0.0);
     r.radius = min(t * pc.sun.x / pc.ls.L_texel.w, pc.sun.y);
     return r;
+}
+
+Receiver receiver_at(ivec2 p) {
+    float d_recv;
+    int search = search_radius(p, d_recv);
+    return receiver_from_search(box_sum(p - search, p + search), d_recv);
 }
 
 #endif

@@ -19,6 +19,7 @@
 #include "ground_harness.hpp"
 #include "gpu_test.hpp"
 #include "komorebi/scene/procedural.hpp"
+#include "method_checks.hpp"
 #include "komorebi/sun/frame.hpp"
 #include "reference_compare.hpp"
 
@@ -27,10 +28,11 @@ using kmr::test::GpuTest;
 
 namespace {
 
-// Stratified sun directions per reference pixel: 144 for the tree (the slow scene); the
+// Stratified sun directions per reference pixel: 576 for the tree (the slow scene, 4-8 s a
+// pair of maps; 144 left noise of 0.012-0.016 RMS, more than half the 0.02 target); the
 // plates are cheap for Embree (~0.1 s a map), so they use 1024 and the reference's noise
 // stays well below the 2 %-of-peak target instead of dominating the RMSE.
-constexpr int kTreeSamples = 144;
+constexpr int kTreeSamples = 576;
 constexpr int kPlateSamples = 1024;
 constexpr double kTanAlpha = 4.653e-3;
 
@@ -83,6 +85,18 @@ std::vector<test::MapErrors> measure(const vk::Context& ctx, const scene::Scene&
                              out.back(), ref);
     }
     return out;
+}
+
+/// layered with the joint integral off (V = prod V_k everywhere), for comparison.
+test::MapErrors measure_product(const vk::Context& ctx, const scene::Scene& scene, test::GroundRequest q,
+                                const test::ReferenceMap& ref, const std::string& label) {
+    q.method = KernelMethod::Layered;
+    test::MethodParams p;
+    p.joint.enabled = false;
+    const FloatImage v = test::render_method(ctx, scene, q, p);
+    const test::MapErrors e = test::compare_maps(v.values, ref.values, ref.noise);
+    test::print_measured(label + " layered, product of slabs only", e, ref);
+    return e;
 }
 
 } // namespace
@@ -162,14 +176,18 @@ TEST_P(StackedAccuracy, AutoAgainstTargets) {
     std::vector<KernelMethod> methods{KernelMethod::Auto, KernelMethod::Sat, KernelMethod::Layered};
     if (sun.elevation >= 30) methods.push_back(KernelMethod::Brute);
     const std::vector<test::MapErrors> e = measure(*ctx, plates, q, ref, label, methods);
-    // Gap: the targets (RMSE <= 0.02, |bias| <= 0.003) do not hold for auto (measured RMSE
-    // 0.040-0.058, bias +0.005..+0.007, brute alike): one mean depth per receiver gives both
-    // holes one penumbra width, and the GPU lets through the light-space overlap of the two
-    // holes while the true overlap shifts with the direction (3 m x delta, up to 1.4 cm), so
-    // it is too bright. layered (4 slabs, V = prod V_k) has lower RMSE (0.032-0.045) but
-    // darkens (bias -0.011..-0.019). Asserted at the measured level with a stated tolerance.
-    EXPECT_LE(e[0].rmse, 0.07) << label << " auto (target 0.02 not met)";
-    EXPECT_LE(std::abs(e[0].bias), 0.01) << label << " auto (target 0.003 not met)";
+    const test::MapErrors product = measure_product(*ctx, plates, q, ref, label);
+    // auto runs layered here (the plates' kernels differ by 40-90 texels): both holes get
+    // their own penumbra, and where both plates are partial over a receiver's kernel the
+    // joint integral follows the overlap of the two holes as it shifts with the direction
+    // (3 m x delta, up to 1.4 cm). Measured: RMSE 0.0028-0.0034, bias -0.0005..0.
+    EXPECT_LE(e[0].rmse, 0.02) << label << " auto";
+    EXPECT_LE(std::abs(e[0].bias), 0.003) << label << " auto";
+    // One mean depth (sat, brute: RMSE 0.040-0.058, bias +0.005..+0.007) lets through the
+    // light-space overlap of the holes, too bright; the product of slabs alone (RMSE
+    // 0.032-0.045, bias -0.011..-0.019) treats the two holes as independent, too dark.
+    EXPECT_GT(e[1].rmse, 5 * e[0].rmse) << label << " sat";
+    EXPECT_LT(product.bias, -0.005) << label << " the product of slabs alone darkens";
 }
 
 INSTANTIATE_TEST_SUITE_P(Suns, StackedAccuracy, ::testing::Values(Sun{58, 137}, Sun{27, 251}, Sun{44, 200}),
@@ -180,7 +198,7 @@ INSTANTIATE_TEST_SUITE_P(Suns, StackedAccuracy, ::testing::Values(Sun{58, 137}, 
 
 // (c) A small procedural tree (4.5 m, 2500 leaf cards, alpha-MASK leaves) so Embree stays
 // fast; a 0.5 m crop in the middle of its shadow. Target (auto): RMSE <= 0.02, |bias| <= 0.003.
-// The 144-sample reference is itself noisy (~0.014 RMS), which the excess RMSE removes.
+// The reference's own noise (~0.005 RMS at 576 samples) is reported; the excess RMSE removes it.
 scene::TreeParams small_tree() {
     scene::TreeParams p;
     p.name = "small";
@@ -216,6 +234,7 @@ TEST_P(TreeAccuracy, AutoAgainstTargets) {
     ASSERT_GT(ref.mean, 0.03) << "the crop must hold sun spots";
     ASSERT_LT(ref.mean, 0.7) << "the crop must lie in the tree's shadow";
     const std::vector<test::MapErrors> e = measure(*ctx, tree, q, ref, label);
+    measure_product(*ctx, tree, q, ref, label);
     // Diagnostic: the same with a sun map twice as fine, to tell resolution from method.
     DappledFrame frame_auto;
     test::render_ground(*ctx, tree, q, &frame_auto);
@@ -223,12 +242,13 @@ TEST_P(TreeAccuracy, AutoAgainstTargets) {
     const FloatImage fine = test::render_ground(*ctx, tree, q);
     test::print_measured(label + " auto, sun map x2 (" + std::to_string(q.sun_map_size) + ")",
                          test::compare_maps(fine.values, ref.values, ref.noise), ref);
-    // The bias target holds. RMSE: measured 0.028 (e58) and 0.022 (e27) against a
-    // 144-sample reference whose own noise is 0.012-0.016; without that noise 0.026 and
-    // 0.015, so the target holds at e27 and not at e58, where kernels are only ~6 texels
-    // and leaf edges rasterized at 4.4 mm texels dominate (a 2x finer sun map: 0.024).
+    // auto runs layered (the crown's kernels differ by 3-5 texels) with the joint integral
+    // where leaves in two slabs overlap a receiver's kernel. Measured against the
+    // 576-sample reference (own noise 0.004-0.006): RMSE 0.018 (e58, kernels of only ~6
+    // texels; a 2x finer sun map gives 0.012) and 0.010 (e27), bias -0.001. sat had
+    // 0.028 / 0.022 (against the 144-sample reference), the product of slabs alone 0.038 / 0.033.
     EXPECT_LE(std::abs(e[2].bias), 0.003) << label << " auto";
-    EXPECT_LE(e[2].rmse, 0.035) << label << " auto (target 0.02 not met; stated tolerance)";
+    EXPECT_LE(e[2].rmse, 0.02) << label << " auto";
 }
 
 INSTANTIATE_TEST_SUITE_P(Suns, TreeAccuracy, ::testing::Values(Sun{58, 137}, Sun{27, 251}),

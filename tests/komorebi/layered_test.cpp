@@ -1,12 +1,17 @@
 // The layered method: exact limits, energy, the pinhole ellipse, K = 1 equal to the
 // single-layer sat, and two plates 3 m apart with offset holes, where one layer at the
-// mean depth cannot see light that passes both holes at an angle and K >= 2 slabs can.
+// mean depth cannot see light that passes both holes at an angle and K >= 2 slabs can;
+// the joint combine (exact product where one slab is partial, the joint integral where
+// two are, its error against the grid size) and auto's choice of slabs.
 
+#include <cmath>
 #include <cstdio>
+#include <string>
 
 #include <gtest/gtest.h>
 
 #include "gpu_test.hpp"
+#include "komorebi/base/error.hpp"
 #include "komorebi/reference/reference.hpp"
 #include "method_checks.hpp"
 
@@ -128,8 +133,9 @@ TEST_F(GpuTest, LayeredBeatsOneLayerOnStackedPlates) {
     // Two plates 3 m apart (3 m and 6 m up), 3 cm square holes: the upper hole sits on the
     // lower one's ray toward the sun, moved sideways by `offset`. At 3 cm no ray along L
     // passes both, but rays up to alpha off it do (3 m tan(alpha) = 1.4 cm): one layer sees
-    // no light, layered sees it (too much: the product ignores that the two holes pass
-    // different parts of the sun). At 1.5 cm both see part of it and tie within the noise.
+    // no light; layered sees it, and its joint integral where both plates are partial
+    // matches the reference within the reference's own noise (the product of slabs alone
+    // let through too much: it ignores that the two holes pass different parts of the sun).
     for (double e : {90.0, 60.0})
         for (double offset : {0.03, 0.015}) {
             const sun::SunFrame frame = sun::make_sun_frame(e, 180);
@@ -147,9 +153,10 @@ TEST_F(GpuTest, LayeredBeatsOneLayerOnStackedPlates) {
             char label[64];
             std::snprintf(label, sizeof label, "stacked plates e %.0f offset %.1f cm", e, 100 * offset);
             const LayerErrors err = errors_against_reference(*ctx, plates, q, label);
-            const double factor = offset > 0.02 ? 0.95 : 1.05;
-            EXPECT_LT(err.k2, factor * err.sat) << label;
-            EXPECT_LT(err.k4, factor * err.sat) << label;
+            // Measured: sat 0.019-0.028, layered 0.006-0.010 (reference noise 0.006-0.010).
+            EXPECT_LT(err.k2, 0.6 * err.sat) << label;
+            EXPECT_LT(err.k4, 0.6 * err.sat) << label;
+            EXPECT_LT(err.k4, 1.5 * err.noise + 0.002) << label;
         }
 }
 
@@ -170,5 +177,173 @@ TEST_F(GpuTest, LayeredBeatsOneLayerOnTwoRandomCanopies) {
         const LayerErrors err = errors_against_reference(*ctx, canopy, q, label);
         EXPECT_LT(err.k2, 0.9 * err.sat) << label;
         EXPECT_LT(err.k4, 0.9 * err.sat) << label;
+    }
+}
+
+// The joint combine: V = int S(d) prod_k T_k(x + t_k d) dd / int S where two or more slabs
+// are partial over a receiver's kernel, prod V_k elsewhere.
+
+TEST(LayeredJoint, GridSizeFollowsTheErrorBudget) {
+    JointOptions o;
+    o.error_budget = 0.004; // (0.5 / 0.004)^(2/3) = 25
+    EXPECT_EQ(joint_samples_per_axis(o), 25);
+    o.error_budget = 0.01; // 13.6
+    EXPECT_EQ(joint_samples_per_axis(o), 14);
+    o.error_budget = 0.5;
+    EXPECT_EQ(joint_samples_per_axis(o), 4);
+    o.error_budget = 1e-6;
+    EXPECT_EQ(joint_samples_per_axis(o), 32);
+    o.samples_per_axis = 9;
+    EXPECT_EQ(joint_samples_per_axis(o), 9);
+    o.samples_per_axis = 1;
+    EXPECT_THROW(joint_samples_per_axis(o), InputError);
+    o.samples_per_axis = 0;
+    o.error_budget = 0.0;
+    EXPECT_THROW(joint_samples_per_axis(o), InputError);
+}
+
+TEST(LayeredJoint, AutoWantsLayersWhereKernelsDifferByATexel) {
+    LightSpace ls;
+    ls.L = {0.0, std::sin(30 * M_PI / 180), -std::cos(30 * M_PI / 180)};
+    ls.texel = 0.004;
+    scene::Bounds plate, plates;
+    plate.extend({-1, 2.0f, -1});
+    plate.extend({1, 2.01f, 1}); // 1 cm thick: 0.02 / 0.5 * 4.65e-3 / 0.004 = 0.02 texels
+    plates.extend({-1, 1.5f, -1});
+    plates.extend({1, 4.5f, 1}); // 3 m: 7 texels
+    std::string why;
+    EXPECT_FALSE(casters_need_layers(plate, ls, 0.2666, &why)) << why;
+    EXPECT_TRUE(casters_need_layers(plates, ls, 0.2666, &why)) << why;
+    EXPECT_NE(why.find("7.0 texels"), std::string::npos) << why;
+}
+
+namespace {
+
+/// Two 30 %-open random masks, 3 m and 6 m up, side by side so that their shadows never
+/// meet: no receiver has two partial slabs.
+scene::Scene masks_side_by_side() {
+    scene::Scene s = scene::random_mask_plate(3.0f, 0.1f, 0.3f, 0.005f, 3);
+    scene::Scene upper = scene::random_mask_plate(6.0f, 0.1f, 0.3f, 0.005f, 4);
+    for (scene::Mesh& m : upper.meshes)
+        for (glm::vec3& p : m.positions) p.x += 0.35f;
+    s.append(upper);
+    return s;
+}
+
+/// The stacked plates of accuracy_test.cpp: holes of 2.5 cm and 6 cm (/ sin e), 1.5 m and
+/// 4.5 m up, the upper one 1 cm off the lower one's ray; a crop on the lower hole's light.
+scene::Scene offset_holes(const sun::SunFrame& f, test::GroundRequest& q) {
+    const double sin_e = f.L.y;
+    const glm::dvec2 toward(f.L.x / sin_e, f.L.z / sin_e);
+    const glm::dvec2 upper = 3.0 * toward + 0.01 * glm::dvec2(f.R.x, f.R.z);
+    const glm::dvec2 c = -1.5 * toward;
+    const double reach = 1.3 * (0.0125 / sin_e + 0.007 / (sin_e * sin_e)) + 0.01;
+    q.rect = {c.x - reach, c.y - reach, c.x + reach, c.y + reach};
+    return scene::stacked_plates(1.5f, 4.5f, {scene::HoleShape::Circle, float(0.025 / sin_e), 0, 0},
+                                 {scene::HoleShape::Circle, float(0.06 / sin_e), float(upper.x), float(upper.y)},
+                                 float(glm::length(upper) + 1.0));
+}
+
+test::MethodParams joint(bool on, int samples_per_axis = 0) {
+    test::MethodParams p;
+    p.joint.enabled = on;
+    p.joint.samples_per_axis = samples_per_axis;
+    return p;
+}
+
+} // namespace
+
+TEST_F(GpuTest, LayeredJointIsTheProductWhereAtMostOneSlabIsPartial) {
+    const scene::Scene masks = masks_side_by_side();
+    for (const auto& [e, a] : {std::pair{90.0, 180.0}, std::pair{75.0, 160.0}}) {
+        const sun::SunFrame f = sun::make_sun_frame(e, a);
+        const glm::dvec3 lo = sun::predict_spot(f, {0, 3, 0}).centre, hi = sun::predict_spot(f, {0.35, 6, 0}).centre;
+        test::GroundRequest q;
+        q.elevation = e;
+        q.azimuth = a;
+        q.rect = {std::min(lo.x, hi.x) - 0.13, std::min(lo.z, hi.z) - 0.13, std::max(lo.x, hi.x) + 0.13,
+                  std::max(lo.z, hi.z) + 0.13};
+        q.width = uint32_t(std::lround(q.rect.width() / 0.005));
+        q.height = uint32_t(std::lround(q.rect.depth() / 0.005));
+        q.method = KernelMethod::Layered;
+        DappledFrame frame;
+        const FloatImage with = test::render_method(*ctx, masks, q, joint(true), &frame);
+        const FloatImage without = test::render_method(*ctx, masks, q, joint(false));
+        const test::Difference d = test::difference(with.values, without.values);
+        double mean = 0;
+        for (float v : with.values) mean += v / double(with.values.size());
+        std::printf("[ measured ] masks side by side e %.0f: joint vs product max |difference| %.3g, mean V %.3f (%s)\n",
+                    e, d.max_abs, mean, frame.method_reason.c_str());
+        EXPECT_NE(frame.method_reason.find("joint"), std::string::npos);
+        EXPECT_GT(mean, 0.2) << "the receivers must see both masks' light";
+        EXPECT_LT(mean, 0.9);
+        EXPECT_EQ(d.max_abs, 0.0) << "one partial slab: the joint pass keeps prod V_k bit for bit";
+    }
+}
+
+TEST_F(GpuTest, LayeredJointIntegralFollowsOffsetHoles) {
+    // Where both plates are partial the product darkens (it treats the holes' light as
+    // independent); the joint integral follows the overlap of the two holes as it shifts
+    // with the direction. Reference: Embree, 256 directions per pixel.
+    for (const auto& [e, a] : {std::pair{62.0, 120.0}, std::pair{35.0, 300.0}}) {
+        const sun::SunFrame f = sun::make_sun_frame(e, a);
+        test::GroundRequest q;
+        q.elevation = e;
+        q.azimuth = a;
+        q.width = q.height = 64;
+        q.method = KernelMethod::Layered;
+        const scene::Scene plates = offset_holes(f, q);
+        reference::Options options;
+        options.samples = 256;
+        const std::vector<float> truth = reference::ground_visibility(
+            plates, sun::Shape::disk(), f, q.rect.x0, q.rect.z0, q.rect.x1, q.rect.z1, 64, 64, options);
+        const test::Difference j = test::difference(test::render_method(*ctx, plates, q, joint(true)).values, truth);
+        const test::Difference p = test::difference(test::render_method(*ctx, plates, q, joint(false)).values, truth);
+        std::printf("[ measured ] offset holes e %.0f: joint rmse %.4f bias %+.5f, product rmse %.4f bias %+.5f\n", e,
+                    j.rmse, j.bias, p.rmse, p.bias);
+        // auto runs this, and says why.
+        q.method = KernelMethod::Auto;
+        DappledFrame frame;
+        const FloatImage by_auto = test::render_ground(*ctx, plates, q, &frame);
+        EXPECT_EQ(frame.method, KernelMethod::Layered) << frame.method_reason;
+        EXPECT_NE(frame.method_reason.find("casters at depths whose kernels differ by"), std::string::npos)
+            << frame.method_reason;
+        EXPECT_NE(frame.method_reason.find("joint integral"), std::string::npos) << frame.method_reason;
+        EXPECT_LT(test::difference(by_auto.values, truth).rmse, 0.5 * p.rmse);
+        EXPECT_LT(j.rmse, 0.5 * p.rmse);
+        EXPECT_LT(std::abs(j.bias), 0.003);
+        EXPECT_LT(p.bias, -0.005);
+    }
+}
+
+TEST_F(GpuTest, LayeredJointErrorFallsWithTheGrid) {
+    // Against a 64 x 64 grid, receivers whose value the grid changes (those with two
+    // partial slabs) err about as the error model says, 0.5 n^-1.5 on an edge, or less.
+    const sun::SunFrame f = sun::make_sun_frame(50, 220);
+    test::GroundRequest q;
+    q.elevation = 50;
+    q.azimuth = 220;
+    q.width = q.height = 64;
+    q.method = KernelMethod::Layered;
+    const scene::Scene plates = offset_holes(f, q);
+    const FloatImage fine = test::render_method(*ctx, plates, q, joint(true, 64));
+    double last = 1.0;
+    for (int n : {6, 12, 24}) {
+        const FloatImage v = test::render_method(*ctx, plates, q, joint(true, n));
+        double sum = 0;
+        int changed = 0;
+        for (size_t i = 0; i < v.values.size(); ++i) {
+            const double d = double(v.values[i]) - fine.values[i];
+            if (d == 0.0) continue;
+            sum += d * d;
+            ++changed;
+        }
+        const double rms = changed ? std::sqrt(sum / changed) : 0.0, model = 0.5 * std::pow(n, -1.5);
+        std::printf("[ measured ] joint grid %d x %d: rms %.4f over %d receivers with 2+ partial slabs (model %.4f)\n",
+                    n, n, rms, changed, model);
+        EXPECT_GT(changed, 100) << "the crop must hold receivers with two partial slabs";
+        EXPECT_LE(rms, model) << n;
+        EXPECT_LT(rms, last) << n;
+        last = rms;
     }
 }

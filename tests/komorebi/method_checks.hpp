@@ -16,6 +16,7 @@ namespace kmr::test {
 struct MethodParams {
     SeparableOptions separable;
     int layers = 4;
+    JointOptions joint;
 };
 
 /// render_ground with `p` applied.
@@ -30,6 +31,7 @@ inline FloatImage render_method(const vk::Context& ctx, const scene::Scene& scen
     r.settings.method = q.method;
     r.settings.separable = p.separable;
     r.settings.layers = p.layers;
+    r.settings.joint = p.joint;
     r.settings.receivers = q.rect;
     r.settings.ground_texel = std::min(q.rect.width() / q.width, q.rect.depth() / q.height);
     r.settings.sun_map_size = q.sun_map_size;

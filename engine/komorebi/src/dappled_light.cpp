@@ -66,6 +66,9 @@ DappledFrame DappledLight::add_passes(graph::RenderGraph& graph, const DappledSe
     frame.active = true;
     kernel_.prepare(frame.ls);
     frame.method = kernel_.resolve(s.method, &frame.method_reason);
+    if (s.method == KernelMethod::Auto && frame.method == KernelMethod::Sat &&
+        casters_need_layers(scene_.caster_bounds(), frame.ls, shape.desc().radius_deg, &frame.method_reason))
+        frame.method = KernelMethod::Layered;
 
     const LightSpace ls = frame.ls;
     const uint32_t w = ls.width, h = ls.height;
@@ -217,7 +220,7 @@ ImageHandle DappledLight::add_separable(graph::RenderGraph& graph, DappledFrame&
 }
 
 ImageHandle DappledLight::add_layered(graph::RenderGraph& graph, DappledFrame& frame, const DappledSettings& s) {
-    if (!layered_) layered_ = std::make_unique<LayeredKernelPass>(ctx_);
+    if (!layered_) layered_ = std::make_unique<LayeredKernelPass>(ctx_, kernel_.shape());
     const SlabPlan plan = plan_slabs(scene_.caster_bounds(), s.layers);
     layered_->prepare(plan);
     frame.method_reason += format("; %d height slabs of %.2f m from %.2f m", plan.count,
@@ -247,7 +250,7 @@ ImageHandle DappledLight::add_layered(graph::RenderGraph& graph, DappledFrame& f
     // Slab by slab, the sat method exactly as the single-layer frame runs it.
     struct StepData { ImageHandle in, out; };
     struct SpansData { ImageHandle sat, rows, visibility; };
-    std::array<ImageHandle, LayeredKernelPass::kMaxSlabs> slab_v;
+    std::array<ImageHandle, LayeredKernelPass::kMaxSlabs> slab_v, slab_sat;
     for (int k = 0; k < K; ++k) {
         const std::string tag = "." + std::to_string(k);
         const StepData& rows = graph.add_pass<StepData>(
@@ -270,6 +273,7 @@ ImageHandle DappledLight::add_layered(graph::RenderGraph& graph, DappledFrame& f
             [this, ls](const StepData& d, PassContext& c) {
                 kernel_.record_columns(c.cmd(), ls, c.view(d.in), c.view(d.out));
             });
+        slab_sat[k] = table.out;
         slab_v[k] = graph
                         .add_pass<SpansData>(
                             "kernel.layered_spans" + tag, PassKind::Compute,
@@ -285,6 +289,40 @@ ImageHandle DappledLight::add_layered(graph::RenderGraph& graph, DappledFrame& f
                                 kernel_.record_sat(c.cmd(), ls, c.view(d.sat), c.view(d.rows), c.view(d.visibility));
                             })
                         .visibility;
+    }
+
+    if (s.joint.enabled && K > 1) {
+        LayeredKernelPass::JointInputs in;
+        in.count = K;
+        in.samples_per_axis = joint_samples_per_axis(s.joint);
+        in.table_radius = kernel_.table_radius();
+        frame.method_reason += format("; joint integral (%d x %d points) where 2+ slabs are partial",
+                                      in.samples_per_axis, in.samples_per_axis);
+        struct JointData { std::array<ImageHandle, LayeredKernelPass::kMaxSlabs> sats, maps, slabs; ImageHandle visibility; };
+        return graph
+            .add_pass<JointData>(
+                "kernel.layered_joint", PassKind::Compute,
+                [&](PassBuilder& b, JointData& d) {
+                    for (int k = 0; k < K; ++k) {
+                        d.sats[k] = slab_sat[k];
+                        d.maps[k] = slabs.maps[k];
+                        d.slabs[k] = slab_v[k];
+                        b.read_storage(d.sats[k]);
+                        b.read_storage(d.maps[k]);
+                        b.read_storage(d.slabs[k]);
+                    }
+                    d.visibility = b.write_storage(b.create_image("visibility", {w, h, SunKernelPass::kVisibilityFormat}));
+                },
+                [pass, ls, in](const JointData& d, PassContext& c) {
+                    LayeredKernelPass::JointInputs views = in;
+                    for (int k = 0; k < in.count; ++k) {
+                        views.sats[k] = c.view(d.sats[k]);
+                        views.maps[k] = c.view(d.maps[k]);
+                        views.visibility[k] = c.view(d.slabs[k]);
+                    }
+                    pass->record_joint(c.cmd(), ls, views, c.view(d.visibility));
+                })
+            .visibility;
     }
 
     struct CombineData { std::array<ImageHandle, LayeredKernelPass::kMaxSlabs> slabs; ImageHandle visibility; };

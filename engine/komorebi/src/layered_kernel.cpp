@@ -1,11 +1,14 @@
 #include "komorebi/layered_kernel.hpp"
 
 #include <algorithm>
+#include <cmath>
+#include <cstdio>
 #include <string>
 #include <vector>
 
 #include "komorebi/base/error.hpp"
 #include "komorebi/vk/context.hpp"
+#include "komorebi/vk/transfer.hpp"
 
 namespace kmr {
 
@@ -22,6 +25,17 @@ struct LayersPush {
 };
 static_assert(sizeof(LayersPush) <= 128);
 
+/// Mirrors the push block of shaders/common/sun_kernel.glsl as sun_kernel_layered_joint.comp reads it.
+struct JointPush {
+    LightSpaceGpu ls;
+    glm::vec4 sun;    ///< tan(alpha), largest radius (texels), 0, 0
+    glm::ivec4 table; ///< span-table radius, slab count K, grid n, shape cells
+};
+
+/// Resolution of the shape table the joint quadrature weights its points with.
+constexpr int kShapeCells = 128;
+
+constexpr uint32_t kJointBindings = 3 * LayeredKernelPass::kMaxSlabs + 2; // SATs, maps, V_k, shape, V
 
 } // namespace
 
@@ -37,11 +51,57 @@ SlabPlan plan_slabs(const scene::Bounds& casters, int count) {
     return plan;
 }
 
-LayeredKernelPass::LayeredKernelPass(const vk::Context& ctx) : ctx_(ctx) {
+int joint_samples_per_axis(const JointOptions& o) {
+    if (o.samples_per_axis != 0) {
+        if (o.samples_per_axis < 2 || o.samples_per_axis > 64)
+            throw InputError("joint samples per axis: must be 0 (from the error budget) or in [2, 64], got " +
+                             std::to_string(o.samples_per_axis));
+        return o.samples_per_axis;
+    }
+    if (!(o.error_budget > 0.0))
+        throw InputError("joint error budget: must be > 0, got " + std::to_string(o.error_budget));
+    // A shifted n x n grid over a disk cut by one straight edge: ~n cells are cut, each
+    // errs by up to its own area, at random: RMS ~ sqrt(n / 6) / (pi n^2 / 4) ~ 0.5 n^-1.5.
+    const double n = std::ceil(std::pow(0.5 / o.error_budget, 2.0 / 3.0));
+    return int(std::clamp(n, 4.0, 32.0));
+}
+
+bool casters_need_layers(const scene::Bounds& casters, const LightSpace& ls, double sun_radius_deg,
+                         std::string* reason) {
+    const double lo = std::max(double(casters.min.y), 0.0), hi = double(casters.max.y);
+    const double spread = hi > lo ? (hi - lo) / ls.L.y * std::tan(sun_radius_deg * M_PI / 180.0) / ls.texel : 0.0;
+    const bool layers = spread >= kLayeredFromSpreadTexels;
+    if (reason) {
+        char text[200];
+        std::snprintf(text, sizeof text,
+                      layers ? "casters at depths whose kernels differ by %.1f texels: height slabs, joint where they overlap"
+                             : "casters at one depth (kernels within %.1f texels)",
+                      spread);
+        *reason = text;
+    }
+    return layers;
+}
+
+LayeredKernelPass::LayeredKernelPass(const vk::Context& ctx, const sun::Shape& shape)
+    : ctx_(ctx), tan_alpha_(std::tan(shape.desc().radius_deg * M_PI / 180.0)) {
     const VkShaderStageFlags cs = VK_SHADER_STAGE_COMPUTE_BIT;
+    const auto img = VK_DESCRIPTOR_TYPE_STORAGE_IMAGE;
     std::vector<VkDescriptorSetLayoutBinding> bindings;
-    for (uint32_t i = 0; i <= kMaxSlabs; ++i) bindings.push_back(vk::binding(i, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, cs));
+    for (uint32_t i = 0; i <= kMaxSlabs; ++i) bindings.push_back(vk::binding(i, img, cs));
     combine_ = vk::create_compute_pipeline(ctx, "sun_kernel_layered_combine.comp", bindings, sizeof(glm::ivec4));
+
+    bindings.clear();
+    for (uint32_t i = 0; i < kJointBindings; ++i)
+        bindings.push_back(vk::binding(i, i == kJointBindings - 2 ? VK_DESCRIPTOR_TYPE_STORAGE_BUFFER : img, cs));
+    joint_ = vk::create_compute_pipeline(ctx, "sun_kernel_layered_joint.comp", bindings, sizeof(JointPush));
+
+    // Cell-averaged radiance; the weights' scale does not matter (the shader normalises).
+    const sun::KernelImage k = shape.rasterize(kShapeCells, 4);
+    const std::vector<float> cells(k.values.begin(), k.values.end());
+    const size_t bytes = cells.size() * sizeof(float);
+    shape_cells_ = vk::Buffer(ctx, {bytes, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT,
+                                    false, "sun.layered_shape"});
+    vk::upload_buffer(ctx, shape_cells_, cells.data(), bytes);
 }
 
 void LayeredKernelPass::prepare(const SlabPlan& plan) {
@@ -128,6 +188,40 @@ void LayeredKernelPass::record_combine(VkCommandBuffer cmd, const LightSpace& ls
     ctx_.push_descriptors(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, combine_.layout.get(), 0, writes);
     const glm::ivec4 push(count, 0, 0, 0);
     vkCmdPushConstants(cmd, combine_.layout.get(), VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof push, &push);
+    vkCmdDispatch(cmd, (ls.width + kGroup - 1) / kGroup, (ls.height + kGroup - 1) / kGroup, 1);
+}
+
+void LayeredKernelPass::record_joint(VkCommandBuffer cmd, const LightSpace& ls, const JointInputs& in,
+                                     VkImageView visibility) const {
+    std::array<VkDescriptorImageInfo, kJointBindings> infos{};
+    const VkDescriptorBufferInfo shape{shape_cells_.handle(), 0, VK_WHOLE_SIZE};
+    std::vector<VkWriteDescriptorSet> writes;
+    for (uint32_t i = 0; i < kJointBindings; ++i) {
+        VkWriteDescriptorSet w{VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
+        w.dstBinding = i;
+        w.descriptorCount = 1;
+        if (i == kJointBindings - 2) {
+            w.descriptorType = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
+            w.pBufferInfo = &shape;
+        } else {
+            // Unused slabs repeat slab 0 and are not read.
+            const size_t k = i % kMaxSlabs, slab = int(k) < in.count ? k : 0;
+            const VkImageView view = i == kJointBindings - 1 ? visibility
+                                     : i < kMaxSlabs         ? in.sats[slab]
+                                     : i < 2 * kMaxSlabs     ? in.maps[slab]
+                                                             : in.visibility[slab];
+            infos[i] = {VK_NULL_HANDLE, view, VK_IMAGE_LAYOUT_GENERAL};
+            w.descriptorType = VK_DESCRIPTOR_TYPE_STORAGE_IMAGE;
+            w.pImageInfo = &infos[i];
+        }
+        writes.push_back(w);
+    }
+    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, joint_.pipeline.get());
+    ctx_.push_descriptors(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, joint_.layout.get(), 0, writes);
+    const int radius = std::max(in.table_radius, 1);
+    const JointPush push{pack(ls), glm::vec4(float(tan_alpha_), float(radius), 0, 0),
+                         glm::ivec4(radius, in.count, in.samples_per_axis, kShapeCells)};
+    vkCmdPushConstants(cmd, joint_.layout.get(), VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof push, &push);
     vkCmdDispatch(cmd, (ls.width + kGroup - 1) / kGroup, (ls.height + kGroup - 1) / kGroup, 1);
 }
 

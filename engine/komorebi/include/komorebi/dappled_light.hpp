@@ -38,6 +38,7 @@ struct DappledSettings {
     KernelMethod method = KernelMethod::Auto;
     SeparableOptions separable;       ///< rank (0: from the error budget) for separable
     int layers = 4;                   ///< height slabs for layered, [1, 8]
+    JointOptions joint;               ///< layered: the joint integral where 2+ slabs are partial
     GroundRect receivers;             ///< ground region whose visibility matters
     double ground_texel = 0.01;       ///< metres per ground sample wanted
     uint32_t sun_map_size = 0;        ///< 0: chosen from ground_texel and the sun

@@ -1,0 +1,174 @@
+#version 460
+// layered, last step, where slabs can overlap: V(x) = int S(d) prod_k T_k(x + t_k d) dd / int S.
+//
+// The product of per-slab visibilities prod_k V_k equals that integral wherever at most
+// one slab is partial over its kernel (every other slab is 0 or 1 across the sun's
+// footprint), so those receivers keep it, exactly as kernel.layered_combine gives it.
+// Receivers with two or more partial slabs are integrated jointly: one jittered point in
+// each cell of an n x n grid over the sun's 2 alpha square (unbiased; ~n^-1.5 error on an
+// edge, also on the axis-aligned steps of a texel raster, where one shift shared by all
+// cells errs ~1/n), each point weighted by the shape and reading every partial slab's
+// transmittance at its own offset t_k d. Slab k's t_k is the sat method's: the opacity-weighted mean
+// depth of the slab's casters over the receiver's blocker search (its own SAT).
+#extension GL_GOOGLE_include_directive : require
+#include "sun_kernel.glsl" // binding 0 (sat) is slab 0's SAT; push: table = (r table, K, n, shape cells)
+
+layout(local_size_x = 8, local_size_y = 8) in;
+
+// Separate bindings rather than arrays: constant indices need no dynamic-indexing feature.
+layout(set = 0, binding = 1, rgba32ui) uniform readonly uimage2D sat1;
+layout(set = 0, binding = 2, rgba32ui) uniform readonly uimage2D sat2;
+layout(set = 0, binding = 3, rgba32ui) uniform readonly uimage2D sat3;
+layout(set = 0, binding = 4, rgba32ui) uniform readonly uimage2D sat4;
+layout(set = 0, binding = 5, rgba32ui) uniform readonly uimage2D sat5;
+layout(set = 0, binding = 6, rgba32ui) uniform readonly uimage2D sat6;
+layout(set = 0, binding = 7, rgba32ui) uniform readonly uimage2D sat7;
+// The slab maps (sun.layers): transmittance in .w.
+layout(set = 0, binding = 8, rgba32f) uniform readonly image2D map0;
+layout(set = 0, binding = 9, rgba32f) uniform readonly image2D map1;
+layout(set = 0, binding = 10, rgba32f) uniform readonly image2D map2;
+layout(set = 0, binding = 11, rgba32f) uniform readonly image2D map3;
+layout(set = 0, binding = 12, rgba32f) uniform readonly image2D map4;
+layout(set = 0, binding = 13, rgba32f) uniform readonly image2D map5;
+layout(set = 0, binding = 14, rgba32f) uniform readonly image2D map6;
+layout(set = 0, binding = 15, rgba32f) uniform readonly image2D map7;
+// V_k from kernel.layered_spans.k.
+layout(set = 0, binding = 16, r32f) uniform readonly image2D vis0;
+layout(set = 0, binding = 17, r32f) uniform readonly image2D vis1;
+layout(set = 0, binding = 18, r32f) uniform readonly image2D vis2;
+layout(set = 0, binding = 19, r32f) uniform readonly image2D vis3;
+layout(set = 0, binding = 20, r32f) uniform readonly image2D vis4;
+layout(set = 0, binding = 21, r32f) uniform readonly image2D vis5;
+layout(set = 0, binding = 22, r32f) uniform readonly image2D vis6;
+layout(set = 0, binding = 23, r32f) uniform readonly image2D vis7;
+// The sun's shape over its 2 alpha square, cells x cells, row 0 on the zenith side.
+layout(set = 0, binding = 24, std430) readonly buffer Shape { float shape_cells[]; };
+layout(set = 0, binding = 25, r32f) uniform writeonly image2D visibility;
+
+const int kMaxSlabs = 8;
+
+uvec4 slab_sat(int k, ivec2 p) {
+    if (p.x < 0 || p.y < 0) return uvec4(0);
+    p = min(p, map_size() - 1);
+    switch (k) {
+    case 0: return imageLoad(sat, p);
+    case 1: return imageLoad(sat1, p);
+    case 2: return imageLoad(sat2, p);
+    case 3: return imageLoad(sat3, p);
+    case 4: return imageLoad(sat4, p);
+    case 5: return imageLoad(sat5, p);
+    case 6: return imageLoad(sat6, p);
+    default: return imageLoad(sat7, p);
+    }
+}
+
+float slab_transmittance(int k, ivec2 p) {
+    switch (k) {
+    case 0: return imageLoad(map0, p).w;
+    case 1: return imageLoad(map1, p).w;
+    case 2: return imageLoad(map2, p).w;
+    case 3: return imageLoad(map3, p).w;
+    case 4: return imageLoad(map4, p).w;
+    case 5: return imageLoad(map5, p).w;
+    case 6: return imageLoad(map6, p).w;
+    default: return imageLoad(map7, p).w;
+    }
+}
+
+float slab_visibility(int k, ivec2 p) {
+    switch (k) {
+    case 0: return imageLoad(vis0, p).x;
+    case 1: return imageLoad(vis1, p).x;
+    case 2: return imageLoad(vis2, p).x;
+    case 3: return imageLoad(vis3, p).x;
+    case 4: return imageLoad(vis4, p).x;
+    case 5: return imageLoad(vis5, p).x;
+    case 6: return imageLoad(vis6, p).x;
+    default: return imageLoad(vis7, p).x;
+    }
+}
+
+// box_sum of sun_kernel.glsl on slab k's SAT.
+uvec4 slab_box_sum(int k, ivec2 lo, ivec2 hi) {
+    lo = max(lo, ivec2(0));
+    hi = min(hi, map_size() - 1);
+    if (hi.x < lo.x || hi.y < lo.y) return uvec4(0);
+    return slab_sat(k, hi) - slab_sat(k, ivec2(lo.x - 1, hi.y)) - slab_sat(k, ivec2(hi.x, lo.y - 1)) +
+           slab_sat(k, lo - 1);
+}
+
+// The jitter of grid cell `cell` at receiver p, uniform in [0, 1)^2: pcg3d (Jarzynski and
+// Olano 2020), an integer hash, so a still scene gives the same points every frame.
+vec2 jitter(ivec2 p, int cell) {
+    uvec3 v = uvec3(uvec2(p), uint(cell)) * 1664525u + 1013904223u;
+    v.x += v.y * v.z;
+    v.y += v.z * v.x;
+    v.z += v.x * v.y;
+    v ^= v >> 16u;
+    v.x += v.y * v.z;
+    v.y += v.z * v.x;
+    return vec2(v.xy >> 8u) / 16777216.0;
+}
+
+void main() {
+    ivec2 p = ivec2(gl_GlobalInvocationID.xy);
+    if (any(greaterThanEqual(p, map_size()))) return;
+    int count = pc.table.y;
+    float d_recv;
+    int search = search_radius(p, d_recv);
+
+    // Slabs that are uniform (V_k 0 or 1) or hard (kernel under half a texel) are factors;
+    // the others are partial and go into the joint integral.
+    float factor = 1.0, last_partial = 1.0;
+    int partial[kMaxSlabs];
+    float radius[kMaxSlabs];
+    int n_partial = 0;
+    for (int k = 0; k < count; ++k) {
+        float v = slab_visibility(k, p);
+        if (v == 1.0) continue;
+        if (v == 0.0) {
+            imageStore(visibility, p, vec4(0.0));
+            return;
+        }
+        Receiver rc = receiver_from_search(slab_box_sum(k, p - search, p + search), d_recv);
+        if (rc.open || rc.radius < 0.5) {
+            factor *= v;
+            continue;
+        }
+        partial[n_partial] = k;
+        radius[n_partial] = rc.radius;
+        ++n_partial;
+        last_partial = v;
+    }
+    if (n_partial < 2) { // prod V_k is exact here
+        imageStore(visibility, p, vec4(factor * last_partial));
+        return;
+    }
+
+    int n = pc.table.z, cells = pc.table.w;
+    vec2 centre = vec2(p) + 0.5;
+    float num = 0.0, den = 0.0;
+    for (int j = 0; j < n; ++j) {
+        for (int i = 0; i < n; ++i) {
+            vec2 uv = (vec2(i, j) + jitter(p, j * n + i)) / float(n); // over the shape's square, as brute's taps
+            ivec2 cell = min(ivec2(uv * float(cells)), ivec2(cells - 1));
+            float w = shape_cells[cell.y * cells + cell.x];
+            if (w == 0.0) continue;
+            vec2 offset = 2.0 * uv - 1.0; // in kernel radii: texel offset = offset * r_k
+            float through = 1.0;
+            bool inside = true;
+            for (int m = 0; m < n_partial && through > 0.0; ++m) {
+                ivec2 q = ivec2(floor(centre + offset * radius[m]));
+                if (any(lessThan(q, ivec2(0))) || any(greaterThanEqual(q, map_size()))) {
+                    inside = false; // normalised by the weight inside the map, as sat does
+                    break;
+                }
+                through *= slab_transmittance(partial[m], q);
+            }
+            if (!inside) continue;
+            num += w * through;
+            den += w;
+        }
+    }
+    imageStore(visibility, p, vec4(den > 0.0 ? factor * num / den : 0.0));
+}
