@@ -1,9 +1,12 @@
 #version 460
 // brute (the thesis's method, physically sized): at every receiver texel, gather the sun
 // map over the rasterized sun shape scaled to the receiver's own kernel radius. O(r^2)
-// taps; any shape. The quality yardstick for the fast methods.
+// taps; any shape. The quality yardstick for the fast methods. Tiles that kernel.tiles
+// found uniform write V = 0 or 1 and stop (kernel_tiles.glsl).
 #extension GL_GOOGLE_include_directive : require
 #include "sun_kernel.glsl"
+#define KOMOREBI_TILES_BINDING 4
+#include "kernel_tiles.glsl"
 
 layout(local_size_x = 8, local_size_y = 8) in;
 
@@ -18,6 +21,11 @@ float transmittance(ivec2 p) { return imageLoad(sun_map, clamp(p, ivec2(0), map_
 void main() {
     ivec2 p = ivec2(gl_GlobalInvocationID.xy);
     if (any(greaterThanEqual(p, map_size()))) return;
+    uint tile = tile_class();
+    if (tile != kTileMixed) { // a uniform tile: exact, and the whole workgroup stops here
+        imageStore(visibility, p, vec4(tile == kTileOpen ? 1.0 : 0.0));
+        return;
+    }
     Receiver rc = receiver_at(p);
     float v;
     if (rc.open || rc.radius < 0.5) {

@@ -2,9 +2,12 @@
 // sat: the sun shape as row spans (binary shapes exactly; graded shapes as weighted iso
 // layers) summed over row prefix sums, two taps a span. A receiver whose whole kernel
 // footprint is open or opaque is answered by one O(1) box sum of the SAT. Fractional
-// radii blend the tables of the two nearest whole radii.
+// radii blend the tables of the two nearest whole radii. Tiles that kernel.tiles found
+// uniform write V = 0 or 1 and stop (kernel_tiles.glsl).
 #extension GL_GOOGLE_include_directive : require
 #include "sun_kernel.glsl"
+#define KOMOREBI_TILES_BINDING 6
+#include "kernel_tiles.glsl"
 
 layout(local_size_x = 8, local_size_y = 8) in;
 
@@ -37,6 +40,11 @@ float spans_visibility(ivec2 p, int radius) {
 void main() {
     ivec2 p = ivec2(gl_GlobalInvocationID.xy);
     if (any(greaterThanEqual(p, map_size()))) return;
+    uint tile = tile_class();
+    if (tile != kTileMixed) { // a uniform tile: exact, and the whole workgroup stops here
+        imageStore(visibility, p, vec4(tile == kTileOpen ? 1.0 : 0.0));
+        return;
+    }
     Receiver rc = receiver_at(p);
     float v;
     if (rc.open || rc.radius < 0.5) {

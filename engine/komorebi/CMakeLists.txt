@@ -4,6 +4,9 @@ add_library(komorebi_core
   src/light_space.cpp
   src/camera.cpp
   src/module.cpp
+  src/frame_reuse.cpp
+  src/frame_submitter.cpp
+  src/copy_pass.cpp
   src/wind.cpp
   src/pcss_pass.cpp
   src/gpu_scene.cpp

@@ -23,7 +23,8 @@ struct GroundRequest {
 };
 
 inline FloatImage render_ground(const vk::Context& ctx, const scene::Scene& scene, const GroundRequest& q,
-                                DappledFrame* frame_out = nullptr, std::string* graph_text = nullptr) {
+                                DappledFrame* frame_out = nullptr, std::string* graph_text = nullptr,
+                                TileCounts* tiles_out = nullptr) {
     const sun::Shape shape = sun::Shape::create(q.shape);
     const glm::dvec3 origin(std::round(0.5 * (q.rect.x0 + q.rect.x1)), 0.0, std::round(0.5 * (q.rect.z0 + q.rect.z1)));
     HeadlessRenderer renderer(ctx, scene, shape, origin);
@@ -38,7 +39,9 @@ inline FloatImage render_ground(const vk::Context& ctx, const scene::Scene& scen
     r.settings.wind.dir_strength.z = float(q.wind_strength);
     r.ground_width = q.width;
     r.ground_height = q.height;
+    r.count_tiles = tiles_out != nullptr;
     HeadlessResult result = renderer.run(r);
+    if (tiles_out) *tiles_out = result.tiles;
     if (frame_out) *frame_out = result.last_frame;
     if (graph_text) *graph_text = result.graph_text;
     return result.ground;

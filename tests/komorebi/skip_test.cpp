@@ -8,6 +8,7 @@
 #include "gpu_test.hpp"
 #include "komorebi/scene/procedural.hpp"
 #include "komorebi/sun/frame.hpp"
+#include "komorebi/sun_kernel_pass.hpp"
 
 using namespace kmr;
 using kmr::test::GpuTest;
@@ -18,12 +19,13 @@ struct SkipRun {
     FloatImage v;
     DappledFrame frame;
     std::string graph;
+    TileCounts tiles;
 };
 
 SkipRun run(const vk::Context& ctx, const scene::Scene& s, test::GroundRequest q, bool skip) {
     q.skip_unneeded = skip;
     SkipRun r;
-    r.v = test::render_ground(ctx, s, q, &r.frame, &r.graph);
+    r.v = test::render_ground(ctx, s, q, &r.frame, &r.graph, &r.tiles);
     return r;
 }
 
@@ -86,4 +88,53 @@ TEST_F(GpuTest, KernelsUnderHalfATexelGiveTheHardShadowWithoutConvolution) {
     for (float v : skipped.v.values) open += v;
     const double area = open * (q.rect.width() / q.width) * (q.rect.depth() / q.height);
     EXPECT_NEAR(area, 0.02 * 0.02, 0.02 * 0.02 * 0.1);
+}
+
+TEST_F(GpuTest, UniformTilesSkipTheKernelAndChangeNothing) {
+    // A square plate 16 cm wide with a 2 cm hole, 2 m up, over a 24 cm square of ground:
+    // open sky around the plate, opaque under it, and the sun image of the hole in the middle.
+    // At 1.25 mm texels the kernel radius is 2 m tan(alpha) = 7.4 texels, so a tile's footprint
+    // reaches ~10 texels past it: the band of mixed tiles along the plate's edge and around
+    // the hole is 3-4 tiles wide, and about a quarter of the map is open, a third opaque.
+    scene::Scene s = scene::pinhole_plate(2.0f, 0.08f, {scene::HoleShape::Circle, 0.02f, 0, 0});
+    test::GroundRequest q;
+    q.rect = {-0.12, -0.12, 0.12, 0.12};
+    q.width = q.height = 192;
+    for (KernelMethod method : {KernelMethod::Sat, KernelMethod::Brute}) {
+        SCOPED_TRACE(kernel_method_name(method));
+        q.method = method;
+        const SkipRun skipped = run(*ctx, s, q, true), full = run(*ctx, s, q, false);
+        ASSERT_TRUE(skipped.frame.tiles.valid());
+        EXPECT_NE(skipped.graph.find("kernel.tiles"), std::string::npos) << skipped.graph;
+        EXPECT_EQ(full.graph.find("kernel.tiles"), std::string::npos) << "with the rules off every tile runs";
+        const TileCounts& t = skipped.tiles;
+        const VkExtent2D grid = SunKernelPass::tile_grid(skipped.frame.ls);
+        EXPECT_EQ(t.total(), uint64_t(grid.width) * grid.height);
+        EXPECT_GT(t.open, t.total() / 8) << t.open << " open, " << t.opaque << " opaque, " << t.mixed << " mixed";
+        EXPECT_GT(t.opaque, t.total() / 8);
+        EXPECT_GT(t.mixed, 0u) << "the hole's and the plate edge's tiles need the kernel";
+        // Exact: the skipped tiles hold the values the kernel computes there (T is 0 or 1 here,
+        // so brute is exact too).
+        EXPECT_EQ(max_difference(skipped.v, full.v), 0.0);
+    }
+}
+
+TEST_F(GpuTest, TilesNextToAnOpeningAreNotSkipped) {
+    // A wide kernel (sun radius 2 degrees: r = 2 m tan 2 deg = 7 cm = 56 texels) over a plate
+    // with one hole: the hole lights a disk of radius ~8 cm, so every tile within that reach
+    // of it must run the kernel, and V there is neither 0 nor 1 near the rim. Were the
+    // footprint not grown by the kernel reach, those tiles would be called opaque.
+    scene::Scene s = scene::pinhole_plate(2.0f, 0.5f, {scene::HoleShape::Circle, 0.02f, 0, 0});
+    test::GroundRequest q;
+    q.shape.radius_deg = 2.0;
+    q.rect = {-0.16, -0.16, 0.16, 0.16};
+    q.width = q.height = 128;
+    q.method = KernelMethod::Sat;
+    const SkipRun skipped = run(*ctx, s, q, true), full = run(*ctx, s, q, false);
+    ASSERT_TRUE(skipped.frame.tiles.valid());
+    EXPECT_GT(skipped.tiles.mixed, 0u);
+    EXPECT_EQ(max_difference(skipped.v, full.v), 0.0);
+    double lit = 0;
+    for (float v : skipped.v.values) lit += v;
+    EXPECT_GT(lit, 0.0) << "the spot is there";
 }

@@ -93,7 +93,10 @@ CompileOptions Executor::compile_options() const {
     options.serialize_everything = options_.serialize_everything;
     VkDevice device = ctx_.device();
     const uint32_t local = device_local_types_;
-    options.image_requirements = [device, local](const ImageDesc& desc) {
+    const vk::Context& ctx = ctx_;
+    options.image_requirements = [device, local, &ctx](const ImageDesc& desc) {
+        vk::check_image_extent(ctx, {desc.width, desc.height, desc.format, desc.usage, desc.mip_levels,
+                                     "render-graph transient"});
         VkImageCreateInfo info = image_info(desc);
         VkDeviceImageMemoryRequirements query{VK_STRUCTURE_TYPE_DEVICE_IMAGE_MEMORY_REQUIREMENTS};
         query.pCreateInfo = &info;
@@ -125,11 +128,7 @@ Executor::Transients Executor::create_transients(const CompiledGraph& graph,
         info.allocationSize = block.size;
         info.memoryTypeIndex =
             ctx_.find_memory_type(block.memory_type_bits, VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT);
-        VkDeviceMemory memory = VK_NULL_HANDLE;
-        KMR_VK_CHECK(vkAllocateMemory(device, &info, nullptr, &memory));
-        ctx_.set_name(VK_OBJECT_TYPE_DEVICE_MEMORY, (uint64_t)memory,
-                      "graph block " + std::to_string(b));
-        t.blocks.emplace_back(device, memory);
+        t.blocks.push_back(vk::allocate_memory(ctx_, info, "graph block " + std::to_string(b)));
     }
     const size_t n = graph.resources.size();
     t.images.resize(n);

@@ -140,21 +140,41 @@ DappledFrame DappledLight::add_passes(graph::RenderGraph& graph, const DappledSe
         return frame;
     }
 
-    struct KernelData { ImageHandle sat, second, visibility; };
+    if (s.skip_unneeded) { // tiles whose footprint is all open or all opaque skip the kernel
+        struct TilesData { ImageHandle sat, tiles; };
+        const VkExtent2D grid = SunKernelPass::tile_grid(ls);
+        frame.tiles = graph
+                          .add_pass<TilesData>(
+                              "kernel.tiles", PassKind::Compute,
+                              [&](PassBuilder& b, TilesData& d) {
+                                  d.sat = sat.out;
+                                  b.read_storage(d.sat);
+                                  d.tiles = b.write_storage(b.create_image(
+                                      "tiles", {grid.width, grid.height, SunKernelPass::kTileFormat}));
+                              },
+                              [this, ls](const TilesData& d, PassContext& c) {
+                                  kernel_.record_tiles(c.cmd(), ls, c.view(d.sat), c.view(d.tiles));
+                              })
+                          .tiles;
+    }
+    struct KernelData { ImageHandle sat, second, tiles, visibility; };
     const KernelData& kernel = graph.add_pass<KernelData>(
         std::string("kernel.") + kernel_method_name(method), PassKind::Compute,
         [&](PassBuilder& b, KernelData& d) {
             d.sat = sat.out;
             d.second = method == KernelMethod::Brute ? frame.sun_map : rows.out;
+            d.tiles = frame.tiles;
             b.read_storage(d.sat);
             b.read_storage(d.second);
+            if (d.tiles.valid()) b.read_storage(d.tiles);
             d.visibility = b.write_storage(b.create_image("visibility", {w, h, SunKernelPass::kVisibilityFormat}));
         },
         [this, ls, method](const KernelData& d, PassContext& c) {
+            const VkImageView tiles = d.tiles.valid() ? c.view(d.tiles) : VK_NULL_HANDLE;
             if (method == KernelMethod::Brute)
-                kernel_.record_brute(c.cmd(), ls, c.view(d.sat), c.view(d.second), c.view(d.visibility));
+                kernel_.record_brute(c.cmd(), ls, c.view(d.sat), c.view(d.second), tiles, c.view(d.visibility));
             else
-                kernel_.record_sat(c.cmd(), ls, c.view(d.sat), c.view(d.second), c.view(d.visibility));
+                kernel_.record_sat(c.cmd(), ls, c.view(d.sat), c.view(d.second), tiles, c.view(d.visibility));
         });
     frame.visibility = kernel.visibility;
     return frame;

@@ -4,6 +4,8 @@
 #include <cstring>
 #include <map>
 
+#include "komorebi/copy_pass.hpp"
+#include "komorebi/frame_submitter.hpp"
 #include "komorebi/graph/dump.hpp"
 #include "komorebi/graph/executor.hpp"
 #include "komorebi/vk/check.hpp"
@@ -47,35 +49,45 @@ struct HeadlessRenderer::Impl {
     LightingPass lighting;
     std::unique_ptr<LightingPass> measuring; ///< float target for view_visibility, made on demand
     graph::Executor executor;
-    vk::UniqueCommandPool pool;
-    VkCommandBuffer cmd = VK_NULL_HANDLE;
-    vk::UniqueFence fence;
+    FrameSubmitter frames;
 
     Impl(const vk::Context& c, const scene::Scene& scene, const sun::Shape& shape, glm::dvec3 origin)
-        : ctx(c), gpu_scene(c, scene, origin), dappled(c, gpu_scene, shape), lighting(c, gpu_scene), executor(c) {
-        VkCommandPoolCreateInfo pool_info{VK_STRUCTURE_TYPE_COMMAND_POOL_CREATE_INFO};
-        pool_info.flags = VK_COMMAND_POOL_CREATE_RESET_COMMAND_BUFFER_BIT;
-        pool_info.queueFamilyIndex = c.queue_family();
-        VkCommandPool p = VK_NULL_HANDLE;
-        KMR_VK_CHECK(vkCreateCommandPool(c.device(), &pool_info, nullptr, &p));
-        pool = vk::UniqueCommandPool(c.device(), p);
-        VkCommandBufferAllocateInfo alloc{VK_STRUCTURE_TYPE_COMMAND_BUFFER_ALLOCATE_INFO};
-        alloc.commandPool = p;
-        alloc.level = VK_COMMAND_BUFFER_LEVEL_PRIMARY;
-        alloc.commandBufferCount = 1;
-        KMR_VK_CHECK(vkAllocateCommandBuffers(c.device(), &alloc, &cmd));
-        VkFenceCreateInfo fence_info{VK_STRUCTURE_TYPE_FENCE_CREATE_INFO};
-        VkFence f = VK_NULL_HANDLE;
-        KMR_VK_CHECK(vkCreateFence(c.device(), &fence_info, nullptr, &f));
-        fence = vk::UniqueFence(c.device(), f);
-    }
+        : ctx(c), gpu_scene(c, scene, origin), dappled(c, gpu_scene, shape), lighting(c, gpu_scene), executor(c),
+          frames(c) {}
 
     ~Impl() { vkDeviceWaitIdle(ctx.device()); }
 
+    std::unique_ptr<vk::Image> tiles_image; ///< read-back target of readback.tiles, made on demand
+
+    /// Copies the frame's tile classes into tiles_image (resized to the tile grid).
+    void add_tiles_readback(graph::RenderGraph& g, const DappledFrame& frame) {
+        const VkExtent2D grid = SunKernelPass::tile_grid(frame.ls);
+        if (!tiles_image || tiles_image->desc().width != grid.width || tiles_image->desc().height != grid.height)
+            tiles_image = std::make_unique<vk::Image>(
+                ctx, vk::ImageDesc{grid.width, grid.height, SunKernelPass::kTileFormat,
+                                   VK_IMAGE_USAGE_STORAGE_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT |
+                                       VK_IMAGE_USAGE_TRANSFER_DST_BIT,
+                                   1, "tiles_readback"});
+        g.mark_output(add_copy_pass(g, "readback.tiles", frame.tiles, g.import_image("tiles_readback", import(*tiles_image)),
+                                    grid));
+    }
+
+    TileCounts count_tiles() const {
+        TileCounts n;
+        const std::vector<uint8_t> bytes = vk::download_image(ctx, *tiles_image, kCopySource);
+        for (size_t i = 0; i + sizeof(uint32_t) <= bytes.size(); i += sizeof(uint32_t)) {
+            uint32_t c;
+            std::memcpy(&c, bytes.data() + i, sizeof c);
+            (c == SunKernelPass::kTileOpen ? n.open : c == SunKernelPass::kTileOpaque ? n.opaque : n.mixed) += 1;
+        }
+        return n;
+    }
+
     /// Declares one frame. Returns the compiled graph's frame description.
     DappledFrame declare(graph::RenderGraph& g, const HeadlessRequest& r, uint64_t frame_index,
-                         const vk::Image* ground_image, const vk::Image* color_image) {
+                         const vk::Image* ground_image, const vk::Image* color_image, bool read_tiles) {
         DappledFrame frame = dappled.add_passes(g, r.settings);
+        if (read_tiles && frame.tiles.valid()) add_tiles_readback(g, frame);
         bool any_output = false;
         if (ground_image) {
             ImageHandle ground = g.import_image("ground_visibility", import(*ground_image));
@@ -96,18 +108,6 @@ struct HeadlessRenderer::Impl {
         }
         if (!any_output && frame.active) g.mark_output(frame.visibility);
         return frame;
-    }
-
-    void submit_and_wait() {
-        VkCommandBufferSubmitInfo cmd_info{VK_STRUCTURE_TYPE_COMMAND_BUFFER_SUBMIT_INFO};
-        cmd_info.commandBuffer = cmd;
-        VkSubmitInfo2 submit{VK_STRUCTURE_TYPE_SUBMIT_INFO_2};
-        submit.commandBufferInfoCount = 1;
-        submit.pCommandBufferInfos = &cmd_info;
-        VkFence f = fence.get();
-        KMR_VK_CHECK(vkResetFences(ctx.device(), 1, &f));
-        KMR_VK_CHECK(vkQueueSubmit2(ctx.queue(), 1, &submit, f));
-        KMR_VK_CHECK(vkWaitForFences(ctx.device(), 1, &f, VK_TRUE, UINT64_MAX));
     }
 };
 
@@ -138,15 +138,12 @@ HeadlessResult HeadlessRenderer::run(const HeadlessRequest& r) {
     for (uint32_t f = 0; f < r.frames; ++f) {
         const auto start = std::chrono::steady_clock::now();
         graph::RenderGraph g;
-        result.last_frame = m.declare(g, r, f, ground_image.get(), color_image.get());
+        const bool read_tiles = r.count_tiles && f + 1 == r.frames;
+        result.last_frame = m.declare(g, r, f, ground_image.get(), color_image.get(), read_tiles);
+        if (read_tiles && !result.last_frame.tiles.valid()) m.tiles_image.reset();
         graph::CompiledGraph compiled = m.executor.compile(g);
-        KMR_VK_CHECK(vkResetCommandBuffer(m.cmd, 0));
-        VkCommandBufferBeginInfo begin{VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO};
-        begin.flags = VK_COMMAND_BUFFER_USAGE_ONE_TIME_SUBMIT_BIT;
-        KMR_VK_CHECK(vkBeginCommandBuffer(m.cmd, &begin));
-        m.executor.execute(compiled, m.cmd);
-        KMR_VK_CHECK(vkEndCommandBuffer(m.cmd));
-        m.submit_and_wait();
+        m.executor.execute(compiled, m.frames.begin());
+        m.frames.submit_and_wait();
         const double cpu_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
         // The frame has finished, so its timestamps are ready; group them by category.
         const graph::FrameTimings& timings = m.executor.timings();
@@ -162,6 +159,7 @@ HeadlessResult HeadlessRenderer::run(const HeadlessRequest& r) {
         }
     }
 
+    if (r.count_tiles && m.tiles_image) result.tiles = m.count_tiles();
     if (ground_image) {
         std::vector<uint8_t> bytes = vk::download_image(m.ctx, *ground_image, kCopySource);
         result.ground.width = r.ground_width;

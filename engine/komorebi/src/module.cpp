@@ -1,18 +1,38 @@
 #include "komorebi/komorebi.hpp"
 
+#include "komorebi/copy_pass.hpp"
+
 namespace kmr {
+
+namespace {
+
+// Where receivers read the output images: the state kernel.export leaves them in, and in
+// which a kept image waits for the frames that reuse it.
+constexpr VkPipelineStageFlags2 kReaderStages =
+    VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT | VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT;
+const graph::ResourceState kReadable{kReaderStages, VK_ACCESS_2_SHADER_SAMPLED_READ_BIT,
+                                     VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
+
+} // namespace
 
 const char* version_string() { return KOMOREBI_VERSION_STRING; }
 
 Module::Module(const vk::Context& ctx, const scene::Scene& casters, const sun::ShapeDesc& shape,
                glm::dvec3 local_origin)
-    : ctx_(ctx), executor_(ctx, {kFramesInFlight}) {
-    const sun::Shape validated = sun::Shape::create(shape);
-    scene_ = std::make_unique<GpuScene>(ctx, casters, glm::dvec3(local_origin.x, 0.0, local_origin.z));
-    dappled_ = std::make_unique<DappledLight>(ctx, *scene_, validated);
+    : ctx_(ctx), shape_(sun::Shape::create(shape)), origin_(local_origin.x, 0.0, local_origin.z),
+      executor_(ctx, {kFramesInFlight}) {
+    set_casters(casters);
 }
 
 Module::~Module() { vkDeviceWaitIdle(ctx_.device()); }
+
+void Module::set_casters(const scene::Scene& casters) {
+    if (scene_) vkQueueWaitIdle(ctx_.queue());
+    dappled_.reset(); // it refers to the scene
+    scene_ = std::make_unique<GpuScene>(ctx_, casters, origin_);
+    dappled_ = std::make_unique<DappledLight>(ctx_, *scene_, shape_);
+    reuse_.forget();
+}
 
 Module::Lighting Module::lighting_of(const DappledFrame& frame) const {
     Lighting l;
@@ -41,35 +61,45 @@ Module::Lighting Module::lighting_of(const DappledFrame& frame) const {
     return l;
 }
 
-Module::GraphFrame Module::add_to_graph(graph::RenderGraph& graph, const DappledSettings& settings) {
-    GraphFrame f;
-    f.passes = dappled_->add_passes(graph, settings);
-    static_cast<Lighting&>(f) = lighting_of(f.passes);
-    f.visibility = f.passes.visibility;
-    return f;
+const Module::Kept* Module::reusable(Path path, const DappledSettings& settings) const {
+    return kept_.path == path && reuse_.reusable(settings) ? &kept_ : nullptr;
 }
 
-Module::RecordedFrame Module::record(VkCommandBuffer cmd, const DappledSettings& settings) {
-    graph::RenderGraph graph;
-    DappledFrame frame = dappled_->add_passes(graph, settings);
-    RecordedFrame out;
-    static_cast<Lighting&>(out) = lighting_of(frame);
+void Module::keep(Path path, const DappledSettings& settings, const Lighting& lighting, const DappledFrame& frame,
+                  uint32_t output) {
+    if (!frame.active) { // nothing worth keeping: a skipped frame costs nothing anyway
+        reuse_.forget();
+        return;
+    }
+    kept_ = {path, lighting, frame, output};
+    reuse_.kept(settings);
+}
 
-    // The frame's output image: reused kFramesInFlight frames later, when the host has
-    // finished the frame that last read it.
+graph::ImageHandle Module::import_kept(graph::RenderGraph& graph, uint32_t output) const {
+    const vk::Image& image = outputs_[output];
+    graph::ImportedImage import;
+    import.image = image.handle();
+    import.view = image.view();
+    import.desc = {image.desc().width, image.desc().height, SunKernelPass::kVisibilityFormat, 1, image.desc().usage};
+    import.initial = kReadable;
+    import.final = kReadable;
+    return graph.import_image("komorebi.visibility", import);
+}
+
+graph::ImageHandle Module::add_export(graph::RenderGraph& graph, const DappledFrame& frame, uint32_t output) {
     const uint32_t w = frame.active ? frame.ls.width : 1, h = frame.active ? frame.ls.height : 1;
-    vk::Image& target = outputs_[frame_++ % kFramesInFlight];
+    vk::Image& target = outputs_[output];
     if (target.desc().width != w || target.desc().height != h)
         target = vk::Image(ctx_, {w, h, SunKernelPass::kVisibilityFormat,
-                                  VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT, 1, "komorebi.visibility"});
+                                  VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT,
+                                  1, "komorebi.visibility"});
     graph::ImportedImage import;
     import.image = target.handle();
     import.view = target.view();
     import.desc = {w, h, SunKernelPass::kVisibilityFormat, 1, target.desc().usage};
-    import.initial = {VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT | VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_NONE,
-                      VK_IMAGE_LAYOUT_UNDEFINED};
-    import.final = {VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT | VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
-                    VK_ACCESS_2_SHADER_SAMPLED_READ_BIT, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
+    // Overwritten whole, after the reads of the frame that used it kFramesInFlight frames ago.
+    import.initial = {kReaderStages, VK_ACCESS_2_NONE, VK_IMAGE_LAYOUT_UNDEFINED};
+    import.final = kReadable;
     graph::ImageHandle exported = graph.import_image("komorebi.visibility", import);
 
     struct ExportData { graph::ImageHandle from, to; };
@@ -89,18 +119,60 @@ Module::RecordedFrame Module::record(VkCommandBuffer cmd, const DappledSettings&
                 vkCmdClearColorImage(c.cmd(), c.image(d.to), c.layout(d.to), &zero, 1, &range);
                 return;
             }
-            VkImageCopy region{};
-            region.srcSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
-            region.dstSubresource = region.srcSubresource;
-            region.extent = {w, h, 1};
-            vkCmdCopyImage(c.cmd(), c.image(d.from), c.layout(d.from), c.image(d.to), c.layout(d.to), 1, &region);
+            copy_image(c, d.from, d.to, {w, h});
         });
+    // Kept for later frames even if this frame's host passes do not read it.
     graph.mark_output(e.to);
-    executor_.execute(executor_.compile(graph), cmd);
+    return e.to;
+}
 
+Module::GraphFrame Module::add_to_graph(graph::RenderGraph& graph, const DappledSettings& settings) {
+    GraphFrame f;
+    if (const Kept* kept = reusable(Path::Graph, settings)) {
+        static_cast<Lighting&>(f) = kept->lighting;
+        f.reused = true;
+        f.passes = DappledFrame{};
+        f.passes.active = kept->frame.active;
+        f.passes.sun_up = kept->frame.sun_up;
+        f.passes.ls = kept->frame.ls;
+        f.passes.method = kept->frame.method;
+        f.passes.skipped = "nothing changed since the last frame: its visibility is reused";
+        f.visibility = f.passes.visibility = import_kept(graph, kept->output);
+        return f;
+    }
+    f.passes = dappled_->add_passes(graph, settings);
+    static_cast<Lighting&>(f) = lighting_of(f.passes);
+    if (f.passes.active) {
+        const uint32_t output = uint32_t(frame_++ % kFramesInFlight);
+        f.visibility = add_export(graph, f.passes, output);
+        keep(Path::Graph, settings, f, f.passes, output);
+    } else {
+        keep(Path::Graph, settings, f, f.passes, 0);
+    }
+    return f;
+}
+
+Module::RecordedFrame Module::record(VkCommandBuffer cmd, const DappledSettings& settings) {
+    RecordedFrame out;
+    uint32_t output = 0;
+    if (const Kept* kept = reusable(Path::Record, settings)) {
+        // Nothing to record: the kept image already holds this frame's V, readable.
+        static_cast<Lighting&>(out) = kept->lighting;
+        out.reused = true;
+        output = kept->output;
+    } else {
+        graph::RenderGraph graph;
+        DappledFrame frame = dappled_->add_passes(graph, settings);
+        static_cast<Lighting&>(out) = lighting_of(frame);
+        output = uint32_t(frame_++ % kFramesInFlight);
+        add_export(graph, frame, output);
+        executor_.execute(executor_.compile(graph), cmd);
+        keep(Path::Record, settings, out, frame, output);
+    }
+    const vk::Image& target = outputs_[output];
     out.image = target.handle();
     out.view = target.view();
-    out.extent = {w, h};
+    out.extent = {target.desc().width, target.desc().height};
     return out;
 }
 

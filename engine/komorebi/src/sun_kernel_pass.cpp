@@ -100,12 +100,22 @@ SunKernelPass::SunKernelPass(const vk::Context& ctx, const sun::Shape& shape)
                                                     {vk::binding(0, img, cs), vk::binding(1, img, cs)}, 0);
     brute_pipeline_ = vk::create_compute_pipeline(
         ctx, "sun_kernel_brute.comp",
-        {vk::binding(0, img, cs), vk::binding(1, img, cs), vk::binding(2, tex, cs), vk::binding(3, img, cs)},
+        {vk::binding(0, img, cs), vk::binding(1, img, cs), vk::binding(2, tex, cs), vk::binding(3, img, cs),
+         vk::binding(4, img, cs)},
         sizeof(KernelPush));
     sat_pipeline_ = vk::create_compute_pipeline(ctx, "sun_kernel_sat.comp",
                                                 {vk::binding(0, img, cs), vk::binding(1, img, cs), vk::binding(2, buf, cs),
-                                                 vk::binding(3, buf, cs), vk::binding(4, buf, cs), vk::binding(5, img, cs)},
+                                                 vk::binding(3, buf, cs), vk::binding(4, buf, cs), vk::binding(5, img, cs),
+                                                 vk::binding(6, img, cs)},
                                                 sizeof(KernelPush));
+    tiles_pipeline_ = vk::create_compute_pipeline(ctx, "sun_kernel_tiles.comp",
+                                                  {vk::binding(0, img, cs), vk::binding(1, img, cs)}, sizeof(KernelPush));
+    // Never read (the push constant turns the early-out off), but a bound binding must be valid.
+    no_tiles_ = vk::Image(ctx, {1, 1, kTileFormat, VK_IMAGE_USAGE_STORAGE_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT, 1,
+                                "sun.no_tiles"});
+    const uint32_t mixed = kTileMixed;
+    vk::upload_image(ctx, no_tiles_, &mixed,
+                     {VK_IMAGE_LAYOUT_GENERAL, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_READ_BIT});
 
     std::vector<std::vector<float>> mips = shape_mips(shape_);
     shape_image_ = vk::Image(ctx, {kShapeTextureSize, kShapeTextureSize, VK_FORMAT_R32_SFLOAT,
@@ -162,16 +172,20 @@ KernelMethod SunKernelPass::resolve(KernelMethod requested, std::string* reason)
     return KernelMethod::Sat;
 }
 
-SunKernelPass::KernelPush SunKernelPass::push_for(const LightSpace& ls) const {
+VkExtent2D SunKernelPass::tile_grid(const LightSpace& ls) {
+    return {(ls.width + kTile - 1) / kTile, (ls.height + kTile - 1) / kTile};
+}
+
+SunKernelPass::KernelPush SunKernelPass::push_for(const LightSpace& ls, bool tiles) const {
     const int radius = std::max(table_radius_, 1);
-    return {pack(ls), glm::vec4(float(tan_alpha_), float(radius), 0, 0), glm::ivec4(radius, 0, 0, 0)};
+    return {pack(ls), glm::vec4(float(tan_alpha_), float(radius), 0, 0), glm::ivec4(radius, tiles ? 1 : 0, 0, 0)};
 }
 
 void SunKernelPass::dispatch_2d(VkCommandBuffer cmd, const vk::Pipeline& p, const LightSpace& ls,
-                                const std::vector<VkWriteDescriptorSet>& writes) const {
+                                const std::vector<VkWriteDescriptorSet>& writes, bool tiles) const {
     vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, p.pipeline.get());
     ctx_.push_descriptors(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, p.layout.get(), 0, writes);
-    KernelPush push = push_for(ls);
+    KernelPush push = push_for(ls, tiles);
     vkCmdPushConstants(cmd, p.layout.get(), VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof push, &push);
     vkCmdDispatch(cmd, (ls.width + kGroup2d - 1) / kGroup2d, (ls.height + kGroup2d - 1) / kGroup2d, 1);
 }
@@ -207,22 +221,48 @@ void SunKernelPass::record_hard(VkCommandBuffer cmd, const LightSpace& ls, VkIma
 
 void SunKernelPass::record_brute(VkCommandBuffer cmd, const LightSpace& ls, VkImageView sat, VkImageView sun_map,
                                  VkImageView visibility) const {
+    record_brute(cmd, ls, sat, sun_map, VK_NULL_HANDLE, visibility);
+}
+
+void SunKernelPass::record_brute(VkCommandBuffer cmd, const LightSpace& ls, VkImageView sat, VkImageView sun_map,
+                                 VkImageView tiles, VkImageView visibility) const {
     VkDescriptorImageInfo s = general(sat), m = general(sun_map), v = general(visibility);
+    VkDescriptorImageInfo t = general(tiles ? tiles : no_tiles_.view());
     VkDescriptorImageInfo shape{shape_sampler_.get(), shape_image_.view(), VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
     dispatch_2d(cmd, brute_pipeline_, ls,
-                {storage_image(0, &s), storage_image(1, &m), sampled_image(2, &shape), storage_image(3, &v)});
+                {storage_image(0, &s), storage_image(1, &m), sampled_image(2, &shape), storage_image(3, &v),
+                 storage_image(4, &t)},
+                tiles != VK_NULL_HANDLE);
 }
 
 void SunKernelPass::record_sat(VkCommandBuffer cmd, const LightSpace& ls, VkImageView sat, VkImageView row_sums,
                                VkImageView visibility) const {
+    record_sat(cmd, ls, sat, row_sums, VK_NULL_HANDLE, visibility);
+}
+
+void SunKernelPass::record_sat(VkCommandBuffer cmd, const LightSpace& ls, VkImageView sat, VkImageView row_sums,
+                               VkImageView tiles, VkImageView visibility) const {
     if (table_radius_ < 1) throw RuntimeError("SunKernelPass::record_sat before prepare()");
     VkDescriptorImageInfo s = general(sat), r = general(row_sums), v = general(visibility);
+    VkDescriptorImageInfo t = general(tiles ? tiles : no_tiles_.view());
     VkDescriptorBufferInfo offsets{span_offsets_.handle(), 0, VK_WHOLE_SIZE};
     VkDescriptorBufferInfo spans{spans_.handle(), 0, VK_WHOLE_SIZE};
     VkDescriptorBufferInfo weights{span_weights_.handle(), 0, VK_WHOLE_SIZE};
     dispatch_2d(cmd, sat_pipeline_, ls,
                 {storage_image(0, &s), storage_image(1, &r), storage_buffer(2, &offsets), storage_buffer(3, &spans),
-                 storage_buffer(4, &weights), storage_image(5, &v)});
+                 storage_buffer(4, &weights), storage_image(5, &v), storage_image(6, &t)},
+                tiles != VK_NULL_HANDLE);
+}
+
+void SunKernelPass::record_tiles(VkCommandBuffer cmd, const LightSpace& ls, VkImageView sat, VkImageView tiles) const {
+    VkDescriptorImageInfo s = general(sat), t = general(tiles);
+    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, tiles_pipeline_.pipeline.get());
+    ctx_.push_descriptors(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, tiles_pipeline_.layout.get(), 0,
+                          {storage_image(0, &s), storage_image(1, &t)});
+    KernelPush push = push_for(ls);
+    vkCmdPushConstants(cmd, tiles_pipeline_.layout.get(), VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof push, &push);
+    const VkExtent2D grid = tile_grid(ls);
+    vkCmdDispatch(cmd, (grid.width + kGroup2d - 1) / kGroup2d, (grid.height + kGroup2d - 1) / kGroup2d, 1);
 }
 
 } // namespace kmr

@@ -9,6 +9,10 @@
 
 namespace kmr::sun::detail {
 
+namespace {
+constexpr int kMaxSunImageSize = 4096;
+}
+
 std::vector<float> load_sun_image(const std::string& path, int& size) {
     const std::string what = "image_path '" + path + "': ";
     // Keep alpha unassociated: OIIO would otherwise premultiply RGB by alpha on read.
@@ -22,8 +26,15 @@ std::vector<float> load_sun_image(const std::string& path, int& size) {
     if (spec.width != spec.height)
         throw InputError(what + "must be square (it covers 2 alpha x 2 alpha), got " +
                          std::to_string(spec.width) + "x" + std::to_string(spec.height));
+    // The header alone decides the allocation: a 23 kB PNG can claim 40000 x 40000 pixels
+    // (18 GB as float), so the size is checked before anything is read. The kernel is
+    // rasterized at 256^2; larger images add nothing.
+    if (spec.width > kMaxSunImageSize)
+        throw InputError(what + "is " + std::to_string(spec.width) + "x" + std::to_string(spec.height) +
+                         "; sun images up to " + std::to_string(kMaxSunImageSize) + "x" +
+                         std::to_string(kMaxSunImageSize) + " pixels are supported");
     const int w = spec.width;
-    const int nc = spec.nchannels;
+    const int nc = spec.nchannels >= 3 ? 3 : 1; // luminance needs RGB at most; alpha and extras are ignored
     std::vector<float> pixels(static_cast<size_t>(w) * w * nc);
     if (!in->read_image(0, 0, 0, nc, OIIO::TypeDesc::FLOAT, pixels.data()))
         throw InputError(what + "cannot be decoded (" + in->geterror() + ")");

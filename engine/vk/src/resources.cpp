@@ -1,5 +1,7 @@
 #include "komorebi/vk/resources.hpp"
 
+#include <atomic>
+
 #include "komorebi/base/error.hpp"
 #include "komorebi/vk/check.hpp"
 #include "komorebi/vk/context.hpp"
@@ -8,17 +10,34 @@ namespace kmr::vk {
 
 namespace {
 
-UniqueMemory allocate(const Context& ctx, const VkMemoryRequirements& req, VkMemoryPropertyFlags flags) {
+std::atomic<int64_t> g_live_allocations{0};
+std::atomic<int64_t> g_total_allocations{0};
+
+UniqueMemory allocate(const Context& ctx, const VkMemoryRequirements& req, VkMemoryPropertyFlags flags,
+                      const std::string& name) {
     VkMemoryAllocateInfo info{VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_INFO};
     info.allocationSize = req.size;
     info.memoryTypeIndex = ctx.find_memory_type(req.memoryTypeBits, flags);
-    VkDeviceMemory memory = VK_NULL_HANDLE;
-    KMR_VK_CHECK(vkAllocateMemory(ctx.device(), &info, nullptr, &memory));
-    return UniqueMemory(ctx.device(), memory);
+    return allocate_memory(ctx, info, name);
 }
 
 } // namespace
 
+void free_memory(VkDevice device, VkDeviceMemory memory, const VkAllocationCallbacks* allocator) {
+    vkFreeMemory(device, memory, allocator);
+    if (memory != VK_NULL_HANDLE) --g_live_allocations;
+}
+
+MemoryAllocationCounts memory_allocation_counts() { return {g_live_allocations.load(), g_total_allocations.load()}; }
+
+UniqueMemory allocate_memory(const Context& ctx, const VkMemoryAllocateInfo& info, const std::string& name) {
+    VkDeviceMemory memory = VK_NULL_HANDLE;
+    KMR_VK_CHECK(vkAllocateMemory(ctx.device(), &info, nullptr, &memory));
+    ++g_live_allocations;
+    ++g_total_allocations;
+    ctx.set_name(VK_OBJECT_TYPE_DEVICE_MEMORY, (uint64_t)memory, name);
+    return UniqueMemory(ctx.device(), memory);
+}
 Buffer::Buffer(const Context& ctx, const BufferDesc& desc) : desc_(desc), device_(ctx.device()) {
     if (desc.size == 0) throw RuntimeError("buffer '" + desc.name + "' has size 0");
     VkBufferCreateInfo info{VK_STRUCTURE_TYPE_BUFFER_CREATE_INFO};
@@ -32,7 +51,8 @@ Buffer::Buffer(const Context& ctx, const BufferDesc& desc) : desc_(desc), device
     vkGetBufferMemoryRequirements(device_, buffer, &req);
     memory_ = allocate(ctx, req,
                        desc.host_visible ? VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_COHERENT_BIT
-                                         : VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT);
+                                         : VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT,
+                       desc.name);
     KMR_VK_CHECK(vkBindBufferMemory(device_, buffer, memory_.get(), 0));
     if (desc.host_visible) KMR_VK_CHECK(vkMapMemory(device_, memory_.get(), 0, VK_WHOLE_SIZE, 0, &mapped_));
     ctx.set_name(buffer, desc.name);
@@ -88,9 +108,18 @@ VkImageCreateInfo image_create_info(uint32_t width, uint32_t height, VkFormat fo
     return info;
 }
 
+void check_image_extent(const Context& ctx, const ImageDesc& desc) {
+    const uint32_t max = ctx.properties().limits.maxImageDimension2D;
+    if (desc.width > max || desc.height > max)
+        throw RuntimeError("image '" + desc.name + "' is " + std::to_string(desc.width) + "x" +
+                           std::to_string(desc.height) + ", larger than the device's maximum 2D image size " +
+                           std::to_string(max) + " (" + ctx.device_info().name + ")");
+}
+
 UniqueImage create_image_unbound(const Context& ctx, const ImageDesc& desc) {
     if (desc.width == 0 || desc.height == 0)
         throw RuntimeError("image '" + desc.name + "' has a zero extent");
+    check_image_extent(ctx, desc);
     const VkImageCreateInfo info = image_create_info(desc.width, desc.height, desc.format, desc.mip_levels, desc.usage);
     VkImage image = VK_NULL_HANDLE;
     KMR_VK_CHECK(vkCreateImage(ctx.device(), &info, nullptr, &image));
@@ -114,7 +143,7 @@ Image::Image(const Context& ctx, const ImageDesc& desc) : desc_(desc) {
     image_ = create_image_unbound(ctx, desc);
     VkMemoryRequirements req;
     vkGetImageMemoryRequirements(ctx.device(), image_.get(), &req);
-    memory_ = allocate(ctx, req, VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT);
+    memory_ = allocate(ctx, req, VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT, desc.name);
     KMR_VK_CHECK(vkBindImageMemory(ctx.device(), image_.get(), memory_.get(), 0));
     view_ = create_view(ctx, image_.get(), desc);
 }

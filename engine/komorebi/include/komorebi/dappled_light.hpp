@@ -13,6 +13,8 @@
 //   sun at or below the horizon, or fully eclipsed: no pass, V = 0;
 //   no caster between the sun and the receivers:     no pass, V = 1;
 //   every kernel under half a texel:                 sun + kernel.hard (V = T), no SAT;
+//   sat and brute tiles whose footprint is all open or all opaque: kernel.tiles classifies
+//     the 8 x 8 tiles through the SAT, the kernel writes V = 1 or 0 there and stops;
 //   casters outside the fitted light volume are not drawn (CPU culling per mesh).
 
 #include <memory>
@@ -31,7 +33,8 @@
 
 namespace kmr {
 
-/// Everything that decides one frame's dappled light.
+/// Everything that decides one frame's dappled light. kmr::same_visibility_inputs
+/// (frame_reuse.hpp) compares every field: add a new one there too.
 struct DappledSettings {
     double sun_elevation_deg = 60.0;
     double sun_azimuth_deg = 180.0;
@@ -44,8 +47,9 @@ struct DappledSettings {
     uint32_t sun_map_size = 0;        ///< 0: chosen from ground_texel and the sun
     uint32_t max_sun_map_size = 4096;
     WindGpu wind;                     ///< strength 0 = still
-    /// Apply the skip rules above (except the sun-down one, which always applies). Off
-    /// only to measure what they save and that they change nothing.
+    /// Apply the skip rules above (except the sun-down one, which always applies), and
+    /// kmr::Module's reuse of an unchanged frame. Off only to measure what they save and
+    /// that they change nothing.
     bool skip_unneeded = true;
 };
 
@@ -64,6 +68,9 @@ struct DappledFrame {
     graph::ImageHandle sun_map;      ///< RGBA32F (sums, T)
     graph::ImageHandle nearest;      ///< RG32F nearest and farthest caster depth
     graph::ImageHandle visibility;   ///< R32F V in light space
+    /// R32UI tile classes (SunKernelPass::TileClass) of sat and brute frames with
+    /// skip_unneeded; invalid otherwise.
+    graph::ImageHandle tiles;
 };
 
 class DappledLight {

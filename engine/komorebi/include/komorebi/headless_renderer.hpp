@@ -24,6 +24,17 @@ struct HeadlessRequest {
     bool view_visibility = false;
     Camera camera;
     DisplayCurve curve = DisplayCurve::Srgb;
+    /// Read the last frame's tile classes back (HeadlessResult::tiles); adds a small copy
+    /// pass, readback.tiles, to that frame.
+    bool count_tiles = false;
+};
+
+/// How many of a frame's 8 x 8 sun-map tiles kernel.tiles found open, opaque or mixed.
+struct TileCounts {
+    uint64_t open = 0, opaque = 0, mixed = 0;
+    uint64_t total() const { return open + opaque + mixed; }
+    /// Share of the tiles the kernel skipped (0 when there were none).
+    double skipped_fraction() const { return total() ? double(open + opaque) / double(total()) : 0.0; }
 };
 
 /// What came back.
@@ -37,6 +48,7 @@ struct HeadlessResult {
     uint64_t transient_bytes = 0;           ///< the last frame's transient memory, aliased
     uint64_t transient_bytes_unaliased = 0; ///< what it would take without aliasing
     DappledFrame last_frame;
+    TileCounts tiles; ///< with HeadlessRequest::count_tiles, when the frame had kernel.tiles
 };
 
 class HeadlessRenderer {

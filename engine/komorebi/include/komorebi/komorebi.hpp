@@ -11,6 +11,9 @@
 //     kmr::Module::RecordedFrame r = komorebi.record(cmd, s);       // sample r.view
 //   receivers' shaders: #include "komorebi_visibility.glsl" and call
 //     komorebi_ground_visibility(ls, visibility, position)  with ls = the frame's shader_constants.
+//   A frame whose settings equal the last computed one's (still wind, same sun and
+//   receivers) records nothing and hands out the kept visibility (Lighting::reused); call
+//   set_casters() or invalidate() when the casters change.
 //
 // GLSL includes: shaders/common in the source tree; ${KOMOREBI_GLSL_DIR} after
 // find_package(komorebi). docs/integration.md has the frame's passes and their costs.
@@ -22,6 +25,7 @@
 #include <vulkan/vulkan.h>
 
 #include "komorebi/dappled_light.hpp"
+#include "komorebi/frame_reuse.hpp"
 #include "komorebi/gpu_scene.hpp"
 #include "komorebi/gpu_types.hpp"
 #include "komorebi/graph/executor.hpp"
@@ -60,6 +64,9 @@ public:
         /// True when V lives in the visibility image; false when the frame was skipped and
         /// V = uniform_visibility everywhere (0 sun down, 1 no caster in the way).
         bool mapped = false;
+        /// True when nothing changed since the last computed frame: V is that frame's,
+        /// bit for bit, and the module recorded no pass (no GPU work).
+        bool reused = false;
         float uniform_visibility = 0.0f;
         float sun_scale = 0.0f;       ///< multiply the sun's irradiance by this (eclipse dimming)
         glm::dvec3 sun_direction{0, 1, 0};
@@ -70,11 +77,13 @@ public:
         glm::dmat4 world_to_light{1.0};
     };
 
-    /// The passes added to the caller's graph; `visibility` is R32F in light space,
-    /// written by the last kernel pass: declare b.sample(frame.visibility, ...) to read it.
+    /// The passes added to the caller's graph; `visibility` is R32F in light space, an
+    /// image the module owns and keeps (kernel.export copies V into it) and leaves in
+    /// SHADER_READ_ONLY_OPTIMAL: declare b.sample(frame.visibility, ...) to read it. A reused
+    /// frame adds no pass and `visibility` is the kept image as the last frame left it.
     struct GraphFrame : Lighting {
         graph::ImageHandle visibility; ///< invalid when !mapped
-        DappledFrame passes;           ///< every handle the module's passes produced
+        DappledFrame passes;           ///< every handle the module's passes produced (none when reused)
     };
     GraphFrame add_to_graph(graph::RenderGraph& graph, const DappledSettings& settings);
 
@@ -90,20 +99,52 @@ public:
     };
     RecordedFrame record(VkCommandBuffer cmd, const DappledSettings& settings);
 
+    /// Replaces the casters (the next frame recomputes V). Waits for the queue first: frames
+    /// in flight may still draw the old ones.
+    void set_casters(const scene::Scene& casters);
+    /// Forgets the kept visibility, so the next frame recomputes it even if nothing changed.
+    void invalidate() { reuse_.forget(); }
+
     /// GPU time of record()'s passes, a few frames late (see graph::Executor::timings).
     const graph::FrameTimings& timings() { return executor_.timings(); }
     const GpuScene& scene() const { return *scene_; }
-    const sun::Shape& shape() const { return dappled_->shape(); }
+    const sun::Shape& shape() const { return shape_; }
 
 private:
+    /// What the last computed frame left for reuse: which path made it, its lighting and
+    /// frame description, and the output image holding its V.
+    enum class Path { Graph, Record };
+    struct Kept {
+        Path path = Path::Graph;
+        Lighting lighting;
+        DappledFrame frame;
+        uint32_t output = 0; ///< index into outputs_
+    };
+
     Lighting lighting_of(const DappledFrame& frame) const;
+    /// The kept frame when `settings` may reuse it on `path`, else null.
+    const Kept* reusable(Path path, const DappledSettings& settings) const;
+    /// Imports the next output image and adds kernel.export, which copies the frame's V into
+    /// it (or clears it to the uniform V of a skipped frame); returns the written version.
+    graph::ImageHandle add_export(graph::RenderGraph& graph, const DappledFrame& frame, uint32_t output);
+    /// Imports a kept output image as the last frame left it (no pass touches it).
+    graph::ImageHandle import_kept(graph::RenderGraph& graph, uint32_t output) const;
+    /// Remembers the frame just declared for reuse (or forgets, for a skipped frame).
+    void keep(Path path, const DappledSettings& settings, const Lighting& lighting, const DappledFrame& frame,
+              uint32_t output);
 
     const vk::Context& ctx_;
+    sun::Shape shape_;
+    glm::dvec3 origin_;
     std::unique_ptr<GpuScene> scene_;
     std::unique_ptr<DappledLight> dappled_;
     graph::Executor executor_;
+    /// V of the last frames, used in turn: a frame's image is rewritten kFramesInFlight
+    /// computed frames later (reused frames do not advance the turn).
     std::array<vk::Image, kFramesInFlight> outputs_;
     uint64_t frame_ = 0;
+    FrameReuse reuse_;
+    Kept kept_;
 };
 
 } // namespace kmr

@@ -9,6 +9,7 @@
 //   row sums   RGBA32UI row prefix sums of the quantised map
 //   sat        RGBA32UI 2D summed-area table
 //   visibility R32F, the result, in [0, 1]
+//   tiles      R32UI, one class per 8 x 8 tile (kernel.tiles): uniform tiles skip the kernel
 
 #include <string>
 #include <vector>
@@ -43,6 +44,12 @@ public:
     static constexpr VkFormat kVisibilityFormat = VK_FORMAT_R32_SFLOAT;
     /// Largest kernel radius in texels: a (2r + 1)^2 box of 16-bit values fits in uint32.
     static constexpr int kMaxRadius = 127;
+    /// Tiles of the kernels' early-out: kTile x kTile texels, one class each (kernel_tiles.glsl).
+    static constexpr uint32_t kTile = 8;
+    static constexpr VkFormat kTileFormat = VK_FORMAT_R32_UINT;
+    enum TileClass : uint32_t { kTileMixed = 0, kTileOpen = 1, kTileOpaque = 2 };
+    /// The tile grid of a map: ceil(width / kTile) x ceil(height / kTile).
+    static VkExtent2D tile_grid(const LightSpace& ls);
 
     SunKernelPass(const vk::Context& ctx, const sun::Shape& shape);
 
@@ -65,6 +72,18 @@ public:
     void record_sat(VkCommandBuffer cmd, const LightSpace& ls, VkImageView sat, VkImageView row_sums,
                     VkImageView visibility) const;
 
+    /// Classifies every tile (tile_grid(ls) texels of `tiles`, GENERAL): open when its
+    /// footprint, grown by the largest kernel reach of its texels, holds only T = 1,
+    /// opaque when only T = 0, else mixed. O(1) a tile through the SAT.
+    void record_tiles(VkCommandBuffer cmd, const LightSpace& ls, VkImageView sat, VkImageView tiles) const;
+    /// record_sat / record_brute that write V = 1 or 0 straight away on open / opaque
+    /// tiles (the same values the kernel computes there, bit for bit; brute within 1e-5
+    /// where T is within 0.5 / 65535 of 0 or 1 but not exactly).
+    void record_sat(VkCommandBuffer cmd, const LightSpace& ls, VkImageView sat, VkImageView row_sums,
+                    VkImageView tiles, VkImageView visibility) const;
+    void record_brute(VkCommandBuffer cmd, const LightSpace& ls, VkImageView sat, VkImageView sun_map,
+                      VkImageView tiles, VkImageView visibility) const;
+
     /// Kernel radius limit the tables were built for.
     int table_radius() const { return table_radius_; }
     const sun::Shape& shape() const { return shape_; }
@@ -75,14 +94,15 @@ private:
         glm::vec4 sun;
         glm::ivec4 table;
     };
-    KernelPush push_for(const LightSpace& ls) const;
+    KernelPush push_for(const LightSpace& ls, bool tiles = false) const;
     void dispatch_2d(VkCommandBuffer cmd, const vk::Pipeline& p, const LightSpace& ls,
-                     const std::vector<VkWriteDescriptorSet>& writes) const;
+                     const std::vector<VkWriteDescriptorSet>& writes, bool tiles = false) const;
 
     const vk::Context& ctx_;
     sun::Shape shape_;
     double tan_alpha_;
-    vk::Pipeline row_sums_pipeline_, columns_pipeline_, brute_pipeline_, sat_pipeline_, hard_pipeline_;
+    vk::Pipeline row_sums_pipeline_, columns_pipeline_, brute_pipeline_, sat_pipeline_, hard_pipeline_, tiles_pipeline_;
+    vk::Image no_tiles_; ///< 1x1, bound where the early-out is off (the binding must be valid)
     vk::Image shape_image_;
     vk::UniqueSampler shape_sampler_;
     int table_radius_ = -1;

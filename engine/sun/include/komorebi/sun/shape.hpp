@@ -56,8 +56,8 @@ class Shape {
 public:
     /// Validates `desc` and builds the shape. Throws kmr::InputError naming the parameter
     /// and its allowed range for NaN/Inf, radius_deg or moon_radius_deg outside (0, 10],
-    /// limb_u outside [0, 1], and an image that cannot be read, is empty, not square,
-    /// holds negative or non-finite values, or is all black.
+    /// limb_u outside [0, 1], and an image that cannot be read, is empty, not square, larger than
+    /// 4096 x 4096, holds negative or non-finite values, or is all black.
     static Shape create(const ShapeDesc& desc);
 
     /// A uniform disk of angular radius radius_deg.

@@ -15,6 +15,18 @@ namespace kmr::vk {
 
 class Context;
 
+/// Device-memory allocations the module has made (through allocate_memory) and freed, over
+/// the whole process: soak tests assert that `live` does not grow from frame to frame.
+struct MemoryAllocationCounts {
+    int64_t live = 0;  ///< allocated and not yet freed
+    int64_t total = 0; ///< every allocation so far
+};
+MemoryAllocationCounts memory_allocation_counts();
+
+/// vkAllocateMemory, counted, with `name` as its debug name. Throws kmr::RuntimeError naming
+/// the call and its VkResult when it fails.
+UniqueMemory allocate_memory(const Context& ctx, const VkMemoryAllocateInfo& info, const std::string& name);
+
 /// How to create a Buffer.
 struct BufferDesc {
     VkDeviceSize size = 0;
@@ -54,6 +66,10 @@ struct ImageDesc {
     uint32_t mip_levels = 1;
     std::string name;
 };
+
+/// Throws kmr::RuntimeError naming the image when a side exceeds the device's
+/// maxImageDimension2D (Vulkan would reject it with a validation error or worse).
+void check_image_extent(const Context& ctx, const ImageDesc& desc);
 
 /// Depth formats get the depth aspect, everything else colour.
 VkImageAspectFlags aspect_of(VkFormat format);

@@ -41,6 +41,10 @@ std::vector<uint8_t> download_image(const Context& ctx, const Image& src, ImageS
 std::vector<uint8_t> download_buffer(const Context& ctx, const Buffer& src, VkDeviceSize bytes,
                                      VkPipelineStageFlags2 src_stage, VkAccessFlags2 src_access);
 
+/// Records one global memory barrier: writes at `src` made visible to reads at `dst`.
+void memory_barrier(VkCommandBuffer cmd, VkPipelineStageFlags2 src_stage, VkAccessFlags2 src_access,
+                    VkPipelineStageFlags2 dst_stage, VkAccessFlags2 dst_access);
+
 /// Records one image layout transition covering every mip.
 void image_barrier(VkCommandBuffer cmd, VkImage image, VkImageAspectFlags aspect, ImageState from,
                    ImageState to, uint32_t mip_levels = 1);

@@ -8,6 +8,9 @@
 
 namespace kmr::vk {
 
+/// vkFreeMemory that also counts the allocation as gone (see memory_allocation_counts()).
+void free_memory(VkDevice device, VkDeviceMemory memory, const VkAllocationCallbacks* allocator);
+
 template <typename T, auto DestroyFn> class Unique {
 public:
     Unique() = default;
@@ -42,7 +45,7 @@ private:
 using UniqueBuffer = Unique<VkBuffer, vkDestroyBuffer>;
 using UniqueImage = Unique<VkImage, vkDestroyImage>;
 using UniqueImageView = Unique<VkImageView, vkDestroyImageView>;
-using UniqueMemory = Unique<VkDeviceMemory, vkFreeMemory>;
+using UniqueMemory = Unique<VkDeviceMemory, free_memory>;
 using UniqueSampler = Unique<VkSampler, vkDestroySampler>;
 using UniqueShaderModule = Unique<VkShaderModule, vkDestroyShaderModule>;
 using UniquePipeline = Unique<VkPipeline, vkDestroyPipeline>;
