@@ -59,6 +59,42 @@ out=$(VK_DRIVER_FILES=/nonexistent.json VK_ICD_FILENAMES=/nonexistent.json "$bin
 if [ "$rc" -ne 1 ] || ! grep -qiE "driver|device" <<<"$out"; then
   echo "FAIL: no driver -> exit $rc: $out"; failures=$((failures + 1)); else passed=$((passed + 1)); fi
 
+# More bad files (README "Bad input"), written here so no broken file is committed twice.
+printf 'glTF\x02\x00\x00\x00\x00\x10\x00\x00\x10\x00\x00\x00JSON{"asset"' >"$work/truncated.glb"
+expect 2 "truncated.glb: invalid GLB" --scene "$work/truncated.glb"
+expect 2 "scene_bad_accessor.gltf: mesh 0 primitive 0 POSITION: accessor 7 out of range" \
+  --scene "$src/tests/data/scene_bad_accessor.gltf"
+expect 2 "scene_missing_texture.gltf: material 0 baseColorTexture.*file not found" \
+  --scene "$src/tests/data/scene_missing_texture.gltf"
+mkdir -p "$work/undecodable"
+cp "$src/tests/data/scene_missing_texture.gltf" "$work/undecodable/"
+echo "not a PNG" >"$work/undecodable/scene_does_not_exist.png"
+expect 2 "image 0 .* cannot be decoded" --scene "$work/undecodable/scene_missing_texture.gltf"
+echo "solid cube" >"$work/cube.obj"
+expect 2 "cube.obj: invalid glTF" --scene "$work/cube.obj"
+: >"$work/empty.png"
+expect 2 "empty.png.*cannot be read" --sun-image "$work/empty.png"
+printf 'P5\n3 2\n255\n\x01\x02\x03\x04\x05\x06' >"$work/wide.pgm"
+expect 2 "wide.pgm.*must be square.*3x2" --sun-image "$work/wide.pgm"
+printf 'P5\n2 2\n255\n\x00\x00\x00\x00' >"$work/black.pgm"
+expect 2 "black.pgm.*all black" --sun-image "$work/black.pgm"
+{ printf 'Pf\n2 2\n-1.0\n'; printf '\x00\x00\xc0\x7f\x00\x00\x80\x3f\x00\x00\x80\x3f\x00\x00\x80\x3f'; } >"$work/nan.pfm"
+expect 2 "nan.pfm.*finite" --sun-image "$work/nan.pfm"
+# A 23 kB PNG whose header claims 40000 x 40000 pixels (18 GB as float): refused from the header.
+python3 - "$work/huge.png" <<'PY'
+import struct, sys, zlib
+def chunk(t, d): return struct.pack('>I', len(d)) + t + d + struct.pack('>I', zlib.crc32(t + d))
+rows = zlib.compress(b'\0' * (1 + 3 * 40000) * 100)
+open(sys.argv[1], 'wb').write(b'\x89PNG\r\n\x1a\n' + chunk(b'IHDR', struct.pack('>IIBBBBB', 40000, 40000, 8, 2, 0, 0, 0))
+                              + chunk(b'IDAT', rows) + chunk(b'IEND', b''))
+PY
+expect 2 "huge.png.*40000x40000; sun images up to 4096x4096" --sun-image "$work/huge.png"
+expect 2 "sun-map-size.*16384" --sun-map-size 99999
+expect 2 "no Vulkan device matches '7'" --device 7
+out=$(VK_DRIVER_FILES=/nonexistent.json VK_ICD_FILENAMES=/nonexistent.json "$bin" --list-devices 2>&1); rc=$?
+if [ "$rc" -ne 1 ] || ! grep -q "no Vulkan driver is installed" <<<"$out"; then
+  echo "FAIL: --list-devices without a driver -> exit $rc: $out"; failures=$((failures + 1)); else passed=$((passed + 1)); fi
+
 # Negative values as option values, both spellings, and every output file.
 expect 0 "wrote" --ground-rect -2,-5,0,-3 --size 32x24 --visibility-out "$work/a.exr"
 expect 0 "wrote" --ground-rect=-2,-5,0,-3 --size 32 --visibility-out "$work/b.exr" --image-out "$work/b.png" \
@@ -67,15 +103,19 @@ for m in brute sat separable layered auto; do
   expect 0 "method $m|method sat|method brute" --method $m --ground-rect -4.5,-7,-1.5,-4 --size 32 --visibility-out "$work/$m.exr"
 done
 expect 0 "rank 2" --method separable --separable-rank 2 --ground-rect -1,-1,1,1 --size 16 --visibility-out "$work/s2.exr"
+expect 0 "warning: eclipse: the moon hides the whole sun" --eclipse 0,0 --ground-rect -1,-1,1,1 --size 8 \
+  --visibility-out "$work/eclipse.exr"
 expect 0 "skipped" --sun-elevation -5 --ground-rect -1,-1,1,1 --size 8 --visibility-out "$work/night.exr"
-for f in a.exr b.exr b.png b.json b.dot b.trace.json night.exr; do
+for f in a.exr b.exr b.png b.json b.dot b.trace.json night.exr eclipse.exr; do
   [ -s "$work/$f" ] || { echo "FAIL: $f was not written"; failures=$((failures + 1)); }
 done
 if command -v oiiotool >/dev/null; then
   dims=$(oiiotool --info "$work/a.exr" | grep -oE "[0-9]+ x +[0-9]+" | head -1 | tr -d ' ')
   [ "$dims" = "32x24" ] || { echo "FAIL: a.exr is $dims, want 32x24"; failures=$((failures + 1)); }
-  max=$(oiiotool "$work/night.exr" --printstats | awk '/Stats Max/ {print $3}')
-  [ "$max" = "0.000000" ] || { echo "FAIL: the night map is not all 0 (max $max)"; failures=$((failures + 1)); }
+  for m in night eclipse; do
+    max=$(oiiotool "$work/$m.exr" --printstats | awk '/Stats Max/ {print $3}')
+    [ "$max" = "0.000000" ] || { echo "FAIL: the $m map is not all 0 (max $max)"; failures=$((failures + 1)); }
+  done
 fi
 python3 - "$work/b.json" <<'PY' || failures=$((failures + 1))
 import json, sys
