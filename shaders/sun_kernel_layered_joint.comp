@@ -8,7 +8,9 @@
 // each cell of an n x n grid over the sun's 2 alpha square (unbiased; ~n^-1.5 error on an
 // edge, also on the axis-aligned steps of a texel raster, where one shift shared by all
 // cells errs ~1/n), each point weighted by the shape and reading every partial slab's
-// transmittance at its own offset t_k d. Slab k's t_k is the sat method's: the opacity-weighted mean
+// transmittance at its own offset t_k d. Where the widest partial kernel spans fewer
+// texels than n, the cells are that slab's texels instead: fewer points, and that slab's
+// transmittance is exact per cell. Slab k's t_k is the sat method's: the opacity-weighted mean
 // depth of the slab's casters over the receiver's blocker search (its own SAT).
 #extension GL_GOOGLE_include_directive : require
 #include "sun_kernel.glsl" // binding 0 (sat) is slab 0's SAT; push: table = (r table, K, n, shape cells)
@@ -145,12 +147,24 @@ void main() {
         return;
     }
 
+    // The grid over the widest partial kernel, r_wide texels: n x n cells over [-r, r]^2, or
+    // its (2 reach + 1)^2 texels when fewer.
+    float r_wide = 0.0;
+    for (int m = 0; m < n_partial; ++m) r_wide = max(r_wide, radius[m]);
+    int reach = int(ceil(r_wide - 0.5));
     int n = pc.table.z, cells = pc.table.w;
+    float side = 2.0 * r_wide; // grid side in the wide slab's texels
+    if (2 * reach + 1 < n) {
+        n = 2 * reach + 1;
+        side = float(n);
+    }
     vec2 centre = vec2(p) + 0.5;
     float num = 0.0, den = 0.0;
     for (int j = 0; j < n; ++j) {
         for (int i = 0; i < n; ++i) {
-            vec2 uv = (vec2(i, j) + jitter(p, j * n + i)) / float(n); // over the shape's square, as brute's taps
+            // Over the shape's square, as brute's taps: uv = 1/2 + texel offset / (2 r).
+            vec2 uv = 0.5 + ((vec2(i, j) + jitter(p, j * n + i)) / float(n) - 0.5) * side / (2.0 * r_wide);
+            if (any(lessThan(uv, vec2(0.0))) || any(greaterThanEqual(uv, vec2(1.0)))) continue;
             ivec2 cell = min(ivec2(uv * float(cells)), ivec2(cells - 1));
             float w = shape_cells[cell.y * cells + cell.x];
             if (w == 0.0) continue;

@@ -238,20 +238,24 @@ TEST_P(TreeAccuracy, AutoAgainstTargets) {
     // Diagnostic: the same with a sun map twice as fine, to tell resolution from method.
     DappledFrame frame_auto;
     test::render_ground(*ctx, tree, q, &frame_auto);
+    EXPECT_EQ(frame_auto.method, KernelMethod::Layered) << frame_auto.method_reason;
+    // auto's sun map for a small crop keeps kernels of at least 10 texels (at most 2x finer).
+    EXPECT_GE(frame_auto.ls.max_kernel_radius_texels, 9.9);
     q.sun_map_size = 2 * std::max(frame_auto.ls.width, frame_auto.ls.height);
     const FloatImage fine = test::render_ground(*ctx, tree, q);
     test::print_measured(label + " auto, sun map x2 (" + std::to_string(q.sun_map_size) + ")",
                          test::compare_maps(fine.values, ref.values, ref.noise), ref);
     // auto runs layered (the crown's kernels differ by 3-5 texels) with the joint integral
-    // where leaves in two slabs overlap a receiver's kernel. Measured against the
-    // 576-sample reference (own noise 0.004-0.006): RMSE 0.018 (e58, kernels of only ~6
-    // texels; a 2x finer sun map gives 0.012) and 0.010 (e27), bias -0.001. sat had
-    // 0.028 / 0.022 (against the 144-sample reference), the product of slabs alone 0.038 / 0.033.
+    // where leaves in two slabs overlap a receiver's kernel, and refines the sun map of a
+    // crop whose kernels are under 10 texels (e58: 6 -> 10). Measured against the
+    // 576-sample reference (own noise 0.004-0.006): RMSE 0.013 (e58), 0.010 (e27), 0.015
+    // (e41, a sun not tuned on), |bias| <= 0.001. sat: 0.028 (e58), 0.022 (e27; both
+    // against the 144-sample reference), 0.019 (e41); the product of slabs alone 0.032-0.038.
     EXPECT_LE(std::abs(e[2].bias), 0.003) << label << " auto";
     EXPECT_LE(e[2].rmse, 0.02) << label << " auto";
 }
 
-INSTANTIATE_TEST_SUITE_P(Suns, TreeAccuracy, ::testing::Values(Sun{58, 137}, Sun{27, 251}),
+INSTANTIATE_TEST_SUITE_P(Suns, TreeAccuracy, ::testing::Values(Sun{58, 137}, Sun{27, 251}, Sun{41, 63}),
                          [](const ::testing::TestParamInfo<Sun>& p) {
                              return "e" + std::to_string(int(p.param.elevation)) + "_a" +
                                     std::to_string(int(p.param.azimuth));

@@ -4,6 +4,7 @@
 // the joint combine (exact product where one slab is partial, the joint integral where
 // two are, its error against the grid size) and auto's choice of slabs.
 
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <string>
@@ -346,4 +347,64 @@ TEST_F(GpuTest, LayeredJointErrorFallsWithTheGrid) {
         EXPECT_LT(rms, last) << n;
         last = rms;
     }
+}
+
+// Cost, run by hand without validation (the timings would measure the layer):
+//   KOMOREBI_VALIDATION=off build-layered/bin/komorebi_physics_tests \
+//     --gtest_also_run_disabled_tests --gtest_filter='*LayeredJointCost*'
+// Wall clock per frame, submit to fence (lavapipe's timestamps miss some compute
+// dispatches): the small tree's whole shadow at sun maps of 1024^2 and 2048^2, sat, the
+// product of 4 slabs and the joint combine: a 2-frame run less a 1-frame run of one
+// renderer whose pipelines and tables are built.
+TEST_F(GpuTest, DISABLED_LayeredJointCost) {
+    scene::TreeParams p;
+    p.height = 4.5f;
+    p.crown_base = 1.8f;
+    p.crown_radius = 1.2f;
+    p.leaves = 2500;
+    p.leaf_min = 0.04f;
+    p.leaf_max = 0.07f;
+    const scene::Scene tree = scene::procedural_tree(p, 5);
+    struct Variant {
+        const char* name;
+        KernelMethod method;
+        JointOptions joint;
+    };
+    JointOptions off, coarse;
+    off.enabled = false;
+    coarse.samples_per_axis = 16;
+    const Variant variants[] = {{"sat", KernelMethod::Sat, {}},
+                                {"layered K=4, product", KernelMethod::Layered, off},
+                                {"layered K=4, joint 16x16", KernelMethod::Layered, coarse},
+                                {"layered K=4, joint (default budget)", KernelMethod::Layered, {}}};
+    for (double e : {58.0, 27.0})
+        for (uint32_t size : {1024u, 2048u}) {
+            const sun::SunFrame f = sun::make_sun_frame(e, 137);
+            const glm::dvec3 c = sun::predict_spot(f, {0, 3.15, 0}).centre;
+            const double reach = 1.3 + 3.15 / std::tan(e * M_PI / 180) * 0.5;
+            HeadlessRenderer renderer(*ctx, tree, sun::Shape::disk(), glm::dvec3(0.0));
+            double sat_ms = 0;
+            for (const Variant& v : variants) {
+                HeadlessRequest r;
+                r.settings.sun_elevation_deg = e;
+                r.settings.sun_azimuth_deg = 137;
+                r.settings.method = v.method;
+                r.settings.joint = v.joint;
+                r.settings.receivers = {c.x - reach, c.z - reach, c.x + reach, c.z + reach};
+                r.settings.sun_map_size = size;
+                r.ground_width = r.ground_height = 64;
+                renderer.run(r); // builds pipelines and tables
+                auto timed = [&](uint32_t frames) {
+                    r.frames = frames;
+                    const auto t0 = std::chrono::steady_clock::now();
+                    renderer.run(r);
+                    return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+                };
+                const double one = timed(1), ms = timed(2) - one;
+                if (v.method == KernelMethod::Sat) sat_ms = ms;
+                std::printf("[ measured ] cost e %.0f, %u^2 sun map: %-36s %8.1f ms a frame (%.2f x sat)\n", e, size,
+                            v.name, ms, ms / sat_ms);
+                EXPECT_LT(ms, 12.0 * sat_ms) << v.name;
+            }
+        }
 }

@@ -22,6 +22,21 @@ std::string format(const char* fmt, Args... args) {
     return text;
 }
 
+/// auto's sun map: kernels of a few texels blur leaf edges rasterized at the receivers'
+/// density (the small tree's 6-texel kernels: RMSE 0.020, at 10 texels 0.013), so a small
+/// crop gets a finer map, at most 2x and while it stays within kAutoRefinedMapMax.
+/// Kernels under kAutoRefineFrom are left alone: the hard shadow is exact enough there.
+constexpr double kAutoMinKernelTexels = 10.0, kAutoRefineFrom = 2.0;
+constexpr uint32_t kAutoRefinedMapMax = 1024;
+
+/// The factor (<= 1) to scale the ground texel by, 1 for no refinement.
+double auto_texel_scale(const LightSpace& ls) {
+    const double r = ls.max_kernel_radius_texels;
+    if (r < kAutoRefineFrom || r >= kAutoMinKernelTexels || ls.capped || ls.kernel_capped) return 1.0;
+    const double side = double(std::max(ls.width, ls.height));
+    return std::min(1.0, std::max({r / kAutoMinKernelTexels, 0.5, side / kAutoRefinedMapMax}));
+}
+
 } // namespace
 
 DappledLight::DappledLight(const vk::Context& ctx, const GpuScene& scene, const sun::Shape& shape)
@@ -49,6 +64,11 @@ DappledFrame DappledLight::add_passes(graph::RenderGraph& graph, const DappledSe
     request.forced_map_size = s.sun_map_size;
     request.max_kernel_radius = SunKernelPass::kMaxRadius - 1; // the fractional blend reads r0 + 1
     frame.ls = fit_light_space(request);
+    const double texel_scale = s.method == KernelMethod::Auto && s.sun_map_size == 0 ? auto_texel_scale(frame.ls) : 1.0;
+    if (texel_scale < 1.0) {
+        request.ground_texel *= texel_scale;
+        frame.ls = fit_light_space(request);
+    }
     std::vector<uint32_t> draws = SunMapPass::visible_casters(scene_, frame.ls);
     if (!s.skip_unneeded) { // every casting mesh, culled or not
         draws.clear();
@@ -69,6 +89,9 @@ DappledFrame DappledLight::add_passes(graph::RenderGraph& graph, const DappledSe
     if (s.method == KernelMethod::Auto && frame.method == KernelMethod::Sat &&
         casters_need_layers(scene_.caster_bounds(), frame.ls, shape.desc().radius_deg, &frame.method_reason))
         frame.method = KernelMethod::Layered;
+    if (texel_scale < 1.0)
+        frame.method_reason += format("; sun map %.2fx finer for kernels of %.0f texels", 1.0 / texel_scale,
+                                      kAutoMinKernelTexels);
 
     const LightSpace ls = frame.ls;
     const uint32_t w = ls.width, h = ls.height;
