@@ -2,8 +2,8 @@
 # Google Benchmark's CPU-loop model does not fit GPU passes timed per frame). One job per
 # file: sweep.* (what is measured), scenes.* (the fixed scenes and the radius knob),
 # gpu_runner.* (frames and per-pass timings), errors.* (reference and error statistics),
-# machine.* (bandwidth and byte bounds), whole_frame.*, targets.cpp, report.* (CSV, JSON,
-# Markdown); plots.py draws the charts.
+# machine.* (bandwidth and byte bounds), whole_frame.*, skip_rows.* (the skip rules on and
+# off), targets.cpp, report.* (CSV, JSON, Markdown); plots.py draws the charts.
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 add_executable(komorebi-bench
@@ -14,6 +14,7 @@ add_executable(komorebi-bench
   src/errors.cpp
   src/machine.cpp
   src/whole_frame.cpp
+  src/skip_rows.cpp
   src/targets.cpp
   src/report.cpp)
 target_link_libraries(komorebi-bench PRIVATE komorebi::core komorebi::graph komorebi::profile komorebi::reference

@@ -1,11 +1,11 @@
 #include "gpu_runner.hpp"
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <cstring>
 
 #include "komorebi/base/error.hpp"
+#include "komorebi/frame_submitter.hpp"
 #include "komorebi/graph/executor.hpp"
 #include "komorebi/pcss_pass.hpp"
 #include "komorebi/vk/check.hpp"
@@ -38,9 +38,7 @@ struct GpuRunner::Impl {
     PcssPass pcss;
     graph::Executor executor;
     vk::Image ground;
-    vk::UniqueCommandPool pool;
-    VkCommandBuffer cmd = VK_NULL_HANDLE;
-    vk::UniqueFence fence;
+    FrameSubmitter frames;
     double last_wall_ms = 0;
     double baseline_wall_ms = 0;
 
@@ -48,27 +46,13 @@ struct GpuRunner::Impl {
         : ctx(c), stage(st), ground_px(px), gpu_scene(c, st.scene, st.origin),
           dappled(c, gpu_scene, sun::Shape::create(st.shape)), pcss(c, st.shape.radius_deg), executor(c),
           ground(c, {px, px, GroundMapPass::kFormat,
-                     VK_IMAGE_USAGE_STORAGE_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT, 1, "bench.ground"}) {
+                     VK_IMAGE_USAGE_STORAGE_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT, 1, "bench.ground"}),
+          frames(c) {
         settings.sun_elevation_deg = setting.elevation_deg;
         settings.sun_azimuth_deg = setting.azimuth_deg;
         settings.receivers = st.receivers;
         settings.sun_map_size = setting.map_size;
         settings.max_sun_map_size = std::max<uint32_t>(setting.map_size, 4096);
-        VkCommandPoolCreateInfo pool_info{VK_STRUCTURE_TYPE_COMMAND_POOL_CREATE_INFO};
-        pool_info.flags = VK_COMMAND_POOL_CREATE_RESET_COMMAND_BUFFER_BIT;
-        pool_info.queueFamilyIndex = c.queue_family();
-        VkCommandPool p = VK_NULL_HANDLE;
-        KMR_VK_CHECK(vkCreateCommandPool(c.device(), &pool_info, nullptr, &p));
-        pool = vk::UniqueCommandPool(c.device(), p);
-        VkCommandBufferAllocateInfo alloc{VK_STRUCTURE_TYPE_COMMAND_BUFFER_ALLOCATE_INFO};
-        alloc.commandPool = p;
-        alloc.level = VK_COMMAND_BUFFER_LEVEL_PRIMARY;
-        alloc.commandBufferCount = 1;
-        KMR_VK_CHECK(vkAllocateCommandBuffers(c.device(), &alloc, &cmd));
-        VkFenceCreateInfo fence_info{VK_STRUCTURE_TYPE_FENCE_CREATE_INFO};
-        VkFence f = VK_NULL_HANDLE;
-        KMR_VK_CHECK(vkCreateFence(c.device(), &fence_info, nullptr, &f));
-        fence = vk::UniqueFence(c.device(), f);
     }
 
     ~Impl() { vkDeviceWaitIdle(ctx.device()); }
@@ -100,23 +84,8 @@ struct GpuRunner::Impl {
         g.mark_output(dappled.add_ground_map(g, frame, stage.error_rect, g.import_image("ground", imp)));
 
         graph::CompiledGraph compiled = executor.compile(g);
-        KMR_VK_CHECK(vkResetCommandBuffer(cmd, 0));
-        VkCommandBufferBeginInfo begin{VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO};
-        begin.flags = VK_COMMAND_BUFFER_USAGE_ONE_TIME_SUBMIT_BIT;
-        KMR_VK_CHECK(vkBeginCommandBuffer(cmd, &begin));
-        executor.execute(compiled, cmd);
-        KMR_VK_CHECK(vkEndCommandBuffer(cmd));
-        VkCommandBufferSubmitInfo cmd_info{VK_STRUCTURE_TYPE_COMMAND_BUFFER_SUBMIT_INFO};
-        cmd_info.commandBuffer = cmd;
-        VkSubmitInfo2 submit{VK_STRUCTURE_TYPE_SUBMIT_INFO_2};
-        submit.commandBufferInfoCount = 1;
-        submit.pCommandBufferInfos = &cmd_info;
-        VkFence f = fence.get();
-        KMR_VK_CHECK(vkResetFences(ctx.device(), 1, &f));
-        const auto start = std::chrono::steady_clock::now();
-        KMR_VK_CHECK(vkQueueSubmit2(ctx.queue(), 1, &submit, f));
-        KMR_VK_CHECK(vkWaitForFences(ctx.device(), 1, &f, VK_TRUE, UINT64_MAX));
-        last_wall_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+        executor.execute(compiled, frames.begin());
+        last_wall_ms = frames.submit_and_wait();
 
         std::map<std::string, double> times;
         const graph::FrameTimings& t = executor.timings();

@@ -77,7 +77,7 @@ int run(int argc, char** argv) {
     app.add_flag("--quick", o.quick, "small sweep for the smoke test (under 3 minutes on 2 cores)");
     app.add_option("--out", o.out, "output folder (created)");
     app.add_option("--device", o.device, "Vulkan device index or name substring");
-    app.add_option("--only", o.only, "slices to run: radius, size, thesis, shape, stacked, frame")->delimiter(',');
+    app.add_option("--only", o.only, "slices to run: radius, size, thesis, shape, stacked, frame, skip")->delimiter(',');
     app.add_option("--reference-samples", o.reference_samples, "sun directions per reference pixel (quick 64, full 1024)")
         ->check(CLI::Range(1, 1 << 16));
     app.add_flag("!--no-plots", o.plots, "skip the matplotlib plots");
@@ -127,6 +127,13 @@ int run(int argc, char** argv) {
                     rep.frame.wall.median, rep.frame.wall.p95);
     }
 
+    if (wanted("skip")) {
+        rep.skip = run_skip_rows(ctx, o.quick ? 1 : 7, o.quick);
+        for (const SkipRow& r : rep.skip)
+            std::printf("  %-40s on %8.2f ms, off %8.2f ms (median); max |dV| %g\n", r.rule.c_str(), r.on.median,
+                        r.off.median, r.max_abs_diff);
+    }
+
     // Everything is written after each setting, so an interrupted full run keeps what it measured.
     auto write_outputs = [&] {
         rep.load_after = load_average();
@@ -134,6 +141,7 @@ int run(int argc, char** argv) {
         rep.validation_errors = ctx.messages().errors;
         rep.validation_warnings = ctx.messages().warnings;
         write_csv(o.out + "/bench.csv", rep.rows);
+        if (!rep.skip.empty()) write_skip_csv(o.out + "/skip.csv", rep.skip);
         write_json(o.out + "/bench.json", rep);
         write_markdown(o.out + "/BENCHMARKS.section.md", rep, "");
     };

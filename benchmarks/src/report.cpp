@@ -130,6 +130,7 @@ void write_json(const std::string& path, const Report& rep) {
                             {"wall_ms", stats_json(rep.frame.wall)}};
     for (const auto& [name, s] : rep.frame.passes) frame["passes"][name] = stats_json(s);
     j["whole_frame"] = frame;
+    j["skip_rules"] = skip_json(rep.skip);
     j["pareto_counts"] = pareto_counts(rep.rows);
     nlohmann::json rows = nlohmann::json::array();
     const std::vector<bool> front = on_pareto_front(rep.rows);
@@ -316,6 +317,8 @@ void write_markdown(const std::string& path, const Report& rep, const std::strin
           << " frames per second (goal 30). The frame's CPU-clock time minus the timestamps is mostly the sat "
              "kernel's dispatch, which lavapipe's timestamps miss.\n\n";
     }
+
+    o << skip_markdown(rep.skip);
 
     {
         std::vector<std::vector<std::string>> body;

@@ -10,6 +10,7 @@
 #include "errors.hpp"
 #include "gpu_runner.hpp"
 #include "machine.hpp"
+#include "skip_rows.hpp"
 #include "sweep.hpp"
 
 namespace kmr::bench {
@@ -57,6 +58,7 @@ struct Report {
     Bandwidth bandwidth;
     std::vector<Row> rows;
     FrameResult frame;
+    std::vector<SkipRow> skip;      ///< the skip slice, one row per rule
     std::vector<std::string> notes; ///< skipped settings and other caveats
     double seconds = 0;
 };

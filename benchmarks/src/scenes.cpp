@@ -104,6 +104,15 @@ GroundRect shadow_footprint(const scene::Bounds& b, const sun::SunFrame& f) {
     return {x0 - margin, z0 - margin, x1 + margin, z1 + margin};
 }
 
+scene::Bounds raised_bounds(const scene::Scene& scene) {
+    scene::Bounds raised;
+    for (const scene::Mesh& m : scene.meshes)
+        if (m.casts)
+            for (const glm::vec3& p : m.positions)
+                if (p.y > 1e-3f) raised.extend(p);
+    return raised;
+}
+
 Stage build_stage(const Setting& s, const std::string& source_dir) {
     Stage st;
     const sun::SunFrame f = sun::make_sun_frame(s.elevation_deg, s.azimuth_deg);

@@ -1,9 +1,10 @@
 #!/usr/bin/env python3
 """Smoke check of a komorebi-bench --quick run: python3 check_outputs.py OUT_DIR BOUNDS_JSON
 
-Checks that bench.csv, bench.json and BENCHMARKS.section.md exist and are well formed,
-that the plots exist when matplotlib is importable, that validation reported nothing, and
-that every method's error stays inside its documented bound (benchmarks/error_bounds.json).
+Checks that bench.csv, bench.json, skip.csv and BENCHMARKS.section.md exist and are well formed,
+that the plots exist when matplotlib is importable, that validation reported nothing, that
+every method's error stays inside its documented bound (benchmarks/error_bounds.json), and
+that every skip rule left its picture unchanged.
 Asserts no timings beyond their being finite and positive.
 """
 import csv
@@ -71,8 +72,22 @@ def main():
     if not j.get("whole_frame", {}).get("frames", 0) > 0:
         fail("no whole frame measured")
 
+    # The skip slice: every rule has a row, and with the rules on the picture is the one they
+    # give off (max_abs_diff < 0: the sun-down rule, which cannot be turned off).
+    skip = j.get("skip_rules", [])
+    rules = {r["rule"] for r in skip}
+    if len(rules) != 6:
+        fail(f"bench.json skip_rules covers {len(rules)} rules, not 6: {sorted(rules)}")
+    for r in skip:
+        if r["max_abs_diff"] > 0:
+            fail(f"skip rule '{r['rule']}' ({r['scene']}): the picture changed by {r['max_abs_diff']}")
+        if not (r["on_ms"]["median"] > 0 and r["off_ms"]["median"] > 0):
+            fail(f"skip rule '{r['rule']}': timings not well formed")
+    if not os.path.exists(os.path.join(out, "skip.csv")):
+        fail("skip.csv is missing")
+
     section = open(os.path.join(out, "BENCHMARKS.section.md")).read()
-    for heading in ("#### Targets", "#### Whole frame", "#### Plots"):
+    for heading in ("#### Targets", "#### Whole frame", "#### Skip rules", "#### Plots"):
         if heading not in section:
             fail(f"BENCHMARKS.section.md lacks '{heading}'")
     if importlib.util.find_spec("matplotlib"):
