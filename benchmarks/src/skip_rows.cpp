@@ -282,13 +282,19 @@ std::vector<SkipRow> run_skip_rows(const vk::Context& ctx, int frames, bool quic
         rows.push_back(reuse_row(ctx, garden, s, frames, "sample garden, the maple crop (3 m)" + sq(px(768))));
     }
     {
-        Case c{"uniform tiles (min/max through the SAT)", sample, "", garden, sample_settings(garden, 60, px(1024)),
-               px(1024), true};
-        rows.push_back(headless_row(ctx, c, frames));
+        // sat answers a uniform footprint per texel in O(1) already, so the tiles save it
+        // little; brute gathers O(r^2) taps at every texel, so it is where they pay.
         const scene::Scene sparse = sparse_maple();
-        Case s{c.rule, "sparse canopy (the maple with 2800 leaves), its shadow footprint" + sq(px(1024)), "", sparse,
-               sample_settings(sparse, 60, px(1024)), px(1024), true};
-        rows.push_back(headless_row(ctx, s, frames));
+        const std::string sparse_name =
+            "sparse canopy (the maple with 2800 leaves), its shadow footprint" + sq(px(1024));
+        for (KernelMethod method : {KernelMethod::Sat, KernelMethod::Brute}) {
+            const std::string rule = "uniform tiles (min/max through the SAT)", by = std::string(", ") + kernel_method_name(method);
+            Case c{rule, sample + by, "", garden, sample_settings(garden, 60, px(1024)), px(1024), true};
+            Case s{rule, sparse_name + by, "", sparse, sample_settings(sparse, 60, px(1024)), px(1024), true};
+            c.settings.method = s.settings.method = method;
+            rows.push_back(headless_row(ctx, c, frames));
+            rows.push_back(headless_row(ctx, s, frames));
+        }
     }
     {
         Case c{"casters outside the light volume", "sample garden, the maple crop (3 m)" + sq(px(768)), "", garden,

@@ -131,11 +131,8 @@ Module::GraphFrame Module::add_to_graph(graph::RenderGraph& graph, const Dappled
     if (const Kept* kept = reusable(Path::Graph, settings)) {
         static_cast<Lighting&>(f) = kept->lighting;
         f.reused = true;
-        f.passes = DappledFrame{};
-        f.passes.active = kept->frame.active;
-        f.passes.sun_up = kept->frame.sun_up;
-        f.passes.ls = kept->frame.ls;
-        f.passes.method = kept->frame.method;
+        f.passes = kept->frame; // its description; the handles belonged to that frame's graph
+        f.passes.sun_map = f.passes.nearest = f.passes.tiles = {};
         f.passes.skipped = "nothing changed since the last frame: its visibility is reused";
         f.visibility = f.passes.visibility = import_kept(graph, kept->output);
         return f;
