@@ -89,6 +89,9 @@ open(sys.argv[1], 'wb').write(b'\x89PNG\r\n\x1a\n' + chunk(b'IHDR', struct.pack(
                               + chunk(b'IDAT', rows) + chunk(b'IEND', b''))
 PY
 expect 2 "huge.png.*40000x40000; sun images up to 4096x4096" --sun-image "$work/huge.png"
+# A 40-byte OpenEXR file whose header attribute claims 1.9 GB (OpenEXR would allocate it).
+{ printf 'v/1\x01\x02\x00\x00\x00capDate\x00string\x00'; printf '\x13\x00\x00\x72'; printf 'oiio'; } >"$work/bad.exr"
+expect 2 "bad.exr.*OpenEXR attribute 'capDate' claims 1912602643 bytes" --sun-image "$work/bad.exr"
 expect 2 "sun-map-size.*16384" --sun-map-size 99999
 expect 2 "no Vulkan device matches '7'" --device 7
 out=$(VK_DRIVER_FILES=/nonexistent.json VK_ICD_FILENAMES=/nonexistent.json "$bin" --list-devices 2>&1); rc=$?

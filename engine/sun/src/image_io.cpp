@@ -1,6 +1,11 @@
 #include "image_io.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
+#include <fstream>
+#include <iterator>
 #include <memory>
 
 #include <OpenImageIO/imageio.h>
@@ -10,12 +15,47 @@
 namespace kmr::sun::detail {
 
 namespace {
+
 constexpr int kMaxSunImageSize = 4096;
+
+/// OpenEXR 3.1 allocates and fills each header attribute at the size the file declares before
+/// it notices the file is shorter: a 403-byte file made OpenImageIO (and oiiotool) touch 2 GB
+/// (found by fuzz_sun_image). Walk the header(s) first and refuse sizes past the end of file.
+void check_exr_header(const std::string& path, const std::string& what) {
+    std::ifstream f(path, std::ios::binary);
+    std::vector<char> bytes((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
+    if (bytes.size() < 8 || std::memcmp(bytes.data(), "\x76\x2f\x31\x01", 4) != 0) return;
+    const bool multipart = (uint8_t(bytes[5]) & 0x10) != 0; // version bit 12
+    size_t at = 8;
+    auto cstring = [&](std::string& out) {
+        const auto end = std::find(bytes.begin() + long(at), bytes.end(), '\0');
+        if (end == bytes.end()) throw InputError(what + "truncated OpenEXR header");
+        out.assign(bytes.begin() + long(at), end);
+        at = size_t(end - bytes.begin()) + 1;
+    };
+    for (;;) { // one header, or for multi-part files a list ended by an empty header
+        std::string name, type;
+        for (cstring(name); !name.empty(); cstring(name)) {
+            cstring(type);
+            if (at + 4 > bytes.size()) throw InputError(what + "truncated OpenEXR header");
+            int32_t size = 0;
+            std::memcpy(&size, &bytes[at], 4); // little-endian, as OpenEXR and x86 are
+            at += 4;
+            if (size < 0 || size_t(size) > bytes.size() - at)
+                throw InputError(what + "OpenEXR attribute '" + name + "' claims " + std::to_string(size) +
+                                 " bytes, the file has " + std::to_string(bytes.size() - at) + " left");
+            at += size_t(size);
+        }
+        if (!multipart || at >= bytes.size() || bytes[at] == '\0') return;
+    }
 }
+
+} // namespace
 
 std::vector<float> load_sun_image(const std::string& path, int& size) {
     const std::string what = "image_path '" + path + "': ";
     // Keep alpha unassociated: OIIO would otherwise premultiply RGB by alpha on read.
+    check_exr_header(path, what);
     OIIO::ImageSpec config;
     config.attribute("oiio:UnassociatedAlpha", 1);
     auto in = OIIO::ImageInput::open(path, &config);
