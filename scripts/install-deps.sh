@@ -12,6 +12,7 @@ packages=(
   libembree-dev libeigen3-dev libcli11-dev libimgui-dev libnova-dev
   libgtest-dev libbenchmark-dev
   xvfb xauth python3-matplotlib
+  clang libclang-rt-14-dev  # scripts/sanitize.sh, scripts/fuzz.sh: ASan, UBSan, libFuzzer
 )
 
 missing=()
