@@ -249,8 +249,8 @@ TEST_P(TreeAccuracy, AutoAgainstTargets) {
     // where leaves in two slabs overlap a receiver's kernel, and refines the sun map of a
     // crop whose kernels are under 10 texels (e58: 6 -> 10). Measured against the
     // 576-sample reference (own noise 0.004-0.006): RMSE 0.013 (e58), 0.010 (e27), 0.015
-    // (e41, a sun not tuned on), |bias| <= 0.001. sat: 0.028 (e58), 0.022 (e27; both
-    // against the 144-sample reference), 0.019 (e41); the product of slabs alone 0.032-0.038.
+    // (e41, a sun not tuned on), |bias| <= 0.001. Against the same reference sat gives
+    // 0.027 (e58), 0.016 (e27), 0.019 (e41), the product of slabs alone 0.032-0.038.
     EXPECT_LE(std::abs(e[2].bias), 0.003) << label << " auto";
     EXPECT_LE(e[2].rmse, 0.02) << label << " auto";
 }
