@@ -92,6 +92,14 @@ expect 2 "huge.png.*40000x40000; sun images up to 4096x4096" --sun-image "$work/
 # A 40-byte OpenEXR file whose header attribute claims 1.9 GB (OpenEXR would allocate it).
 { printf 'v/1\x01\x02\x00\x00\x00capDate\x00string\x00'; printf '\x13\x00\x00\x72'; printf 'oiio'; } >"$work/bad.exr"
 expect 2 "bad.exr.*OpenEXR attribute 'capDate' claims 1912602643 bytes" --sun-image "$work/bad.exr"
+# A 2x2 PNG whose tEXt chunk claims 2 GB (libpng would allocate and touch it).
+python3 - "$work/text.png" <<'PY'
+import struct, sys, zlib
+def chunk(t, d): return struct.pack('>I', len(d)) + t + d + struct.pack('>I', zlib.crc32(t + d))
+open(sys.argv[1], 'wb').write(b'\x89PNG\r\n\x1a\n' + chunk(b'IHDR', struct.pack('>IIBBBBB', 2, 2, 8, 0, 0, 0, 0))
+                              + struct.pack('>I', 0x7fffffff) + b'tEXtComment\0')
+PY
+expect 2 "text.png.*PNG chunk 'tEXt' claims 2147483647 bytes" --sun-image "$work/text.png"
 expect 2 "sun-map-size.*16384" --sun-map-size 99999
 expect 2 "no Vulkan device matches '7'" --device 7
 out=$(VK_DRIVER_FILES=/nonexistent.json VK_ICD_FILENAMES=/nonexistent.json "$bin" --list-devices 2>&1); rc=$?
