@@ -15,6 +15,8 @@
 # Usage: sanitize.sh [--fuzz-seconds N]  (N > 0 also fuzzes each target for N seconds)
 set -euo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
+# Paths under the checkout hash relative, so a clone in another folder reuses ccache's objects.
+export CCACHE_BASEDIR="${CCACHE_BASEDIR:-$root}"
 build="${KOMOREBI_ASAN_BUILD:-$root/build-asan}"
 fuzz_seconds=0
 if [ "${1:-}" = "--fuzz-seconds" ]; then fuzz_seconds="$2"; fi
