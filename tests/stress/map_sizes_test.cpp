@@ -55,7 +55,7 @@ TEST_F(GpuTest, SmallAndNonSquareMaps) {
         ASSERT_EQ(out.ground.values.size(), size_t(c.w) * c.h) << what;
         test::expect_invariants(out, what);
         // A forced size N gives N texels, or N + 1 when snapping the corner to whole texels
-        // needs one more (light_space.hpp says "exactly"; measured: 1 -> 2, 3 -> 4, 7 -> 8).
+        // needs one more, as light_space.hpp says (measured: 1 -> 2, 3 -> 4, 7 -> 8).
         if (c.sun_map) {
             EXPECT_LE(std::max(out.frame.ls.width, out.frame.ls.height), c.sun_map + 1) << what;
         }

@@ -34,7 +34,7 @@ struct LightSpaceRequest {
     scene::Bounds casters;          ///< world bounds of every caster
     glm::dvec3 local_origin{0.0};   ///< render relative to this (large worlds); y ignored
     uint32_t max_map_size = 4096;   ///< cap on either side of the map
-    uint32_t forced_map_size = 0;   ///< non-zero: use exactly this many texels on the longer side
+    uint32_t forced_map_size = 0;   ///< non-zero: this many texels on the longer side (one more where snapping to whole texels needs it)
     /// Largest kernel radius (texels) the kernel pass can evaluate exactly; the texel is
     /// coarsened so that no receiver needs more (very low suns: spots are large and soft).
     double max_kernel_radius = 126.0;
