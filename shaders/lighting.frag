@@ -102,10 +102,15 @@ void main() {
     vec3 n = normalize(in_normal);
     if (!gl_FrontFacing) n = -n;
     vec3 L = pc.sun_dir_scale.xyz;
+    float ndotl = max(dot(n, L), 0.0);
+    bool measuring = frame.sun.y == 1.0; // measurement mode: V itself, unlit
+    // Facing away from the sun, V is multiplied by 0: skip its taps (about half of the
+    // double-sided leaves' fragments).
+    bool needs_v = pc.sun_dir_scale.w > 0.0 && (measuring || ndotl > 0.0);
     float v = 0.0;
-    if (pc.sun_dir_scale.w > 0.0 && frame.sun.z >= 0.0) {
+    if (needs_v && frame.sun.z >= 0.0) {
         v = frame.sun.z; // a skipped frame: the same V everywhere
-    } else if (pc.sun_dir_scale.w > 0.0) {
+    } else if (needs_v) {
         // Outside the sun map the module knows of no caster (the map covers every ray
         // from the receivers it was fitted to): fully lit.
         vec2 uv = komorebi_visibility_uv(frame.ls, in_position);
@@ -115,11 +120,10 @@ void main() {
             : ground ? komorebi_ground_visibility(frame.ls, visibility, in_position)
                      : off_ground_visibility(to_light(frame.ls, in_position));
     }
-    if (frame.sun.y == 1.0) {
-        out_color = vec4(v, v, v, 1.0); // measurement mode: V itself, unlit
+    if (measuring) {
+        out_color = vec4(v, v, v, 1.0);
         return;
     }
-    float ndotl = max(dot(n, L), 0.0);
     vec3 hdr = albedo.rgb * (kSunRadiance * pc.sun_dir_scale.w * ndotl * v + kSky * (0.6 + 0.4 * n.y));
     vec3 ldr = tonemap(hdr);
     // The render target is sRGB; the thesis's display curve y = x^(1/2) is applied here
