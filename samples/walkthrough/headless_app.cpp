@@ -10,11 +10,11 @@
 #include "camera_path.hpp"
 #include "contact_sheet.hpp"
 #include "komorebi/base/error.hpp"
+#include "komorebi/frame_submitter.hpp"
 #include "komorebi/graph/executor.hpp"
 #include "komorebi/headless_renderer.hpp"
 #include "komorebi/image_io.hpp"
 #include "komorebi/profile/frame_profile.hpp"
-#include "komorebi/vk/check.hpp"
 #include "komorebi/vk/context.hpp"
 #include "readback.hpp"
 #include "scene_renderer.hpp"
@@ -24,55 +24,6 @@
 namespace kmr::walkthrough {
 
 namespace {
-
-/// One command buffer and a fence: record, submit, wait.
-class Submitter {
-public:
-    explicit Submitter(const vk::Context& ctx) : ctx_(ctx) {
-        VkCommandPoolCreateInfo pool_info{VK_STRUCTURE_TYPE_COMMAND_POOL_CREATE_INFO};
-        pool_info.flags = VK_COMMAND_POOL_CREATE_RESET_COMMAND_BUFFER_BIT;
-        pool_info.queueFamilyIndex = ctx.queue_family();
-        VkCommandPool pool = VK_NULL_HANDLE;
-        KMR_VK_CHECK(vkCreateCommandPool(ctx.device(), &pool_info, nullptr, &pool));
-        pool_ = vk::UniqueCommandPool(ctx.device(), pool);
-        VkCommandBufferAllocateInfo alloc{VK_STRUCTURE_TYPE_COMMAND_BUFFER_ALLOCATE_INFO};
-        alloc.commandPool = pool;
-        alloc.level = VK_COMMAND_BUFFER_LEVEL_PRIMARY;
-        alloc.commandBufferCount = 1;
-        KMR_VK_CHECK(vkAllocateCommandBuffers(ctx.device(), &alloc, &cmd_));
-        VkFenceCreateInfo fence_info{VK_STRUCTURE_TYPE_FENCE_CREATE_INFO};
-        VkFence fence = VK_NULL_HANDLE;
-        KMR_VK_CHECK(vkCreateFence(ctx.device(), &fence_info, nullptr, &fence));
-        fence_ = vk::UniqueFence(ctx.device(), fence);
-    }
-
-    VkCommandBuffer begin() {
-        KMR_VK_CHECK(vkResetCommandBuffer(cmd_, 0));
-        VkCommandBufferBeginInfo begin{VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO};
-        begin.flags = VK_COMMAND_BUFFER_USAGE_ONE_TIME_SUBMIT_BIT;
-        KMR_VK_CHECK(vkBeginCommandBuffer(cmd_, &begin));
-        return cmd_;
-    }
-
-    void submit_and_wait() {
-        KMR_VK_CHECK(vkEndCommandBuffer(cmd_));
-        VkCommandBufferSubmitInfo cmd_info{VK_STRUCTURE_TYPE_COMMAND_BUFFER_SUBMIT_INFO};
-        cmd_info.commandBuffer = cmd_;
-        VkSubmitInfo2 submit{VK_STRUCTURE_TYPE_SUBMIT_INFO_2};
-        submit.commandBufferInfoCount = 1;
-        submit.pCommandBufferInfos = &cmd_info;
-        VkFence f = fence_.get();
-        KMR_VK_CHECK(vkResetFences(ctx_.device(), 1, &f));
-        KMR_VK_CHECK(vkQueueSubmit2(ctx_.queue(), 1, &submit, f));
-        KMR_VK_CHECK(vkWaitForFences(ctx_.device(), 1, &f, VK_TRUE, UINT64_MAX));
-    }
-
-private:
-    const vk::Context& ctx_;
-    vk::UniqueCommandPool pool_;
-    VkCommandBuffer cmd_ = VK_NULL_HANDLE;
-    vk::UniqueFence fence_;
-};
 
 std::string frame_path(const std::filesystem::path& dir, uint32_t f) {
     char name[32];
@@ -97,7 +48,7 @@ int run_headless(const Options& o) {
     SceneRenderer renderer(ctx, stage.scene(), stage.origin(), format,
                            sun::Shape::create(shape_desc(settings.sun, assets_dir())));
     graph::Executor executor(ctx);
-    Submitter submitter(ctx);
+    FrameSubmitter submitter(ctx);
     ImageReadback readback(ctx);
     const VkExtent2D extent{o.width, o.height};
     vk::Image color_image(ctx, {o.width, o.height, format,
