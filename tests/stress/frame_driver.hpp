@@ -16,10 +16,10 @@
 #include <gtest/gtest.h>
 
 #include "komorebi/dappled_light.hpp"
+#include "komorebi/frame_submitter.hpp"
 #include "komorebi/gpu_scene.hpp"
 #include "komorebi/graph/executor.hpp"
 #include "komorebi/lighting_pass.hpp"
-#include "komorebi/vk/check.hpp"
 #include "komorebi/vk/context.hpp"
 #include "komorebi/vk/resources.hpp"
 #include "komorebi/vk/transfer.hpp"
@@ -142,38 +142,8 @@ private:
     /// does (Context::submit_and_wait allocates a fresh one, which the synchronization
     /// validation layer remembers: ~6 kB a frame).
     void submit(const graph::CompiledGraph& compiled) {
-        if (!pool_) {
-            VkCommandPoolCreateInfo pool_info{VK_STRUCTURE_TYPE_COMMAND_POOL_CREATE_INFO};
-            pool_info.flags = VK_COMMAND_POOL_CREATE_RESET_COMMAND_BUFFER_BIT;
-            pool_info.queueFamilyIndex = ctx_.queue_family();
-            VkCommandPool pool = VK_NULL_HANDLE;
-            KMR_VK_CHECK(vkCreateCommandPool(ctx_.device(), &pool_info, nullptr, &pool));
-            pool_ = vk::UniqueCommandPool(ctx_.device(), pool);
-            VkCommandBufferAllocateInfo alloc{VK_STRUCTURE_TYPE_COMMAND_BUFFER_ALLOCATE_INFO};
-            alloc.commandPool = pool;
-            alloc.level = VK_COMMAND_BUFFER_LEVEL_PRIMARY;
-            alloc.commandBufferCount = 1;
-            KMR_VK_CHECK(vkAllocateCommandBuffers(ctx_.device(), &alloc, &cmd_));
-            VkFenceCreateInfo fence_info{VK_STRUCTURE_TYPE_FENCE_CREATE_INFO};
-            VkFence fence = VK_NULL_HANDLE;
-            KMR_VK_CHECK(vkCreateFence(ctx_.device(), &fence_info, nullptr, &fence));
-            fence_ = vk::UniqueFence(ctx_.device(), fence);
-        }
-        KMR_VK_CHECK(vkResetCommandBuffer(cmd_, 0));
-        VkCommandBufferBeginInfo begin{VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO};
-        begin.flags = VK_COMMAND_BUFFER_USAGE_ONE_TIME_SUBMIT_BIT;
-        KMR_VK_CHECK(vkBeginCommandBuffer(cmd_, &begin));
-        executor_.execute(compiled, cmd_);
-        KMR_VK_CHECK(vkEndCommandBuffer(cmd_));
-        VkCommandBufferSubmitInfo cmd_info{VK_STRUCTURE_TYPE_COMMAND_BUFFER_SUBMIT_INFO};
-        cmd_info.commandBuffer = cmd_;
-        VkSubmitInfo2 info{VK_STRUCTURE_TYPE_SUBMIT_INFO_2};
-        info.commandBufferInfoCount = 1;
-        info.pCommandBufferInfos = &cmd_info;
-        VkFence f = fence_.get();
-        KMR_VK_CHECK(vkResetFences(ctx_.device(), 1, &f));
-        KMR_VK_CHECK(vkQueueSubmit2(ctx_.queue(), 1, &info, f));
-        KMR_VK_CHECK(vkWaitForFences(ctx_.device(), 1, &f, VK_TRUE, UINT64_MAX));
+        executor_.execute(compiled, frames_.begin());
+        frames_.submit_and_wait();
     }
 
     const vk::Context& ctx_;
@@ -183,9 +153,7 @@ private:
     graph::Executor executor_;
     std::unique_ptr<vk::Image> ground_, view_;
     std::unique_ptr<vk::Buffer> ground_readback_;
-    vk::UniqueCommandPool pool_;
-    VkCommandBuffer cmd_ = VK_NULL_HANDLE;
-    vk::UniqueFence fence_;
+    FrameSubmitter frames_{ctx_};
     uint64_t frame_index_ = 0;
 };
 
