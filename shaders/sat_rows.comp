@@ -1,10 +1,13 @@
 #version 460
 // Summed-area table, step 1: quantises each sun-map texel to 16-bit fixed point and writes
-// the prefix sums along each row. One invocation per row.
+// the prefix sums along each row: all three channels for the columns pass, and T's alone,
+// packed, for the sat kernel's span taps (a 4-byte buffer load instead of a 16-byte image
+// load, the kernel's inner loop). One invocation per row.
 layout(local_size_x = 64) in;
 
 layout(set = 0, binding = 0, rgba32f) uniform readonly image2D sun_map;
 layout(set = 0, binding = 1, rgba32ui) uniform writeonly uimage2D row_sums;
+layout(set = 0, binding = 2, std430) writeonly buffer RowT { uint row_t[]; }; // y * width + x
 
 layout(push_constant) uniform Push { vec4 map; } pc; // width, height, d_min, d_range
 
@@ -21,5 +24,6 @@ void main() {
                         round(w * depth * 65535.0), 0u);
         sum += q;
         imageStore(row_sums, ivec2(x, y), sum);
+        row_t[y * size.x + x] = sum.x;
     }
 }

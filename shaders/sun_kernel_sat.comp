@@ -1,6 +1,7 @@
 #version 460
 // sat: the sun shape as row spans (binary shapes exactly; graded shapes as weighted iso
-// layers) summed over row prefix sums, two taps a span. A receiver whose whole kernel
+// layers) summed over row prefix sums, two taps a span; kernels wider than
+// kRowSpansUpToRadius as a fixed number of strips, SAT boxes of four taps (spans.hpp). A receiver whose whole kernel
 // footprint is open or opaque is answered by one O(1) box sum of the SAT. Fractional
 // radii blend the tables of the two nearest whole radii. Tiles that kernel.tiles found
 // uniform write V = 0 or 1 and stop (kernel_tiles.glsl).
@@ -11,26 +12,35 @@
 
 layout(local_size_x = 8, local_size_y = 8) in;
 
-layout(set = 0, binding = 1, rgba32ui) uniform readonly uimage2D row_sums;
+layout(set = 0, binding = 1, std430) readonly buffer RowT { uint row_t[]; }; // T's row prefix sums, y * width + x
 layout(set = 0, binding = 2, std430) readonly buffer Offsets { int span_offsets[]; };
-layout(set = 0, binding = 3, std430) readonly buffer Spans { ivec4 spans[]; };   // dy, x0, x1, layer
+layout(set = 0, binding = 3, std430) readonly buffer Spans { ivec4 spans[]; };   // dy0, x0, x1, dy1
 layout(set = 0, binding = 4, std430) readonly buffer Weights { float span_weights[]; };
 layout(set = 0, binding = 5, r32f) uniform writeonly image2D visibility;
+layout(set = 0, binding = 7, std430) readonly buffer SatT { uint sat_t[]; };  // T's 2D SAT, y * width + x
 
-uint row_prefix(int x, int y) { return x < 0 ? 0u : imageLoad(row_sums, ivec2(min(x, map_size().x - 1), y)).x; }
+// Prefix sums with x, y already clamped to the map's last column / row; -1 reads 0.
+uint row_prefix(int x, int y) { return x < 0 ? 0u : row_t[y * map_size().x + x]; }
+uint sat_t_at(int x, int y) { return x < 0 || y < 0 ? 0u : sat_t[y * map_size().x + x]; }
 
 // V for the kernel of whole radius `radius`, normalised by the weight that fell inside
-// the map. Open sky gives num == den bit for bit, so V = 1 exactly.
+// the map. A span is one row (two row-prefix reads) or, for large kernels, a strip of
+// rows (a SAT box, four reads). Open sky gives num == den bit for bit, so V = 1 exactly.
 float spans_visibility(ivec2 p, int radius) {
     float num = 0.0, den = 0.0;
+    ivec2 last = map_size() - 1;
     for (int i = span_offsets[radius]; i < span_offsets[radius + 1]; ++i) {
         ivec4 s = spans[i];
-        int y = p.y + s.x;
-        if (y < 0 || y >= map_size().y) continue;
-        int x0 = max(p.x + s.y, 0), x1 = min(p.x + s.z, map_size().x - 1);
-        if (x1 < x0) continue;
-        uint sum = row_prefix(x1, y) - row_prefix(x0 - 1, y);
-        uint full = uint(x1 - x0 + 1) * 65535u;
+        int y0 = max(p.y + s.x, 0), y1 = min(p.y + s.w, last.y);
+        int x0 = max(p.x + s.y, 0), x1 = min(p.x + s.z, last.x);
+        if (y1 < y0 || x1 < x0) continue;
+        uint sum;
+        if (s.x == s.w) {
+            sum = row_prefix(x1, y0) - row_prefix(x0 - 1, y0);
+        } else { // uint32 wrap-around: exact while a box holds at most 65536 texels
+            sum = sat_t_at(x1, y1) - sat_t_at(x0 - 1, y1) - sat_t_at(x1, y0 - 1) + sat_t_at(x0 - 1, y0 - 1);
+        }
+        uint full = uint(x1 - x0 + 1) * uint(y1 - y0 + 1) * 65535u;
         num += span_weights[i] * float(sum);
         den += span_weights[i] * float(full);
     }

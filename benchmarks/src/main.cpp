@@ -5,6 +5,7 @@
 // arguments, 1 failures at run time (and validation messages with
 // --require-clean-validation).
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -35,6 +36,7 @@ struct Options {
     std::string out = "bench-out";
     std::string device;
     std::vector<std::string> only; ///< slices to run (empty: all)
+    std::vector<std::string> methods; ///< method variants to run, by name (empty: all)
     int reference_samples = 0;     ///< 0: mode default
     bool plots = true;
     bool require_clean_validation = false;
@@ -78,6 +80,8 @@ int run(int argc, char** argv) {
     app.add_option("--out", o.out, "output folder (created)");
     app.add_option("--device", o.device, "Vulkan device index or name substring");
     app.add_option("--only", o.only, "slices to run: radius, size, thesis, shape, stacked, frame, skip")->delimiter(',');
+    app.add_option("--methods", o.methods, "method variants to run, by name (sat, brute, auto, separable.k4, layered.K2, pcss32, ...)")
+        ->delimiter(',');
     app.add_option("--reference-samples", o.reference_samples, "sun directions per reference pixel (quick 64, full 1024)")
         ->check(CLI::Range(1, 1 << 16));
     app.add_flag("!--no-plots", o.plots, "skip the matplotlib plots");
@@ -87,6 +91,16 @@ int run(int argc, char** argv) {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {
         return app.exit(e) == 0 ? 0 : 2;
+    }
+    for (const std::string& name : o.methods) {
+        bool known = false;
+        for (const char* slice : {"radius", "size", "thesis", "shape", "stacked"})
+            for (const MethodVariant& v : method_variants(o.quick, slice)) known = known || v.name == name;
+        if (!known) {
+            std::fprintf(stderr, "komorebi-bench: --methods: no method variant is called '%s' (e.g. sat, brute, auto, "
+                                 "separable.k4, layered.K4, pcss32)\n", name.c_str());
+            return 2;
+        }
     }
     auto wanted = [&](const std::string& slice) {
         return o.only.empty() || std::find(o.only.begin(), o.only.end(), slice) != o.only.end();
@@ -165,6 +179,8 @@ int run(int argc, char** argv) {
         std::fflush(stdout);
         GpuRunner runner(ctx, stage, setting, uint32_t(ground_px));
         for (const MethodVariant& method : method_variants(o.quick, setting.slice)) {
+            if (!o.methods.empty() && std::find(o.methods.begin(), o.methods.end(), method.name) == o.methods.end())
+                continue;
             // brute costs O(N r^2): ~4 minutes a frame at 1024^2 r = 64 or 4096^2 r = 16 here.
             if (!o.quick && method.family == "brute" &&
                 double(setting.map_size) * setting.map_size * setting.radius_texels * setting.radius_texels >

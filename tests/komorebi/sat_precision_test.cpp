@@ -175,6 +175,8 @@ std::vector<glm::uvec4> gpu_box_sums(const vk::Context& ctx, const std::vector<T
     }
     vk::Image rows(ctx, {kSize, kSize, SunKernelPass::kSatFormat, storage, 1, "test.sat_rows"});
     vk::Image sat(ctx, {kSize, kSize, SunKernelPass::kSatFormat, storage, 1, "test.sat"});
+    vk::Buffer row_t(ctx, {SunKernelPass::row_t_bytes(ls), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, false, "test.row_t"});
+    vk::Buffer sat_t(ctx, {SunKernelPass::row_t_bytes(ls), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, false, "test.sat_t"});
     vk::Buffer box_buffer(ctx, {boxes.size() * sizeof(Box), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, true, "test.boxes"});
     std::memcpy(box_buffer.mapped(), boxes.data(), boxes.size() * sizeof(Box));
     vk::Buffer sums(ctx, {boxes.size() * sizeof(glm::uvec4), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, true, "test.sums"});
@@ -185,9 +187,9 @@ std::vector<glm::uvec4> gpu_box_sums(const vk::Context& ctx, const std::vector<T
         const VkImageAspectFlags color = VK_IMAGE_ASPECT_COLOR_BIT;
         vk::image_barrier(cmd, rows.handle(), color, {}, kComputeWrite);
         vk::image_barrier(cmd, sat.handle(), color, {}, kComputeWrite);
-        pass.record_row_sums(cmd, ls, sun_map.view(), rows.view());
+        pass.record_row_sums(cmd, ls, sun_map.view(), rows.view(), row_t.handle());
         vk::image_barrier(cmd, rows.handle(), color, kComputeWrite, kComputeRead);
-        pass.record_columns(cmd, ls, rows.view(), sat.view());
+        pass.record_columns(cmd, ls, rows.view(), sat.view(), sat_t.handle());
         vk::image_barrier(cmd, sat.handle(), color, kComputeWrite, kComputeRead);
 
         vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, gather.pipeline.get());

@@ -101,16 +101,18 @@ TEST(SpanTable, EveryRadiusSumsToOne) {
         ShapeDesc d;
         d.kind = limb ? ShapeKind::LimbDarkened : ShapeKind::Disk;
         d.limb_u = limb ? 0.6 : 0.0;
-        const auto t = build_span_table(Shape::create(d), 12, 4);
+        const auto t = build_span_table(Shape::create(d), 40, 4); // rows up to 8, strips above
         EXPECT_EQ(t.levels, 4); // binary shapes use one layer only from kGradedEdgeBelowRadius up
-        ASSERT_EQ(t.offsets.size(), 14u);
+        ASSERT_EQ(t.offsets.size(), 42u);
         EXPECT_EQ(t.spans.size(), 4 * t.count());
-        for (int r = 0; r <= 12; ++r) {
+        for (int r = 0; r <= 40; ++r) {
             ASSERT_LE(t.offsets[r], t.offsets[r + 1]);
             double open_sky = 0.0;
             for (int i = t.offsets[r]; i < t.offsets[r + 1]; ++i) {
                 EXPECT_LE(std::abs(t.spans[4 * i]), r);
-                open_sky += static_cast<double>(t.weights[i]) * (t.spans[4 * i + 2] - t.spans[4 * i + 1] + 1);
+                EXPECT_LE(t.spans[4 * i], t.spans[4 * i + 3]);
+                open_sky += static_cast<double>(t.weights[i]) * (t.spans[4 * i + 2] - t.spans[4 * i + 1] + 1) *
+                            (t.spans[4 * i + 3] - t.spans[4 * i] + 1);
             }
             EXPECT_NEAR(open_sky, 1.0, 1e-6) << r;
         }
@@ -120,6 +122,38 @@ TEST(SpanTable, EveryRadiusSumsToOne) {
     ASSERT_EQ(t.count(), 1u);
     EXPECT_EQ(t.spans, (std::vector<int32_t>{0, 0, 0, 0}));
     EXPECT_FLOAT_EQ(t.weights[0], 1.0f);
+}
+
+// Above kRowSpansUpToRadius a kernel is kStripCount strips whatever its radius (the sat
+// kernel's cost stops growing), and the strips keep the disk's energy, centre and spread.
+TEST(SpanTable, LargeKernelsAreAFixedNumberOfStripsWithTheDisksMoments) {
+    const int max_r = 127;
+    const auto t = build_span_table(Shape::disk(), max_r);
+    for (int r = 0; r <= max_r; ++r) {
+        const int count = t.offsets[r + 1] - t.offsets[r];
+        if (r <= kmr::sun::kRowSpansUpToRadius) {
+            EXPECT_EQ(static_cast<int>(kmr::sun::strip_edges(r).size()), 2 * r + 2);
+            continue;
+        }
+        EXPECT_LE(count, kmr::sun::kStripCount) << r;
+        // The boxes' weighted moments against the rasterized disk's (texel centres inside r).
+        double m0 = 0, mx = 0, my = 0, mxx = 0, myy = 0;
+        for (int i = t.offsets[r]; i < t.offsets[r + 1]; ++i)
+            for (int y = t.spans[4 * i]; y <= t.spans[4 * i + 3]; ++y)
+                for (int x = t.spans[4 * i + 1]; x <= t.spans[4 * i + 2]; ++x) {
+                    const double w = t.weights[i];
+                    m0 += w, mx += w * x, my += w * y, mxx += w * x * x, myy += w * y * y;
+                }
+        double d0 = 0, dxx = 0;
+        for (int y = -r; y <= r; ++y)
+            for (int x = -r; x <= r; ++x)
+                if (x * x + y * y <= r * r) d0 += 1, dxx += x * x;
+        EXPECT_NEAR(m0, 1.0, 1e-5) << r;
+        EXPECT_NEAR(mx, 0.0, 0.02 * r) << r;
+        EXPECT_NEAR(my, 0.0, 0.02 * r) << r;
+        EXPECT_NEAR(mxx, dxx / d0, 0.04 * dxx / d0) << r; // second moments within 4 % (odd box widths)
+        EXPECT_NEAR(myy, dxx / d0, 0.04 * dxx / d0) << r;
+    }
 }
 
 TEST(SpanTable, FullEclipseIsEmpty) {

@@ -6,6 +6,7 @@
 
 namespace kmr {
 
+using graph::BufferHandle;
 using graph::ImageHandle;
 using graph::PassBuilder;
 using graph::PassContext;
@@ -131,26 +132,28 @@ DappledFrame DappledLight::add_passes(graph::RenderGraph& graph, const DappledSe
         return frame;
     }
 
-    struct StepData { ImageHandle in, out; };
-    const StepData& rows = graph.add_pass<StepData>(
+    struct SumsData { ImageHandle in, out; BufferHandle t; }; // t: T alone, packed
+    const SumsData& rows = graph.add_pass<SumsData>(
         "kernel.sat_rows", PassKind::Compute,
-        [&](PassBuilder& b, StepData& d) {
+        [&](PassBuilder& b, SumsData& d) {
             d.in = frame.sun_map;
             b.read_storage(d.in);
             d.out = b.write_storage(b.create_image("sat_rows", {w, h, SunKernelPass::kSatFormat}));
+            d.t = b.write_storage(b.create_buffer("sat_row_t", {SunKernelPass::row_t_bytes(ls)}));
         },
-        [this, ls](const StepData& d, PassContext& c) {
-            kernel_.record_row_sums(c.cmd(), ls, c.view(d.in), c.view(d.out));
+        [this, ls](const SumsData& d, PassContext& c) {
+            kernel_.record_row_sums(c.cmd(), ls, c.view(d.in), c.view(d.out), c.buffer(d.t));
         });
-    const StepData& sat = graph.add_pass<StepData>(
+    const SumsData& sat = graph.add_pass<SumsData>(
         "kernel.sat_columns", PassKind::Compute,
-        [&](PassBuilder& b, StepData& d) {
+        [&](PassBuilder& b, SumsData& d) {
             d.in = rows.out;
             b.read_storage(d.in);
             d.out = b.write_storage(b.create_image("sat", {w, h, SunKernelPass::kSatFormat}));
+            d.t = b.write_storage(b.create_buffer("sat_t", {SunKernelPass::row_t_bytes(ls)}));
         },
-        [this, ls](const StepData& d, PassContext& c) {
-            kernel_.record_columns(c.cmd(), ls, c.view(d.in), c.view(d.out));
+        [this, ls](const SumsData& d, PassContext& c) {
+            kernel_.record_columns(c.cmd(), ls, c.view(d.in), c.view(d.out), c.buffer(d.t));
         });
 
     const KernelMethod method = frame.method;
@@ -180,24 +183,32 @@ DappledFrame DappledLight::add_passes(graph::RenderGraph& graph, const DappledSe
                               })
                           .tiles;
     }
-    struct KernelData { ImageHandle sat, second, tiles, visibility; };
+    struct KernelData { ImageHandle sat, map, tiles, visibility; BufferHandle row_t, sat_t; };
     const KernelData& kernel = graph.add_pass<KernelData>(
         std::string("kernel.") + kernel_method_name(method), PassKind::Compute,
         [&](PassBuilder& b, KernelData& d) {
             d.sat = sat.out;
-            d.second = method == KernelMethod::Brute ? frame.sun_map : rows.out;
             d.tiles = frame.tiles;
             b.read_storage(d.sat);
-            b.read_storage(d.second);
+            if (method == KernelMethod::Brute) {
+                d.map = frame.sun_map;
+                b.read_storage(d.map);
+            } else {
+                d.row_t = rows.t;
+                d.sat_t = sat.t;
+                b.read_storage(d.row_t);
+                b.read_storage(d.sat_t);
+            }
             if (d.tiles.valid()) b.read_storage(d.tiles);
             d.visibility = b.write_storage(b.create_image("visibility", {w, h, SunKernelPass::kVisibilityFormat}));
         },
         [this, ls, method](const KernelData& d, PassContext& c) {
             const VkImageView tiles = d.tiles.valid() ? c.view(d.tiles) : VK_NULL_HANDLE;
             if (method == KernelMethod::Brute)
-                kernel_.record_brute(c.cmd(), ls, c.view(d.sat), c.view(d.second), tiles, c.view(d.visibility));
+                kernel_.record_brute(c.cmd(), ls, c.view(d.sat), c.view(d.map), tiles, c.view(d.visibility));
             else
-                kernel_.record_sat(c.cmd(), ls, c.view(d.sat), c.view(d.second), tiles, c.view(d.visibility));
+                kernel_.record_sat(c.cmd(), ls, {c.view(d.sat), c.buffer(d.row_t), c.buffer(d.sat_t)}, tiles,
+                                   c.view(d.visibility));
         });
     frame.visibility = kernel.visibility;
     return frame;
@@ -221,10 +232,10 @@ ImageHandle DappledLight::add_separable(graph::RenderGraph& graph, DappledFrame&
     const int images = separable_->row_images();
     const SeparableKernelPass* pass = separable_.get();
 
-    struct RowsData { ImageHandle sat, row_sums, map, lo, hi; };
-    const RowsData& rows = graph.add_pass<RowsData>(
+    struct SumsData { ImageHandle sat, row_sums, map, lo, hi; };
+    const SumsData& rows = graph.add_pass<SumsData>(
         "kernel.separable_h", PassKind::Compute,
-        [&](PassBuilder& b, RowsData& d) {
+        [&](PassBuilder& b, SumsData& d) {
             d.sat = sat;
             d.row_sums = row_sums;
             d.map = frame.sun_map;
@@ -235,7 +246,7 @@ ImageHandle DappledLight::add_separable(graph::RenderGraph& graph, DappledFrame&
             if (images > 1)
                 d.hi = b.write_storage(b.create_image("separable_rows_hi", {w, h, SeparableKernelPass::kRowsFormat}));
         },
-        [pass, ls, max_radius, images](const RowsData& d, PassContext& c) {
+        [pass, ls, max_radius, images](const SumsData& d, PassContext& c) {
             pass->record_horizontal(c.cmd(), ls, max_radius, c.view(d.sat), c.view(d.row_sums), c.view(d.map),
                                     c.view(d.lo), c.view(images > 1 ? d.hi : d.lo));
         });
@@ -291,30 +302,32 @@ ImageHandle DappledLight::add_layered(graph::RenderGraph& graph, DappledFrame& f
         });
 
     // Slab by slab, the sat method exactly as the single-layer frame runs it.
-    struct StepData { ImageHandle in, out; };
-    struct SpansData { ImageHandle sat, rows, visibility; };
+    struct SumsData { ImageHandle in, out; BufferHandle t; }; // t: T alone, packed
+    struct SpansData { ImageHandle sat, visibility; BufferHandle row_t, sat_t; };
     std::array<ImageHandle, LayeredKernelPass::kMaxSlabs> slab_v, slab_sat;
     for (int k = 0; k < K; ++k) {
         const std::string tag = "." + std::to_string(k);
-        const StepData& rows = graph.add_pass<StepData>(
+        const SumsData& rows = graph.add_pass<SumsData>(
             "kernel.layered_rows" + tag, PassKind::Compute,
-            [&](PassBuilder& b, StepData& d) {
+            [&](PassBuilder& b, SumsData& d) {
                 d.in = slabs.maps[k];
                 b.read_storage(d.in);
                 d.out = b.write_storage(b.create_image("slab_rows" + tag, {w, h, SunKernelPass::kSatFormat}));
+                d.t = b.write_storage(b.create_buffer("slab_row_t" + tag, {SunKernelPass::row_t_bytes(ls)}));
             },
-            [this, ls](const StepData& d, PassContext& c) {
-                kernel_.record_row_sums(c.cmd(), ls, c.view(d.in), c.view(d.out));
+            [this, ls](const SumsData& d, PassContext& c) {
+                kernel_.record_row_sums(c.cmd(), ls, c.view(d.in), c.view(d.out), c.buffer(d.t));
             });
-        const StepData& table = graph.add_pass<StepData>(
+        const SumsData& table = graph.add_pass<SumsData>(
             "kernel.layered_columns" + tag, PassKind::Compute,
-            [&](PassBuilder& b, StepData& d) {
+            [&](PassBuilder& b, SumsData& d) {
                 d.in = rows.out;
                 b.read_storage(d.in);
                 d.out = b.write_storage(b.create_image("slab_sat" + tag, {w, h, SunKernelPass::kSatFormat}));
+                d.t = b.write_storage(b.create_buffer("slab_sat_t" + tag, {SunKernelPass::row_t_bytes(ls)}));
             },
-            [this, ls](const StepData& d, PassContext& c) {
-                kernel_.record_columns(c.cmd(), ls, c.view(d.in), c.view(d.out));
+            [this, ls](const SumsData& d, PassContext& c) {
+                kernel_.record_columns(c.cmd(), ls, c.view(d.in), c.view(d.out), c.buffer(d.t));
             });
         slab_sat[k] = table.out;
         slab_v[k] = graph
@@ -322,14 +335,17 @@ ImageHandle DappledLight::add_layered(graph::RenderGraph& graph, DappledFrame& f
                             "kernel.layered_spans" + tag, PassKind::Compute,
                             [&](PassBuilder& b, SpansData& d) {
                                 d.sat = table.out;
-                                d.rows = rows.out;
+                                d.row_t = rows.t;
+                                d.sat_t = table.t;
                                 b.read_storage(d.sat);
-                                b.read_storage(d.rows);
+                                b.read_storage(d.row_t);
+                                b.read_storage(d.sat_t);
                                 d.visibility = b.write_storage(
                                     b.create_image("slab_visibility" + tag, {w, h, SunKernelPass::kVisibilityFormat}));
                             },
                             [this, ls](const SpansData& d, PassContext& c) {
-                                kernel_.record_sat(c.cmd(), ls, c.view(d.sat), c.view(d.rows), c.view(d.visibility));
+                                kernel_.record_sat(c.cmd(), ls, {c.view(d.sat), c.buffer(d.row_t), c.buffer(d.sat_t)},
+                                                   c.view(d.visibility));
                             })
                         .visibility;
     }

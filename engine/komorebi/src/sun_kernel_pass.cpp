@@ -92,21 +92,21 @@ SunKernelPass::SunKernelPass(const vk::Context& ctx, const sun::Shape& shape)
     const auto img = VK_DESCRIPTOR_TYPE_STORAGE_IMAGE;
     const auto tex = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
     const auto buf = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
-    row_sums_pipeline_ = vk::create_compute_pipeline(ctx, "sat_rows.comp",
-                                                     {vk::binding(0, img, cs), vk::binding(1, img, cs)}, 16);
+    row_sums_pipeline_ = vk::create_compute_pipeline(
+        ctx, "sat_rows.comp", {vk::binding(0, img, cs), vk::binding(1, img, cs), vk::binding(2, buf, cs)}, 16);
     hard_pipeline_ = vk::create_compute_pipeline(ctx, "sun_kernel_hard.comp",
                                                  {vk::binding(0, img, cs), vk::binding(1, img, cs)}, 0);
-    columns_pipeline_ = vk::create_compute_pipeline(ctx, "sat_columns.comp",
-                                                    {vk::binding(0, img, cs), vk::binding(1, img, cs)}, 0);
+    columns_pipeline_ = vk::create_compute_pipeline(
+        ctx, "sat_columns.comp", {vk::binding(0, img, cs), vk::binding(1, img, cs), vk::binding(2, buf, cs)}, 0);
     brute_pipeline_ = vk::create_compute_pipeline(
         ctx, "sun_kernel_brute.comp",
         {vk::binding(0, img, cs), vk::binding(1, img, cs), vk::binding(2, tex, cs), vk::binding(3, img, cs),
          vk::binding(4, img, cs)},
         sizeof(KernelPush));
     sat_pipeline_ = vk::create_compute_pipeline(ctx, "sun_kernel_sat.comp",
-                                                {vk::binding(0, img, cs), vk::binding(1, img, cs), vk::binding(2, buf, cs),
+                                                {vk::binding(0, img, cs), vk::binding(1, buf, cs), vk::binding(2, buf, cs),
                                                  vk::binding(3, buf, cs), vk::binding(4, buf, cs), vk::binding(5, img, cs),
-                                                 vk::binding(6, img, cs)},
+                                                 vk::binding(6, img, cs), vk::binding(7, buf, cs)},
                                                 sizeof(KernelPush));
     tiles_pipeline_ = vk::create_compute_pipeline(ctx, "sun_kernel_tiles.comp",
                                                   {vk::binding(0, img, cs), vk::binding(1, img, cs)}, sizeof(KernelPush));
@@ -191,22 +191,24 @@ void SunKernelPass::dispatch_2d(VkCommandBuffer cmd, const vk::Pipeline& p, cons
 }
 
 void SunKernelPass::record_row_sums(VkCommandBuffer cmd, const LightSpace& ls, VkImageView sun_map,
-                                    VkImageView row_sums) const {
+                                    VkImageView row_sums, VkBuffer row_t) const {
     VkDescriptorImageInfo in = general(sun_map), out = general(row_sums);
+    VkDescriptorBufferInfo t{row_t, 0, VK_WHOLE_SIZE};
     vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, row_sums_pipeline_.pipeline.get());
     ctx_.push_descriptors(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, row_sums_pipeline_.layout.get(), 0,
-                          {storage_image(0, &in), storage_image(1, &out)});
+                          {storage_image(0, &in), storage_image(1, &out), storage_buffer(2, &t)});
     glm::vec4 map = pack(ls).map;
     vkCmdPushConstants(cmd, row_sums_pipeline_.layout.get(), VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof map, &map);
     vkCmdDispatch(cmd, (ls.height + kGroup1d - 1) / kGroup1d, 1, 1);
 }
 
-void SunKernelPass::record_columns(VkCommandBuffer cmd, const LightSpace& ls, VkImageView row_sums,
-                                   VkImageView sat) const {
+void SunKernelPass::record_columns(VkCommandBuffer cmd, const LightSpace& ls, VkImageView row_sums, VkImageView sat,
+                                   VkBuffer sat_t) const {
     VkDescriptorImageInfo in = general(row_sums), out = general(sat);
+    VkDescriptorBufferInfo t{sat_t, 0, VK_WHOLE_SIZE};
     vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, columns_pipeline_.pipeline.get());
     ctx_.push_descriptors(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, columns_pipeline_.layout.get(), 0,
-                          {storage_image(0, &in), storage_image(1, &out)});
+                          {storage_image(0, &in), storage_image(1, &out), storage_buffer(2, &t)});
     vkCmdDispatch(cmd, (ls.width + kGroup1d - 1) / kGroup1d, 1, 1);
 }
 
@@ -235,22 +237,23 @@ void SunKernelPass::record_brute(VkCommandBuffer cmd, const LightSpace& ls, VkIm
                 tiles != VK_NULL_HANDLE);
 }
 
-void SunKernelPass::record_sat(VkCommandBuffer cmd, const LightSpace& ls, VkImageView sat, VkImageView row_sums,
+void SunKernelPass::record_sat(VkCommandBuffer cmd, const LightSpace& ls, const SatInputs& in,
                                VkImageView visibility) const {
-    record_sat(cmd, ls, sat, row_sums, VK_NULL_HANDLE, visibility);
+    record_sat(cmd, ls, in, VK_NULL_HANDLE, visibility);
 }
 
-void SunKernelPass::record_sat(VkCommandBuffer cmd, const LightSpace& ls, VkImageView sat, VkImageView row_sums,
-                               VkImageView tiles, VkImageView visibility) const {
+void SunKernelPass::record_sat(VkCommandBuffer cmd, const LightSpace& ls, const SatInputs& in, VkImageView tiles,
+                               VkImageView visibility) const {
     if (table_radius_ < 1) throw RuntimeError("SunKernelPass::record_sat before prepare()");
-    VkDescriptorImageInfo s = general(sat), r = general(row_sums), v = general(visibility);
+    VkDescriptorImageInfo s = general(in.sat), v = general(visibility);
+    VkDescriptorBufferInfo r{in.row_t, 0, VK_WHOLE_SIZE}, st{in.sat_t, 0, VK_WHOLE_SIZE};
     VkDescriptorImageInfo t = general(tiles ? tiles : no_tiles_.view());
     VkDescriptorBufferInfo offsets{span_offsets_.handle(), 0, VK_WHOLE_SIZE};
     VkDescriptorBufferInfo spans{spans_.handle(), 0, VK_WHOLE_SIZE};
     VkDescriptorBufferInfo weights{span_weights_.handle(), 0, VK_WHOLE_SIZE};
     dispatch_2d(cmd, sat_pipeline_, ls,
-                {storage_image(0, &s), storage_image(1, &r), storage_buffer(2, &offsets), storage_buffer(3, &spans),
-                 storage_buffer(4, &weights), storage_image(5, &v), storage_image(6, &t)},
+                {storage_image(0, &s), storage_buffer(1, &r), storage_buffer(2, &offsets), storage_buffer(3, &spans),
+                 storage_buffer(4, &weights), storage_image(5, &v), storage_image(6, &t), storage_buffer(7, &st)},
                 tiles != VK_NULL_HANDLE);
 }
 

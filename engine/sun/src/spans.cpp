@@ -111,6 +111,73 @@ IsoLayers iso_layers(const KernelImage& kernel, int levels) {
     return out;
 }
 
+std::vector<int> strip_edges(int radius) {
+    const int n = 2 * radius + 1;
+    std::vector<int> edges;
+    if (radius <= kRowSpansUpToRadius) {
+        for (int y = 0; y <= n; ++y) edges.push_back(y);
+        return edges;
+    }
+    // The upper half's boundaries at equal steps of the polar angle (distance from the top
+    // (r + 1/2)(1 - cos theta)): single rows near the top, where a disk's width changes
+    // fastest, tall strips across the middle; the lower half mirrors them, so the kernel
+    // stays symmetric and its odd centre strip is centred on the receiver's row.
+    const int half = (kStripCount - 1) / 2;
+    edges.push_back(0);
+    for (int j = 1; j <= half; ++j) {
+        const double d = (radius + 0.5) * (1.0 - std::cos(M_PI * j / kStripCount));
+        const int e = std::min(std::max(static_cast<int>(std::lround(d)), edges.back() + 1), radius);
+        if (e > edges.back()) edges.push_back(e);
+    }
+    for (int j = static_cast<int>(edges.size()) - 1; j >= 0; --j) edges.push_back(n - edges[static_cast<size_t>(j)]);
+    return edges;
+}
+
+namespace {
+
+/// One layer's mask (n x n) as boxes over the strips between `edges`: per strip, the
+/// columns covered in enough of its rows, in runs; each box's weight is scaled so the
+/// strip keeps the layer's exact texel count (an open sky still gives V = 1 exactly, and the
+/// kernel's energy is unchanged). Single-row strips are the exact row spans.
+void append_strips(const std::vector<uint8_t>& mask, int n, const std::vector<int>& edges, float layer_weight,
+                   SpanTable& t) {
+    const int radius = n / 2;
+    std::vector<int> cover(static_cast<size_t>(n));
+    for (size_t s = 0; s + 1 < edges.size(); ++s) {
+        const int y0 = edges[s], y1 = edges[s + 1] - 1, h = y1 - y0 + 1;
+        std::fill(cover.begin(), cover.end(), 0);
+        long texels = 0;
+        for (int y = y0; y <= y1; ++y)
+            for (int x = 0; x < n; ++x) cover[x] += mask[static_cast<size_t>(y) * n + x];
+        for (int c : cover) texels += c;
+        if (texels == 0) continue;
+        // The columns covered in at least `cut` of the strip's rows, with the cut whose boxes
+        // come closest to the strip's texel count (a disk's strip then has its mean width).
+        int cut = 1;
+        long best_gap = -1;
+        for (int c = 1; c <= h; ++c) {
+            long area = 0;
+            for (int k : cover) area += k >= c ? h : 0;
+            const long gap = area > 0 ? std::abs(area - texels) : -1;
+            if (gap >= 0 && (best_gap < 0 || gap < best_gap)) best_gap = gap, cut = c;
+        }
+        long box_texels = 0;
+        const size_t first = t.weights.size();
+        for (int x = 0; x < n;) {
+            if (cover[x] < cut) { ++x; continue; }
+            const int x0 = x;
+            while (x < n && cover[x] >= cut) ++x;
+            t.spans.insert(t.spans.end(), {y0 - radius, x0 - radius, x - 1 - radius, y1 - radius});
+            t.weights.push_back(0.0f);
+            box_texels += static_cast<long>(x - x0) * h;
+        }
+        const float scale = static_cast<float>(static_cast<double>(texels) / static_cast<double>(box_texels));
+        for (size_t i = first; i < t.weights.size(); ++i) t.weights[i] = layer_weight * scale;
+    }
+}
+
+} // namespace
+
 SpanTable build_span_table(const Shape& shape, int max_radius, int levels) {
     if (max_radius < 0 || max_radius > 1024)
         throw InputError("max_radius: must be in [0, 1024] texels, got " +
@@ -127,14 +194,11 @@ SpanTable build_span_table(const Shape& shape, int max_radius, int levels) {
         const int layer_count = shape.binary() && r >= kGradedEdgeBelowRadius ? 1 : levels;
         const IsoLayers layers = iso_layers(k, layer_count);
         const size_t cells = k.values.size();
+        const std::vector<int> edges = strip_edges(r);
         for (int l = 0; l < layers.levels; ++l) {
             const std::vector<uint8_t> mask(layers.masks.begin() + static_cast<long>(l * cells),
                                             layers.masks.begin() + static_cast<long>((l + 1) * cells));
-            const RowSpans rs = row_spans(mask, k.n);
-            for (size_t i = 0; i < rs.count(); ++i) {
-                t.spans.insert(t.spans.end(), {rs.spans[3 * i], rs.spans[3 * i + 1], rs.spans[3 * i + 2], l});
-                t.weights.push_back(layers.weights[static_cast<size_t>(l)]);
-            }
+            append_strips(mask, k.n, edges, layers.weights[static_cast<size_t>(l)], t);
         }
         t.offsets.push_back(static_cast<int32_t>(t.weights.size()));
         t.max_abs_error.push_back(layers.max_abs_error);

@@ -7,6 +7,8 @@
 // Images (all width x height of the LightSpace):
 //   sun map    RGBA32F from SunMapPass
 //   row sums   RGBA32UI row prefix sums of the quantised map
+//   row T      buffer of uint32, T's row prefix sums alone (y * width + x): the row spans' taps
+//   sat T      buffer of uint32, T's 2D SAT alone (y * width + x): the strips' taps
 //   sat        RGBA32UI 2D summed-area table
 //   visibility R32F, the result, in [0, 1]
 //   tiles      R32UI, one class per 8 x 8 tile (kernel.tiles): uniform tiles skip the kernel
@@ -61,16 +63,28 @@ public:
     KernelMethod resolve(KernelMethod requested, std::string* reason = nullptr) const;
 
     /// Step 1 and 2 of the SAT. Images in GENERAL layout.
-    void record_row_sums(VkCommandBuffer cmd, const LightSpace& ls, VkImageView sun_map, VkImageView row_sums) const;
-    void record_columns(VkCommandBuffer cmd, const LightSpace& ls, VkImageView row_sums, VkImageView sat) const;
+    /// `row_t` holds row_t_bytes(ls).
+    void record_row_sums(VkCommandBuffer cmd, const LightSpace& ls, VkImageView sun_map, VkImageView row_sums,
+                         VkBuffer row_t) const;
+    static VkDeviceSize row_t_bytes(const LightSpace& ls) { return VkDeviceSize(ls.width) * ls.height * 4; }
+    /// `sat_t` holds row_t_bytes(ls).
+    void record_columns(VkCommandBuffer cmd, const LightSpace& ls, VkImageView row_sums, VkImageView sat,
+                        VkBuffer sat_t) const;
+    /// What the sat kernel reads: the SAT image (receiver search, uniform footprints) and
+    /// T's row prefix sums and 2D SAT as packed buffers (the spans).
+    struct SatInputs {
+        VkImageView sat = VK_NULL_HANDLE;
+        VkBuffer row_t = VK_NULL_HANDLE;
+        VkBuffer sat_t = VK_NULL_HANDLE;
+    };
     /// The gather. `sun_map` and `sat` in GENERAL, `visibility` in GENERAL.
     void record_brute(VkCommandBuffer cmd, const LightSpace& ls, VkImageView sat, VkImageView sun_map,
                       VkImageView visibility) const;
     /// Hard visibility V = T, for frames whose kernels are all under half a texel.
     void record_hard(VkCommandBuffer cmd, const LightSpace& ls, VkImageView sun_map, VkImageView visibility) const;
-    /// Row spans over row sums; uniform footprints answered by one SAT box.
-    void record_sat(VkCommandBuffer cmd, const LightSpace& ls, VkImageView sat, VkImageView row_sums,
-                    VkImageView visibility) const;
+    /// Row spans over row sums (strips over the SAT for large kernels); uniform footprints
+    /// answered by one SAT box.
+    void record_sat(VkCommandBuffer cmd, const LightSpace& ls, const SatInputs& in, VkImageView visibility) const;
 
     /// Classifies every tile (tile_grid(ls) texels of `tiles`, GENERAL): open when its
     /// footprint, grown by the largest kernel reach of its texels, holds only T = 1,
@@ -79,8 +93,8 @@ public:
     /// record_sat / record_brute that write V = 1 or 0 straight away on open / opaque
     /// tiles (the same values the kernel computes there, bit for bit; brute within 1e-5
     /// where T is within 0.5 / 65535 of 0 or 1 but not exactly).
-    void record_sat(VkCommandBuffer cmd, const LightSpace& ls, VkImageView sat, VkImageView row_sums,
-                    VkImageView tiles, VkImageView visibility) const;
+    void record_sat(VkCommandBuffer cmd, const LightSpace& ls, const SatInputs& in, VkImageView tiles,
+                    VkImageView visibility) const;
     void record_brute(VkCommandBuffer cmd, const LightSpace& ls, VkImageView sat, VkImageView sun_map,
                       VkImageView tiles, VkImageView visibility) const;
 

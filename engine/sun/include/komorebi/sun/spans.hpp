@@ -52,11 +52,13 @@ struct IsoLayers {
 IsoLayers iso_layers(const KernelImage& kernel, int levels);
 
 /// Spans for every integer kernel radius 0..max_radius, ready for one storage buffer:
-/// radius r owns spans [offsets[r], offsets[r+1]); span i is (dy, x0, x1, layer) at
-/// spans[4i..4i+3] with per-texel weight weights[i]; per radius,
-/// sum weights[i] * (x1 - x0 + 1) = 1 (so an open sky gives V = 1). A pixel whose sun
-/// radius is t tan(alpha) / texel = r texels uses the entry for round(r), clamped to
-/// max_radius; each span costs two reads of a row prefix sum.
+/// radius r owns spans [offsets[r], offsets[r+1]); span i is the box of rows dy0..dy1 and
+/// columns x0..x1, (dy0, x0, x1, dy1) at spans[4i..4i+3], with per-texel weight
+/// weights[i]; per radius, sum weights[i] * (x1 - x0 + 1) * (dy1 - dy0 + 1) = 1 (so an
+/// open sky gives V = 1). Up to kRowSpansUpToRadius every box is one row (exact: two reads
+/// of a row prefix sum); above it the rows are grouped into kStripCount strips (four reads
+/// of the SAT each), so a kernel costs the same at any larger radius. A pixel whose sun
+/// radius is r texels blends the entries for floor(r) and floor(r) + 1.
 struct SpanTable {
     int max_radius = 0;
     int levels = 0;               ///< layers requested (1 for binary shapes)
@@ -71,6 +73,16 @@ struct SpanTable {
 /// Binary shapes at radii from this up are one thresholded layer; smaller kernels (and
 /// graded shapes at every radius) use iso layers of the anti-aliased rasterization.
 constexpr int kGradedEdgeBelowRadius = 8;
+
+/// Largest radius whose table is exact row spans; larger kernels are kStripCount strips.
+constexpr int kRowSpansUpToRadius = 16;
+constexpr int kStripCount = 33;
+
+/// Row boundaries of the strips of a kernel of `radius` (rows 0..2 radius, top down):
+/// strip s holds rows edges[s] .. edges[s+1] - 1. One row per strip up to
+/// kRowSpansUpToRadius, else at most kStripCount strips at equal steps of the polar angle,
+/// symmetric about the centre row.
+std::vector<int> strip_edges(int radius);
 
 /// Builds the table; binary shapes use one layer (threshold 1/2) from
 /// kGradedEdgeBelowRadius up, `levels` layers below it; graded shapes always `levels`.
