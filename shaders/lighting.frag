@@ -16,6 +16,10 @@ layout(set = 0, binding = 3) uniform Frame {
     vec4 sun; // tan(alpha), output (0 shaded, 1 raw V), uniform V (< 0: read the maps), 0
 } frame;
 
+// The depth pre-pass (lighting_depth.frag) has already alpha-tested and written the depth:
+// the depth EQUAL test runs before this shader, which then shades each pixel once.
+layout(early_fragment_tests) in;
+
 layout(location = 0) in vec3 in_position;
 layout(location = 1) in vec3 in_normal;
 layout(location = 2) in vec2 in_uv;
@@ -91,13 +95,7 @@ vec3 tonemap(vec3 hdr) { return hdr / (1.0 + hdr); }
 
 void main() {
     vec4 albedo = pc.base_color;
-    float alpha = pc.material.z;
-    if (pc.material.w > 0.5) {
-        vec4 tex = texture(base_color, in_uv);
-        albedo.rgb *= tex.rgb;
-        alpha *= tex.a;
-    }
-    if (pc.material.x == 1.0 && alpha < pc.material.y) discard;
+    if (pc.material.w > 0.5) albedo.rgb *= texture(base_color, in_uv).rgb;
 
     vec3 n = normalize(in_normal);
     if (!gl_FrontFacing) n = -n;

@@ -21,7 +21,12 @@ layout(location = 2) out vec2 out_uv;
 
 void main() {
     vec3 p = wind_displace(in_position, in_pivot, in_wind, frame.wind);
-    gl_Position = pc.view_proj * vec4(p, 1.0);
+    // The depth pre-pass and the shading draws must rasterize the same depths (depth
+    // EQUAL): `precise` forbids the compiler to fuse or reorder this chain differently in
+    // the two pipelines (`invariant gl_Position` would say the same, but older
+    // validation layers reject the decoration glslang puts on gl_PerVertex).
+    precise vec4 clip = pc.view_proj * vec4(p, 1.0);
+    gl_Position = clip;
     out_position = p;
     out_normal = in_normal;
     out_uv = in_uv;

@@ -70,6 +70,14 @@ LightingPass::LightingPass(const vk::Context& ctx, const GpuScene& scene, VkForm
     desc.depth_test = true;
     desc.depth_write = true;
     desc.depth_compare = VK_COMPARE_OP_LESS;
+    // Depth pre-pass: alpha test only, no colour. Then the shading draws test depth EQUAL
+    // without writing it, so every pixel is shaded once however many leaves overlap it.
+    vk::GraphicsPipelineDesc depth_desc = desc;
+    depth_desc.fragment_shader = "lighting_depth.frag";
+    depth_desc.color_targets = {{color_format, vk::Blend::None, false}};
+    depth_pipeline_ = vk::create_graphics_pipeline(ctx, depth_desc);
+    desc.depth_write = false;
+    desc.depth_compare = VK_COMPARE_OP_EQUAL;
     pipeline_ = vk::create_graphics_pipeline(ctx, desc);
     linear_ = make_sampler(ctx, VK_FILTER_LINEAR);
     nearest_ = make_sampler(ctx, VK_FILTER_NEAREST);
@@ -118,7 +126,6 @@ void LightingPass::record(VkCommandBuffer cmd, uint64_t frame_index, const Light
         VkRect2D scissor{{0, 0}, extent};
         vkCmdSetViewport(cmd, 0, 1, &viewport);
         vkCmdSetScissor(cmd, 0, 1, &scissor);
-        vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline_.pipeline.get());
         VkDeviceSize offset = 0;
         VkBuffer vb = scene_.vertices().handle();
         vkCmdBindVertexBuffers(cmd, 0, 1, &vb, &offset);
@@ -148,19 +155,22 @@ void LightingPass::record(VkCommandBuffer cmd, uint64_t frame_index, const Light
         frame_write.descriptorCount = 1;
         frame_write.descriptorType = VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER;
         frame_write.pBufferInfo = &frame;
-        for (const GpuDraw& draw : scene_.draws()) {
-            VkDescriptorImageInfo tex{scene_.sampler(), scene_.texture_view(draw.texture),
-                                      VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
-            ctx_.push_descriptors(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline_.layout.get(), 0,
-                                  {image_write(0, &tex), image_write(1, &vis), image_write(2, &map), frame_write,
-                                   image_write(4, &near)});
-            push.material = {draw.material.alpha_mode, draw.material.alpha_cutoff, draw.material.base_alpha,
-                             draw.material.has_texture};
-            push.base_color = glm::vec4(glm::vec3(draw.material.base_color),
-                                        in.curve == DisplayCurve::ThesisGamma ? 1.0f : 0.0f);
-            vkCmdPushConstants(cmd, pipeline_.layout.get(), VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, 0,
-                               sizeof push, &push);
-            vkCmdDrawIndexed(cmd, draw.index_count, 1, draw.first_index, draw.vertex_offset, 0);
+        for (const vk::Pipeline* p : {&depth_pipeline_, &pipeline_}) { // depth first, then shading
+            vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, p->pipeline.get());
+            for (const GpuDraw& draw : scene_.draws()) {
+                VkDescriptorImageInfo tex{scene_.sampler(), scene_.texture_view(draw.texture),
+                                          VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
+                ctx_.push_descriptors(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, p->layout.get(), 0,
+                                      {image_write(0, &tex), image_write(1, &vis), image_write(2, &map), frame_write,
+                                       image_write(4, &near)});
+                push.material = {draw.material.alpha_mode, draw.material.alpha_cutoff, draw.material.base_alpha,
+                                 draw.material.has_texture};
+                push.base_color = glm::vec4(glm::vec3(draw.material.base_color),
+                                            in.curve == DisplayCurve::ThesisGamma ? 1.0f : 0.0f);
+                vkCmdPushConstants(cmd, p->layout.get(), VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, 0,
+                                   sizeof push, &push);
+                vkCmdDrawIndexed(cmd, draw.index_count, 1, draw.first_index, draw.vertex_offset, 0);
+            }
         }
     }
     vkCmdEndRendering(cmd);

@@ -153,6 +153,7 @@ Pipeline create_graphics_pipeline(const Context& ctx, const GraphicsPipelineDesc
     std::vector<VkFormat> formats;
     for (const ColorTarget& target : desc.color_targets) {
         blends.push_back(blend_state(target.blend));
+        if (!target.write) blends.back().colorWriteMask = 0;
         formats.push_back(target.format);
     }
     VkPipelineColorBlendStateCreateInfo blend{VK_STRUCTURE_TYPE_PIPELINE_COLOR_BLEND_STATE_CREATE_INFO};

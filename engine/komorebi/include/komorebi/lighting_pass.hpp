@@ -62,7 +62,7 @@ public:
 private:
     const vk::Context& ctx_;
     const GpuScene& scene_;
-    vk::Pipeline pipeline_;
+    vk::Pipeline depth_pipeline_, pipeline_; ///< depth pre-pass (alpha test), shading (depth EQUAL)
     vk::UniqueSampler linear_, nearest_;
     vk::Image dummy_; ///< bound where the sun is down
     std::array<vk::Buffer, kFramesInFlight> uniforms_;

@@ -53,6 +53,7 @@ enum class Blend {
 struct ColorTarget {
     VkFormat format = VK_FORMAT_UNDEFINED;
     Blend blend = Blend::None;
+    bool write = true; ///< false: the attachment is left untouched (a depth-only pass)
 };
 
 /// What a graphics pipeline needs beyond its shaders. Viewport and scissor are dynamic.
