@@ -12,6 +12,8 @@
 
 layout(local_size_x = 8, local_size_y = 8) in;
 
+const float kSingleTableFraction = 1.0 / 64.0;
+
 layout(set = 0, binding = 1, std430) readonly buffer RowT { uint row_t[]; }; // T's row prefix sums, y * width + x
 layout(set = 0, binding = 2, std430) readonly buffer Offsets { int span_offsets[]; };
 layout(set = 0, binding = 3, std430) readonly buffer Spans { ivec4 spans[]; };   // dy0, x0, x1, dy1
@@ -71,9 +73,15 @@ void main() {
         } else if (t_sum == full) {
             v = 1.0;
         } else {
-            float v0 = spans_visibility(p, r0);
-            float v1 = f > 0.0 ? spans_visibility(p, r0 + 1) : v0;
-            v = mix(v0, v1, f);
+            // Within 1/64 of a whole radius one table does (V moves by < 1/64 of the two
+            // tables' difference, under a display step), and a kernel costs half.
+            if (f <= kSingleTableFraction) {
+                v = spans_visibility(p, r0);
+            } else if (f >= 1.0 - kSingleTableFraction) {
+                v = spans_visibility(p, r0 + 1);
+            } else {
+                v = mix(spans_visibility(p, r0), spans_visibility(p, r0 + 1), f);
+            }
         }
     }
     imageStore(visibility, p, vec4(v));
