@@ -29,7 +29,7 @@ namespace kmr {
 /// How the kernel pass computes V.
 enum class KernelMethod {
     Brute,     ///< gather over the rasterized shape, O(r^2): the yardstick
-    Sat,       ///< row spans over row prefix sums, O(r)
+    Sat,       ///< row spans over row prefix sums, O(r) up to r = 16, then 33 strips: O(1)
     Separable, ///< rank-k SVD of the shape in two 1D passes, O(k r) (separable_kernel.hpp)
     Layered,   ///< K height slabs, each by sat at its own t, V = prod V_k (layered_kernel.hpp)
     Auto,
