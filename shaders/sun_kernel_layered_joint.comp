@@ -132,7 +132,7 @@ void main() {
             imageStore(visibility, p, vec4(0.0));
             return;
         }
-        Receiver rc = receiver_from_search(slab_box_sum(k, p - search, p + search), d_recv);
+        Receiver rc = receiver_from_search(slab_box_sum(k, p - search, p + search));
         if (rc.open || rc.radius < 0.5) {
             factor *= v;
             continue;

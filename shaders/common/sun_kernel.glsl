@@ -1,8 +1,8 @@
 // Shared by the sun-kernel methods: the push constants, summed-area-table box sums and
 // each receiver texel's distance t to its occluders.
 //
-// The SAT holds per texel, as 16-bit fixed point, (T, w, w * depth / d_range, 0) where
-// w = min(total opacity, 1): exact in uint32 with wrap-around differences while a box
+// The SAT holds per texel, as 16-bit fixed point, (T, w, w * h / d_range, 0) where
+// w = min(total opacity, 1) and h the casters' mean height above the ground along L: exact in uint32 with wrap-around differences while a box
 // holds at most 65536 texels (radius <= 127), whatever the map's size.
 #ifndef KOMOREBI_SUN_KERNEL_GLSL
 #define KOMOREBI_SUN_KERNEL_GLSL
@@ -49,9 +49,10 @@ struct Receiver {
     bool open;
 };
 
-// Ground receivers: depth of the ground on the texel's ray; the occluders' depth is the
-// opacity-weighted mean over the largest kernel the receiver could have (a blocker
-// search, as PCSS does, but exact and O(1) through the SAT).
+// Ground receivers: t is the casters' opacity-weighted mean height above the ground (along
+// L, each on its own texel's ray) over the largest kernel the receiver could have (a
+// blocker search, as PCSS does, but exact and O(1) through the SAT). The receiver's own
+// depth only bounds that kernel.
 // Split in two so that a shader holding several SATs (layered's joint pass) can run the
 // same search on each: the search box's half-size, then the receiver from its box sum.
 int search_radius(ivec2 p, out float d_recv) {
@@ -60,11 +61,10 @@ int search_radius(ivec2 p, out float d_recv) {
     return clamp(int(ceil(t_max * pc.sun.x / pc.ls.L_texel.w)), 0, kMaxRadius);
 }
 
-Receiver receiver_from_search(uvec4 s, float d_recv) {
+Receiver receiver_from_search(uvec4 s) {
     Receiver r;
     r.open = s.y == 0u;
-    float d_occ = s.y == 0u ? d_recv : float(s.z) / float(s.y) * pc.ls.map.w;
-    float t = max(d_occ - d_recv, 0.0);
+    float t = s.y == 0u ? 0.0 : float(s.z) / float(s.y) * pc.ls.map.w;
     r.radius = min(t * pc.sun.x / pc.ls.L_texel.w, pc.sun.y);
     return r;
 }
@@ -72,7 +72,7 @@ Receiver receiver_from_search(uvec4 s, float d_recv) {
 Receiver receiver_at(ivec2 p) {
     float d_recv;
     int search = search_radius(p, d_recv);
-    return receiver_from_search(box_sum(p - search, p + search), d_recv);
+    return receiver_from_search(box_sum(p - search, p + search));
 }
 
 #endif

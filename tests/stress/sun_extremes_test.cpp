@@ -125,18 +125,17 @@ Energy spot_energy(const test::FrameOutputs& out, const PinholeCase& c, double r
 }
 
 /// How far the occluder's depth strays across the largest kernel footprint, relative to t:
-/// a horizontal plate seen from elevation e tilts by 1 / tan(e) in light space. The
-/// convolution form assumes one depth per footprint (DESIGN.md); past a spread of 0.5 the
-/// blocker search's mean depth is biased near the hole and energy is only kept to a few %.
+/// a horizontal plate seen from elevation e tilts by 1 / tan(e) in light space. Printed: past
+/// a spread of ~0.5 a blocker search on depths relative to the receiver was biased near the
+/// hole (energy off by 3-5 %); on each caster's own height above the ground it is not.
 double depth_spread(const test::FrameOutputs& out, const PinholeCase& c) {
     const double e = c.settings.sun_elevation_deg * M_PI / 180;
     const double footprint = out.frame.ls.max_kernel_radius_texels * out.frame.ls.texel;
     return footprint / std::tan(e) / (c.height / std::sin(e));
 }
 
-/// 0.1 %, the invariant, where the occluders lie near one depth; 6 % (a known limitation,
-/// README "Robustness") where they do not.
-double energy_tolerance(double spread) { return spread <= 0.5 ? 1e-3 : 0.06; }
+/// The invariant: sum V = sum T over the spot within 0.1 %, whatever the tilt.
+constexpr double kEnergyTolerance = 1e-3;
 
 std::string name_of(const Sun& s) {
     char buf[96];
@@ -172,7 +171,7 @@ TEST_F(GpuTest, SunDirectionsAtTheLimits) {
                         out.frame.ls.max_kernel_radius_texels, en.hole_texels, en.sum_t, en.sum_v, en.relative(),
                         spread);
             EXPECT_GT(en.hole_texels, 0u) << name_of(sun) << ": the hole is in the map";
-            EXPECT_LE(en.relative(), energy_tolerance(spread)) << name_of(sun) << ": energy";
+            EXPECT_LE(en.relative(), kEnergyTolerance) << name_of(sun) << ": energy";
             if (a == 0.0 || a == 1e6) {
                 first = out.ground.values;
             } else {
@@ -222,7 +221,7 @@ TEST_F(GpuTest, SunRadiusFromAPointToTenDegrees) {
                         out.frame.ls.width, out.frame.ls.height, en.hole_texels, en.sum_t, en.sum_v, en.relative(),
                         spread, worst);
             EXPECT_GT(en.hole_texels, 0u) << what << ": the hole is in the map";
-            EXPECT_LE(en.relative(), energy_tolerance(spread)) << what << ": energy";
+            EXPECT_LE(en.relative(), kEnergyTolerance) << what << ": energy";
             if (sun.radius_deg < 1e-3) {
                 EXPECT_LE(worst, 1e-6) << what << ": a point sun gives the hard shadow";
             } else {
@@ -279,7 +278,7 @@ TEST_F(GpuTest, KernelRadiiFromZeroToWiderThanTheMap) {
             std::printf("[ measured ] %s: hole %zu texels, sum T %.4f, sum V %.4f (%.2e)\n", what, en.hole_texels,
                         en.sum_t, en.sum_v, en.relative());
             EXPECT_GT(en.hole_texels, 0u) << what;
-            EXPECT_LE(en.relative(), energy_tolerance(depth_spread(out, c))) << what << ": energy";
+            EXPECT_LE(en.relative(), kEnergyTolerance) << what << ": energy";
         } else if (k.max_map >= 4096) {
             // The spot (0.94 m) is far larger than the patch, so its energy cannot be summed
             // there; instead V at its centre: the hole's area seen along L over the sun's

@@ -93,7 +93,8 @@ SunKernelPass::SunKernelPass(const vk::Context& ctx, const sun::Shape& shape)
     const auto tex = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
     const auto buf = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
     row_sums_pipeline_ = vk::create_compute_pipeline(
-        ctx, "sat_rows.comp", {vk::binding(0, img, cs), vk::binding(1, img, cs), vk::binding(2, buf, cs)}, 16);
+        ctx, "sat_rows.comp", {vk::binding(0, img, cs), vk::binding(1, img, cs), vk::binding(2, buf, cs)},
+        sizeof(LightSpaceGpu));
     hard_pipeline_ = vk::create_compute_pipeline(ctx, "sun_kernel_hard.comp",
                                                  {vk::binding(0, img, cs), vk::binding(1, img, cs)}, 0);
     columns_pipeline_ = vk::create_compute_pipeline(
@@ -197,8 +198,8 @@ void SunKernelPass::record_row_sums(VkCommandBuffer cmd, const LightSpace& ls, V
     vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, row_sums_pipeline_.pipeline.get());
     ctx_.push_descriptors(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, row_sums_pipeline_.layout.get(), 0,
                           {storage_image(0, &in), storage_image(1, &out), storage_buffer(2, &t)});
-    glm::vec4 map = pack(ls).map;
-    vkCmdPushConstants(cmd, row_sums_pipeline_.layout.get(), VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof map, &map);
+    const LightSpaceGpu push = pack(ls);
+    vkCmdPushConstants(cmd, row_sums_pipeline_.layout.get(), VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof push, &push);
     vkCmdDispatch(cmd, (ls.height + kGroup1d - 1) / kGroup1d, 1, 1);
 }
 
