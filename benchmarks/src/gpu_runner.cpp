@@ -53,6 +53,10 @@ struct GpuRunner::Impl {
         settings.receivers = st.receivers;
         settings.sun_map_size = setting.map_size;
         settings.max_sun_map_size = std::max<uint32_t>(setting.map_size, 4096);
+        // The sweep times the kernels themselves: the uniform-tile skip would let brute and
+        // sat skip most of an opaque plate and compare the skip, not the methods. The skip
+        // rules have their own rows (--only skip).
+        settings.skip_unneeded = false;
     }
 
     ~Impl() { vkDeviceWaitIdle(ctx.device()); }
