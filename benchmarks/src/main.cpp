@@ -37,6 +37,7 @@ struct Options {
     std::string device;
     std::vector<std::string> only; ///< slices to run (empty: all)
     std::vector<std::string> methods; ///< method variants to run, by name (empty: all)
+    std::vector<std::string> settings; ///< run a setting only if its key contains one of these
     int reference_samples = 0;     ///< 0: mode default
     bool plots = true;
     bool require_clean_validation = false;
@@ -82,6 +83,9 @@ int run(int argc, char** argv) {
     app.add_option("--only", o.only, "slices to run: radius, size, thesis, shape, stacked, frame, skip")->delimiter(',');
     app.add_option("--methods", o.methods, "method variants to run, by name (sat, brute, auto, separable.k4, layered.K2, pcss32, ...)")
         ->delimiter(',');
+    app.add_option("--settings", o.settings,
+                   "run only the settings whose key (e.g. radius/random_plate/1024/r16/e90/a180/disk) contains one of these")
+        ->delimiter(',');
     app.add_option("--reference-samples", o.reference_samples, "sun directions per reference pixel (quick 64, full 1024)")
         ->check(CLI::Range(1, 1 << 16));
     app.add_flag("!--no-plots", o.plots, "skip the matplotlib plots");
@@ -105,6 +109,16 @@ int run(int argc, char** argv) {
     auto wanted = [&](const std::string& slice) {
         return o.only.empty() || std::find(o.only.begin(), o.only.end(), slice) != o.only.end();
     };
+    for (const std::string& part : o.settings) {
+        bool matches = false;
+        for (const Setting& setting : slices(o.quick))
+            matches = matches || (wanted(setting.slice) && setting.key().find(part) != std::string::npos);
+        if (!matches) {
+            std::fprintf(stderr, "komorebi-bench: --settings: '%s' is in no key of the slices chosen (keys look like "
+                                 "radius/random_plate/1024/r16/e90/a180/disk)\n", part.c_str());
+            return 2;
+        }
+    }
     const auto start = std::chrono::steady_clock::now();
     std::filesystem::create_directories(o.out);
 
@@ -163,6 +177,10 @@ int run(int argc, char** argv) {
     bool fewer_frames = false;
     for (const Setting& setting : slices(o.quick)) {
         if (!wanted(setting.slice)) continue;
+        if (!o.settings.empty() && std::none_of(o.settings.begin(), o.settings.end(), [&](const std::string& part) {
+                return setting.key().find(part) != std::string::npos;
+            }))
+            continue;
         Stage stage;
         try {
             stage = build_stage(setting, KOMOREBI_SOURCE_DIR);

@@ -141,5 +141,13 @@ for name in ("sun", "kernel", "ground_map", "lighting"):
 PY
 grep -q "digraph" "$work/b.dot" || { echo "FAIL: b.dot is not DOT"; failures=$((failures + 1)); }
 
+# komorebi-bench's subset options name what matches nothing (exit 2, before any device work).
+bench_bin="$1/komorebi-bench"
+if [ -x "$bench_bin" ]; then
+  bin="$bench_bin"
+  expect 2 "--methods: no method variant is called 'fast'" --methods sat,fast --out "$work/bench"
+  expect 2 "--settings: 'r999' is in no key" --only radius --settings r999 --out "$work/bench"
+fi
+
 echo "$passed passed, $failures failed"
 [ "$failures" -eq 0 ]
