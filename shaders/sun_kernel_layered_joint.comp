@@ -116,8 +116,7 @@ void main() {
     ivec2 p = ivec2(gl_GlobalInvocationID.xy);
     if (any(greaterThanEqual(p, map_size()))) return;
     int count = pc.table.y;
-    float d_recv;
-    int search = search_radius(p, d_recv);
+    int search = search_radius(p);
 
     // Slabs that are uniform (V_k 0 or 1) or hard (kernel under half a texel) are factors;
     // the others are partial and go into the joint integral.

@@ -13,13 +13,6 @@ layout(local_size_x = 8, local_size_y = 8) in;
 
 layout(set = 0, binding = 1, r32ui) uniform writeonly uimage2D tiles;
 
-// The receiver search radius of sun_kernel.glsl at texel p: no kernel radius there exceeds it.
-int reach_bound(ivec2 p) {
-    float d_recv = ground_depth(pc.ls, texel_centre(pc.ls, p)) - pc.ls.map.z;
-    float t_max = max(pc.ls.map.w - d_recv, 0.0);
-    return clamp(int(ceil(t_max * pc.sun.x / pc.ls.L_texel.w)), 0, kMaxRadius);
-}
-
 void main() {
     ivec2 tile = ivec2(gl_GlobalInvocationID.xy);
     if (any(greaterThanEqual(tile, imageSize(tiles)))) return;
@@ -27,7 +20,8 @@ void main() {
     // The ground depth is affine across the map, so the largest search radius of the tile
     // lies at a corner; +1 for fp rounding between texels, +1 because sat reads r0 + 1 and
     // brute ceil(r + 0.5). Kernel radii never exceed the table radius (pc.sun.y).
-    int r = max(max(reach_bound(lo), reach_bound(hi)), max(reach_bound(ivec2(lo.x, hi.y)), reach_bound(ivec2(hi.x, lo.y))));
+    int r = max(max(search_radius(lo), search_radius(hi)),
+                max(search_radius(ivec2(lo.x, hi.y)), search_radius(ivec2(hi.x, lo.y))));
     int reach = min(r, int(pc.sun.y)) + 2;
     ivec2 flo = lo - reach, fhi = hi + reach;
     uint area = box_area(flo, fhi);

@@ -55,8 +55,8 @@ struct Receiver {
 // depth only bounds that kernel.
 // Split in two so that a shader holding several SATs (layered's joint pass) can run the
 // same search on each: the search box's half-size, then the receiver from its box sum.
-int search_radius(ivec2 p, out float d_recv) {
-    d_recv = ground_depth(pc.ls, texel_centre(pc.ls, p)) - pc.ls.map.z;
+int search_radius(ivec2 p) {
+    float d_recv = ground_depth(pc.ls, texel_centre(pc.ls, p)) - pc.ls.map.z;
     float t_max = max(pc.ls.map.w - d_recv, 0.0);
     return clamp(int(ceil(t_max * pc.sun.x / pc.ls.L_texel.w)), 0, kMaxRadius);
 }
@@ -70,8 +70,7 @@ Receiver receiver_from_search(uvec4 s) {
 }
 
 Receiver receiver_at(ivec2 p) {
-    float d_recv;
-    int search = search_radius(p, d_recv);
+    int search = search_radius(p);
     return receiver_from_search(box_sum(p - search, p + search));
 }
 
