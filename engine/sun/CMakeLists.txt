@@ -3,6 +3,7 @@
 add_library(komorebi_sun
   src/frame.cpp
   src/shape.cpp
+  src/header_checks.cpp
   src/image_io.cpp
   src/rasterize.cpp
   src/separable.cpp

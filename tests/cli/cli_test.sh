@@ -92,6 +92,12 @@ expect 2 "huge.png.*40000x40000; sun images up to 4096x4096" --sun-image "$work/
 # A 40-byte OpenEXR file whose header attribute claims 1.9 GB (OpenEXR would allocate it).
 { printf 'v/1\x01\x02\x00\x00\x00capDate\x00string\x00'; printf '\x13\x00\x00\x72'; printf 'oiio'; } >"$work/bad.exr"
 expect 2 "bad.exr.*OpenEXR attribute 'capDate' claims 1912602643 bytes" --sun-image "$work/bad.exr"
+# An attribute name past OpenEXR's 31 characters: OpenEXR would read its tail as the type and size.
+{ printf 'v/1\x01\x02\x00\x00\x00'; printf 'a%.0s' $(seq 40); printf '\x00string\x00\x04\x00\x00\x00oiio\x00'; } >"$work/long.exr"
+expect 2 "long.exr.*OpenEXR header name of 40 characters; at most 31" --sun-image "$work/long.exr"
+# An int attribute declaring 8 bytes: OpenEXR reads 4 and parses the rest as the next name.
+{ printf 'v/1\x01\x02\x00\x00\x00x\x00int\x00\x08\x00\x00\x00'; printf '\x01\x00\x00\x00\x02\x00\x00\x00\x00'; } >"$work/int8.exr"
+expect 2 "int8.exr.*OpenEXR attribute 'x' of type 'int' declares 8 bytes, but its value takes 4" --sun-image "$work/int8.exr"
 # A 2x2 PNG whose tEXt chunk claims 2 GB (libpng would allocate and touch it).
 python3 - "$work/text.png" <<'PY'
 import struct, sys, zlib

@@ -128,6 +128,53 @@ TEST(GltfLoadErrors, TruncatedGlb) {
     }
 }
 
+/// Writes a GLB of `json` and a BIN chunk of `bin` whose header claims `bin_claim` bytes.
+std::string write_glb(const std::string& file, std::string json, const std::string& bin,
+                      uint32_t bin_claim) {
+    json.resize((json.size() + 3) / 4 * 4, ' ');
+    auto u32 = [](std::string& out, uint32_t v) {
+        for (int i = 0; i < 4; ++i)
+            out.push_back(static_cast<char>(v >> (8 * i) & 0xff));
+    };
+    std::string body;
+    u32(body, static_cast<uint32_t>(json.size()));
+    u32(body, 0x4E4F534A); // JSON
+    body += json;
+    u32(body, bin_claim);
+    u32(body, 0x004E4942); // BIN
+    body += bin;
+    std::string glb = "glTF";
+    u32(glb, 2);
+    u32(glb, static_cast<uint32_t>(12 + body.size()));
+    glb += body;
+    const std::string path = (test::temp_dir() / file).string();
+    std::ofstream(path, std::ios::binary).write(glb.data(), static_cast<std::streamsize>(glb.size()));
+    return path;
+}
+
+// A BIN chunk whose length fits the GLB only if its own 8-byte header is not counted:
+// tinygltf 2.7.0 accepts it and copies past the end of the data (found by fuzz_gltf_load;
+// under ASan this test is a heap-buffer-overflow without load_gltf's own check).
+TEST(GltfLoadErrors, GlbBinChunkPastTheEnd) {
+    const std::string path = write_glb(
+        "short_bin.glb", R"({"asset":{"version":"2.0"},"buffers":[{"byteLength":16}]})",
+        std::string(8, '\0'), 16);
+    expect_input_error(path, {"short_bin.glb", "invalid GLB", "BIN chunk of 16 bytes",
+                              "past the end of the data"});
+}
+
+// An image in a bufferView that runs past its buffer: tinygltf 2.7.0 hands the view to the
+// decoder unchecked (found by fuzz_gltf_load: stb_image read past the BIN chunk).
+TEST(GltfLoadErrors, GlbImageViewPastItsBuffer) {
+    const std::string path = write_glb("image_view.glb", R"({"asset":{"version":"2.0"},
+        "buffers":[{"byteLength":16}],
+        "bufferViews":[{"buffer":0,"byteOffset":8,"byteLength":24}],
+        "images":[{"bufferView":0,"mimeType":"image/png"}]})",
+                                       std::string(16, '\0'), 16);
+    expect_input_error(path, {"image_view.glb", "image 0: bufferView 0 (bytes 8 + 24) extends "
+                                                "past the end of buffer 0 (16 bytes)"});
+}
+
 TEST(GltfLoadErrors, NoMeshes) {
     expect_input_error(data_path("scene_no_meshes.gltf"), {"scene_no_meshes.gltf", "no meshes"});
 }

@@ -1,6 +1,8 @@
 // Image-defined suns: orientation (the asymmetric F), linear luminance, and bad files.
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <string>
 #include <vector>
 
@@ -130,6 +132,29 @@ TEST(ImageShape, RejectsBadImages) {
     EXPECT_NE(error_of(write_image("neg.exr", 4, 4, 1, neg)).find(">= 0"), std::string::npos);
     neg[3] = NAN;
     EXPECT_NE(error_of(write_image("nan.exr", 4, 4, 1, neg)).find("finite"), std::string::npos);
+}
+
+// The OpenEXR header walk (header_checks.cpp) passes what OpenImageIO writes and refuses a
+// channel list whose declared size is not what OpenEXR reads (it reads up to the empty name).
+TEST(ImageShape, RejectsExrHeadersOpenExrWouldReadDifferently) {
+    const std::string good = write_image("good.exr", 4, 4, 3, std::vector<float>(48, 1.0f));
+    EXPECT_EQ(error_of(good), "(no error)");
+    std::ifstream in(good, std::ios::binary);
+    std::string bytes((std::istreambuf_iterator<char>(in)), {});
+    const size_t chlist = bytes.find(std::string("chlist\0", 7));
+    ASSERT_NE(chlist, std::string::npos);
+    const size_t size_at = chlist + 7;
+    const auto declared = static_cast<uint8_t>(bytes[size_at]); // 3 channels: 55 bytes
+    ASSERT_EQ(declared, 3 * 18 + 1);
+    bytes[size_at] = static_cast<char>(declared + 1); // one byte more than the list takes
+    bytes.insert(size_at + 4 + declared, 1, '\0');
+    const std::string bad = temp_path("chlist.exr");
+    std::ofstream(bad, std::ios::binary).write(bytes.data(), std::streamsize(bytes.size()));
+    const std::string e = error_of(bad);
+    EXPECT_NE(e.find("OpenEXR attribute 'channels' of type 'chlist' declares 56 bytes, but its "
+                     "value takes 55"),
+              std::string::npos)
+        << e;
 }
 
 } // namespace

@@ -8,6 +8,8 @@
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
+#include <limits>
 #include <glm/gtc/matrix_transform.hpp>
 #include <glm/gtc/quaternion.hpp>
 #include <glm/gtc/type_ptr.hpp>
@@ -24,16 +26,36 @@ using detail::read_index_accessor;
 /// so that load_gltf can name the material and apply GltfLoadOptions.
 struct DecodeFailures {
     std::map<int, std::string> by_image;
+    const tinygltf::Model* model = nullptr; // being parsed: its buffers and views are read
 };
 
-bool decode_image(tinygltf::Image* image, const int index, std::string* /*err*/, std::string* warn,
+/// tinygltf 2.7.0 hands an image's bufferView to the decoder without checking that the view
+/// lies inside its buffer (a GLB whose image view ran 17 bytes past the BIN chunk: a heap
+/// overflow in stb_image, found by fuzz_gltf_load). Returns "" when it does.
+std::string image_view_error(const tinygltf::Model& model, const tinygltf::Image& image) {
+    if (image.bufferView < 0) return ""; // a file or data URI: tinygltf owns exact bytes
+    const tinygltf::BufferView& view = model.bufferViews.at(size_t(image.bufferView));
+    const size_t buffer_size = model.buffers.at(size_t(view.buffer)).data.size();
+    if (view.byteOffset <= buffer_size && view.byteLength <= buffer_size - view.byteOffset)
+        return "";
+    return "bufferView " + std::to_string(image.bufferView) + " (bytes " +
+           std::to_string(view.byteOffset) + " + " + std::to_string(view.byteLength) +
+           ") extends past the end of buffer " + std::to_string(view.buffer) + " (" +
+           std::to_string(buffer_size) + " bytes)";
+}
+
+bool decode_image(tinygltf::Image* image, const int index, std::string* err, std::string* warn,
                   int req_width, int req_height, const unsigned char* bytes, int size,
                   void* user_data) {
-    std::string err;
-    if (!tinygltf::LoadImageData(image, index, &err, warn, req_width, req_height, bytes, size,
-                                 nullptr)) {
-        static_cast<DecodeFailures*>(user_data)->by_image[index] =
-            err.empty() ? "cannot decode" : err;
+    auto* failures = static_cast<DecodeFailures*>(user_data);
+    if (const std::string e = image_view_error(*failures->model, *image); !e.empty()) {
+        *err += "image " + std::to_string(index) + ": " + e;
+        return false;
+    }
+    std::string decode_err;
+    if (!tinygltf::LoadImageData(image, index, &decode_err, warn, req_width, req_height, bytes,
+                                 size, nullptr)) {
+        failures->by_image[index] = decode_err.empty() ? "cannot decode" : decode_err;
         image->image.clear();
     }
     return true;
@@ -378,6 +400,45 @@ struct Loader {
     }
 };
 
+/// Reads a little-endian uint32 at `p`.
+uint64_t read_u32(const unsigned char* p) {
+    return uint64_t(p[0]) | uint64_t(p[1]) << 8 | uint64_t(p[2]) << 16 | uint64_t(p[3]) << 24;
+}
+
+/// Checks the GLB container's chunk lengths that tinygltf 2.7.0 gets wrong: it compares the
+/// BIN chunk's length with the file's without counting the chunk's own 8-byte header, then
+/// copies up to 8 bytes past the end of the data (found by fuzz_gltf_load). Returns "" when
+/// fine or when tinygltf's own checks cover what is wrong.
+std::string glb_layout_error(const std::vector<unsigned char>& bytes) {
+    if (bytes.size() > std::numeric_limits<uint32_t>::max()) return "GLB data exceeds 4 GB";
+    if (bytes.size() < 20) return "";
+    const uint64_t end = std::min<uint64_t>(read_u32(&bytes[8]), bytes.size());
+    const uint64_t json_end = 20 + read_u32(&bytes[12]);
+    if (json_end + 8 > end) return ""; // no BIN chunk header
+    const uint64_t bin_end = json_end + 8 + read_u32(&bytes[json_end]);
+    if (bin_end > end)
+        return "BIN chunk of " + std::to_string(bin_end - json_end - 8) + " bytes ends at byte " +
+               std::to_string(bin_end) + ", past the end of the data (" + std::to_string(end) +
+               " bytes)";
+    return "";
+}
+
+/// tinygltf's LoadBinaryFromFile, with the container checked first (glb_layout_error).
+bool load_glb(tinygltf::TinyGLTF& gltf, tinygltf::Model& model, std::string& err,
+              std::string& warn, const std::string& path) {
+    std::ifstream in(path, std::ios::binary);
+    const std::vector<unsigned char> bytes((std::istreambuf_iterator<char>(in)), {});
+    if (!in.good() && !in.eof()) {
+        err = "cannot be read";
+        return false;
+    }
+    err = glb_layout_error(bytes);
+    if (!err.empty()) return false;
+    const std::string base_dir = std::filesystem::path(path).parent_path().string();
+    return gltf.LoadBinaryFromMemory(&model, &err, &warn, bytes.data(),
+                                     static_cast<unsigned int>(bytes.size()), base_dir);
+}
+
 std::string trim(std::string s) {
     while (!s.empty() && (s.back() == '\n' || s.back() == ' '))
         s.pop_back();
@@ -397,9 +458,10 @@ Scene load_gltf(const std::string& path, std::vector<std::string>* warnings,
     tinygltf::Model model;
     tinygltf::TinyGLTF gltf;
     DecodeFailures failures;
+    failures.model = &model;
     gltf.SetImageLoader(decode_image, &failures);
     std::string err, warn;
-    const bool ok = binary ? gltf.LoadBinaryFromFile(&model, &err, &warn, path)
+    const bool ok = binary ? load_glb(gltf, model, err, warn, path)
                            : gltf.LoadASCIIFromFile(&model, &err, &warn, path);
     if (!ok || !err.empty())
         throw InputError(path + ": " + (binary ? "invalid GLB: " : "invalid glTF: ") +
