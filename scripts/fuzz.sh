@@ -5,6 +5,8 @@
 # build-asan/fuzz/<target>/corpus (the seed corpus in tests/fuzz/corpus stays as committed),
 # crashes to build-asan/fuzz/<target>/crash-*. Prints executions and time per target; exits
 # non-zero when a target crashed, leaked or tripped a sanitizer.
+# KOMOREBI_FUZZ_SEED=N fixes libFuzzer's seed (sanitize.sh sets 1 for CI's short run, so a red
+# run can be reproduced and a green one is not a lucky draw); unset, each run draws its own.
 # Usage: fuzz.sh [SECONDS] [TARGET...]
 set -euo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
@@ -16,6 +18,8 @@ targets=("$@")
 export ASAN_OPTIONS="detect_leaks=1:abort_on_error=1"
 export UBSAN_OPTIONS="halt_on_error=1:print_stacktrace=1"
 export LSAN_OPTIONS="suppressions=$root/scripts/lsan.supp:print_suppressions=0"
+seed=()
+[ -n "${KOMOREBI_FUZZ_SEED:-}" ] && seed=(-seed="$KOMOREBI_FUZZ_SEED")
 status=0
 for t in "${targets[@]}"; do
   bin="$build/bin/fuzz_$t"
@@ -31,7 +35,7 @@ for t in "${targets[@]}"; do
   # reach 4 GB: OpenEXR allocates a header attribute of whatever size the file declares
   # (int32) and fails on the short read without touching it (komorebi-render: 140 MB, exit 2).
   "$bin" "$work/corpus" "${seeds[@]}" -max_total_time="$seconds" -timeout=20 -rss_limit_mb=2048 \
-    -malloc_limit_mb=4096 -print_final_stats=1 -artifact_prefix="$work/" >"$log" 2>&1 || rc=$?
+    -malloc_limit_mb=4096 "${seed[@]}" -print_final_stats=1 -artifact_prefix="$work/" >"$log" 2>&1 || rc=$?
   elapsed=$(( $(date +%s) - t0 ))
   execs=$(grep -o 'stat::number_of_executed_units: *[0-9]*' "$log" | grep -o '[0-9]*$' || echo "?")
   echo "fuzz: $t: exit $rc, $execs executions in $elapsed s, corpus $(ls "$work/corpus" | wc -l) files; log $log"

@@ -62,7 +62,7 @@ run_one fuzz_gltf_load.corpus "$build/bin/fuzz_gltf_load" -runs=0 "$root/tests/f
 run_one fuzz_sun_image.corpus "$build/bin/fuzz_sun_image" -runs=0 "$root/tests/fuzz/corpus/sun_image" \
   "$root/tests/data" "$root/samples/assets" || status=1
 if [ "$fuzz_seconds" -gt 0 ]; then
-  bash "$root/scripts/fuzz.sh" "$fuzz_seconds" || status=1
+  KOMOREBI_FUZZ_SEED="${KOMOREBI_FUZZ_SEED:-1}" bash "$root/scripts/fuzz.sh" "$fuzz_seconds" || status=1
 fi
 echo "sanitize: ran in $(( $(date +%s) - start )) s"
 if [ $status -ne 0 ]; then
