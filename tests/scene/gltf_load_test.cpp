@@ -175,6 +175,14 @@ TEST(GltfLoadErrors, GlbImageViewPastItsBuffer) {
                                                 "past the end of buffer 0 (16 bytes)"});
 }
 
+// A buffer URI that names a directory: tinygltf's own file reader sized it at 9.2e18 bytes
+// (std::bad_alloc; found by fuzz_gltf_load).
+TEST(GltfLoadErrors, BufferUriIsADirectory) {
+    const std::string path = (test::temp_dir() / "dir_uri.gltf").string();
+    std::ofstream(path) << R"({"asset":{"version":"2.0"},"buffers":[{"byteLength":4,"uri":"/"}]})";
+    expect_input_error(path, {"dir_uri.gltf", "invalid glTF", "not a regular file"});
+}
+
 TEST(GltfLoadErrors, NoMeshes) {
     expect_input_error(data_path("scene_no_meshes.gltf"), {"scene_no_meshes.gltf", "no meshes"});
 }

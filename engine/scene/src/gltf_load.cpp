@@ -400,6 +400,25 @@ struct Loader {
     }
 };
 
+/// tinygltf's ReadWholeFile, for buffer and image URIs, refusing what is not a regular
+/// file: on a directory (a buffer with "uri": "/") the default one asks for a
+/// 9.2e18-byte vector (found by fuzz_gltf_load; std::bad_alloc, not a message).
+bool read_whole_file(std::vector<unsigned char>* out, std::string* err, const std::string& path,
+                     void* /*user_data*/) {
+    std::error_code ec;
+    if (!std::filesystem::is_regular_file(path, ec)) {
+        if (err) *err += "not a regular file"; // tinygltf prefixes "File read error : PATH : "
+        return false;
+    }
+    std::ifstream in(path, std::ios::binary);
+    out->assign(std::istreambuf_iterator<char>(in), {});
+    if (in.bad()) {
+        if (err) *err += "cannot be read";
+        return false;
+    }
+    return true;
+}
+
 /// Reads a little-endian uint32 at `p`.
 uint64_t read_u32(const unsigned char* p) {
     return uint64_t(p[0]) | uint64_t(p[1]) << 8 | uint64_t(p[2]) << 16 | uint64_t(p[3]) << 24;
@@ -460,6 +479,8 @@ Scene load_gltf(const std::string& path, std::vector<std::string>* warnings,
     DecodeFailures failures;
     failures.model = &model;
     gltf.SetImageLoader(decode_image, &failures);
+    gltf.SetFsCallbacks({&tinygltf::FileExists, &tinygltf::ExpandFilePath, &read_whole_file,
+                         &tinygltf::WriteWholeFile, nullptr});
     std::string err, warn;
     const bool ok = binary ? load_glb(gltf, model, err, warn, path)
                            : gltf.LoadASCIIFromFile(&model, &err, &warn, path);
