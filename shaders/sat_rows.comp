@@ -3,9 +3,11 @@
 // height above the ground along L) to 16-bit fixed point and writes
 // the prefix sums along each row: all three channels for the columns pass, and T's alone,
 // packed, for the sat kernel's span taps (a 4-byte buffer load instead of a 16-byte image
-// load, the kernel's inner loop). One invocation per row.
+// load, the kernel's inner loop). One invocation per row; row sums in the banded layout
+// of sat_layout.glsl.
 #extension GL_GOOGLE_include_directive : require
 #include "light_space.glsl"
+#include "sat_layout.glsl"
 
 layout(local_size_x = 64) in;
 
@@ -31,7 +33,7 @@ void main() {
         uvec4 q = uvec4(round(clamp(s.w, 0.0, 1.0) * 65535.0), round(w * 65535.0),
                         round(w * t * 65535.0), 0u);
         sum += q;
-        imageStore(row_sums, ivec2(x, y), sum);
+        imageStore(row_sums, row_sums_texel(ivec2(x, y), size), sum);
         row_t[y * size.x + x] = sum.x;
     }
 }

@@ -51,7 +51,7 @@ const int kMaxSlabs = 8;
 
 uvec4 slab_sat(int k, ivec2 p) {
     if (p.x < 0 || p.y < 0) return uvec4(0);
-    p = min(p, map_size() - 1);
+    p = sat_texel(min(p, map_size() - 1));
     switch (k) {
     case 0: return imageLoad(sat, p);
     case 1: return imageLoad(sat1, p);

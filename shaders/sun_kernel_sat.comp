@@ -19,11 +19,11 @@ layout(set = 0, binding = 2, std430) readonly buffer Offsets { int span_offsets[
 layout(set = 0, binding = 3, std430) readonly buffer Spans { ivec4 spans[]; };   // dy0, x0, x1, dy1
 layout(set = 0, binding = 4, std430) readonly buffer Weights { float span_weights[]; };
 layout(set = 0, binding = 5, r32f) uniform writeonly image2D visibility;
-layout(set = 0, binding = 7, std430) readonly buffer SatT { uint sat_t[]; };  // T's 2D SAT, y * width + x
+layout(set = 0, binding = 7, std430) readonly buffer SatT { uint sat_t[]; };  // T's 2D SAT, sat_t_index()
 
 // Prefix sums with x, y already clamped to the map's last column / row; -1 reads 0.
 uint row_prefix(int x, int y) { return x < 0 ? 0u : row_t[y * map_size().x + x]; }
-uint sat_t_at(int x, int y) { return x < 0 || y < 0 ? 0u : sat_t[y * map_size().x + x]; }
+uint sat_t_at(int x, int y) { return x < 0 || y < 0 ? 0u : sat_t[sat_t_index(ivec2(x, y), map_size())]; }
 
 // V for the kernel of whole radius `radius`, normalised by the weight that fell inside
 // the map. A span is one row (two row-prefix reads) or, for large kernels, a strip of

@@ -12,9 +12,9 @@ layout(local_size_x = 8, local_size_y = 8) in;
 layout(set = 0, binding = 1, rgba32f) uniform readonly image2D sun_map;
 layout(set = 0, binding = 3, rgba32f) uniform writeonly image2D rows_lo;
 layout(set = 0, binding = 4, rgba32f) uniform writeonly image2D rows_hi;
-layout(set = 0, binding = 5, rgba32ui) uniform readonly uimage2D row_sums; // .x: T, 16-bit fixed point
+layout(set = 0, binding = 5, rgba32ui) uniform readonly uimage2D row_sums; // .x: T, 16-bit fixed point; banded
 
-uint row_prefix(int x, int y) { return x < 0 ? 0u : imageLoad(row_sums, ivec2(x, y)).x; }
+uint row_prefix(int x, int y) { return x < 0 ? 0u : imageLoad(row_sums, row_sums_texel(ivec2(x, y), map_size())).x; }
 
 void main() {
     ivec2 p = ivec2(gl_GlobalInvocationID.xy);

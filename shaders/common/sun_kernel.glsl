@@ -8,6 +8,7 @@
 #define KOMOREBI_SUN_KERNEL_GLSL
 
 #include "light_space.glsl"
+#include "sat_layout.glsl"
 
 const float kFixedOne = 65535.0;
 const int kMaxRadius = 127;
@@ -18,13 +19,13 @@ layout(push_constant) uniform Push {
     ivec4 table; // span table: max radius, 0, 0, 0
 } pc;
 
-layout(set = 0, binding = 0, rgba32ui) uniform readonly uimage2D sat;
+layout(set = 0, binding = 0, rgba32ui) uniform readonly uimage2D sat; // transposed: sat_texel()
 
 ivec2 map_size() { return ivec2(pc.ls.map.xy); }
 
 uvec4 sat_at(ivec2 p) {
     if (p.x < 0 || p.y < 0) return uvec4(0);
-    return imageLoad(sat, min(p, map_size() - 1));
+    return imageLoad(sat, sat_texel(min(p, map_size() - 1)));
 }
 
 // Sum over the texels of [lo, hi] (inclusive) that lie inside the map.

@@ -174,7 +174,7 @@ std::vector<glm::uvec4> gpu_box_sums(const vk::Context& ctx, const std::vector<T
         vk::upload_image(ctx, sun_map, packed.data(), kComputeRead);
     }
     vk::Image rows(ctx, {kSize, kSize, SunKernelPass::kSatFormat, storage, 1, "test.sat_rows"});
-    vk::Image sat(ctx, {kSize, kSize, SunKernelPass::kSatFormat, storage, 1, "test.sat"});
+    vk::Image sat(ctx, {kSize, kSize, SunKernelPass::kSatFormat, storage, 1, "test.sat"}); // square: transposed fits
     vk::Buffer row_t(ctx, {SunKernelPass::row_t_bytes(ls), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, false, "test.row_t"});
     vk::Buffer sat_t(ctx, {SunKernelPass::row_t_bytes(ls), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, false, "test.sat_t"});
     vk::Buffer box_buffer(ctx, {boxes.size() * sizeof(Box), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, true, "test.boxes"});

@@ -149,7 +149,7 @@ DappledFrame DappledLight::add_passes(graph::RenderGraph& graph, const DappledSe
         [&](PassBuilder& b, SumsData& d) {
             d.in = rows.out;
             b.read_storage(d.in);
-            d.out = b.write_storage(b.create_image("sat", {w, h, SunKernelPass::kSatFormat}));
+            d.out = b.write_storage(b.create_image("sat", {h, w, SunKernelPass::kSatFormat}) /* transposed */);
             d.t = b.write_storage(b.create_buffer("sat_t", {SunKernelPass::row_t_bytes(ls)}));
         },
         [this, ls](const SumsData& d, PassContext& c) {
@@ -323,7 +323,7 @@ ImageHandle DappledLight::add_layered(graph::RenderGraph& graph, DappledFrame& f
             [&](PassBuilder& b, SumsData& d) {
                 d.in = rows.out;
                 b.read_storage(d.in);
-                d.out = b.write_storage(b.create_image("slab_sat" + tag, {w, h, SunKernelPass::kSatFormat}));
+                d.out = b.write_storage(b.create_image("slab_sat" + tag, {h, w, SunKernelPass::kSatFormat}) /* transposed */);
                 d.t = b.write_storage(b.create_buffer("slab_sat_t" + tag, {SunKernelPass::row_t_bytes(ls)}));
             },
             [this, ls](const SumsData& d, PassContext& c) {

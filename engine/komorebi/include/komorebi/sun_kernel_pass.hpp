@@ -4,12 +4,13 @@
 // summed-area table of the sun map (two dispatches), which gives each receiver its mean
 // occluder depth, and the sat method its O(1) box sums, exactly at any map size.
 //
-// Images (all width x height of the LightSpace):
+// Images (width x height of the LightSpace unless said):
 //   sun map    RGBA32F from SunMapPass
-//   row sums   RGBA32UI row prefix sums of the quantised map
+//   row sums   RGBA32UI row prefix sums of the quantised map, in 8-row bands stored column
+//              by column (shaders/common/sat_layout.glsl: the SAT build's walks stream)
 //   row T      buffer of uint32, T's row prefix sums alone (y * width + x): the row spans' taps
-//   sat T      buffer of uint32, T's 2D SAT alone (y * width + x): the strips' taps
-//   sat        RGBA32UI 2D summed-area table
+//   sat T      buffer of uint32, T's 2D SAT alone, transposed (x * height + y): the strips' taps
+//   sat        RGBA32UI 2D summed-area table, transposed: height x width, texel (x, y) at (y, x)
 //   visibility R32F, the result, in [0, 1]
 //   tiles      R32UI, one class per 8 x 8 tile (kernel.tiles): uniform tiles skip the kernel
 
@@ -67,7 +68,7 @@ public:
     void record_row_sums(VkCommandBuffer cmd, const LightSpace& ls, VkImageView sun_map, VkImageView row_sums,
                          VkBuffer row_t) const;
     static VkDeviceSize row_t_bytes(const LightSpace& ls) { return VkDeviceSize(ls.width) * ls.height * 4; }
-    /// `sat_t` holds row_t_bytes(ls).
+    /// `sat_t` holds row_t_bytes(ls); `sat` is height x width (transposed, see above).
     void record_columns(VkCommandBuffer cmd, const LightSpace& ls, VkImageView row_sums, VkImageView sat,
                         VkBuffer sat_t) const;
     /// What the sat kernel reads: the SAT image (receiver search, uniform footprints) and
