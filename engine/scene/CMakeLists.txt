@@ -6,6 +6,7 @@ find_path(KOMOREBI_STB_INCLUDE stb/stb_image_write.h REQUIRED)
 add_library(komorebi_scene
   src/scene.cpp
   src/gltf_accessor.cpp
+  src/gltf_guards.cpp
   src/gltf_load.cpp
   src/gltf_save.cpp
   src/mesh_build.cpp
