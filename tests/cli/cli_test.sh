@@ -98,6 +98,9 @@ expect 2 "long.exr.*OpenEXR header name of 40 characters; at most 31" --sun-imag
 # An int attribute declaring 8 bytes: OpenEXR reads 4 and parses the rest as the next name.
 { printf 'v/1\x01\x02\x00\x00\x00x\x00int\x00\x08\x00\x00\x00'; printf '\x01\x00\x00\x00\x02\x00\x00\x00\x00'; } >"$work/int8.exr"
 expect 2 "int8.exr.*OpenEXR attribute 'x' of type 'int' declares 8 bytes, but its value takes 4" --sun-image "$work/int8.exr"
+# A preview of 2^31 x 2^31 pixels declaring 8 bytes (w * h * 4 wraps to 0 in 64 bits).
+{ printf 'v/1\x01\x02\x00\x00\x00p\x00preview\x00\x08\x00\x00\x00'; printf '\x00\x00\x00\x80\x00\x00\x00\x80\x00'; } >"$work/preview.exr"
+expect 2 "preview.exr.*attribute 'p' of type 'preview' declares 8 bytes, but its value takes more than the file holds" --sun-image "$work/preview.exr"
 # A 2x2 PNG whose tEXt chunk claims 2 GB (libpng would allocate and touch it).
 python3 - "$work/text.png" <<'PY'
 import struct, sys, zlib

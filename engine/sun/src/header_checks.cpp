@@ -90,7 +90,8 @@ class ExrHeaderWalk {
         const uint64_t reads = bytes_read(type, size_t(size));
         if (reads != uint64_t(size))
             fail("attribute '" + name + "' of type '" + type + "' declares " + std::to_string(size) +
-                 " bytes, but its value takes " + std::to_string(reads));
+                 " bytes, but its value takes " +
+                 (reads > bytes_.size() ? "more than the file holds" : std::to_string(reads)));
         at_ += size_t(size);
     }
 
@@ -107,7 +108,8 @@ class ExrHeaderWalk {
         if (type == "chlist") return channel_list_bytes(size);
         if (type == "preview") {
             if (size < 8) return 8;
-            return 8 + uint64_t(u32_at(at_)) * u32_at(at_ + 4) * 4; // width, height, RGBA8
+            const uint64_t pixels = uint64_t(u32_at(at_)) * u32_at(at_ + 4); // width x height
+            return pixels > bytes_.size() ? UINT64_MAX : 8 + pixels * 4;    // RGBA8, no wrap
         }
         return size; // string, stringvector, floatvector, opaque types: read as declared
     }
