@@ -120,7 +120,10 @@ int run_window(const Options& o) {
         GLFWwindow* w = window.handle();
         bool screenshot = actions.screenshot || (o.screenshot_at && frame_index == *o.screenshot_at);
         if (!hud.wants_keyboard()) {
-            screenshot |= f12.pressed(w, GLFW_KEY_F12) | p_key.pressed(w, GLFW_KEY_P);
+            // Both edge detectors see every frame (no short-circuit), or a held key fires later.
+            const bool f12_down = f12.pressed(w, GLFW_KEY_F12);
+            const bool p_down = p_key.pressed(w, GLFW_KEY_P);
+            screenshot = screenshot || f12_down || p_down;
             if (glfwGetKey(w, GLFW_KEY_ESCAPE) == GLFW_PRESS) glfwSetWindowShouldClose(w, GLFW_TRUE);
         }
         // "fixed" starts still and lets the user fly; the other paths drive the camera.
