@@ -350,8 +350,8 @@ TEST_F(GpuTest, LayeredJointErrorFallsWithTheGrid) {
 }
 
 // Cost, run by hand without validation (the timings would measure the layer):
-//   KOMOREBI_VALIDATION=off build-layered/bin/komorebi_physics_tests \
-//     --gtest_also_run_disabled_tests --gtest_filter='*LayeredJointCost*'
+//   KOMOREBI_VALIDATION=off build/bin/komorebi_physics_tests --gtest_also_run_disabled_tests
+//     --gtest_filter='*LayeredJointCost*'
 // Wall clock per frame, submit to fence (lavapipe's timestamps miss some compute
 // dispatches): the small tree's whole shadow at sun maps of 1024^2 and 2048^2, sat, the
 // product of 4 slabs and the joint combine: a 2-frame run less a 1-frame run of one

@@ -132,33 +132,11 @@ DappledFrame DappledLight::add_passes(graph::RenderGraph& graph, const DappledSe
         return frame;
     }
 
-    struct SumsData { ImageHandle in, out; BufferHandle t; }; // t: T alone, packed
-    const SumsData& rows = graph.add_pass<SumsData>(
-        "kernel.sat_rows", PassKind::Compute,
-        [&](PassBuilder& b, SumsData& d) {
-            d.in = frame.sun_map;
-            b.read_storage(d.in);
-            d.out = b.write_storage(b.create_image("sat_rows", {w, h, SunKernelPass::kSatFormat}));
-            d.t = b.write_storage(b.create_buffer("sat_row_t", {SunKernelPass::row_t_bytes(ls)}));
-        },
-        [this, ls](const SumsData& d, PassContext& c) {
-            kernel_.record_row_sums(c.cmd(), ls, c.view(d.in), c.view(d.out), c.buffer(d.t));
-        });
-    const SumsData& sat = graph.add_pass<SumsData>(
-        "kernel.sat_columns", PassKind::Compute,
-        [&](PassBuilder& b, SumsData& d) {
-            d.in = rows.out;
-            b.read_storage(d.in);
-            d.out = b.write_storage(b.create_image("sat", {h, w, SunKernelPass::kSatFormat}) /* transposed */);
-            d.t = b.write_storage(b.create_buffer("sat_t", {SunKernelPass::row_t_bytes(ls)}));
-        },
-        [this, ls](const SumsData& d, PassContext& c) {
-            kernel_.record_columns(c.cmd(), ls, c.view(d.in), c.view(d.out), c.buffer(d.t));
-        });
+    const SatBuild sat = add_sat_build(graph, ls, frame.sun_map, "kernel.sat_rows", "kernel.sat_columns", "sat", "");
 
     const KernelMethod method = frame.method;
     if (method == KernelMethod::Separable) {
-        frame.visibility = add_separable(graph, frame, sat.out, rows.out, s);
+        frame.visibility = add_separable(graph, frame, sat.sat, sat.row_sums, s);
         return frame;
     }
     if (method == KernelMethod::Layered) {
@@ -173,7 +151,7 @@ DappledFrame DappledLight::add_passes(graph::RenderGraph& graph, const DappledSe
                           .add_pass<TilesData>(
                               "kernel.tiles", PassKind::Compute,
                               [&](PassBuilder& b, TilesData& d) {
-                                  d.sat = sat.out;
+                                  d.sat = sat.sat;
                                   b.read_storage(d.sat);
                                   d.tiles = b.write_storage(b.create_image(
                                       "tiles", {grid.width, grid.height, SunKernelPass::kTileFormat}));
@@ -187,15 +165,15 @@ DappledFrame DappledLight::add_passes(graph::RenderGraph& graph, const DappledSe
     const KernelData& kernel = graph.add_pass<KernelData>(
         std::string("kernel.") + kernel_method_name(method), PassKind::Compute,
         [&](PassBuilder& b, KernelData& d) {
-            d.sat = sat.out;
+            d.sat = sat.sat;
             d.tiles = frame.tiles;
             b.read_storage(d.sat);
             if (method == KernelMethod::Brute) {
                 d.map = frame.sun_map;
                 b.read_storage(d.map);
             } else {
-                d.row_t = rows.t;
-                d.sat_t = sat.t;
+                d.row_t = sat.row_t;
+                d.sat_t = sat.sat_t;
                 b.read_storage(d.row_t);
                 b.read_storage(d.sat_t);
             }
@@ -212,6 +190,38 @@ DappledFrame DappledLight::add_passes(graph::RenderGraph& graph, const DappledSe
         });
     frame.visibility = kernel.visibility;
     return frame;
+}
+
+DappledLight::SatBuild DappledLight::add_sat_build(graph::RenderGraph& graph, const LightSpace& ls,
+                                                  ImageHandle sun_map, const std::string& rows_pass,
+                                                  const std::string& columns_pass, const std::string& resource,
+                                                  const std::string& tag) {
+    const uint32_t w = ls.width, h = ls.height;
+    struct SumsData { ImageHandle in, out; BufferHandle t; }; // t: T alone, packed
+    const SumsData& rows = graph.add_pass<SumsData>(
+        rows_pass, PassKind::Compute,
+        [&](PassBuilder& b, SumsData& d) {
+            d.in = sun_map;
+            b.read_storage(d.in);
+            d.out = b.write_storage(b.create_image(resource + "_rows" + tag, {w, h, SunKernelPass::kSatFormat}));
+            d.t = b.write_storage(b.create_buffer(resource + "_row_t" + tag, {SunKernelPass::row_t_bytes(ls)}));
+        },
+        [this, ls](const SumsData& d, PassContext& c) {
+            kernel_.record_row_sums(c.cmd(), ls, c.view(d.in), c.view(d.out), c.buffer(d.t));
+        });
+    const SumsData& table = graph.add_pass<SumsData>(
+        columns_pass, PassKind::Compute,
+        [&](PassBuilder& b, SumsData& d) {
+            d.in = rows.out;
+            b.read_storage(d.in);
+            // Transposed: height x width (sat_layout.glsl).
+            d.out = b.write_storage(b.create_image(resource + tag, {h, w, SunKernelPass::kSatFormat}));
+            d.t = b.write_storage(b.create_buffer(resource + "_t" + tag, {SunKernelPass::row_t_bytes(ls)}));
+        },
+        [this, ls](const SumsData& d, PassContext& c) {
+            kernel_.record_columns(c.cmd(), ls, c.view(d.in), c.view(d.out), c.buffer(d.t));
+        });
+    return {rows.out, table.out, rows.t, table.t};
 }
 
 ImageHandle DappledLight::add_separable(graph::RenderGraph& graph, DappledFrame& frame, ImageHandle sat,
@@ -232,10 +242,10 @@ ImageHandle DappledLight::add_separable(graph::RenderGraph& graph, DappledFrame&
     const int images = separable_->row_images();
     const SeparableKernelPass* pass = separable_.get();
 
-    struct SumsData { ImageHandle sat, row_sums, map, lo, hi; };
-    const SumsData& rows = graph.add_pass<SumsData>(
+    struct HorizontalData { ImageHandle sat, row_sums, map, lo, hi; };
+    const HorizontalData& rows = graph.add_pass<HorizontalData>(
         "kernel.separable_h", PassKind::Compute,
-        [&](PassBuilder& b, SumsData& d) {
+        [&](PassBuilder& b, HorizontalData& d) {
             d.sat = sat;
             d.row_sums = row_sums;
             d.map = frame.sun_map;
@@ -246,7 +256,7 @@ ImageHandle DappledLight::add_separable(graph::RenderGraph& graph, DappledFrame&
             if (images > 1)
                 d.hi = b.write_storage(b.create_image("separable_rows_hi", {w, h, SeparableKernelPass::kRowsFormat}));
         },
-        [pass, ls, max_radius, images](const SumsData& d, PassContext& c) {
+        [pass, ls, max_radius, images](const HorizontalData& d, PassContext& c) {
             pass->record_horizontal(c.cmd(), ls, max_radius, c.view(d.sat), c.view(d.row_sums), c.view(d.map),
                                     c.view(d.lo), c.view(images > 1 ? d.hi : d.lo));
         });
@@ -302,41 +312,20 @@ ImageHandle DappledLight::add_layered(graph::RenderGraph& graph, DappledFrame& f
         });
 
     // Slab by slab, the sat method exactly as the single-layer frame runs it.
-    struct SumsData { ImageHandle in, out; BufferHandle t; }; // t: T alone, packed
     struct SpansData { ImageHandle sat, visibility; BufferHandle row_t, sat_t; };
     std::array<ImageHandle, LayeredKernelPass::kMaxSlabs> slab_v, slab_sat;
     for (int k = 0; k < K; ++k) {
         const std::string tag = "." + std::to_string(k);
-        const SumsData& rows = graph.add_pass<SumsData>(
-            "kernel.layered_rows" + tag, PassKind::Compute,
-            [&](PassBuilder& b, SumsData& d) {
-                d.in = slabs.maps[k];
-                b.read_storage(d.in);
-                d.out = b.write_storage(b.create_image("slab_rows" + tag, {w, h, SunKernelPass::kSatFormat}));
-                d.t = b.write_storage(b.create_buffer("slab_row_t" + tag, {SunKernelPass::row_t_bytes(ls)}));
-            },
-            [this, ls](const SumsData& d, PassContext& c) {
-                kernel_.record_row_sums(c.cmd(), ls, c.view(d.in), c.view(d.out), c.buffer(d.t));
-            });
-        const SumsData& table = graph.add_pass<SumsData>(
-            "kernel.layered_columns" + tag, PassKind::Compute,
-            [&](PassBuilder& b, SumsData& d) {
-                d.in = rows.out;
-                b.read_storage(d.in);
-                d.out = b.write_storage(b.create_image("slab_sat" + tag, {h, w, SunKernelPass::kSatFormat}) /* transposed */);
-                d.t = b.write_storage(b.create_buffer("slab_sat_t" + tag, {SunKernelPass::row_t_bytes(ls)}));
-            },
-            [this, ls](const SumsData& d, PassContext& c) {
-                kernel_.record_columns(c.cmd(), ls, c.view(d.in), c.view(d.out), c.buffer(d.t));
-            });
-        slab_sat[k] = table.out;
+        const SatBuild slab = add_sat_build(graph, ls, slabs.maps[k], "kernel.layered_rows" + tag,
+                                             "kernel.layered_columns" + tag, "slab_sat", tag);
+        slab_sat[k] = slab.sat;
         slab_v[k] = graph
                         .add_pass<SpansData>(
                             "kernel.layered_spans" + tag, PassKind::Compute,
                             [&](PassBuilder& b, SpansData& d) {
-                                d.sat = table.out;
-                                d.row_t = rows.t;
-                                d.sat_t = table.t;
+                                d.sat = slab.sat;
+                                d.row_t = slab.row_t;
+                                d.sat_t = slab.sat_t;
                                 b.read_storage(d.sat);
                                 b.read_storage(d.row_t);
                                 b.read_storage(d.sat_t);

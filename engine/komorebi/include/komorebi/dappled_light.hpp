@@ -90,6 +90,16 @@ public:
     const sun::Shape& shape() const { return kernel_.shape(); }
 
 private:
+    /// What the SAT build of one sun map writes (sun_kernel_pass.hpp has the layouts).
+    struct SatBuild {
+        graph::ImageHandle row_sums, sat;
+        graph::BufferHandle row_t, sat_t; ///< T's row sums and SAT alone, packed
+    };
+    /// The two SAT passes `rows_pass` and `columns_pass` on `sun_map`; their resources are
+    /// named `resource` + "_rows", "_row_t", "", "_t", each followed by `tag`.
+    SatBuild add_sat_build(graph::RenderGraph& graph, const LightSpace& ls, graph::ImageHandle sun_map,
+                           const std::string& rows_pass, const std::string& columns_pass,
+                           const std::string& resource, const std::string& tag);
     /// kernel.separable_h/_v from the SAT; returns V.
     graph::ImageHandle add_separable(graph::RenderGraph& graph, DappledFrame& frame, graph::ImageHandle sat,
                                      graph::ImageHandle row_sums, const DappledSettings& settings);
