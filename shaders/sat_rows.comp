@@ -6,7 +6,7 @@
 // load, the kernel's inner loop). One invocation per row; row sums in the banded layout
 // of sat_layout.glsl.
 #extension GL_GOOGLE_include_directive : require
-#include "light_space.glsl"
+#include "kernel_push.h"
 #include "sat_layout.glsl"
 
 layout(local_size_x = 64) in;
@@ -15,7 +15,7 @@ layout(set = 0, binding = 0, rgba32f) uniform readonly image2D sun_map;
 layout(set = 0, binding = 1, rgba32ui) uniform writeonly uimage2D row_sums;
 layout(set = 0, binding = 2, std430) writeonly buffer RowT { uint row_t[]; }; // y * width + x
 
-layout(push_constant) uniform Push { LightSpaceGpu ls; } pc;
+layout(push_constant) uniform PushBlock { RowSumsPush pc; };
 
 void main() {
     int y = int(gl_GlobalInvocationID.x);

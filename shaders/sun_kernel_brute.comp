@@ -4,6 +4,8 @@
 // taps; any shape. The quality yardstick for the fast methods. Tiles that kernel.tiles
 // found uniform write V = 0 or 1 and stop (kernel_tiles.glsl).
 #extension GL_GOOGLE_include_directive : require
+#include "kernel_push.h"
+layout(push_constant) uniform PushBlock { ReceiverKernelPush pc; };
 #include "sun_kernel.glsl"
 #define KOMOREBI_TILES_BINDING 4
 #include "kernel_tiles.glsl"

@@ -5,6 +5,9 @@
 // footprint; it is exact when at most one slab occludes a receiver's footprint, and
 // wrong (too dark or too bright) where gaps in different slabs line up or are offset on
 // purpose. Unused bindings repeat slab 0 and are not read.
+#extension GL_GOOGLE_include_directive : require
+#include "kernel_push.h"
+
 layout(local_size_x = 8, local_size_y = 8) in;
 
 // Separate bindings rather than an array: constant indices need no dynamic-indexing feature.
@@ -18,12 +21,12 @@ layout(set = 0, binding = 6, r32f) uniform readonly image2D slab6;
 layout(set = 0, binding = 7, r32f) uniform readonly image2D slab7;
 layout(set = 0, binding = 8, r32f) uniform writeonly image2D visibility;
 
-layout(push_constant) uniform Push { ivec4 count; } pc; // K, 0, 0, 0
+layout(push_constant) uniform PushBlock { CombinePush pc; };
 
 void main() {
     ivec2 p = ivec2(gl_GlobalInvocationID.xy);
     if (any(greaterThanEqual(p, imageSize(visibility)))) return;
-    int n = pc.count.x;
+    int n = pc.slab_count;
     float v = imageLoad(slab0, p).x;
     if (n > 1) v *= imageLoad(slab1, p).x;
     if (n > 2) v *= imageLoad(slab2, p).x;

@@ -13,7 +13,9 @@
 // transmittance is exact per cell. Slab k's t_k is the sat method's: the opacity-weighted mean
 // depth of the slab's casters over the receiver's blocker search (its own SAT).
 #extension GL_GOOGLE_include_directive : require
-#include "sun_kernel.glsl" // binding 0 (sat) is slab 0's SAT; push: table = (r table, K, n, shape cells)
+#include "kernel_push.h"
+layout(push_constant) uniform PushBlock { JointPush pc; };
+#include "sun_kernel.glsl" // binding 0 (sat) is slab 0's SAT
 
 layout(local_size_x = 8, local_size_y = 8) in;
 
@@ -115,7 +117,7 @@ vec2 jitter(ivec2 p, int cell) {
 void main() {
     ivec2 p = ivec2(gl_GlobalInvocationID.xy);
     if (any(greaterThanEqual(p, map_size()))) return;
-    int count = pc.table.y;
+    int count = pc.slab_count;
     int search = search_radius(p);
 
     // Slabs that are uniform (V_k 0 or 1) or hard (kernel under half a texel) are factors;
@@ -151,7 +153,7 @@ void main() {
     float r_wide = 0.0;
     for (int m = 0; m < n_partial; ++m) r_wide = max(r_wide, radius[m]);
     int reach = int(ceil(r_wide - 0.5));
-    int n = pc.table.z, cells = pc.table.w;
+    int n = pc.grid_n, cells = pc.shape_cells;
     float side = 2.0 * r_wide; // grid side in the wide slab's texels
     if (2 * reach + 1 < n) {
         n = 2 * reach + 1;

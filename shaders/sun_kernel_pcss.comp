@@ -10,7 +10,7 @@
 // The shape is always a disk: limb darkening, eclipses and sun images are ignored, and
 // partial opacity is a binary depth test. Both are what the baseline gives up.
 #extension GL_GOOGLE_include_directive : require
-#include "light_space.glsl"
+#include "kernel_push.h"
 
 layout(local_size_x = 8, local_size_y = 8) in;
 
@@ -18,11 +18,7 @@ layout(set = 0, binding = 0, r32f) uniform readonly image2D nearest; // -1 where
 layout(set = 0, binding = 1, std430) readonly buffer Taps { vec2 taps[]; }; // unit-disk Poisson disks of every size
 layout(set = 0, binding = 2, r32f) uniform writeonly image2D visibility;
 
-layout(push_constant) uniform Push {
-    LightSpaceGpu ls;
-    vec4 sun;    // tan(alpha), largest radius (texels), depth bias (metres), 0
-    ivec4 count; // blocker taps, PCF taps, first blocker tap, first PCF tap
-} pc;
+layout(push_constant) uniform PushBlock { PcssPush pc; };
 
 ivec2 map_size() { return ivec2(pc.ls.map.xy); }
 
@@ -37,17 +33,17 @@ void main() {
     ivec2 p = ivec2(gl_GlobalInvocationID.xy);
     if (any(greaterThanEqual(p, map_size()))) return;
     float d_recv = ground_depth(pc.ls, texel_centre(pc.ls, p)) - pc.ls.map.z;
-    float limit = d_recv + pc.sun.z; // casters deeper than this lie toward the sun
-    float to_texels = pc.sun.x / pc.ls.L_texel.w;
+    float limit = d_recv + pc.depth_bias; // casters deeper than this lie toward the sun
+    float to_texels = pc.tan_alpha / pc.ls.L_texel.w;
     float a = rotation_angle(p);
     mat2 rot = mat2(cos(a), sin(a), -sin(a), cos(a));
 
     // 1. Blocker search over the largest possible kernel.
-    float search = min(max(pc.ls.map.w - d_recv, 0.0) * to_texels, pc.sun.y);
+    float search = min(max(pc.ls.map.w - d_recv, 0.0) * to_texels, pc.max_radius);
     float blocker_sum = 0.0;
     int blockers = 0;
-    for (int i = 0; i < pc.count.x; ++i) {
-        float d = depth_at(p + ivec2(round(rot * taps[pc.count.z + i] * search)));
+    for (int i = 0; i < pc.blocker_taps; ++i) {
+        float d = depth_at(p + ivec2(round(rot * taps[pc.blocker_first + i] * search)));
         if (d > limit) {
             blocker_sum += d;
             ++blockers;
@@ -55,15 +51,15 @@ void main() {
     }
     float v = 1.0;
     if (blockers > 0) {
-        float r = min((blocker_sum / float(blockers) - d_recv) * to_texels, pc.sun.y);
+        float r = min((blocker_sum / float(blockers) - d_recv) * to_texels, pc.max_radius);
         if (r < 0.5) {
             v = depth_at(p) > limit ? 0.0 : 1.0; // below half a texel: the hard shadow
         } else {
             // 2. Percentage-closer filtering at the physically sized radius.
             int lit = 0;
-            for (int i = 0; i < pc.count.y; ++i)
-                lit += depth_at(p + ivec2(round(rot * taps[pc.count.w + i] * r))) > limit ? 0 : 1;
-            v = float(lit) / float(pc.count.y);
+            for (int i = 0; i < pc.pcf_taps; ++i)
+                lit += depth_at(p + ivec2(round(rot * taps[pc.pcf_first + i] * r))) > limit ? 0 : 1;
+            v = float(lit) / float(pc.pcf_taps);
         }
     }
     imageStore(visibility, p, vec4(v));

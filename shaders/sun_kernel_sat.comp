@@ -6,6 +6,8 @@
 // radii blend the tables of the two nearest whole radii. Tiles that kernel.tiles found
 // uniform write V = 0 or 1 and stop (kernel_tiles.glsl).
 #extension GL_GOOGLE_include_directive : require
+#include "kernel_push.h"
+layout(push_constant) uniform PushBlock { ReceiverKernelPush pc; };
 #include "sun_kernel.glsl"
 #define KOMOREBI_TILES_BINDING 6
 #include "kernel_tiles.glsl"
@@ -62,7 +64,7 @@ void main() {
     if (rc.open || rc.radius < 0.5) {
         v = float(box_sum(p, p).x) / kFixedOne;
     } else {
-        int r0 = min(int(floor(rc.radius)), pc.table.x - 1);
+        int r0 = min(int(floor(rc.radius)), pc.table_radius - 1);
         float f = clamp(rc.radius - float(r0), 0.0, 1.0);
         int reach = r0 + 1;
         ivec2 lo = p - reach, hi = p + reach;

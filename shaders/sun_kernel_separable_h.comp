@@ -4,6 +4,8 @@
 // rows_lo, 4-7 to rows_hi (bound to rows_lo too when the rank is at most 4). A row segment
 // that is all open or all opaque (row prefix sums) costs O(k) instead of O(k r).
 #extension GL_GOOGLE_include_directive : require
+#include "kernel_push.h"
+layout(push_constant) uniform PushBlock { SeparablePush pc; };
 #include "sun_kernel.glsl"
 #include "separable_factors.glsl"
 

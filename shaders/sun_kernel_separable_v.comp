@@ -6,6 +6,8 @@
 // A receiver whose whole footprint is open or opaque gets 1 or 0 exactly from one SAT box.
 // V is not clamped: low ranks ring and may leave [0, 1] (the tests measure by how much).
 #extension GL_GOOGLE_include_directive : require
+#include "kernel_push.h"
+layout(push_constant) uniform PushBlock { SeparablePush pc; };
 #include "sun_kernel.glsl"
 #include "separable_factors.glsl"
 

@@ -6,6 +6,8 @@
 // at most 65536 texels (no uint32 wrap) sum(T) = 0 <=> max T = 0 and sum(T) = 65535 * area
 // <=> min T = 1, exactly and in four taps. One invocation per tile.
 #extension GL_GOOGLE_include_directive : require
+#include "kernel_push.h"
+layout(push_constant) uniform PushBlock { ReceiverKernelPush pc; };
 #include "sun_kernel.glsl"
 #include "kernel_tiles.glsl"
 
@@ -19,10 +21,10 @@ void main() {
     ivec2 lo = tile * kTile, hi = min(lo + kTile - 1, map_size() - 1);
     // The ground depth is affine across the map, so the largest search radius of the tile
     // lies at a corner; +1 for fp rounding between texels, +1 because sat reads r0 + 1 and
-    // brute ceil(r + 0.5). Kernel radii never exceed the table radius (pc.sun.y).
+    // brute ceil(r + 0.5). Kernel radii never exceed the table radius (pc.max_radius).
     int r = max(max(search_radius(lo), search_radius(hi)),
                 max(search_radius(ivec2(lo.x, hi.y)), search_radius(ivec2(hi.x, lo.y))));
-    int reach = min(r, int(pc.sun.y)) + 2;
+    int reach = min(r, int(pc.max_radius)) + 2;
     ivec2 flo = lo - reach, fhi = hi + reach;
     uint area = box_area(flo, fhi);
     uint cls = kTileMixed;

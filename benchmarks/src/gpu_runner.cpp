@@ -7,7 +7,6 @@
 #include "komorebi/base/error.hpp"
 #include "komorebi/frame_submitter.hpp"
 #include "komorebi/graph/executor.hpp"
-#include "komorebi/pcss_pass.hpp"
 #include "komorebi/vk/check.hpp"
 #include "komorebi/vk/transfer.hpp"
 
@@ -35,7 +34,6 @@ struct GpuRunner::Impl {
     uint32_t ground_px;
     GpuScene gpu_scene;
     DappledLight dappled;
-    PcssPass pcss;
     graph::Executor executor;
     vk::Image ground;
     FrameSubmitter frames;
@@ -44,7 +42,7 @@ struct GpuRunner::Impl {
 
     Impl(const vk::Context& c, const Stage& st, const Setting& setting, uint32_t px)
         : ctx(c), stage(st), ground_px(px), gpu_scene(c, st.scene, st.origin),
-          dappled(c, gpu_scene, sun::Shape::create(st.shape)), pcss(c, st.shape.radius_deg), executor(c),
+          dappled(c, gpu_scene, sun::Shape::create(st.shape)), executor(c),
           ground(c, {px, px, GroundMapPass::kFormat,
                      VK_IMAGE_USAGE_STORAGE_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT, 1, "bench.ground"}),
           frames(c) {
@@ -71,10 +69,6 @@ struct GpuRunner::Impl {
             // The baseline: no kernel pass at all; the ground map samples the sun map itself.
             frame.visibility = frame.sun_map;
             m.resolved = "none";
-        } else if (method.pcss_taps > 0) {
-            // The baseline reads the sun pass's nearest depths; the SAT passes go unused and are culled.
-            frame.visibility = pcss.add_to_graph(g, frame, {16, method.pcss_taps});
-            m.resolved = "pcss";
         } else {
             m.resolved = kernel_method_name(frame.method);
         }

@@ -8,40 +8,13 @@ void MethodVariant::apply(DappledSettings& s) const {
     s.method = kernel;
     if (rank > 0) s.separable.rank = rank;
     if (layers > 0) s.layers = layers;
+    if (pcss_taps > 0) s.pcss = {16, pcss_taps};
 }
-
-namespace {
-
-MethodVariant module_method(const char* name, KernelMethod kernel) { return {name, name, "", kernel}; }
-
-MethodVariant pcss(int taps) {
-    MethodVariant v{"pcss" + std::to_string(taps), "pcss", "taps=" + std::to_string(taps), KernelMethod::Sat};
-    v.pcss_taps = taps;
-    return v;
-}
-
-MethodVariant separable(int k) {
-    MethodVariant v{"separable.k" + std::to_string(k), "separable", "k=" + std::to_string(k), KernelMethod::Separable};
-    v.rank = k;
-    return v;
-}
-
-MethodVariant layered(int layers) {
-    MethodVariant v{"layered.K" + std::to_string(layers), "layered", "K=" + std::to_string(layers),
-                    KernelMethod::Layered};
-    v.layers = layers;
-    return v;
-}
-
-} // namespace
 
 std::vector<MethodVariant> method_variants(bool quick, const std::string& slice) {
-    std::vector<MethodVariant> v{module_method("brute", KernelMethod::Brute), module_method("sat", KernelMethod::Sat),
-                                 module_method("auto", KernelMethod::Auto)};
     // Each slice sweeps the knob it is about and keeps a representative value of the
     // others, so the full run stays near an hour on 2 cores (separable k = 1..8 and layered
-    // K = 1..8 in full only where they matter: shapes and stacked plates). A new method is one line
-    // here (and its knobs in MethodVariant::apply).
+    // K = 1..8 in full only where they matter: shapes and stacked plates).
     using Ints = std::vector<int>;
     const Ints all{1, 2, 3, 4, 5, 6, 7, 8};
     Ints ranks{4}, slabs{4}, taps{32};
@@ -50,9 +23,27 @@ std::vector<MethodVariant> method_variants(bool quick, const std::string& slice)
     else if (slice == "size") taps = {16, 32, 64};
     else if (slice == "shape") ranks = all;
     else if (slice == "stacked") slabs = all;
-    for (int k : ranks) v.push_back(separable(k));
-    for (int K : slabs) v.push_back(layered(K));
-    for (int n : taps) v.push_back(pcss(n));
+
+    std::vector<MethodVariant> v{{"auto", "auto", "", KernelMethod::Auto}};
+    for (const KernelMethodInfo& m : kernel_methods()) {
+        const std::string name = m.name;
+        auto knob = [&](const Ints& values, const char* label, const char* param, int MethodVariant::*field) {
+            for (int n : values) {
+                MethodVariant x{name + label + std::to_string(n), name, param + std::to_string(n), m.method};
+                x.*field = n;
+                v.push_back(x);
+            }
+        };
+        switch (m.method) {
+        case KernelMethod::Separable: knob(ranks, ".k", "k=", &MethodVariant::rank); break;
+        case KernelMethod::Layered: knob(slabs, ".K", "K=", &MethodVariant::layers); break;
+        case KernelMethod::Pcss: knob(taps, "", "taps=", &MethodVariant::pcss_taps); break;
+        // V = T: the skip rule's method, exact only under half a texel, which no setting of
+        // the sweep has (its row is in --only skip).
+        case KernelMethod::Hard: break;
+        default: v.push_back({name, name, "", m.method});
+        }
+    }
     return v;
 }
 

@@ -18,8 +18,8 @@ struct MethodVariant {
     std::string name;   ///< unique label, e.g. "sat", "pcss32", "separable.k4"
     std::string family; ///< "brute", "sat", "auto", "pcss", "separable", "layered"
     std::string params; ///< e.g. "taps=32", "k=4"; empty when none
-    KernelMethod kernel = KernelMethod::Sat; ///< what DappledLight runs (pcss: Sat, then culled)
-    int pcss_taps = 0;  ///< > 0: the PCSS baseline replaces the kernel pass
+    KernelMethod kernel = KernelMethod::Sat; ///< what DappledLight runs
+    int pcss_taps = 0;  ///< PCSS filtering taps
     int rank = 0;       ///< separable rank k
     int layers = 0;     ///< layered slab count K
 
@@ -27,8 +27,9 @@ struct MethodVariant {
     void apply(DappledSettings& settings) const;
 };
 
-/// The variants a slice runs: brute, sat, auto, separable ranks, layered slab counts and
-/// PCSS tap counts (all ranks and PCSS tap counts where the slice is about them).
+/// The variants a slice runs: auto and every registered method (kernel_method.hpp) but
+/// hard, the ones with a knob once per value (separable ranks, layered slab counts, PCSS
+/// tap counts; all of them where the slice is about them).
 std::vector<MethodVariant> method_variants(bool quick, const std::string& slice);
 
 /// The fixed scenes (benchmarks/src/scenes.hpp builds them).

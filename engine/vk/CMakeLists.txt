@@ -2,6 +2,7 @@
 # and the shared error types, nothing else of the engine.
 add_library(komorebi_vk
   src/check.cpp
+  src/compute_kernel.cpp
   src/context.cpp
   src/device_select.cpp
   src/pipeline.cpp

@@ -76,7 +76,8 @@ RenderOptions parse_render_options(int argc, const char* const* argv) {
     app.add_option("--ground-rect", ground_rect, "X0,Z0,X1,Z1 metres (default: the shadow footprint)");
     app.add_option("--size", size, "ground map W[xH] (default 1024)");
     app.add_option("--sun-map-size", o.sun_map_size, "sun-map texels on its longer side (default: automatic)");
-    app.add_option("--method", o.method, "auto|brute|sat|separable|layered|reference (default auto)");
+    const std::string method_help = kernel_method_choices() + "|reference (default auto)";
+    app.add_option("--method", o.method, method_help);
     app.add_option("--separable-rank", o.separable_rank, "rank for --method separable, [1, 8]; 0 = from the error budget");
     app.add_option("--layers", o.layers, "height slabs for --method layered, [1, 8] (4)");
     app.add_option("--visibility-out", o.visibility_out, "ground visibility map, OpenEXR");

@@ -10,7 +10,7 @@
 #include "komorebi/camera.hpp"
 #include "komorebi/light_space.hpp"
 #include "komorebi/sun/shape.hpp"
-#include "komorebi/sun_kernel_pass.hpp"
+#include "komorebi/kernel_method.hpp"
 
 namespace kmr::render {
 

@@ -60,8 +60,12 @@ UniqueRenderPass make_render_pass(VkDevice device, VkFormat format) {
     return UniqueRenderPass(device, pass);
 }
 
-const KernelMethod kMethods[] = {KernelMethod::Auto, KernelMethod::Sat, KernelMethod::Brute, KernelMethod::Separable,
-                                 KernelMethod::Layered};
+/// auto, then every registered method (kernel_method.hpp).
+std::vector<KernelMethod> method_choices() {
+    std::vector<KernelMethod> methods{KernelMethod::Auto};
+    for (const KernelMethodInfo& m : kernel_methods()) methods.push_back(m.method);
+    return methods;
+}
 
 /// Sun panel: the clock or a fixed position, and the shape. Returns true when the shape changed.
 bool sun_panel(SunSettings& sun) {
@@ -119,10 +123,9 @@ void wind_panel(WindSettings& wind) {
 }
 
 void kernel_panel(WalkSettings& s, const DappledFrame* frame) {
-    int method = int(std::find(std::begin(kMethods), std::end(kMethods), s.method) - std::begin(kMethods));
     if (ImGui::BeginCombo("method", kernel_method_name(s.method))) {
-        for (int i = 0; i < int(std::size(kMethods)); ++i)
-            if (ImGui::Selectable(kernel_method_name(kMethods[i]), i == method)) s.method = kMethods[i];
+        for (KernelMethod m : method_choices())
+            if (ImGui::Selectable(kernel_method_name(m), m == s.method)) s.method = m;
         ImGui::EndCombo();
     }
     if (s.method == KernelMethod::Layered) ImGui::SliderInt("slabs", &s.layers, 1, 8);

@@ -85,7 +85,8 @@ Options parse_options(int argc, char** argv) {
     app.add_option("--sun-azimuth", azimuth, "fixed sun: degrees clockwise from north (with --sun-elevation)");
     app.add_option("--sun-shape", o.sun_shape, "disk|eclipse|star (default disk)");
     app.add_option("--eclipse", o.eclipse_percent, "percent of the sun the moon hides, [0, 95] (default 60)");
-    app.add_option("--method", method, "auto|brute|sat|separable|layered: sun-kernel method (default auto)");
+    const std::string method_help = kernel_method_choices() + ": sun-kernel method (default auto)";
+    app.add_option("--method", method, method_help);
     app.add_option("--ground-map", o.ground_map, "ground samples on the receivers' longer side (default 1024)");
     app.add_option("--screenshot-dir", o.screenshot_dir, "where F12 / P screenshots go (default .)");
     app.add_option("--screenshot-at", o.screenshot_at, "take a screenshot at frame F, as F12 would (for tests)");

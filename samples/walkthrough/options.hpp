@@ -7,7 +7,7 @@
 #include <string>
 
 #include "komorebi/sun/solar_position.hpp"
-#include "komorebi/sun_kernel_pass.hpp"
+#include "komorebi/kernel_method.hpp"
 
 namespace kmr::walkthrough {
 

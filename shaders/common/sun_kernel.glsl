@@ -1,5 +1,6 @@
-// Shared by the sun-kernel methods: the push constants, summed-area-table box sums and
-// each receiver texel's distance t to its occluders.
+// Shared by the sun-kernel methods: summed-area-table box sums and each receiver texel's
+// distance t to its occluders. The including shader declares its push block `pc` first
+// (kernel_push.h); every kernel push struct starts with ls, tan_alpha and max_radius.
 //
 // The SAT holds per texel, as 16-bit fixed point, (T, w, w * h / d_range, 0) where
 // w = min(total opacity, 1) and h the casters' mean height above the ground along L: exact in uint32 with wrap-around differences while a box
@@ -12,12 +13,6 @@
 
 const float kFixedOne = 65535.0;
 const int kMaxRadius = 127;
-
-layout(push_constant) uniform Push {
-    LightSpaceGpu ls;
-    vec4 sun;  // tan(alpha), max kernel radius (texels), 0, 0
-    ivec4 table; // span table: max radius, 0, 0, 0
-} pc;
 
 layout(set = 0, binding = 0, rgba32ui) uniform readonly uimage2D sat; // transposed: sat_texel()
 
@@ -59,14 +54,14 @@ struct Receiver {
 int search_radius(ivec2 p) {
     float d_recv = ground_depth(pc.ls, texel_centre(pc.ls, p)) - pc.ls.map.z;
     float t_max = max(pc.ls.map.w - d_recv, 0.0);
-    return clamp(int(ceil(t_max * pc.sun.x / pc.ls.L_texel.w)), 0, kMaxRadius);
+    return clamp(int(ceil(t_max * pc.tan_alpha / pc.ls.L_texel.w)), 0, kMaxRadius);
 }
 
 Receiver receiver_from_search(uvec4 s) {
     Receiver r;
     r.open = s.y == 0u;
     float t = s.y == 0u ? 0.0 : float(s.z) / float(s.y) * pc.ls.map.w;
-    r.radius = min(t * pc.sun.x / pc.ls.L_texel.w, pc.sun.y);
+    r.radius = min(t * pc.tan_alpha / pc.ls.L_texel.w, pc.max_radius);
     return r;
 }
 

@@ -13,6 +13,7 @@
 
 #include "gpu_test.hpp"
 #include "komorebi/base/error.hpp"
+#include "komorebi/choose_method.hpp"
 #include "komorebi/reference/reference.hpp"
 #include "method_checks.hpp"
 

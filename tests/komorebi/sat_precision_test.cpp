@@ -100,7 +100,7 @@ std::vector<uint32_t> load_spirv(const std::string& name) {
 }
 
 /// The gather pipeline: binding 0 the SAT (as in sun_kernel.glsl), 1 boxes, 2 sums; the
-/// kernel push constants with table.y = the number of boxes.
+/// push constants name the number of boxes.
 struct GatherPipeline {
     vk::UniqueDescriptorSetLayout set_layout;
     vk::UniquePipelineLayout layout;
@@ -145,11 +145,12 @@ struct GatherPipeline {
         pipeline = vk::UniquePipeline(ctx.device(), p);
     }
 
-    struct Push { // = sun_kernel.glsl's push block
+    struct Push { // = sat_gather_boxes.comp's GatherPush
         LightSpaceGpu ls;
-        glm::vec4 sun;
-        glm::ivec4 table;
+        float tan_alpha, max_radius; // read by sun_kernel.glsl's receiver search, unused here
+        int box_count, pad;
     };
+    static_assert(sizeof(Push) == 80);
 };
 
 const vk::ImageState kComputeRead{VK_IMAGE_LAYOUT_GENERAL, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
@@ -205,7 +206,7 @@ std::vector<glm::uvec4> gpu_box_sums(const vk::Context& ctx, const std::vector<T
         writes[1].pBufferInfo = &box_info;
         writes[2].pBufferInfo = &sum_info;
         ctx.push_descriptors(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, gather.layout.get(), 0, writes);
-        GatherPipeline::Push push{pack(ls), glm::vec4(0), glm::ivec4(0, int(boxes.size()), 0, 0)};
+        GatherPipeline::Push push{pack(ls), 0.0f, 0.0f, int(boxes.size()), 0};
         vkCmdPushConstants(cmd, gather.layout.get(), VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof push, &push);
         vkCmdDispatch(cmd, uint32_t(boxes.size() + 63) / 64, 1, 1);
 

@@ -207,22 +207,25 @@ uint32_t PassBuilder::write(uint32_t resource, uint32_t version, ResourceType ty
     return r.latest();
 }
 
-void PassBuilder::sample(ImageHandle image, Shader stage) {
+ImageHandle PassBuilder::sample(ImageHandle image, Shader stage) {
     read(image.index, image.version, ResourceType::Image,
          shader_access(stage, Access::SampledVertex, Access::SampledFragment,
                        Access::SampledCompute));
+    return image;
 }
 
-void PassBuilder::read_storage(ImageHandle image, Shader stage) {
+ImageHandle PassBuilder::read_storage(ImageHandle image, Shader stage) {
     const std::string& name = graph_.passes_[pass_].name;
     read(image.index, image.version, ResourceType::Image,
          storage_access(stage, Access::StorageReadFragment, Access::StorageReadCompute, name));
+    return image;
 }
 
-void PassBuilder::read_storage(BufferHandle buffer, Shader stage) {
+BufferHandle PassBuilder::read_storage(BufferHandle buffer, Shader stage) {
     const std::string& name = graph_.passes_[pass_].name;
     read(buffer.index, buffer.version, ResourceType::Buffer,
          storage_access(stage, Access::StorageReadFragment, Access::StorageReadCompute, name));
+    return buffer;
 }
 
 ImageHandle PassBuilder::write_storage(ImageHandle image, Shader stage) {
@@ -250,16 +253,19 @@ ImageHandle PassBuilder::depth_output(ImageHandle image, LoadOp load) {
     return {image.index, write(image.index, image.version, ResourceType::Image, a, load)};
 }
 
-void PassBuilder::depth_read(ImageHandle image) {
+ImageHandle PassBuilder::depth_read(ImageHandle image) {
     read(image.index, image.version, ResourceType::Image, Access::DepthRead);
+    return image;
 }
 
-void PassBuilder::transfer_src(ImageHandle image) {
+ImageHandle PassBuilder::transfer_src(ImageHandle image) {
     read(image.index, image.version, ResourceType::Image, Access::TransferSrc);
+    return image;
 }
 
-void PassBuilder::transfer_src(BufferHandle buffer) {
+BufferHandle PassBuilder::transfer_src(BufferHandle buffer) {
     read(buffer.index, buffer.version, ResourceType::Buffer, Access::TransferSrc);
+    return buffer;
 }
 
 ImageHandle PassBuilder::transfer_dst(ImageHandle image) {
@@ -272,22 +278,26 @@ BufferHandle PassBuilder::transfer_dst(BufferHandle buffer) {
                                 Access::TransferDst, LoadOp::Load)};
 }
 
-void PassBuilder::uniform(BufferHandle buffer, Shader stage) {
+BufferHandle PassBuilder::uniform(BufferHandle buffer, Shader stage) {
     read(buffer.index, buffer.version, ResourceType::Buffer,
          shader_access(stage, Access::UniformVertex, Access::UniformFragment,
                        Access::UniformCompute));
+    return buffer;
 }
 
-void PassBuilder::vertex_buffer(BufferHandle buffer) {
+BufferHandle PassBuilder::vertex_buffer(BufferHandle buffer) {
     read(buffer.index, buffer.version, ResourceType::Buffer, Access::VertexBuffer);
+    return buffer;
 }
 
-void PassBuilder::index_buffer(BufferHandle buffer) {
+BufferHandle PassBuilder::index_buffer(BufferHandle buffer) {
     read(buffer.index, buffer.version, ResourceType::Buffer, Access::IndexBuffer);
+    return buffer;
 }
 
-void PassBuilder::indirect(BufferHandle buffer) {
+BufferHandle PassBuilder::indirect(BufferHandle buffer) {
     read(buffer.index, buffer.version, ResourceType::Buffer, Access::IndirectBuffer);
+    return buffer;
 }
 
 void PassBuilder::side_effect() {

@@ -6,8 +6,10 @@
 //   kernel.sat_columns (compute)  row sums         -> summed-area table
 //   kernel.<method>    (compute)  SAT (+ map)      -> visibility V in light space
 //
-// separable runs kernel.separable_h and kernel.separable_v after the SAT; layered adds its
-// own sun.layers raster and per-slab SATs instead (separable_kernel.hpp, layered_kernel.hpp).
+// The kernel passes are the chosen method's (kernel_method.hpp lists them; each is one
+// file of engine/komorebi/src/methods/): separable runs kernel.separable_h and _v after
+// the SAT, layered its own sun.layers raster and per-slab SATs, pcss reads the nearest
+// depth only. `auto` is resolved per frame by kmr::choose_method (choose_method.hpp).
 //
 // Skipped when a scene does not need them (DappledFrame::skipped says why):
 //   sun at or below the horizon, or fully eclipsed: no pass, V = 0;
@@ -17,21 +19,25 @@
 //     the 8 x 8 tiles through the SAT, the kernel writes V = 1 or 0 there and stops;
 //   casters outside the fitted light volume are not drawn (CPU culling per mesh).
 
+#include <array>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "komorebi/gpu_scene.hpp"
 #include "komorebi/graph/graph.hpp"
 #include "komorebi/ground_map_pass.hpp"
-#include "komorebi/layered_kernel.hpp"
+#include "komorebi/kernel_method.hpp"
+#include "komorebi/kernel_options.hpp"
 #include "komorebi/light_space.hpp"
-#include "komorebi/separable_kernel.hpp"
 #include "komorebi/sun/frame.hpp"
 #include "komorebi/sun/shape.hpp"
 #include "komorebi/sun_kernel_pass.hpp"
 #include "komorebi/sun_map_pass.hpp"
 
 namespace kmr {
+
+class SunKernelMethod; // engine/komorebi/src/methods/method.hpp
 
 /// Everything that decides one frame's dappled light. kmr::same_visibility_inputs
 /// (frame_reuse.hpp) compares every field: add a new one there too.
@@ -42,6 +48,7 @@ struct DappledSettings {
     SeparableOptions separable;       ///< rank (0: from the error budget) for separable
     int layers = 4;                   ///< height slabs for layered, [1, 8]
     JointOptions joint;               ///< layered: the joint integral where 2+ slabs are partial
+    PcssOptions pcss;                 ///< tap counts of the pcss baseline
     GroundRect receivers;             ///< ground region whose visibility matters
     double ground_texel = 0.01;       ///< metres per ground sample wanted
     uint32_t sun_map_size = 0;        ///< 0: chosen from ground_texel and the sun
@@ -77,6 +84,7 @@ class DappledLight {
 public:
     /// `scene` must outlive this object; its origin is the light space's local origin.
     DappledLight(const vk::Context& ctx, const GpuScene& scene, const sun::Shape& shape);
+    ~DappledLight();
 
     /// Fits the light space and adds this frame's passes to `graph`. Throws
     /// kmr::InputError for invalid settings (bad rectangle, elevation out of range).
@@ -90,30 +98,13 @@ public:
     const sun::Shape& shape() const { return kernel_.shape(); }
 
 private:
-    /// What the SAT build of one sun map writes (sun_kernel_pass.hpp has the layouts).
-    struct SatBuild {
-        graph::ImageHandle row_sums, sat;
-        graph::BufferHandle row_t, sat_t; ///< T's row sums and SAT alone, packed
-    };
-    /// The two SAT passes `rows_pass` and `columns_pass` on `sun_map`; their resources are
-    /// named `resource` + "_rows", "_row_t", "", "_t", each followed by `tag`.
-    SatBuild add_sat_build(graph::RenderGraph& graph, const LightSpace& ls, graph::ImageHandle sun_map,
-                           const std::string& rows_pass, const std::string& columns_pass,
-                           const std::string& resource, const std::string& tag);
-    /// kernel.separable_h/_v from the SAT; returns V.
-    graph::ImageHandle add_separable(graph::RenderGraph& graph, DappledFrame& frame, graph::ImageHandle sat,
-                                     graph::ImageHandle row_sums, const DappledSettings& settings);
-    /// sun.layers and per-slab sat kernels, combined; returns V.
-    graph::ImageHandle add_layered(graph::RenderGraph& graph, DappledFrame& frame,
-                                   const DappledSettings& settings);
-
     const vk::Context& ctx_;
     const GpuScene& scene_;
     SunMapPass sun_pass_;
-    SunKernelPass kernel_;
+    SunKernelPass kernel_; ///< what the methods share: SAT build, tiles, span tables
     GroundMapPass ground_pass_;
-    std::unique_ptr<SeparableKernelPass> separable_; ///< built on first use (one SVD)
-    std::unique_ptr<LayeredKernelPass> layered_;     ///< built on first use
+    /// The methods, by KernelMethod, each built on its first frame.
+    std::vector<std::unique_ptr<SunKernelMethod>> methods_;
 };
 
 } // namespace kmr

@@ -1,8 +1,9 @@
 #pragma once
-// The sun-kernel compute work: V(x) = sum S(delta) T(x + t delta) / sum S with each
-// receiver's own kernel radius r = t tan(alpha). Every method first builds a uint32
-// summed-area table of the sun map (two dispatches), which gives each receiver its mean
-// occluder depth, and the sat method its O(1) box sums, exactly at any map size.
+// What the sun-kernel methods share (the methods themselves are engine/komorebi/src/methods/,
+// listed in kernel_method.hpp): the uint32 summed-area table of a sun map (two dispatches),
+// which gives each receiver its mean occluder depth and the sat method its O(1) box sums,
+// exactly at any map size; the tile classes of the uniform-footprint skip; and the span
+// tables with the span kernel that sat and layered both run.
 //
 // Images (width x height of the LightSpace unless said):
 //   sun map    RGBA32F from SunMapPass
@@ -14,32 +15,24 @@
 //   visibility R32F, the result, in [0, 1]
 //   tiles      R32UI, one class per 8 x 8 tile (kernel.tiles): uniform tiles skip the kernel
 
+#include <algorithm>
 #include <string>
-#include <vector>
 
 #include <vulkan/vulkan.h>
 
-#include "komorebi/gpu_types.hpp"
+#include "komorebi/graph/graph.hpp"
 #include "komorebi/light_space.hpp"
 #include "komorebi/sun/shape.hpp"
-#include "komorebi/vk/pipeline.hpp"
+#include "komorebi/vk/compute_kernel.hpp"
 #include "komorebi/vk/resources.hpp"
 
 namespace kmr {
 
-/// How the kernel pass computes V.
-enum class KernelMethod {
-    Brute,     ///< gather over the rasterized shape, O(r^2): the yardstick
-    Sat,       ///< row spans over row prefix sums, O(r) up to r = 16, then 33 strips: O(1)
-    Separable, ///< rank-k SVD of the shape in two 1D passes, O(k r) (separable_kernel.hpp)
-    Layered,   ///< K height slabs, each by sat at its own t, V = prod V_k (layered_kernel.hpp)
-    Auto,
+/// What the SAT build of one sun map writes, as graph handles.
+struct SatBuild {
+    graph::ImageHandle row_sums, sat;
+    graph::BufferHandle row_t, sat_t; ///< T's row sums and SAT alone, packed
 };
-
-/// "brute", "sat", "separable", "layered", "auto"; throws kmr::InputError listing the
-/// choices otherwise.
-KernelMethod parse_kernel_method(const std::string& name);
-const char* kernel_method_name(KernelMethod method);
 
 class SunKernelPass {
 public:
@@ -53,73 +46,59 @@ public:
     enum TileClass : uint32_t { kTileMixed = 0, kTileOpen = 1, kTileOpaque = 2 };
     /// The tile grid of a map: ceil(width / kTile) x ceil(height / kTile).
     static VkExtent2D tile_grid(const LightSpace& ls);
+    /// Bytes of the row T and sat T buffers.
+    static VkDeviceSize row_t_bytes(const LightSpace& ls) { return VkDeviceSize(ls.width) * ls.height * 4; }
 
     SunKernelPass(const vk::Context& ctx, const sun::Shape& shape);
 
     /// Makes the span tables cover kernels up to `ls.max_kernel_radius_texels` (clamped to
-    /// kMaxRadius). Uploads, so call it outside command recording, before record_*.
+    /// kMaxRadius). Uploads, so call it outside command recording, before recording.
     void prepare(const LightSpace& ls);
 
-    /// The method `auto` resolves to for this frame's radii, with the reason.
-    KernelMethod resolve(KernelMethod requested, std::string* reason = nullptr) const;
-
-    /// Step 1 and 2 of the SAT. Images in GENERAL layout.
-    /// `row_t` holds row_t_bytes(ls).
+    /// Step 1 and 2 of the SAT. Images in GENERAL layout; `row_t` and `sat_t` hold
+    /// row_t_bytes(ls); `sat` is height x width (transposed, see above).
     void record_row_sums(VkCommandBuffer cmd, const LightSpace& ls, VkImageView sun_map, VkImageView row_sums,
                          VkBuffer row_t) const;
-    static VkDeviceSize row_t_bytes(const LightSpace& ls) { return VkDeviceSize(ls.width) * ls.height * 4; }
-    /// `sat_t` holds row_t_bytes(ls); `sat` is height x width (transposed, see above).
     void record_columns(VkCommandBuffer cmd, const LightSpace& ls, VkImageView row_sums, VkImageView sat,
                         VkBuffer sat_t) const;
-    /// What the sat kernel reads: the SAT image (receiver search, uniform footprints) and
-    /// T's row prefix sums and 2D SAT as packed buffers (the spans).
-    struct SatInputs {
+    /// Both steps as the passes `rows_pass` and `columns_pass` on `sun_map`; their resources
+    /// are named `resource` + "_rows", "_row_t", "", "_t", each followed by `tag`.
+    SatBuild add_sat_build(graph::RenderGraph& graph, const LightSpace& ls, graph::ImageHandle sun_map,
+                           const std::string& rows_pass, const std::string& columns_pass,
+                           const std::string& resource, const std::string& tag) const;
+
+    /// kernel.tiles: classifies every tile (tile_grid(ls)) as open when its footprint, grown
+    /// by the largest kernel reach of its texels, holds only T = 1, opaque when only T = 0,
+    /// else mixed. O(1) a tile through the SAT. Returns the tiles image.
+    graph::ImageHandle add_tiles(graph::RenderGraph& graph, const LightSpace& ls, graph::ImageHandle sat) const;
+    /// `tiles`, or a 1x1 stand-in when it is VK_NULL_HANDLE (the binding must be valid;
+    /// the push constant's tiles_on = 0 keeps it unread).
+    VkImageView tiles_or_none(VkImageView tiles) const { return tiles ? tiles : no_tiles_.view(); }
+
+    /// The span kernel (sun_kernel_sat.comp): row spans over row sums, strips over the SAT
+    /// for large kernels, uniform footprints by one SAT box; V = 1 or 0 straight away on
+    /// open / opaque tiles when `tiles` is given. Every image in GENERAL.
+    struct SpanInputs {
         VkImageView sat = VK_NULL_HANDLE;
         VkBuffer row_t = VK_NULL_HANDLE;
         VkBuffer sat_t = VK_NULL_HANDLE;
+        VkImageView tiles = VK_NULL_HANDLE; ///< optional
     };
-    /// The gather. `sun_map` and `sat` in GENERAL, `visibility` in GENERAL.
-    void record_brute(VkCommandBuffer cmd, const LightSpace& ls, VkImageView sat, VkImageView sun_map,
-                      VkImageView visibility) const;
-    /// Hard visibility V = T, for frames whose kernels are all under half a texel.
-    void record_hard(VkCommandBuffer cmd, const LightSpace& ls, VkImageView sun_map, VkImageView visibility) const;
-    /// Row spans over row sums (strips over the SAT for large kernels); uniform footprints
-    /// answered by one SAT box.
-    void record_sat(VkCommandBuffer cmd, const LightSpace& ls, const SatInputs& in, VkImageView visibility) const;
+    void record_spans(VkCommandBuffer cmd, const LightSpace& ls, const SpanInputs& in, VkImageView visibility) const;
 
-    /// Classifies every tile (tile_grid(ls) texels of `tiles`, GENERAL): open when its
-    /// footprint, grown by the largest kernel reach of its texels, holds only T = 1,
-    /// opaque when only T = 0, else mixed. O(1) a tile through the SAT.
-    void record_tiles(VkCommandBuffer cmd, const LightSpace& ls, VkImageView sat, VkImageView tiles) const;
-    /// record_sat / record_brute that write V = 1 or 0 straight away on open / opaque
-    /// tiles (the same values the kernel computes there, bit for bit; brute within 1e-5
-    /// where T is within 0.5 / 65535 of 0 or 1 but not exactly).
-    void record_sat(VkCommandBuffer cmd, const LightSpace& ls, const SatInputs& in, VkImageView tiles,
-                    VkImageView visibility) const;
-    void record_brute(VkCommandBuffer cmd, const LightSpace& ls, VkImageView sat, VkImageView sun_map,
-                      VkImageView tiles, VkImageView visibility) const;
-
-    /// Kernel radius limit the tables were built for.
+    /// Kernel radius limit the tables were built for (>= 1 once prepared).
     int table_radius() const { return table_radius_; }
+    /// What the receiver search and the kernels read: tables' radius, tan(alpha).
+    float max_radius() const { return float(std::max(table_radius_, 1)); }
+    float tan_alpha() const { return float(tan_alpha_); }
     const sun::Shape& shape() const { return shape_; }
 
 private:
-    struct KernelPush {
-        LightSpaceGpu ls;
-        glm::vec4 sun;
-        glm::ivec4 table;
-    };
-    KernelPush push_for(const LightSpace& ls, bool tiles = false) const;
-    void dispatch_2d(VkCommandBuffer cmd, const vk::Pipeline& p, const LightSpace& ls,
-                     const std::vector<VkWriteDescriptorSet>& writes, bool tiles = false) const;
-
     const vk::Context& ctx_;
     sun::Shape shape_;
     double tan_alpha_;
-    vk::Pipeline row_sums_pipeline_, columns_pipeline_, brute_pipeline_, sat_pipeline_, hard_pipeline_, tiles_pipeline_;
+    vk::ComputeKernel row_sums_, columns_, tiles_, spans_kernel_;
     vk::Image no_tiles_; ///< 1x1, bound where the early-out is off (the binding must be valid)
-    vk::Image shape_image_;
-    vk::UniqueSampler shape_sampler_;
     int table_radius_ = -1;
     vk::Buffer span_offsets_, spans_, span_weights_;
 };

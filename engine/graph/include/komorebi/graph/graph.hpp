@@ -30,8 +30,9 @@ namespace kmr::graph {
 
 class RenderGraph;
 
-/// Declares how one pass uses resources. Reads keep the version; writes return the next
-/// version and are [[nodiscard]]: later passes must use the returned handle, and reading
+/// Declares how one pass uses resources. Reads return the handle they declare (keep it in
+/// the pass's data: `d.sat = b.read_storage(sat);`); writes return the next version and are
+/// [[nodiscard]]: later passes must use the returned handle, and reading
 /// or writing an older one throws GraphError naming the pass and the resource.
 class PassBuilder {
   public:
@@ -41,12 +42,12 @@ class PassBuilder {
     /// A transient buffer: auto counts = b.create_buffer("counts", {4096});
     BufferHandle create_buffer(std::string name, const BufferDesc& desc);
 
-    /// Sampled read through a combined image sampler: b.sample(hdr, Shader::Compute);
-    void sample(ImageHandle image, Shader stage = Shader::Fragment);
-    /// Storage read (imageLoad): b.read_storage(mask, Shader::Compute);
-    void read_storage(ImageHandle image, Shader stage = Shader::Compute);
-    /// Storage buffer read: b.read_storage(counts);
-    void read_storage(BufferHandle buffer, Shader stage = Shader::Compute);
+    /// Sampled read through a combined image sampler: d.hdr = b.sample(hdr, Shader::Compute);
+    ImageHandle sample(ImageHandle image, Shader stage = Shader::Fragment);
+    /// Storage read (imageLoad): d.mask = b.read_storage(mask, Shader::Compute);
+    ImageHandle read_storage(ImageHandle image, Shader stage = Shader::Compute);
+    /// Storage buffer read: d.counts = b.read_storage(counts);
+    BufferHandle read_storage(BufferHandle buffer, Shader stage = Shader::Compute);
     /// Storage write (imageStore); previous contents are kept where not written:
     ///   v = b.write_storage(v);
     [[nodiscard]] ImageHandle write_storage(ImageHandle image, Shader stage = Shader::Compute);
@@ -57,23 +58,23 @@ class PassBuilder {
     /// Depth attachment, tested and written: depth = b.depth_output(depth);
     [[nodiscard]] ImageHandle depth_output(ImageHandle image, LoadOp load = LoadOp::Clear);
     /// Depth attachment, tested but not written (read-only layout): b.depth_read(depth);
-    void depth_read(ImageHandle image);
-    /// Copy source: b.transfer_src(image);
-    void transfer_src(ImageHandle image);
-    /// Copy source: b.transfer_src(buffer);
-    void transfer_src(BufferHandle buffer);
+    ImageHandle depth_read(ImageHandle image);
+    /// Copy source: d.image = b.transfer_src(image);
+    ImageHandle transfer_src(ImageHandle image);
+    /// Copy source: d.buffer = b.transfer_src(buffer);
+    BufferHandle transfer_src(BufferHandle buffer);
     /// Copy or clear destination: image = b.transfer_dst(image);
     [[nodiscard]] ImageHandle transfer_dst(ImageHandle image);
     /// Copy or fill destination: buffer = b.transfer_dst(buffer);
     [[nodiscard]] BufferHandle transfer_dst(BufferHandle buffer);
     /// Uniform buffer read: b.uniform(params, Shader::Compute);
-    void uniform(BufferHandle buffer, Shader stage);
+    BufferHandle uniform(BufferHandle buffer, Shader stage);
     /// Vertex buffer read: b.vertex_buffer(vertices);
-    void vertex_buffer(BufferHandle buffer);
+    BufferHandle vertex_buffer(BufferHandle buffer);
     /// Index buffer read: b.index_buffer(indices);
-    void index_buffer(BufferHandle buffer);
+    BufferHandle index_buffer(BufferHandle buffer);
     /// Indirect draw or dispatch arguments: b.indirect(args);
-    void indirect(BufferHandle buffer);
+    BufferHandle indirect(BufferHandle buffer);
 
     /// The pass does something outside the graph (readback, timing) and is never culled
     /// by reference counting: b.side_effect();

@@ -1,0 +1,310 @@
+// layered: for canopies whose leaves lie at many depths. The casters are split into K
+// height slabs, each slab gets its own sun map, SAT and span kernel at its own distance
+// t_k (the opacity-weighted mean depth of the slab's casters over the receiver's
+// footprint), and V = prod_k V_k:
+//
+//   sun.layers               casters                -> K slab maps (the sun map's format)
+//   kernel.layered_rows.k    slab map k             -> row prefix sums       } SunKernelPass,
+//   kernel.layered_columns.k row sums               -> SAT                   } as the sat
+//   kernel.layered_spans.k   SAT + row sums         -> V_k                   } method
+//   kernel.layered_combine   V_0 .. V_{K-1}         -> V = prod V_k
+//     or kernel.layered_joint  V_k, SATs, slab maps -> V (the joint integral where needed)
+//
+// Cost: one raster of the casters into K targets, then K times the sat method (memory:
+// K slab maps, row sums and SATs of 16 bytes a texel each, K R32F V_k), then the combine.
+// The product prod V_k assumes the slabs' transmittances are independent over the sun's
+// footprint: exact where at most one slab is partial over a receiver's kernel, wrong
+// where gaps in two slabs line up (too dark) or are offset (too bright). The joint
+// combine (JointOptions, on by default) keeps the product there and integrates
+// int S(d) prod_k T_k(x + t_k d) dd directly, by quadrature over the sun's shape, where two
+// or more slabs are partial. K = 1 is the single-layer sat method, bit for bit.
+// Slabs are uniform in height over the casters' height range: for a ground receiver
+// t = h / sin e, so equal heights share a kernel radius, and a horizontal layer is never
+// split across slabs at an oblique sun (a split along L leaks light at the seam).
+// Shaders: sun_map.vert + sun_layers.frag, sun_kernel_sat.comp, sun_kernel_layered_combine.comp,
+// sun_kernel_layered_joint.comp.
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdio>
+#include <string>
+#include <vector>
+
+#include "komorebi/base/error.hpp"
+#include "komorebi/vk/context.hpp"
+#include "komorebi/vk/transfer.hpp"
+#include "method.hpp"
+
+namespace kmr {
+
+namespace {
+
+using graph::BufferHandle;
+using graph::ImageHandle;
+using vk::Slot;
+
+constexpr VkFormat kSlabFormat = VK_FORMAT_R32G32B32A32_SFLOAT; ///< = SunMapPass::kSumsFormat
+/// Resolution of the shape table the joint quadrature weights its points with.
+constexpr int kShapeCells = 128;
+
+/// Mirrors the push block of shaders/sun_layers.frag (sun_map.vert reads its first 112 bytes).
+struct LayersPush {
+    LightSpaceGpu ls;
+    WindGpu wind;
+    glm::vec4 material;
+    glm::vec4 slabs;
+};
+static_assert(sizeof(LayersPush) <= 128);
+
+using Slabs = std::array<ImageHandle, kMaxSlabs>;
+
+/// Binding lists of the combine (slab V_k, then V) and the joint pass (slab SATs, slab
+/// maps, slab V_k, the shape table, V). Slabs past the plan's count repeat slab 0 and
+/// are not read.
+std::vector<vk::Binding> combine_bindings() {
+    std::vector<vk::Binding> b(kMaxSlabs, {"slab_visibility", Slot::StorageImage});
+    b.push_back({"visibility", Slot::StorageImage});
+    return b;
+}
+
+std::vector<vk::Binding> joint_bindings() {
+    std::vector<vk::Binding> b;
+    for (const char* name : {"slab_sat", "slab_map", "slab_visibility"})
+        b.insert(b.end(), kMaxSlabs, {name, Slot::StorageImage});
+    b.push_back({"shape_cells", Slot::StorageBuffer});
+    b.push_back({"visibility", Slot::StorageImage});
+    return b;
+}
+
+class Layered final : public SunKernelMethod {
+public:
+    explicit Layered(const MethodSetup& s)
+        : ctx_(s.ctx), scene_(s.scene), core_(s.core),
+          combine_(s.ctx, "sun_kernel_layered_combine.comp", combine_bindings(), sizeof(gpu::CombinePush)),
+          joint_(s.ctx, "sun_kernel_layered_joint.comp", joint_bindings(), sizeof(gpu::JointPush)) {
+        // Cell-averaged radiance; the weights' scale does not matter (the shader normalises).
+        const sun::KernelImage k = core_.shape().rasterize(kShapeCells, 4);
+        const std::vector<float> cells(k.values.begin(), k.values.end());
+        const size_t bytes = cells.size() * sizeof(float);
+        shape_cells_ = vk::Buffer(s.ctx, {bytes, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT,
+                                          false, "sun.layered_shape"});
+        vk::upload_buffer(s.ctx, shape_cells_, cells.data(), bytes);
+    }
+
+    ImageHandle add(KernelFrame& k) override {
+        const DappledSettings& s = k.settings;
+        const SlabPlan plan = plan_slabs(scene_.caster_bounds(), s.layers);
+        prepare_raster(plan);
+        char text[120];
+        std::snprintf(text, sizeof text, "; %d height slabs of %.2f m from %.2f m", plan.count,
+                      plan.per_metre > 0 ? 1.0 / plan.per_metre : 0.0, double(plan.lowest));
+        k.frame.method_reason += text;
+
+        const LightSpace ls = k.ls();
+        const int K = plan.count;
+        const Slabs maps = add_slab_raster(k, plan);
+
+        // Slab by slab, the sat method exactly as the single-layer frame runs it.
+        struct SpansData { ImageHandle sat, visibility; BufferHandle row_t, sat_t; };
+        Slabs slab_v, slab_sat;
+        for (int i = 0; i < K; ++i) {
+            const std::string tag = "." + std::to_string(i);
+            const SatBuild slab = core_.add_sat_build(k.graph, ls, maps[i], "kernel.layered_rows" + tag,
+                                                      "kernel.layered_columns" + tag, "slab_sat", tag);
+            slab_sat[i] = slab.sat;
+            slab_v[i] = k.graph
+                            .add_pass<SpansData>(
+                                "kernel.layered_spans" + tag, graph::PassKind::Compute,
+                                [&](graph::PassBuilder& b, SpansData& d) {
+                                    d.sat = b.read_storage(slab.sat);
+                                    d.row_t = b.read_storage(slab.row_t);
+                                    d.sat_t = b.read_storage(slab.sat_t);
+                                    d.visibility = b.write_storage(k.create_visibility(b, "slab_visibility" + tag));
+                                },
+                                [this, ls](const SpansData& d, graph::PassContext& c) {
+                                    core_.record_spans(c.cmd(), ls,
+                                                       {c.view(d.sat), c.buffer(d.row_t), c.buffer(d.sat_t)},
+                                                       c.view(d.visibility));
+                                })
+                            .visibility;
+        }
+        if (s.joint.enabled && K > 1) return add_joint(k, K, slab_sat, maps, slab_v);
+        return add_combine(k, K, slab_v);
+    }
+
+private:
+    /// Creates the raster pipeline for `plan.count` targets if it does not exist yet.
+    void prepare_raster(const SlabPlan& plan) {
+        vk::Pipeline& p = raster_.at(size_t(plan.count));
+        if (p.pipeline) return;
+        vk::GraphicsPipelineDesc desc;
+        desc.vertex_shader = "sun_map.vert";
+        desc.fragment_shader = "sun_layers.frag";
+        desc.bindings = {vk::binding(0, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_FRAGMENT_BIT)};
+        desc.push_constant_bytes = sizeof(LayersPush);
+        desc.vertex_bindings = {{0, sizeof(GpuVertex), VK_VERTEX_INPUT_RATE_VERTEX}};
+        desc.vertex_attributes = caster_vertex_attributes();
+        desc.color_targets.assign(size_t(plan.count), {kSlabFormat, vk::Blend::AddRgbMultiplyA});
+        desc.cull_mode = VK_CULL_MODE_NONE; // both faces of every triangle cast
+        p = vk::create_graphics_pipeline(ctx_, desc);
+    }
+
+    /// sun.layers: clears the plan.count targets (T = 1) and draws every caster into its slab's target.
+    Slabs add_slab_raster(KernelFrame& k, const SlabPlan& plan) {
+        struct SlabsData { Slabs maps; };
+        const LightSpace ls = k.ls();
+        return k.graph
+            .add_pass<SlabsData>(
+                "sun.layers", graph::PassKind::Graphics,
+                [&](graph::PassBuilder& b, SlabsData& d) {
+                    for (int i = 0; i < plan.count; ++i)
+                        d.maps[i] = b.color_output(
+                            b.create_image("sun_slab." + std::to_string(i), {ls.width, ls.height, kSlabFormat}));
+                },
+                [this, ls, wind = k.settings.wind, plan](const SlabsData& d, graph::PassContext& c) {
+                    record_slabs(c.cmd(), ls, wind, plan, d.maps, c);
+                })
+            .maps;
+    }
+
+    void record_slabs(VkCommandBuffer cmd, const LightSpace& ls, const WindGpu& wind, const SlabPlan& plan,
+                      const Slabs& maps, graph::PassContext& c) const {
+        const vk::Pipeline& pipeline = raster_.at(size_t(plan.count));
+        std::vector<VkRenderingAttachmentInfo> targets(size_t(plan.count), {VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO});
+        for (int i = 0; i < plan.count; ++i) {
+            targets[i].imageView = c.view(maps[i]);
+            targets[i].imageLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
+            targets[i].loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
+            targets[i].storeOp = VK_ATTACHMENT_STORE_OP_STORE;
+            targets[i].clearValue.color = {{0.0f, 0.0f, 0.0f, 1.0f}};
+        }
+        VkRenderingInfo info{VK_STRUCTURE_TYPE_RENDERING_INFO};
+        info.renderArea = {{0, 0}, {ls.width, ls.height}};
+        info.layerCount = 1;
+        info.colorAttachmentCount = uint32_t(plan.count);
+        info.pColorAttachments = targets.data();
+        vkCmdBeginRendering(cmd, &info);
+        if (!scene_.empty()) {
+            VkViewport viewport{0, 0, float(ls.width), float(ls.height), 0, 1};
+            VkRect2D scissor{{0, 0}, {ls.width, ls.height}};
+            vkCmdSetViewport(cmd, 0, 1, &viewport);
+            vkCmdSetScissor(cmd, 0, 1, &scissor);
+            vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline.pipeline.get());
+            VkDeviceSize offset = 0;
+            VkBuffer vb = scene_.vertices().handle();
+            vkCmdBindVertexBuffers(cmd, 0, 1, &vb, &offset);
+            vkCmdBindIndexBuffer(cmd, scene_.indices().handle(), 0, VK_INDEX_TYPE_UINT32);
+            LayersPush push{pack(ls), wind, {}, {plan.lowest, plan.per_metre, float(plan.count), 0.0f}};
+            for (const GpuDraw& draw : scene_.draws()) {
+                if (!draw.casts) continue;
+                VkDescriptorImageInfo image{scene_.sampler(), scene_.texture_view(draw.texture),
+                                            VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
+                VkWriteDescriptorSet write{VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
+                write.dstBinding = 0;
+                write.descriptorCount = 1;
+                write.descriptorType = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
+                write.pImageInfo = &image;
+                ctx_.push_descriptors(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline.layout.get(), 0, {write});
+                push.material = {draw.material.alpha_mode, draw.material.alpha_cutoff, draw.material.base_alpha,
+                                 draw.material.has_texture};
+                vkCmdPushConstants(cmd, pipeline.layout.get(), VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT,
+                                   0, sizeof push, &push);
+                vkCmdDrawIndexed(cmd, draw.index_count, 1, draw.first_index, draw.vertex_offset, 0);
+            }
+        }
+        vkCmdEndRendering(cmd);
+    }
+
+    /// kernel.layered_combine: V = product of the K slab visibilities.
+    ImageHandle add_combine(KernelFrame& k, int K, const Slabs& slab_v) {
+        struct CombineData { Slabs slabs; ImageHandle visibility; };
+        return k.graph
+            .add_pass<CombineData>(
+                "kernel.layered_combine", graph::PassKind::Compute,
+                [&](graph::PassBuilder& b, CombineData& d) {
+                    for (int i = 0; i < K; ++i) d.slabs[i] = b.read_storage(slab_v[i]);
+                    d.visibility = b.write_storage(k.create_visibility(b));
+                },
+                [this, ls = k.ls(), K](const CombineData& d, graph::PassContext& c) {
+                    std::vector<vk::Bound> bound;
+                    for (int i = 0; i < kMaxSlabs; ++i) bound.push_back(vk::storage_image(c.view(d.slabs[i < K ? i : 0])));
+                    bound.push_back(vk::storage_image(c.view(d.visibility)));
+                    combine_.dispatch(c.cmd(), bound, gpu::CombinePush{K, 0, 0, 0}, kernel_groups(ls));
+                })
+            .visibility;
+    }
+
+    /// kernel.layered_joint: prod V_k where at most one slab is partial, the joint integral elsewhere.
+    ImageHandle add_joint(KernelFrame& k, int K, const Slabs& slab_sat, const Slabs& maps, const Slabs& slab_v) {
+        const int n = joint_samples_per_axis(k.settings.joint);
+        char text[96];
+        std::snprintf(text, sizeof text, "; joint integral (%d x %d points) where 2+ slabs are partial", n, n);
+        k.frame.method_reason += text;
+        const int radius = std::max(core_.table_radius(), 1);
+        const gpu::JointPush push{pack(k.ls()), core_.tan_alpha(), float(radius), radius, K, n, kShapeCells, 0, 0};
+        struct JointData { Slabs sats, maps, slabs; ImageHandle visibility; };
+        return k.graph
+            .add_pass<JointData>(
+                "kernel.layered_joint", graph::PassKind::Compute,
+                [&](graph::PassBuilder& b, JointData& d) {
+                    for (int i = 0; i < K; ++i) {
+                        d.sats[i] = b.read_storage(slab_sat[i]);
+                        d.maps[i] = b.read_storage(maps[i]);
+                        d.slabs[i] = b.read_storage(slab_v[i]);
+                    }
+                    d.visibility = b.write_storage(k.create_visibility(b));
+                },
+                [this, push, ls = k.ls(), K](const JointData& d, graph::PassContext& c) {
+                    std::vector<vk::Bound> bound;
+                    for (const Slabs* slabs : {&d.sats, &d.maps, &d.slabs})
+                        for (int i = 0; i < kMaxSlabs; ++i)
+                            bound.push_back(vk::storage_image(c.view((*slabs)[i < K ? i : 0])));
+                    bound.push_back(vk::storage_buffer(shape_cells_.handle()));
+                    bound.push_back(vk::storage_image(c.view(d.visibility)));
+                    joint_.dispatch(c.cmd(), bound, push, kernel_groups(ls));
+                })
+            .visibility;
+    }
+
+    const vk::Context& ctx_;
+    const GpuScene& scene_;
+    const SunKernelPass& core_;
+    std::array<vk::Pipeline, kMaxSlabs + 1> raster_; ///< by slab count
+    vk::ComputeKernel combine_, joint_;
+    vk::Buffer shape_cells_; ///< the shape over its 2 alpha square, kShapeCells^2 floats
+};
+
+} // namespace
+
+SlabPlan plan_slabs(const scene::Bounds& casters, int count) {
+    if (count < 1 || count > kMaxSlabs)
+        throw InputError("layers: must be in [1, " + std::to_string(kMaxSlabs) + "], got " + std::to_string(count));
+    SlabPlan plan;
+    plan.count = count;
+    const float lo = std::max(float(casters.min.y), 0.0f), hi = float(casters.max.y);
+    plan.lowest = lo;
+    plan.per_metre = hi > lo ? float(count) / (hi - lo) : 0.0f;
+    return plan;
+}
+
+int joint_samples_per_axis(const JointOptions& o) {
+    if (o.samples_per_axis != 0) {
+        if (o.samples_per_axis < 2 || o.samples_per_axis > 64)
+            throw InputError("joint samples per axis: must be 0 (from the error budget) or in [2, 64], got " +
+                             std::to_string(o.samples_per_axis));
+        return o.samples_per_axis;
+    }
+    if (!(o.error_budget > 0.0))
+        throw InputError("joint error budget: must be > 0, got " + std::to_string(o.error_budget));
+    // A shifted n x n grid over a disk cut by one straight edge: ~n cells are cut, each
+    // errs by up to its own area, at random: RMS ~ sqrt(n / 6) / (pi n^2 / 4) ~ 0.5 n^-1.5.
+    const double n = std::ceil(std::pow(0.5 / o.error_budget, 2.0 / 3.0));
+    return int(std::clamp(n, 4.0, 32.0));
+}
+
+template <>
+std::unique_ptr<SunKernelMethod> make_kernel_method<KernelMethod::Layered>(const MethodSetup& setup) {
+    return std::make_unique<Layered>(setup);
+}
+
+} // namespace kmr

@@ -1,0 +1,79 @@
+#pragma once
+// What a sun-kernel method is to DappledLight: an object built on the method's first
+// frame (pipelines, tables) whose add() declares the method's passes for one frame and
+// returns V. A method lives in one file of this folder with its shader(s) in shaders/,
+// and is registered by its line in KMR_KERNEL_METHODS (kernel_method.hpp), which also
+// declares its factory make_kernel_method<KernelMethod::Name> for the file to define.
+
+#include <memory>
+#include <optional>
+#include <string>
+
+#include "kernel_push.h"
+#include "komorebi/dappled_light.hpp"
+#include "komorebi/kernel_method.hpp"
+#include "komorebi/sun_kernel_pass.hpp"
+
+namespace kmr {
+
+/// What a method is built with.
+struct MethodSetup {
+    const vk::Context& ctx;
+    const GpuScene& scene;     ///< the casters (layered rasterizes its own slabs)
+    const SunKernelPass& core; ///< SAT build, tiles, span tables, shared by the methods
+};
+
+/// One frame, as a method's add() sees it.
+class KernelFrame {
+public:
+    KernelFrame(graph::RenderGraph& graph, DappledFrame& frame, const DappledSettings& settings,
+                const SunKernelPass& core)
+        : graph(graph), frame(frame), settings(settings), core_(core) {}
+
+    graph::RenderGraph& graph;
+    DappledFrame& frame; ///< ls, sun_map, nearest; a method may add to method_reason and set tiles
+    const DappledSettings& settings;
+
+    const LightSpace& ls() const { return frame.ls; }
+    /// The SAT build of the sun map (kernel.sat_rows, kernel.sat_columns), added on first call.
+    const SatBuild& sun_sat() {
+        if (!sun_sat_)
+            sun_sat_ = core_.add_sat_build(graph, frame.ls, frame.sun_map, "kernel.sat_rows", "kernel.sat_columns",
+                                           "sat", "");
+        return *sun_sat_;
+    }
+    /// A visibility image (R32F, the map's size) for the pass being declared to write.
+    graph::ImageHandle create_visibility(graph::PassBuilder& b, const std::string& name = "visibility") const {
+        return b.create_image(name, {frame.ls.width, frame.ls.height, SunKernelPass::kVisibilityFormat});
+    }
+
+private:
+    const SunKernelPass& core_;
+    std::optional<SatBuild> sun_sat_;
+};
+
+class SunKernelMethod {
+public:
+    virtual ~SunKernelMethod() = default;
+    /// Declares this frame's passes (named "kernel.<name>..."); returns V (R32F, light space).
+    virtual graph::ImageHandle add(KernelFrame& k) = 0;
+};
+
+/// The factory each method file defines, one per line of KMR_KERNEL_METHODS.
+template <KernelMethod M>
+std::unique_ptr<SunKernelMethod> make_kernel_method(const MethodSetup& setup);
+#define KMR_KERNEL_METHOD_FACTORY(id, name, summary)                                                             \
+    template <>                                                                                                  \
+    std::unique_ptr<SunKernelMethod> make_kernel_method<KernelMethod::id>(const MethodSetup& setup);
+KMR_KERNEL_METHODS(KMR_KERNEL_METHOD_FACTORY)
+#undef KMR_KERNEL_METHOD_FACTORY
+
+/// The registered method `method` (not Auto).
+std::unique_ptr<SunKernelMethod> create_kernel_method(KernelMethod method, const MethodSetup& setup);
+
+/// Work groups of the 8 x 8 kernels over the map (kernel_tiles.glsl needs 8 x 8).
+inline vk::Groups kernel_groups(const LightSpace& ls) {
+    return vk::groups_2d(ls.width, ls.height, SunKernelPass::kTile);
+}
+
+} // namespace kmr

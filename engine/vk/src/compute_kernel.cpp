@@ -1,0 +1,98 @@
+#include "komorebi/vk/compute_kernel.hpp"
+
+#include "komorebi/base/error.hpp"
+#include "komorebi/vk/context.hpp"
+
+namespace kmr::vk {
+
+namespace {
+
+VkDescriptorType descriptor_type(Slot slot) {
+    switch (slot) {
+    case Slot::StorageImage: return VK_DESCRIPTOR_TYPE_STORAGE_IMAGE;
+    case Slot::SampledImage: return VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
+    case Slot::StorageBuffer: return VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
+    }
+    return VK_DESCRIPTOR_TYPE_MAX_ENUM;
+}
+
+const char* slot_name(Slot slot) {
+    switch (slot) {
+    case Slot::StorageImage: return "storage image";
+    case Slot::SampledImage: return "sampled image";
+    case Slot::StorageBuffer: return "storage buffer";
+    }
+    return "?";
+}
+
+} // namespace
+
+Bound storage_image(VkImageView view) {
+    Bound b;
+    b.slot = Slot::StorageImage;
+    b.image = {VK_NULL_HANDLE, view, VK_IMAGE_LAYOUT_GENERAL};
+    return b;
+}
+
+Bound sampled_image(VkImageView view, VkSampler sampler, VkImageLayout layout) {
+    Bound b;
+    b.slot = Slot::SampledImage;
+    b.image = {sampler, view, layout};
+    return b;
+}
+
+Bound storage_buffer(VkBuffer buffer) {
+    Bound b;
+    b.slot = Slot::StorageBuffer;
+    b.buffer = {buffer, 0, VK_WHOLE_SIZE};
+    return b;
+}
+
+Groups groups_2d(uint32_t width, uint32_t height, uint32_t group) {
+    return {(width + group - 1) / group, (height + group - 1) / group, 1};
+}
+
+Groups groups_1d(uint32_t count, uint32_t group) { return {(count + group - 1) / group, 1, 1}; }
+
+ComputeKernel::ComputeKernel(const Context& ctx, std::string shader, std::vector<Binding> bindings,
+                             uint32_t push_bytes, const std::vector<SpecConstant>& spec)
+    : ctx_(&ctx), shader_(std::move(shader)), bindings_(std::move(bindings)), push_bytes_(push_bytes) {
+    std::vector<VkDescriptorSetLayoutBinding> layout;
+    for (uint32_t i = 0; i < bindings_.size(); ++i)
+        layout.push_back(binding(i, descriptor_type(bindings_[i].slot), VK_SHADER_STAGE_COMPUTE_BIT));
+    pipeline_ = create_compute_pipeline(ctx, shader_, layout, push_bytes_, spec);
+}
+
+void ComputeKernel::record(VkCommandBuffer cmd, std::span<const Bound> resources, const void* push,
+                           uint32_t push_bytes, Groups groups) const {
+    if (!ctx_) throw RuntimeError("ComputeKernel::dispatch on a kernel that was never created");
+    if (resources.size() != bindings_.size())
+        throw RuntimeError(shader_ + ": " + std::to_string(resources.size()) + " resources for " +
+                           std::to_string(bindings_.size()) + " bindings");
+    if (push_bytes != push_bytes_)
+        throw RuntimeError(shader_ + ": push constants of " + std::to_string(push_bytes) + " bytes, the layout has " +
+                           std::to_string(push_bytes_));
+    std::vector<VkWriteDescriptorSet> writes;
+    writes.reserve(resources.size());
+    uint32_t i = 0;
+    for (const Bound& r : resources) {
+        if (r.slot != bindings_[i].slot)
+            throw RuntimeError(shader_ + ": binding " + std::to_string(i) + " ('" + bindings_[i].name + "') is a " +
+                               slot_name(bindings_[i].slot) + ", given a " + slot_name(r.slot));
+        VkWriteDescriptorSet w{VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
+        w.dstBinding = i;
+        w.descriptorCount = 1;
+        w.descriptorType = descriptor_type(r.slot);
+        if (r.slot == Slot::StorageBuffer) w.pBufferInfo = &r.buffer;
+        else w.pImageInfo = &r.image;
+        writes.push_back(w);
+        ++i;
+    }
+    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipeline_.pipeline.get());
+    ctx_->push_descriptors(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipeline_.layout.get(), 0, writes);
+    if (push_bytes)
+        vkCmdPushConstants(cmd, pipeline_.layout.get(), VK_SHADER_STAGE_COMPUTE_BIT, 0, push_bytes, push);
+    vkCmdDispatch(cmd, groups.x, groups.y, groups.z);
+}
+
+} // namespace kmr::vk
