@@ -1,6 +1,6 @@
 // Accuracy of the GPU ground map (methods brute, sat, auto) against the Embree reference
 // on the same rectangle and pixel grid: V(p) = the share of the sun's shape seen from p
-// (DESIGN.md "Visibility"). Scenes: a pinhole plate framing one spot (high, low and
+// (docs/design.md#visibility). Scenes: a pinhole plate framing one spot (high, low and
 // eclipsed suns), two plates 3 m apart (occluders not at one depth), a small procedural
 // tree. Suns are ones the methods were not tuned on. Every number is printed with a
 // "[ measured ]" prefix.

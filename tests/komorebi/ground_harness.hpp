@@ -47,7 +47,7 @@ inline FloatImage render_ground(const vk::Context& ctx, const scene::Scene& scen
     return result.ground;
 }
 
-/// World (x, z) of the centre of ground pixel (i, j) (DESIGN.md raster convention).
+/// World (x, z) of the centre of ground pixel (i, j) (docs/design.md#ground-visibility-maps).
 inline glm::dvec2 pixel_centre(const GroundRect& r, uint32_t w, uint32_t h, uint32_t i, uint32_t j) {
     return {r.x0 + (i + 0.5) * r.width() / w, r.z0 + (j + 0.5) * r.depth() / h};
 }

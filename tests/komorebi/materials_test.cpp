@@ -1,4 +1,4 @@
-// Materials through the GPU path, as DESIGN.md states them (glTF): BLEND casts with
+// Materials through the GPU path, as docs/design.md#materials states them (glTF): BLEND casts with
 // opacity alpha = texture alpha x factor, so V = 1 - alpha under a wide sun and layers
 // multiply (0.7, 0.49); MASK casts where alpha >= alphaCutoff, so at a tiny sun (a hard
 // shadow) a checker texture gives V = 1 through its cut-outs and 0 elsewhere, with texel

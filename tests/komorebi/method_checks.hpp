@@ -56,7 +56,7 @@ inline int open_texels(const LightSpace& ls, double hole, double height) {
     return n;
 }
 
-/// What the pinhole-spot check measures against DESIGN.md's ellipse.
+/// What the pinhole-spot check measures against the ellipse of docs/design.md#spot-on-flat-ground.
 struct SpotCheck {
     sun::SpotPrediction predicted;
     glm::dvec2 centroid{0.0};

@@ -1,5 +1,6 @@
 // Through a pinhole the sun's image lands point-reflected: the point of the sun at
-// observer offset (dr, du) lands at g - g0 = -t dr R + (t / sin e) du H (DESIGN.md).
+// observer offset (dr, du) lands at g - g0 = -t dr R + (t / sin e) du H
+// (docs/design.md#orientation).
 // Checked with the centroid of asymmetric shapes (an eclipse crescent, a letter F)
 // against that mapping, for suns in the south, north and east at 35 degrees.
 

@@ -1,7 +1,7 @@
-// A thin plate with one small square hole: the spot on the ground is the ellipse DESIGN.md
-// predicts (centre h / tan e away from the sun, semi-axes t tan(alpha) across and
-// t tan(alpha) / sin e along the sun's azimuth), and it carries exactly the light the
-// hole lets through.
+// A thin plate with one small square hole: the spot on the ground is the ellipse of
+// docs/design.md#spot-on-flat-ground (centre h / tan e away from the sun, semi-axes
+// t tan(alpha) across and t tan(alpha) / sin e along the sun's azimuth), and it carries
+// exactly the light the hole lets through.
 
 #include <cmath>
 

@@ -1,8 +1,8 @@
-// SAT precision at 4096² (DESIGN.md "summed-area tables"): the engine's SAT is uint32 of
-// 16-bit fixed-point texels with wrap-around differences, so every box of at most 65536
-// texels must come out exactly, though the table's own entries wrap many times over. The
-// real shaders (sat_rows.comp, sat_columns.comp) build the table from a 4096² RGBA32F sun
-// map; a small test shader gathers thousands of boxes through the engine's box_sum
+// SAT precision at 4096² (docs/design.md#summed-area-table-precision): the engine's SAT
+// is uint32 of 16-bit fixed-point texels with wrap-around differences, so every box of at
+// most 65536 texels must come out exactly, though the table's own entries wrap many times
+// over. The real shaders (sat_rows.comp, sat_columns.comp) build the table from a 4096²
+// RGBA32F sun map; a small test shader gathers thousands of boxes through the engine's box_sum
 // (common/sun_kernel.glsl, edge clamping included), and each is compared with a uint64 sum
 // of the same quantised values on the CPU. An fp32 SAT of the same data is measured beside
 // it to show what the fixed point buys.
@@ -226,7 +226,8 @@ struct Result {
 
 Result check(const vk::Context& ctx, const std::vector<Texel>& texels, const std::vector<Box>& boxes) {
     const std::vector<glm::uvec4> gpu = gpu_box_sums(ctx, texels, boxes);
-    // An fp32 SAT of T in [0, 1], the alternative DESIGN.md warns about.
+    // An fp32 SAT of T in [0, 1], the alternative docs/design.md#summed-area-table-precision
+    // warns about.
     std::vector<float> f32(size_t(kSize) * kSize);
     for (uint32_t y = 0; y < kSize; ++y) {
         float row = 0;

@@ -1,5 +1,6 @@
-// A plate with a small square hole: the spot on the ground against DESIGN.md's flat-ground
-// geometry (centre, energy, ellipse moments) and its orientation (the letter F).
+// A plate with a small square hole: the spot on the ground against the flat-ground geometry of
+// docs/design.md#spot-on-flat-ground (centre, energy, ellipse moments) and its orientation
+// (the letter F, docs/design.md#orientation).
 #include <cmath>
 #include <cstdlib>
 #include <string>
@@ -133,8 +134,8 @@ TEST(PinholeOrientation, LetterFLandsAsDesignSays) {
     d.image_path = std::string(dir ? dir : KOMOREBI_TEST_DATA_DIR) + "/sun_F.png";
     const Shape shape = Shape::create(d);
 
-    // Sun due south at 60 degrees: DESIGN.md says the F lands upside down, unmirrored, on
-    // a north-up map.
+    // Sun due south at 60 degrees: the F lands upside down, unmirrored, on a north-up map
+    // (docs/design.md#orientation).
     const double h = 4.0;
     const auto frame = make_sun_frame(60, 180);
     const auto pred = predict_spot(frame, {0, h, 0});
@@ -148,7 +149,7 @@ TEST(PinholeOrientation, LetterFLandsAsDesignSays) {
     o.samples = 1024;
     const auto v = ground_visibility(rs, shape, frame, rect, o);
 
-    // DESIGN.md: the sun's point (dr, du) through a gap at q lands at
+    // docs/design.md#orientation: the sun's point (dr, du) through a gap at q lands at
     // g = q - (h / tan e) H - t dr R + (t / sin e) du H. Invert it for each pixel and average
     // the shape over the hole; `flip_r` / `flip_u` build the wrong handednesses.
     auto predicted = [&](bool flip_r, bool flip_u) {

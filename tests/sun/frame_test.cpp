@@ -1,5 +1,5 @@
-// Sun direction, observer frame and flat-ground spot geometry vs DESIGN.md's formulas
-// and worked numbers.
+// Sun direction, observer frame and flat-ground spot geometry vs the formulas and worked
+// numbers of docs/design.md#world-and-sun-direction and docs/design.md#spot-on-flat-ground.
 #include <cmath>
 
 #include <gtest/gtest.h>
@@ -101,7 +101,7 @@ TEST(SunFrame, DirectionOffsets) {
 }
 
 TEST(SpotPrediction, WorkedNumbers) {
-    // DESIGN.md: h = 5 m, e = 90 -> 4.7 cm diameter (the thesis's 4.6 cm).
+    // docs/design.md#spot-on-flat-ground: h = 5 m, e = 90 -> 4.7 cm diameter (the thesis's 4.6 cm).
     const auto z = predict_spot(make_sun_frame(90, 0), {0, 5, 0});
     EXPECT_NEAR(2 * z.semi_across, 0.04653, 1e-4);
     EXPECT_NEAR(z.semi_along, z.semi_across, 1e-12);

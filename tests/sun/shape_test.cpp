@@ -15,7 +15,7 @@ using kmr::sun::Shape;
 using kmr::sun::ShapeDesc;
 using kmr::sun::ShapeKind;
 
-constexpr double kTanAlpha = 4.653e-3; // DESIGN.md: tan(0.2666 deg)
+constexpr double kTanAlpha = 4.653e-3; // docs/design.md#kernel-radius: tan(0.2666 deg)
 
 double sum(const std::vector<double>& v) { return std::accumulate(v.begin(), v.end(), 0.0); }
 

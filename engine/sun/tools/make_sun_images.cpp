@@ -1,7 +1,7 @@
 // Writes the small shaped-sun assets: a crescent and a five-pointed star (64x64) for the
 // samples, and an asymmetric letter F (16x16) for orientation tests. Single-channel
 // 8-bit PNG holding linear radiance (1 = full sun); image top = zenith side, right = the
-// observer's right (DESIGN.md).
+// observer's right (docs/design.md#sun-image-files).
 //
 //   komorebi_sun_images <crescent.png> <star.png> <F.png>
 

@@ -1,8 +1,8 @@
 #pragma once
 // Ground truth for the sun-kernel pass: visibility V(p) of the sun's shape by ray tracing
 // stratified directions through the real alpha-tested geometry with Embree 3 (CPU).
-// Slow by design; used by tests and the benchmark as the yardstick (DESIGN.md,
-// "reference").
+// Slow by design; used by tests and the benchmark as the yardstick
+// (docs/design.md#reference).
 
 #include <cstdint>
 #include <functional>
@@ -64,7 +64,7 @@ private:
     std::unique_ptr<Impl> impl_;
 };
 
-/// A ground rectangle x0 < x1, z0 < z1 rasterized W x H (DESIGN.md raster convention).
+/// A ground rectangle x0 < x1, z0 < z1 rasterized W x H (docs/design.md#ground-visibility-maps).
 struct GroundRect {
     double x0 = -1.0, z0 = -1.0, x1 = 1.0, z1 = 1.0;
     int width = 128;

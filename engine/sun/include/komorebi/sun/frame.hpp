@@ -1,7 +1,7 @@
 #pragma once
-// The sun's direction and the observer frame it is described in (DESIGN.md,
-// "Conventions" and "Orientation"), plus the flat-ground spot geometry that tests use as
-// the analytic answer.
+// The sun's direction and the observer frame it is described in
+// (docs/design.md#world-and-sun-direction, docs/design.md#orientation), plus the
+// flat-ground spot geometry that tests use as the analytic answer.
 
 #include <glm/glm.hpp>
 

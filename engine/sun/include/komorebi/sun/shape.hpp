@@ -5,7 +5,7 @@
 //
 // Offsets (dr, du) are tangent-plane coordinates at unit distance along L in the observer
 // frame (R right, U up, see frame.hpp); they equal radians to within alpha^2 / 3 ~ 1e-5
-// relative, and make the kernel radius exactly t * tan(alpha) as DESIGN.md states.
+// relative, and make the kernel radius exactly t * tan(alpha) (docs/design.md#kernel-radius).
 
 #include <optional>
 #include <string>

@@ -1,8 +1,9 @@
 #pragma once
 // Where the sun stands in the sky for a date, a clock time, a time zone and a place on the
-// Earth: apparent topocentric elevation and azimuth (DESIGN.md's convention: azimuth
-// clockwise from north, 0 N, 90 E, 180 S, 270 W), through libnova's VSOP87 solar
-// ephemeris (Meeus), with parallax and, optionally, atmospheric refraction. Validated
+// Earth: apparent topocentric elevation and azimuth (the convention of
+// docs/design.md#world-and-sun-direction: azimuth clockwise from north, 0 N, 90 E,
+// 180 S, 270 W), through libnova's VSOP87 solar ephemeris (Meeus), with parallax and,
+// optionally, atmospheric refraction. Validated
 // against NREL's SPA and the NOAA solar calculator in tests/sun/solar_position_test.cpp.
 
 namespace kmr::sun {

@@ -4,8 +4,9 @@
 // nested iso-level binary layers. Everything is flat (ints and floats) for upload.
 //
 // Span coordinates are texel offsets from the kernel centre in kernel-image order:
-// dy < 0 is the top (+U, zenith side), dx > 0 is +R. The gather form of DESIGN.md,
-// V(x) = sum S(delta) T(x + t delta), reads T at light-space offset dx R - dy U.
+// dy < 0 is the top (+U, zenith side), dx > 0 is +R. The gather form
+// V(x) = sum S(delta) T(x + t delta) (docs/design.md#convolution-form) reads T at
+// light-space offset dx R - dy U.
 
 #include <cstdint>
 #include <vector>
