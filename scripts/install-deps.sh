@@ -13,6 +13,7 @@ packages=(
   libgtest-dev libbenchmark-dev
   xvfb xauth python3-matplotlib
   clang libclang-rt-14-dev  # scripts/sanitize.sh, scripts/fuzz.sh: ASan, UBSan, libFuzzer
+  clang-format  # scripts/check-format.sh
 )
 
 missing=()
