@@ -23,22 +23,9 @@ if(CCACHE_PROGRAM)
   set(CMAKE_C_COMPILER_LAUNCHER ${CCACHE_PROGRAM})
 endif()
 
-# Every dependency is a Debian 12 package, found through its own CMake config or
-# CMake's find module (see README.md for the package list).
-find_package(Vulkan 1.3 REQUIRED)
-find_package(glm REQUIRED)
-find_package(OpenImageIO REQUIRED)
-# Debian's OpenImageIO::OpenImageIO lists the absent /usr/include/opencv4 as an include
-# directory, which CMake rejects; link the library file plus OpenImageIO_Util (which
-# carries the real usage requirements). The headers live in /usr/include.
-add_library(komorebi_oiio INTERFACE)
-add_library(komorebi::oiio ALIAS komorebi_oiio)
-target_link_libraries(komorebi_oiio INTERFACE
-  $<TARGET_FILE:OpenImageIO::OpenImageIO> OpenImageIO::OpenImageIO_Util)
-find_package(embree 3 REQUIRED)
-find_package(CLI11 QUIET)
-find_program(GLSLANG_VALIDATOR glslangValidator REQUIRED)
-
+# Every dependency is a Debian 12 package, found in third_party/dependencies.cmake (the
+# manifest: third_party/README.md).
+include(third_party/dependencies.cmake)
 include(cmake/KomorebiWarnings.cmake)
 include(cmake/KomorebiShaders.cmake)
 

@@ -4,8 +4,6 @@
 # gpu_runner.* (frames and per-pass timings), errors.* (reference and error statistics),
 # machine.* (bandwidth and byte bounds), whole_frame.*, skip_rows.* (the skip rules on and
 # off), targets.cpp, report.* (CSV, JSON, Markdown); plots.py draws the charts.
-find_package(CLI11 REQUIRED)
-find_package(nlohmann_json 3 REQUIRED)
 add_executable(komorebi-bench
   src/main.cpp
   src/sweep.cpp

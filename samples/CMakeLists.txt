@@ -1,26 +1,12 @@
-find_package(glfw3 3.3 REQUIRED)
 add_library(komorebi_samples_common STATIC common/scene_setup.cpp common/window.cpp)
 target_include_directories(komorebi_samples_common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/common)
 target_link_libraries(komorebi_samples_common PUBLIC komorebi::core komorebi::scene glfw)
 komorebi_warnings(komorebi_samples_common)
 
-find_package(CLI11 REQUIRED)
 add_executable(komorebi-render render/main.cpp render/render_options.cpp)
 target_link_libraries(komorebi-render PRIVATE komorebi_samples_common komorebi::core komorebi::graph
   komorebi::profile komorebi::reference CLI11::CLI11)
 komorebi_warnings(komorebi-render)
-
-# Dear ImGui from Debian (libimgui-dev, 1.86): the core from libimgui.a, the GLFW and
-# Vulkan backends compiled here from the sources the package ships.
-find_path(IMGUI_INCLUDE_DIR imgui.h PATH_SUFFIXES imgui REQUIRED)
-find_library(IMGUI_LIBRARY imgui REQUIRED)
-find_library(STB_LIBRARY stb REQUIRED) # libimgui.a's own dependency (imgui.pc: Requires stb)
-find_path(IMGUI_BACKENDS_DIR imgui_impl_vulkan.cpp
-  PATHS /usr/share/doc/libimgui-dev/examples/backends REQUIRED NO_DEFAULT_PATH)
-add_library(komorebi_imgui_backends STATIC
-  ${IMGUI_BACKENDS_DIR}/imgui_impl_glfw.cpp ${IMGUI_BACKENDS_DIR}/imgui_impl_vulkan.cpp)
-target_include_directories(komorebi_imgui_backends SYSTEM PUBLIC ${IMGUI_INCLUDE_DIR} ${IMGUI_INCLUDE_DIR}/backends)
-target_link_libraries(komorebi_imgui_backends PUBLIC ${IMGUI_LIBRARY} ${STB_LIBRARY} glfw Vulkan::Vulkan)
 
 # The walkthrough's parts as a library, so tests/walkthrough can check them without a window.
 add_library(komorebi_walkthrough STATIC

@@ -1,4 +1,3 @@
-find_package(GTest REQUIRED)
 include(GoogleTest)
 
 # komorebi_add_test(NAME name SOURCES ... LIBS ... LABELS unit|vk|golden|stress|bench)

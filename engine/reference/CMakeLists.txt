@@ -4,7 +4,6 @@ add_library(komorebi_reference
   src/visibility.cpp)
 add_library(komorebi::reference ALIAS komorebi_reference)
 target_include_directories(komorebi_reference PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
-find_package(Threads REQUIRED)
 target_link_libraries(komorebi_reference
   PUBLIC komorebi::scene komorebi::sun
   PRIVATE embree Threads::Threads)

@@ -1,8 +1,4 @@
 # Scene data, glTF input/output and the procedural test scenes.
-find_package(TinyGLTF REQUIRED)
-find_library(KOMOREBI_STB_LIBRARY stb REQUIRED)
-find_path(KOMOREBI_STB_INCLUDE stb/stb_image_write.h REQUIRED)
-
 add_library(komorebi_scene
   src/scene.cpp
   src/gltf_accessor.cpp

@@ -11,13 +11,10 @@ add_library(komorebi_sun
   src/solar_position.cpp)
 add_library(komorebi::sun ALIAS komorebi_sun)
 target_include_directories(komorebi_sun PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
-find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 target_link_libraries(komorebi_sun
   PUBLIC glm::glm komorebi::base
   PRIVATE Eigen3::Eigen komorebi::oiio)
-# libnova (Debian libnova-dev) for the solar ephemeris; it ships no CMake config.
-find_path(LIBNOVA_INCLUDE_DIR libnova/solar.h REQUIRED)
-find_library(LIBNOVA_LIBRARY nova REQUIRED)
+# libnova (Debian libnova-dev) for the solar ephemeris, found in third_party/dependencies.cmake.
 target_include_directories(komorebi_sun PRIVATE ${LIBNOVA_INCLUDE_DIR})
 target_link_libraries(komorebi_sun PRIVATE ${LIBNOVA_LIBRARY})
 komorebi_warnings(komorebi_sun)
