@@ -2,7 +2,9 @@
 #   find_package(komorebi 0.1 REQUIRED)
 #   target_link_libraries(app PRIVATE komorebi::komorebi)
 # The libraries are static; their private dependencies (Debian packages) are found again
-# by komorebiConfig.cmake. The CPU reference (Embree) is a test tool and is not installed.
+# by komorebiConfig.cmake (third_party/dependencies.cmake finds them for the build). Every
+# exported target requires cxx_std_20 of its users. The CPU reference (Embree) is a test
+# tool and is not installed.
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
 
@@ -24,10 +26,14 @@ foreach(target IN LISTS komorebi_install_targets)
   set_target_properties(${target} PROPERTIES EXPORT_NAME ${export_name})
   get_target_property(type ${target} TYPE)
   if(type STREQUAL "INTERFACE_LIBRARY")
-    target_include_directories(${target} INTERFACE $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+    set(scope INTERFACE)
   else()
-    target_include_directories(${target} PUBLIC $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+    set(scope PUBLIC)
   endif()
+  target_include_directories(${target} ${scope} $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+  # The public headers are C++20 (defaulted operator== and operator<=>): the exported
+  # targets carry the standard, so a consumer that sets none still compiles them.
+  target_compile_features(${target} ${scope} cxx_std_20)
 endforeach()
 
 install(TARGETS ${komorebi_install_targets} EXPORT komorebiTargets
