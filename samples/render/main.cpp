@@ -8,6 +8,7 @@
 #include <fstream>
 
 #include "komorebi/headless_renderer.hpp"
+#include "komorebi/kernel_method.hpp"
 #include "komorebi/base/error.hpp"
 #include "komorebi/reference/reference.hpp"
 #include "komorebi/vk/context.hpp"
@@ -21,6 +22,13 @@ using namespace kmr;
 void write_text(const std::string& path, const std::string& text, const char* option) {
     std::ofstream out(path);
     if (!out || !(out << text)) throw InputError(std::string(option) + ": cannot write '" + path + "'");
+}
+
+/// The registered methods as the README's table (tests/cli checks the README against it).
+int list_methods() {
+    std::printf("| method | what it does |\n|---|---|\n");
+    for (const KernelMethodInfo& m : kernel_methods()) std::printf("| `%s` | %s |\n", m.name, m.summary);
+    return 0;
 }
 
 int list_devices() {
@@ -56,6 +64,7 @@ int run(int argc, char** argv) {
         std::printf("%s", o.help_text.c_str());
         return 0;
     }
+    if (o.list_methods) return list_methods();
     if (o.list_devices) return list_devices();
 
     // Validate every input before touching the GPU.

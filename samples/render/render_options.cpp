@@ -91,6 +91,7 @@ RenderOptions parse_render_options(int argc, const char* const* argv) {
     app.add_option("--display", o.display, "srgb|gamma: display curve (gamma = the thesis's y = x^(1/2))");
     app.add_option("--reference-samples", o.reference_samples, "sun samples per receiver for --method reference");
     app.add_flag("--list-devices", o.list_devices, "list Vulkan devices and exit");
+    app.add_flag("--list-methods", o.list_methods, "list the sun-kernel methods (a markdown table) and exit");
     app.add_option("--device", o.device, "Vulkan device index or name substring");
     app.set_help_flag("-h,--help", "print this help");
     try {

@@ -36,6 +36,7 @@ struct RenderOptions {
     std::string display = "srgb";      ///< srgb | gamma (the thesis's y = x^(1/2))
     uint32_t reference_samples = 256;
     bool list_devices = false;
+    bool list_methods = false; ///< print the sun-kernel methods as a markdown table and exit
     std::string device;
     bool help = false;
     std::string help_text;

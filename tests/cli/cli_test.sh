@@ -119,9 +119,21 @@ if [ "$rc" -ne 1 ] || ! grep -q "no Vulkan driver is installed" <<<"$out"; then
 expect 0 "wrote" --ground-rect -2,-5,0,-3 --size 32x24 --visibility-out "$work/a.exr"
 expect 0 "wrote" --ground-rect=-2,-5,0,-3 --size 32 --visibility-out "$work/b.exr" --image-out "$work/b.png" \
   --view-size 64x36 --profile-out "$work/b.json" --graph-out "$work/b.dot" --trace-out "$work/b.trace.json" --frames 2
-for m in brute sat separable layered auto; do
+# Every registered method runs (the names come from the registry, as --method reads them).
+methods=$("$bin" --list-methods | sed -n 's/^| `\([a-z]*\)` | .*/\1/p')
+[ -n "$methods" ] || { echo "FAIL: --list-methods printed no method"; failures=$((failures + 1)); }
+for m in $methods auto; do
   expect 0 "method $m|method sat|method brute" --method $m --ground-rect -4.5,-7,-1.5,-4 --size 32 --visibility-out "$work/$m.exr"
 done
+# The README's method table is the registry's, line for line.
+readme_table=$(sed -n '/<!-- methods:begin/,/<!-- methods:end -->/p' "$src/README.md" | sed '1d;$d')
+if [ "$readme_table" != "$("$bin" --list-methods)" ]; then
+  echo "FAIL: README.md's method table differs from komorebi-render --list-methods:"
+  diff <(echo "$readme_table") <("$bin" --list-methods) | head -20
+  failures=$((failures + 1))
+else
+  passed=$((passed + 1))
+fi
 expect 0 "rank 2" --method separable --separable-rank 2 --ground-rect -1,-1,1,1 --size 16 --visibility-out "$work/s2.exr"
 expect 0 "warning: eclipse: the moon hides the whole sun" --eclipse 0,0 --ground-rect -1,-1,1,1 --size 8 \
   --visibility-out "$work/eclipse.exr"
