@@ -1,5 +1,5 @@
 #version 460
-// Resamples light-space visibility onto the ground raster of DESIGN.md: pixel (i, j) has
+// Resamples light-space visibility onto the ground raster of docs/design.md#ground-visibility-maps: pixel (i, j) has
 // its centre at x = x0 + (i + 1/2)(x1 - x0)/W, z = z0 + (j + 1/2)(z1 - z0)/H, row 0 north.
 #extension GL_GOOGLE_include_directive : require
 #include "light_space.glsl"

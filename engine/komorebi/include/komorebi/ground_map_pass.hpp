@@ -1,5 +1,5 @@
 #pragma once
-// Resamples light-space visibility onto the ground raster DESIGN.md fixes (W x H R32F,
+// Resamples light-space visibility onto the ground raster docs/design.md#ground-visibility-maps fixes (W x H R32F,
 // row 0 = north edge), the map `komorebi-render --visibility-out` writes.
 
 #include <vulkan/vulkan.h>

@@ -1,6 +1,6 @@
 #pragma once
 // Files the module writes and reads, through OpenImageIO: ground visibility maps as
-// single-channel float OpenEXR (DESIGN.md's raster convention), pictures as PNG.
+// single-channel float OpenEXR (docs/design.md#ground-visibility-maps), pictures as PNG.
 
 #include <cstdint>
 #include <string>
