@@ -18,7 +18,8 @@ namespace kmr {
     X(Separable, "separable", "rank-k SVD of the shape in two 1D passes, O(k r); low ranks ring negative")     \
     X(Layered, "layered", "K height slabs, each by sat at its own t; joint integral where 2+ slabs overlap")    \
     X(Pcss, "pcss", "baseline: PCSS, Poisson-disk blocker search and PCF over the nearest-caster depth")       \
-    X(Hard, "hard", "V = T, no convolution: exact when every kernel is under half a texel")
+    X(Hard, "hard", "V = T, no convolution: exact when every kernel is under half a texel") \
+    /* a new method: one line above this one */
 
 /// A sun-kernel method, or Auto (chosen per frame by kmr::choose_method).
 enum class KernelMethod {
