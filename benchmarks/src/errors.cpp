@@ -1,14 +1,14 @@
 #include "errors.hpp"
 
+#include "komorebi/reference/reference.hpp"
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <cstring>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
-
-#include "komorebi/reference/reference.hpp"
 
 namespace kmr::bench {
 
@@ -36,7 +36,8 @@ namespace {
 /// FNV-1a: a file name for a cache key that is the same on every run.
 uint64_t fnv1a(const std::string& s) {
     uint64_t h = 1469598103934665603ull;
-    for (unsigned char c : s) h = (h ^ c) * 1099511628211ull;
+    for (unsigned char c : s)
+        h = (h ^ c) * 1099511628211ull;
     return h;
 }
 
@@ -88,7 +89,8 @@ const ReferenceMap& ReferenceCache::get(const std::string& key, const Stage& st,
         const reference::ReferenceScene rs(st.scene);
         const sun::Shape shape = sun::Shape::create(st.shape);
         const sun::SunFrame frame = sun::make_sun_frame(s.elevation_deg, s.azimuth_deg);
-        const reference::GroundRect rect{st.error_rect.x0, st.error_rect.z0, st.error_rect.x1, st.error_rect.z1, px, px};
+        const reference::GroundRect rect{
+            st.error_rect.x0, st.error_rect.z0, st.error_rect.x1, st.error_rect.z1, px, px};
         reference::Options o;
         o.samples = samples_;
         map.values = reference::ground_visibility(rs, shape, frame, rect, o);
@@ -96,7 +98,8 @@ const ReferenceMap& ReferenceCache::get(const std::string& key, const Stage& st,
         o.seed = 2;
         const std::vector<float> second = reference::ground_visibility(rs, shape, frame, rect, o);
         double sq = 0;
-        for (size_t i = 0; i < second.size(); ++i) sq += std::pow(double(map.values[i]) - second[i], 2);
+        for (size_t i = 0; i < second.size(); ++i)
+            sq += std::pow(double(map.values[i]) - second[i], 2);
         map.noise = std::sqrt(sq / (2.0 * double(second.size())));
         map.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
         if (!path.empty()) write_floats(path, map.values, map.noise);

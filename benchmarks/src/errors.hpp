@@ -3,12 +3,12 @@
 // the stage's error rectangle and pixel grid, cached per setting in memory and on disk
 // (every method of a setting shares one reference), and the statistics the CSV reports.
 
+#include "komorebi/scene/scene.hpp"
+#include "scenes.hpp"
+
 #include <map>
 #include <string>
 #include <vector>
-
-#include "komorebi/scene/scene.hpp"
-#include "scenes.hpp"
 
 namespace kmr::bench {
 
@@ -30,7 +30,7 @@ struct ReferenceMap {
 };
 
 class ReferenceCache {
-public:
+  public:
     /// `dir`: where maps are kept between runs (empty: memory only). `samples`: sun
     /// directions per pixel, rounded to a square.
     ReferenceCache(std::string dir, int samples);
@@ -38,7 +38,7 @@ public:
     /// The reference for `key` over `stage`'s error rectangle, `px` x `px`.
     const ReferenceMap& get(const std::string& key, const Stage& stage, const Setting& setting, int px);
 
-private:
+  private:
     std::string dir_;
     int samples_;
     std::map<std::string, ReferenceMap> maps_;

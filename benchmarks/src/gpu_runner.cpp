@@ -1,14 +1,14 @@
 #include "gpu_runner.hpp"
 
-#include <algorithm>
-#include <cmath>
-#include <cstring>
-
 #include "komorebi/base/error.hpp"
 #include "komorebi/frame_submitter.hpp"
 #include "komorebi/graph/executor.hpp"
 #include "komorebi/vk/check.hpp"
 #include "komorebi/vk/transfer.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
 
 namespace kmr::bench {
 
@@ -16,8 +16,7 @@ namespace {
 
 const graph::ResourceState kReadyToCopy{VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_READ_BIT,
                                         VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL};
-const vk::ImageState kCopySource{VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, VK_PIPELINE_STAGE_2_COPY_BIT,
-                                 VK_ACCESS_2_NONE};
+const vk::ImageState kCopySource{VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_NONE};
 
 } // namespace
 
@@ -43,8 +42,8 @@ struct GpuRunner::Impl {
     Impl(const vk::Context& c, const Stage& st, const Setting& setting, uint32_t px)
         : ctx(c), stage(st), ground_px(px), gpu_scene(c, st.scene, st.origin),
           dappled(c, gpu_scene, sun::Shape::create(st.shape)), executor(c),
-          ground(c, {px, px, GroundMapPass::kFormat,
-                     VK_IMAGE_USAGE_STORAGE_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT, 1, "bench.ground"}),
+          ground(c, {px, px, GroundMapPass::kFormat, VK_IMAGE_USAGE_STORAGE_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT, 1,
+                     "bench.ground"}),
           frames(c) {
         settings.sun_elevation_deg = setting.elevation_deg;
         settings.sun_azimuth_deg = setting.azimuth_deg;
@@ -87,8 +86,10 @@ struct GpuRunner::Impl {
 
         std::map<std::string, double> times;
         const graph::FrameTimings& t = executor.timings();
-        if (t.frame != executor.frame()) throw RuntimeError("komorebi-bench: the finished frame's timestamps are missing");
-        for (const graph::PassTiming& p : t.passes) times[p.name] += p.gpu_ms;
+        if (t.frame != executor.frame())
+            throw RuntimeError("komorebi-bench: the finished frame's timestamps are missing");
+        for (const graph::PassTiming& p : t.passes)
+            times[p.name] += p.gpu_ms;
         return times;
     }
 };
@@ -98,7 +99,9 @@ GpuRunner::GpuRunner(const vk::Context& ctx, const Stage& stage, const Setting& 
 
 GpuRunner::~GpuRunner() = default;
 
-double GpuRunner::baseline_wall_ms() const { return impl_->baseline_wall_ms; }
+double GpuRunner::baseline_wall_ms() const {
+    return impl_->baseline_wall_ms;
+}
 
 Measurement GpuRunner::run(const MethodVariant& method, const FramePlan& plan) {
     if (impl_->baseline_wall_ms == 0 && method.family != "none") {
@@ -110,7 +113,8 @@ Measurement GpuRunner::run(const MethodVariant& method, const FramePlan& plan) {
     Measurement m;
     auto kernel_ms = [](const std::map<std::string, double>& t) {
         double sum = 0;
-        for (const auto& [name, ms] : t) sum += pass_category(name) == "kernel" ? ms : 0.0;
+        for (const auto& [name, ms] : t)
+            sum += pass_category(name) == "kernel" ? ms : 0.0;
         return sum;
     };
     // The first warm-up frame decides how many frames a slow method gets: its kernel time by
@@ -123,7 +127,8 @@ Measurement GpuRunner::run(const MethodVariant& method, const FramePlan& plan) {
         frames = std::clamp(int(plan.budget_ms / std::max(first, 1e-3)), plan.min_frames, plan.frames);
         if (first > plan.slow_frame_ms) frames = plan.slow_frames; // brute at 1024^2 r >= 16: seconds a frame
     }
-    for (int i = 0; i < warmup; ++i) impl_->frame(method, m);
+    for (int i = 0; i < warmup; ++i)
+        impl_->frame(method, m);
 
     std::map<std::string, std::vector<double>> by_pass;
     std::vector<double> kernel, sun, total, wall;
@@ -140,7 +145,8 @@ Measurement GpuRunner::run(const MethodVariant& method, const FramePlan& plan) {
         kernel.push_back(k), sun.push_back(s), total.push_back(all), wall.push_back(impl_->last_wall_ms);
     }
     m.frames = frames;
-    for (auto& [name, samples] : by_pass) m.passes[name] = profile::summarize(samples);
+    for (auto& [name, samples] : by_pass)
+        m.passes[name] = profile::summarize(samples);
     m.kernel = profile::summarize(kernel);
     m.sun = profile::summarize(sun);
     m.total = profile::summarize(total);

@@ -3,16 +3,16 @@
 // with the executor's timestamps: sun pass, the method's kernel passes (or kernel.pcss),
 // and the ground map the error is measured on. One scene upload serves every method.
 
-#include <map>
-#include <memory>
-#include <string>
-#include <vector>
-
 #include "komorebi/dappled_light.hpp"
 #include "komorebi/profile/stats.hpp"
 #include "komorebi/vk/context.hpp"
 #include "scenes.hpp"
 #include "sweep.hpp"
+
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
 
 namespace kmr::bench {
 
@@ -30,8 +30,8 @@ struct Measurement {
     /// two passes' timestamps; this difference cannot miss it.
     double kernel_wall_ms = 0;
     double kernel_wall_p95 = 0; ///< p95 frame wall time minus the baseline's median
-    std::vector<float> ground;                    ///< last frame's ground map over the error rect
-    std::string resolved;                         ///< the method that ran (auto resolved)
+    std::vector<float> ground;  ///< last frame's ground map over the error rect
+    std::string resolved;       ///< the method that ran (auto resolved)
     LightSpace ls;
 };
 
@@ -39,7 +39,7 @@ struct Measurement {
 std::string pass_category(const std::string& pass);
 
 class GpuRunner {
-public:
+  public:
     /// Uploads the stage's scene and builds the passes for its shape. `ground_px` is the
     /// side of the square ground map compared with the reference.
     GpuRunner(const vk::Context& ctx, const Stage& stage, const Setting& setting, uint32_t ground_px);
@@ -52,7 +52,7 @@ public:
     /// Median wall time of the kernel-less frame (0 before the first run).
     double baseline_wall_ms() const;
 
-private:
+  private:
     struct Impl;
     std::unique_ptr<Impl> impl_;
 };

@@ -3,11 +3,11 @@
 // with the executor's timestamps), and the bytes each pass must move at the least, which
 // together give each pass's lower-bound time.
 
-#include <cstdint>
-#include <string>
-
 #include "komorebi/light_space.hpp"
 #include "komorebi/profile/stats.hpp"
+
+#include <cstdint>
+#include <string>
 
 namespace kmr::vk {
 class Context;
@@ -17,10 +17,10 @@ namespace kmr::bench {
 
 /// A timed buffer copy and fill.
 struct Bandwidth {
-    uint64_t bytes = 0;        ///< buffer size
-    profile::Stats copy_ms;    ///< vkCmdCopyBuffer of `bytes` (reads and writes them)
-    profile::Stats fill_ms;    ///< vkCmdFillBuffer of `bytes` (writes them)
-    double copy_gbps = 0;      ///< (read + written) bytes / median copy time, GB/s (1e9)
+    uint64_t bytes = 0;     ///< buffer size
+    profile::Stats copy_ms; ///< vkCmdCopyBuffer of `bytes` (reads and writes them)
+    profile::Stats fill_ms; ///< vkCmdFillBuffer of `bytes` (writes them)
+    double copy_gbps = 0;   ///< (read + written) bytes / median copy time, GB/s (1e9)
     double fill_gbps = 0;
 };
 
@@ -34,6 +34,8 @@ Bandwidth measure_bandwidth(const vk::Context& ctx, uint64_t bytes, int frames);
 double pass_bytes(const std::string& pass, const LightSpace& ls, uint64_t ground_px);
 
 /// The pass's lower-bound time in milliseconds at `bw`.
-inline double bound_ms(double bytes, const Bandwidth& bw) { return bw.copy_gbps > 0 ? bytes / (bw.copy_gbps * 1e6) : 0; }
+inline double bound_ms(double bytes, const Bandwidth& bw) {
+    return bw.copy_gbps > 0 ? bytes / (bw.copy_gbps * 1e6) : 0;
+}
 
 } // namespace kmr::bench

@@ -5,17 +5,6 @@
 // arguments, 1 failures at run time (and validation messages with
 // --require-clean-validation).
 
-#include <algorithm>
-#include <chrono>
-#include <cstdio>
-#include <cstdlib>
-#include <ctime>
-#include <filesystem>
-#include <fstream>
-#include <thread>
-
-#include <CLI/CLI.hpp>
-
 #include "errors.hpp"
 #include "gpu_runner.hpp"
 #include "komorebi/base/error.hpp"
@@ -26,6 +15,16 @@
 #include "sweep.hpp"
 #include "whole_frame.hpp"
 
+#include <CLI/CLI.hpp>
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <ctime>
+#include <filesystem>
+#include <fstream>
+#include <thread>
+
 namespace {
 
 using namespace kmr;
@@ -35,10 +34,10 @@ struct Options {
     bool quick = false;
     std::string out = "bench-out";
     std::string device;
-    std::vector<std::string> only; ///< slices to run (empty: all)
-    std::vector<std::string> methods; ///< method variants to run, by name (empty: all)
+    std::vector<std::string> only;     ///< slices to run (empty: all)
+    std::vector<std::string> methods;  ///< method variants to run, by name (empty: all)
     std::vector<std::string> settings; ///< run a setting only if its key contains one of these
-    int reference_samples = 0;     ///< 0: mode default
+    int reference_samples = 0;         ///< 0: mode default
     bool plots = true;
     bool require_clean_validation = false;
 };
@@ -80,13 +79,17 @@ int run(int argc, char** argv) {
     app.add_flag("--quick", o.quick, "small sweep for the smoke test (under 3 minutes on 2 cores)");
     app.add_option("--out", o.out, "output folder (created)");
     app.add_option("--device", o.device, "Vulkan device index or name substring");
-    app.add_option("--only", o.only, "slices to run: radius, size, thesis, shape, stacked, frame, skip")->delimiter(',');
-    app.add_option("--methods", o.methods, "method variants to run, by name (sat, brute, auto, separable.k4, layered.K2, pcss32, ...)")
+    app.add_option("--only", o.only, "slices to run: radius, size, thesis, shape, stacked, frame, skip")
         ->delimiter(',');
-    app.add_option("--settings", o.settings,
-                   "run only the settings whose key (e.g. radius/random_plate/1024/r16/e90/a180/disk) contains one of these")
+    app.add_option("--methods", o.methods,
+                   "method variants to run, by name (sat, brute, auto, separable.k4, layered.K2, pcss32, ...)")
         ->delimiter(',');
-    app.add_option("--reference-samples", o.reference_samples, "sun directions per reference pixel (quick 64, full 1024)")
+    app.add_option(
+           "--settings", o.settings,
+           "run only the settings whose key (e.g. radius/random_plate/1024/r16/e90/a180/disk) contains one of these")
+        ->delimiter(',');
+    app.add_option("--reference-samples", o.reference_samples,
+                   "sun directions per reference pixel (quick 64, full 1024)")
         ->check(CLI::Range(1, 1 << 16));
     app.add_flag("!--no-plots", o.plots, "skip the matplotlib plots");
     app.add_flag("--require-clean-validation", o.require_clean_validation,
@@ -99,10 +102,13 @@ int run(int argc, char** argv) {
     for (const std::string& name : o.methods) {
         bool known = false;
         for (const char* slice : {"radius", "size", "thesis", "shape", "stacked"})
-            for (const MethodVariant& v : method_variants(o.quick, slice)) known = known || v.name == name;
+            for (const MethodVariant& v : method_variants(o.quick, slice))
+                known = known || v.name == name;
         if (!known) {
-            std::fprintf(stderr, "komorebi-bench: --methods: no method variant is called '%s' (e.g. sat, brute, auto, "
-                                 "separable.k4, layered.K4, pcss32)\n", name.c_str());
+            std::fprintf(stderr,
+                         "komorebi-bench: --methods: no method variant is called '%s' (e.g. sat, brute, auto, "
+                         "separable.k4, layered.K4, pcss32)\n",
+                         name.c_str());
             return 2;
         }
     }
@@ -114,8 +120,10 @@ int run(int argc, char** argv) {
         for (const Setting& setting : slices(o.quick))
             matches = matches || (wanted(setting.slice) && setting.key().find(part) != std::string::npos);
         if (!matches) {
-            std::fprintf(stderr, "komorebi-bench: --settings: '%s' is in no key of the slices chosen (keys look like "
-                                 "radius/random_plate/1024/r16/e90/a180/disk)\n", part.c_str());
+            std::fprintf(stderr,
+                         "komorebi-bench: --settings: '%s' is in no key of the slices chosen (keys look like "
+                         "radius/random_plate/1024/r16/e90/a180/disk)\n",
+                         part.c_str());
             return 2;
         }
     }
@@ -150,9 +158,9 @@ int run(int argc, char** argv) {
 
     if (wanted("frame")) {
         rep.frame = run_whole_frame(ctx, frame_setting(o.quick), o.quick ? FramePlan{1, 4} : FramePlan{3, 20});
-        std::printf("whole frame %ux%u, sun map %ux%u (%s): median %.1f ms, p95 %.1f ms (CPU clock)\n", rep.frame.setting.view_width,
-                    rep.frame.setting.view_height, rep.frame.map_w, rep.frame.map_h, rep.frame.method.c_str(),
-                    rep.frame.wall.median, rep.frame.wall.p95);
+        std::printf("whole frame %ux%u, sun map %ux%u (%s): median %.1f ms, p95 %.1f ms (CPU clock)\n",
+                    rep.frame.setting.view_width, rep.frame.setting.view_height, rep.frame.map_w, rep.frame.map_h,
+                    rep.frame.method.c_str(), rep.frame.wall.median, rep.frame.wall.p95);
     }
 
     if (wanted("skip")) {
@@ -228,14 +236,17 @@ int run(int argc, char** argv) {
     if (fewer_frames)
         rep.notes.push_back("runs whose first frame exceeded " + std::to_string(int(plan.budget_ms / plan.frames)) +
                             " ms of kernel time (brute at large radii and maps) were timed over fewer frames "
-                            "(the frames column, at least " + std::to_string(plan.min_frames) + ")");
+                            "(the frames column, at least " +
+                            std::to_string(plan.min_frames) + ")");
 
     vkDeviceWaitIdle(ctx.device());
     write_outputs();
     for (const Target& t : evaluate_targets(rep))
-        if (t.evaluated) std::printf("target %-70s %s  [%s]\n", t.name.c_str(), t.holds ? "holds " : "MISSES", t.measured.c_str());
+        if (t.evaluated)
+            std::printf("target %-70s %s  [%s]\n", t.name.c_str(), t.holds ? "holds " : "MISSES", t.measured.c_str());
     if (o.plots) {
-        const std::string cmd = "'" KOMOREBI_PLOT_PYTHON "' '" KOMOREBI_SOURCE_DIR "/benchmarks/plots.py' '" + o.out + "'";
+        const std::string cmd =
+            "'" KOMOREBI_PLOT_PYTHON "' '" KOMOREBI_SOURCE_DIR "/benchmarks/plots.py' '" + o.out + "'";
         if (std::system(cmd.c_str()) != 0) std::fprintf(stderr, "warning: the plots failed (%s)\n", cmd.c_str());
     }
     std::printf("wrote %s/bench.csv, bench.json, BENCHMARKS.section.md (%.0f s); validation messages %u\n",

@@ -1,15 +1,14 @@
 #include "report.hpp"
 
+#include "komorebi/base/error.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <nlohmann/json.hpp>
 #include <set>
 #include <sstream>
-
-#include <nlohmann/json.hpp>
-
-#include "komorebi/base/error.hpp"
 
 namespace kmr::bench {
 
@@ -22,7 +21,9 @@ std::string num(double v, int digits = 2) {
 }
 
 /// Milliseconds with about three significant digits.
-std::string ms(double v) { return v >= 100 ? num(v, 0) : v >= 10 ? num(v, 1) : num(v, 2); }
+std::string ms(double v) {
+    return v >= 100 ? num(v, 0) : v >= 10 ? num(v, 1) : num(v, 2);
+}
 
 void write_file(const std::string& path, const std::string& text) {
     std::ofstream out(path);
@@ -32,13 +33,16 @@ void write_file(const std::string& path, const std::string& text) {
 /// A Markdown table from a header row and body rows.
 std::string table(const std::vector<std::string>& header, const std::vector<std::vector<std::string>>& body) {
     std::string s = "|";
-    for (const std::string& h : header) s += " " + h + " |";
+    for (const std::string& h : header)
+        s += " " + h + " |";
     s += "\n|";
-    for (size_t i = 0; i < header.size(); ++i) s += i == 0 ? "---|" : "---:|";
+    for (size_t i = 0; i < header.size(); ++i)
+        s += i == 0 ? "---|" : "---:|";
     s += "\n";
     for (const auto& row : body) {
         s += "|";
-        for (const std::string& c : row) s += " " + c + " |";
+        for (const std::string& c : row)
+            s += " " + c + " |";
         s += "\n";
     }
     return s + "\n";
@@ -48,7 +52,8 @@ std::string table(const std::vector<std::string>& header, const std::vector<std:
 template <typename Keep> std::vector<std::string> methods_of(const std::vector<Row>& rows, Keep keep) {
     std::vector<std::string> names;
     for (const Row& r : rows)
-        if (keep(r) && std::find(names.begin(), names.end(), r.method.name) == names.end()) names.push_back(r.method.name);
+        if (keep(r) && std::find(names.begin(), names.end(), r.method.name) == names.end())
+            names.push_back(r.method.name);
     return names;
 }
 
@@ -75,7 +80,9 @@ std::string pivot(const std::vector<Row>& rows, Keep keep, Column column, Cell c
     return table(header, body);
 }
 
-std::string time_and_error(const Row& r) { return ms(cost_ms(r)) + " / " + num(r.error.rmse, 4); }
+std::string time_and_error(const Row& r) {
+    return ms(cost_ms(r)) + " / " + num(r.error.rmse, 4);
+}
 
 nlohmann::json stats_json(const profile::Stats& s) {
     return {{"count", s.count}, {"min", s.min}, {"median", s.median}, {"p95", s.p95}, {"max", s.max}, {"mean", s.mean}};
@@ -87,7 +94,8 @@ void write_csv(const std::string& path, const std::vector<Row>& rows) {
     std::ostringstream o;
     o << "slice,scene,method,family,params,resolved,map_size,map_w,map_h,radius_texels,radius_achieved,elevation,"
          "azimuth,shape,sun_radius_deg,key_height_m,frames,gpu_ms_median,gpu_ms_p95,gpu_ms_min,sun_ms_median,"
-         "total_ms_median,total_ms_p95,wall_ms_median,kernel_wall_ms,kernel_wall_p95,rmse,p99_abs,bias,max_abs,ref_noise\n";
+         "total_ms_median,total_ms_p95,wall_ms_median,kernel_wall_ms,kernel_wall_p95,rmse,p99_abs,bias,max_abs,ref_"
+         "noise\n";
     o.precision(6);
     for (const Row& r : rows) {
         const Setting& s = r.setting;
@@ -96,9 +104,9 @@ void write_csv(const std::string& path, const std::vector<Row>& rows) {
           << ',' << s.radius_texels << ',' << r.radius_texels << ',' << s.elevation_deg << ',' << s.azimuth_deg << ','
           << shape_name(s.shape) << ',' << r.sun_radius_deg << ',' << r.key_height << ',' << r.m.frames << ','
           << r.m.kernel.median << ',' << r.m.kernel.p95 << ',' << r.m.kernel.min << ',' << r.m.sun.median << ','
-          << r.m.total.median << ',' << r.m.total.p95 << ',' << r.m.wall.median << ',' << r.m.kernel_wall_ms << ',' << r.m.kernel_wall_p95 << ','
-          << r.error.rmse << ',' << r.error.p99_abs << ','
-          << r.error.bias << ',' << r.error.max_abs << ',' << r.ref_noise << '\n';
+          << r.m.total.median << ',' << r.m.total.p95 << ',' << r.m.wall.median << ',' << r.m.kernel_wall_ms << ','
+          << r.m.kernel_wall_p95 << ',' << r.error.rmse << ',' << r.error.p99_abs << ',' << r.error.bias << ','
+          << r.error.max_abs << ',' << r.ref_noise << '\n';
     }
     write_file(path, o.str());
 }
@@ -110,7 +118,8 @@ void write_json(const std::string& path, const Report& rep) {
     j["mode"] = rep.mode;
     j["machine"] = rep.machine;
     j["load_average"] = {{"before", rep.load_before}, {"after", rep.load_after}};
-    j["validation"] = {{"mode", rep.validation}, {"errors", rep.validation_errors}, {"warnings", rep.validation_warnings}};
+    j["validation"] = {
+        {"mode", rep.validation}, {"errors", rep.validation_errors}, {"warnings", rep.validation_warnings}};
     j["seconds"] = rep.seconds;
     j["bandwidth"] = {{"bytes", rep.bandwidth.bytes},
                       {"copy_ms", stats_json(rep.bandwidth.copy_ms)},
@@ -119,7 +128,10 @@ void write_json(const std::string& path, const Report& rep) {
                       {"fill_gbps", rep.bandwidth.fill_gbps}};
     nlohmann::json targets = nlohmann::json::array();
     for (const Target& t : evaluate_targets(rep))
-        targets.push_back({{"name", t.name}, {"measured", t.measured}, {"goal", t.goal}, {"holds", t.holds},
+        targets.push_back({{"name", t.name},
+                           {"measured", t.measured},
+                           {"goal", t.goal},
+                           {"holds", t.holds},
                            {"evaluated", t.evaluated}});
     j["targets"] = targets;
     nlohmann::json frame = {{"view", {rep.frame.setting.view_width, rep.frame.setting.view_height}},
@@ -128,7 +140,8 @@ void write_json(const std::string& path, const Report& rep) {
                             {"frames", rep.frame.frames},
                             {"total_ms", stats_json(rep.frame.total)},
                             {"wall_ms", stats_json(rep.frame.wall)}};
-    for (const auto& [name, s] : rep.frame.passes) frame["passes"][name] = stats_json(s);
+    for (const auto& [name, s] : rep.frame.passes)
+        frame["passes"][name] = stats_json(s);
     j["whole_frame"] = frame;
     j["skip_rules"] = skip_json(rep.skip);
     j["pareto_counts"] = pareto_counts(rep.rows);
@@ -158,7 +171,8 @@ void write_json(const std::string& path, const Report& rep) {
                               {"bias", r.error.bias},
                               {"ref_noise", r.ref_noise},
                               {"pareto", bool(front[i])}};
-        for (const auto& [name, s] : r.m.passes) row["passes"][name] = stats_json(s);
+        for (const auto& [name, s] : r.m.passes)
+            row["passes"][name] = stats_json(s);
         rows.push_back(row);
     }
     j["rows"] = rows;
@@ -185,7 +199,9 @@ void write_markdown(const std::string& path, const Report& rep, const std::strin
     std::vector<std::vector<std::string>> tb;
     for (const Target& t : evaluate_targets(rep))
         tb.push_back({t.name, t.evaluated ? t.measured : "not in this run", t.goal,
-                      !t.evaluated ? "–" : t.holds ? "holds" : "**misses**"});
+                      !t.evaluated ? "–"
+                      : t.holds    ? "holds"
+                                   : "**misses**"});
     o << table({"target", "measured", "goal", ""}, tb);
 
     auto slice = [](const char* name, SceneKind scene) {
@@ -205,7 +221,12 @@ void write_markdown(const std::string& path, const Report& rep, const std::strin
 
     // The thesis's table 4.2 beside ours.
     {
-        struct Col { uint32_t size; double e; double thesis_ms; int thesis_rows; };
+        struct Col {
+            uint32_t size;
+            double e;
+            double thesis_ms;
+            int thesis_rows;
+        };
         const std::vector<Col> thesis{{512, 15, 480, 132},   {1024, 15, 2052, 264}, {512, 30, 984, 256},
                                       {1024, 30, 4066, 512}, {512, 45, 1422, 362},  {1024, 45, 5844, 724},
                                       {512, 60, 1740, 443},  {1024, 60, 7119, 886}, {512, 90, 2037, 512},
@@ -224,8 +245,11 @@ void write_markdown(const std::string& path, const Report& rep, const std::strin
                     cols.push_back({r.setting.map_size, r.setting.elevation_deg, 0, 0});
         }
         if (!cols.empty()) {
-            std::vector<std::string> header{"", };
-            for (const Col& c : cols) header.push_back(num(c.e, 0) + "° " + std::to_string(c.size));
+            std::vector<std::string> header{
+                "",
+            };
+            for (const Col& c : cols)
+                header.push_back(num(c.e, 0) + "° " + std::to_string(c.size));
             std::vector<std::vector<std::string>> body;
             std::vector<std::string> dims{"thesis map (px)"}, thesis_ms{"thesis, brute 16×16 sun, 9800 GTX (ms)"},
                 ours_dims{"our map (texels)"};
@@ -264,8 +288,7 @@ void write_markdown(const std::string& path, const Report& rep, const std::strin
     if (!shapes.empty()) o << "#### Sun shape (pinhole_plate, r = 16 in full runs, e = 60°)\n\n" << shapes;
     const std::string stacked = pivot(
         rows, slice("stacked", Stacked), [](const Row& r) { return "e=" + num(r.setting.elevation_deg, 0) + "°"; },
-        [](const Row& r) { return time_and_error(r) + " / " + num(r.error.bias, 4); },
-        "kernel ms / RMSE / bias");
+        [](const Row& r) { return time_and_error(r) + " / " + num(r.error.bias, 4); }, "kernel ms / RMSE / bias");
     if (!stacked.empty()) o << "#### Two stacked plates (r and 2r; r = 8 in full runs)\n\n" << stacked;
 
     // Closeness to the machine's limit.
@@ -298,9 +321,8 @@ void write_markdown(const std::string& path, const Report& rep, const std::strin
         if (largest) {
             const Row& r = *largest;
             const double sun_bound = bound_ms(pass_bytes("sun", r.m.ls, 0), rep.bandwidth);
-            o << "At " << r.m.ls.width << "×" << r.m.ls.height << " (size slice). The sun pass: "
-              << ms(r.m.sun.median) << " ms against a " << ms(sun_bound) << " ms bound ("
-              << num(r.m.sun.median / sun_bound, 1) << "×).\n\n"
+            o << "At " << r.m.ls.width << "×" << r.m.ls.height << " (size slice). The sun pass: " << ms(r.m.sun.median)
+              << " ms against a " << ms(sun_bound) << " ms bound (" << num(r.m.sun.median / sun_bound, 1) << "×).\n\n"
               << table({"method", "MiB moved", "bound ms", "kernel ms", "multiple", "per pass, by timestamps"}, body);
         }
     }
@@ -308,7 +330,8 @@ void write_markdown(const std::string& path, const Report& rep, const std::strin
     if (rep.frame.frames > 0) {
         const FrameResult& f = rep.frame;
         std::vector<std::vector<std::string>> body;
-        for (const auto& [name, s] : f.passes) body.push_back({name, ms(s.median), ms(s.p95)});
+        for (const auto& [name, s] : f.passes)
+            body.push_back({name, ms(s.median), ms(s.p95)});
         body.push_back({"sum of the timestamps", ms(f.total.median), ms(f.total.p95)});
         body.push_back({"**frame, CPU clock**", ms(f.wall.median), ms(f.wall.p95)});
         o << "#### Whole frame: sample garden, " << f.setting.view_width << "×" << f.setting.view_height << ", sun map "
@@ -322,8 +345,10 @@ void write_markdown(const std::string& path, const Report& rep, const std::strin
 
     {
         std::vector<std::vector<std::string>> body;
-        for (const auto& [m, n] : pareto_counts(rows)) body.push_back({m, std::to_string(n)});
-        o << "#### Pareto fronts (kernel time vs RMSE, per setting)\n\n" << table({"method", "settings on the front"}, body);
+        for (const auto& [m, n] : pareto_counts(rows))
+            body.push_back({m, std::to_string(n)});
+        o << "#### Pareto fronts (kernel time vs RMSE, per setting)\n\n"
+          << table({"method", "settings on the front"}, body);
     }
 
     o << "#### Plots\n\n"
@@ -331,7 +356,8 @@ void write_markdown(const std::string& path, const Report& rep, const std::strin
       << "time_vs_pixels.png) ![time vs radius](" << plots << "time_vs_radius.png)\n\n";
     if (!rep.notes.empty()) {
         o << "#### Notes\n\n";
-        for (const std::string& n : rep.notes) o << "- " << n << "\n";
+        for (const std::string& n : rep.notes)
+            o << "- " << n << "\n";
         o << "\n";
     }
     write_file(path, o.str());

@@ -3,15 +3,15 @@
 // summary: device, bandwidth, targets, whole frame, every row with its per-pass times) and
 // BENCHMARKS.section.md (the tables for BENCHMARKS.md). Plots come from plots.py.
 
-#include <map>
-#include <string>
-#include <vector>
-
 #include "errors.hpp"
 #include "gpu_runner.hpp"
 #include "machine.hpp"
 #include "skip_rows.hpp"
 #include "sweep.hpp"
+
+#include <map>
+#include <string>
+#include <vector>
 
 namespace kmr::bench {
 
@@ -23,24 +23,26 @@ struct Row {
     MethodVariant method;
     Measurement m;
     ErrorStats error;
-    double ref_noise = 0;    ///< RMS sampling noise of the reference map
+    double ref_noise = 0; ///< RMS sampling noise of the reference map
     double sun_radius_deg = 0;
-    double key_height = 0;   ///< metres
+    double key_height = 0;    ///< metres
     double radius_texels = 0; ///< achieved at the key occluder
 };
 
 /// What a run costs: the kernel passes' wall-clock milliseconds (median).
-inline double cost_ms(const Row& r) { return r.m.kernel_wall_ms; }
+inline double cost_ms(const Row& r) {
+    return r.m.kernel_wall_ms;
+}
 
 /// The whole frame: sample garden, view and sun map at the sizes of frame_setting().
 struct FrameResult {
     FrameSetting setting;
-    std::string method;     ///< what auto resolved to
+    std::string method; ///< what auto resolved to
     uint32_t map_w = 0, map_h = 0;
     int frames = 0;
     std::map<std::string, profile::Stats> passes; ///< sun, kernel, lighting
-    profile::Stats total;   ///< sum of the pass timestamps
-    profile::Stats wall;    ///< CPU time of the whole frame (declare, record, submit, wait)
+    profile::Stats total;                         ///< sum of the pass timestamps
+    profile::Stats wall;                          ///< CPU time of the whole frame (declare, record, submit, wait)
 };
 
 /// One target of issue 4, evaluated on this run's numbers.

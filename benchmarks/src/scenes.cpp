@@ -1,11 +1,11 @@
 #include "scenes.hpp"
 
+#include "komorebi/base/error.hpp"
+#include "komorebi/scene/procedural.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <functional>
-
-#include "komorebi/base/error.hpp"
-#include "komorebi/scene/procedural.hpp"
 
 namespace kmr::bench {
 
@@ -16,7 +16,9 @@ constexpr float kRandomOpenFraction = 0.3f;
 constexpr double kRandomCellTexels = 4.0; ///< random plate cell side, in texels
 constexpr uint32_t kRandomSeed = 7;
 
-double tan_deg(double deg) { return std::tan(deg * M_PI / 180.0); }
+double tan_deg(double deg) {
+    return std::tan(deg * M_PI / 180.0);
+}
 
 /// Horizontal unit vector toward the sun (zero at the zenith).
 glm::dvec3 toward_sun(const sun::SunFrame& f) {
@@ -33,8 +35,10 @@ glm::dvec3 shift(const sun::SunFrame& f, double h) {
 void translate(scene::Scene& s, const glm::dvec3& d) {
     const glm::vec3 v(d);
     for (scene::Mesh& m : s.meshes) {
-        for (glm::vec3& p : m.positions) p += v;
-        for (scene::WindVertex& w : m.wind) w.pivot += v;
+        for (glm::vec3& p : m.positions)
+            p += v;
+        for (scene::WindVertex& w : m.wind)
+            w.pivot += v;
     }
 }
 
@@ -46,14 +50,19 @@ sun::ShapeDesc shape_desc(SunShape shape, double radius_deg, const std::string& 
     sun::ShapeDesc d;
     d.radius_deg = radius_deg;
     switch (shape) {
-    case SunShape::Disk: break;
-    case SunShape::LimbDarkened: d.kind = sun::ShapeKind::LimbDarkened, d.limb_u = 0.6; break;
+    case SunShape::Disk:
+        break;
+    case SunShape::LimbDarkened:
+        d.kind = sun::ShapeKind::LimbDarkened, d.limb_u = 0.6;
+        break;
     case SunShape::Eclipse:
         d.kind = sun::ShapeKind::Eclipse;
         d.moon_dx_deg = 0.45 * radius_deg; // a crescent open to the lower left
         d.moon_dy_deg = 0.30 * radius_deg;
         break;
-    case SunShape::Star: d.kind = sun::ShapeKind::Image, d.image_path = source_dir + "/samples/assets/sun_star.png"; break;
+    case SunShape::Star:
+        d.kind = sun::ShapeKind::Image, d.image_path = source_dir + "/samples/assets/sun_star.png";
+        break;
     }
     return d;
 }
@@ -175,9 +184,9 @@ Stage build_stage(const Setting& s, const std::string& source_dir) {
             // Holes as wide as the lower plate's sun image, the upper one on the same ray.
             const float d = float(2.0 * s.radius_texels * texel);
             const glm::dvec3 up = shift(f, ratio * h) - c;
-            st.scene = scene::stacked_plates(float(h), float(ratio * h), {scene::HoleShape::Circle, d, 0, 0},
-                                             {scene::HoleShape::Circle, d, float(up.x), float(up.z)},
-                                             float(half_size(h)));
+            st.scene =
+                scene::stacked_plates(float(h), float(ratio * h), {scene::HoleShape::Circle, d, 0, 0},
+                                      {scene::HoleShape::Circle, d, float(up.x), float(up.z)}, float(half_size(h)));
             translate(st.scene, c);
             st.error_rect = square(glm::dvec3(0.0), std::max(3.0 * ratio * spot, 32 * texel));
         }

@@ -5,12 +5,12 @@
 // (alpha = 0.2666 deg) and move the plate to the height that gives the wanted r; the tree
 // keeps its height and scales the sun's angular radius instead.
 
-#include <string>
-
 #include "komorebi/light_space.hpp"
 #include "komorebi/scene/scene.hpp"
 #include "komorebi/sun/shape.hpp"
 #include "sweep.hpp"
+
+#include <string>
 
 namespace kmr::bench {
 
@@ -21,13 +21,13 @@ constexpr double kPlateTexel = 0.002;
 /// One setting made concrete.
 struct Stage {
     scene::Scene scene;
-    sun::ShapeDesc shape;        ///< radius_deg included
-    GroundRect receivers;        ///< what the light space is fitted to
-    GroundRect error_rect;       ///< where the ground map and the reference are compared
-    glm::dvec3 origin{0.0};      ///< local origin for the GPU scene
-    double key_height = 0;       ///< height of the occluder the radius refers to (metres)
-    double radius_texels = 0;    ///< the radius the fit gives there (= the wanted one)
-    LightSpace ls;               ///< the fit DappledLight will make
+    sun::ShapeDesc shape;     ///< radius_deg included
+    GroundRect receivers;     ///< what the light space is fitted to
+    GroundRect error_rect;    ///< where the ground map and the reference are compared
+    glm::dvec3 origin{0.0};   ///< local origin for the GPU scene
+    double key_height = 0;    ///< height of the occluder the radius refers to (metres)
+    double radius_texels = 0; ///< the radius the fit gives there (= the wanted one)
+    LightSpace ls;            ///< the fit DappledLight will make
 };
 
 /// Builds the scene, shape and rectangles of `setting`. `source_dir` is the repository

@@ -1,14 +1,5 @@
 #include "skip_rows.hpp"
 
-#include <array>
-#include <chrono>
-#include <cmath>
-#include <cstdio>
-#include <fstream>
-#include <sstream>
-
-#include <nlohmann/json.hpp>
-
 #include "komorebi/base/error.hpp"
 #include "komorebi/dappled_light.hpp"
 #include "komorebi/frame_submitter.hpp"
@@ -17,6 +8,14 @@
 #include "komorebi/komorebi.hpp"
 #include "komorebi/scene/procedural.hpp"
 #include "scenes.hpp"
+
+#include <array>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
 
 namespace kmr::bench {
 
@@ -56,7 +55,7 @@ struct Case {
 
 /// One way of running a case: its own renderer, so that on and off keep their caches.
 class Runner {
-public:
+  public:
     Runner(const vk::Context& ctx, const Case& c, bool skip)
         : renderer_(ctx, c.scene, sun::Shape::disk(), origin_of(c.settings.receivers)) {
         request_.settings = c.settings;
@@ -80,7 +79,7 @@ public:
         return t;
     }
 
-private:
+  private:
     static glm::dvec3 origin_of(const GroundRect& r) {
         return {std::round(0.5 * (r.x0 + r.x1)), 0.0, std::round(0.5 * (r.z0 + r.z1))};
     }
@@ -112,7 +111,8 @@ KernelCost kernel_cost(const vk::Context& ctx, const Case& c, int frames) {
     const GroundRect& r = c.settings.receivers;
     GpuScene scene(ctx, c.scene, {std::round(0.5 * (r.x0 + r.x1)), 0.0, std::round(0.5 * (r.z0 + r.z1))});
     DappledLight dappled(ctx, scene, sun::Shape::disk());
-    vk::Image ground(ctx, {c.ground_px, c.ground_px, GroundMapPass::kFormat, VK_IMAGE_USAGE_STORAGE_BIT, 1, "skip.ground"});
+    vk::Image ground(ctx,
+                     {c.ground_px, c.ground_px, GroundMapPass::kFormat, VK_IMAGE_USAGE_STORAGE_BIT, 1, "skip.ground"});
     FrameSubmitter submitter(ctx);
     std::array<std::unique_ptr<graph::Executor>, 3> executors; // one per graph shape: warm caches
     std::array<std::vector<double>, 3> ms;
@@ -122,19 +122,22 @@ KernelCost kernel_cost(const vk::Context& ctx, const Case& c, int frames) {
         graph::RenderGraph g;
         DappledFrame f = dappled.add_passes(g, s);
         if (variant == 2) f.visibility = f.sun_map;
-        graph::ImportedImage imp{ground.handle(), ground.view(),
-                                 {c.ground_px, c.ground_px, GroundMapPass::kFormat, 1, ground.desc().usage},
-                                 {VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_NONE, VK_IMAGE_LAYOUT_UNDEFINED},
-                                 {VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT,
-                                  VK_IMAGE_LAYOUT_GENERAL}};
+        graph::ImportedImage imp{
+            ground.handle(),
+            ground.view(),
+            {c.ground_px, c.ground_px, GroundMapPass::kFormat, 1, ground.desc().usage},
+            {VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_NONE, VK_IMAGE_LAYOUT_UNDEFINED},
+            {VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT, VK_IMAGE_LAYOUT_GENERAL}};
         g.mark_output(dappled.add_ground_map(g, f, r, g.import_image("ground", imp)));
         if (!executors[variant]) executors[variant] = std::make_unique<graph::Executor>(ctx);
         executors[variant]->execute(executors[variant]->compile(g), submitter.begin());
         return submitter.submit_and_wait();
     };
-    for (int v = 0; v < 3; ++v) frame(v); // warm-up
+    for (int v = 0; v < 3; ++v)
+        frame(v); // warm-up
     for (int i = 0; i < frames; ++i)
-        for (int v = 0; v < 3; ++v) ms[v].push_back(frame(v));
+        for (int v = 0; v < 3; ++v)
+            ms[v].push_back(frame(v));
     const double none = profile::summarize(ms[2]).median;
     return {profile::summarize(ms[0]).median - none, profile::summarize(ms[1]).median - none};
 }
@@ -142,7 +145,8 @@ KernelCost kernel_cost(const vk::Context& ctx, const Case& c, int frames) {
 double max_abs_diff(const FloatImage& a, const FloatImage& b) {
     if (a.values.size() != b.values.size()) return -1;
     double d = 0;
-    for (size_t i = 0; i < a.values.size(); ++i) d = std::max(d, double(std::abs(a.values[i] - b.values[i])));
+    for (size_t i = 0; i < a.values.size(); ++i)
+        d = std::max(d, double(std::abs(a.values[i] - b.values[i])));
     return d;
 }
 
@@ -156,7 +160,8 @@ SkipRow headless_row(const vk::Context& ctx, const Case& c, int frames) {
     std::printf("skip: %s (%s)\n", c.rule.c_str(), c.scene_name.c_str());
     std::fflush(stdout);
     const auto [on, off] = run_interleaved(ctx, c, true, c, false, frames);
-    SkipRow row{c.rule, c.scene_name, on.passes, off.passes, on.wall, off.wall, max_abs_diff(on.ground, off.ground), c.note};
+    SkipRow row{c.rule, c.scene_name, on.passes, off.passes, on.wall, off.wall, max_abs_diff(on.ground, off.ground),
+                c.note};
     auto note = [&](const std::string& text) { row.note += (row.note.empty() ? "" : "; ") + text; };
     if (on.frame.active)
         note("sun map " + std::to_string(on.frame.ls.width) + "x" + std::to_string(on.frame.ls.height) + ", " +
@@ -167,8 +172,8 @@ SkipRow headless_row(const vk::Context& ctx, const Case& c, int frames) {
              std::to_string(on.tiles.open) + " open, " + std::to_string(on.tiles.opaque) + " opaque)");
         const KernelCost k = kernel_cost(ctx, c, frames);
         char text[160];
-        std::snprintf(text, sizeof text, "kernel passes alone (frame minus the kernel-less frame): on %.1f ms, off %.1f ms",
-                      k.on, k.off);
+        std::snprintf(text, sizeof text,
+                      "kernel passes alone (frame minus the kernel-less frame): on %.1f ms, off %.1f ms", k.on, k.off);
         note(text);
     }
     if (off.frame.casters_drawn != on.frame.casters_drawn)
@@ -200,7 +205,7 @@ SkipRow reuse_row(const vk::Context& ctx, const scene::Scene& garden, const Dapp
     DappledSettings on_settings = settings, off_settings = settings;
     off_settings.skip_unneeded = false;
     int reused_on = 0, reused_off = 0;
-    frame(on_module, on_settings, &reused_on); // computes the frame the next ones reuse
+    frame(on_module, on_settings, &reused_on);    // computes the frame the next ones reuse
     frame(off_module, off_settings, &reused_off); // warm-up
     std::vector<double> on_ms, off_ms;
     for (int i = 0; i < frames; ++i) {
@@ -246,7 +251,8 @@ std::vector<SkipRow> run_skip_rows(const vk::Context& ctx, int frames, bool quic
     // Ground maps: full size, or a quarter for the smoke test.
     auto px = [quick](uint32_t n) { return quick ? n / 4 : n; };
     auto sq = [](uint32_t n) { return ", " + std::to_string(n) + "²"; };
-    const std::string sample = "sample garden, komorebi-render's default receivers (shadow footprint, sun 60° S)" + sq(px(1024));
+    const std::string sample =
+        "sample garden, komorebi-render's default receivers (shadow footprint, sun 60° S)" + sq(px(1024));
     std::vector<SkipRow> rows;
 
     // Sun below the horizon: the rule cannot be off (there is no light space); "off" is the
@@ -262,16 +268,23 @@ std::vector<SkipRow> run_skip_rows(const vk::Context& ctx, int frames, bool quic
                             std::to_string(off.frame.ls.width) + "x" + std::to_string(off.frame.ls.height) + ")"});
     }
     {
-        Case c{"no caster in the way", "sample garden, a 3 m square 10 m south-east of the trees" + sq(px(512)), "",
-               garden, sample_settings(garden, 60, px(512)), px(512)};
+        Case c{"no caster in the way",
+               "sample garden, a 3 m square 10 m south-east of the trees" + sq(px(512)),
+               "",
+               garden,
+               sample_settings(garden, 60, px(512)),
+               px(512)};
         c.settings.receivers = {12, 12, 15, 15};
         c.settings.ground_texel = 3.0 / px(512);
         rows.push_back(headless_row(ctx, c, frames));
     }
     {
         Case c{"kernels under half a texel",
-               "sample garden, default receivers at 50 cm ground texels (a far LOD)" + sq(px(512)), "", garden,
-               sample_settings(garden, 60, px(512)), px(512)};
+               "sample garden, default receivers at 50 cm ground texels (a far LOD)" + sq(px(512)),
+               "",
+               garden,
+               sample_settings(garden, 60, px(512)),
+               px(512)};
         c.settings.ground_texel = 0.5;
         rows.push_back(headless_row(ctx, c, frames));
     }
@@ -288,7 +301,8 @@ std::vector<SkipRow> run_skip_rows(const vk::Context& ctx, int frames, bool quic
         const std::string sparse_name =
             "sparse canopy (the maple with 2800 leaves), its shadow footprint" + sq(px(1024));
         for (KernelMethod method : {KernelMethod::Sat, KernelMethod::Brute}) {
-            const std::string rule = "uniform tiles (min/max through the SAT)", by = std::string(", ") + kernel_method_name(method);
+            const std::string rule = "uniform tiles (min/max through the SAT)",
+                              by = std::string(", ") + kernel_method_name(method);
             Case c{rule, sample + by, "", garden, sample_settings(garden, 60, px(1024)), px(1024), true};
             Case s{rule, sparse_name + by, "", sparse, sample_settings(sparse, 60, px(1024)), px(1024), true};
             c.settings.method = s.settings.method = method;
@@ -297,8 +311,12 @@ std::vector<SkipRow> run_skip_rows(const vk::Context& ctx, int frames, bool quic
         }
     }
     {
-        Case c{"casters outside the light volume", "sample garden, the maple crop (3 m)" + sq(px(768)), "", garden,
-               sample_settings(garden, 60, px(768)), px(768)};
+        Case c{"casters outside the light volume",
+               "sample garden, the maple crop (3 m)" + sq(px(768)),
+               "",
+               garden,
+               sample_settings(garden, 60, px(768)),
+               px(768)};
         c.settings.receivers = {-4.5, -7, -1.5, -4};
         c.settings.ground_texel = 3.0 / px(768);
         rows.push_back(headless_row(ctx, c, frames));
@@ -312,8 +330,8 @@ void write_skip_csv(const std::string& path, const std::vector<SkipRow>& rows) {
          "max_abs_diff,note\n";
     auto q = [](const std::string& s) { return "\"" + s + "\""; };
     for (const SkipRow& r : rows)
-        o << q(r.rule) << ',' << q(r.scene) << ',' << q(r.on_passes) << ',' << q(r.off_passes) << ',' << r.on.count << ','
-          << r.on.median << ',' << r.on.p95 << ',' << r.off.median << ',' << r.off.p95 << ','
+        o << q(r.rule) << ',' << q(r.scene) << ',' << q(r.on_passes) << ',' << q(r.off_passes) << ',' << r.on.count
+          << ',' << r.on.median << ',' << r.on.p95 << ',' << r.off.median << ',' << r.off.p95 << ','
           << r.off.median - r.on.median << ',' << r.max_abs_diff << ',' << q(r.note) << '\n';
     if (!o) throw InputError("cannot write '" + path + "'");
 }
@@ -349,10 +367,13 @@ std::string skip_markdown(const std::vector<SkipRow>& rows) {
         char ratio[32];
         std::snprintf(ratio, sizeof ratio, "%.1f×", r.on.median > 0 ? r.off.median / r.on.median : 0.0);
         char diff[32];
-        if (r.max_abs_diff < 0) std::snprintf(diff, sizeof diff, "–");
-        else std::snprintf(diff, sizeof diff, "%.2g", r.max_abs_diff);
-        o << "| " << r.rule << " | " << r.scene << " | " << r.on_passes << " | " << r.off_passes << " | " << ms(r.on.median)
-          << " | " << ms(r.off.median) << " | " << ratio << " | " << diff << " | " << r.note << " |\n";
+        if (r.max_abs_diff < 0)
+            std::snprintf(diff, sizeof diff, "–");
+        else
+            std::snprintf(diff, sizeof diff, "%.2g", r.max_abs_diff);
+        o << "| " << r.rule << " | " << r.scene << " | " << r.on_passes << " | " << r.off_passes << " | "
+          << ms(r.on.median) << " | " << ms(r.off.median) << " | " << ratio << " | " << diff << " | " << r.note
+          << " |\n";
     }
     return o.str() + "\n";
 }

@@ -4,24 +4,24 @@
 // The whole product is ~10^4 runs of seconds each on a CPU device, so the sweep is a set
 // of slices, each varying one or two axes around a fixed setting (see slices()).
 
+#include "komorebi/dappled_light.hpp"
+#include "komorebi/sun/shape.hpp"
+
 #include <cstdint>
 #include <string>
 #include <vector>
-
-#include "komorebi/dappled_light.hpp"
-#include "komorebi/sun/shape.hpp"
 
 namespace kmr::bench {
 
 /// One way to compute V: a module method with its parameters, or the PCSS baseline.
 struct MethodVariant {
-    std::string name;   ///< unique label, e.g. "sat", "pcss32", "separable.k4"
-    std::string family; ///< "brute", "sat", "auto", "pcss", "separable", "layered"
-    std::string params; ///< e.g. "taps=32", "k=4"; empty when none
+    std::string name;                        ///< unique label, e.g. "sat", "pcss32", "separable.k4"
+    std::string family;                      ///< "brute", "sat", "auto", "pcss", "separable", "layered"
+    std::string params;                      ///< e.g. "taps=32", "k=4"; empty when none
     KernelMethod kernel = KernelMethod::Sat; ///< what DappledLight runs
-    int pcss_taps = 0;  ///< PCSS filtering taps
-    int rank = 0;       ///< separable rank k
-    int layers = 0;     ///< layered slab count K
+    int pcss_taps = 0;                       ///< PCSS filtering taps
+    int rank = 0;                            ///< separable rank k
+    int layers = 0;                          ///< layered slab count K
 
     /// Writes the method (and its rank or slab count) into `settings`.
     void apply(DappledSettings& settings) const;
@@ -42,10 +42,10 @@ const char* shape_name(SunShape shape);
 
 /// Everything but the method: one reference map and one scene upload serve every method.
 struct Setting {
-    std::string slice;          ///< which slice it belongs to ("radius", "size", ...)
+    std::string slice; ///< which slice it belongs to ("radius", "size", ...)
     SceneKind scene = SceneKind::RandomPlate;
-    uint32_t map_size = 1024;   ///< sun-map texels on the longer side (forced)
-    double radius_texels = 16;  ///< wanted kernel radius at the key occluder
+    uint32_t map_size = 1024;  ///< sun-map texels on the longer side (forced)
+    double radius_texels = 16; ///< wanted kernel radius at the key occluder
     double elevation_deg = 90;
     double azimuth_deg = 180;
     SunShape shape = SunShape::Disk;

@@ -1,10 +1,10 @@
 // The targets of issue 4 evaluated on one run's rows, and the Pareto front per setting.
+#include "report.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <set>
-
-#include "report.hpp"
 
 namespace kmr::bench {
 
@@ -43,7 +43,8 @@ std::vector<bool> on_pareto_front(const std::vector<Row>& rows) {
 std::map<std::string, int> pareto_counts(const std::vector<Row>& rows) {
     std::map<std::string, int> counts;
     const std::vector<bool> front = on_pareto_front(rows);
-    for (size_t i = 0; i < rows.size(); ++i) counts[rows[i].method.name] += front[i] ? 1 : 0;
+    for (size_t i = 0; i < rows.size(); ++i)
+        counts[rows[i].method.name] += front[i] ? 1 : 0;
     return counts;
 }
 
@@ -53,7 +54,8 @@ std::vector<Target> evaluate_targets(const Report& rep) {
     using enum SceneKind;
 
     for (SceneKind scene : {RandomPlate, Pinhole}) {
-        Target t{std::string("sat vs brute, r = 16, 1024^2, ") + scene_name(scene), "", ">= 50x faster, RMSE within 0.002"};
+        Target t{std::string("sat vs brute, r = 16, 1024^2, ") + scene_name(scene), "",
+                 ">= 50x faster, RMSE within 0.002"};
         const Row* sat = find(rows, "radius", scene, 1024, 16, "sat");
         const Row* brute = find(rows, "radius", scene, 1024, 16, "brute");
         if (sat && brute) {
@@ -95,14 +97,16 @@ std::vector<Target> evaluate_targets(const Report& rep) {
         Target t{"sat kernel passes vs the copy-bandwidth bound (size slice, largest map)", "", "<= 3x"};
         const Row* best = nullptr;
         for (const Row& r : rows)
-            if (r.setting.slice == "size" && r.method.name == "sat" && (!best || r.setting.map_size > best->setting.map_size))
+            if (r.setting.slice == "size" && r.method.name == "sat" &&
+                (!best || r.setting.map_size > best->setting.map_size))
                 best = &r;
         if (best && rep.bandwidth.copy_gbps > 0) {
             double bytes = 0;
             for (const auto& [pass, stats] : best->m.passes)
                 if (pass.rfind("kernel.", 0) == 0) bytes += pass_bytes(pass, best->m.ls, 0);
             const double multiple = cost_ms(*best) / bound_ms(bytes, rep.bandwidth);
-            t.measured = fmt("%.1fx (%.1f ms against a %.1f ms bound", multiple, cost_ms(*best), bound_ms(bytes, rep.bandwidth)) +
+            t.measured = fmt("%.1fx (%.1f ms against a %.1f ms bound", multiple, cost_ms(*best),
+                             bound_ms(bytes, rep.bandwidth)) +
                          fmt(" at %.0f^2)", best->setting.map_size);
             t.holds = multiple <= 3.0;
             t.evaluated = true;
@@ -115,8 +119,8 @@ std::vector<Target> evaluate_targets(const Report& rep) {
                      fmt("%.0f^2 sun map, sample garden", f.setting.map_size),
                  "", "median <= 33.3 ms (30 fps)"};
         if (f.frames > 0) {
-            t.measured = fmt("median %.0f ms (%.1f fps), p95 %.0f ms by the CPU clock", f.wall.median, 1000.0 / f.wall.median,
-                             f.wall.p95);
+            t.measured = fmt("median %.0f ms (%.1f fps), p95 %.0f ms by the CPU clock", f.wall.median,
+                             1000.0 / f.wall.median, f.wall.p95);
             t.holds = f.wall.median <= 1000.0 / 30.0;
             t.evaluated = true;
         }

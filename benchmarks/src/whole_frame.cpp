@@ -1,11 +1,11 @@
 #include "whole_frame.hpp"
 
-#include <algorithm>
-#include <cmath>
-
 #include "komorebi/headless_renderer.hpp"
 #include "komorebi/scene/procedural.hpp"
 #include "scenes.hpp"
+
+#include <algorithm>
+#include <cmath>
 
 namespace kmr::bench {
 
@@ -43,7 +43,8 @@ FrameResult run_whole_frame(const vk::Context& ctx, const FrameSetting& fs, cons
     f.map_w = res.last_frame.ls.width;
     f.map_h = res.last_frame.ls.height;
     f.frames = int(res.profile.frames());
-    for (const std::string& name : res.profile.pass_names()) f.passes[name] = res.profile.pass(name);
+    for (const std::string& name : res.profile.pass_names())
+        f.passes[name] = res.profile.pass(name);
     f.total = res.profile.total_gpu();
     f.wall = res.profile.cpu();
     return f;

@@ -1,11 +1,11 @@
 #include "scene_setup.hpp"
 
+#include "komorebi/scene/gltf.hpp"
+#include "komorebi/scene/procedural.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-
-#include "komorebi/scene/gltf.hpp"
-#include "komorebi/scene/procedural.hpp"
 
 namespace kmr::samples {
 
@@ -13,7 +13,8 @@ scene::Scene load_scene(const std::string& path) {
     if (path.empty()) return scene::sample_garden();
     std::vector<std::string> warnings;
     scene::Scene s = scene::load_gltf(path, &warnings);
-    for (const auto& w : warnings) std::fprintf(stderr, "warning: %s\n", w.c_str());
+    for (const auto& w : warnings)
+        std::fprintf(stderr, "warning: %s\n", w.c_str());
     return s;
 }
 
@@ -64,7 +65,8 @@ CanopyView canopy_view(const scene::Scene& scene, const sun::SunFrame& sun) {
     }
     scene::Bounds b;
     if (best)
-        for (const glm::vec3& p : best->positions) b.extend(p);
+        for (const glm::vec3& p : best->positions)
+            b.extend(p);
     else
         b = raised_caster_bounds(scene);
     CanopyView v;

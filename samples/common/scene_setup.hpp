@@ -2,12 +2,12 @@
 // Helpers the sample programs share: loading the scene, fitting the receivers' rectangle
 // to the shadow footprint, and a default camera that frames the canopy and its spots.
 
-#include <string>
-
-#include "komorebi/lighting_pass.hpp"
 #include "komorebi/light_space.hpp"
+#include "komorebi/lighting_pass.hpp"
 #include "komorebi/scene/scene.hpp"
 #include "komorebi/sun/frame.hpp"
+
+#include <string>
 
 namespace kmr::samples {
 
@@ -31,8 +31,8 @@ Camera default_camera(const GroundRect& rect, const scene::Bounds& casters);
 /// Where to look to see sun images: the densest canopy's trunk and the middle of the
 /// spots it throws on the ground.
 struct CanopyView {
-    glm::dvec3 tree{0.0};  ///< the canopy's centre on the ground (its trunk)
-    glm::dvec3 focus{0.0}; ///< ground point in the middle of its spots (y = 0)
+    glm::dvec3 tree{0.0};     ///< the canopy's centre on the ground (its trunk)
+    glm::dvec3 focus{0.0};    ///< ground point in the middle of its spots (y = 0)
     glm::dvec3 away{1, 0, 0}; ///< horizontal unit vector from the tree to the focus
     double canopy_top = 0.0;
 };

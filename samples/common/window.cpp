@@ -1,10 +1,10 @@
 #include "window.hpp"
 
 #define GLFW_INCLUDE_VULKAN
-#include <GLFW/glfw3.h>
-
 #include "komorebi/base/error.hpp"
 #include "komorebi/vk/check.hpp"
+
+#include <GLFW/glfw3.h>
 
 namespace kmr::samples {
 
@@ -58,8 +58,14 @@ VkExtent2D Window::framebuffer_size() const {
     return {uint32_t(w), uint32_t(h)};
 }
 
-bool Window::should_close() const { return glfwWindowShouldClose(window_); }
-void Window::poll() const { glfwPollEvents(); }
-void Window::resize(uint32_t width, uint32_t height) { glfwSetWindowSize(window_, int(width), int(height)); }
+bool Window::should_close() const {
+    return glfwWindowShouldClose(window_);
+}
+void Window::poll() const {
+    glfwPollEvents();
+}
+void Window::resize(uint32_t width, uint32_t height) {
+    glfwSetWindowSize(window_, int(width), int(height));
+}
 
 } // namespace kmr::samples

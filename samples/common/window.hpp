@@ -4,7 +4,6 @@
 
 #include <string>
 #include <vector>
-
 #include <vulkan/vulkan.h>
 
 struct GLFWwindow;
@@ -12,7 +11,7 @@ struct GLFWwindow;
 namespace kmr::samples {
 
 class Window {
-public:
+  public:
     /// Opens a resizable window; throws kmr::RuntimeError naming GLFW's error when there is
     /// no display (run under Xvfb on a headless machine).
     Window(const std::string& title, uint32_t width, uint32_t height);
@@ -32,7 +31,7 @@ public:
     void resize(uint32_t width, uint32_t height);
     GLFWwindow* handle() const { return window_; }
 
-private:
+  private:
     GLFWwindow* window_ = nullptr;
 };
 

@@ -1,10 +1,10 @@
 #include "host_ground.hpp"
 
-#include <fstream>
-#include <vector>
-
 #include "komorebi/base/error.hpp"
 #include "komorebi/vk/check.hpp"
+
+#include <fstream>
+#include <vector>
 
 namespace kmr::samples {
 
@@ -35,7 +35,8 @@ HostGroundShader::HostGroundShader(VkDevice device, const std::string& spirv_pat
     set_info.bindingCount = 2;
     set_info.pBindings = bindings;
     KMR_VK_CHECK(vkCreateDescriptorSetLayout(device, &set_info, nullptr, &set_layout_));
-    VkDescriptorPoolSize sizes[2] = {{VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1}, {VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, 1}};
+    VkDescriptorPoolSize sizes[2] = {{VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1},
+                                     {VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, 1}};
     VkDescriptorPoolCreateInfo pool_info{VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO};
     pool_info.maxSets = 1;
     pool_info.poolSizeCount = 2;
@@ -60,8 +61,13 @@ HostGroundShader::HostGroundShader(VkDevice device, const std::string& spirv_pat
     VkShaderModule module = VK_NULL_HANDLE;
     KMR_VK_CHECK(vkCreateShaderModule(device, &module_info, nullptr, &module));
     VkComputePipelineCreateInfo info{VK_STRUCTURE_TYPE_COMPUTE_PIPELINE_CREATE_INFO};
-    info.stage = {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO, nullptr, 0, VK_SHADER_STAGE_COMPUTE_BIT, module,
-                  "main", nullptr};
+    info.stage = {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO,
+                  nullptr,
+                  0,
+                  VK_SHADER_STAGE_COMPUTE_BIT,
+                  module,
+                  "main",
+                  nullptr};
     info.layout = layout_;
     VkResult r = vkCreateComputePipelines(device, VK_NULL_HANDLE, 1, &info, nullptr, &pipeline_);
     vkDestroyShaderModule(device, module, nullptr);
@@ -86,7 +92,8 @@ void HostGroundShader::dispatch(VkCommandBuffer cmd, const Module::Lighting& lig
     // One frame at a time in these samples, so one descriptor set rewritten per frame.
     VkDescriptorImageInfo vis{sampler_, visibility, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
     VkDescriptorImageInfo out{VK_NULL_HANDLE, target, VK_IMAGE_LAYOUT_GENERAL};
-    VkWriteDescriptorSet writes[2] = {{VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET}, {VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET}};
+    VkWriteDescriptorSet writes[2] = {{VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET},
+                                      {VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET}};
     writes[0].dstSet = writes[1].dstSet = set_;
     writes[0].dstBinding = 0;
     writes[0].descriptorCount = 1;
@@ -97,10 +104,11 @@ void HostGroundShader::dispatch(VkCommandBuffer cmd, const Module::Lighting& lig
     writes[1].descriptorType = VK_DESCRIPTOR_TYPE_STORAGE_IMAGE;
     writes[1].pImageInfo = &out;
     vkUpdateDescriptorSets(device_, 2, writes, 0, nullptr);
-    Push push{lighting.shader_constants,
-              glm::vec4(float(rect.x0 - origin.x), float(rect.z0 - origin.z), float(rect.x1 - origin.x),
-                        float(rect.z1 - origin.z)),
-              glm::vec4(lighting.sun_up ? lighting.sun_scale : 0.0f, float(std::max(0.0, lighting.sun_direction.y)), 0, 0)};
+    Push push{
+        lighting.shader_constants,
+        glm::vec4(float(rect.x0 - origin.x), float(rect.z0 - origin.z), float(rect.x1 - origin.x),
+                  float(rect.z1 - origin.z)),
+        glm::vec4(lighting.sun_up ? lighting.sun_scale : 0.0f, float(std::max(0.0, lighting.sun_direction.y)), 0, 0)};
     vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipeline_);
     vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, layout_, 0, 1, &set_, 0, nullptr);
     vkCmdPushConstants(cmd, layout_, VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof push, &push);

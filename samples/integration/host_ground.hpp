@@ -4,16 +4,15 @@
 // komorebi_visibility.glsl, and a dispatch that shades a ground raster from the module's
 // visibility image.
 
-#include <string>
-
-#include <vulkan/vulkan.h>
-
 #include "komorebi/komorebi.hpp"
+
+#include <string>
+#include <vulkan/vulkan.h>
 
 namespace kmr::samples {
 
 class HostGroundShader {
-public:
+  public:
     /// Loads host_ground.comp.spv from `spirv_path`.
     HostGroundShader(VkDevice device, const std::string& spirv_path);
     ~HostGroundShader();
@@ -25,7 +24,7 @@ public:
     void dispatch(VkCommandBuffer cmd, const Module::Lighting& lighting, glm::dvec3 origin, const GroundRect& rect,
                   VkImageView visibility, VkImageView target, VkExtent2D extent) const;
 
-private:
+  private:
     VkDevice device_;
     VkDescriptorSetLayout set_layout_ = VK_NULL_HANDLE;
     VkDescriptorPool pool_ = VK_NULL_HANDLE;

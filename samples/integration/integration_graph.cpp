@@ -3,10 +3,6 @@
 // shades a ground raster, then writes it as PNG.
 //   komorebi-integration-graph [--out FILE.png] [--frames N]    exit 0, 2 bad arguments, 1 run time
 
-#include <cstdio>
-#include <cstring>
-#include <string>
-
 #include "host_ground.hpp"
 #include "komorebi/base/error.hpp"
 #include "komorebi/image_io.hpp"
@@ -14,6 +10,10 @@
 #include "komorebi/scene/procedural.hpp"
 #include "komorebi/vk/check.hpp"
 #include "komorebi/vk/transfer.hpp"
+
+#include <cstdio>
+#include <cstring>
+#include <string>
 
 namespace {
 
@@ -24,17 +24,20 @@ int run(int argc, char** argv) {
     uint32_t frames = 2;
     for (int i = 1; i < argc; ++i) {
         const std::string a = argv[i];
-        if (a == "--out" && i + 1 < argc) out = argv[++i];
-        else if (a == "--frames" && i + 1 < argc) frames = uint32_t(std::stoul(argv[++i]));
-        else throw InputError("unknown argument '" + a + "' (use --out FILE.png, --frames N)");
+        if (a == "--out" && i + 1 < argc)
+            out = argv[++i];
+        else if (a == "--frames" && i + 1 < argc)
+            frames = uint32_t(std::stoul(argv[++i]));
+        else
+            throw InputError("unknown argument '" + a + "' (use --out FILE.png, --frames N)");
     }
     vk::Context ctx(vk::ContextOptions{"komorebi-integration-graph"});
     const GroundRect rect{-4.5, -7, -1.5, -4}; // under the maple of the sample garden
     const glm::dvec3 origin(-3, 0, -5.5);
     Module komorebi(ctx, scene::sample_garden(), sun::ShapeDesc{}, origin);
     samples::HostGroundShader host(ctx.device(), KOMOREBI_SAMPLE_SPIRV_DIR "/host_ground.comp.spv");
-    vk::Image target(ctx, {512, 512, VK_FORMAT_R8G8B8A8_UNORM, VK_IMAGE_USAGE_STORAGE_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT,
-                           1, "host.ground"});
+    vk::Image target(ctx, {512, 512, VK_FORMAT_R8G8B8A8_UNORM,
+                           VK_IMAGE_USAGE_STORAGE_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT, 1, "host.ground"});
     graph::Executor executor(ctx);
     VkCommandPool pool = VK_NULL_HANDLE;
     VkCommandPoolCreateInfo pool_info{VK_STRUCTURE_TYPE_COMMAND_POOL_CREATE_INFO};
@@ -49,12 +52,17 @@ int run(int argc, char** argv) {
         s.ground_texel = rect.width() / 512;
         graph::RenderGraph g;
         const Module::GraphFrame frame = komorebi.add_to_graph(g, s);
-        graph::ImportedImage imp{target.handle(), target.view(), {512, 512, VK_FORMAT_R8G8B8A8_UNORM, 1, target.desc().usage},
-                                 {}, {VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_READ_BIT,
-                                      VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL}};
+        graph::ImportedImage imp{
+            target.handle(),
+            target.view(),
+            {512, 512, VK_FORMAT_R8G8B8A8_UNORM, 1, target.desc().usage},
+            {},
+            {VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_READ_BIT, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL}};
         graph::ImageHandle ground = g.import_image("host.ground", imp);
         // The host's own pass, declared like any other: it samples the module's output.
-        struct HostData { graph::ImageHandle visibility, ground; };
+        struct HostData {
+            graph::ImageHandle visibility, ground;
+        };
         const HostData& h = g.add_pass<HostData>(
             "host_ground", graph::PassKind::Compute,
             [&](graph::PassBuilder& b, HostData& d) {
@@ -63,8 +71,8 @@ int run(int argc, char** argv) {
                 d.ground = b.write_storage(ground);
             },
             [&, lighting = static_cast<Module::Lighting>(frame)](const HostData& d, graph::PassContext& c) {
-                host.dispatch(c.cmd(), lighting, komorebi.scene().origin(), rect, c.view(d.visibility), c.view(d.ground),
-                              {512, 512});
+                host.dispatch(c.cmd(), lighting, komorebi.scene().origin(), rect, c.view(d.visibility),
+                              c.view(d.ground), {512, 512});
             });
         g.mark_output(h.ground);
         VkCommandBuffer cmd = VK_NULL_HANDLE;
@@ -86,8 +94,8 @@ int run(int argc, char** argv) {
         ctx, target, {VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_NONE});
     write_png(out, 512, 512, rgba.data());
     vkDestroyCommandPool(ctx.device(), pool, nullptr);
-    std::printf("komorebi %s inside the render graph: wrote %s, validation messages %u\n", version_string(), out.c_str(),
-                ctx.messages().total());
+    std::printf("komorebi %s inside the render graph: wrote %s, validation messages %u\n", version_string(),
+                out.c_str(), ctx.messages().total());
     return ctx.messages().total() == 0 ? 0 : 1;
 }
 

@@ -3,12 +3,6 @@
 // own command buffer, then shades its ground with its own shader reading the visibility.
 //   komorebi-integration-host [--out FILE.png] [--frames N]    exit 0, 2 bad arguments, 1 run time
 
-#include <atomic>
-#include <cstdio>
-#include <cstring>
-#include <string>
-#include <vector>
-
 #include "host_ground.hpp"
 #include "komorebi/base/error.hpp"
 #include "komorebi/image_io.hpp"
@@ -16,6 +10,12 @@
 #include "komorebi/scene/procedural.hpp"
 #include "komorebi/vk/check.hpp"
 #include "komorebi/vk/transfer.hpp"
+
+#include <atomic>
+#include <cstdio>
+#include <cstring>
+#include <string>
+#include <vector>
 
 namespace {
 
@@ -55,7 +55,8 @@ struct HostEngine {
         info.ppEnabledExtensionNames = &ext;
         KMR_VK_CHECK(vkCreateInstance(&info, nullptr, &instance));
         VkDebugUtilsMessengerCreateInfoEXT m{VK_STRUCTURE_TYPE_DEBUG_UTILS_MESSENGER_CREATE_INFO_EXT};
-        m.messageSeverity = VK_DEBUG_UTILS_MESSAGE_SEVERITY_WARNING_BIT_EXT | VK_DEBUG_UTILS_MESSAGE_SEVERITY_ERROR_BIT_EXT;
+        m.messageSeverity =
+            VK_DEBUG_UTILS_MESSAGE_SEVERITY_WARNING_BIT_EXT | VK_DEBUG_UTILS_MESSAGE_SEVERITY_ERROR_BIT_EXT;
         m.messageType = VK_DEBUG_UTILS_MESSAGE_TYPE_GENERAL_BIT_EXT | VK_DEBUG_UTILS_MESSAGE_TYPE_VALIDATION_BIT_EXT |
                         VK_DEBUG_UTILS_MESSAGE_TYPE_PERFORMANCE_BIT_EXT;
         m.pfnUserCallback = on_message;
@@ -99,9 +100,12 @@ int run(int argc, char** argv) {
     uint32_t frames = 2;
     for (int i = 1; i < argc; ++i) {
         const std::string a = argv[i];
-        if (a == "--out" && i + 1 < argc) out = argv[++i];
-        else if (a == "--frames" && i + 1 < argc) frames = uint32_t(std::stoul(argv[++i]));
-        else throw InputError("unknown argument '" + a + "' (use --out FILE.png, --frames N)");
+        if (a == "--out" && i + 1 < argc)
+            out = argv[++i];
+        else if (a == "--frames" && i + 1 < argc)
+            frames = uint32_t(std::stoul(argv[++i]));
+        else
+            throw InputError("unknown argument '" + a + "' (use --out FILE.png, --frames N)");
     }
     HostEngine host;
     {
@@ -145,12 +149,13 @@ int run(int argc, char** argv) {
             KMR_VK_CHECK(vkQueueWaitIdle(host.queue));
         }
         const std::vector<uint8_t> rgba = vk::download_image(
-            ctx, target, {VK_IMAGE_LAYOUT_GENERAL, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT});
+            ctx, target,
+            {VK_IMAGE_LAYOUT_GENERAL, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT});
         write_png(out, 512, 512, rgba.data());
         vkDestroyCommandPool(host.device, pool, nullptr);
     }
-    std::printf("komorebi %s on the host's device: wrote %s, host validation messages %u\n", version_string(), out.c_str(),
-                g_messages.load());
+    std::printf("komorebi %s on the host's device: wrote %s, host validation messages %u\n", version_string(),
+                out.c_str(), g_messages.load());
     return g_messages == 0 ? 0 : 1;
 }
 

@@ -3,17 +3,17 @@
 // compiled render graph (DOT). Exit codes: 0 success, 2 bad arguments or inputs, 1 a
 // failure at run time.
 
-#include <cmath>
-#include <cstdio>
-#include <fstream>
-
+#include "komorebi/base/error.hpp"
 #include "komorebi/headless_renderer.hpp"
 #include "komorebi/kernel_method.hpp"
-#include "komorebi/base/error.hpp"
 #include "komorebi/reference/reference.hpp"
 #include "komorebi/vk/context.hpp"
 #include "render_options.hpp"
 #include "scene_setup.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <fstream>
 
 namespace {
 
@@ -27,7 +27,8 @@ void write_text(const std::string& path, const std::string& text, const char* op
 /// The registered methods as the README's table (tests/cli checks the README against it).
 int list_methods() {
     std::printf("| method | what it does |\n|---|---|\n");
-    for (const KernelMethodInfo& m : kernel_methods()) std::printf("| `%s` | %s |\n", m.name, m.summary);
+    for (const KernelMethodInfo& m : kernel_methods())
+        std::printf("| `%s` | %s |\n", m.name, m.summary);
     return 0;
 }
 
@@ -72,7 +73,8 @@ int run(int argc, char** argv) {
     if (!shape.warning().empty()) std::fprintf(stderr, "warning: %s\n", shape.warning().c_str());
     const sun::SunFrame sun = sun::make_sun_frame(o.sun_elevation, o.sun_azimuth);
     if (!sun.above_horizon())
-        std::fprintf(stderr, "note: the sun is at or below the horizon; the dappled-light passes are skipped (V = 0)\n");
+        std::fprintf(stderr,
+                     "note: the sun is at or below the horizon; the dappled-light passes are skipped (V = 0)\n");
     const scene::Scene scene = samples::load_scene(o.scene);
     const GroundRect rect = o.ground_rect ? *o.ground_rect : samples::shadow_footprint(scene, sun);
 
@@ -110,10 +112,12 @@ int run(int argc, char** argv) {
         std::fprintf(stderr, "transient memory %.1f MiB with aliasing (%.1f MiB without)\n",
                      double(result.transient_bytes) / (1 << 20), double(result.transient_bytes_unaliased) / (1 << 20));
         if (frame.ls.kernel_capped)
-            std::fprintf(stderr, "note: texel coarsened so that no kernel exceeds %d texels (low sun: large, soft spots)\n",
+            std::fprintf(stderr,
+                         "note: texel coarsened so that no kernel exceeds %d texels (low sun: large, soft spots)\n",
                          SunKernelPass::kMaxRadius - 1);
         if (frame.ls.capped)
-            std::fprintf(stderr, "note: the sun map reached its size limit; the ground is sampled coarser than asked\n");
+            std::fprintf(stderr,
+                         "note: the sun map reached its size limit; the ground is sampled coarser than asked\n");
     }
     if (!o.visibility_out.empty()) {
         write_exr(o.visibility_out, reference ? reference_ground_map(scene, shape, sun, rect, o) : result.ground);

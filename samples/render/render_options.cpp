@@ -1,11 +1,10 @@
 #include "render_options.hpp"
 
-#include <cmath>
-#include <sstream>
+#include "komorebi/base/error.hpp"
 
 #include <CLI/CLI.hpp>
-
-#include "komorebi/base/error.hpp"
+#include <cmath>
+#include <sstream>
 
 namespace kmr::render {
 
@@ -78,7 +77,8 @@ RenderOptions parse_render_options(int argc, const char* const* argv) {
     app.add_option("--sun-map-size", o.sun_map_size, "sun-map texels on its longer side (default: automatic)");
     const std::string method_help = kernel_method_choices() + "|reference (default auto)";
     app.add_option("--method", o.method, method_help);
-    app.add_option("--separable-rank", o.separable_rank, "rank for --method separable, [1, 8]; 0 = from the error budget");
+    app.add_option("--separable-rank", o.separable_rank,
+                   "rank for --method separable, [1, 8]; 0 = from the error budget");
     app.add_option("--layers", o.layers, "height slabs for --method layered, [1, 8] (4)");
     app.add_option("--visibility-out", o.visibility_out, "ground visibility map, OpenEXR");
     app.add_option("--image-out", o.image_out, "rendered view, PNG");
@@ -143,7 +143,8 @@ RenderOptions parse_render_options(int argc, const char* const* argv) {
     if (!view_size.empty()) parse_size(view_size, o.view_width, o.view_height, "--view-size", 8192);
     if (o.frames < 1 || o.frames > 100000) throw InputError("--frames: must be in [1, 100000]");
     if (o.sun_map_size > 16384) throw InputError("--sun-map-size: must be at most 16384");
-    if (o.display != "srgb" && o.display != "gamma") throw InputError("--display: '" + o.display + "' is not srgb or gamma");
+    if (o.display != "srgb" && o.display != "gamma")
+        throw InputError("--display: '" + o.display + "' is not srgb or gamma");
     if (o.reference_samples < 1 || o.reference_samples > 65536)
         throw InputError("--reference-samples: must be in [1, 65536]");
     if (o.separable_rank < 0 || o.separable_rank > 8)

@@ -2,38 +2,38 @@
 // komorebi-render's command line, parsed and validated. The contract is fixed (see
 // README.md): other tools call it exactly.
 
+#include "komorebi/camera.hpp"
+#include "komorebi/kernel_method.hpp"
+#include "komorebi/light_space.hpp"
+#include "komorebi/sun/shape.hpp"
+
 #include <cstdint>
 #include <optional>
 #include <string>
 #include <vector>
 
-#include "komorebi/camera.hpp"
-#include "komorebi/light_space.hpp"
-#include "komorebi/sun/shape.hpp"
-#include "komorebi/kernel_method.hpp"
-
 namespace kmr::render {
 
 struct RenderOptions {
-    std::string scene;                 ///< empty: the built-in sample garden
+    std::string scene; ///< empty: the built-in sample garden
     double sun_elevation = 60.0;
     double sun_azimuth = 180.0;
-    sun::ShapeDesc shape;              ///< radius, limb darkening, eclipse or image
+    sun::ShapeDesc shape;                  ///< radius, limb darkening, eclipse or image
     std::optional<GroundRect> ground_rect; ///< unset: fitted to the shadow footprint
     uint32_t width = 1024, height = 1024;  ///< ground map
-    uint32_t sun_map_size = 0;         ///< 0: automatic
+    uint32_t sun_map_size = 0;             ///< 0: automatic
     std::string method = "auto";
-    int separable_rank = 0;            ///< 0: from the error budget
-    int layers = 4;                    ///< height slabs for --method layered
+    int separable_rank = 0; ///< 0: from the error budget
+    int layers = 4;         ///< height slabs for --method layered
     std::string visibility_out;
     std::string image_out;
     std::string profile_out;
-    std::string trace_out;             ///< Chrome trace-event JSON (Perfetto)
-    std::string graph_out;             ///< DOT dump of the compiled graph
+    std::string trace_out; ///< Chrome trace-event JSON (Perfetto)
+    std::string graph_out; ///< DOT dump of the compiled graph
     uint32_t frames = 1;
     uint32_t view_width = 1280, view_height = 720;
-    std::optional<Camera> camera;      ///< unset: framing the receivers
-    std::string display = "srgb";      ///< srgb | gamma (the thesis's y = x^(1/2))
+    std::optional<Camera> camera; ///< unset: framing the receivers
+    std::string display = "srgb"; ///< srgb | gamma (the thesis's y = x^(1/2))
     uint32_t reference_samples = 256;
     bool list_devices = false;
     bool list_methods = false; ///< print the sun-kernel methods as a markdown table and exit

@@ -1,9 +1,8 @@
 #include "camera_controller.hpp"
 
+#include <GLFW/glfw3.h>
 #include <algorithm>
 #include <cmath>
-
-#include <GLFW/glfw3.h>
 
 namespace kmr::walkthrough {
 

@@ -12,7 +12,7 @@ namespace kmr::walkthrough {
 struct FlyInput {
     bool forward = false, back = false, left = false, right = false, up = false, down = false;
     bool fast = false;
-    bool looking = false;    ///< right mouse button held
+    bool looking = false;                  ///< right mouse button held
     double mouse_dx = 0.0, mouse_dy = 0.0; ///< pixels since the last frame
 };
 
@@ -26,7 +26,7 @@ struct CursorState {
 FlyInput read_fly_input(GLFWwindow* window, CursorState& cursor, bool hud_wants_mouse, bool hud_wants_keyboard);
 
 class FlyCamera {
-public:
+  public:
     /// Starts at `camera`'s position, looking at its target.
     explicit FlyCamera(const Camera& camera);
 
@@ -37,7 +37,7 @@ public:
     /// True when the last update moved or turned the camera.
     bool moved() const { return moved_; }
 
-private:
+  private:
     glm::dvec3 position_;
     double yaw_ = 0.0;   ///< radians, 0 looks north (-Z), grows clockwise seen from above
     double pitch_ = 0.0; ///< radians above the horizon

@@ -7,7 +7,9 @@ namespace kmr::walkthrough {
 namespace {
 
 /// The default close-up, held still.
-Camera fixed(const samples::CanopyView& view, double) { return samples::close_up_camera(view); }
+Camera fixed(const samples::CanopyView& view, double) {
+    return samples::close_up_camera(view);
+}
 
 /// Circles the spots at 3 m and eye height, one turn a minute, looking at them.
 Camera orbit(const samples::CanopyView& view, double seconds) {
@@ -24,9 +26,9 @@ Camera orbit(const samples::CanopyView& view, double seconds) {
 /// at the ground 2.5 m ahead.
 Camera walk(const samples::CanopyView& view, double seconds) {
     const double phase = std::fmod(seconds, 40.0) / 20.0;
-    const double s = phase < 1.0 ? phase : 2.0 - phase;    // 0 -> 1 -> 0
-    const double eased = 0.5 - 0.5 * std::cos(M_PI * s);   // no jerk at the turns
-    const double distance = 7.0 - 6.0 * eased;              // metres beyond the focus
+    const double s = phase < 1.0 ? phase : 2.0 - phase;  // 0 -> 1 -> 0
+    const double eased = 0.5 - 0.5 * std::cos(M_PI * s); // no jerk at the turns
+    const double distance = 7.0 - 6.0 * eased;           // metres beyond the focus
     Camera c;
     c.position = view.focus + distance * view.away + glm::dvec3(0, 1.6, 0);
     c.target = c.position - 2.5 * view.away - glm::dvec3(0, 1.6, 0);
@@ -50,7 +52,8 @@ CameraPath find_camera_path(const std::string& name) {
 
 std::string camera_path_names() {
     std::string names;
-    for (const Named& p : kPaths) names += (names.empty() ? "" : ", ") + std::string(p.name);
+    for (const Named& p : kPaths)
+        names += (names.empty() ? "" : ", ") + std::string(p.name);
     return names;
 }
 

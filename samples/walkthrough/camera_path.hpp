@@ -2,10 +2,10 @@
 // Scripted camera paths for --camera-path and --headless: pure functions of the time, so
 // a run with a fixed time step gives the same frames every time.
 
-#include <string>
-
 #include "komorebi/camera.hpp"
 #include "scene_setup.hpp"
+
+#include <string>
 
 namespace kmr::walkthrough {
 

@@ -1,9 +1,9 @@
 #include "contact_sheet.hpp"
 
+#include "komorebi/image_io.hpp"
+
 #include <algorithm>
 #include <cmath>
-
-#include "komorebi/image_io.hpp"
 
 namespace kmr::walkthrough {
 
@@ -16,8 +16,7 @@ ContactSheet::ContactSheet(uint32_t width, uint32_t height, uint32_t frame_count
 
 void ContactSheet::offer(uint32_t index, const std::vector<uint8_t>& rgba) {
     for (uint32_t k = 0; k < tiles_; ++k) {
-        const uint32_t wanted =
-            tiles_ == 1 ? 0 : uint32_t(std::lround(double(k) * (frames_ - 1) / double(tiles_ - 1)));
+        const uint32_t wanted = tiles_ == 1 ? 0 : uint32_t(std::lround(double(k) * (frames_ - 1) / double(tiles_ - 1)));
         if (wanted != index) continue;
         const uint32_t ox = (k % columns_) * tile_w_, oy = (k / columns_) * tile_h_;
         const uint32_t sx = width_ / tile_w_, sy = height_ / tile_h_;
@@ -33,6 +32,8 @@ void ContactSheet::offer(uint32_t index, const std::vector<uint8_t>& rgba) {
     }
 }
 
-void ContactSheet::write(const std::string& path) const { write_png(path, sheet_width(), sheet_height(), sheet_.data()); }
+void ContactSheet::write(const std::string& path) const {
+    write_png(path, sheet_width(), sheet_height(), sheet_.data());
+}
 
 } // namespace kmr::walkthrough

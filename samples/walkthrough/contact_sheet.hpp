@@ -9,7 +9,7 @@
 namespace kmr::walkthrough {
 
 class ContactSheet {
-public:
+  public:
     /// For `frame_count` frames of width x height; each tile is width / `shrink` wide.
     ContactSheet(uint32_t width, uint32_t height, uint32_t frame_count, uint32_t tiles = 16, uint32_t columns = 4,
                  uint32_t shrink = 4);
@@ -22,7 +22,7 @@ public:
     uint32_t sheet_width() const { return columns_ * tile_w_; }
     uint32_t sheet_height() const { return rows_ * tile_h_; }
 
-private:
+  private:
     uint32_t width_, height_, frames_, tiles_, columns_, rows_, tile_w_, tile_h_;
     std::vector<uint8_t> sheet_;
 };

@@ -1,8 +1,8 @@
 #include "frame_stats.hpp"
 
-#include <algorithm>
-
 #include "komorebi/headless_renderer.hpp"
+
+#include <algorithm>
 
 namespace kmr::walkthrough {
 
@@ -17,7 +17,8 @@ double median(std::vector<float> v) {
 
 void push(std::deque<float>& d, double value, size_t window) {
     d.push_back(float(value));
-    while (d.size() > window) d.pop_front();
+    while (d.size() > window)
+        d.pop_front();
 }
 
 } // namespace
@@ -33,7 +34,8 @@ void FrameStats::add(const graph::FrameTimings& timings, double cpu_ms) {
         groups[profile_category(t.name)] += t.gpu_ms;
         total += t.gpu_ms;
     }
-    for (const auto& [name, ms] : groups) push(passes_[name], ms, window_);
+    for (const auto& [name, ms] : groups)
+        push(passes_[name], ms, window_);
     push(gpu_, total, window_);
     // The CPU time of the newest frame stands in for that frame's: both are per-frame costs.
     profile_.add_frame(groups, pending_cpu_ms_);
@@ -41,11 +43,16 @@ void FrameStats::add(const graph::FrameTimings& timings, double cpu_ms) {
 
 std::vector<std::pair<std::string, double>> FrameStats::pass_medians() const {
     std::vector<std::pair<std::string, double>> out;
-    for (const auto& [name, samples] : passes_) out.emplace_back(name, median({samples.begin(), samples.end()}));
+    for (const auto& [name, samples] : passes_)
+        out.emplace_back(name, median({samples.begin(), samples.end()}));
     return out;
 }
 
-double FrameStats::gpu_median() const { return median({gpu_.begin(), gpu_.end()}); }
-double FrameStats::cpu_median() const { return median({cpu_.begin(), cpu_.end()}); }
+double FrameStats::gpu_median() const {
+    return median({gpu_.begin(), gpu_.end()});
+}
+double FrameStats::cpu_median() const {
+    return median({cpu_.begin(), cpu_.end()});
+}
 
 } // namespace kmr::walkthrough

@@ -3,18 +3,18 @@
 // graph::Executor::timings(), which arrive a few frames late) and CPU frame time, with
 // medians over the last `window` frames, and the whole run as a profile::FrameProfile.
 
+#include "komorebi/graph/executor.hpp"
+#include "komorebi/profile/frame_profile.hpp"
+
 #include <deque>
 #include <map>
 #include <string>
 #include <vector>
 
-#include "komorebi/graph/executor.hpp"
-#include "komorebi/profile/frame_profile.hpp"
-
 namespace kmr::walkthrough {
 
 class FrameStats {
-public:
+  public:
     explicit FrameStats(size_t window = 60) : window_(window) {}
 
     /// Records the CPU time of the frame just submitted, and `timings` if they belong to a
@@ -31,7 +31,7 @@ public:
     /// Every frame of the run whose GPU timings came back.
     const profile::FrameProfile& profile() const { return profile_; }
 
-private:
+  private:
     size_t window_;
     uint64_t last_frame_ = 0;
     double pending_cpu_ms_ = 0.0;

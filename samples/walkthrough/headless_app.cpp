@@ -1,11 +1,6 @@
 // --headless: the camera path flown offscreen with a fixed time step; a PNG per frame, a
 // contact sheet and the profile JSON.
 
-#include <chrono>
-#include <cstdio>
-#include <filesystem>
-#include <map>
-
 #include "apps.hpp"
 #include "camera_path.hpp"
 #include "contact_sheet.hpp"
@@ -20,6 +15,11 @@
 #include "scene_renderer.hpp"
 #include "stage.hpp"
 #include "walk_settings.hpp"
+
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <map>
 
 namespace kmr::walkthrough {
 
@@ -77,12 +77,14 @@ int run_headless(const Options& o) {
         readback.add_copy(g, color, extent, format);
         executor.execute(executor.compile(g), submitter.begin());
         submitter.submit_and_wait();
-        const double cpu_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+        const double cpu_ms =
+            std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
 
         std::vector<std::pair<std::string, double>> passes; // the frame has finished: its timings are in
         const graph::FrameTimings& timings = executor.timings();
         if (timings.frame == executor.frame())
-            for (const graph::PassTiming& t : timings.passes) passes.emplace_back(t.name, t.gpu_ms);
+            for (const graph::PassTiming& t : timings.passes)
+                passes.emplace_back(t.name, t.gpu_ms);
         profile.add_frame_passes(passes, cpu_ms);
 
         const std::vector<uint8_t> rgba = readback.rgba();

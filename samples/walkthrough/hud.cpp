@@ -1,15 +1,14 @@
 #include "hud.hpp"
 
-#include <algorithm>
-#include <cstdio>
-
-#include <imgui.h>
-#include <backends/imgui_impl_glfw.h>
-#include <backends/imgui_impl_vulkan.h>
-
 #include "komorebi/base/error.hpp"
 #include "komorebi/vk/check.hpp"
 #include "komorebi/vk/context.hpp"
+
+#include <algorithm>
+#include <backends/imgui_impl_glfw.h>
+#include <backends/imgui_impl_vulkan.h>
+#include <cstdio>
+#include <imgui.h>
 
 namespace kmr::walkthrough {
 
@@ -63,7 +62,8 @@ UniqueRenderPass make_render_pass(VkDevice device, VkFormat format) {
 /// auto, then every registered method (kernel_method.hpp).
 std::vector<KernelMethod> method_choices() {
     std::vector<KernelMethod> methods{KernelMethod::Auto};
-    for (const KernelMethodInfo& m : kernel_methods()) methods.push_back(m.method);
+    for (const KernelMethodInfo& m : kernel_methods())
+        methods.push_back(m.method);
     return methods;
 }
 
@@ -73,7 +73,8 @@ bool sun_panel(SunSettings& sun) {
     ImGui::Checkbox("clock (date, time, place)", &sun.use_clock);
     if (sun.use_clock) {
         float hours = float(sun::time_of_day_hours(sun.time));
-        if (ImGui::SliderFloat("time of day", &hours, 0.0f, 23.99f, "%.2f h")) sun.time = sun::at_time_of_day(sun.time, hours);
+        if (ImGui::SliderFloat("time of day", &hours, 0.0f, 23.99f, "%.2f h"))
+            sun.time = sun::at_time_of_day(sun.time, hours);
         int date[3] = {sun.time.year, sun.time.month, sun.time.day};
         if (ImGui::InputInt3("date Y M D", date)) {
             sun::CivilTime t = sun.time;
@@ -209,8 +210,12 @@ Hud::~Hud() {
     ImGui::DestroyContext();
 }
 
-bool Hud::wants_mouse() const { return ImGui::GetIO().WantCaptureMouse; }
-bool Hud::wants_keyboard() const { return ImGui::GetIO().WantCaptureKeyboard; }
+bool Hud::wants_mouse() const {
+    return ImGui::GetIO().WantCaptureMouse;
+}
+bool Hud::wants_keyboard() const {
+    return ImGui::GetIO().WantCaptureKeyboard;
+}
 
 HudActions Hud::build(WalkSettings& settings, const HudInfo& info) {
     ImGui_ImplVulkan_NewFrame();

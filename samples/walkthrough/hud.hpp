@@ -4,16 +4,15 @@
 // dynamic rendering, so the HUD draws in its own graph pass ("hud") through a small
 // VkRenderPass that loads the lit picture and draws over it.
 
-#include <string>
-#include <unordered_map>
-
-#include <vulkan/vulkan.h>
-
 #include "frame_stats.hpp"
 #include "komorebi/dappled_light.hpp"
 #include "komorebi/graph/graph.hpp"
 #include "komorebi/vk/unique.hpp"
 #include "walk_settings.hpp"
+
+#include <string>
+#include <unordered_map>
+#include <vulkan/vulkan.h>
 
 struct GLFWwindow;
 
@@ -40,7 +39,7 @@ using UniqueRenderPass = vk::Unique<VkRenderPass, vkDestroyRenderPass>;
 using UniqueFramebuffer = vk::Unique<VkFramebuffer, vkDestroyFramebuffer>;
 
 class Hud {
-public:
+  public:
     /// Sets ImGui up for `window` and targets of `format` (the swapchain's).
     Hud(const vk::Context& ctx, GLFWwindow* window, VkFormat format);
     ~Hud();
@@ -57,7 +56,7 @@ public:
     bool wants_mouse() const;
     bool wants_keyboard() const;
 
-private:
+  private:
     VkFramebuffer framebuffer(VkImageView view, VkExtent2D extent);
 
     const vk::Context& ctx_;

@@ -3,10 +3,10 @@
 // profile). Windowed on any display, Xvfb included; `--frames N` exits after N frames.
 // Exit codes: 0 success, 2 bad arguments, 1 failures at run time.
 
-#include <cstdio>
-
 #include "apps.hpp"
 #include "komorebi/base/error.hpp"
+
+#include <cstdio>
 
 int main(int argc, char** argv) {
     using namespace kmr::walkthrough;

@@ -1,16 +1,17 @@
 #include "options.hpp"
 
-#include <cmath>
-#include <cstdio>
-
-#include <CLI/CLI.hpp>
-
 #include "camera_path.hpp"
 #include "komorebi/base/error.hpp"
 
+#include <CLI/CLI.hpp>
+#include <cmath>
+#include <cstdio>
+
 namespace kmr::walkthrough {
 
-sun::CivilTime default_time() { return {2024, 6, 21, 10, 0, 0.0, 9.0}; }
+sun::CivilTime default_time() {
+    return {2024, 6, 21, 10, 0, 0.0, 9.0};
+}
 
 sun::Observer default_place() {
     sun::Observer kyoto;
@@ -115,8 +116,7 @@ Options parse_options(int argc, char** argv) {
     if (!date.empty()) parse_date(date, o.time);
     if (!clock.empty()) parse_clock(clock, o.time);
     sun::solar_position(o.time, o.place); // validates date, clock, zone and place
-    if (std::isnan(elevation) != std::isnan(azimuth))
-        throw InputError("--sun-elevation and --sun-azimuth go together");
+    if (std::isnan(elevation) != std::isnan(azimuth)) throw InputError("--sun-elevation and --sun-azimuth go together");
     if (!std::isnan(elevation)) {
         check_finite(elevation, -90.0, 90.0, "--sun-elevation");
         check_finite(azimuth, -1e6, 1e6, "--sun-azimuth");
@@ -132,7 +132,8 @@ Options parse_options(int argc, char** argv) {
         const size_t colon = o.resize_at.find(':');
         unsigned frame = 0;
         char extra = 0;
-        if (colon == std::string::npos || std::sscanf(o.resize_at.substr(0, colon).c_str(), "%u%c", &frame, &extra) != 1)
+        if (colon == std::string::npos ||
+            std::sscanf(o.resize_at.substr(0, colon).c_str(), "%u%c", &frame, &extra) != 1)
             throw InputError("--resize-at: expected F:WxH");
         o.resize_frame = frame;
         parse_size(o.resize_at.substr(colon + 1), o.resize_width, o.resize_height, "--resize-at");

@@ -2,12 +2,12 @@
 // komorebi-walkthrough's command line, parsed and validated (user errors are
 // kmr::InputError, exit code 2).
 
+#include "komorebi/kernel_method.hpp"
+#include "komorebi/sun/solar_position.hpp"
+
 #include <cstdint>
 #include <optional>
 #include <string>
-
-#include "komorebi/sun/solar_position.hpp"
-#include "komorebi/kernel_method.hpp"
 
 namespace kmr::walkthrough {
 
@@ -16,23 +16,23 @@ sun::CivilTime default_time();
 sun::Observer default_place();
 
 struct Options {
-    uint32_t frames = 0;               ///< 0: until the window closes (windowed); 120 headless
+    uint32_t frames = 0; ///< 0: until the window closes (windowed); 120 headless
     uint32_t width = 1280, height = 720;
     double wind = 1.0;                 ///< wind strength, 0 = still
     std::string camera_path = "fixed"; ///< fixed | orbit | walk (see camera_path.hpp)
     bool headless = false;
     std::string out = "walkthrough-out"; ///< headless output folder
-    double time_step = 1.0 / 60.0;     ///< seconds of simulated time per frame (fixed, deterministic)
+    double time_step = 1.0 / 60.0;       ///< seconds of simulated time per frame (fixed, deterministic)
     sun::CivilTime time = default_time();
     sun::Observer place = default_place();
     std::optional<double> sun_elevation, sun_azimuth; ///< set: fixed sun, no clock
-    std::string sun_shape = "disk";    ///< disk | eclipse | star
-    double eclipse_percent = 60.0;     ///< share of the disk hidden, for eclipse
+    std::string sun_shape = "disk";                   ///< disk | eclipse | star
+    double eclipse_percent = 60.0;                    ///< share of the disk hidden, for eclipse
     KernelMethod method = KernelMethod::Auto;
-    uint32_t ground_map = 1024;        ///< ground samples on the receivers' longer side
-    std::string screenshot_dir = ".";  ///< where F12 / P screenshots go
+    uint32_t ground_map = 1024;            ///< ground samples on the receivers' longer side
+    std::string screenshot_dir = ".";      ///< where F12 / P screenshots go
     std::optional<uint32_t> screenshot_at; ///< take a screenshot at this frame, as F12 would (tests)
-    std::string resize_at;             ///< "F:WxH": resize the window at frame F (tests)
+    std::string resize_at;                 ///< "F:WxH": resize the window at frame F (tests)
     uint32_t resize_frame = 0, resize_width = 0, resize_height = 0;
     bool require_clean_validation = false;
     bool help = false;

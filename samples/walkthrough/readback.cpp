@@ -1,15 +1,17 @@
 #include "readback.hpp"
 
-#include <cstring>
-
 #include "komorebi/base/error.hpp"
 #include "komorebi/vk/context.hpp"
+
+#include <cstring>
 
 namespace kmr::walkthrough {
 
 namespace {
 
-bool is_bgra(VkFormat f) { return f == VK_FORMAT_B8G8R8A8_SRGB || f == VK_FORMAT_B8G8R8A8_UNORM; }
+bool is_bgra(VkFormat f) {
+    return f == VK_FORMAT_B8G8R8A8_SRGB || f == VK_FORMAT_B8G8R8A8_UNORM;
+}
 
 bool is_rgba8(VkFormat f) {
     return is_bgra(f) || f == VK_FORMAT_R8G8B8A8_SRGB || f == VK_FORMAT_R8G8B8A8_UNORM;

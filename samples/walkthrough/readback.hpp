@@ -3,18 +3,17 @@
 // pass into a persistently mapped buffer), for screenshots and the headless PNG
 // sequence. Read the pixels once the frame has finished on the GPU.
 
-#include <cstdint>
-#include <vector>
-
-#include <vulkan/vulkan.h>
-
 #include "komorebi/graph/graph.hpp"
 #include "komorebi/vk/resources.hpp"
+
+#include <cstdint>
+#include <vector>
+#include <vulkan/vulkan.h>
 
 namespace kmr::walkthrough {
 
 class ImageReadback {
-public:
+  public:
     explicit ImageReadback(const vk::Context& ctx) : ctx_(ctx) {}
 
     /// Adds the copy of `image` (8-bit RGBA or BGRA, `extent`) after its last writer; the
@@ -26,7 +25,7 @@ public:
     std::vector<uint8_t> rgba() const;
     VkExtent2D extent() const { return extent_; }
 
-private:
+  private:
     const vk::Context& ctx_;
     vk::Buffer buffer_;
     VkExtent2D extent_{};

@@ -1,9 +1,9 @@
 #include "scene_renderer.hpp"
 
+#include "komorebi/vk/context.hpp"
+
 #include <algorithm>
 #include <cmath>
-
-#include "komorebi/vk/context.hpp"
 
 namespace kmr::walkthrough {
 

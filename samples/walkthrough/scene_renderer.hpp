@@ -3,14 +3,14 @@
 // the ground the camera sees, then the lighting pass into the caller's colour target.
 // Shared by the window and --headless, so both draw the same pictures.
 
-#include <memory>
-
 #include "komorebi/camera.hpp"
 #include "komorebi/dappled_light.hpp"
 #include "komorebi/gpu_scene.hpp"
 #include "komorebi/lighting_pass.hpp"
 #include "komorebi/scene/scene.hpp"
 #include "komorebi/sun/shape.hpp"
+
+#include <memory>
 
 namespace kmr::walkthrough {
 
@@ -20,7 +20,7 @@ namespace kmr::walkthrough {
 GroundRect receivers_for_view(const Camera& camera, double aspect, const GroundRect& footprint);
 
 class SceneRenderer {
-public:
+  public:
     /// Uploads `scene` relative to `origin`; draws into `color_format` targets.
     SceneRenderer(const vk::Context& ctx, const scene::Scene& scene, glm::dvec3 origin, VkFormat color_format,
                   const sun::Shape& shape);
@@ -35,7 +35,7 @@ public:
     /// What the last add() fitted (light space, method, eclipse dimming).
     const DappledFrame& last_frame() const { return frame_; }
 
-private:
+  private:
     const vk::Context& ctx_;
     GpuScene scene_;
     std::unique_ptr<DappledLight> dappled_;

@@ -10,7 +10,7 @@
 namespace kmr::walkthrough {
 
 class Stage {
-public:
+  public:
     /// The sample garden, framed for `sun` (the camera paths keep this framing).
     explicit Stage(const SunSettings& sun);
 
@@ -21,7 +21,7 @@ public:
     /// The ground holding every shadow for the sun at (elevation, azimuth).
     const GroundRect& footprint(double elevation_deg, double azimuth_deg);
 
-private:
+  private:
     scene::Scene scene_;
     samples::CanopyView canopy_;
     glm::dvec3 origin_{0.0};

@@ -5,7 +5,9 @@
 
 namespace kmr::walkthrough {
 
-const char* assets_dir() { return KOMOREBI_ASSETS_DIR; }
+const char* assets_dir() {
+    return KOMOREBI_ASSETS_DIR;
+}
 
 void update_sun_position(SunSettings& s) {
     if (!s.use_clock) return;

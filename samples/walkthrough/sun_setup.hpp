@@ -3,20 +3,20 @@
 // through the solar position, or a fixed elevation and azimuth; and its shape (disk, a
 // partial eclipse by percentage, or the star image of samples/assets).
 
-#include <string>
-
 #include "komorebi/sun/shape.hpp"
 #include "komorebi/sun/solar_position.hpp"
+
+#include <string>
 
 namespace kmr::walkthrough {
 
 enum class SunShapeChoice { Disk, Eclipse, Star };
 
 struct SunSettings {
-    bool use_clock = true;         ///< false: elevation and azimuth as set
+    bool use_clock = true; ///< false: elevation and azimuth as set
     sun::CivilTime time;
     sun::Observer place;
-    double elevation_deg = 60.0;   ///< the result of the clock when use_clock
+    double elevation_deg = 60.0; ///< the result of the clock when use_clock
     double azimuth_deg = 180.0;
     SunShapeChoice shape = SunShapeChoice::Disk;
     double eclipse_percent = 60.0; ///< share of the sun's disk the moon hides, [0, 100)

@@ -14,8 +14,8 @@ struct WalkSettings {
     SunSettings sun;
     WindSettings wind;
     KernelMethod method = KernelMethod::Auto;
-    int layers = 4;            ///< height slabs for the layered method
-    int separable_rank = 0;    ///< 0: from the error budget
+    int layers = 4;             ///< height slabs for the layered method
+    int separable_rank = 0;     ///< 0: from the error budget
     uint32_t ground_map = 1024; ///< ground samples on the receivers' longer side
 };
 

@@ -1,11 +1,5 @@
 // The interactive loop: window, swapchain, HUD, fly camera, screenshots.
 
-#include <chrono>
-#include <cstdio>
-#include <filesystem>
-
-#include <GLFW/glfw3.h>
-
 #include "apps.hpp"
 #include "camera_controller.hpp"
 #include "camera_path.hpp"
@@ -22,6 +16,11 @@
 #include "walk_settings.hpp"
 #include "window.hpp"
 
+#include <GLFW/glfw3.h>
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+
 namespace kmr::walkthrough {
 
 namespace {
@@ -30,7 +29,7 @@ using Clock = std::chrono::steady_clock;
 
 /// True on the frame a key goes down.
 class KeyEdge {
-public:
+  public:
     bool pressed(GLFWwindow* w, int key) {
         const bool down = glfwGetKey(w, key) == GLFW_PRESS;
         const bool edge = down && !was_down_;
@@ -38,7 +37,7 @@ public:
         return edge;
     }
 
-private:
+  private:
     bool was_down_ = false;
 };
 
@@ -106,8 +105,8 @@ int run_window(const Options& o) {
         last = now;
         const double dt = scripted ? o.time_step : real_dt;
 
-        HudInfo info{&stats, &renderer.last_frame(), ctx.device_info().name, last_screenshot,
-                     fly.camera().position, sim_seconds};
+        HudInfo info{&stats,          &renderer.last_frame(), ctx.device_info().name,
+                     last_screenshot, fly.camera().position,  sim_seconds};
         const HudActions actions = hud.build(settings, info);
         if (actions.shape_changed) {
             try {

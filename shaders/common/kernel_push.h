@@ -9,8 +9,9 @@
 #define KOMOREBI_KERNEL_PUSH_H
 
 #ifdef __cplusplus
-#include <cstdint>
 #include "komorebi/gpu_types.hpp"
+
+#include <cstdint>
 namespace kmr::gpu {
 #else
 #include "light_space.glsl"
@@ -65,15 +66,29 @@ struct PcssPush {
     LightSpaceGpu ls;
     float tan_alpha;
     float max_radius;
-    float depth_bias;    // metres along L: casters closer than this do not shadow
+    float depth_bias; // metres along L: casters closer than this do not shadow
     float pad0;
     int blocker_taps;
     int pcf_taps;
-    int blocker_first;   // index of the blocker disk's first point in the tap buffer
-    int pcf_first;       // index of the PCF disk's first point
+    int blocker_first; // index of the blocker disk's first point in the tap buffer
+    int pcf_first;     // index of the PCF disk's first point
+};
+
+// ground_map.comp: the ground rectangle relative to the local origin.
+struct GroundMapPush {
+    LightSpaceGpu ls;
+    float x0;
+    float z0;
+    float x1;
+    float z1;
+    float sun_scale; // 0 below the horizon or under a full eclipse
+    float pad0;
+    float pad1;
+    float pad2;
 };
 
 #ifdef __cplusplus
+static_assert(sizeof(GroundMapPush) == 96);
 static_assert(sizeof(RowSumsPush) == 64 && sizeof(ReceiverKernelPush) == 80 && sizeof(SeparablePush) == 80 &&
               sizeof(JointPush) == 96 && sizeof(CombinePush) == 16 && sizeof(PcssPush) == 96);
 } // namespace kmr::gpu

@@ -19,7 +19,8 @@ std::span<const uint32_t> find(std::string_view name) {
 
 std::vector<std::string_view> names() {
     std::vector<std::string_view> out;
-    for (size_t i = 0; i < kEntryCount; ++i) out.push_back(kEntries[i].name);
+    for (size_t i = 0; i < kEntryCount; ++i)
+        out.push_back(kEntries[i].name);
     return out;
 }
 

@@ -2,17 +2,16 @@
 // Fixture for every GPU test: one Context per test with validation (ctest sets
 // KOMOREBI_VALIDATION can override), and a check at the end that validation said nothing.
 
-#include <cstdlib>
-#include <memory>
-
-#include <gtest/gtest.h>
-
 #include "komorebi/vk/context.hpp"
+
+#include <cstdlib>
+#include <gtest/gtest.h>
+#include <memory>
 
 namespace kmr::test {
 
 class GpuTest : public ::testing::Test {
-public:
+  public:
     /// Synchronization validation unless $KOMOREBI_VALIDATION overrides it.
     static vk::ContextOptions options() {
         vk::ContextOptions o{"komorebi-test"};
@@ -20,7 +19,7 @@ public:
         return o;
     }
 
-protected:
+  protected:
     void SetUp() override { ctx = std::make_unique<vk::Context>(options()); }
     void TearDown() override {
         vkDeviceWaitIdle(ctx->device());

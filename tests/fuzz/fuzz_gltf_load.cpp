@@ -3,14 +3,14 @@
 // (exit 2 in komorebi-render); anything else (a crash, a sanitizer report, another
 // exception, a leak) is a bug. A scene that loads must satisfy Scene's own invariants.
 
+#include "fuzz_input_file.hpp"
+#include "komorebi/base/error.hpp"
+#include "komorebi/scene/gltf.hpp"
+
 #include <algorithm>
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
-
-#include "fuzz_input_file.hpp"
-#include "komorebi/base/error.hpp"
-#include "komorebi/scene/gltf.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     const bool glb = kmr::fuzz::starts_with(data, size, "glTF", 4);

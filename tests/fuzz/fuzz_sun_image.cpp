@@ -3,13 +3,13 @@
 // The only acceptable failure is kmr::InputError; a shape that loads must give finite,
 // non-negative kernel weights summing to 1.
 
-#include <cmath>
-#include <cstdint>
-#include <cstdlib>
-
 #include "fuzz_input_file.hpp"
 #include "komorebi/base/error.hpp"
 #include "komorebi/sun/shape.hpp"
+
+#include <cmath>
+#include <cstdint>
+#include <cstdlib>
 
 namespace {
 

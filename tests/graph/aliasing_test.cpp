@@ -16,8 +16,7 @@ CompiledGraph chain(const CompileOptions& options) {
     RenderGraph g;
     ImageHandle t1, t2, t3, out;
     g.add_pass(
-        "a", PassKind::Compute,
-        [&](PassBuilder& b) { t1 = b.write_storage(b.create_image("t1", kColor)); }, no_op);
+        "a", PassKind::Compute, [&](PassBuilder& b) { t1 = b.write_storage(b.create_image("t1", kColor)); }, no_op);
     g.add_pass(
         "b", PassKind::Compute,
         [&](PassBuilder& b) {
@@ -62,8 +61,7 @@ void check_aliasing(const CompiledGraph& c) {
         EXPECT_GE(block.size, r.requirements.size) << r.decl.name;
         EXPECT_EQ(block.alignment % r.requirements.alignment, 0u) << r.decl.name;
         EXPECT_NE(block.memory_type_bits & r.requirements.memory_type_bits, 0u) << r.decl.name;
-        EXPECT_NE(std::find(block.resources.begin(), block.resources.end(), i),
-                  block.resources.end());
+        EXPECT_NE(std::find(block.resources.begin(), block.resources.end(), i), block.resources.end());
         unaliased += r.requirements.size;
     }
     for (const MemoryBlock& block : c.blocks) {
@@ -73,8 +71,8 @@ void check_aliasing(const CompiledGraph& c) {
                 const CompiledResource& a = c.resources[block.resources[i]];
                 const CompiledResource& b = c.resources[block.resources[j]];
                 EXPECT_TRUE(a.last < b.first || b.last < a.first)
-                    << "'" << a.decl.name << "' [" << a.first << ", " << a.last << "] and '"
-                    << b.decl.name << "' [" << b.first << ", " << b.last << "] share a block";
+                    << "'" << a.decl.name << "' [" << a.first << ", " << a.last << "] and '" << b.decl.name << "' ["
+                    << b.first << ", " << b.last << "] share a block";
                 EXPECT_EQ(a.decl.type, b.decl.type);
             }
     }
@@ -197,15 +195,13 @@ TEST(GraphAliasing, ExactSizeMatchIsPreferred) {
     g.mark_output(out2);
     CompiledGraph c = g.compile(mock_options());
     // 'reuse' fits in both freed blocks; it takes the one of exactly its size.
-    EXPECT_EQ(c.resources[c.find_resource("reuse")].block,
-              c.resources[c.find_resource("small")].block);
+    EXPECT_EQ(c.resources[c.find_resource("reuse")].block, c.resources[c.find_resource("small")].block);
     check_aliasing(c);
 }
 
 TEST(GraphAliasing, RandomGraphsNeverAliasLiveResources) {
     std::mt19937 rng(1234);
-    const VkFormat formats[] = {VK_FORMAT_R8_UNORM, VK_FORMAT_R16G16B16A16_SFLOAT,
-                                VK_FORMAT_R32_SFLOAT};
+    const VkFormat formats[] = {VK_FORMAT_R8_UNORM, VK_FORMAT_R16G16B16A16_SFLOAT, VK_FORMAT_R32_SFLOAT};
     const uint32_t sizes[] = {16, 32, 64};
     for (int trial = 0; trial < 200; ++trial) {
         RenderGraph g;

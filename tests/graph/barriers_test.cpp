@@ -32,8 +32,8 @@ TEST(GraphBarriers, RenderThenSampleInFragment) {
     auto swap = g.import_image("swap", swapchain_image());
     ImageHandle color;
     g.add_pass(
-        "scene", PassKind::Graphics,
-        [&](PassBuilder& b) { color = b.color_output(b.create_image("color", kColor)); }, no_op);
+        "scene", PassKind::Graphics, [&](PassBuilder& b) { color = b.color_output(b.create_image("color", kColor)); },
+        no_op);
     g.add_pass(
         "post", PassKind::Graphics,
         [&](PassBuilder& b) {
@@ -47,33 +47,30 @@ TEST(GraphBarriers, RenderThenSampleInFragment) {
 
     // First use: from UNDEFINED, after last frame's reads of the same memory.
     EXPECT_EQ(before(c, "scene").images,
-              (std::vector<ImageBarrier>{{color_r, kFrag, kNone, VK_IMAGE_LAYOUT_UNDEFINED,
-                                          kColorOut, kColorW,
+              (std::vector<ImageBarrier>{{color_r, kFrag, kNone, VK_IMAGE_LAYOUT_UNDEFINED, kColorOut, kColorW,
                                           VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, kColorAll}}));
     EXPECT_EQ(before(c, "post").images,
-              (std::vector<ImageBarrier>{
-                  {color_r, kColorOut, kColorW, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, kFrag,
-                   kSampled, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, kColorAll},
-                  {swap_r, kColorOut, kNone, VK_IMAGE_LAYOUT_UNDEFINED, kColorOut, kColorW,
-                   VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, kColorAll}}));
-    EXPECT_EQ(c.final_barriers.images,
-              (std::vector<ImageBarrier>{
-                  {swap_r, kColorOut, kColorW, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
-                   VK_PIPELINE_STAGE_2_NONE, kNone, VK_IMAGE_LAYOUT_PRESENT_SRC_KHR, kColorAll}}));
+              (std::vector<ImageBarrier>{{color_r, kColorOut, kColorW, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, kFrag,
+                                          kSampled, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, kColorAll},
+                                         {swap_r, kColorOut, kNone, VK_IMAGE_LAYOUT_UNDEFINED, kColorOut, kColorW,
+                                          VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, kColorAll}}));
     EXPECT_EQ(
-        to_string(c, before(c, "post")),
-        "image 'color' COLOR_ATTACHMENT_OUTPUT:COLOR_ATTACHMENT_WRITE COLOR_ATTACHMENT_OPTIMAL -> "
-        "FRAGMENT_SHADER:SHADER_SAMPLED_READ SHADER_READ_ONLY_OPTIMAL\n"
-        "image 'swap' COLOR_ATTACHMENT_OUTPUT:NONE UNDEFINED -> "
-        "COLOR_ATTACHMENT_OUTPUT:COLOR_ATTACHMENT_WRITE COLOR_ATTACHMENT_OPTIMAL\n");
+        c.final_barriers.images,
+        (std::vector<ImageBarrier>{{swap_r, kColorOut, kColorW, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
+                                    VK_PIPELINE_STAGE_2_NONE, kNone, VK_IMAGE_LAYOUT_PRESENT_SRC_KHR, kColorAll}}));
+    EXPECT_EQ(to_string(c, before(c, "post")),
+              "image 'color' COLOR_ATTACHMENT_OUTPUT:COLOR_ATTACHMENT_WRITE COLOR_ATTACHMENT_OPTIMAL -> "
+              "FRAGMENT_SHADER:SHADER_SAMPLED_READ SHADER_READ_ONLY_OPTIMAL\n"
+              "image 'swap' COLOR_ATTACHMENT_OUTPUT:NONE UNDEFINED -> "
+              "COLOR_ATTACHMENT_OUTPUT:COLOR_ATTACHMENT_WRITE COLOR_ATTACHMENT_OPTIMAL\n");
 }
 
 TEST(GraphBarriers, ComputeWriteThenComputeRead) {
     RenderGraph g;
     ImageHandle mask, sampled_out, storage_out;
     g.add_pass(
-        "write", PassKind::Compute,
-        [&](PassBuilder& b) { mask = b.write_storage(b.create_image("mask", kMask)); }, no_op);
+        "write", PassKind::Compute, [&](PassBuilder& b) { mask = b.write_storage(b.create_image("mask", kMask)); },
+        no_op);
     g.add_pass(
         "read_storage", PassKind::Compute,
         [&](PassBuilder& b) {
@@ -95,13 +92,12 @@ TEST(GraphBarriers, ComputeWriteThenComputeRead) {
 
     const auto& read_storage = before(c, "read_storage").images;
     ASSERT_EQ(read_storage.size(), 2u);
-    EXPECT_EQ(read_storage[0], (ImageBarrier{mask_r, kComp, kStoreW, VK_IMAGE_LAYOUT_GENERAL, kComp,
-                                             kStoreR, VK_IMAGE_LAYOUT_GENERAL, kColorAll}));
+    EXPECT_EQ(read_storage[0], (ImageBarrier{mask_r, kComp, kStoreW, VK_IMAGE_LAYOUT_GENERAL, kComp, kStoreR,
+                                             VK_IMAGE_LAYOUT_GENERAL, kColorAll}));
     const auto& read_sampled = before(c, "read_sampled").images;
     ASSERT_EQ(read_sampled.size(), 2u);
-    EXPECT_EQ(read_sampled[0],
-              (ImageBarrier{mask_r, kComp, kStoreW, VK_IMAGE_LAYOUT_GENERAL, kComp, kSampled,
-                            VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, kColorAll}));
+    EXPECT_EQ(read_sampled[0], (ImageBarrier{mask_r, kComp, kStoreW, VK_IMAGE_LAYOUT_GENERAL, kComp, kSampled,
+                                             VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, kColorAll}));
 }
 
 TEST(GraphBarriers, TransferThenSample) {
@@ -109,8 +105,8 @@ TEST(GraphBarriers, TransferThenSample) {
     auto swap = g.import_image("swap", swapchain_image());
     ImageHandle lut;
     g.add_pass(
-        "upload", PassKind::Transfer,
-        [&](PassBuilder& b) { lut = b.transfer_dst(b.create_image("lut", kColor)); }, no_op);
+        "upload", PassKind::Transfer, [&](PassBuilder& b) { lut = b.transfer_dst(b.create_image("lut", kColor)); },
+        no_op);
     g.add_pass(
         "draw", PassKind::Graphics,
         [&](PassBuilder& b) {
@@ -125,9 +121,8 @@ TEST(GraphBarriers, TransferThenSample) {
     EXPECT_EQ(before(c, "upload").images[0].old_layout, VK_IMAGE_LAYOUT_UNDEFINED);
     EXPECT_EQ(before(c, "upload").images[0].new_layout, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL);
     EXPECT_EQ(before(c, "draw").images[0],
-              (ImageBarrier{lut_r, kXfer, VK_ACCESS_2_TRANSFER_WRITE_BIT,
-                            VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, kFrag, kSampled,
-                            VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, kColorAll}));
+              (ImageBarrier{lut_r, kXfer, VK_ACCESS_2_TRANSFER_WRITE_BIT, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, kFrag,
+                            kSampled, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, kColorAll}));
 }
 
 TEST(GraphBarriers, WriteAfterReadIsAnExecutionDependencyOnly) {
@@ -162,13 +157,11 @@ TEST(GraphBarriers, WriteAfterReadIsAnExecutionDependencyOnly) {
     CompiledGraph c = g.compile(mock_options());
     const uint32_t buf_r = c.find_resource("buf"), img_r = c.find_resource("img");
 
-    EXPECT_EQ(before(c, "read").buffers,
-              (std::vector<BufferBarrier>{{buf_r, kComp, kStoreW, kComp, kStoreR}}));
-    EXPECT_EQ(before(c, "write2").buffers,
-              (std::vector<BufferBarrier>{{buf_r, kComp, kNone, kComp, kStoreW}}));
+    EXPECT_EQ(before(c, "read").buffers, (std::vector<BufferBarrier>{{buf_r, kComp, kStoreW, kComp, kStoreR}}));
+    EXPECT_EQ(before(c, "write2").buffers, (std::vector<BufferBarrier>{{buf_r, kComp, kNone, kComp, kStoreW}}));
     EXPECT_EQ(before(c, "write2").images,
-              (std::vector<ImageBarrier>{{img_r, kComp, kNone, VK_IMAGE_LAYOUT_GENERAL, kComp,
-                                          kStoreW, VK_IMAGE_LAYOUT_GENERAL, kColorAll}}));
+              (std::vector<ImageBarrier>{
+                  {img_r, kComp, kNone, VK_IMAGE_LAYOUT_GENERAL, kComp, kStoreW, VK_IMAGE_LAYOUT_GENERAL, kColorAll}}));
 }
 
 TEST(GraphBarriers, ReadAfterReadInTheSameLayoutNeedsNoBarrier) {
@@ -176,8 +169,8 @@ TEST(GraphBarriers, ReadAfterReadInTheSameLayoutNeedsNoBarrier) {
     auto swap = g.import_image("swap", swapchain_image());
     ImageHandle color, a;
     g.add_pass(
-        "scene", PassKind::Graphics,
-        [&](PassBuilder& b) { color = b.color_output(b.create_image("color", kColor)); }, no_op);
+        "scene", PassKind::Graphics, [&](PassBuilder& b) { color = b.color_output(b.create_image("color", kColor)); },
+        no_op);
     g.add_pass(
         "first", PassKind::Graphics,
         [&](PassBuilder& b) {
@@ -203,8 +196,8 @@ TEST(GraphBarriers, DepthOutputThenSampled) {
     RenderGraph g;
     ImageHandle depth, out;
     g.add_pass(
-        "shadow", PassKind::Graphics,
-        [&](PassBuilder& b) { depth = b.depth_output(b.create_image("depth", kDepth)); }, no_op);
+        "shadow", PassKind::Graphics, [&](PassBuilder& b) { depth = b.depth_output(b.create_image("depth", kDepth)); },
+        no_op);
     g.add_pass(
         "resolve", PassKind::Compute,
         [&](PassBuilder& b) {
@@ -218,8 +211,7 @@ TEST(GraphBarriers, DepthOutputThenSampled) {
     const uint32_t depth_r = c.find_resource("depth");
     EXPECT_EQ(before(c, "shadow").images[0].new_layout, VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL);
     EXPECT_EQ(before(c, "shadow").images[0].dst_access,
-              VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_READ_BIT |
-                  VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT);
+              VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_READ_BIT | VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT);
     EXPECT_EQ(before(c, "resolve").images[0],
               (ImageBarrier{depth_r, kTests, VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT,
                             VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL, kComp, kSampled,
@@ -229,8 +221,7 @@ TEST(GraphBarriers, DepthOutputThenSampled) {
 TEST(GraphBarriers, ImportedImageStartsAndEndsInItsDeclaredStates) {
     RenderGraph g;
     ImportedImage host;
-    host.desc = {64, 64, VK_FORMAT_R16G16B16A16_SFLOAT, 3,
-                 VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_STORAGE_BIT};
+    host.desc = {64, 64, VK_FORMAT_R16G16B16A16_SFLOAT, 3, VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_STORAGE_BIT};
     // The host engine sampled it in its fragment shaders and samples it again afterwards.
     host.initial = {kFrag, kSampled, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
     host.final = {kFrag, kSampled, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
@@ -250,19 +241,16 @@ TEST(GraphBarriers, ImportedImageStartsAndEndsInItsDeclaredStates) {
     const Subresource mips{VK_IMAGE_ASPECT_COLOR_BIT, 0, 3};
     const uint32_t tex_r = c.find_resource("host_texture");
 
-    EXPECT_EQ(
-        before(c, "update").images,
-        (std::vector<ImageBarrier>{{tex_r, kFrag, kNone, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL,
-                                    kComp, kStoreW, VK_IMAGE_LAYOUT_GENERAL, mips}}));
+    EXPECT_EQ(before(c, "update").images,
+              (std::vector<ImageBarrier>{{tex_r, kFrag, kNone, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, kComp, kStoreW,
+                                          VK_IMAGE_LAYOUT_GENERAL, mips}}));
     ASSERT_EQ(c.final_barriers.images.size(), 2u);
-    EXPECT_EQ(c.final_barriers.images[0],
-              (ImageBarrier{tex_r, kComp, kStoreW, VK_IMAGE_LAYOUT_GENERAL, kFrag, kSampled,
-                            VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, mips}));
+    EXPECT_EQ(c.final_barriers.images[0], (ImageBarrier{tex_r, kComp, kStoreW, VK_IMAGE_LAYOUT_GENERAL, kFrag, kSampled,
+                                                        VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, mips}));
     // Untouched and already in its final layout: nothing. Untouched elsewhere: a transition.
     EXPECT_EQ(c.final_barriers.images[1],
-              (ImageBarrier{c.find_resource("untouched_other"), kFrag, kNone,
-                            VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, kComp, kStoreR,
-                            VK_IMAGE_LAYOUT_GENERAL, mips}));
+              (ImageBarrier{c.find_resource("untouched_other"), kFrag, kNone, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL,
+                            kComp, kStoreR, VK_IMAGE_LAYOUT_GENERAL, mips}));
     EXPECT_EQ(to_string(c, c.final_barriers.images[0]),
               "'host_texture' COMPUTE_SHADER:SHADER_STORAGE_WRITE GENERAL -> "
               "FRAGMENT_SHADER:SHADER_SAMPLED_READ SHADER_READ_ONLY_OPTIMAL mips 0..2");
@@ -280,13 +268,11 @@ TEST(GraphBarriers, ImportedBufferInitialAndFinal) {
     g.mark_output(rb);
     CompiledGraph c = g.compile(mock_options());
     const uint32_t r = c.find_resource("readback");
-    EXPECT_EQ(before(c, "copy").buffers,
-              (std::vector<BufferBarrier>{{r, VK_PIPELINE_STAGE_2_HOST_BIT, kNone, kXfer,
-                                           VK_ACCESS_2_TRANSFER_WRITE_BIT}}));
-    EXPECT_EQ(
-        c.final_barriers.buffers,
-        (std::vector<BufferBarrier>{{r, kXfer, VK_ACCESS_2_TRANSFER_WRITE_BIT,
-                                     VK_PIPELINE_STAGE_2_HOST_BIT, VK_ACCESS_2_HOST_READ_BIT}}));
+    EXPECT_EQ(before(c, "copy").buffers, (std::vector<BufferBarrier>{{r, VK_PIPELINE_STAGE_2_HOST_BIT, kNone, kXfer,
+                                                                      VK_ACCESS_2_TRANSFER_WRITE_BIT}}));
+    EXPECT_EQ(c.final_barriers.buffers,
+              (std::vector<BufferBarrier>{{r, kXfer, VK_ACCESS_2_TRANSFER_WRITE_BIT, VK_PIPELINE_STAGE_2_HOST_BIT,
+                                           VK_ACCESS_2_HOST_READ_BIT}}));
 }
 
 TEST(GraphBarriers, NoBlanketBarriersUnlessSerialized) {
@@ -295,8 +281,7 @@ TEST(GraphBarriers, NoBlanketBarriersUnlessSerialized) {
         ImageHandle color;
         g.add_pass(
             "scene", PassKind::Graphics,
-            [&](PassBuilder& b) { color = b.color_output(b.create_image("color", kColor)); },
-            no_op);
+            [&](PassBuilder& b) { color = b.color_output(b.create_image("color", kColor)); }, no_op);
         g.add_pass(
             "post", PassKind::Graphics,
             [&](PassBuilder& b) {
@@ -321,10 +306,9 @@ TEST(GraphBarriers, NoBlanketBarriersUnlessSerialized) {
     options.serialize_everything = true;
     CompiledGraph serial = g.compile(options);
     EXPECT_TRUE(serial.serialized);
-    const GlobalBarrier full{VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT,
-                             VK_ACCESS_2_MEMORY_READ_BIT | VK_ACCESS_2_MEMORY_WRITE_BIT,
-                             VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT,
-                             VK_ACCESS_2_MEMORY_READ_BIT | VK_ACCESS_2_MEMORY_WRITE_BIT};
+    const GlobalBarrier full{
+        VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT, VK_ACCESS_2_MEMORY_READ_BIT | VK_ACCESS_2_MEMORY_WRITE_BIT,
+        VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT, VK_ACCESS_2_MEMORY_READ_BIT | VK_ACCESS_2_MEMORY_WRITE_BIT};
     for (uint32_t p : serial.order) {
         EXPECT_EQ(serial.passes[p].barriers.global, std::vector<GlobalBarrier>{full});
         // Layout transitions are still there, only widened.

@@ -53,8 +53,8 @@ TEST(GraphCulling, SideEffectPassIsKeptWithItsInputs) {
     RenderGraph g;
     ImageHandle stats;
     g.add_pass(
-        "produce", PassKind::Compute,
-        [&](PassBuilder& b) { stats = b.write_storage(b.create_image("stats", kMask)); }, no_op);
+        "produce", PassKind::Compute, [&](PassBuilder& b) { stats = b.write_storage(b.create_image("stats", kMask)); },
+        no_op);
     g.add_pass(
         "readback", PassKind::Compute,
         [&](PassBuilder& b) {
@@ -63,8 +63,8 @@ TEST(GraphCulling, SideEffectPassIsKeptWithItsInputs) {
         },
         no_op);
     g.add_pass(
-        "orphan", PassKind::Compute,
-        [&](PassBuilder& b) { (void)b.write_storage(b.create_image("orphan", kMask)); }, no_op);
+        "orphan", PassKind::Compute, [&](PassBuilder& b) { (void)b.write_storage(b.create_image("orphan", kMask)); },
+        no_op);
     CompiledGraph c = g.compile(mock_options());
     EXPECT_EQ(order_names(c), (std::vector<std::string>{"produce", "readback"}));
     EXPECT_EQ(culled_names(c), (std::vector<std::string>{"orphan"}));
@@ -75,17 +75,14 @@ TEST(GraphCulling, KeptContentsKeepThePreviousWriter) {
     RenderGraph g;
     ImageHandle a, b_out;
     g.add_pass(
-        "base", PassKind::Graphics,
-        [&](PassBuilder& b) { a = b.color_output(b.create_image("a", kColor)); }, no_op);
+        "base", PassKind::Graphics, [&](PassBuilder& b) { a = b.color_output(b.create_image("a", kColor)); }, no_op);
     g.add_pass(
-        "blend", PassKind::Graphics, [&](PassBuilder& b) { a = b.color_output(a, LoadOp::Load); },
+        "blend", PassKind::Graphics, [&](PassBuilder& b) { a = b.color_output(a, LoadOp::Load); }, no_op);
+    g.add_pass(
+        "base2", PassKind::Graphics, [&](PassBuilder& b) { b_out = b.color_output(b.create_image("b", kColor)); },
         no_op);
     g.add_pass(
-        "base2", PassKind::Graphics,
-        [&](PassBuilder& b) { b_out = b.color_output(b.create_image("b", kColor)); }, no_op);
-    g.add_pass(
-        "overwrite", PassKind::Graphics,
-        [&](PassBuilder& b) { b_out = b.color_output(b_out, LoadOp::Clear); }, no_op);
+        "overwrite", PassKind::Graphics, [&](PassBuilder& b) { b_out = b.color_output(b_out, LoadOp::Clear); }, no_op);
     g.mark_output(a);
     g.mark_output(b_out);
     CompiledGraph c = g.compile(mock_options());
@@ -131,10 +128,8 @@ TEST(GraphCulling, DisabledPassIsCulledTransitivelyAndReported) {
     EXPECT_EQ(order_names(c), (std::vector<std::string>{"stats"}));
     EXPECT_EQ(culled_names(c), (std::vector<std::string>{"kernel", "lighting", "tonemap"}));
     EXPECT_EQ(c.passes[c.find_pass("kernel")].cull_reason, "disabled (enable_if(false))");
-    EXPECT_EQ(c.passes[c.find_pass("lighting")].cull_reason,
-              "needs 'visibility' v1 from culled pass 'kernel'");
-    EXPECT_EQ(c.passes[c.find_pass("tonemap")].cull_reason,
-              "needs 'lit' v1 from culled pass 'lighting'");
+    EXPECT_EQ(c.passes[c.find_pass("lighting")].cull_reason, "needs 'visibility' v1 from culled pass 'kernel'");
+    EXPECT_EQ(c.passes[c.find_pass("tonemap")].cull_reason, "needs 'lit' v1 from culled pass 'lighting'");
     ASSERT_EQ(c.dropped_outputs.size(), 1u);
     EXPECT_NE(c.dropped_outputs[0].find("'swap'"), std::string::npos);
     // The swapchain image is still left presentable.
@@ -153,8 +148,7 @@ TEST(GraphCulling, DisabledWriterDoesNotCullAClearingSuccessor) {
         },
         no_op);
     g.add_pass(
-        "clear_again", PassKind::Graphics,
-        [&](PassBuilder& b) { img = b.color_output(img, LoadOp::Clear); }, no_op);
+        "clear_again", PassKind::Graphics, [&](PassBuilder& b) { img = b.color_output(img, LoadOp::Clear); }, no_op);
     g.mark_output(img);
     CompiledGraph c = g.compile(mock_options());
     EXPECT_EQ(order_names(c), (std::vector<std::string>{"clear_again"}));
@@ -167,8 +161,7 @@ TEST(GraphOrder, DependenciesKeepDeclarationOrderWhenPossible) {
     BufferHandle counts;
     g.add_pass(
         "count", PassKind::Compute,
-        [&](PassBuilder& b) { counts = b.write_storage(b.create_buffer("counts", {1024})); },
-        no_op);
+        [&](PassBuilder& b) { counts = b.write_storage(b.create_buffer("counts", {1024})); }, no_op);
     g.add_pass(
         "shade", PassKind::Compute,
         [&](PassBuilder& b) {
@@ -177,8 +170,8 @@ TEST(GraphOrder, DependenciesKeepDeclarationOrderWhenPossible) {
         },
         no_op);
     g.add_pass(
-        "independent", PassKind::Compute,
-        [&](PassBuilder& b) { b2 = b.write_storage(b.create_image("b", kColor)); }, no_op);
+        "independent", PassKind::Compute, [&](PassBuilder& b) { b2 = b.write_storage(b.create_image("b", kColor)); },
+        no_op);
     g.mark_output(a);
     g.mark_output(b2);
     CompiledGraph c = g.compile(mock_options());
@@ -200,8 +193,8 @@ TEST(GraphOrder, WriteAfterReadWaitsForTheReader) {
     RenderGraph g;
     ImageHandle img, out1, out2;
     g.add_pass(
-        "write1", PassKind::Compute,
-        [&](PassBuilder& b) { img = b.write_storage(b.create_image("img", kMask)); }, no_op);
+        "write1", PassKind::Compute, [&](PassBuilder& b) { img = b.write_storage(b.create_image("img", kMask)); },
+        no_op);
     g.add_pass(
         "read1", PassKind::Compute,
         [&](PassBuilder& b) {
@@ -231,8 +224,7 @@ TEST(GraphOrder, FilamentStyleAddPassKeepsDataForExecute) {
     };
     ImageHandle src;
     g.add_pass(
-        "src", PassKind::Compute,
-        [&](PassBuilder& b) { src = b.write_storage(b.create_image("src", kColor)); }, no_op);
+        "src", PassKind::Compute, [&](PassBuilder& b) { src = b.write_storage(b.create_image("src", kColor)); }, no_op);
     const Blur& blur = g.add_pass<Blur>(
         "blur", PassKind::Compute,
         [&](PassBuilder& b, Blur& d) {

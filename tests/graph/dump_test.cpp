@@ -17,8 +17,8 @@ CompiledGraph frame() {
     auto swap = g.import_image("swap", swapchain_image());
     ImageHandle depth, t, v, debug;
     g.add_pass(
-        "sun", PassKind::Graphics,
-        [&](PassBuilder& b) { depth = b.depth_output(b.create_image("depth", kDepth)); }, no_op);
+        "sun", PassKind::Graphics, [&](PassBuilder& b) { depth = b.depth_output(b.create_image("depth", kDepth)); },
+        no_op);
     g.add_pass(
         "kernel", PassKind::Compute,
         [&](PassBuilder& b) {
@@ -85,8 +85,7 @@ class DotParser {
             } else {
                 auto a = peek() == '[' ? attrs() : std::map<std::string, std::string>{};
                 if (first != "node" && first != "edge" && first != "graph") {
-                    if (dot.nodes.count(first))
-                        throw std::runtime_error("node declared twice: " + first);
+                    if (dot.nodes.count(first)) throw std::runtime_error("node declared twice: " + first);
                     dot.nodes[first] = a;
                 }
             }
@@ -109,18 +108,15 @@ class DotParser {
         return s_[i_];
     }
     void expect(char c) {
-        if (peek() != c)
-            throw std::runtime_error(std::string("expected '") + c + "' at " + std::to_string(i_));
+        if (peek() != c) throw std::runtime_error(std::string("expected '") + c + "' at " + std::to_string(i_));
         ++i_;
     }
     std::string ident() {
         skip();
         size_t start = i_;
-        while (i_ < s_.size() &&
-               (std::isalnum(static_cast<unsigned char>(s_[i_])) || s_[i_] == '_'))
+        while (i_ < s_.size() && (std::isalnum(static_cast<unsigned char>(s_[i_])) || s_[i_] == '_'))
             ++i_;
-        if (start == i_)
-            throw std::runtime_error("expected an identifier at " + std::to_string(i_));
+        if (start == i_) throw std::runtime_error("expected an identifier at " + std::to_string(i_));
         return s_.substr(start, i_ - start);
     }
     std::string id() {
@@ -168,10 +164,9 @@ TEST(GraphDump, TextListsOrderBarriersCulledAndResources) {
               std::string::npos);
     EXPECT_NE(text.find("final:\n    barrier image 'swap'"), std::string::npos);
     EXPECT_NE(text.find("culled:\n  debug: unused"), std::string::npos);
-    EXPECT_NE(
-        text.find("'depth' image 64x64 D32_SFLOAT mips 1 usage SAMPLED|DEPTH_STENCIL_ATTACHMENT, "
-                  "transient, passes [0, 1], block 0"),
-        std::string::npos);
+    EXPECT_NE(text.find("'depth' image 64x64 D32_SFLOAT mips 1 usage SAMPLED|DEPTH_STENCIL_ATTACHMENT, "
+                        "transient, passes [0, 1], block 0"),
+              std::string::npos);
     EXPECT_NE(text.find("memory: "), std::string::npos);
 }
 

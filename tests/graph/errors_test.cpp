@@ -15,8 +15,7 @@ TEST(GraphErrors, ReadOfAResourceNobodyWrites) {
             b.side_effect();
         },
         no_op);
-    std::string m =
-        expect_graph_error([&] { (void)g.compile(mock_options()); }, "reader", "never_written");
+    std::string m = expect_graph_error([&] { (void)g.compile(mock_options()); }, "reader", "never_written");
     EXPECT_NE(m.find("no pass writes it"), std::string::npos) << m;
 }
 
@@ -24,8 +23,7 @@ TEST(GraphErrors, LoadOfAResourceNobodyWrites) {
     RenderGraph g;
     ImageHandle img = g.create_image("fresh", kColor);
     g.add_pass(
-        "blend", PassKind::Graphics,
-        [&](PassBuilder& b) { img = b.color_output(img, LoadOp::Load); }, no_op);
+        "blend", PassKind::Graphics, [&](PassBuilder& b) { img = b.color_output(img, LoadOp::Load); }, no_op);
     g.mark_output(img);
     expect_graph_error([&] { (void)g.compile(mock_options()); }, "blend", "fresh");
 }
@@ -48,8 +46,8 @@ TEST(GraphErrors, CycleBetweenAResourceAndADependency) {
     RenderGraph g;
     ImageHandle img;
     PassId produce = g.add_pass(
-        "produce", PassKind::Compute,
-        [&](PassBuilder& b) { img = b.write_storage(b.create_image("img", kMask)); }, no_op);
+        "produce", PassKind::Compute, [&](PassBuilder& b) { img = b.write_storage(b.create_image("img", kMask)); },
+        no_op);
     PassId consume = g.add_pass(
         "consume", PassKind::Compute,
         [&](PassBuilder& b) {
@@ -71,8 +69,7 @@ TEST(GraphErrors, TwoWritersOfTheSameVersion) {
     std::string m = expect_graph_error(
         [&] {
             g.add_pass(
-                "second", PassKind::Compute, [&](PassBuilder& b) { (void)b.write_storage(img); },
-                no_op);
+                "second", PassKind::Compute, [&](PassBuilder& b) { (void)b.write_storage(img); }, no_op);
         },
         "second", "img");
     EXPECT_NE(m.find("'first'"), std::string::npos) << m;
@@ -97,15 +94,13 @@ TEST(GraphErrors, StaleVersionRead) {
     RenderGraph g;
     ImageHandle v1, v2;
     g.add_pass(
-        "w1", PassKind::Compute,
-        [&](PassBuilder& b) { v1 = b.write_storage(b.create_image("img", kMask)); }, no_op);
+        "w1", PassKind::Compute, [&](PassBuilder& b) { v1 = b.write_storage(b.create_image("img", kMask)); }, no_op);
     g.add_pass(
         "w2", PassKind::Compute, [&](PassBuilder& b) { v2 = b.write_storage(v1); }, no_op);
     std::string m = expect_graph_error(
         [&] {
             g.add_pass(
-                "late_reader", PassKind::Compute,
-                [&](PassBuilder& b) { b.sample(v1, Shader::Compute); }, no_op);
+                "late_reader", PassKind::Compute, [&](PassBuilder& b) { b.sample(v1, Shader::Compute); }, no_op);
         },
         "late_reader", "img");
     EXPECT_NE(m.find("stale"), std::string::npos) << m;
@@ -116,8 +111,7 @@ TEST(GraphErrors, ReadModifyWriteInOnePassIsNotStale) {
     RenderGraph g;
     ImageHandle v1;
     g.add_pass(
-        "w1", PassKind::Compute,
-        [&](PassBuilder& b) { v1 = b.write_storage(b.create_image("img", kMask)); }, no_op);
+        "w1", PassKind::Compute, [&](PassBuilder& b) { v1 = b.write_storage(b.create_image("img", kMask)); }, no_op);
     ImageHandle v2;
     g.add_pass(
         "rmw", PassKind::Compute,
@@ -134,8 +128,7 @@ TEST(GraphErrors, StaleOutput) {
     RenderGraph g;
     ImageHandle v1, v2;
     g.add_pass(
-        "w1", PassKind::Compute,
-        [&](PassBuilder& b) { v1 = b.write_storage(b.create_image("img", kMask)); }, no_op);
+        "w1", PassKind::Compute, [&](PassBuilder& b) { v1 = b.write_storage(b.create_image("img", kMask)); }, no_op);
     g.add_pass(
         "w2", PassKind::Compute, [&](PassBuilder& b) { v2 = b.write_storage(v1); }, no_op);
     g.mark_output(v1);
@@ -146,8 +139,7 @@ TEST(GraphErrors, ColorOutputOnADepthFormat) {
     RenderGraph g;
     g.add_pass(
         "draw", PassKind::Graphics,
-        [&](PassBuilder& b) { g.mark_output(b.color_output(b.create_image("depth", kDepth))); },
-        no_op);
+        [&](PassBuilder& b) { g.mark_output(b.color_output(b.create_image("depth", kDepth))); }, no_op);
     std::string m = expect_graph_error([&] { (void)g.compile(mock_options()); }, "draw", "depth");
     EXPECT_NE(m.find("D32_SFLOAT"), std::string::npos) << m;
 }
@@ -156,8 +148,7 @@ TEST(GraphErrors, DepthOutputOnAColourFormat) {
     RenderGraph g;
     g.add_pass(
         "draw", PassKind::Graphics,
-        [&](PassBuilder& b) { g.mark_output(b.depth_output(b.create_image("color", kColor))); },
-        no_op);
+        [&](PassBuilder& b) { g.mark_output(b.depth_output(b.create_image("color", kColor))); }, no_op);
     expect_graph_error([&] { (void)g.compile(mock_options()); }, "draw", "color");
 }
 
@@ -165,8 +156,7 @@ TEST(GraphErrors, StorageOnADepthFormat) {
     RenderGraph g;
     g.add_pass(
         "compute", PassKind::Compute,
-        [&](PassBuilder& b) { g.mark_output(b.write_storage(b.create_image("depth", kDepth))); },
-        no_op);
+        [&](PassBuilder& b) { g.mark_output(b.write_storage(b.create_image("depth", kDepth))); }, no_op);
     expect_graph_error([&] { (void)g.compile(mock_options()); }, "compute", "depth");
 }
 
@@ -174,10 +164,8 @@ TEST(GraphErrors, AccessTheKindOfPassCannotDo) {
     RenderGraph g;
     g.add_pass(
         "not_graphics", PassKind::Compute,
-        [&](PassBuilder& b) { g.mark_output(b.color_output(b.create_image("target", kColor))); },
-        no_op);
-    std::string m =
-        expect_graph_error([&] { (void)g.compile(mock_options()); }, "not_graphics", "target");
+        [&](PassBuilder& b) { g.mark_output(b.color_output(b.create_image("target", kColor))); }, no_op);
+    std::string m = expect_graph_error([&] { (void)g.compile(mock_options()); }, "not_graphics", "target");
     EXPECT_NE(m.find("compute pass"), std::string::npos) << m;
 }
 
@@ -196,8 +184,7 @@ TEST(GraphErrors, ImportedImageWithoutTheNeededUsage) {
             g.mark_output(b.write_storage(b.create_image("out", kMask)));
         },
         no_op);
-    std::string m =
-        expect_graph_error([&] { (void)g.compile(mock_options()); }, "shade", "host_tex");
+    std::string m = expect_graph_error([&] { (void)g.compile(mock_options()); }, "shade", "host_tex");
     EXPECT_NE(m.find("SAMPLED"), std::string::npos) << m;
     EXPECT_NE(m.find("TRANSFER_DST"), std::string::npos) << m;
 }
@@ -223,8 +210,7 @@ TEST(GraphErrors, AttachmentsOfDifferentSizes) {
     g.add_pass(
         "draw", PassKind::Graphics,
         [&](PassBuilder& b) {
-            g.mark_output(
-                b.color_output(b.create_image("color", {64, 64, VK_FORMAT_R8G8B8A8_UNORM})));
+            g.mark_output(b.color_output(b.create_image("color", {64, 64, VK_FORMAT_R8G8B8A8_UNORM})));
             g.mark_output(b.depth_output(b.create_image("depth", {32, 32, VK_FORMAT_D32_SFLOAT})));
         },
         no_op);
@@ -237,8 +223,8 @@ TEST(GraphErrors, SamplingAnImageThePassRendersTo) {
     RenderGraph g;
     ImageHandle img;
     g.add_pass(
-        "init", PassKind::Graphics,
-        [&](PassBuilder& b) { img = b.color_output(b.create_image("feedback", kColor)); }, no_op);
+        "init", PassKind::Graphics, [&](PassBuilder& b) { img = b.color_output(b.create_image("feedback", kColor)); },
+        no_op);
     g.add_pass(
         "loop", PassKind::Graphics,
         [&](PassBuilder& b) {
@@ -246,8 +232,7 @@ TEST(GraphErrors, SamplingAnImageThePassRendersTo) {
             g.mark_output(b.color_output(img, LoadOp::Load));
         },
         no_op);
-    std::string m =
-        expect_graph_error([&] { (void)g.compile(mock_options()); }, "loop", "feedback");
+    std::string m = expect_graph_error([&] { (void)g.compile(mock_options()); }, "loop", "feedback");
     EXPECT_NE(m.find("one layout"), std::string::npos) << m;
 }
 
@@ -255,8 +240,8 @@ TEST(GraphErrors, PresentingATransient) {
     RenderGraph g;
     ImageHandle img;
     g.add_pass(
-        "draw", PassKind::Graphics,
-        [&](PassBuilder& b) { img = b.color_output(b.create_image("offscreen", kColor)); }, no_op);
+        "draw", PassKind::Graphics, [&](PassBuilder& b) { img = b.color_output(b.create_image("offscreen", kColor)); },
+        no_op);
     expect_graph_error([&] { g.present(img); }, "", "offscreen");
 }
 
@@ -265,14 +250,9 @@ TEST(GraphErrors, InvalidHandlesAndDescriptions) {
     expect_graph_error(
         [&] {
             g.add_pass(
-                "p", PassKind::Compute,
-                [&](PassBuilder& b) { b.sample(ImageHandle{}, Shader::Compute); }, no_op);
+                "p", PassKind::Compute, [&](PassBuilder& b) { b.sample(ImageHandle{}, Shader::Compute); }, no_op);
         },
         "p", "");
-    expect_graph_error(
-        [&] {
-            (void)g.create_image("empty", {0, 64, VK_FORMAT_R8_UNORM});
-        },
-        "", "empty");
+    expect_graph_error([&] { (void)g.create_image("empty", {0, 64, VK_FORMAT_R8_UNORM}); }, "", "empty");
     expect_graph_error([&] { (void)g.create_buffer("nothing", {0}); }, "", "nothing");
 }

@@ -58,8 +58,8 @@ void add_copy_pass(RenderGraph& g, ImageHandle image, BufferHandle readback) {
             VkBufferImageCopy region{};
             region.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
             region.imageExtent = {e.width, e.height, 1};
-            vkCmdCopyImageToBuffer(ctx.cmd(), ctx.image(d.image), ctx.layout(d.image),
-                                   ctx.buffer(d.readback), 1, &region);
+            vkCmdCopyImageToBuffer(ctx.cmd(), ctx.image(d.image), ctx.layout(d.image), ctx.buffer(d.readback), 1,
+                                   &region);
         });
     g.mark_output(copy.readback);
 }
@@ -67,8 +67,7 @@ void add_copy_pass(RenderGraph& g, ImageHandle image, BufferHandle readback) {
 void dispatch(PassContext& ctx, const vk::Context& vkctx, const vk::Pipeline& pipeline,
               const std::vector<VkWriteDescriptorSet>& writes, VkExtent2D extent) {
     vkCmdBindPipeline(ctx.cmd(), VK_PIPELINE_BIND_POINT_COMPUTE, pipeline.pipeline.get());
-    vkctx.push_descriptors(ctx.cmd(), VK_PIPELINE_BIND_POINT_COMPUTE, pipeline.layout.get(), 0,
-                           writes);
+    vkctx.push_descriptors(ctx.cmd(), VK_PIPELINE_BIND_POINT_COMPUTE, pipeline.layout.get(), 0, writes);
     vkCmdDispatch(ctx.cmd(), (extent.width + 7) / 8, (extent.height + 7) / 8, 1);
 }
 
@@ -88,8 +87,7 @@ TEST_F(GraphExecutorTest, TransferClearThenReadBackAndCacheAcrossFrames) {
         g.add_pass(
             "clear", PassKind::Transfer,
             [&](PassBuilder& b) {
-                target =
-                    b.transfer_dst(b.create_image("target", {size, size, VK_FORMAT_R32_SFLOAT}));
+                target = b.transfer_dst(b.create_image("target", {size, size, VK_FORMAT_R32_SFLOAT}));
             },
             [&](PassContext& c) {
                 VkClearColorValue color{{value, 0, 0, 0}};
@@ -128,21 +126,19 @@ struct ChainPipelines {
     explicit ChainPipelines(const vk::Context& ctx)
         : gradient(vk::create_compute_pipeline(
               ctx, "selftest_gradient.comp",
-              {vk::binding(0, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, VK_SHADER_STAGE_COMPUTE_BIT)},
-              sizeof(float))),
-          transform(compute_pipeline(
-              ctx, "graph_transform.comp",
-              {vk::binding(0, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, VK_SHADER_STAGE_COMPUTE_BIT),
-               vk::binding(1, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, VK_SHADER_STAGE_COMPUTE_BIT)})) {}
+              {vk::binding(0, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, VK_SHADER_STAGE_COMPUTE_BIT)}, sizeof(float))),
+          transform(compute_pipeline(ctx, "graph_transform.comp",
+                                     {vk::binding(0, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, VK_SHADER_STAGE_COMPUTE_BIT),
+                                      vk::binding(1, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, VK_SHADER_STAGE_COMPUTE_BIT)})) {
+    }
 };
 
 // gradient (embedded selftest shader) -> transform -> transform -> copy. The third image
 // has the first one's description and lifetime after it, so they share memory. The
 // compiled graph holds everything its passes need (Filament's Data form), so it outlives
 // this function.
-CompiledGraph chain_graph(const vk::Context& vkctx, const Executor& executor,
-                          const ChainPipelines& pipes, const Readback& readback, uint32_t w,
-                          uint32_t h) {
+CompiledGraph chain_graph(const vk::Context& vkctx, const Executor& executor, const ChainPipelines& pipes,
+                          const Readback& readback, uint32_t w, uint32_t h) {
     const ImageDesc desc{w, h, VK_FORMAT_R32_SFLOAT};
     RenderGraph g;
     BufferHandle rb = readback.import(g);
@@ -159,8 +155,7 @@ CompiledGraph chain_graph(const vk::Context& vkctx, const Executor& executor,
             vkctx.push_descriptors(ctx.cmd(), VK_PIPELINE_BIND_POINT_COMPUTE, p.layout.get(), 0,
                                    {image_write(0, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, &info)});
             const float offset = 0.5f;
-            vkCmdPushConstants(ctx.cmd(), p.layout.get(), VK_SHADER_STAGE_COMPUTE_BIT, 0,
-                               sizeof offset, &offset);
+            vkCmdPushConstants(ctx.cmd(), p.layout.get(), VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof offset, &offset);
             vkCmdDispatch(ctx.cmd(), (w + 7) / 8, (h + 7) / 8, 1);
         });
     struct Transform {
@@ -191,9 +186,8 @@ CompiledGraph chain_graph(const vk::Context& vkctx, const Executor& executor,
     return executor.compile(g);
 }
 
-void compute_chain(const vk::Context& vkctx, Executor& executor, const Readback& readback,
-                   uint32_t w, uint32_t h, CompiledGraph* out = nullptr,
-                   const std::function<void(CompiledGraph&)>& tamper = {}) {
+void compute_chain(const vk::Context& vkctx, Executor& executor, const Readback& readback, uint32_t w, uint32_t h,
+                   CompiledGraph* out = nullptr, const std::function<void(CompiledGraph&)>& tamper = {}) {
     ChainPipelines pipes(vkctx);
     CompiledGraph compiled = chain_graph(vkctx, executor, pipes, readback, w, h);
     if (tamper) tamper(compiled);
@@ -313,10 +307,10 @@ TEST_F(GraphExecutorTest, GraphicsPassFeedsAComputePass) {
     const float corners[6] = {-0.83f, -0.71f, 0.77f, -0.43f, -0.19f, 0.87f};
     Readback readback(*ctx, w * h * 4);
     vk::Pipeline triangle = triangle_pipeline(*ctx, format);
-    vk::Pipeline invert = compute_pipeline(
-        *ctx, "graph_invert_red.comp",
-        {vk::binding(0, VK_DESCRIPTOR_TYPE_SAMPLED_IMAGE, VK_SHADER_STAGE_COMPUTE_BIT),
-         vk::binding(1, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, VK_SHADER_STAGE_COMPUTE_BIT)});
+    vk::Pipeline invert =
+        compute_pipeline(*ctx, "graph_invert_red.comp",
+                         {vk::binding(0, VK_DESCRIPTOR_TYPE_SAMPLED_IMAGE, VK_SHADER_STAGE_COMPUTE_BIT),
+                          vk::binding(1, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, VK_SHADER_STAGE_COMPUTE_BIT)});
     Executor executor(*ctx);
 
     for (int frame = 0; frame < 2; ++frame) {
@@ -329,8 +323,7 @@ TEST_F(GraphExecutorTest, GraphicsPassFeedsAComputePass) {
                 color = b.color_output(b.create_image("color", {w, h, format}), LoadOp::Clear);
             },
             [&](PassContext& c) {
-                VkRenderingAttachmentInfo attachment =
-                    c.attachment(color, {{{0.0f, 1.0f, 0.0f, 1.0f}}});
+                VkRenderingAttachmentInfo attachment = c.attachment(color, {{{0.0f, 1.0f, 0.0f, 1.0f}}});
                 VkRenderingInfo info{VK_STRUCTURE_TYPE_RENDERING_INFO};
                 info.renderArea = {{0, 0}, c.extent(color)};
                 info.layerCount = 1;
@@ -341,10 +334,9 @@ TEST_F(GraphExecutorTest, GraphicsPassFeedsAComputePass) {
                 VkRect2D scissor{{0, 0}, {w, h}};
                 vkCmdSetViewport(c.cmd(), 0, 1, &viewport);
                 vkCmdSetScissor(c.cmd(), 0, 1, &scissor);
-                vkCmdBindPipeline(c.cmd(), VK_PIPELINE_BIND_POINT_GRAPHICS,
-                                  triangle.pipeline.get());
-                vkCmdPushConstants(c.cmd(), triangle.layout.get(), VK_SHADER_STAGE_VERTEX_BIT, 0,
-                                   sizeof corners, corners);
+                vkCmdBindPipeline(c.cmd(), VK_PIPELINE_BIND_POINT_GRAPHICS, triangle.pipeline.get());
+                vkCmdPushConstants(c.cmd(), triangle.layout.get(), VK_SHADER_STAGE_VERTEX_BIT, 0, sizeof corners,
+                                   corners);
                 vkCmdDraw(c.cmd(), 3, 1, 0, 0);
                 vkCmdEndRendering(c.cmd());
             });
@@ -393,14 +385,12 @@ TEST_F(GraphExecutorTest, GraphicsPassFeedsAComputePass) {
                 }
                 const float margin = std::min({std::abs(e[0]), std::abs(e[1]), std::abs(e[2])});
                 if (margin < 0.05f) continue; // a centre on an edge: either answer is right
-                const bool inside =
-                    (e[0] > 0 && e[1] > 0 && e[2] > 0) || (e[0] < 0 && e[1] < 0 && e[2] < 0);
+                const bool inside = (e[0] > 0 && e[1] > 0 && e[2] > 0) || (e[0] < 0 && e[1] < 0 && e[2] < 0);
                 inside_count += inside;
                 // Drawn magenta (1,0,1) inverts to (0,0,1); cleared green (0,1,0) to (1,1,0).
                 // RGBA8, little endian.
                 const uint32_t expected = inside ? 0xffff0000u : 0xff00ffffu;
-                ASSERT_EQ(pixels[y * w + x], expected)
-                    << "pixel " << x << "," << y << " inside=" << inside;
+                ASSERT_EQ(pixels[y * w + x], expected) << "pixel " << x << "," << y << " inside=" << inside;
             }
         EXPECT_GT(inside_count, 100);
         EXPECT_LT(inside_count, int(w * h) - 100);

@@ -15,12 +15,9 @@ namespace kmr::graph::test {
 inline CompileOptions mock_options() {
     CompileOptions options;
     options.image_requirements = [](const ImageDesc& d) {
-        return MemoryRequirements{VkDeviceSize(d.width) * d.height * texel_bytes(d.format), 256,
-                                  0x3};
+        return MemoryRequirements{VkDeviceSize(d.width) * d.height * texel_bytes(d.format), 256, 0x3};
     };
-    options.buffer_requirements = [](const BufferDesc& d) {
-        return MemoryRequirements{d.size, 256, 0x3};
-    };
+    options.buffer_requirements = [](const BufferDesc& d) { return MemoryRequirements{d.size, 256, 0x3}; };
     return options;
 }
 
@@ -29,8 +26,7 @@ inline ImportedImage swapchain_image(uint32_t width = 64, uint32_t height = 64) 
     ImportedImage image;
     image.desc = {width, height, VK_FORMAT_B8G8R8A8_UNORM, 1,
                   VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT};
-    image.initial = {VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT, VK_ACCESS_2_NONE,
-                     VK_IMAGE_LAYOUT_UNDEFINED};
+    image.initial = {VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT, VK_ACCESS_2_NONE, VK_IMAGE_LAYOUT_UNDEFINED};
     return image;
 }
 
@@ -40,8 +36,7 @@ inline const ImageDesc kDepth{64, 64, VK_FORMAT_D32_SFLOAT};
 
 /// Expects `fn` to throw GraphError naming `pass` and `resource` in its message and fields;
 /// returns the message.
-template <typename Fn>
-std::string expect_graph_error(Fn&& fn, const std::string& pass, const std::string& resource) {
+template <typename Fn> std::string expect_graph_error(Fn&& fn, const std::string& pass, const std::string& resource) {
     try {
         fn();
     } catch (const GraphError& e) {
@@ -56,8 +51,7 @@ std::string expect_graph_error(Fn&& fn, const std::string& pass, const std::stri
         }
         return message;
     }
-    ADD_FAILURE() << "expected a GraphError naming pass '" << pass << "' and resource '" << resource
-                  << "'";
+    ADD_FAILURE() << "expected a GraphError naming pass '" << pass << "' and resource '" << resource << "'";
     return {};
 }
 

@@ -34,8 +34,8 @@ inline vk::UniqueShaderModule shader_module(const vk::Context& ctx, const std::s
     return vk::UniqueShaderModule(ctx.device(), module);
 }
 
-inline vk::UniqueDescriptorSetLayout
-push_set_layout(const vk::Context& ctx, const std::vector<VkDescriptorSetLayoutBinding>& bindings) {
+inline vk::UniqueDescriptorSetLayout push_set_layout(const vk::Context& ctx,
+                                                     const std::vector<VkDescriptorSetLayoutBinding>& bindings) {
     VkDescriptorSetLayoutCreateInfo info{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO};
     info.flags = VK_DESCRIPTOR_SET_LAYOUT_CREATE_PUSH_DESCRIPTOR_BIT_KHR;
     info.bindingCount = uint32_t(bindings.size());
@@ -72,8 +72,7 @@ inline vk::Pipeline compute_pipeline(const vk::Context& ctx, const std::string& 
     info.stage.pName = "main";
     info.layout = p.layout.get();
     VkPipeline pipeline = VK_NULL_HANDLE;
-    KMR_VK_CHECK(
-        vkCreateComputePipelines(ctx.device(), VK_NULL_HANDLE, 1, &info, nullptr, &pipeline));
+    KMR_VK_CHECK(vkCreateComputePipelines(ctx.device(), VK_NULL_HANDLE, 1, &info, nullptr, &pipeline));
     p.pipeline = vk::UniquePipeline(ctx.device(), pipeline);
     return p;
 }
@@ -83,35 +82,27 @@ inline vk::Pipeline compute_pipeline(const vk::Context& ctx, const std::string& 
 inline vk::Pipeline triangle_pipeline(const vk::Context& ctx, VkFormat format) {
     vk::Pipeline p;
     p.bind_point = VK_PIPELINE_BIND_POINT_GRAPHICS;
-    p.layout =
-        pipeline_layout(ctx, VK_NULL_HANDLE, {VK_SHADER_STAGE_VERTEX_BIT, 0, 6 * sizeof(float)});
+    p.layout = pipeline_layout(ctx, VK_NULL_HANDLE, {VK_SHADER_STAGE_VERTEX_BIT, 0, 6 * sizeof(float)});
     vk::UniqueShaderModule vert = shader_module(ctx, "graph_triangle.vert");
     vk::UniqueShaderModule frag = shader_module(ctx, "graph_triangle.frag");
-    VkPipelineShaderStageCreateInfo stages[2] = {
-        {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO, nullptr, 0,
-         VK_SHADER_STAGE_VERTEX_BIT, vert.get(), "main", nullptr},
-        {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO, nullptr, 0,
-         VK_SHADER_STAGE_FRAGMENT_BIT, frag.get(), "main", nullptr}};
-    VkPipelineVertexInputStateCreateInfo vertex_input{
-        VK_STRUCTURE_TYPE_PIPELINE_VERTEX_INPUT_STATE_CREATE_INFO};
-    VkPipelineInputAssemblyStateCreateInfo assembly{
-        VK_STRUCTURE_TYPE_PIPELINE_INPUT_ASSEMBLY_STATE_CREATE_INFO};
+    VkPipelineShaderStageCreateInfo stages[2] = {{VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO, nullptr, 0,
+                                                  VK_SHADER_STAGE_VERTEX_BIT, vert.get(), "main", nullptr},
+                                                 {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO, nullptr, 0,
+                                                  VK_SHADER_STAGE_FRAGMENT_BIT, frag.get(), "main", nullptr}};
+    VkPipelineVertexInputStateCreateInfo vertex_input{VK_STRUCTURE_TYPE_PIPELINE_VERTEX_INPUT_STATE_CREATE_INFO};
+    VkPipelineInputAssemblyStateCreateInfo assembly{VK_STRUCTURE_TYPE_PIPELINE_INPUT_ASSEMBLY_STATE_CREATE_INFO};
     assembly.topology = VK_PRIMITIVE_TOPOLOGY_TRIANGLE_LIST;
-    VkPipelineViewportStateCreateInfo viewport{
-        VK_STRUCTURE_TYPE_PIPELINE_VIEWPORT_STATE_CREATE_INFO};
+    VkPipelineViewportStateCreateInfo viewport{VK_STRUCTURE_TYPE_PIPELINE_VIEWPORT_STATE_CREATE_INFO};
     viewport.viewportCount = viewport.scissorCount = 1;
-    VkPipelineRasterizationStateCreateInfo raster{
-        VK_STRUCTURE_TYPE_PIPELINE_RASTERIZATION_STATE_CREATE_INFO};
+    VkPipelineRasterizationStateCreateInfo raster{VK_STRUCTURE_TYPE_PIPELINE_RASTERIZATION_STATE_CREATE_INFO};
     raster.polygonMode = VK_POLYGON_MODE_FILL;
     raster.cullMode = VK_CULL_MODE_NONE;
     raster.lineWidth = 1.0f;
-    VkPipelineMultisampleStateCreateInfo multisample{
-        VK_STRUCTURE_TYPE_PIPELINE_MULTISAMPLE_STATE_CREATE_INFO};
+    VkPipelineMultisampleStateCreateInfo multisample{VK_STRUCTURE_TYPE_PIPELINE_MULTISAMPLE_STATE_CREATE_INFO};
     multisample.rasterizationSamples = VK_SAMPLE_COUNT_1_BIT;
     VkPipelineColorBlendAttachmentState blend{};
     blend.colorWriteMask = 0xf;
-    VkPipelineColorBlendStateCreateInfo color_blend{
-        VK_STRUCTURE_TYPE_PIPELINE_COLOR_BLEND_STATE_CREATE_INFO};
+    VkPipelineColorBlendStateCreateInfo color_blend{VK_STRUCTURE_TYPE_PIPELINE_COLOR_BLEND_STATE_CREATE_INFO};
     color_blend.attachmentCount = 1;
     color_blend.pAttachments = &blend;
     VkDynamicState dynamic_states[] = {VK_DYNAMIC_STATE_VIEWPORT, VK_DYNAMIC_STATE_SCISSOR};
@@ -134,15 +125,13 @@ inline vk::Pipeline triangle_pipeline(const vk::Context& ctx, VkFormat format) {
     info.pDynamicState = &dynamic;
     info.layout = p.layout.get();
     VkPipeline pipeline = VK_NULL_HANDLE;
-    KMR_VK_CHECK(
-        vkCreateGraphicsPipelines(ctx.device(), VK_NULL_HANDLE, 1, &info, nullptr, &pipeline));
+    KMR_VK_CHECK(vkCreateGraphicsPipelines(ctx.device(), VK_NULL_HANDLE, 1, &info, nullptr, &pipeline));
     p.pipeline = vk::UniquePipeline(ctx.device(), pipeline);
     return p;
 }
 
 /// One image descriptor write for push descriptors; `info` must outlive the push.
-inline VkWriteDescriptorSet image_write(uint32_t binding, VkDescriptorType type,
-                                        const VkDescriptorImageInfo* info) {
+inline VkWriteDescriptorSet image_write(uint32_t binding, VkDescriptorType type, const VkDescriptorImageInfo* info) {
     VkWriteDescriptorSet w{VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
     w.dstBinding = binding;
     w.descriptorCount = 1;

@@ -10,18 +10,17 @@
 // one, sun-direction edge cases (azimuth wrap, the zenith, a grazing sun), and kernels
 // wider than the SAT's 127-texel tables.
 
+#include "gpu_test.hpp"
+#include "ground_harness.hpp"
+#include "komorebi/scene/procedural.hpp"
+#include "komorebi/sun/frame.hpp"
+#include "method_checks.hpp"
+#include "reference_compare.hpp"
+
 #include <chrono>
 #include <cmath>
 #include <cstdio>
-
 #include <gtest/gtest.h>
-
-#include "ground_harness.hpp"
-#include "gpu_test.hpp"
-#include "komorebi/scene/procedural.hpp"
-#include "method_checks.hpp"
-#include "komorebi/sun/frame.hpp"
-#include "reference_compare.hpp"
 
 using namespace kmr;
 using kmr::test::GpuTest;
@@ -272,7 +271,8 @@ scene::Scene rect_hole_plate(double h, double hx, double hz, double half) {
         scene::Mesh m;
         m.name = "plate";
         const float y = float(h);
-        m.positions = {{float(x0), y, float(z0)}, {float(x1), y, float(z0)}, {float(x1), y, float(z1)}, {float(x0), y, float(z1)}};
+        m.positions = {
+            {float(x0), y, float(z0)}, {float(x1), y, float(z0)}, {float(x1), y, float(z1)}, {float(x0), y, float(z1)}};
         m.indices = {0, 2, 1, 0, 3, 2}; // facing up
         s.meshes.push_back(m);
     };
@@ -323,7 +323,8 @@ FloatImage mask_map(const vk::Context& ctx, double elevation, double azimuth, Gr
 
 double max_abs_diff(const FloatImage& a, const FloatImage& b) {
     double m = 0;
-    for (size_t i = 0; i < a.values.size(); ++i) m = std::max(m, std::abs(double(a.values[i]) - b.values[i]));
+    for (size_t i = 0; i < a.values.size(); ++i)
+        m = std::max(m, std::abs(double(a.values[i]) - b.values[i]));
     return m;
 }
 
@@ -402,7 +403,8 @@ TEST_F(GpuTest, VeryWideKernelsCoarsenTheMapInsteadOfTruncating) {
     const FloatImage v = test::render_ground(*ctx, plate, q, &f);
     const test::ReferenceMap ref = reference_for(plate, q, "truncated kernel");
     double mean = 0;
-    for (float x : v.values) mean += x / double(v.values.size());
+    for (float x : v.values)
+        mean += x / double(v.values.size());
     const double ratio = mean / ref.mean;
     std::printf("[ measured ] kernel radius %.0f texels (table limit %d): mean V %.5f, reference %.5f, ratio %.3f\n",
                 f.ls.max_kernel_radius_texels, SunKernelPass::kMaxRadius, mean, ref.mean, ratio);

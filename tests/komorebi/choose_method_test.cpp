@@ -1,11 +1,10 @@
 // kmr::choose_method without a device: each case `auto` distinguishes, checked against the
 // kernel radius the geometry gives, r = (h / sin e) tan(alpha) / texel.
-#include <cmath>
-
-#include <gtest/gtest.h>
-
 #include "komorebi/base/error.hpp"
 #include "komorebi/choose_method.hpp"
+
+#include <cmath>
+#include <gtest/gtest.h>
 
 using namespace kmr;
 
@@ -24,7 +23,9 @@ MethodQuery query(double lo, double hi, double ground_texel, double side = 2.0) 
     return q;
 }
 
-double kernel_texels(double height, const LightSpace& ls) { return height / ls.L.y * kTanAlpha / ls.texel; }
+double kernel_texels(double height, const LightSpace& ls) {
+    return height / ls.L.y * kTanAlpha / ls.texel;
+}
 
 } // namespace
 
@@ -112,6 +113,7 @@ TEST(KernelMethods, NamesRoundTripAndUnknownNamesListTheChoices) {
         parse_kernel_method("fastest");
         FAIL() << "no error for an unknown method";
     } catch (const InputError& e) {
-        for (const KernelMethodInfo& m : kernel_methods()) EXPECT_NE(std::string(e.what()).find(m.name), std::string::npos);
+        for (const KernelMethodInfo& m : kernel_methods())
+            EXPECT_NE(std::string(e.what()).find(m.name), std::string::npos);
     }
 }

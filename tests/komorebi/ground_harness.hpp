@@ -1,13 +1,13 @@
 #pragma once
 // Renders a scene's ground visibility map through the real frame graph, for tests.
 
-#include <cmath>
-#include <string>
-
 #include "komorebi/headless_renderer.hpp"
 #include "komorebi/scene/scene.hpp"
 #include "komorebi/sun/shape.hpp"
 #include "komorebi/vk/context.hpp"
+
+#include <cmath>
+#include <string>
 
 namespace kmr::test {
 
@@ -54,8 +54,8 @@ inline glm::dvec2 pixel_centre(const GroundRect& r, uint32_t w, uint32_t h, uint
 
 /// Zeroth, first and second moments of a ground map, in world metres.
 struct SpotMoments {
-    double energy = 0;         ///< integral of V dA
-    glm::dvec2 centroid{0.0};  ///< (x, z)
+    double energy = 0;        ///< integral of V dA
+    glm::dvec2 centroid{0.0}; ///< (x, z)
     glm::dmat2 covariance{0.0};
 };
 

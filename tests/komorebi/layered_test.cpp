@@ -4,18 +4,17 @@
 // the joint combine (exact product where one slab is partial, the joint integral where
 // two are, its error against the grid size) and auto's choice of slabs.
 
-#include <chrono>
-#include <cmath>
-#include <cstdio>
-#include <string>
-
-#include <gtest/gtest.h>
-
 #include "gpu_test.hpp"
 #include "komorebi/base/error.hpp"
 #include "komorebi/choose_method.hpp"
 #include "komorebi/reference/reference.hpp"
 #include "method_checks.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <gtest/gtest.h>
+#include <string>
 
 using namespace kmr;
 using kmr::test::GpuTest;
@@ -45,7 +44,8 @@ TEST_F(GpuTest, LayeredOpenSkyIsExactlyOneAndOpaqueIsZero) {
                 ASSERT_EQ(x, 1.0f) << "open sky, " << k << " slabs, elevation " << e;
         }
         q.elevation = 90;
-        for (float x : test::render_method(*ctx, plates, q, slabs(k)).values) ASSERT_EQ(x, 0.0f) << k << " slabs";
+        for (float x : test::render_method(*ctx, plates, q, slabs(k)).values)
+            ASSERT_EQ(x, 0.0f) << k << " slabs";
     }
 }
 
@@ -60,9 +60,9 @@ TEST_F(GpuTest, LayeredConservesEnergy) {
 TEST_F(GpuTest, LayeredPinholeSpotIsThePredictedEllipse) {
     for (const auto& [e, a] : {std::pair{90.0, 180.0}, std::pair{45.0, 120.0}}) {
         const test::SpotCheck c = test::measure_pinhole_spot(*ctx, e, a, KernelMethod::Layered, slabs(3));
-        std::printf("[ measured ] layered spot e %.0f: semi-axes %.2f x %.2f mm (predicted %.2f x %.2f), energy %.4f\n", e,
-                    1e3 * c.semi_across, 1e3 * c.semi_along, 1e3 * c.predicted.semi_across, 1e3 * c.predicted.semi_along,
-                    c.energy_ratio);
+        std::printf("[ measured ] layered spot e %.0f: semi-axes %.2f x %.2f mm (predicted %.2f x %.2f), energy %.4f\n",
+                    e, 1e3 * c.semi_across, 1e3 * c.semi_along, 1e3 * c.predicted.semi_across,
+                    1e3 * c.predicted.semi_along, c.energy_ratio);
         EXPECT_NEAR(c.centroid.x, c.predicted.centre.x, c.texel) << "e " << e;
         EXPECT_NEAR(c.centroid.y, c.predicted.centre.z, c.texel) << "e " << e;
         EXPECT_NEAR(c.semi_across, c.predicted.semi_across, c.texel) << "e " << e;
@@ -109,7 +109,8 @@ LayerErrors errors_against_reference(const vk::Context& ctx, const scene::Scene&
     };
     const std::vector<float> truth = trace(1);
     double mean = 0;
-    for (float v : truth) mean += v;
+    for (float v : truth)
+        mean += v;
     mean /= double(truth.size());
     EXPECT_GT(mean, 0.002) << label << ": some light must reach the receivers";
 
@@ -142,9 +143,9 @@ TEST_F(GpuTest, LayeredBeatsOneLayerOnStackedPlates) {
         for (double offset : {0.03, 0.015}) {
             const sun::SunFrame frame = sun::make_sun_frame(e, 180);
             const glm::dvec3 up = frame.L * (3.0 / frame.L.y); // hole 1 to the upper plate along L
-            const scene::Scene plates = scene::stacked_plates(
-                3.0f, 6.0f, {scene::HoleShape::Square, 0.03f, 0.0f, 0.0f},
-                {scene::HoleShape::Square, 0.03f, float(up.x + offset), float(up.z)}, 3.0f);
+            const scene::Scene plates =
+                scene::stacked_plates(3.0f, 6.0f, {scene::HoleShape::Square, 0.03f, 0.0f, 0.0f},
+                                      {scene::HoleShape::Square, 0.03f, float(up.x + offset), float(up.z)}, 3.0f);
             test::GroundRequest q;
             q.elevation = e;
             q.azimuth = 180;
@@ -227,7 +228,8 @@ scene::Scene masks_side_by_side() {
     scene::Scene s = scene::random_mask_plate(3.0f, 0.1f, 0.3f, 0.005f, 3);
     scene::Scene upper = scene::random_mask_plate(6.0f, 0.1f, 0.3f, 0.005f, 4);
     for (scene::Mesh& m : upper.meshes)
-        for (glm::vec3& p : m.positions) p.x += 0.35f;
+        for (glm::vec3& p : m.positions)
+            p.x += 0.35f;
     s.append(upper);
     return s;
 }
@@ -273,9 +275,11 @@ TEST_F(GpuTest, LayeredJointIsTheProductWhereAtMostOneSlabIsPartial) {
         const FloatImage without = test::render_method(*ctx, masks, q, joint(false));
         const test::Difference d = test::difference(with.values, without.values);
         double mean = 0;
-        for (float v : with.values) mean += v / double(with.values.size());
-        std::printf("[ measured ] masks side by side e %.0f: joint vs product max |difference| %.3g, mean V %.3f (%s)\n",
-                    e, d.max_abs, mean, frame.method_reason.c_str());
+        for (float v : with.values)
+            mean += v / double(with.values.size());
+        std::printf(
+            "[ measured ] masks side by side e %.0f: joint vs product max |difference| %.3g, mean V %.3f (%s)\n", e,
+            d.max_abs, mean, frame.method_reason.c_str());
         EXPECT_NE(frame.method_reason.find("joint"), std::string::npos);
         EXPECT_GT(mean, 0.2) << "the receivers must see both masks' light";
         EXPECT_LT(mean, 0.9);
@@ -297,8 +301,8 @@ TEST_F(GpuTest, LayeredJointIntegralFollowsOffsetHoles) {
         const scene::Scene plates = offset_holes(f, q);
         reference::Options options;
         options.samples = 256;
-        const std::vector<float> truth = reference::ground_visibility(
-            plates, sun::Shape::disk(), f, q.rect.x0, q.rect.z0, q.rect.x1, q.rect.z1, 64, 64, options);
+        const std::vector<float> truth = reference::ground_visibility(plates, sun::Shape::disk(), f, q.rect.x0,
+                                                                      q.rect.z0, q.rect.x1, q.rect.z1, 64, 64, options);
         const test::Difference j = test::difference(test::render_method(*ctx, plates, q, joint(true)).values, truth);
         const test::Difference p = test::difference(test::render_method(*ctx, plates, q, joint(false)).values, truth);
         std::printf("[ measured ] offset holes e %.0f: joint rmse %.4f bias %+.5f, product rmse %.4f bias %+.5f\n", e,

@@ -1,10 +1,9 @@
-#include <cmath>
-
-#include <gtest/gtest.h>
-
 #include "komorebi/base/error.hpp"
 #include "komorebi/camera.hpp"
 #include "komorebi/light_space.hpp"
+
+#include <cmath>
+#include <gtest/gtest.h>
 
 using namespace kmr;
 
@@ -34,7 +33,8 @@ TEST(LightSpace, CoversReceiversAndCasterDepths) {
         for (double a : {0.0, 123.0, 180.0, 270.0}) {
             LightSpace ls = fit_light_space(request(e, a));
             for (double x : {-2.0, 2.0})
-                for (double z : {-3.0, 1.0}) EXPECT_TRUE(inside(ls, {x, 0, z})) << e << " " << a;
+                for (double z : {-3.0, 1.0})
+                    EXPECT_TRUE(inside(ls, {x, 0, z})) << e << " " << a;
             // Casters only need to be inside the depth range.
             EXPECT_LE(ls.d_min, ls.to_light({0, 0, 0}).z);
             EXPECT_GE(ls.d_max + 1e-9, ls.to_light({1, 6, 1}).z) << e << " " << a;
@@ -84,7 +84,8 @@ TEST(LightSpace, CapsTheMapSizeAndSaysSo) {
 TEST(LightSpace, GroundDepthLiesOnTheGround) {
     LightSpace ls = fit_light_space(request(33, 77));
     for (double a : {-1.0, 0.5})
-        for (double b : {-0.7, 1.2}) EXPECT_NEAR(ls.to_world(a, b, ls.ground_depth(a, b)).y, 0.0, 1e-12);
+        for (double b : {-0.7, 1.2})
+            EXPECT_NEAR(ls.to_world(a, b, ls.ground_depth(a, b)).y, 0.0, 1e-12);
 }
 
 TEST(LightSpace, RejectsSunsBelowTheHorizonAndBadRectangles) {

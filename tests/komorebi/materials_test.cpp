@@ -5,14 +5,13 @@
 // (column c, row r) at uv ((c + 1/2) / n, (r + 1/2) / n) landing where the sun's ray
 // through that point of the plate meets the ground; both faces of a triangle cast.
 
+#include "gpu_test.hpp"
+#include "ground_harness.hpp"
+#include "komorebi/sun/frame.hpp"
+
 #include <cmath>
 #include <cstdio>
-
 #include <gtest/gtest.h>
-
-#include "ground_harness.hpp"
-#include "gpu_test.hpp"
-#include "komorebi/sun/frame.hpp"
 
 using namespace kmr;
 using kmr::test::GpuTest;
@@ -54,19 +53,22 @@ template <class Open> scene::Texture alpha_texture(uint32_t n, Open open) {
     t.width = t.height = n;
     t.rgba.assign(size_t(n) * n * 4, 255);
     for (uint32_t r = 0; r < n; ++r)
-        for (uint32_t c = 0; c < n; ++c) t.rgba[(size_t(r) * n + c) * 4 + 3] = open(c, r) ? 0 : 255;
+        for (uint32_t c = 0; c < n; ++c)
+            t.rgba[(size_t(r) * n + c) * 4 + 3] = open(c, r) ? 0 : 255;
     return t;
 }
 
 double mean(const FloatImage& v) {
     double s = 0;
-    for (float x : v.values) s += x;
+    for (float x : v.values)
+        s += x;
     return s / double(v.values.size());
 }
 
 double max_dev(const FloatImage& v, double expected) {
     double m = 0;
-    for (float x : v.values) m = std::max(m, std::abs(x - expected));
+    for (float x : v.values)
+        m = std::max(m, std::abs(x - expected));
     return m;
 }
 
@@ -112,7 +114,8 @@ TEST_P(Blend, TransmitsOneMinusAlphaPerLayer) {
         // alpha = texture alpha (128 / 255) x factor 0.6.
         scene::Scene s;
         scene::Texture t = alpha_texture(4, [](uint32_t, uint32_t) { return false; });
-        for (size_t i = 3; i < t.rgba.size(); i += 4) t.rgba[i] = 128;
+        for (size_t i = 3; i < t.rgba.size(); i += 4)
+            t.rgba[i] = 128;
         s.textures.push_back(t);
         s.meshes.push_back(plate(1.0, 2.0, add_material(s, scene::AlphaMode::Blend, 0.6f, 0)));
         stacks.push_back({"textured, alpha 128/255 x 0.6", s, 1.0 - 0.6 * 128.0 / 255.0});
@@ -167,7 +170,7 @@ glm::dvec2 plate_point(const sun::SunFrame& f, glm::dvec2 g) {
 double expected_mask(const sun::SunFrame& f, glm::dvec2 g, double pixel, float factor, float cutoff) {
     const glm::dvec2 p = plate_point(f, g);
     const glm::dvec2 uv = (p + kHalf) / (2 * kHalf) * double(kTexels); // texel units
-    const double px = 3 * pixel / (2 * kHalf / kTexels); // three pixels in texels
+    const double px = 3 * pixel / (2 * kHalf / kTexels);               // three pixels in texels
     const bool inside = uv.x >= 0 && uv.y >= 0 && uv.x < kTexels && uv.y < kTexels;
     const bool near_plate = uv.x > -px && uv.y > -px && uv.x < kTexels + px && uv.y < kTexels + px;
     const glm::dvec2 to_rim = glm::min(glm::abs(uv), glm::abs(uv - double(kTexels)));
@@ -247,7 +250,7 @@ struct MaskCase {
     const char* name;
     double elevation, azimuth;
     float factor, cutoff;
-    bool all_open;  // alpha = 255/255 x factor below the cutoff: nothing casts
+    bool all_open; // alpha = 255/255 x factor below the cutoff: nothing casts
 };
 
 class Mask : public GpuTest, public ::testing::WithParamInterface<MaskCase> {};
@@ -273,7 +276,8 @@ TEST_P(Mask, HardShadowOfTheCutOutsBothFaces) {
                     misplaced += (v_under_texel(run, col, r) > 0.5f) != checker_open(col, r);
             EXPECT_EQ(misplaced, 0) << "texels whose centre's ground point has the wrong V";
         }
-        if (!down) up_map = run.v;
+        if (!down)
+            up_map = run.v;
         else {
             double diff = 0;
             for (size_t i = 0; i < up_map.values.size(); ++i)

@@ -3,12 +3,12 @@
 // parameters (rank, slabs), the pinhole-spot and energy measurements of pinhole_test.cpp,
 // and image differences.
 
-#include <algorithm>
-#include <cmath>
-
 #include "ground_harness.hpp"
 #include "komorebi/scene/procedural.hpp"
 #include "komorebi/sun/frame.hpp"
+
+#include <algorithm>
+#include <cmath>
 
 namespace kmr::test {
 
@@ -61,8 +61,8 @@ struct SpotCheck {
     sun::SpotPrediction predicted;
     glm::dvec2 centroid{0.0};
     double semi_across = 0, semi_along = 0, axis_correlation = 0;
-    double texel = 0;          ///< ground pixel, the tolerance
-    double energy_ratio = 0;   ///< energy / the open area the sun map holds
+    double texel = 0;        ///< ground pixel, the tolerance
+    double energy_ratio = 0; ///< energy / the open area the sun map holds
 };
 
 /// A 4 mm square hole in a plate 2 m up: renders the spot with `method` and measures it
@@ -73,7 +73,8 @@ inline SpotCheck measure_pinhole_spot(const vk::Context& ctx, double elevation, 
     const sun::SunFrame sun = sun::make_sun_frame(elevation, azimuth);
     SpotCheck c;
     c.predicted = sun::predict_spot(sun, {0, kHeight, 0});
-    const scene::Scene plate = scene::pinhole_plate(float(kHeight), 0.6f, {scene::HoleShape::Square, float(kHole), 0, 0});
+    const scene::Scene plate =
+        scene::pinhole_plate(float(kHeight), 0.6f, {scene::HoleShape::Square, float(kHole), 0, 0});
     const double reach = 2.5 * c.predicted.semi_along + kHole;
     GroundRequest q;
     q.elevation = elevation;

@@ -3,16 +3,15 @@
 // is the sun image of t = (2 - 0.6) / sin e, not the ground's, and V stays within a stated
 // error of the Embree reference. The errors are printed: they measure the approximation.
 
-#include <cmath>
-#include <cstdio>
-
-#include <gtest/gtest.h>
-
 #include "gpu_test.hpp"
 #include "komorebi/headless_renderer.hpp"
 #include "komorebi/reference/reference.hpp"
 #include "komorebi/scene/procedural.hpp"
 #include "komorebi/sun/frame.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <gtest/gtest.h>
 
 using namespace kmr;
 using kmr::test::GpuTest;
@@ -95,7 +94,8 @@ TEST_F(GpuTest, BoxTopReceiverFindsItsOwnDistance) {
         centroid /= energy;
         centroid_ref /= energy_ref;
         const double rmse = std::sqrt(err2 / double(v.values.size()));
-        std::printf("[ measured ] box-top receiver, e %.0f: rmse %.4f (peak %.3f, %.1f %% of it), energy %.3g vs reference %.3g, "
+        std::printf("[ measured ] box-top receiver, e %.0f: rmse %.4f (peak %.3f, %.1f %% of it), energy %.3g vs "
+                    "reference %.3g, "
                     "centroid %.2f mm from the reference's\n",
                     e, rmse, peak, 100 * rmse / peak, energy, energy_ref, 1e3 * glm::length(centroid - centroid_ref));
         // A wrong t (the ground's, 2 m instead of 1.4 m) would shift the spot by

@@ -1,10 +1,10 @@
 // V = 1.0 exactly under an open sky and V = 0 under an opaque plate, for every method.
 
-#include <gtest/gtest.h>
-
-#include "ground_harness.hpp"
 #include "gpu_test.hpp"
+#include "ground_harness.hpp"
 #include "komorebi/scene/procedural.hpp"
+
+#include <gtest/gtest.h>
 
 using namespace kmr;
 using kmr::test::GpuTest;
@@ -21,7 +21,8 @@ TEST_P(OpenSky, VisibilityIsExactlyOne) {
     for (double e : {90.0, 35.0}) {
         q.elevation = e;
         FloatImage v = test::render_ground(*ctx, s, q);
-        for (float x : v.values) ASSERT_EQ(x, 1.0f) << "elevation " << e;
+        for (float x : v.values)
+            ASSERT_EQ(x, 1.0f) << "elevation " << e;
     }
 }
 
@@ -32,7 +33,8 @@ TEST_P(OpenSky, OpaquePlateGivesZeroBeneath) {
     q.width = q.height = 64;
     q.method = GetParam();
     FloatImage v = test::render_ground(*ctx, s, q);
-    for (float x : v.values) ASSERT_EQ(x, 0.0f);
+    for (float x : v.values)
+        ASSERT_EQ(x, 0.0f);
 }
 
 INSTANTIATE_TEST_SUITE_P(Methods, OpenSky, ::testing::Values(KernelMethod::Brute, KernelMethod::Sat),
@@ -51,6 +53,7 @@ TEST_F(GpuTest, SunBelowTheHorizonGivesZeroAndSkipsThePasses) {
         EXPECT_FALSE(frame.active);
         EXPECT_EQ(graph.find("sun"), std::string::npos) << graph;
         EXPECT_EQ(graph.find("kernel"), std::string::npos) << graph;
-        for (float x : v.values) ASSERT_EQ(x, 0.0f);
+        for (float x : v.values)
+            ASSERT_EQ(x, 0.0f);
     }
 }

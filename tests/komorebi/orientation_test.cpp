@@ -4,14 +4,13 @@
 // Checked with the centroid of asymmetric shapes (an eclipse crescent, a letter F)
 // against that mapping, for suns in the south, north and east at 35 degrees.
 
-#include <cmath>
-
-#include <gtest/gtest.h>
-
-#include "ground_harness.hpp"
 #include "gpu_test.hpp"
+#include "ground_harness.hpp"
 #include "komorebi/scene/procedural.hpp"
 #include "komorebi/sun/frame.hpp"
+
+#include <cmath>
+#include <gtest/gtest.h>
 
 using namespace kmr;
 using kmr::test::GpuTest;
@@ -26,7 +25,8 @@ glm::dvec2 shape_centroid(const sun::Shape& shape) {
     sun::KernelImage k = shape.rasterize(256, 4);
     glm::dvec2 c(0.0);
     for (int row = 0; row < k.n; ++row)
-        for (int col = 0; col < k.n; ++col) c += k.at(row, col) * glm::dvec2(k.cell_dr(col), k.cell_du(row));
+        for (int col = 0; col < k.n; ++col)
+            c += k.at(row, col) * glm::dvec2(k.cell_dr(col), k.cell_du(row));
     return c;
 }
 
@@ -72,7 +72,8 @@ TEST_P(Orientation, SpotFollowsThePointReflection) {
     q.azimuth = c.azimuth;
     q.rect = {spot.centre.x - reach, spot.centre.z - reach, spot.centre.x + reach, spot.centre.z + reach};
     q.width = q.height = 128;
-    const scene::Scene plate = scene::pinhole_plate(float(kHeight), 0.5f, {scene::HoleShape::Square, float(kHole), 0, 0});
+    const scene::Scene plate =
+        scene::pinhole_plate(float(kHeight), 0.5f, {scene::HoleShape::Square, float(kHole), 0, 0});
     FloatImage v = test::render_ground(*ctx, plate, q);
     const test::SpotMoments m = test::moments(v, q.rect);
     const double texel = q.rect.width() / q.width;
@@ -85,9 +86,11 @@ TEST_P(Orientation, SpotFollowsThePointReflection) {
     EXPECT_GT(glm::dot(shift, predicted) / (glm::length(shift) * glm::length(predicted)), 0.95);
 }
 
-INSTANTIATE_TEST_SUITE_P(
-    Suns, Orientation,
-    ::testing::Values(Case{"south_moon_right", 180, eclipse(0.14, 0.0)}, Case{"south_moon_up", 180, eclipse(0.0, 0.14)},
-                      Case{"north_moon_right", 0, eclipse(0.14, 0.05)}, Case{"east_moon_left_down", 90, eclipse(-0.12, -0.08)},
-                      Case{"south_F", 180, letter_f()}, Case{"north_F", 0, letter_f()}, Case{"east_F", 90, letter_f()}),
-    [](const auto& p) { return std::string(p.param.name); });
+INSTANTIATE_TEST_SUITE_P(Suns, Orientation,
+                         ::testing::Values(Case{"south_moon_right", 180, eclipse(0.14, 0.0)},
+                                           Case{"south_moon_up", 180, eclipse(0.0, 0.14)},
+                                           Case{"north_moon_right", 0, eclipse(0.14, 0.05)},
+                                           Case{"east_moon_left_down", 90, eclipse(-0.12, -0.08)},
+                                           Case{"south_F", 180, letter_f()}, Case{"north_F", 0, letter_f()},
+                                           Case{"east_F", 90, letter_f()}),
+                         [](const auto& p) { return std::string(p.param.name); });

@@ -3,14 +3,13 @@
 // t tan(alpha) across and t tan(alpha) / sin e along the sun's azimuth), and it carries
 // exactly the light the hole lets through.
 
-#include <cmath>
-
-#include <gtest/gtest.h>
-
-#include "ground_harness.hpp"
 #include "gpu_test.hpp"
+#include "ground_harness.hpp"
 #include "komorebi/scene/procedural.hpp"
 #include "komorebi/sun/frame.hpp"
+
+#include <cmath>
+#include <gtest/gtest.h>
 
 using namespace kmr;
 using kmr::test::GpuTest;
@@ -49,7 +48,8 @@ TEST_P(PinholeSpot, IsThePredictedEllipse) {
     const Case c = GetParam();
     const sun::SunFrame sun = sun::make_sun_frame(c.elevation, c.azimuth);
     const sun::SpotPrediction spot = sun::predict_spot(sun, {0, kHeight, 0});
-    const scene::Scene plate = scene::pinhole_plate(float(kHeight), 0.6f, {scene::HoleShape::Square, float(kHole), 0, 0});
+    const scene::Scene plate =
+        scene::pinhole_plate(float(kHeight), 0.6f, {scene::HoleShape::Square, float(kHole), 0, 0});
 
     // A world-aligned rectangle around the predicted spot, 2.5 semi-axes each way.
     const double reach = 2.5 * spot.semi_along + kHole;
@@ -58,7 +58,8 @@ TEST_P(PinholeSpot, IsThePredictedEllipse) {
     q.azimuth = c.azimuth;
     q.rect = {spot.centre.x - reach, spot.centre.z - reach, spot.centre.x + reach, spot.centre.z + reach};
     if (c.azimuth == 180) // along z only: the rectangle can be narrow across
-        q.rect.x0 = spot.centre.x - 2.5 * spot.semi_across - kHole, q.rect.x1 = spot.centre.x + 2.5 * spot.semi_across + kHole;
+        q.rect.x0 = spot.centre.x - 2.5 * spot.semi_across - kHole,
+        q.rect.x1 = spot.centre.x + 2.5 * spot.semi_across + kHole;
     q.width = c.width;
     q.height = c.height;
     q.method = c.method;
@@ -98,8 +99,7 @@ INSTANTIATE_TEST_SUITE_P(Elevations, PinholeSpot,
                                            Case{15, 180, 64, 96, KernelMethod::Sat}),
                          [](const auto& p) {
                              return "e" + std::to_string(int(p.param.elevation)) + "_a" +
-                                    std::to_string(int(p.param.azimuth)) + "_" +
-                                    kernel_method_name(p.param.method);
+                                    std::to_string(int(p.param.azimuth)) + "_" + kernel_method_name(p.param.method);
                          });
 
 TEST_F(GpuTest, EnergyIsConservedWithinAThousandth) {

@@ -3,22 +3,22 @@
 // RMSE, 99th-percentile |error|, mean bias, and the reference's own sampling noise
 // (two seeds), so the GPU's error can be told apart from the yardstick's.
 
+#include "ground_harness.hpp"
+#include "komorebi/reference/reference.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <string>
 #include <vector>
 
-#include "ground_harness.hpp"
-#include "komorebi/reference/reference.hpp"
-
 namespace kmr::test {
 
 /// Error statistics of a map against a reference map of the same size.
 struct MapErrors {
-    double rmse = 0;  ///< sqrt(mean (gpu - ref)^2)
-    double p99 = 0;   ///< 99th percentile of |gpu - ref|
-    double bias = 0;  ///< mean (gpu - ref)
+    double rmse = 0; ///< sqrt(mean (gpu - ref)^2)
+    double p99 = 0;  ///< 99th percentile of |gpu - ref|
+    double bias = 0; ///< mean (gpu - ref)
     double max_abs = 0;
     /// RMSE with the reference's own noise taken out: E[(g - r)^2] = (g - V)^2 + var(r),
     /// so sqrt(max(0, rmse^2 - noise^2)) estimates the GPU's distance from the true V.
@@ -80,8 +80,8 @@ inline ReferenceMap reference_map(const reference::ReferenceScene& rs, const Gro
 inline void print_measured(const std::string& label, const MapErrors& e, const ReferenceMap& ref) {
     std::printf("[ measured ] %s: rmse %.5f (%.2f%% of peak %.3f), excess rmse %.5f (%.2f%% of peak), "
                 "p99 %.4f, bias %+.5f, max %.3f, ref noise %.5f, ref mean %.4f\n",
-                label.c_str(), e.rmse, 100 * e.rmse / ref.peak, ref.peak, e.excess_rmse,
-                100 * e.excess_rmse / ref.peak, e.p99, e.bias, e.max_abs, ref.noise, ref.mean);
+                label.c_str(), e.rmse, 100 * e.rmse / ref.peak, ref.peak, e.excess_rmse, 100 * e.excess_rmse / ref.peak,
+                e.p99, e.bias, e.max_abs, ref.noise, ref.mean);
     std::fflush(stdout);
 }
 

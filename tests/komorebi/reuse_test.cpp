@@ -3,11 +3,6 @@
 // changing the sun, the wind, the receivers or the casters (or invalidate()) makes the
 // module work again.
 
-#include <algorithm>
-#include <cstring>
-
-#include <gtest/gtest.h>
-
 #include "gpu_test.hpp"
 #include "komorebi/copy_pass.hpp"
 #include "komorebi/frame_submitter.hpp"
@@ -15,18 +10,23 @@
 #include "komorebi/scene/procedural.hpp"
 #include "komorebi/vk/transfer.hpp"
 
+#include <algorithm>
+#include <cstring>
+#include <gtest/gtest.h>
+
 using namespace kmr;
 using kmr::test::GpuTest;
 
 namespace {
 
-constexpr VkPipelineStageFlags2 kReaders = VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT | VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT;
+constexpr VkPipelineStageFlags2 kReaders =
+    VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT | VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT;
 
 /// One frame as the host saw it: what the module said, which passes ran, and V read back.
 struct HostFrame {
     bool reused = false;
     bool mapped = false;
-    VkImage image = VK_NULL_HANDLE; ///< record(): the image handed out
+    VkImage image = VK_NULL_HANDLE;  ///< record(): the image handed out
     std::vector<std::string> passes; ///< timed passes of the host's graph, in order
     std::vector<float> v;
 
@@ -39,7 +39,7 @@ struct HostFrame {
 /// A host that calls the module every frame, through the render graph or record(), and
 /// copies the visibility it gets into an image of its own to read it back.
 class Host {
-public:
+  public:
     Host(const vk::Context& ctx, Module& module) : ctx_(ctx), module_(module), executor_(ctx), frames_(ctx) {}
 
     HostFrame graph_frame(const DappledSettings& s) {
@@ -67,8 +67,8 @@ public:
             imp.view = f.view;
             imp.desc = {f.extent.width, f.extent.height, SunKernelPass::kVisibilityFormat, 1,
                         VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT};
-            imp.initial = imp.final = {kReaders, VK_ACCESS_2_SHADER_SAMPLED_READ_BIT,
-                                       VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
+            imp.initial =
+                imp.final = {kReaders, VK_ACCESS_2_SHADER_SAMPLED_READ_BIT, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
             add_readback(g, g.import_image("module_output", imp), f.extent.width, f.extent.height);
         });
         out.reused = f.reused;
@@ -78,21 +78,22 @@ public:
         return out;
     }
 
-private:
+  private:
     /// Copies `v` into readback_ (made to size).
     void add_readback(graph::RenderGraph& g, graph::ImageHandle v, uint32_t w, uint32_t h) {
         if (!readback_ || readback_->desc().width != w || readback_->desc().height != h)
-            readback_ = std::make_unique<vk::Image>(
-                ctx_, vk::ImageDesc{w, h, SunKernelPass::kVisibilityFormat,
-                                    VK_IMAGE_USAGE_STORAGE_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT |
-                                        VK_IMAGE_USAGE_TRANSFER_DST_BIT,
-                                    1, "test.readback"});
+            readback_ = std::make_unique<vk::Image>(ctx_, vk::ImageDesc{w, h, SunKernelPass::kVisibilityFormat,
+                                                                        VK_IMAGE_USAGE_STORAGE_BIT |
+                                                                            VK_IMAGE_USAGE_TRANSFER_SRC_BIT |
+                                                                            VK_IMAGE_USAGE_TRANSFER_DST_BIT,
+                                                                        1, "test.readback"});
         graph::ImportedImage imp;
         imp.image = readback_->handle();
         imp.view = readback_->view();
         imp.desc = {w, h, SunKernelPass::kVisibilityFormat, 1, readback_->desc().usage};
         imp.initial = {VK_PIPELINE_STAGE_2_NONE, VK_ACCESS_2_NONE, VK_IMAGE_LAYOUT_UNDEFINED};
-        imp.final = {VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL};
+        imp.final = {VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT,
+                     VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL};
         g.mark_output(add_copy_pass(g, "readback", v, g.import_image("readback", imp), {w, h}));
     }
 
@@ -105,7 +106,8 @@ private:
         const graph::FrameTimings& t = executor_.timings();
         EXPECT_EQ(t.frame, executor_.frame());
         passes_.clear();
-        for (const graph::PassTiming& p : t.passes) passes_.push_back(p.name);
+        for (const graph::PassTiming& p : t.passes)
+            passes_.push_back(p.name);
     }
 
     std::vector<float> download() const {
@@ -152,7 +154,8 @@ TEST_F(GpuTest, NothingChangedReusesTheVisibilityInTheGraph) {
     EXPECT_FALSE(first.reused);
     EXPECT_TRUE(first.ran_module_pass());
     ASSERT_FALSE(first.v.empty());
-    EXPECT_GT(*std::max_element(first.v.begin(), first.v.end()), 0.2f) << "the sun image of the hole (peak (1 cm / 1.9 cm)^2)";
+    EXPECT_GT(*std::max_element(first.v.begin(), first.v.end()), 0.2f)
+        << "the sun image of the hole (peak (1 cm / 1.9 cm)^2)";
 
     const HostFrame second = host.graph_frame(s);
     EXPECT_TRUE(second.reused);
@@ -209,7 +212,8 @@ TEST_F(GpuTest, NothingChangedRecordsNothingAndHandsOutTheKeptImage) {
     const HostFrame first = host.record_frame(s);
     ASSERT_TRUE(first.mapped);
     EXPECT_FALSE(first.reused);
-    EXPECT_GT(*std::max_element(first.v.begin(), first.v.end()), 0.2f) << "the sun image of the hole (peak (1 cm / 1.9 cm)^2)";
+    EXPECT_GT(*std::max_element(first.v.begin(), first.v.end()), 0.2f)
+        << "the sun image of the hole (peak (1 cm / 1.9 cm)^2)";
     const HostFrame second = host.record_frame(s);
     EXPECT_TRUE(second.reused);
     EXPECT_EQ(second.image, first.image) << "the kept image, not the next one in turn";

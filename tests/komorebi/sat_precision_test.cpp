@@ -7,14 +7,6 @@
 // of the same quantised values on the CPU. An fp32 SAT of the same data is measured beside
 // it to show what the fixed point buys.
 
-#include <cmath>
-#include <cstdio>
-#include <cstring>
-#include <fstream>
-#include <random>
-
-#include <gtest/gtest.h>
-
 #include "gpu_test.hpp"
 #include "komorebi/base/error.hpp"
 #include "komorebi/gpu_types.hpp"
@@ -23,6 +15,13 @@
 #include "komorebi/vk/context.hpp"
 #include "komorebi/vk/resources.hpp"
 #include "komorebi/vk/transfer.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <fstream>
+#include <gtest/gtest.h>
+#include <random>
 
 using namespace kmr;
 using kmr::test::GpuTest;
@@ -76,13 +75,26 @@ std::vector<Box> random_boxes(std::mt19937& rng, int count) {
         const int w = i % 50 == 0 ? 256 : side(rng), h = i % 50 == 0 ? 256 : side(rng);
         int x = int(rng() % (kSize - w + 1)), y = int(rng() % (kSize - h + 1));
         switch (pick(rng)) {
-        case 0: x = 0; break;
-        case 1: x = int(kSize) - w; break;
-        case 2: y = 0; break;
-        case 3: y = int(kSize) - h, x = i % 2 ? 0 : int(kSize) - w; break;
-        case 4: x = -int(rng() % uint32_t(w)), y = -int(rng() % uint32_t(h)); break; // over the top-left
-        case 5: x = int(kSize) - 1 - int(rng() % uint32_t(w)); break;              // over the right
-        default: break;
+        case 0:
+            x = 0;
+            break;
+        case 1:
+            x = int(kSize) - w;
+            break;
+        case 2:
+            y = 0;
+            break;
+        case 3:
+            y = int(kSize) - h, x = i % 2 ? 0 : int(kSize) - w;
+            break;
+        case 4:
+            x = -int(rng() % uint32_t(w)), y = -int(rng() % uint32_t(h));
+            break; // over the top-left
+        case 5:
+            x = int(kSize) - 1 - int(rng() % uint32_t(w));
+            break; // over the right
+        default:
+            break;
         }
         boxes.push_back({x, y, x + w - 1, y + h - 1});
     }
@@ -171,7 +183,8 @@ std::vector<glm::uvec4> gpu_box_sums(const vk::Context& ctx, const std::vector<T
                             "test.sun_map"});
     {
         std::vector<float> packed(size_t(kSize) * kSize * 4);
-        for (size_t i = 0; i < texels.size(); ++i) std::memcpy(&packed[4 * i], texels[i].sums, 16);
+        for (size_t i = 0; i < texels.size(); ++i)
+            std::memcpy(&packed[4 * i], texels[i].sums, 16);
         vk::upload_image(ctx, sun_map, packed.data(), kComputeRead);
     }
     vk::Image rows(ctx, {kSize, kSize, SunKernelPass::kSatFormat, storage, 1, "test.sat_rows"});
@@ -195,7 +208,8 @@ std::vector<glm::uvec4> gpu_box_sums(const vk::Context& ctx, const std::vector<T
 
         vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, gather.pipeline.get());
         VkDescriptorImageInfo sat_info{VK_NULL_HANDLE, sat.view(), VK_IMAGE_LAYOUT_GENERAL};
-        VkDescriptorBufferInfo box_info{box_buffer.handle(), 0, VK_WHOLE_SIZE}, sum_info{sums.handle(), 0, VK_WHOLE_SIZE};
+        VkDescriptorBufferInfo box_info{box_buffer.handle(), 0, VK_WHOLE_SIZE},
+            sum_info{sums.handle(), 0, VK_WHOLE_SIZE};
         std::vector<VkWriteDescriptorSet> writes(3, {VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET});
         for (uint32_t b = 0; b < 3; ++b) {
             writes[b].dstBinding = b;
@@ -220,9 +234,9 @@ std::vector<glm::uvec4> gpu_box_sums(const vk::Context& ctx, const std::vector<T
 
 /// What each case measured.
 struct Result {
-    uint64_t worst = 0;         ///< largest |gpu - exact| over boxes and channels
+    uint64_t worst = 0; ///< largest |gpu - exact| over boxes and channels
     size_t boxes_checked = 0;
-    double fp32_worst_rel = 0;  ///< an fp32 SAT of the T channel: worst |error| / box area (in T units)
+    double fp32_worst_rel = 0; ///< an fp32 SAT of the T channel: worst |error| / box area (in T units)
 };
 
 Result check(const vk::Context& ctx, const std::vector<Texel>& texels, const std::vector<Box>& boxes) {
@@ -245,7 +259,8 @@ Result check(const vk::Context& ctx, const std::vector<Texel>& texels, const std
         uint64_t exact[3] = {0, 0, 0};
         for (int y = y0; y <= y1; ++y)
             for (int x = x0; x <= x1; ++x)
-                for (int c = 0; c < 3; ++c) exact[c] += texels[size_t(y) * kSize + size_t(x)].q[c];
+                for (int c = 0; c < 3; ++c)
+                    exact[c] += texels[size_t(y) * kSize + size_t(x)].q[c];
         const uint64_t area = uint64_t(x1 - x0 + 1) * uint64_t(y1 - y0 + 1);
         if (area > 65536) continue; // outside the claim
         ++r.boxes_checked;
@@ -262,7 +277,8 @@ Result check(const vk::Context& ctx, const std::vector<Texel>& texels, const std
 
 void report(const char* name, const Result& r, const std::vector<Texel>& texels) {
     uint64_t total = 0;
-    for (const Texel& t : texels) total += t.q[0];
+    for (const Texel& t : texels)
+        total += t.q[0];
     std::printf("[ measured ] sat 4096^2 %s: %zu boxes (1..256 a side, edges and overhangs), worst |error| %llu "
                 "(T total %.3g = %.1f wraps of 2^32); an fp32 SAT's worst mean-T error %.3g\n",
                 name, r.boxes_checked, static_cast<unsigned long long>(r.worst), double(total),
@@ -277,7 +293,8 @@ TEST_F(GpuTest, SatBoxSumsAreExactAt4096) {
     const std::vector<Box> boxes = random_boxes(rng, 3000);
     std::vector<Texel> texels(size_t(kSize) * kSize);
 
-    for (Texel& t : texels) t = random_texel(rng);
+    for (Texel& t : texels)
+        t = random_texel(rng);
     const Result random = check(*ctx, texels, boxes);
     report("random", random, texels);
     EXPECT_EQ(random.worst, 0u) << "random map";

@@ -2,12 +2,11 @@
 // ellipse, and its error against brute falling with the rank on a random mask, with the
 // ringing (V outside [0, 1]) measured rather than clamped.
 
-#include <cstdio>
-
-#include <gtest/gtest.h>
-
 #include "gpu_test.hpp"
 #include "method_checks.hpp"
+
+#include <cstdio>
+#include <gtest/gtest.h>
 
 using namespace kmr;
 using kmr::test::GpuTest;
@@ -36,7 +35,8 @@ TEST_F(GpuTest, SeparableOpenSkyIsExactlyOneAndOpaqueIsZero) {
                 ASSERT_EQ(x, 1.0f) << "open sky, rank " << k << ", elevation " << e;
         }
         q.elevation = 90; // the plate's shadow covers the receivers
-        for (float x : test::render_method(*ctx, plate, q, rank(k)).values) ASSERT_EQ(x, 0.0f) << "plate, rank " << k;
+        for (float x : test::render_method(*ctx, plate, q, rank(k)).values)
+            ASSERT_EQ(x, 0.0f) << "plate, rank " << k;
     }
 }
 
@@ -51,11 +51,11 @@ TEST_F(GpuTest, SeparableConservesEnergy) {
 TEST_F(GpuTest, SeparablePinholeSpotIsThePredictedEllipse) {
     for (const auto& [e, a] : {std::pair{90.0, 180.0}, std::pair{45.0, 120.0}}) {
         const test::SpotCheck c = test::measure_pinhole_spot(*ctx, e, a, KernelMethod::Separable, rank(0));
-        std::printf("[ measured ] separable spot e %.0f: semi-axes %.2f x %.2f mm (predicted %.2f x %.2f), "
-                    "centroid off by %.2f mm, energy %.4f\n",
-                    e, 1e3 * c.semi_across, 1e3 * c.semi_along, 1e3 * c.predicted.semi_across,
-                    1e3 * c.predicted.semi_along, 1e3 * glm::length(c.centroid - glm::dvec2(c.predicted.centre.x, c.predicted.centre.z)),
-                    c.energy_ratio);
+        std::printf(
+            "[ measured ] separable spot e %.0f: semi-axes %.2f x %.2f mm (predicted %.2f x %.2f), "
+            "centroid off by %.2f mm, energy %.4f\n",
+            e, 1e3 * c.semi_across, 1e3 * c.semi_along, 1e3 * c.predicted.semi_across, 1e3 * c.predicted.semi_along,
+            1e3 * glm::length(c.centroid - glm::dvec2(c.predicted.centre.x, c.predicted.centre.z)), c.energy_ratio);
         EXPECT_NEAR(c.centroid.x, c.predicted.centre.x, c.texel) << "e " << e;
         EXPECT_NEAR(c.centroid.y, c.predicted.centre.z, c.texel) << "e " << e;
         EXPECT_NEAR(c.semi_across, c.predicted.semi_across, c.texel) << "e " << e;
@@ -74,8 +74,8 @@ TEST_F(GpuTest, SeparableErrorFallsWithRank) {
     sun::ShapeDesc limb;
     limb.kind = sun::ShapeKind::LimbDarkened;
     limb.limb_u = 0.6;
-    for (const auto& [name, shape] : {std::pair{"disk", sun::ShapeDesc{}}, std::pair{"limb", limb},
-                                      std::pair{"eclipse", crescent}}) {
+    for (const auto& [name, shape] :
+         {std::pair{"disk", sun::ShapeDesc{}}, std::pair{"limb", limb}, std::pair{"eclipse", crescent}}) {
         test::GroundRequest q;
         q.shape = shape;
         q.elevation = 90;

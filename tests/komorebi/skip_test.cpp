@@ -2,13 +2,13 @@
 // passes are absent from the compiled graph, and the ground map equals the one computed
 // with the rules off (DappledSettings::skip_unneeded = false).
 
-#include <gtest/gtest.h>
-
-#include "ground_harness.hpp"
 #include "gpu_test.hpp"
+#include "ground_harness.hpp"
 #include "komorebi/scene/procedural.hpp"
 #include "komorebi/sun/frame.hpp"
 #include "komorebi/sun_kernel_pass.hpp"
+
+#include <gtest/gtest.h>
 
 using namespace kmr;
 using kmr::test::GpuTest;
@@ -31,7 +31,8 @@ SkipRun run(const vk::Context& ctx, const scene::Scene& s, test::GroundRequest q
 
 double max_difference(const FloatImage& a, const FloatImage& b) {
     double d = 0;
-    for (size_t i = 0; i < a.values.size(); ++i) d = std::max(d, double(std::abs(a.values[i] - b.values[i])));
+    for (size_t i = 0; i < a.values.size(); ++i)
+        d = std::max(d, double(std::abs(a.values[i] - b.values[i])));
     return d;
 }
 
@@ -52,12 +53,13 @@ TEST_F(GpuTest, NoCasterInTheWaySkipsBothPasses) {
     EXPECT_EQ(skipped.graph.find("kernel"), std::string::npos);
     EXPECT_NE(full.graph.find("kernel.sat"), std::string::npos) << "with the rules off the passes run";
     EXPECT_EQ(max_difference(skipped.v, full.v), 0.0);
-    for (float v : skipped.v.values) ASSERT_EQ(v, 1.0f);
+    for (float v : skipped.v.values)
+        ASSERT_EQ(v, 1.0f);
 }
 
 TEST_F(GpuTest, CastersOutsideTheLightVolumeAreNotDrawn) {
     scene::Scene s = scene::pinhole_plate(2.0f, 0.5f, {scene::HoleShape::Square, 0.004f, 0, 0});
-    s.append(scene::box({30, 1, 30}, {0.5, 1, 0.5}, "far"));  // beside the light volume
+    s.append(scene::box({30, 1, 30}, {0.5, 1, 0.5}, "far")); // beside the light volume
     s.append(scene::box({-30, 1, 5}, {0.5, 1, 0.5}, "far2"));
     test::GroundRequest q;
     q.rect = {-0.02, -0.02, 0.02, 0.02};
@@ -85,7 +87,8 @@ TEST_F(GpuTest, KernelsUnderHalfATexelGiveTheHardShadowWithoutConvolution) {
     EXPECT_EQ(max_difference(skipped.v, full.v), 0.0);
     // And it is the hole's hard shadow: open where the ray passes the hole.
     double open = 0;
-    for (float v : skipped.v.values) open += v;
+    for (float v : skipped.v.values)
+        open += v;
     const double area = open * (q.rect.width() / q.width) * (q.rect.depth() / q.height);
     EXPECT_NEAR(area, 0.02 * 0.02, 0.02 * 0.02 * 0.1);
 }
@@ -135,6 +138,7 @@ TEST_F(GpuTest, TilesNextToAnOpeningAreNotSkipped) {
     EXPECT_GT(skipped.tiles.mixed, 0u);
     EXPECT_EQ(max_difference(skipped.v, full.v), 0.0);
     double lit = 0;
-    for (float v : skipped.v.values) lit += v;
+    for (float v : skipped.v.values)
+        lit += v;
     EXPECT_GT(lit, 0.0) << "the spot is there";
 }

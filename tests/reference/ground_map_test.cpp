@@ -1,12 +1,11 @@
 // Ground visibility maps: raster convention, sun below the horizon, determinism, threads,
 // progress, a MASK cutout pattern, and input validation.
-#include <cmath>
-
-#include <gtest/gtest.h>
-
 #include "komorebi/base/error.hpp"
 #include "komorebi/reference/reference.hpp"
 #include "plates.hpp"
+
+#include <cmath>
+#include <gtest/gtest.h>
 
 namespace {
 
@@ -25,9 +24,10 @@ Options fast(int samples = 16) {
 }
 
 TEST(GroundMap, OpenSkyIsExactlyOne) {
-    const auto v = ground_visibility(kmr::scene::Scene{}, Shape::disk(), make_sun_frame(20, 75),
-                                     -1, -1, 1, 1, 8, 8, fast());
-    for (float x : v) EXPECT_EQ(x, 1.0f);
+    const auto v =
+        ground_visibility(kmr::scene::Scene{}, Shape::disk(), make_sun_frame(20, 75), -1, -1, 1, 1, 8, 8, fast());
+    for (float x : v)
+        EXPECT_EQ(x, 1.0f);
 }
 
 TEST(GroundMap, OpaquePlateAboveIsDark) {
@@ -35,7 +35,8 @@ TEST(GroundMap, OpaquePlateAboveIsDark) {
     kmr::test::add_quad(s, -50, -50, 50, 50, 3.0, kmr::test::add_material(s, AlphaMode::Opaque));
     for (double e : {90.0, 45.0, 10.0}) {
         const auto v = ground_visibility(s, Shape::disk(), make_sun_frame(e, 30), -1, -1, 1, 1, 8, 8, fast());
-        for (float x : v) EXPECT_EQ(x, 0.0f) << e;
+        for (float x : v)
+            EXPECT_EQ(x, 0.0f) << e;
     }
 }
 
@@ -64,7 +65,8 @@ TEST(GroundMap, MaskCutoutPattern) {
     t.width = t.height = 4;
     t.rgba.assign(64, 255);
     for (int y = 0; y < 4; ++y)
-        for (int x = 0; x < 4; ++x) t.rgba[(y * 4 + x) * 4 + 3] = (x + y) % 2 ? 255 : 0;
+        for (int x = 0; x < 4; ++x)
+            t.rgba[(y * 4 + x) * 4 + 3] = (x + y) % 2 ? 255 : 0;
     s.textures.push_back(t);
     kmr::test::add_quad(s, 0, 0, 1, 1, 0.05, kmr::test::add_material(s, AlphaMode::Mask, 1.0f, 0));
     const auto v = ground_visibility(s, Shape::disk(), make_sun_frame(90, 0), 0, 0, 1, 1, 16, 16, fast());
@@ -77,27 +79,30 @@ TEST(GroundMap, MaskCutoutPattern) {
 
 TEST(GroundMap, SunBelowHorizonIsDark) {
     for (double e : {0.0, -10.0}) {
-        const auto v = ground_visibility(kmr::scene::Scene{}, Shape::disk(), make_sun_frame(e, 90),
-                                         -1, -1, 1, 1, 4, 4, fast());
-        for (float x : v) EXPECT_EQ(x, 0.0f);
+        const auto v =
+            ground_visibility(kmr::scene::Scene{}, Shape::disk(), make_sun_frame(e, 90), -1, -1, 1, 1, 4, 4, fast());
+        for (float x : v)
+            EXPECT_EQ(x, 0.0f);
     }
     // Sun centred on the horizon with a tiny elevation: the lower half is below ground.
     const double e = 0.05; // degrees, well inside the 0.2666 degree radius
-    const auto v = ground_visibility(kmr::scene::Scene{}, Shape::disk(), make_sun_frame(e, 90),
-                                     -1, -1, 1, 1, 2, 2, fast(4096));
+    const auto v =
+        ground_visibility(kmr::scene::Scene{}, Shape::disk(), make_sun_frame(e, 90), -1, -1, 1, 1, 2, 2, fast(4096));
     // Directions with du <= -tan(e) point into the ground: the disk above that chord.
     const double c = std::tan(e * M_PI / 180) / std::tan(0.2666 * M_PI / 180);
     const double visible = 1.0 - (std::acos(c) - c * std::sqrt(1 - c * c)) / M_PI;
-    for (float x : v) EXPECT_NEAR(x, visible, 0.01);
+    for (float x : v)
+        EXPECT_NEAR(x, visible, 0.01);
 }
 
 TEST(GroundMap, FullEclipseIsDark) {
     kmr::sun::ShapeDesc d;
     d.kind = kmr::sun::ShapeKind::Eclipse;
     d.moon_radius_deg = 0.28;
-    const auto v = ground_visibility(kmr::scene::Scene{}, Shape::create(d), make_sun_frame(50, 90),
-                                     -1, -1, 1, 1, 4, 4, fast());
-    for (float x : v) EXPECT_EQ(x, 0.0f);
+    const auto v =
+        ground_visibility(kmr::scene::Scene{}, Shape::create(d), make_sun_frame(50, 90), -1, -1, 1, 1, 4, 4, fast());
+    for (float x : v)
+        EXPECT_EQ(x, 0.0f);
 }
 
 TEST(GroundMap, DeterministicWhateverTheThreads) {
@@ -123,7 +128,8 @@ TEST(GroundMap, ProgressReachesOne) {
     ground_visibility(kmr::scene::Scene{}, Shape::disk(), make_sun_frame(60, 0), -1, -1, 1, 1, 4, 10, o);
     ASSERT_EQ(seen.size(), 10u);
     EXPECT_DOUBLE_EQ(seen.back(), 1.0);
-    for (size_t i = 1; i < seen.size(); ++i) EXPECT_GT(seen[i], seen[i - 1]);
+    for (size_t i = 1; i < seen.size(); ++i)
+        EXPECT_GT(seen[i], seen[i - 1]);
 }
 
 TEST(GroundMap, RejectsBadInput) {

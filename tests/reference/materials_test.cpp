@@ -1,9 +1,9 @@
 // Transmittance through OPAQUE, MASK and BLEND surfaces, against exact answers.
-#include <gtest/gtest.h>
-
 #include "komorebi/base/error.hpp"
 #include "komorebi/reference/reference.hpp"
 #include "plates.hpp"
+
+#include <gtest/gtest.h>
 
 namespace {
 
@@ -76,7 +76,8 @@ kmr::scene::Texture one_opaque_texel() {
     t.width = 2;
     t.height = 2;
     t.rgba.assign(16, 255);
-    for (int i = 0; i < 4; ++i) t.rgba[4 * i + 3] = 0;
+    for (int i = 0; i < 4; ++i)
+        t.rgba[4 * i + 3] = 0;
     t.rgba[4 * 1 + 3] = 255;
     return t;
 }
@@ -112,7 +113,8 @@ TEST(Transmittance, MaskTextureRepeats) {
     kmr::scene::Scene s;
     s.textures.push_back(one_opaque_texel());
     add_quad(s, 0, 0, 2, 2, 0.5, add_material(s, AlphaMode::Mask, 1.0f, 0));
-    for (auto& uv : s.meshes[0].uvs) uv *= 2.0f; // two repeats each way over 2 m
+    for (auto& uv : s.meshes[0].uvs)
+        uv *= 2.0f; // two repeats each way over 2 m
     const ReferenceScene rs(s);
     for (double ox : {0.0, 1.0})
         for (double oz : {0.0, 1.0}) {

@@ -1,14 +1,13 @@
 // A plate with a small square hole: the spot on the ground against the flat-ground geometry of
 // docs/design.md#spot-on-flat-ground (centre, energy, ellipse moments) and its orientation
 // (the letter F, docs/design.md#orientation).
-#include <cmath>
-#include <cstdlib>
-#include <string>
-
-#include <gtest/gtest.h>
-
 #include "komorebi/reference/reference.hpp"
 #include "plates.hpp"
+
+#include <cmath>
+#include <cstdlib>
+#include <gtest/gtest.h>
+#include <string>
 
 namespace {
 
@@ -21,8 +20,8 @@ using kmr::sun::predict_spot;
 using kmr::sun::Shape;
 
 struct Moments {
-    double energy = 0;           // integral of V dA
-    glm::dvec2 centre{0};        // (x, z)
+    double energy = 0;    // integral of V dA
+    glm::dvec2 centre{0}; // (x, z)
     double cxx = 0, czz = 0, cxz = 0;
 };
 
@@ -71,8 +70,7 @@ TEST_P(Pinhole, SpotMatchesFlatGroundGeometry) {
     const double hx = std::hypot(A * R.x, B * H.x), hz = std::hypot(A * R.z, B * H.z);
     const int W = static_cast<int>(std::lround(128 * std::sqrt(hx / hz)));
     const int Hpx = static_cast<int>(std::lround(128 * std::sqrt(hz / hx)));
-    const GroundRect rect{pred.centre.x - hx, pred.centre.z - hz, pred.centre.x + hx,
-                          pred.centre.z + hz, W, Hpx};
+    const GroundRect rect{pred.centre.x - hx, pred.centre.z - hz, pred.centre.x + hx, pred.centre.z + hz, W, Hpx};
     Options o;
     o.samples = 1024; // low suns stretch each stratum along H; keep it under the hole size
     if (const char* env = std::getenv("KMR_PINHOLE_SEED")) o.seed = std::strtoull(env, nullptr, 10);
@@ -87,9 +85,7 @@ TEST_P(Pinhole, SpotMatchesFlatGroundGeometry) {
     EXPECT_LT(std::hypot(m.centre.x - pred.centre.x, m.centre.y - pred.centre.z), texel) << "e=" << e;
     // Moments: uniform ellipse (semi-axes a, b: variance a^2/4, b^2/4) convolved with the
     // hole's square (s^2 / 12 on every axis).
-    auto var_along = [&](const glm::dvec3& d) {
-        return m.cxx * d.x * d.x + 2 * m.cxz * d.x * d.z + m.czz * d.z * d.z;
-    };
+    auto var_along = [&](const glm::dvec3& d) { return m.cxx * d.x * d.x + 2 * m.cxz * d.x * d.z + m.czz * d.z * d.z; };
     const double hole_var = s * s / 12;
     const double across = pred.semi_across * pred.semi_across / 4 + hole_var;
     const double along = pred.semi_along * pred.semi_along / 4 + hole_var;
@@ -104,8 +100,7 @@ TEST_P(Pinhole, SpotMatchesFlatGroundGeometry) {
     }
 }
 
-INSTANTIATE_TEST_SUITE_P(Elevations, Pinhole,
-                         ::testing::Values(Case{90, 0}, Case{45, 120}, Case{15, 180}),
+INSTANTIATE_TEST_SUITE_P(Elevations, Pinhole, ::testing::Values(Case{90, 0}, Case{45, 120}, Case{15, 180}),
                          [](const ::testing::TestParamInfo<Case>& param_info) {
                              std::string name = "e";
                              name += std::to_string(static_cast<int>(param_info.param.elevation));
@@ -115,7 +110,8 @@ INSTANTIATE_TEST_SUITE_P(Elevations, Pinhole,
 // Pearson correlation of two maps.
 double correlation(const std::vector<double>& a, const std::vector<float>& b) {
     double ma = 0, mb = 0;
-    for (size_t i = 0; i < a.size(); ++i) ma += a[i], mb += b[i];
+    for (size_t i = 0; i < a.size(); ++i)
+        ma += a[i], mb += b[i];
     ma /= static_cast<double>(a.size());
     mb /= static_cast<double>(b.size());
     double sab = 0, saa = 0, sbb = 0;
@@ -143,8 +139,7 @@ TEST(PinholeOrientation, LetterFLandsAsDesignSays) {
     const double s = 2 * pred.semi_across / 16; // one F pixel across
     const ReferenceScene rs(kmr::test::pinhole_plate(h, s));
     const double hx = 1.2 * pred.semi_across, hz = 1.2 * pred.semi_along;
-    const GroundRect rect{pred.centre.x - hx, pred.centre.z - hz, pred.centre.x + hx,
-                          pred.centre.z + hz, 64, 64};
+    const GroundRect rect{pred.centre.x - hx, pred.centre.z - hz, pred.centre.x + hx, pred.centre.z + hz, 64, 64};
     Options o;
     o.samples = 1024;
     const auto v = ground_visibility(rs, shape, frame, rect, o);
@@ -170,8 +165,8 @@ TEST(PinholeOrientation, LetterFLandsAsDesignSays) {
         return p;
     };
     const double right = correlation(predicted(false, false), v);
-    std::printf("correlation: as designed %.3f, mirrored R %.3f, mirrored U %.3f, rotated %.3f\n",
-                right, correlation(predicted(true, false), v), correlation(predicted(false, true), v),
+    std::printf("correlation: as designed %.3f, mirrored R %.3f, mirrored U %.3f, rotated %.3f\n", right,
+                correlation(predicted(true, false), v), correlation(predicted(false, true), v),
                 correlation(predicted(true, true), v));
     EXPECT_GT(right, 0.85);
     EXPECT_GT(right, correlation(predicted(true, false), v) + 0.2);

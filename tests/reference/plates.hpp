@@ -2,15 +2,15 @@
 // Hand-built test geometry for the reference tests: horizontal quads and a plate with a
 // square hole, each its own mesh so tests pick the material.
 
-#include <glm/glm.hpp>
-
 #include "komorebi/scene/scene.hpp"
+
+#include <glm/glm.hpp>
 
 namespace kmr::test {
 
 /// Appends a material and returns its index.
-inline uint32_t add_material(scene::Scene& s, scene::AlphaMode mode, float alpha = 1.0f,
-                             int32_t texture = -1, float cutoff = 0.5f) {
+inline uint32_t add_material(scene::Scene& s, scene::AlphaMode mode, float alpha = 1.0f, int32_t texture = -1,
+                             float cutoff = 0.5f) {
     scene::Material m;
     m.alpha_mode = mode;
     m.base_color_factor = glm::vec4(1.0f, 1.0f, 1.0f, alpha);
@@ -22,8 +22,7 @@ inline uint32_t add_material(scene::Scene& s, scene::AlphaMode mode, float alpha
 
 /// Horizontal rectangle [x0, x1] x [z0, z1] at height y; uv = ((x - x0) / w, (z - z0) / d),
 /// so uv (0, 0) is the north-west corner.
-inline void add_quad(scene::Scene& s, double x0, double z0, double x1, double z1, double y,
-                     uint32_t material) {
+inline void add_quad(scene::Scene& s, double x0, double z0, double x1, double z1, double y, uint32_t material) {
     scene::Mesh m;
     m.name = "quad";
     auto v = [y](double x, double z) {
@@ -40,8 +39,7 @@ inline void add_quad(scene::Scene& s, double x0, double z0, double x1, double z1
 /// side `hole` centred on (cx, cz), made of four rectangles around it. Keep the plate
 /// small: a float triangle's edges are only as precise as its largest coordinate (a 40 m
 /// plate shrinks a 2 mm hole by ~1% of its area).
-inline scene::Scene pinhole_plate(double h, double hole, double half = 1.0, double cx = 0.0,
-                                  double cz = 0.0) {
+inline scene::Scene pinhole_plate(double h, double hole, double half = 1.0, double cx = 0.0, double cz = 0.0) {
     scene::Scene s;
     const uint32_t mat = add_material(s, scene::AlphaMode::Opaque);
     const double e = hole / 2;

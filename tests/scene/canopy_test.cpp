@@ -20,14 +20,13 @@ struct CoverageMap {
     std::vector<uint8_t> covered;
 
     CoverageMap(float cx, float cz, float half, float texel_size)
-        : x0(cx - half), z0(cz - half), texel(texel_size),
-          n(static_cast<int>(2 * half / texel_size)), covered(size_t(n) * n, 0) {}
+        : x0(cx - half), z0(cz - half), texel(texel_size), n(static_cast<int>(2 * half / texel_size)),
+          covered(size_t(n) * n, 0) {}
 
     void add(const Scene& s) {
         for (const Mesh& m : s.meshes) {
             const Material& mat = s.materials[m.material];
-            const Texture* tex =
-                mat.base_color_texture >= 0 ? &s.textures[mat.base_color_texture] : nullptr;
+            const Texture* tex = mat.base_color_texture >= 0 ? &s.textures[mat.base_color_texture] : nullptr;
             for (size_t t = 0; t < m.indices.size(); t += 3)
                 add_triangle(m, t, mat, tex);
         }
@@ -45,18 +44,15 @@ struct CoverageMap {
                 glm::vec3 w;
                 const float x = x0 + (static_cast<float>(i) + 0.5f) * texel,
                             z = z0 + (static_cast<float>(j) + 0.5f) * texel;
-                if (!test::barycentric_xz(a, b, c, x, z, w) || w.x < 0 || w.y < 0 || w.z < 0)
-                    continue;
+                if (!test::barycentric_xz(a, b, c, x, z, w) || w.x < 0 || w.y < 0 || w.z < 0) continue;
                 if (mat.alpha_mode == AlphaMode::Mask && tex) {
                     const glm::vec2 uv = w.x * m.uvs[i0] + w.y * m.uvs[i1] + w.z * m.uvs[i2];
                     const auto u =
-                        std::clamp(static_cast<int>(uv.x * static_cast<float>(tex->width)), 0,
-                                   int(tex->width) - 1);
+                        std::clamp(static_cast<int>(uv.x * static_cast<float>(tex->width)), 0, int(tex->width) - 1);
                     const auto v =
-                        std::clamp(static_cast<int>(uv.y * static_cast<float>(tex->height)), 0,
-                                   int(tex->height) - 1);
-                    const float alpha = tex->rgba[(size_t(v) * tex->width + u) * 4 + 3] / 255.0f *
-                                        mat.base_color_factor.a;
+                        std::clamp(static_cast<int>(uv.y * static_cast<float>(tex->height)), 0, int(tex->height) - 1);
+                    const float alpha =
+                        tex->rgba[(size_t(v) * tex->width + u) * 4 + 3] / 255.0f * mat.base_color_factor.a;
                     if (alpha < mat.alpha_cutoff) continue;
                 }
                 covered[size_t(j) * n + i] = 1;
@@ -109,8 +105,7 @@ TEST_P(Canopy, OverheadGapsAreSmallPinholes) {
     gap_stats(map, open, mean_gap, p90);
     RecordProperty("open_fraction", std::to_string(open));
     RecordProperty("mean_gap_cm2", std::to_string(mean_gap));
-    std::printf("%s: open %.3f, mean gap %.1f cm^2, p90 gap %.0f cm^2\n", GetParam(), open,
-                mean_gap, p90);
+    std::printf("%s: open %.3f, mean gap %.1f cm^2, p90 gap %.0f cm^2\n", GetParam(), open, mean_gap, p90);
     EXPECT_GT(open, 0.01) << "some light must get through";
     EXPECT_LT(open, 0.35) << "the canopy must be mostly closed";
     EXPECT_LT(mean_gap, 25.0) << "gaps should be a few cm across (pinholes), not windows";

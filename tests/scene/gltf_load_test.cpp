@@ -86,31 +86,26 @@ TEST(GltfLoad, StripsAndFansBecomeListsAndLinesAreSkippedWithAWarning) {
     EXPECT_EQ(s.meshes[0].indices, (std::vector<uint32_t>{0, 1, 2, 1, 3, 2})); // strip
     EXPECT_EQ(s.meshes[1].indices, (std::vector<uint32_t>{1, 2, 0, 2, 3, 0})); // fan
     ASSERT_EQ(warnings.size(), 1u);
-    EXPECT_NE(warnings[0].find("scene_modes.gltf: mesh 0 primitive 2: mode 1"), std::string::npos)
-        << warnings[0];
+    EXPECT_NE(warnings[0].find("scene_modes.gltf: mesh 0 primitive 2: mode 1"), std::string::npos) << warnings[0];
 }
 
 /// Runs load_gltf expecting an InputError whose message contains every `parts`.
-void expect_input_error(const std::string& path, std::vector<std::string> parts,
-                        const GltfLoadOptions& options = {}) {
+void expect_input_error(const std::string& path, std::vector<std::string> parts, const GltfLoadOptions& options = {}) {
     try {
         load_gltf(path, nullptr, options);
         ADD_FAILURE() << path << " loaded without error";
     } catch (const InputError& e) {
         for (const std::string& part : parts)
-            EXPECT_NE(std::string(e.what()).find(part), std::string::npos)
-                << "'" << part << "' not in: " << e.what();
+            EXPECT_NE(std::string(e.what()).find(part), std::string::npos) << "'" << part << "' not in: " << e.what();
     }
 }
 
 TEST(GltfLoadErrors, MissingFile) {
-    expect_input_error(data_path("scene_no_such_file.glb"),
-                       {"scene_no_such_file.glb", "not found"});
+    expect_input_error(data_path("scene_no_such_file.glb"), {"scene_no_such_file.glb", "not found"});
 }
 
 TEST(GltfLoadErrors, InvalidJson) {
-    expect_input_error(data_path("scene_invalid_json.gltf"),
-                       {"scene_invalid_json.gltf", "invalid glTF"});
+    expect_input_error(data_path("scene_invalid_json.gltf"), {"scene_invalid_json.gltf", "invalid glTF"});
 }
 
 TEST(GltfLoadErrors, TruncatedGlb) {
@@ -122,15 +117,13 @@ TEST(GltfLoadErrors, TruncatedGlb) {
     ASSERT_GT(bytes.size(), 100u);
     for (size_t keep : {bytes.size() / 2, bytes.size() - 4, size_t(16)}) {
         const std::string cut = (dir / ("plate_cut" + std::to_string(keep) + ".glb")).string();
-        std::ofstream(cut, std::ios::binary)
-            .write(bytes.data(), static_cast<std::streamsize>(keep));
+        std::ofstream(cut, std::ios::binary).write(bytes.data(), static_cast<std::streamsize>(keep));
         expect_input_error(cut, {"plate_cut" + std::to_string(keep) + ".glb", "invalid GLB"});
     }
 }
 
 /// Writes a GLB of `json` and a BIN chunk of `bin` whose header claims `bin_claim` bytes.
-std::string write_glb(const std::string& file, std::string json, const std::string& bin,
-                      uint32_t bin_claim) {
+std::string write_glb(const std::string& file, std::string json, const std::string& bin, uint32_t bin_claim) {
     json.resize((json.size() + 3) / 4 * 4, ' ');
     auto u32 = [](std::string& out, uint32_t v) {
         for (int i = 0; i < 4; ++i)
@@ -156,11 +149,9 @@ std::string write_glb(const std::string& file, std::string json, const std::stri
 // tinygltf 2.7.0 accepts it and copies past the end of the data (found by fuzz_gltf_load;
 // under ASan this test is a heap-buffer-overflow without load_gltf's own check).
 TEST(GltfLoadErrors, GlbBinChunkPastTheEnd) {
-    const std::string path = write_glb(
-        "short_bin.glb", R"({"asset":{"version":"2.0"},"buffers":[{"byteLength":16}]})",
-        std::string(8, '\0'), 16);
-    expect_input_error(path, {"short_bin.glb", "invalid GLB", "BIN chunk of 16 bytes",
-                              "past the end of the data"});
+    const std::string path = write_glb("short_bin.glb", R"({"asset":{"version":"2.0"},"buffers":[{"byteLength":16}]})",
+                                       std::string(8, '\0'), 16);
+    expect_input_error(path, {"short_bin.glb", "invalid GLB", "BIN chunk of 16 bytes", "past the end of the data"});
 }
 
 // An image in a bufferView that runs past its buffer: tinygltf 2.7.0 hands the view to the
@@ -188,23 +179,20 @@ TEST(GltfLoadErrors, NoMeshes) {
 }
 
 TEST(GltfLoadErrors, AccessorOutOfRange) {
-    expect_input_error(
-        data_path("scene_bad_accessor.gltf"),
-        {"scene_bad_accessor.gltf: mesh 0 primitive 0 POSITION: accessor 7 out of range"});
+    expect_input_error(data_path("scene_bad_accessor.gltf"),
+                       {"scene_bad_accessor.gltf: mesh 0 primitive 0 POSITION: accessor 7 out of range"});
 }
 
 // Policy: a missing texture is an error by default (a MASK leaf without its alpha would
 // cast as an opaque card); allow_missing_textures turns it into a warning.
 TEST(GltfLoadErrors, MissingTextureIsAnErrorByDefault) {
-    expect_input_error(
-        data_path("scene_missing_texture.gltf"),
-        {"scene_missing_texture.gltf", "material 0", "scene_does_not_exist.png", "not found"});
+    expect_input_error(data_path("scene_missing_texture.gltf"),
+                       {"scene_missing_texture.gltf", "material 0", "scene_does_not_exist.png", "not found"});
 }
 
 TEST(GltfLoadErrors, MissingTextureCanBeAWarning) {
     std::vector<std::string> warnings;
-    const Scene s = load_gltf(data_path("scene_missing_texture.gltf"), &warnings,
-                              {.allow_missing_textures = true});
+    const Scene s = load_gltf(data_path("scene_missing_texture.gltf"), &warnings, {.allow_missing_textures = true});
     ASSERT_EQ(s.materials.size(), 1u);
     EXPECT_EQ(s.materials[0].base_color_texture, -1);
     EXPECT_EQ(s.materials[0].alpha_mode, AlphaMode::Mask);
@@ -216,8 +204,7 @@ TEST(GltfLoadErrors, UndecodableTexture) {
     const auto dir = test::temp_dir();
     std::filesystem::copy_file(data_path("scene_missing_texture.gltf"), dir / "bad_texture.gltf");
     std::ofstream(dir / "scene_does_not_exist.png") << "this is not a PNG";
-    expect_input_error((dir / "bad_texture.gltf").string(),
-                       {"bad_texture.gltf", "material 0", "cannot be decoded"});
+    expect_input_error((dir / "bad_texture.gltf").string(), {"bad_texture.gltf", "material 0", "cannot be decoded"});
 }
 
 } // namespace

@@ -50,12 +50,8 @@ TEST(PinholePlate, CircleHoleIsOpenAndEverythingElseCoveredOnce) {
     const float apothem = r * std::cos(3.14159265f / 64); // the 64-gon's inner radius
     for (int k = 0; k < 32; ++k) {
         const float a = 0.1963f * static_cast<float>(k) + 0.05f;
-        EXPECT_EQ(coverage_xz(m, cx + 0.999f * apothem * std::cos(a),
-                              cz + 0.999f * apothem * std::sin(a)),
-                  0)
-            << k;
-        EXPECT_EQ(coverage_xz(m, cx + 1.01f * r * std::cos(a), cz + 1.01f * r * std::sin(a)), 1)
-            << k;
+        EXPECT_EQ(coverage_xz(m, cx + 0.999f * apothem * std::cos(a), cz + 0.999f * apothem * std::sin(a)), 0) << k;
+        EXPECT_EQ(coverage_xz(m, cx + 1.01f * r * std::cos(a), cz + 1.01f * r * std::sin(a)), 1) << k;
     }
     EXPECT_EQ(coverage_xz(m, cx, cz), 0);
     // No overlaps or cracks on a coarse grid off the triangle edges.
@@ -69,13 +65,11 @@ TEST(PinholePlate, CircleHoleIsOpenAndEverythingElseCoveredOnce) {
 }
 
 TEST(PinholePlate, HoleOutsideThePlateIsAnInputError) {
-    EXPECT_THROW(pinhole_plate(1.0f, 0.1f, Hole{HoleShape::Circle, 0.05f, 0.09f, 0.0f}),
-                 InputError);
+    EXPECT_THROW(pinhole_plate(1.0f, 0.1f, Hole{HoleShape::Circle, 0.05f, 0.09f, 0.0f}), InputError);
 }
 
 TEST(StackedPlates, TwoPlatesWithTheirOwnHoles) {
-    const Hole lower{HoleShape::Circle, 0.02f, 0.0f, 0.0f},
-        upper{HoleShape::Square, 0.02f, 0.3f, 0.0f};
+    const Hole lower{HoleShape::Circle, 0.02f, 0.0f, 0.0f}, upper{HoleShape::Square, 0.02f, 0.3f, 0.0f};
     const Scene s = stacked_plates(2.0f, 5.0f, lower, upper);
     ASSERT_EQ(s.meshes.size(), 2u);
     EXPECT_EQ(s.meshes[0].positions[0].y, 2.0f);
@@ -135,8 +129,7 @@ TEST(ProceduralTree, PresetsHaveRealisticSizeAndThousandsOfLeaves) {
             ASSERT_GE(length, 0.04f - 1e-5f) << k;
             ASSERT_LE(length, 0.10f + 1e-5f) << k;
             ASSERT_LE(width, length + 1e-5f) << k;
-            ASSERT_GT(glm::dot(leaves.normals[4 * k], glm::vec3(0, 1, 0)), 0.0f)
-                << "leaves face up";
+            ASSERT_GT(glm::dot(leaves.normals[4 * k], glm::vec3(0, 1, 0)), 0.0f) << "leaves face up";
         }
     }
 }
@@ -149,9 +142,9 @@ TEST(ProceduralTree, SameSeedSameTreeOtherSeedOtherTree) {
         EXPECT_EQ(std::memcmp(a.meshes[i].positions.data(), b.meshes[i].positions.data(),
                               a.meshes[i].positions.size() * sizeof(glm::vec3)),
                   0);
-        EXPECT_EQ(std::memcmp(a.meshes[i].wind.data(), b.meshes[i].wind.data(),
-                              a.meshes[i].wind.size() * sizeof(WindVertex)),
-                  0);
+        EXPECT_EQ(
+            std::memcmp(a.meshes[i].wind.data(), b.meshes[i].wind.data(), a.meshes[i].wind.size() * sizeof(WindVertex)),
+            0);
     }
     EXPECT_FALSE(a.meshes[1].positions == c.meshes[1].positions);
 }

@@ -25,8 +25,7 @@ inline std::string data_path(const std::string& name) {
 /// A fresh directory for this test's output files.
 inline std::filesystem::path temp_dir() {
     const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    const std::filesystem::path dir = std::filesystem::temp_directory_path() /
-                                      "komorebi_scene_tests" /
+    const std::filesystem::path dir = std::filesystem::temp_directory_path() / "komorebi_scene_tests" /
                                       (std::string(info->test_suite_name()) + "." + info->name());
     std::filesystem::remove_all(dir);
     std::filesystem::create_directories(dir);

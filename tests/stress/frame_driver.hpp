@@ -4,17 +4,6 @@
 // light-space V) besides the ground map, so invariants are checked on each pass's output,
 // not only the last one.
 
-#include <algorithm>
-#include <cmath>
-#include <cstdio>
-#include <cstring>
-#include <fstream>
-#include <memory>
-#include <string>
-#include <vector>
-
-#include <gtest/gtest.h>
-
 #include "komorebi/dappled_light.hpp"
 #include "komorebi/frame_submitter.hpp"
 #include "komorebi/gpu_scene.hpp"
@@ -23,6 +12,16 @@
 #include "komorebi/vk/context.hpp"
 #include "komorebi/vk/resources.hpp"
 #include "komorebi/vk/transfer.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <fstream>
+#include <gtest/gtest.h>
+#include <memory>
+#include <string>
+#include <vector>
 
 namespace kmr::test {
 
@@ -36,12 +35,12 @@ struct PassImage {
 /// What one frame produced.
 struct FrameOutputs {
     DappledFrame frame;
-    PassImage ground;               ///< W x H V on the ground raster
-    std::vector<PassImage> passes;  ///< sun map, nearest, light-space V (active frames, when asked)
+    PassImage ground;              ///< W x H V on the ground raster
+    std::vector<PassImage> passes; ///< sun map, nearest, light-space V (active frames, when asked)
 };
 
 class FrameDriver {
-public:
+  public:
     FrameDriver(const vk::Context& ctx, const scene::Scene& scene, const sun::Shape& shape, glm::dvec3 origin)
         : ctx_(ctx), gpu_scene_(ctx, scene, origin), dappled_(ctx, gpu_scene_, shape), lighting_(ctx, gpu_scene_),
           executor_(ctx) {}
@@ -51,20 +50,20 @@ public:
         view_.reset();
         if (view)
             view_ = std::make_unique<vk::Image>(
-                ctx_, vk::ImageDesc{view, view, LightingPass::kColorFormat,
-                                    VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT, 1,
-                                    "stress.view"});
+                ctx_,
+                vk::ImageDesc{view, view, LightingPass::kColorFormat,
+                              VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT, 1, "stress.view"});
     }
 
     /// Renders one frame into a W x H ground map; reads every pass's image back when asked.
     FrameOutputs run(const DappledSettings& settings, uint32_t width, uint32_t height, bool read_passes = true) {
         if (!ground_ || ground_->desc().width != width || ground_->desc().height != height) {
             ground_.reset();
-            ground_ = std::make_unique<vk::Image>(
-                ctx_, vk::ImageDesc{width, height, GroundMapPass::kFormat,
-                                    VK_IMAGE_USAGE_STORAGE_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT |
-                                        VK_IMAGE_USAGE_TRANSFER_DST_BIT,
-                                    1, "stress.ground"});
+            ground_ = std::make_unique<vk::Image>(ctx_, vk::ImageDesc{width, height, GroundMapPass::kFormat,
+                                                                      VK_IMAGE_USAGE_STORAGE_BIT |
+                                                                          VK_IMAGE_USAGE_TRANSFER_SRC_BIT |
+                                                                          VK_IMAGE_USAGE_TRANSFER_DST_BIT,
+                                                                      1, "stress.ground"});
         }
         FrameOutputs out;
         graph::RenderGraph g;
@@ -85,8 +84,8 @@ public:
             LightingInputs in;
             in.wind = settings.wind;
             in.sun_radius_deg = dappled_.shape().desc().radius_deg;
-            g.mark_output(lighting_.add_to_graph(g, out.frame, g.import_image("view", v),
-                                                 {v.desc.width, v.desc.height}, in, frame_index_));
+            g.mark_output(lighting_.add_to_graph(g, out.frame, g.import_image("view", v), {v.desc.width, v.desc.height},
+                                                 in, frame_index_));
         }
         ++frame_index_;
 
@@ -137,7 +136,7 @@ public:
         return out;
     }
 
-private:
+  private:
     /// Records and submits the frame into the one command buffer, as an engine's frame loop
     /// does (Context::submit_and_wait allocates a fresh one, which the synchronization
     /// validation layer remembers: ~6 kB a frame).
@@ -160,7 +159,8 @@ private:
 /// Values of a pass image that are NaN or infinite.
 inline size_t non_finite(const PassImage& image) {
     size_t n = 0;
-    for (float v : image.values) n += std::isfinite(v) ? 0 : 1;
+    for (float v : image.values)
+        n += std::isfinite(v) ? 0 : 1;
     return n;
 }
 
@@ -169,27 +169,31 @@ inline size_t non_finite(const PassImage& image) {
 inline void expect_invariants(const FrameOutputs& out, const std::string& what) {
     EXPECT_EQ(non_finite(out.ground), 0u) << what << ": ground map";
     size_t outside = 0;
-    for (float v : out.ground.values) outside += v >= 0.0f && v <= 1.0f ? 0 : 1;
+    for (float v : out.ground.values)
+        outside += v >= 0.0f && v <= 1.0f ? 0 : 1;
     EXPECT_EQ(outside, 0u) << what << ": ground V outside [0, 1]";
     for (const PassImage& p : out.passes) {
         EXPECT_EQ(non_finite(p), 0u) << what << ": " << p.name;
         if (p.name != "visibility") continue;
         size_t bad = 0;
-        for (float v : p.values) bad += v >= 0.0f && v <= 1.0f ? 0 : 1;
+        for (float v : p.values)
+            bad += v >= 0.0f && v <= 1.0f ? 0 : 1;
         EXPECT_EQ(bad, 0u) << what << ": light-space V outside [0, 1]";
     }
 }
 
 inline double mean(const std::vector<float>& v) {
     double s = 0;
-    for (float x : v) s += x;
+    for (float x : v)
+        s += x;
     return v.empty() ? 0.0 : s / double(v.size());
 }
 
 /// Largest |a - b| (huge when the sizes differ).
 inline double max_abs_diff(const std::vector<float>& a, const std::vector<float>& b) {
     double m = a.size() == b.size() ? 0.0 : 1e30;
-    for (size_t i = 0; i < std::min(a.size(), b.size()); ++i) m = std::max(m, std::abs(double(a[i]) - b[i]));
+    for (size_t i = 0; i < std::min(a.size(), b.size()); ++i)
+        m = std::max(m, std::abs(double(a[i]) - b[i]));
     return m;
 }
 

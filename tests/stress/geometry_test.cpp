@@ -3,14 +3,13 @@
 // triangles (no area: they must change nothing), leaves of zero area, and a tree of
 // 2 million leaf triangles (must run; its peak memory is printed).
 
-#include <chrono>
-#include <cstdio>
-
-#include <gtest/gtest.h>
-
 #include "frame_driver.hpp"
 #include "gpu_test.hpp"
 #include "komorebi/scene/procedural.hpp"
+
+#include <chrono>
+#include <cstdio>
+#include <gtest/gtest.h>
 
 using namespace kmr;
 using kmr::test::GpuTest;
@@ -19,8 +18,10 @@ namespace {
 
 void translate(scene::Scene& s, glm::vec3 offset) {
     for (scene::Mesh& m : s.meshes) {
-        for (glm::vec3& p : m.positions) p += offset;
-        for (scene::WindVertex& w : m.wind) w.pivot += offset;
+        for (glm::vec3& p : m.positions)
+            p += offset;
+        for (scene::WindVertex& w : m.wind)
+            w.pivot += offset;
     }
 }
 
@@ -33,7 +34,9 @@ DappledSettings settings_for(GroundRect rect, uint32_t size, double elevation = 
     return s;
 }
 
-GroundRect shifted(GroundRect r, double dx, double dz) { return {r.x0 + dx, r.z0 + dz, r.x1 + dx, r.z1 + dz}; }
+GroundRect shifted(GroundRect r, double dx, double dz) {
+    return {r.x0 + dx, r.z0 + dz, r.x1 + dx, r.z1 + dz};
+}
 
 } // namespace
 
@@ -70,9 +73,9 @@ TEST_F(GpuTest, DegenerateTrianglesChangeNothing) {
     scene::Mesh junk = plate.meshes.front();
     junk.name = "degenerate";
     // At the plate's own height, so the casters' bounds (and the fitted depth range) stay put.
-    junk.positions = {{0, 1, 0},        {0, 1, 0},       {0, 1, 0},         // a point
-                      {-0.4f, 1, 0},    {0, 1, 0},       {0.4f, 1, 0},      // a line across the hole
-                      {0, 1, -0.3f},    {0, 1, 0.1f},    {0, 1, 0.3f},      // another, along z
+    junk.positions = {{0, 1, 0},         {0, 1, 0},         {0, 1, 0},    // a point
+                      {-0.4f, 1, 0},     {0, 1, 0},         {0.4f, 1, 0}, // a line across the hole
+                      {0, 1, -0.3f},     {0, 1, 0.1f},      {0, 1, 0.3f}, // another, along z
                       {0.01f, 1, 0.01f}, {0.01f, 1, 0.01f}, {-0.01f, 1, -0.01f}};
     junk.normals.assign(junk.positions.size(), glm::vec3(0, 1, 0));
     junk.uvs.assign(junk.positions.size(), glm::vec2(0));
@@ -152,8 +155,9 @@ TEST_F(GpuTest, TwoMillionLeafTriangles) {
                 "VmRSS at start %.0f MiB, VmHWM %.0f MiB at start, %.0f MiB after the scene, %.0f MiB after the "
                 "frame; mean V under the crown %.3f\n",
                 leaf_triangles, std::chrono::duration<double>(t1 - t0).count(),
-                std::chrono::duration<double>(t2 - t1).count(), out.frame.ls.width, out.frame.ls.height, double(rss0) / 1024.0,
-                double(hwm0) / 1024.0, double(hwm_scene) / 1024.0, double(hwm_frame) / 1024.0, mean_v);
+                std::chrono::duration<double>(t2 - t1).count(), out.frame.ls.width, out.frame.ls.height,
+                double(rss0) / 1024.0, double(hwm0) / 1024.0, double(hwm_scene) / 1024.0, double(hwm_frame) / 1024.0,
+                mean_v);
     EXPECT_LT(mean_v, 0.5) << "a dense crown shades the ground under it";
     EXPECT_LT(hwm_frame - hwm0, 4L * 1024 * 1024) << "peak memory grew by more than 4 GiB";
 }

@@ -5,15 +5,14 @@
 // ground, a 16384-texel-wide sun map over a thin strip), which keeps memory in the
 // hundreds of MiB where a 16384^2 float map would need 1 GiB per image.
 
-#include <cstdio>
-#include <string>
-
-#include <gtest/gtest.h>
-
 #include "frame_driver.hpp"
 #include "gpu_test.hpp"
 #include "komorebi/base/error.hpp"
 #include "komorebi/scene/procedural.hpp"
+
+#include <cstdio>
+#include <gtest/gtest.h>
+#include <string>
 
 using namespace kmr;
 using kmr::test::GpuTest;
@@ -44,8 +43,8 @@ TEST_F(GpuTest, SmallAndNonSquareMaps) {
     struct Case {
         uint32_t w, h, sun_map;
     };
-    for (const Case& c : {Case{1, 1, 0}, Case{1, 1, 1}, Case{1, 1, 2}, Case{1, 9, 0}, Case{9, 1, 3},
-                          Case{3, 200, 0}, Case{200, 3, 0}, Case{64, 64, 1}, Case{37, 5, 7}}) {
+    for (const Case& c : {Case{1, 1, 0}, Case{1, 1, 1}, Case{1, 1, 2}, Case{1, 9, 0}, Case{9, 1, 3}, Case{3, 200, 0},
+                          Case{200, 3, 0}, Case{64, 64, 1}, Case{37, 5, 7}}) {
         DappledSettings s = zenith({-0.3, -0.2, 0.3, 0.2}, 0.6 / c.w);
         s.sun_map_size = c.sun_map;
         const test::FrameOutputs out = driver.run(s, c.w, c.h);

@@ -6,23 +6,22 @@
 // The module allocates no descriptor sets (push descriptors only), so there is no pool to
 // exhaust. Tiny maps keep a frame cheap: this is about counts, not pixels.
 
-#include <chrono>
-#include <cstdio>
-#include <cstdlib>
-
-#include <gtest/gtest.h>
-
 #include "frame_driver.hpp"
 #include "gpu_test.hpp"
 #include "komorebi/scene/procedural.hpp"
 #include "komorebi/wind.hpp"
 
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <gtest/gtest.h>
+
 using namespace kmr;
 using kmr::test::GpuTest;
 
 TEST_F(GpuTest, TenThousandFramesGrowNothing) {
-    const uint32_t frames = std::getenv("KOMOREBI_SOAK_FRAMES") ? uint32_t(std::atoi(std::getenv("KOMOREBI_SOAK_FRAMES")))
-                                                                : 10000u;
+    const uint32_t frames =
+        std::getenv("KOMOREBI_SOAK_FRAMES") ? uint32_t(std::atoi(std::getenv("KOMOREBI_SOAK_FRAMES"))) : 10000u;
     scene::TreeParams p = scene::tree_preset("birch");
     p.leaves = 400;
     const scene::Scene tree = scene::procedural_tree(p, 9u);
@@ -55,17 +54,22 @@ TEST_F(GpuTest, TenThousandFramesGrowNothing) {
             counts.push_back(vk::memory_allocation_counts());
             rss.push_back(test::proc_status_kb("VmRSS"));
         }
-        for (float v : out.ground.values) bad_frames += std::isfinite(v) && v >= 0 && v <= 1 ? 0 : 1;
+        for (float v : out.ground.values)
+            bad_frames += std::isfinite(v) && v >= 0 && v <= 1 ? 0 : 1;
     }
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     ASSERT_FALSE(counts.empty());
     std::printf("[ measured ] soak: %u frames in %.1f s (%.2f ms a frame), validation %s; live device-memory "
                 "allocations at the checkpoints:",
                 frames, seconds, 1e3 * seconds / frames,
-                ctx->validation() == vk::Validation::Sync ? "sync" : ctx->validation() == vk::Validation::On ? "on" : "off");
-    for (const auto& c : counts) std::printf(" %lld", static_cast<long long>(c.live));
+                ctx->validation() == vk::Validation::Sync ? "sync"
+                : ctx->validation() == vk::Validation::On ? "on"
+                                                          : "off");
+    for (const auto& c : counts)
+        std::printf(" %lld", static_cast<long long>(c.live));
     std::printf(" (allocations made in all: %lld); VmRSS MiB:", static_cast<long long>(counts.back().total));
-    for (long r : rss) std::printf(" %.1f", double(r) / 1024.0);
+    for (long r : rss)
+        std::printf(" %.1f", double(r) / 1024.0);
     std::printf("\n");
     EXPECT_EQ(bad_frames, 0u);
     for (size_t i = 1; i < counts.size(); ++i) {

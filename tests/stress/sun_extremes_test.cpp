@@ -6,16 +6,15 @@
 // map keeps every spot inside it, so mean V over the light-space map equals mean T (the
 // correlation with a normalised kernel at one depth preserves the mean) to 0.1 %.
 
-#include <cmath>
-#include <cstdio>
-
-#include <gtest/gtest.h>
-
 #include "frame_driver.hpp"
 #include "gpu_test.hpp"
 #include "komorebi/base/error.hpp"
 #include "komorebi/scene/procedural.hpp"
 #include "komorebi/sun/frame.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <gtest/gtest.h>
 
 using namespace kmr;
 using kmr::test::GpuTest;
@@ -49,8 +48,8 @@ PinholeCase pinhole_case(const Sun& sun, double height, double hole = 0) {
     double half = 1.5;
     if (sun.elevation > 0) {
         const double sin_e = std::sin(sun.elevation * M_PI / 180);
-        const sun::SpotPrediction spot = sun::predict_spot(sun::make_sun_frame(sun.elevation, sun.azimuth),
-                                                           {0, height, 0});
+        const sun::SpotPrediction spot =
+            sun::predict_spot(sun::make_sun_frame(sun.elevation, sun.azimuth), {0, height, 0});
         const double reach = 1.2 * (spot.t * std::tan(sun.radius_deg * M_PI / 180) / sin_e + hole / 2) + 0.01;
         c.settings.receivers = {spot.centre.x - reach, spot.centre.z - reach, spot.centre.x + reach,
                                 spot.centre.z + reach};
@@ -187,7 +186,8 @@ TEST_F(GpuTest, SunDirectionsAtTheLimits) {
             test::FrameDriver driver(*ctx, c.plate, shape, {0, 0, 0});
             const test::FrameOutputs out = driver.run(c.settings, 16, 16);
             EXPECT_FALSE(out.frame.active) << name_of(sun);
-            for (float v : out.ground.values) ASSERT_EQ(v, 0.0f) << name_of(sun);
+            for (float v : out.ground.values)
+                ASSERT_EQ(v, 0.0f) << name_of(sun);
         }
 }
 
@@ -286,7 +286,8 @@ TEST_F(GpuTest, KernelRadiiFromZeroToWiderThanTheMap) {
             // the map holds open (the hole subtends 0.2 alpha: well inside the disk).
             const test::PassImage& map = pass(out, "sun_map");
             double open = 0;
-            for (size_t i = 3; i < map.values.size(); i += 4) open += map.values[i];
+            for (size_t i = 3; i < map.values.size(); i += 4)
+                open += map.values[i];
             const double expected = open * ls.texel * ls.texel / (M_PI * wanted * wanted);
             const double got = test::mean(out.ground.values);
             std::printf("[ measured ] %s: V at the spot's centre %.5f, analytic %.5f (%.2e)\n", what, got, expected,
@@ -298,10 +299,12 @@ TEST_F(GpuTest, KernelRadiiFromZeroToWiderThanTheMap) {
         scene::Scene open = scene::box({200, 3, 200}, {0.5, 0.5, 0.5});
         test::FrameDriver sky(*ctx, open, shape, {0, 0, 0});
         const test::FrameOutputs o = sky.run(c.settings, 32, 32);
-        for (float v : o.ground.values) ASSERT_EQ(v, 1.0f) << what << ": open sky";
+        for (float v : o.ground.values)
+            ASSERT_EQ(v, 1.0f) << what << ": open sky";
         for (const test::PassImage& p : o.passes)
             if (p.name == "visibility") {
-                for (float v : p.values) ASSERT_EQ(v, 1.0f) << what << ": open sky, light space";
+                for (float v : p.values)
+                    ASSERT_EQ(v, 1.0f) << what << ": open sky, light space";
             }
     }
 }

@@ -1,11 +1,10 @@
 // Sun direction, observer frame and flat-ground spot geometry vs the formulas and worked
 // numbers of docs/design.md#world-and-sun-direction and docs/design.md#spot-on-flat-ground.
-#include <cmath>
-
-#include <gtest/gtest.h>
-
 #include "komorebi/base/error.hpp"
 #include "komorebi/sun/frame.hpp"
+
+#include <cmath>
+#include <gtest/gtest.h>
 
 namespace {
 

@@ -1,16 +1,15 @@
 // Image-defined suns: orientation (the asymmetric F), linear luminance, and bad files.
+#include "komorebi/base/error.hpp"
+#include "komorebi/sun/shape.hpp"
+
+#include <OpenImageIO/imageio.h>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <gtest/gtest.h>
 #include <iterator>
 #include <string>
 #include <vector>
-
-#include <OpenImageIO/imageio.h>
-#include <gtest/gtest.h>
-
-#include "komorebi/base/error.hpp"
-#include "komorebi/sun/shape.hpp"
 
 namespace {
 
@@ -52,9 +51,7 @@ TEST(ImageShape, FOrientation) {
     const Shape s = image_shape(data_path("sun_F.png"));
     const double h = s.half_extent();
     const double px = 2 * h / 16;
-    auto at = [&](int row, int col) {
-        return s.radiance(-h + (col + 0.5) * px, h - (row + 0.5) * px);
-    };
+    auto at = [&](int row, int col) { return s.radiance(-h + (col + 0.5) * px, h - (row + 0.5) * px); };
     EXPECT_EQ(at(0, 15), 1.0); // top-right pixel -> (+R, +U)
     EXPECT_GT(s.radiance(0.95 * h, 0.95 * h), 0.0);
     EXPECT_EQ(s.radiance(-0.95 * h, 0.95 * h), 0.0);  // top-left: empty
@@ -63,7 +60,7 @@ TEST(ImageShape, FOrientation) {
     EXPECT_EQ(at(15, 4), 1.0);                        // foot of the stem
     EXPECT_EQ(at(7, 11), 1.0);                        // end of the middle bar
     EXPECT_EQ(at(7, 12), 0.0);
-    EXPECT_EQ(s.radiance(1.01 * h, 0.0), 0.0);        // outside the 2 alpha square
+    EXPECT_EQ(s.radiance(1.01 * h, 0.0), 0.0); // outside the 2 alpha square
 
     // The kernel keeps the image's orientation: row 0 top, columns toward +R.
     const auto k = s.rasterize(16);
@@ -117,7 +114,10 @@ TEST(ImageShape, RejectsBadImages) {
     EXPECT_NE(missing.find("cannot be read"), std::string::npos) << missing;
 
     const std::string empty_file = temp_path("empty.png");
-    { std::FILE* f = std::fopen(empty_file.c_str(), "wb"); std::fclose(f); }
+    {
+        std::FILE* f = std::fopen(empty_file.c_str(), "wb");
+        std::fclose(f);
+    }
     EXPECT_NE(error_of(empty_file).find("image_path"), std::string::npos);
 
     const std::string wide = error_of(write_image("wide.png", 8, 4, 1, std::vector<float>(32, 1.0f)));

@@ -1,10 +1,9 @@
 // SVD separable decomposition: error vs rank, exactness, negative lobes, rank choice.
-#include <cmath>
-
-#include <gtest/gtest.h>
-
 #include "komorebi/base/error.hpp"
 #include "komorebi/sun/separable.hpp"
+
+#include <cmath>
+#include <gtest/gtest.h>
 
 namespace {
 
@@ -26,7 +25,8 @@ TEST(Separable, BoxIsRankOne) {
     EXPECT_NEAR(s.sum, 1.0, 1e-6);
     EXPECT_NEAR(s.singular_values[1], 0.0, 1e-12);
     // Each 1D factor of a normalised box is constant 1/9.
-    for (int i = 0; i < 9; ++i) EXPECT_NEAR(s.col_weights[i] * s.row_weights[i], 1.0 / 81, 1e-9);
+    for (int i = 0; i < 9; ++i)
+        EXPECT_NEAR(s.col_weights[i] * s.row_weights[i], 1.0 / 81, 1e-9);
 }
 
 TEST(Separable, DiskErrorFallsWithRank) {
@@ -42,7 +42,8 @@ TEST(Separable, DiskErrorFallsWithRank) {
         EXPECT_EQ(s.col_weights.size(), static_cast<size_t>(r * n));
         // Eckart-Young: the error is the norm of the dropped singular values.
         double tail = 0.0;
-        for (int j = r; j < n; ++j) tail += s.singular_values[j] * s.singular_values[j];
+        for (int j = r; j < n; ++j)
+            tail += s.singular_values[j] * s.singular_values[j];
         EXPECT_NEAR(s.frobenius_error, std::sqrt(tail), 1e-7) << r;
         negative = negative || s.min_value < 0.0;
         prev_f = s.frobenius_error;

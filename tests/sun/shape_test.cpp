@@ -1,12 +1,11 @@
 // Analytic shapes: disk, limb darkening, eclipse; their kernels and input validation.
-#include <cmath>
-#include <numeric>
-#include <string>
-
-#include <gtest/gtest.h>
-
 #include "komorebi/base/error.hpp"
 #include "komorebi/sun/shape.hpp"
+
+#include <cmath>
+#include <gtest/gtest.h>
+#include <numeric>
+#include <string>
 
 namespace {
 
@@ -17,7 +16,9 @@ using kmr::sun::ShapeKind;
 
 constexpr double kTanAlpha = 4.653e-3; // docs/design.md#kernel-radius: tan(0.2666 deg)
 
-double sum(const std::vector<double>& v) { return std::accumulate(v.begin(), v.end(), 0.0); }
+double sum(const std::vector<double>& v) {
+    return std::accumulate(v.begin(), v.end(), 0.0);
+}
 
 // Area of the lens where circles of radii R and m, centres d apart, overlap.
 double lens_area(double R, double m, double d) {
@@ -102,8 +103,8 @@ TEST(Shape, EclipseVisibleFractionMatchesLens) {
             const Shape s = Shape::create(eclipse(0.6 * d_ratio * a, 0.8 * d_ratio * a, m));
             const double R = std::tan(a * M_PI / 180);
             const double mr = std::tan(m * M_PI / 180);
-            const double dist = std::hypot(std::tan(0.6 * d_ratio * a * M_PI / 180),
-                                           std::tan(0.8 * d_ratio * a * M_PI / 180));
+            const double dist =
+                std::hypot(std::tan(0.6 * d_ratio * a * M_PI / 180), std::tan(0.8 * d_ratio * a * M_PI / 180));
             const double expected = 1.0 - lens_area(R, mr, dist) / (M_PI * R * R);
             EXPECT_NEAR(s.visible_fraction(), expected, 2e-5) << m_ratio << " " << d_ratio;
             EXPECT_EQ(s.fully_eclipsed(), d_ratio * a + a <= m) << d_ratio;

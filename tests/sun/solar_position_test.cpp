@@ -1,14 +1,13 @@
 // Solar position against published values: NREL's SPA paper (Reda & Andreas 2008, the
 // worked example of its appendix A.5) and the NOAA solar position calculator.
 
-#include <cmath>
-#include <string>
-
-#include <gtest/gtest.h>
-
 #include "komorebi/base/error.hpp"
 #include "komorebi/sun/frame.hpp"
 #include "komorebi/sun/solar_position.hpp"
+
+#include <cmath>
+#include <gtest/gtest.h>
+#include <string>
 
 namespace kmr::sun {
 namespace {

@@ -1,11 +1,10 @@
 // Row spans and iso layers for the summed-area-table method.
-#include <cmath>
-#include <random>
-
-#include <gtest/gtest.h>
-
 #include "komorebi/base/error.hpp"
 #include "komorebi/sun/spans.hpp"
+
+#include <cmath>
+#include <gtest/gtest.h>
+#include <random>
 
 namespace {
 
@@ -20,7 +19,8 @@ TEST(RowSpans, ReproduceAnyMask) {
     std::mt19937 rng(7);
     const int n = 15;
     std::vector<uint8_t> mask(n * n);
-    for (auto& m : mask) m = rng() % 3 == 0;
+    for (auto& m : mask)
+        m = rng() % 3 == 0;
     const auto rs = row_spans(mask, n);
     EXPECT_EQ(rs.radius, 7);
     std::vector<uint8_t> back(n * n, 0);
@@ -67,7 +67,8 @@ TEST(RowSpans, CrescentRowsSplitInTwo) {
     int two = 0;
     for (int dy = -12; dy <= 12; ++dy) {
         int spans_in_row = 0;
-        for (size_t i = 0; i < rs.count(); ++i) spans_in_row += rs.spans[3 * i] == dy;
+        for (size_t i = 0; i < rs.count(); ++i)
+            spans_in_row += rs.spans[3 * i] == dy;
         two += spans_in_row == 2;
     }
     EXPECT_GT(two, 0); // rows through the moon: lit on both sides of it
@@ -88,7 +89,8 @@ TEST(IsoLayers, LimbDarkenedErrorFallsWithLevels) {
         const size_t cells = k.values.size();
         for (int l = 0; l < layers.levels; ++l) {
             int area = 0;
-            for (size_t i = 0; i < cells; ++i) area += layers.masks[l * cells + i];
+            for (size_t i = 0; i < cells; ++i)
+                area += layers.masks[l * cells + i];
             energy += static_cast<double>(layers.weights[l]) * area;
         }
         EXPECT_NEAR(energy, 1.0, 1e-6);

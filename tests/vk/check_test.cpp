@@ -1,8 +1,8 @@
-#include <gtest/gtest.h>
-
 #include "komorebi/base/error.hpp"
 #include "komorebi/vk/check.hpp"
 #include "komorebi/vk/context.hpp"
+
+#include <gtest/gtest.h>
 
 TEST(Check, FailureNamesTheCallAndTheResult) {
     try {

@@ -1,22 +1,21 @@
-#include <cstring>
-
-#include <gtest/gtest.h>
-
 #include "gpu_test.hpp"
 #include "komorebi/vk/pipeline.hpp"
 #include "komorebi/vk/resources.hpp"
 #include "komorebi/vk/transfer.hpp"
+
+#include <cstring>
+#include <gtest/gtest.h>
 
 using kmr::test::GpuTest;
 namespace vk = kmr::vk;
 
 TEST_F(GpuTest, ComputeDispatchWritesEveryPixel) {
     const uint32_t w = 45, h = 21;
-    vk::Image image(*ctx, {w, h, VK_FORMAT_R32_SFLOAT,
-                           VK_IMAGE_USAGE_STORAGE_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT, 1, "gradient"});
+    vk::Image image(*ctx, {w, h, VK_FORMAT_R32_SFLOAT, VK_IMAGE_USAGE_STORAGE_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT, 1,
+                           "gradient"});
     vk::Pipeline pipeline = vk::create_compute_pipeline(
-        *ctx, "selftest_gradient.comp",
-        {vk::binding(0, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, VK_SHADER_STAGE_COMPUTE_BIT)}, sizeof(float));
+        *ctx, "selftest_gradient.comp", {vk::binding(0, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, VK_SHADER_STAGE_COMPUTE_BIT)},
+        sizeof(float));
     const vk::ImageState storage{VK_IMAGE_LAYOUT_GENERAL, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
                                  VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT};
     ctx->submit_and_wait([&](VkCommandBuffer cmd) {
@@ -37,5 +36,6 @@ TEST_F(GpuTest, ComputeDispatchWritesEveryPixel) {
     std::vector<float> values(w * h);
     std::memcpy(values.data(), bytes.data(), bytes.size());
     for (uint32_t y = 0; y < h; ++y)
-        for (uint32_t x = 0; x < w; ++x) ASSERT_EQ(values[y * w + x], float(x + w * y) + 0.5f) << x << "," << y;
+        for (uint32_t x = 0; x < w; ++x)
+            ASSERT_EQ(values[y * w + x], float(x + w * y) + 0.5f) << x << "," << y;
 }

@@ -1,9 +1,8 @@
-#include <cstdlib>
-
-#include <gtest/gtest.h>
-
 #include "gpu_test.hpp"
 #include "komorebi/base/error.hpp"
+
+#include <cstdlib>
+#include <gtest/gtest.h>
 
 using kmr::test::GpuTest;
 
@@ -11,7 +10,8 @@ TEST(ContextList, NamesLlvmpipe) {
     auto devices = kmr::vk::Context::list_devices();
     ASSERT_FALSE(devices.empty());
     bool found = false;
-    for (const auto& d : devices) found |= d.name.find("llvmpipe") != std::string::npos;
+    for (const auto& d : devices)
+        found |= d.name.find("llvmpipe") != std::string::npos;
     EXPECT_TRUE(found) << kmr::vk::describe_devices(devices);
 }
 

@@ -1,7 +1,7 @@
-#include <gtest/gtest.h>
-
 #include "komorebi/base/error.hpp"
 #include "komorebi/vk/device_select.hpp"
+
+#include <gtest/gtest.h>
 
 using kmr::vk::DeviceInfo;
 using kmr::vk::select_device;
@@ -60,6 +60,7 @@ TEST(DeviceSelect, UnsuitableRequestSaysWhy) {
 TEST(DeviceSelect, NothingInstalledOrNothingSuitable) {
     EXPECT_THROW(select_device({}, ""), kmr::RuntimeError);
     auto devices = three_devices();
-    for (auto& d : devices) d.unsuitable_reason = "needs Vulkan 1.3";
+    for (auto& d : devices)
+        d.unsuitable_reason = "needs Vulkan 1.3";
     EXPECT_THROW(select_device(devices, ""), kmr::RuntimeError);
 }

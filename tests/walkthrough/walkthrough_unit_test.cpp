@@ -1,12 +1,6 @@
 // The walkthrough's parts that need no device: command line, camera paths and the fly
 // camera, the eclipse geometry, frame statistics, the contact sheet layout.
 
-#include <cmath>
-#include <string>
-#include <vector>
-
-#include <gtest/gtest.h>
-
 #include "camera_controller.hpp"
 #include "camera_path.hpp"
 #include "contact_sheet.hpp"
@@ -17,13 +11,19 @@
 #include "sun_setup.hpp"
 #include "walk_settings.hpp"
 
+#include <cmath>
+#include <gtest/gtest.h>
+#include <string>
+#include <vector>
+
 namespace kmr::walkthrough {
 namespace {
 
 Options parse(std::vector<std::string> args) {
     args.insert(args.begin(), "komorebi-walkthrough");
     std::vector<char*> argv;
-    for (std::string& a : args) argv.push_back(a.data());
+    for (std::string& a : args)
+        argv.push_back(a.data());
     return parse_options(int(argv.size()), argv.data());
 }
 

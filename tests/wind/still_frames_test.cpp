@@ -2,21 +2,20 @@
 // sun, consecutive frames' ground visibility maps are bit-for-bit identical; with a
 // breeze they differ (the light flickers).
 
-#include <cstdio>
-#include <cstring>
-
-#include <gtest/gtest.h>
-
 #include "gpu_test.hpp"
 #include "komorebi/headless_renderer.hpp"
 #include "komorebi/scene/procedural.hpp"
 #include "komorebi/wind.hpp"
 
+#include <cstdio>
+#include <cstring>
+#include <gtest/gtest.h>
+
 namespace kmr {
 namespace {
 
 class StillFrames : public test::GpuTest {
-protected:
+  protected:
     /// Ground visibility under a small birch at wind time `seconds`.
     FloatImage ground_at(HeadlessRenderer& renderer, const WindSettings& wind, double seconds) {
         HeadlessRequest r;
@@ -39,7 +38,8 @@ protected:
 
 size_t differing(const FloatImage& a, const FloatImage& b) {
     size_t n = 0;
-    for (size_t i = 0; i < a.values.size(); ++i) n += std::memcmp(&a.values[i], &b.values[i], sizeof(float)) != 0;
+    for (size_t i = 0; i < a.values.size(); ++i)
+        n += std::memcmp(&a.values[i], &b.values[i], sizeof(float)) != 0;
     return n;
 }
 
@@ -55,7 +55,8 @@ TEST_F(StillFrames, StillAirGivesIdenticalFramesABreezeDoesNot) {
     EXPECT_EQ(differing(a, b), 0u) << "still air must give bit-identical frames";
 
     double lit = 0.0;
-    for (float v : a.values) lit += v;
+    for (float v : a.values)
+        lit += v;
     ASSERT_GT(lit, 0.02 * double(a.values.size())) << "some light should come through the crown";
     ASSERT_LT(lit, 0.98 * double(a.values.size())) << "and some should be blocked";
 

@@ -1,11 +1,10 @@
 // WindSettings -> WindGpu and the double-precision time wrap, without a device.
 
-#include <cmath>
-
-#include <gtest/gtest.h>
-
 #include "komorebi/base/error.hpp"
 #include "komorebi/wind.hpp"
+
+#include <cmath>
+#include <gtest/gtest.h>
 
 namespace kmr {
 namespace {

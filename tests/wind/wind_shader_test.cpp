@@ -3,16 +3,6 @@
 // continuous across the time wrap, and after 30 days of simulated time the per-frame
 // motion is as smooth as at the start.
 
-#include <algorithm>
-#include <cmath>
-#include <cstdio>
-#include <cstring>
-#include <fstream>
-#include <string>
-#include <vector>
-
-#include <gtest/gtest.h>
-
 #include "gpu_test.hpp"
 #include "komorebi/base/error.hpp"
 #include "komorebi/scene/procedural.hpp"
@@ -21,6 +11,15 @@
 #include "komorebi/vk/resources.hpp"
 #include "komorebi/vk/transfer.hpp"
 #include "komorebi/wind.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <fstream>
+#include <gtest/gtest.h>
+#include <string>
+#include <vector>
 
 namespace kmr {
 namespace {
@@ -31,7 +30,7 @@ struct EvalVertex {
 };
 
 class WindShader : public test::GpuTest {
-protected:
+  protected:
     void SetUp() override {
         GpuTest::SetUp();
         pipeline_ = make_pipeline();
@@ -62,9 +61,8 @@ protected:
         const uint32_t push[2] = {uint32_t(vertices_.size()), uint32_t(winds.size())};
         ctx->submit_and_wait([&](VkCommandBuffer cmd) {
             vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipeline_.pipeline.get());
-            VkDescriptorBufferInfo infos[3] = {{vb.handle(), 0, VK_WHOLE_SIZE},
-                                               {wb.handle(), 0, VK_WHOLE_SIZE},
-                                               {out.handle(), 0, VK_WHOLE_SIZE}};
+            VkDescriptorBufferInfo infos[3] = {
+                {vb.handle(), 0, VK_WHOLE_SIZE}, {wb.handle(), 0, VK_WHOLE_SIZE}, {out.handle(), 0, VK_WHOLE_SIZE}};
             std::vector<VkWriteDescriptorSet> writes;
             for (uint32_t b = 0; b < 3; ++b) {
                 VkWriteDescriptorSet w{VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
@@ -82,7 +80,8 @@ protected:
         });
         std::vector<glm::vec3> result(count);
         const glm::vec4* mapped = static_cast<const glm::vec4*>(out.mapped());
-        for (size_t i = 0; i < count; ++i) result[i] = glm::vec3(mapped[i]);
+        for (size_t i = 0; i < count; ++i)
+            result[i] = glm::vec3(mapped[i]);
         return result;
     }
 
@@ -90,19 +89,21 @@ protected:
     std::vector<glm::vec3> deltas(const std::vector<glm::vec3>& frames) const {
         const size_t n = vertices_.size();
         std::vector<glm::vec3> d;
-        for (size_t i = n; i < frames.size(); ++i) d.push_back(frames[i] - frames[i - n]);
+        for (size_t i = n; i < frames.size(); ++i)
+            d.push_back(frames[i] - frames[i - n]);
         return d;
     }
 
     static float max_distance(const std::vector<glm::vec3>& a, const std::vector<glm::vec3>& b) {
         float m = 0.0f;
-        for (size_t i = 0; i < a.size(); ++i) m = std::max(m, glm::length(a[i] - b[i]));
+        for (size_t i = 0; i < a.size(); ++i)
+            m = std::max(m, glm::length(a[i] - b[i]));
         return m;
     }
 
     std::vector<EvalVertex> vertices_;
 
-private:
+  private:
     vk::Pipeline make_pipeline() const {
         const std::string path = std::string(KOMOREBI_BINARY_DIR) + "/shaders/wind_eval.comp.spv";
         std::ifstream file(path, std::ios::binary | std::ios::ate);
@@ -190,9 +191,11 @@ TEST_F(WindShader, BreezeMovesTwigsAndLeavesNotTheTrunkBase) {
 TEST_F(WindShader, ContinuousAcrossTheTimeWrap) {
     const double eps = 1e-3;
     const WindSettings s = breeze();
-    const std::vector<glm::vec3> across = evaluate({make_wind_gpu(s, kWindPeriod - eps), make_wind_gpu(s, kWindPeriod + eps)});
+    const std::vector<glm::vec3> across =
+        evaluate({make_wind_gpu(s, kWindPeriod - eps), make_wind_gpu(s, kWindPeriod + eps)});
     const size_t n = vertices_.size();
-    const std::vector<glm::vec3> before(across.begin(), across.begin() + long(n)), after(across.begin() + long(n), across.end());
+    const std::vector<glm::vec3> before(across.begin(), across.begin() + long(n)),
+        after(across.begin() + long(n), across.end());
     const float jump = max_distance(before, after);
     // The same 2 eps step anywhere else in the period: the largest honest motion.
     std::vector<WindGpu> pairs;
@@ -210,7 +213,8 @@ TEST_F(WindShader, ContinuousAcrossTheTimeWrap) {
     }
     std::printf("wrap jump %.3g m, largest 2 ms step elsewhere %.3g m\n", double(jump), double(step));
     EXPECT_GT(step, 0.0f);
-    EXPECT_LE(jump, 1.05f * step + 1e-6f) << "jump at the wrap " << jump << " m vs the largest 2 ms step " << step << " m";
+    EXPECT_LE(jump, 1.05f * step + 1e-6f)
+        << "jump at the wrap " << jump << " m vs the largest 2 ms step " << step << " m";
     EXPECT_LT(jump, 2e-3f);
 }
 
@@ -229,7 +233,8 @@ TEST_F(WindShader, ThirtyDaysLaterAsSmoothAsAtTheStart) {
     const std::vector<glm::vec3> d_late = deltas(evaluate(late));
     const std::vector<glm::vec3> d_naive = deltas(evaluate(naive));
     float largest = 0.0f;
-    for (const glm::vec3& d : d_early) largest = std::max(largest, glm::length(d));
+    for (const glm::vec3& d : d_early)
+        largest = std::max(largest, glm::length(d));
     ASSERT_GT(largest, 1e-3f) << "the breeze should move something each frame";
     const float drift = max_distance(d_early, d_late);
     std::printf("largest frame step %.3g m; 30-day drift %.3g m; unwrapped fp32 %.3g m\n", double(largest),

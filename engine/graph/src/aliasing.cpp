@@ -20,8 +20,7 @@ MemoryRequirements estimate(const ImageDesc& desc) {
     VkDeviceSize texel = std::max<uint32_t>(texel_bytes(desc.format), 4);
     VkDeviceSize bytes = 0;
     for (uint32_t mip = 0; mip < desc.mip_levels; ++mip)
-        bytes += VkDeviceSize(std::max(desc.width >> mip, 1u)) * std::max(desc.height >> mip, 1u) *
-                 texel;
+        bytes += VkDeviceSize(std::max(desc.width >> mip, 1u)) * std::max(desc.height >> mip, 1u) * texel;
     return {align_up(bytes, 65536), 65536, ~0u};
 }
 
@@ -34,8 +33,7 @@ bool overlaps(const CompiledResource& a, const CompiledResource& b) {
 }
 
 bool fits(const CompiledGraph& graph, const MemoryBlock& block, const CompiledResource& r) {
-    if (block.type != r.decl.type || !(block.memory_type_bits & r.requirements.memory_type_bits))
-        return false;
+    if (block.type != r.decl.type || !(block.memory_type_bits & r.requirements.memory_type_bits)) return false;
     return std::none_of(block.resources.begin(), block.resources.end(),
                         [&](uint32_t other) { return overlaps(graph.resources[other], r); });
 }
@@ -48,19 +46,17 @@ void allocate(CompiledGraph& graph, const CompileOptions& options) {
         CompiledResource& r = graph.resources[i];
         if (r.decl.imported || !r.used()) continue;
         if (r.decl.type == ResourceType::Image)
-            r.requirements = options.image_requirements ? options.image_requirements(r.decl.image)
-                                                        : estimate(r.decl.image);
+            r.requirements =
+                options.image_requirements ? options.image_requirements(r.decl.image) : estimate(r.decl.image);
         else
-            r.requirements = options.buffer_requirements
-                                 ? options.buffer_requirements(r.decl.buffer)
-                                 : estimate(r.decl.buffer);
+            r.requirements =
+                options.buffer_requirements ? options.buffer_requirements(r.decl.buffer) : estimate(r.decl.buffer);
         graph.memory.unaliased_bytes += r.requirements.size;
         transients.push_back(i);
     }
     // Place in order of first use (ties by declaration), so blocks are reused front to back.
-    std::stable_sort(transients.begin(), transients.end(), [&](uint32_t a, uint32_t b) {
-        return graph.resources[a].first < graph.resources[b].first;
-    });
+    std::stable_sort(transients.begin(), transients.end(),
+                     [&](uint32_t a, uint32_t b) { return graph.resources[a].first < graph.resources[b].first; });
 
     graph.blocks.clear();
     for (uint32_t index : transients) {
@@ -70,8 +66,7 @@ void allocate(CompiledGraph& graph, const CompileOptions& options) {
             for (int pass = 0; pass < 2 && chosen < 0; ++pass) {
                 for (size_t b = 0; b < graph.blocks.size(); ++b) {
                     const MemoryBlock& block = graph.blocks[b];
-                    bool size_ok = pass == 0 ? block.size == r.requirements.size
-                                             : block.size >= r.requirements.size;
+                    bool size_ok = pass == 0 ? block.size == r.requirements.size : block.size >= r.requirements.size;
                     if (size_ok && fits(graph, block, r)) {
                         chosen = int32_t(b);
                         break;
@@ -92,9 +87,8 @@ void allocate(CompiledGraph& graph, const CompileOptions& options) {
         block.resources.push_back(index);
         r.block = chosen;
     }
-    graph.memory.aliased_bytes =
-        std::accumulate(graph.blocks.begin(), graph.blocks.end(), VkDeviceSize(0),
-                        [](VkDeviceSize sum, const MemoryBlock& b) { return sum + b.size; });
+    graph.memory.aliased_bytes = std::accumulate(graph.blocks.begin(), graph.blocks.end(), VkDeviceSize(0),
+                                                 [](VkDeviceSize sum, const MemoryBlock& b) { return sum + b.size; });
 }
 
 } // namespace kmr::graph::steps

@@ -59,12 +59,8 @@ std::optional<Sync> apply(Track& t, const Use& u, bool image) {
     std::optional<Sync> sync;
     t.touched = true;
     if (image && t.layout != u.layout) {
-        sync = Sync{t.write_stages | t.read_stages,
-                    u.stages,
-                    t.has_write ? t.write_access : 0,
-                    u.access,
-                    t.layout,
-                    u.layout};
+        sync = Sync{
+            t.write_stages | t.read_stages, u.stages, t.has_write ? t.write_access : 0, u.access, t.layout, u.layout};
         t.layout = u.layout;
         // The transition itself is a write, ordered before u.stages and visible to u.access.
         t.has_write = true;
@@ -124,8 +120,8 @@ Track initial_track(const ResourceDecl& r) {
 void emit(Barriers& out, const CompiledResource& r, uint32_t index, const Sync& s) {
     if (r.decl.type == ResourceType::Image) {
         Subresource range{aspect_of(r.decl.image.format), 0, r.decl.image.mip_levels};
-        out.images.push_back({index, s.src_stages, s.src_access, s.old_layout, s.dst_stages,
-                              s.dst_access, s.new_layout, range});
+        out.images.push_back(
+            {index, s.src_stages, s.src_access, s.old_layout, s.dst_stages, s.dst_access, s.new_layout, range});
     } else {
         out.buffers.push_back({index, s.src_stages, s.src_access, s.dst_stages, s.dst_access});
     }
@@ -133,8 +129,7 @@ void emit(Barriers& out, const CompiledResource& r, uint32_t index, const Sync& 
 
 // One sweep over the frame. `previous_frame[r]`, when set, is the state of the memory a
 // block's first member inherits from the end of the previous frame. Returns final tracks.
-std::vector<Track> sweep(CompiledGraph& graph,
-                         const std::vector<std::optional<Track>>& previous_frame) {
+std::vector<Track> sweep(CompiledGraph& graph, const std::vector<std::optional<Track>>& previous_frame) {
     const size_t n = graph.resources.size();
     std::vector<Track> tracks(n);
     for (size_t r = 0; r < n; ++r)
@@ -161,8 +156,7 @@ std::vector<Track> sweep(CompiledGraph& graph,
             u.stages |= info.stages;
             u.access |= info.access;
             u.writes |= info.writes;
-            if (r.decl.type == ResourceType::Image)
-                u.layout = layout_for(a.access, r.decl.image.format);
+            if (r.decl.type == ResourceType::Image) u.layout = layout_for(a.access, r.decl.image.format);
         }
         for (uint32_t index : seen) {
             const CompiledResource& r = graph.resources[index];

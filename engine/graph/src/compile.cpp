@@ -94,9 +94,8 @@ void cull(CompiledGraph& graph) {
                 if (v < 0) continue;
                 int32_t writer = graph.resources[a.resource].decl.writers[size_t(v)];
                 if (writer >= 0 && dead[size_t(writer)]) {
-                    pass.cull_reason = "needs '" + graph.resources[a.resource].decl.name + "' v" +
-                                       std::to_string(v) + " from culled pass '" +
-                                       graph.passes[size_t(writer)].name + "'";
+                    pass.cull_reason = "needs '" + graph.resources[a.resource].decl.name + "' v" + std::to_string(v) +
+                                       " from culled pass '" + graph.passes[size_t(writer)].name + "'";
                     break;
                 }
             }
@@ -117,10 +116,9 @@ void cull(CompiledGraph& graph) {
         const ResourceDecl& r = graph.resources[resource].decl;
         int32_t writer = r.writers[version];
         if (writer >= 0 && dead[size_t(writer)])
-            graph.dropped_outputs.push_back(
-                "'" + r.name + "' v" + std::to_string(version) + " (its writer '" +
-                graph.passes[size_t(writer)].name +
-                "' is culled: " + graph.passes[size_t(writer)].cull_reason + ")");
+            graph.dropped_outputs.push_back("'" + r.name + "' v" + std::to_string(version) + " (its writer '" +
+                                            graph.passes[size_t(writer)].name +
+                                            "' is culled: " + graph.passes[size_t(writer)].cull_reason + ")");
         need(writer);
     }
     for (uint32_t p = 0; p < graph.passes.size(); ++p)
@@ -179,8 +177,7 @@ void order(CompiledGraph& graph) {
     const size_t n = graph.passes.size();
     std::vector<std::set<uint32_t>> preds(n);
     auto edge = [&](uint32_t from, uint32_t to) {
-        if (from != to && !graph.passes[from].culled && !graph.passes[to].culled)
-            preds[to].insert(from);
+        if (from != to && !graph.passes[from].culled && !graph.passes[to].culled) preds[to].insert(from);
     };
     // Per resource, its uses form phases: writer of v, readers of v, writer of v + 1, ...
     // Each phase waits for the one before it (RAW, WAR, WAW).
@@ -189,8 +186,7 @@ void order(CompiledGraph& graph) {
         std::vector<std::vector<uint32_t>> readers(decl.writers.size());
         for (uint32_t p = 0; p < n; ++p)
             for (const AccessDecl& a : graph.passes[p].accesses)
-                if (a.resource == r && !access_info(a.access).writes)
-                    readers[a.version].push_back(p);
+                if (a.resource == r && !access_info(a.access).writes) readers[a.version].push_back(p);
         std::vector<uint32_t> previous;
         for (uint32_t v = 0; v < decl.writers.size(); ++v) {
             std::vector<uint32_t> writer;
@@ -237,8 +233,7 @@ void order(CompiledGraph& graph) {
     }
     if (std::find(remaining.begin(), remaining.end(), true) != remaining.end()) {
         std::string message = describe_cycle(graph, preds, remaining);
-        uint32_t first =
-            uint32_t(std::find(remaining.begin(), remaining.end(), true) - remaining.begin());
+        uint32_t first = uint32_t(std::find(remaining.begin(), remaining.end(), true) - remaining.begin());
         throw GraphError(message, graph.passes[first].name);
     }
 }

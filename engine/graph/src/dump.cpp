@@ -23,9 +23,8 @@ std::string describe(const CompiledResource& r) {
     std::ostringstream out;
     const ResourceDecl& d = r.decl;
     if (d.type == ResourceType::Image)
-        out << "image " << d.image.width << "x" << d.image.height << " "
-            << format_name(d.image.format) << " mips " << d.image.mip_levels << " usage "
-            << image_usage_names(d.image.usage);
+        out << "image " << d.image.width << "x" << d.image.height << " " << format_name(d.image.format) << " mips "
+            << d.image.mip_levels << " usage " << image_usage_names(d.image.usage);
     else
         out << "buffer " << d.buffer.size << " bytes usage " << buffer_usage_names(d.buffer.usage);
     return out.str();
@@ -47,9 +46,9 @@ std::string quote(const std::string& text) {
 } // namespace
 
 std::string to_string(const CompiledGraph& graph, const ImageBarrier& b) {
-    std::string out = "'" + name_of(graph, b.resource) + "' " + side(b.src_stages, b.src_access) +
-                      " " + layout_name(b.old_layout) + " -> " + side(b.dst_stages, b.dst_access) +
-                      " " + layout_name(b.new_layout);
+    std::string out = "'" + name_of(graph, b.resource) + "' " + side(b.src_stages, b.src_access) + " " +
+                      layout_name(b.old_layout) + " -> " + side(b.dst_stages, b.dst_access) + " " +
+                      layout_name(b.new_layout);
     if (b.range.base_mip != 0 || b.range.mip_count != 1)
         out += " mips " + std::to_string(b.range.base_mip) + ".." +
                std::to_string(b.range.base_mip + b.range.mip_count - 1);
@@ -79,8 +78,8 @@ std::string to_string(const CompiledGraph& graph, const Barriers& barriers) {
 std::string to_text(const CompiledGraph& graph) {
     std::ostringstream out;
     out << "graph: " << graph.passes.size() << " passes (" << graph.order.size() << " run, "
-        << graph.passes.size() - graph.order.size() << " culled), " << graph.resources.size()
-        << " resources" << (graph.serialized ? ", SERIALIZED (debug)" : "") << "\n";
+        << graph.passes.size() - graph.order.size() << " culled), " << graph.resources.size() << " resources"
+        << (graph.serialized ? ", SERIALIZED (debug)" : "") << "\n";
     auto barrier_lines = [&](const Barriers& barriers) {
         std::istringstream lines(to_string(graph, barriers));
         for (std::string line; std::getline(lines, line);)
@@ -93,8 +92,8 @@ std::string to_text(const CompiledGraph& graph) {
             << (pass.side_effect ? ", side effect" : "") << ")\n";
         barrier_lines(pass.barriers);
         for (const AccessDecl& a : pass.accesses)
-            out << "    " << access_info(a.access).name << " '" << name_of(graph, a.resource)
-                << "' v" << a.version << "\n";
+            out << "    " << access_info(a.access).name << " '" << name_of(graph, a.resource) << "' v" << a.version
+                << "\n";
     }
     out << "final:\n";
     barrier_lines(graph.final_barriers);
@@ -105,8 +104,8 @@ std::string to_text(const CompiledGraph& graph) {
         out << "dropped output " << dropped << "\n";
     out << "resources:\n";
     for (const CompiledResource& r : graph.resources) {
-        out << "  '" << r.decl.name << "' " << describe(r)
-            << (r.decl.imported ? ", imported" : ", transient") << (r.output ? ", output" : "");
+        out << "  '" << r.decl.name << "' " << describe(r) << (r.decl.imported ? ", imported" : ", transient")
+            << (r.output ? ", output" : "");
         if (!r.used())
             out << ", unused";
         else
@@ -114,9 +113,8 @@ std::string to_text(const CompiledGraph& graph) {
         if (r.block >= 0) out << ", block " << r.block << " (" << r.requirements.size << " bytes)";
         out << "\n";
     }
-    out << "memory: " << graph.blocks.size() << " blocks, " << graph.memory.aliased_bytes
-        << " bytes aliased, " << graph.memory.unaliased_bytes << " without (saved "
-        << graph.memory.saved_bytes() << ")\n";
+    out << "memory: " << graph.blocks.size() << " blocks, " << graph.memory.aliased_bytes << " bytes aliased, "
+        << graph.memory.unaliased_bytes << " without (saved " << graph.memory.saved_bytes() << ")\n";
     for (size_t b = 0; b < graph.blocks.size(); ++b) {
         out << "  block " << b << ": " << graph.blocks[b].size << " bytes:";
         for (uint32_t r : graph.blocks[b].resources)
@@ -161,29 +159,25 @@ std::string to_dot(const CompiledGraph& graph) {
     std::set<std::pair<uint32_t, uint32_t>> outputs(graph.outputs.begin(), graph.outputs.end());
     for (auto [r, v] : versions) {
         const CompiledResource& res = graph.resources[r];
-        out << "  r" << r << "_v" << v
-            << " [shape=ellipse, label=" << quote(res.decl.name + " v" + std::to_string(v))
+        out << "  r" << r << "_v" << v << " [shape=ellipse, label=" << quote(res.decl.name + " v" + std::to_string(v))
             << ", style=filled, fillcolor=" << (res.decl.imported ? "\"#c8e6ff\"" : "\"#e8f5e9\"")
             << (outputs.count({r, v}) ? ", peripheries=2" : "") << "];\n";
     }
 
     for (uint32_t p = 0; p < graph.passes.size(); ++p) {
-        const char* grey =
-            graph.passes[p].culled ? ", color=\"#aaaaaa\", fontcolor=\"#aaaaaa\"" : "";
+        const char* grey = graph.passes[p].culled ? ", color=\"#aaaaaa\", fontcolor=\"#aaaaaa\"" : "";
         for (const AccessDecl& a : graph.passes[p].accesses) {
             const AccessInfo& info = access_info(a.access);
-            std::string node = std::string("r").append(std::to_string(a.resource)) + "_v" +
-                               std::to_string(a.version);
+            std::string node = std::string("r").append(std::to_string(a.resource)) + "_v" + std::to_string(a.version);
             if (!info.writes) {
-                out << "  " << node << " -> p" << p << " [label=" << quote(info.name) << grey
-                    << "];\n";
+                out << "  " << node << " -> p" << p << " [label=" << quote(info.name) << grey << "];\n";
                 continue;
             }
             out << "  p" << p << " -> " << node << " [label=" << quote(info.name) << grey << "];\n";
             int64_t needed = steps::needed_version(a);
             if (needed >= 0 && versions.count({a.resource, uint32_t(needed)}))
-                out << "  r" << a.resource << "_v" << needed << " -> p" << p
-                    << " [label=\"keeps\", style=dashed" << grey << "];\n";
+                out << "  r" << a.resource << "_v" << needed << " -> p" << p << " [label=\"keeps\", style=dashed"
+                    << grey << "];\n";
         }
     }
     out << "}\n";

@@ -29,8 +29,7 @@ VkBufferCreateInfo buffer_info(const BufferDesc& desc) {
 }
 
 vk::ImageDesc vk_desc(const ResourceDecl& r) {
-    return {r.image.width, r.image.height,     r.image.format,
-            r.image.usage, r.image.mip_levels, r.name};
+    return {r.image.width, r.image.height, r.image.format, r.image.usage, r.image.mip_levels, r.name};
 }
 
 // Everything the physical objects depend on; equal shapes can reuse them.
@@ -44,8 +43,8 @@ std::string shape_of(const CompiledGraph& graph) {
         const ResourceDecl& d = r.decl;
         s << d.name << ':' << r.block << ':';
         if (d.type == ResourceType::Image)
-            s << 'i' << d.image.width << 'x' << d.image.height << 'f' << d.image.format << 'm'
-              << d.image.mip_levels << 'u' << d.image.usage << ';';
+            s << 'i' << d.image.width << 'x' << d.image.height << 'f' << d.image.format << 'm' << d.image.mip_levels
+              << 'u' << d.image.usage << ';';
         else
             s << 'b' << d.buffer.size << 'u' << d.buffer.usage << ';';
     }
@@ -56,14 +55,12 @@ std::string shape_of(const CompiledGraph& graph) {
 
 } // namespace
 
-Executor::Executor(const vk::Context& ctx, const ExecutorOptions& options)
-    : ctx_(ctx), options_(options) {
+Executor::Executor(const vk::Context& ctx, const ExecutorOptions& options) : ctx_(ctx), options_(options) {
     if (options_.frames_in_flight == 0) options_.frames_in_flight = 1;
     VkPhysicalDeviceMemoryProperties memory;
     vkGetPhysicalDeviceMemoryProperties(ctx.physical_device(), &memory);
     for (uint32_t i = 0; i < memory.memoryTypeCount; ++i)
-        if (memory.memoryTypes[i].propertyFlags & VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT)
-            device_local_types_ |= 1u << i;
+        if (memory.memoryTypes[i].propertyFlags & VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT) device_local_types_ |= 1u << i;
 
     uint32_t families = 0;
     vkGetPhysicalDeviceQueueFamilyProperties(ctx.physical_device(), &families, nullptr);
@@ -78,8 +75,7 @@ Executor::Executor(const vk::Context& ctx, const ExecutorOptions& options)
         info.queryCount = 2 * options_.max_timed_passes;
         VkQueryPool pool = VK_NULL_HANDLE;
         KMR_VK_CHECK(vkCreateQueryPool(ctx.device(), &info, nullptr, &pool));
-        ctx.set_name(VK_OBJECT_TYPE_QUERY_POOL, (uint64_t)pool,
-                     "graph timestamps " + std::to_string(i));
+        ctx.set_name(VK_OBJECT_TYPE_QUERY_POOL, (uint64_t)pool, "graph timestamps " + std::to_string(i));
         QuerySlot slot;
         slot.pool = vk::UniqueQueryPool(ctx.device(), pool);
         slots_.push_back(std::move(slot));
@@ -95,8 +91,8 @@ CompileOptions Executor::compile_options() const {
     const uint32_t local = device_local_types_;
     const vk::Context& ctx = ctx_;
     options.image_requirements = [device, local, &ctx](const ImageDesc& desc) {
-        vk::check_image_extent(ctx, {desc.width, desc.height, desc.format, desc.usage, desc.mip_levels,
-                                     "render-graph transient"});
+        vk::check_image_extent(
+            ctx, {desc.width, desc.height, desc.format, desc.usage, desc.mip_levels, "render-graph transient"});
         VkImageCreateInfo info = image_info(desc);
         VkDeviceImageMemoryRequirements query{VK_STRUCTURE_TYPE_DEVICE_IMAGE_MEMORY_REQUIREMENTS};
         query.pCreateInfo = &info;
@@ -117,8 +113,7 @@ CompileOptions Executor::compile_options() const {
     return options;
 }
 
-Executor::Transients Executor::create_transients(const CompiledGraph& graph,
-                                                 std::string shape) const {
+Executor::Transients Executor::create_transients(const CompiledGraph& graph, std::string shape) const {
     Transients t;
     t.shape = std::move(shape);
     VkDevice device = ctx_.device();
@@ -126,8 +121,7 @@ Executor::Transients Executor::create_transients(const CompiledGraph& graph,
         const MemoryBlock& block = graph.blocks[b];
         VkMemoryAllocateInfo info{VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_INFO};
         info.allocationSize = block.size;
-        info.memoryTypeIndex =
-            ctx_.find_memory_type(block.memory_type_bits, VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT);
+        info.memoryTypeIndex = ctx_.find_memory_type(block.memory_type_bits, VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT);
         t.blocks.push_back(vk::allocate_memory(ctx_, info, "graph block " + std::to_string(b)));
     }
     const size_t n = graph.resources.size();
@@ -144,9 +138,8 @@ Executor::Transients Executor::create_transients(const CompiledGraph& graph,
             KMR_VK_CHECK(vkBindImageMemory(device, t.images[i].get(), memory, 0));
             // Transfer-only images have no view (vkCreateImageView would be invalid).
             constexpr VkImageUsageFlags viewable =
-                VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_STORAGE_BIT |
-                VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT |
-                VK_IMAGE_USAGE_INPUT_ATTACHMENT_BIT;
+                VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_STORAGE_BIT | VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT |
+                VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT | VK_IMAGE_USAGE_INPUT_ATTACHMENT_BIT;
             if (desc.usage & viewable) t.views[i] = vk::create_view(ctx_, t.images[i].get(), desc);
         } else {
             VkBufferCreateInfo info = buffer_info(r.decl.buffer);
@@ -194,8 +187,8 @@ void Executor::record_barriers(VkCommandBuffer cmd, const Barriers& barriers) co
     if (barriers.empty()) return;
     std::vector<VkMemoryBarrier2> global;
     for (const GlobalBarrier& b : barriers.global)
-        global.push_back({VK_STRUCTURE_TYPE_MEMORY_BARRIER_2, nullptr, b.src_stages, b.src_access,
-                          b.dst_stages, b.dst_access});
+        global.push_back(
+            {VK_STRUCTURE_TYPE_MEMORY_BARRIER_2, nullptr, b.src_stages, b.src_access, b.dst_stages, b.dst_access});
     std::vector<VkImageMemoryBarrier2> images;
     for (const ImageBarrier& b : barriers.images) {
         VkImageMemoryBarrier2 v{VK_STRUCTURE_TYPE_IMAGE_MEMORY_BARRIER_2};
@@ -243,8 +236,7 @@ void Executor::execute(const CompiledGraph& graph, VkCommandBuffer cmd) {
         culled_.push_back(graph.passes[p].name);
 
     QuerySlot& slot = slots_[frame_ % slots_.size()];
-    const uint32_t timed =
-        uint32_t(std::min<size_t>(graph.order.size(), options_.max_timed_passes));
+    const uint32_t timed = uint32_t(std::min<size_t>(graph.order.size(), options_.max_timed_passes));
     if (!slot.pending) {
         // Reset on the host: from now until the GPU writes them, polls see "not ready"
         // instead of the values of the frame that used this slot before.
@@ -268,16 +260,14 @@ void Executor::execute(const CompiledGraph& graph, VkCommandBuffer cmd) {
         const bool time = pos < timed;
         if (time) {
             slot.names.push_back(pass.name);
-            vkCmdWriteTimestamp2(cmd, VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT, slot.pool.get(),
-                                 uint32_t(2 * pos));
+            vkCmdWriteTimestamp2(cmd, VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT, slot.pool.get(), uint32_t(2 * pos));
         }
         if (pass.execute) {
             PassContext context(cmd, graph, p, physical_);
             pass.execute(context);
         }
         if (time)
-            vkCmdWriteTimestamp2(cmd, VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT, slot.pool.get(),
-                                 uint32_t(2 * pos + 1));
+            vkCmdWriteTimestamp2(cmd, VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT, slot.pool.get(), uint32_t(2 * pos + 1));
         ctx_.end_label(cmd);
     }
     record_barriers(cmd, graph.final_barriers);
@@ -293,8 +283,8 @@ void Executor::poll_timings() {
         const uint32_t count = uint32_t(2 * s->names.size());
         std::vector<uint64_t> data(2 * size_t(count)); // (value, availability) per query
         VkResult result = KMR_VK_CHECK(vkGetQueryPoolResults(
-            ctx_.device(), s->pool.get(), 0, count, data.size() * sizeof(uint64_t), data.data(),
-            2 * sizeof(uint64_t), VK_QUERY_RESULT_64_BIT | VK_QUERY_RESULT_WITH_AVAILABILITY_BIT));
+            ctx_.device(), s->pool.get(), 0, count, data.size() * sizeof(uint64_t), data.data(), 2 * sizeof(uint64_t),
+            VK_QUERY_RESULT_64_BIT | VK_QUERY_RESULT_WITH_AVAILABILITY_BIT));
         bool ready = result == VK_SUCCESS;
         for (uint32_t q = 0; q < count && ready; ++q)
             ready = data[2 * q + 1] != 0;

@@ -28,8 +28,7 @@ Access shader_access(Shader stage, Access vertex, Access fragment, Access comput
 // Storage accesses exist for fragment and compute only.
 Access storage_access(Shader stage, Access fragment, Access compute, const std::string& pass) {
     if (stage == Shader::Vertex)
-        throw GraphError(
-            "pass '" + pass + "': storage access from the vertex stage is not supported", pass);
+        throw GraphError("pass '" + pass + "': storage access from the vertex stage is not supported", pass);
     return stage == Shader::Fragment ? fragment : compute;
 }
 
@@ -51,10 +50,8 @@ uint32_t RenderGraph::add_resource(ResourceDecl decl) {
     if (decl.type == ResourceType::Image) {
         const ImageDesc& d = decl.image;
         if (d.width == 0 || d.height == 0 || d.mip_levels == 0)
-            throw GraphError("image '" + decl.name + "' has a zero extent or mip count", {},
-                             decl.name);
-        if (d.format == VK_FORMAT_UNDEFINED)
-            throw GraphError("image '" + decl.name + "' has no format", {}, decl.name);
+            throw GraphError("image '" + decl.name + "' has a zero extent or mip count", {}, decl.name);
+        if (d.format == VK_FORMAT_UNDEFINED) throw GraphError("image '" + decl.name + "' has no format", {}, decl.name);
     } else if (decl.buffer.size == 0) {
         throw GraphError("buffer '" + decl.name + "' has size 0", {}, decl.name);
     }
@@ -106,10 +103,8 @@ BufferHandle RenderGraph::import_buffer(std::string name, const ImportedBuffer& 
     return BufferHandle{add_resource(std::move(decl)), 0};
 }
 
-void RenderGraph::add_output(uint32_t resource, uint32_t version, ResourceType type,
-                             const char* verb) {
-    if (resource >= resources_.size() || resources_[resource].type != type ||
-        version > resources_[resource].latest())
+void RenderGraph::add_output(uint32_t resource, uint32_t version, ResourceType type, const char* verb) {
+    if (resource >= resources_.size() || resources_[resource].type != type || version > resources_[resource].latest())
         throw GraphError(std::string(verb) + ": invalid " + type_name(type) + " handle");
     outputs_.emplace_back(resource, version);
 }
@@ -118,9 +113,7 @@ void RenderGraph::present(ImageHandle image) {
     add_output(image.index, image.version, ResourceType::Image, "present");
     ResourceDecl& r = resources_[image.index];
     if (!r.imported)
-        throw GraphError("present: '" + r.name +
-                             "' is a transient; only imported images can be presented",
-                         {}, r.name);
+        throw GraphError("present: '" + r.name + "' is a transient; only imported images can be presented", {}, r.name);
     const AccessInfo& info = access_info(Access::Present);
     r.final = {info.stages, info.access, info.layout};
 }
@@ -137,8 +130,7 @@ void RenderGraph::add_dependency(PassId before, PassId after) {
     if (before.index >= passes_.size() || after.index >= passes_.size())
         throw GraphError("add_dependency: invalid pass id");
     if (before.index == after.index)
-        throw GraphError("add_dependency: pass '" + passes_[before.index].name +
-                             "' cannot depend on itself",
+        throw GraphError("add_dependency: pass '" + passes_[before.index].name + "' cannot depend on itself",
                          passes_[before.index].name);
     passes_[after.index].after.push_back(before.index);
 }
@@ -156,38 +148,37 @@ BufferHandle PassBuilder::create_buffer(std::string name, const BufferDesc& desc
 void PassBuilder::read(uint32_t resource, uint32_t version, ResourceType type, Access access) {
     PassDecl& pass = graph_.passes_[pass_];
     if (resource >= graph_.resources_.size() || graph_.resources_[resource].type != type)
-        throw GraphError("pass '" + pass.name + "' uses an invalid " + type_name(type) +
-                             " handle (" + access_info(access).name + ")",
+        throw GraphError("pass '" + pass.name + "' uses an invalid " + type_name(type) + " handle (" +
+                             access_info(access).name + ")",
                          pass.name);
     const ResourceDecl& r = graph_.resources_[resource];
     if (version > r.latest())
-        throw GraphError("pass '" + pass.name + "' uses '" + r.name + "' version " +
-                             std::to_string(version) + ", which does not exist",
+        throw GraphError("pass '" + pass.name + "' uses '" + r.name + "' version " + std::to_string(version) +
+                             ", which does not exist",
                          pass.name, r.name);
     // Reading the version this very pass replaces is a read-modify-write, not stale.
     bool own_write = version + 1 == r.latest() && r.writers[r.latest()] == int32_t(pass_);
     if (version < r.latest() && !own_write) {
         int32_t later = r.writers[version + 1];
-        throw GraphError("pass '" + pass.name + "' reads '" + r.name + "' version " +
-                             std::to_string(version) + ", but pass '" + graph_.passes_[later].name +
-                             "' wrote version " + std::to_string(version + 1) +
+        throw GraphError("pass '" + pass.name + "' reads '" + r.name + "' version " + std::to_string(version) +
+                             ", but pass '" + graph_.passes_[later].name + "' wrote version " +
+                             std::to_string(version + 1) +
                              " after it (stale handle; use the handle that write returned)",
                          pass.name, r.name);
     }
     pass.accesses.push_back({resource, version, access, LoadOp::Load});
 }
 
-uint32_t PassBuilder::write(uint32_t resource, uint32_t version, ResourceType type, Access access,
-                            LoadOp load) {
+uint32_t PassBuilder::write(uint32_t resource, uint32_t version, ResourceType type, Access access, LoadOp load) {
     PassDecl& pass = graph_.passes_[pass_];
     if (resource >= graph_.resources_.size() || graph_.resources_[resource].type != type)
-        throw GraphError("pass '" + pass.name + "' uses an invalid " + type_name(type) +
-                             " handle (" + access_info(access).name + ")",
+        throw GraphError("pass '" + pass.name + "' uses an invalid " + type_name(type) + " handle (" +
+                             access_info(access).name + ")",
                          pass.name);
     ResourceDecl& r = graph_.resources_[resource];
     if (version > r.latest())
-        throw GraphError("pass '" + pass.name + "' uses '" + r.name + "' version " +
-                             std::to_string(version) + ", which does not exist",
+        throw GraphError("pass '" + pass.name + "' uses '" + r.name + "' version " + std::to_string(version) +
+                             ", which does not exist",
                          pass.name, r.name);
     if (r.writers[r.latest()] == int32_t(pass_))
         throw GraphError("pass '" + pass.name + "' writes '" + r.name +
@@ -195,9 +186,8 @@ uint32_t PassBuilder::write(uint32_t resource, uint32_t version, ResourceType ty
                          pass.name, r.name);
     if (version < r.latest()) {
         int32_t other = r.writers[version + 1];
-        throw GraphError("pass '" + pass.name + "' writes '" + r.name + "' version " +
-                             std::to_string(version) + ", which pass '" +
-                             graph_.passes_[other].name +
+        throw GraphError("pass '" + pass.name + "' writes '" + r.name + "' version " + std::to_string(version) +
+                             ", which pass '" + graph_.passes_[other].name +
                              "' already wrote: two writers of one version (use the handle '" +
                              graph_.passes_[other].name + "' returned)",
                          pass.name, r.name);
@@ -209,8 +199,7 @@ uint32_t PassBuilder::write(uint32_t resource, uint32_t version, ResourceType ty
 
 ImageHandle PassBuilder::sample(ImageHandle image, Shader stage) {
     read(image.index, image.version, ResourceType::Image,
-         shader_access(stage, Access::SampledVertex, Access::SampledFragment,
-                       Access::SampledCompute));
+         shader_access(stage, Access::SampledVertex, Access::SampledFragment, Access::SampledCompute));
     return image;
 }
 
@@ -230,17 +219,14 @@ BufferHandle PassBuilder::read_storage(BufferHandle buffer, Shader stage) {
 
 ImageHandle PassBuilder::write_storage(ImageHandle image, Shader stage) {
     const std::string& name = graph_.passes_[pass_].name;
-    Access a =
-        storage_access(stage, Access::StorageWriteFragment, Access::StorageWriteCompute, name);
+    Access a = storage_access(stage, Access::StorageWriteFragment, Access::StorageWriteCompute, name);
     return {image.index, write(image.index, image.version, ResourceType::Image, a, LoadOp::Load)};
 }
 
 BufferHandle PassBuilder::write_storage(BufferHandle buffer, Shader stage) {
     const std::string& name = graph_.passes_[pass_].name;
-    Access a =
-        storage_access(stage, Access::StorageWriteFragment, Access::StorageWriteCompute, name);
-    return {buffer.index,
-            write(buffer.index, buffer.version, ResourceType::Buffer, a, LoadOp::Load)};
+    Access a = storage_access(stage, Access::StorageWriteFragment, Access::StorageWriteCompute, name);
+    return {buffer.index, write(buffer.index, buffer.version, ResourceType::Buffer, a, LoadOp::Load)};
 }
 
 ImageHandle PassBuilder::color_output(ImageHandle image, LoadOp load) {
@@ -269,19 +255,16 @@ BufferHandle PassBuilder::transfer_src(BufferHandle buffer) {
 }
 
 ImageHandle PassBuilder::transfer_dst(ImageHandle image) {
-    return {image.index, write(image.index, image.version, ResourceType::Image, Access::TransferDst,
-                               LoadOp::Load)};
+    return {image.index, write(image.index, image.version, ResourceType::Image, Access::TransferDst, LoadOp::Load)};
 }
 
 BufferHandle PassBuilder::transfer_dst(BufferHandle buffer) {
-    return {buffer.index, write(buffer.index, buffer.version, ResourceType::Buffer,
-                                Access::TransferDst, LoadOp::Load)};
+    return {buffer.index, write(buffer.index, buffer.version, ResourceType::Buffer, Access::TransferDst, LoadOp::Load)};
 }
 
 BufferHandle PassBuilder::uniform(BufferHandle buffer, Shader stage) {
     read(buffer.index, buffer.version, ResourceType::Buffer,
-         shader_access(stage, Access::UniformVertex, Access::UniformFragment,
-                       Access::UniformCompute));
+         shader_access(stage, Access::UniformVertex, Access::UniformFragment, Access::UniformCompute));
     return buffer;
 }
 

@@ -10,8 +10,7 @@ namespace kmr::graph {
 
 namespace {
 
-template <typename Flags, size_t N>
-std::string join(Flags flags, const std::pair<Flags, const char*> (&names)[N]) {
+template <typename Flags, size_t N> std::string join(Flags flags, const std::pair<Flags, const char*> (&names)[N]) {
     if (flags == 0) return "NONE";
     std::string out;
     for (const auto& [bit, name] : names) {

@@ -10,11 +10,10 @@ const AccessDecl& PassContext::declared(uint32_t resource, ResourceType type) co
     const CompiledPass& pass = graph_.passes[pass_];
     for (const AccessDecl& a : pass.accesses)
         if (a.resource == resource && graph_.resources[resource].decl.type == type) return a;
-    std::string name = resource < graph_.resources.size() ? graph_.resources[resource].decl.name
-                                                          : "#" + std::to_string(resource);
-    throw GraphError("pass '" + pass.name + "' resolves '" + name +
-                         "', which its setup did not declare",
-                     pass.name, name);
+    std::string name =
+        resource < graph_.resources.size() ? graph_.resources[resource].decl.name : "#" + std::to_string(resource);
+    throw GraphError("pass '" + pass.name + "' resolves '" + name + "', which its setup did not declare", pass.name,
+                     name);
 }
 
 VkImage PassContext::image(ImageHandle handle) const {

@@ -26,8 +26,8 @@ bool is_depth_access(Access a) {
 }
 
 bool is_storage_access(Access a) {
-    return a == Access::StorageReadFragment || a == Access::StorageReadCompute ||
-           a == Access::StorageWriteFragment || a == Access::StorageWriteCompute;
+    return a == Access::StorageReadFragment || a == Access::StorageReadCompute || a == Access::StorageWriteFragment ||
+           a == Access::StorageWriteCompute;
 }
 
 void check_access(const CompiledGraph& graph, const CompiledPass& pass, const AccessDecl& a) {
@@ -44,11 +44,9 @@ void check_access(const CompiledGraph& graph, const CompiledPass& pass, const Ac
     if (image) {
         const bool depth = is_depth_format(r.image.format);
         if ((a.access == Access::ColorOutput || a.access == Access::ColorOutputLoad) && depth)
-            fail(pass, r,
-                 use + ", but its format " + format_name(r.image.format) + " is a depth format");
+            fail(pass, r, use + ", but its format " + format_name(r.image.format) + " is a depth format");
         if (is_depth_access(a.access) && !depth)
-            fail(pass, r,
-                 use + ", but its format " + format_name(r.image.format) + " has no depth");
+            fail(pass, r, use + ", but its format " + format_name(r.image.format) + " has no depth");
         if (is_storage_access(a.access) && depth)
             fail(pass, r, use + ", but storage access to a depth format is not supported");
     }
@@ -58,8 +56,7 @@ void check_access(const CompiledGraph& graph, const CompiledPass& pass, const Ac
         VkFlags need = image ? info.image_usage : info.buffer_usage;
         if ((have & need) != need)
             fail(pass, r,
-                 use + ", which needs " +
-                     (image ? image_usage_names(need) : buffer_usage_names(need)) +
+                 use + ", which needs " + (image ? image_usage_names(need) : buffer_usage_names(need)) +
                      ", but it was imported with usage " +
                      (image ? image_usage_names(have) : buffer_usage_names(have)));
     }
@@ -86,9 +83,9 @@ void check_layouts(const CompiledGraph& graph, const CompiledPass& pass) {
         VkImageLayout l1 = layout_for(a.access, r.image.format);
         if (l0 != l1)
             fail(pass, r,
-                 "uses '" + r.name + "' as both " + access_info(it->second->access).name + " (" +
-                     layout_name(l0) + ") and " + access_info(a.access).name + " (" +
-                     layout_name(l1) + "); one pass can hold an image in one layout");
+                 "uses '" + r.name + "' as both " + access_info(it->second->access).name + " (" + layout_name(l0) +
+                     ") and " + access_info(a.access).name + " (" + layout_name(l1) +
+                     "); one pass can hold an image in one layout");
     }
 }
 
@@ -101,9 +98,8 @@ void check_extents(const CompiledGraph& graph, const CompiledPass& pass) {
             first = &r;
         } else if (r.image.width != first->image.width || r.image.height != first->image.height) {
             fail(pass, r,
-                 "has attachments of different sizes: '" + first->name + "' is " +
-                     std::to_string(first->image.width) + "x" +
-                     std::to_string(first->image.height) + ", '" + r.name + "' is " +
+                 "has attachments of different sizes: '" + first->name + "' is " + std::to_string(first->image.width) +
+                     "x" + std::to_string(first->image.height) + ", '" + r.name + "' is " +
                      std::to_string(r.image.width) + "x" + std::to_string(r.image.height));
         }
     }
@@ -114,13 +110,11 @@ void check_outputs(const CompiledGraph& graph) {
         const ResourceDecl& r = graph.resources[resource].decl;
         if (version < r.latest()) {
             const std::string& later = graph.passes[size_t(r.writers[version + 1])].name;
-            throw GraphError("output '" + r.name + "' version " + std::to_string(version) +
-                                 " is stale: pass '" + later + "' wrote version " +
-                                 std::to_string(version + 1) + " after it",
+            throw GraphError("output '" + r.name + "' version " + std::to_string(version) + " is stale: pass '" +
+                                 later + "' wrote version " + std::to_string(version + 1) + " after it",
                              later, r.name);
         }
-        if (r.writers[version] == kNoWriter)
-            throw GraphError("output '" + r.name + "' is never written", {}, r.name);
+        if (r.writers[version] == kNoWriter) throw GraphError("output '" + r.name + "' is never written", {}, r.name);
     }
 }
 

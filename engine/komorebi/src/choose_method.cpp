@@ -25,10 +25,11 @@ bool casters_need_layers(const scene::Bounds& casters, const LightSpace& ls, dou
     const bool layers = spread >= kLayeredFromSpreadTexels;
     if (reason) {
         char text[200];
-        std::snprintf(text, sizeof text,
-                      layers ? "casters at depths whose kernels differ by %.1f texels: height slabs, joint where they overlap"
-                             : "casters at one depth (kernels within %.1f texels)",
-                      spread);
+        std::snprintf(
+            text, sizeof text,
+            layers ? "casters at depths whose kernels differ by %.1f texels: height slabs, joint where they overlap"
+                   : "casters at one depth (kernels within %.1f texels)",
+            spread);
         *reason = text;
     }
     return layers;

@@ -12,7 +12,9 @@ void copy_image(graph::PassContext& c, graph::ImageHandle from, graph::ImageHand
 
 graph::ImageHandle add_copy_pass(graph::RenderGraph& graph, std::string name, graph::ImageHandle from,
                                  graph::ImageHandle to, VkExtent2D extent) {
-    struct CopyData { graph::ImageHandle from, to; };
+    struct CopyData {
+        graph::ImageHandle from, to;
+    };
     return graph
         .add_pass<CopyData>(
             std::move(name), graph::PassKind::Transfer,

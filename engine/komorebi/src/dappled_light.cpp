@@ -50,7 +50,8 @@ DappledFrame DappledLight::add_passes(graph::RenderGraph& graph, const DappledSe
             if (scene_.draws()[i].casts) draws.push_back(i);
     }
     frame.casters_drawn = static_cast<uint32_t>(draws.size());
-    for (const GpuDraw& d : scene_.draws()) frame.casters_culled += d.casts ? 1 : 0;
+    for (const GpuDraw& d : scene_.draws())
+        frame.casters_culled += d.casts ? 1 : 0;
     frame.casters_culled -= frame.casters_drawn;
     if (draws.empty() && s.skip_unneeded) { // nothing can shadow the receivers: V = 1, nothing to run
         frame.uniform_visibility = 1.0f;
@@ -64,7 +65,9 @@ DappledFrame DappledLight::add_passes(graph::RenderGraph& graph, const DappledSe
 
     const LightSpace ls = frame.ls;
     const uint32_t w = ls.width, h = ls.height;
-    struct SunData { ImageHandle map, nearest; };
+    struct SunData {
+        ImageHandle map, nearest;
+    };
     const SunData& sun_data = graph.add_pass<SunData>(
         "sun", PassKind::Graphics,
         [&](PassBuilder& b, SunData& d) {
@@ -80,7 +83,8 @@ DappledFrame DappledLight::add_passes(graph::RenderGraph& graph, const DappledSe
     // Every kernel under half a texel: the hard shadow is exact enough. Layered draws its
     // own slabs and keeps them.
     KernelMethod run = frame.method;
-    if (s.skip_unneeded && ls.max_kernel_radius_texels < 0.5 && run != KernelMethod::Layered && run != KernelMethod::Hard) {
+    if (s.skip_unneeded && ls.max_kernel_radius_texels < 0.5 && run != KernelMethod::Layered &&
+        run != KernelMethod::Hard) {
         frame.skipped = "every kernel is under half a texel: hard visibility, no convolution";
         run = KernelMethod::Hard;
     }
@@ -91,9 +95,11 @@ DappledFrame DappledLight::add_passes(graph::RenderGraph& graph, const DappledSe
     return frame;
 }
 
-graph::ImageHandle DappledLight::add_ground_map(graph::RenderGraph& graph, DappledFrame& frame,
-                                                const GroundRect& rect, graph::ImageHandle ground) {
-    struct GroundData { ImageHandle visibility, ground; };
+graph::ImageHandle DappledLight::add_ground_map(graph::RenderGraph& graph, DappledFrame& frame, const GroundRect& rect,
+                                                graph::ImageHandle ground) {
+    struct GroundData {
+        ImageHandle visibility, ground;
+    };
     if (!frame.active) {
         // A skipped frame (sun down: V = 0; no caster: V = 1): a clear, no kernel work.
         return graph

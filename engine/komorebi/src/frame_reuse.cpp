@@ -22,10 +22,9 @@ bool same_visibility_inputs(const DappledSettings& a, const DappledSettings& b) 
            a.separable.error_budget == b.separable.error_budget && a.layers == b.layers &&
            a.joint.enabled == b.joint.enabled && a.joint.error_budget == b.joint.error_budget &&
            a.joint.samples_per_axis == b.joint.samples_per_axis && a.pcss.blocker_taps == b.pcss.blocker_taps &&
-           a.pcss.pcf_taps == b.pcss.pcf_taps &&
-           same_rect(a.receivers, b.receivers) && a.ground_texel == b.ground_texel &&
-           a.sun_map_size == b.sun_map_size && a.max_sun_map_size == b.max_sun_map_size && same_wind(a.wind, b.wind) &&
-           a.skip_unneeded == b.skip_unneeded;
+           a.pcss.pcf_taps == b.pcss.pcf_taps && same_rect(a.receivers, b.receivers) &&
+           a.ground_texel == b.ground_texel && a.sun_map_size == b.sun_map_size &&
+           a.max_sun_map_size == b.max_sun_map_size && same_wind(a.wind, b.wind) && a.skip_unneeded == b.skip_unneeded;
 }
 
 } // namespace kmr

@@ -1,8 +1,8 @@
 #include "komorebi/frame_submitter.hpp"
 
-#include <chrono>
-
 #include "komorebi/vk/check.hpp"
+
+#include <chrono>
 
 namespace kmr {
 

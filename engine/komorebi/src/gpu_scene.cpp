@@ -13,10 +13,9 @@ const vk::ImageState kSampledAnywhere{VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL,
                                       VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT | VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
                                       VK_ACCESS_2_SHADER_SAMPLED_READ_BIT};
 
-vk::Image upload_texture(const vk::Context& ctx, uint32_t w, uint32_t h, const uint8_t* rgba,
-                         const std::string& name) {
-    vk::Image image(ctx, {w, h, VK_FORMAT_R8G8B8A8_UNORM,
-                          VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT, 1, name});
+vk::Image upload_texture(const vk::Context& ctx, uint32_t w, uint32_t h, const uint8_t* rgba, const std::string& name) {
+    vk::Image image(
+        ctx, {w, h, VK_FORMAT_R8G8B8A8_UNORM, VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT, 1, name});
     vk::upload_image(ctx, image, rgba, kSampledAnywhere);
     return image;
 }
@@ -47,8 +46,8 @@ GpuScene::GpuScene(const vk::Context& ctx, const scene::Scene& scene, glm::dvec3
     for (const scene::Mesh& mesh : scene.meshes) {
         if (mesh.indices.empty()) continue;
         if (mesh.material >= scene.materials.size())
-            throw InputError("mesh '" + mesh.name + "' refers to material " + std::to_string(mesh.material) +
-                             " of " + std::to_string(scene.materials.size()));
+            throw InputError("mesh '" + mesh.name + "' refers to material " + std::to_string(mesh.material) + " of " +
+                             std::to_string(scene.materials.size()));
         GpuDraw draw;
         draw.first_index = static_cast<uint32_t>(indices.size());
         draw.index_count = static_cast<uint32_t>(mesh.indices.size());
@@ -62,7 +61,8 @@ GpuScene::GpuScene(const vk::Context& ctx, const scene::Scene& scene, glm::dvec3
         }
         draw.casts = mesh.casts;
         draw.receives = mesh.receives;
-        for (const glm::vec3& p : mesh.positions) draw.bounds.extend(p);
+        for (const glm::vec3& p : mesh.positions)
+            draw.bounds.extend(p);
         draw.moves = !mesh.wind.empty();
         for (size_t i = 0; i < mesh.positions.size(); ++i) {
             GpuVertex v{};
@@ -90,8 +90,8 @@ GpuScene::GpuScene(const vk::Context& ctx, const scene::Scene& scene, glm::dvec3
         const VkDeviceSize ibytes = indices.size() * sizeof(uint32_t);
         vertices_ = vk::Buffer(ctx, {vbytes, VK_BUFFER_USAGE_VERTEX_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT,
                                      false, "scene.vertices"});
-        indices_ = vk::Buffer(ctx, {ibytes, VK_BUFFER_USAGE_INDEX_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT,
-                                    false, "scene.indices"});
+        indices_ = vk::Buffer(
+            ctx, {ibytes, VK_BUFFER_USAGE_INDEX_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT, false, "scene.indices"});
         vk::upload_buffer(ctx, vertices_, vertices.data(), vbytes);
         vk::upload_buffer(ctx, indices_, indices.data(), ibytes);
     }

@@ -1,9 +1,5 @@
 #include "komorebi/headless_renderer.hpp"
 
-#include <chrono>
-#include <cstring>
-#include <map>
-
 #include "komorebi/copy_pass.hpp"
 #include "komorebi/frame_submitter.hpp"
 #include "komorebi/graph/dump.hpp"
@@ -11,6 +7,10 @@
 #include "komorebi/vk/check.hpp"
 #include "komorebi/vk/context.hpp"
 #include "komorebi/vk/transfer.hpp"
+
+#include <chrono>
+#include <cstring>
+#include <map>
 
 namespace kmr {
 
@@ -25,8 +25,7 @@ namespace {
 // How the graph leaves the read-back targets, and how the read-back finds them.
 const graph::ResourceState kReadyToCopy{VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_READ_BIT,
                                         VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL};
-const vk::ImageState kCopySource{VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, VK_PIPELINE_STAGE_2_COPY_BIT,
-                                 VK_ACCESS_2_NONE};
+const vk::ImageState kCopySource{VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_NONE};
 
 graph::ImportedImage import(const vk::Image& image) {
     graph::ImportedImage imp;
@@ -40,7 +39,9 @@ graph::ImportedImage import(const vk::Image& image) {
 
 } // namespace
 
-std::string profile_category(const std::string& pass) { return pass.substr(0, pass.find('.')); }
+std::string profile_category(const std::string& pass) {
+    return pass.substr(0, pass.find('.'));
+}
 
 struct HeadlessRenderer::Impl {
     const vk::Context& ctx;
@@ -68,8 +69,8 @@ struct HeadlessRenderer::Impl {
                                    VK_IMAGE_USAGE_STORAGE_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT |
                                        VK_IMAGE_USAGE_TRANSFER_DST_BIT,
                                    1, "tiles_readback"});
-        g.mark_output(add_copy_pass(g, "readback.tiles", frame.tiles, g.import_image("tiles_readback", import(*tiles_image)),
-                                    grid));
+        g.mark_output(add_copy_pass(g, "readback.tiles", frame.tiles,
+                                    g.import_image("tiles_readback", import(*tiles_image)), grid));
     }
 
     TileCounts count_tiles() const {
@@ -144,12 +145,14 @@ HeadlessResult HeadlessRenderer::run(const HeadlessRequest& r) {
         graph::CompiledGraph compiled = m.executor.compile(g);
         m.executor.execute(compiled, m.frames.begin());
         m.frames.submit_and_wait();
-        const double cpu_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+        const double cpu_ms =
+            std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
         // The frame has finished, so its timestamps are ready; group them by category.
         const graph::FrameTimings& timings = m.executor.timings();
         std::vector<std::pair<std::string, double>> passes;
         if (timings.frame == m.executor.frame())
-            for (const graph::PassTiming& t : timings.passes) passes.emplace_back(t.name, t.gpu_ms);
+            for (const graph::PassTiming& t : timings.passes)
+                passes.emplace_back(t.name, t.gpu_ms);
         result.profile.add_frame_passes(passes, cpu_ms);
         if (f + 1 == r.frames) {
             result.graph_dot = graph::to_dot(compiled);
@@ -174,7 +177,8 @@ HeadlessResult HeadlessRenderer::run(const HeadlessRequest& r) {
         std::memcpy(rgba.data(), bytes.data(), bytes.size());
         result.view_visibility.width = r.view_width;
         result.view_visibility.height = r.view_height;
-        for (size_t i = 0; i < rgba.size(); i += 4) result.view_visibility.values.push_back(rgba[i]);
+        for (size_t i = 0; i < rgba.size(); i += 4)
+            result.view_visibility.values.push_back(rgba[i]);
     }
     return result;
 }

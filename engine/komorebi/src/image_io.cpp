@@ -1,8 +1,8 @@
 #include "komorebi/image_io.hpp"
 
-#include <OpenImageIO/imageio.h>
-
 #include "komorebi/base/error.hpp"
+
+#include <OpenImageIO/imageio.h>
 
 namespace kmr {
 
@@ -34,7 +34,8 @@ FloatImage read_float_image(const std::string& path) {
     if (!in->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::FLOAT, all.data()))
         throw InputError("cannot read '" + path + "': " + in->geterror());
     image.values.resize(size_t(spec.width) * spec.height);
-    for (size_t i = 0; i < image.values.size(); ++i) image.values[i] = all[i * spec.nchannels];
+    for (size_t i = 0; i < image.values.size(); ++i)
+        image.values[i] = all[i * spec.nchannels];
     return image;
 }
 

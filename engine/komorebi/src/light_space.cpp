@@ -1,10 +1,10 @@
 #include "komorebi/light_space.hpp"
 
+#include "komorebi/base/error.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <string>
-
-#include "komorebi/base/error.hpp"
 
 namespace kmr {
 
@@ -30,7 +30,8 @@ bool LightSpace::sees(const scene::Bounds& b, double margin) const {
     if (b.empty() || b.max.y + margin <= 1e-3) return false; // at or below the receivers' plane
     glm::dvec2 lo(1e300), hi(-1e300);
     for (int c = 0; c < 8; ++c) {
-        const glm::dvec3 corner(c & 1 ? b.max.x + margin : b.min.x - margin, c & 2 ? b.max.y + margin : b.min.y - margin,
+        const glm::dvec3 corner(c & 1 ? b.max.x + margin : b.min.x - margin,
+                                c & 2 ? b.max.y + margin : b.min.y - margin,
                                 c & 4 ? b.max.z + margin : b.min.z - margin);
         const glm::dvec3 l = to_light(corner);
         lo = glm::min(lo, glm::dvec2(l.x, l.y));
@@ -70,7 +71,8 @@ LightSpace fit_light_space(const LightSpaceRequest& q) {
         d_hi = std::max(d_hi, l.z);
     };
     for (double x : {g.x0, g.x1})
-        for (double z : {g.z0, g.z1}) add({x, 0.0, z}, true);
+        for (double z : {g.z0, g.z1})
+            add({x, 0.0, z}, true);
 
     // Casters only widen the depth range: the lateral extent is set by the receivers'
     // rays; a caster beside them shadows nothing we look at.

@@ -1,13 +1,12 @@
 #include "komorebi/lighting_pass.hpp"
 
-#include <cmath>
-#include <cstring>
-
-#include <glm/gtc/matrix_transform.hpp>
-
 #include "komorebi/vk/check.hpp"
 #include "komorebi/vk/context.hpp"
 #include "komorebi/vk/transfer.hpp"
+
+#include <cmath>
+#include <cstring>
+#include <glm/gtc/matrix_transform.hpp>
 
 namespace kmr {
 
@@ -147,8 +146,10 @@ void LightingPass::record(VkCommandBuffer cmd, uint64_t frame_index, const Light
         const VkImageView none = dummy_.view();
         VkDescriptorImageInfo vis{linear_.get(), in.visibility ? in.visibility : none,
                                   VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
-        VkDescriptorImageInfo map{nearest_.get(), in.sun_map ? in.sun_map : none, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
-        VkDescriptorImageInfo near{nearest_.get(), in.nearest ? in.nearest : none, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
+        VkDescriptorImageInfo map{nearest_.get(), in.sun_map ? in.sun_map : none,
+                                  VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
+        VkDescriptorImageInfo near{nearest_.get(), in.nearest ? in.nearest : none,
+                                   VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
         VkDescriptorBufferInfo frame{ubo.handle(), 0, sizeof(FrameUniforms)};
         VkWriteDescriptorSet frame_write{VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
         frame_write.dstBinding = 3;
@@ -165,8 +166,8 @@ void LightingPass::record(VkCommandBuffer cmd, uint64_t frame_index, const Light
                                        image_write(4, &near)});
                 push.material = {draw.material.alpha_mode, draw.material.alpha_cutoff, draw.material.base_alpha,
                                  draw.material.has_texture};
-                push.base_color = glm::vec4(glm::vec3(draw.material.base_color),
-                                            in.curve == DisplayCurve::ThesisGamma ? 1.0f : 0.0f);
+                push.base_color =
+                    glm::vec4(glm::vec3(draw.material.base_color), in.curve == DisplayCurve::ThesisGamma ? 1.0f : 0.0f);
                 vkCmdPushConstants(cmd, p->layout.get(), VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, 0,
                                    sizeof push, &push);
                 vkCmdDrawIndexed(cmd, draw.index_count, 1, draw.first_index, draw.vertex_offset, 0);
@@ -177,10 +178,12 @@ void LightingPass::record(VkCommandBuffer cmd, uint64_t frame_index, const Light
 }
 
 graph::ImageHandle LightingPass::add_to_graph(graph::RenderGraph& graph, const DappledFrame& frame,
-                                             graph::ImageHandle color, VkExtent2D extent, const LightingInputs& inputs,
-                                             uint64_t frame_index) {
+                                              graph::ImageHandle color, VkExtent2D extent, const LightingInputs& inputs,
+                                              uint64_t frame_index) {
     using graph::ImageHandle;
-    struct LightData { ImageHandle visibility, sun_map, nearest, color, depth; };
+    struct LightData {
+        ImageHandle visibility, sun_map, nearest, color, depth;
+    };
     const LightData& light = graph.add_pass<LightData>(
         "lighting", graph::PassKind::Graphics,
         [&](graph::PassBuilder& b, LightData& d) {

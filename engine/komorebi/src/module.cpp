@@ -1,6 +1,5 @@
-#include "komorebi/komorebi.hpp"
-
 #include "komorebi/copy_pass.hpp"
+#include "komorebi/komorebi.hpp"
 
 namespace kmr {
 
@@ -15,7 +14,9 @@ const graph::ResourceState kReadable{kReaderStages, VK_ACCESS_2_SHADER_SAMPLED_R
 
 } // namespace
 
-const char* version_string() { return KOMOREBI_VERSION_STRING; }
+const char* version_string() {
+    return KOMOREBI_VERSION_STRING;
+}
 
 Module::Module(const vk::Context& ctx, const scene::Scene& casters, const sun::ShapeDesc& shape,
                glm::dvec3 local_origin)
@@ -24,7 +25,9 @@ Module::Module(const vk::Context& ctx, const scene::Scene& casters, const sun::S
     set_casters(casters);
 }
 
-Module::~Module() { vkDeviceWaitIdle(ctx_.device()); }
+Module::~Module() {
+    vkDeviceWaitIdle(ctx_.device());
+}
 
 void Module::set_casters(const scene::Scene& casters) {
     if (scene_) vkQueueWaitIdle(ctx_.queue());
@@ -53,7 +56,8 @@ Module::Lighting Module::lighting_of(const DappledFrame& frame) const {
     const double offsets[3] = {-glm::dot(ls.origin, ls.R) / w - ls.a0 / w, glm::dot(ls.origin, ls.U) / h + ls.b0 / h,
                                -glm::dot(ls.origin, ls.L) - ls.d_min};
     for (int r = 0; r < 3; ++r) {
-        for (int c = 0; c < 3; ++c) m[c][r] = rows[r][c]; // glm is column-major
+        for (int c = 0; c < 3; ++c)
+            m[c][r] = rows[r][c]; // glm is column-major
         m[3][r] = offsets[r];
     }
     m[3][3] = 1.0;
@@ -90,9 +94,10 @@ graph::ImageHandle Module::add_export(graph::RenderGraph& graph, const DappledFr
     const uint32_t w = frame.active ? frame.ls.width : 1, h = frame.active ? frame.ls.height : 1;
     vk::Image& target = outputs_[output];
     if (target.desc().width != w || target.desc().height != h)
-        target = vk::Image(ctx_, {w, h, SunKernelPass::kVisibilityFormat,
-                                  VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT,
-                                  1, "komorebi.visibility"});
+        target = vk::Image(
+            ctx_, {w, h, SunKernelPass::kVisibilityFormat,
+                   VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT, 1,
+                   "komorebi.visibility"});
     graph::ImportedImage import;
     import.image = target.handle();
     import.view = target.view();
@@ -102,7 +107,9 @@ graph::ImageHandle Module::add_export(graph::RenderGraph& graph, const DappledFr
     import.final = kReadable;
     graph::ImageHandle exported = graph.import_image("komorebi.visibility", import);
 
-    struct ExportData { graph::ImageHandle from, to; };
+    struct ExportData {
+        graph::ImageHandle from, to;
+    };
     const ExportData& e = graph.add_pass<ExportData>(
         "kernel.export", graph::PassKind::Transfer,
         [&](graph::PassBuilder& b, ExportData& d) {

@@ -1,14 +1,14 @@
 #include "komorebi/sun_kernel_pass.hpp"
 
-#include <algorithm>
-#include <cmath>
-
 #include "kernel_push.h"
 #include "komorebi/base/error.hpp"
 #include "komorebi/gpu_types.hpp"
 #include "komorebi/sun/spans.hpp"
 #include "komorebi/vk/context.hpp"
 #include "komorebi/vk/transfer.hpp"
+
+#include <algorithm>
+#include <cmath>
 
 namespace kmr {
 
@@ -35,8 +35,9 @@ SunKernelPass::SunKernelPass(const vk::Context& ctx, const sun::Shape& shape)
     columns_ = vk::ComputeKernel(
         ctx, "sat_columns.comp",
         {{"row_sums", Slot::StorageImage}, {"sat", Slot::StorageImage}, {"sat_t", Slot::StorageBuffer}}, 0);
-    tiles_ = vk::ComputeKernel(ctx, "sun_kernel_tiles.comp", {{"sat", Slot::StorageImage}, {"tiles", Slot::StorageImage}},
-                               sizeof(gpu::ReceiverKernelPush));
+    tiles_ =
+        vk::ComputeKernel(ctx, "sun_kernel_tiles.comp", {{"sat", Slot::StorageImage}, {"tiles", Slot::StorageImage}},
+                          sizeof(gpu::ReceiverKernelPush));
     spans_kernel_ = vk::ComputeKernel(ctx, "sun_kernel_sat.comp",
                                       {{"sat", Slot::StorageImage},
                                        {"row_t", Slot::StorageBuffer},
@@ -48,11 +49,12 @@ SunKernelPass::SunKernelPass(const vk::Context& ctx, const sun::Shape& shape)
                                        {"sat_t", Slot::StorageBuffer}},
                                       sizeof(gpu::ReceiverKernelPush));
     // Never read (the push constant turns the early-out off), but a bound binding must be valid.
-    no_tiles_ = vk::Image(ctx, {1, 1, kTileFormat, VK_IMAGE_USAGE_STORAGE_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT, 1,
-                                "sun.no_tiles"});
+    no_tiles_ = vk::Image(
+        ctx, {1, 1, kTileFormat, VK_IMAGE_USAGE_STORAGE_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT, 1, "sun.no_tiles"});
     const uint32_t mixed = kTileMixed;
-    vk::upload_image(ctx, no_tiles_, &mixed,
-                     {VK_IMAGE_LAYOUT_GENERAL, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_READ_BIT});
+    vk::upload_image(
+        ctx, no_tiles_, &mixed,
+        {VK_IMAGE_LAYOUT_GENERAL, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_READ_BIT});
 }
 
 void SunKernelPass::prepare(const LightSpace& ls) {
@@ -63,8 +65,8 @@ void SunKernelPass::prepare(const LightSpace& ls) {
     if (table_radius_ >= 0) vkQueueWaitIdle(ctx_.queue());
     sun::SpanTable table = sun::build_span_table(shape_, wanted);
     auto make = [&](const void* data, size_t bytes, const char* name) {
-        vk::Buffer b(ctx_, {std::max<size_t>(bytes, 16), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT,
-                            false, name});
+        vk::Buffer b(ctx_, {std::max<size_t>(bytes, 16),
+                            VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT, false, name});
         if (bytes) vk::upload_buffer(ctx_, b, data, bytes);
         return b;
     };
@@ -94,7 +96,10 @@ SatBuild SunKernelPass::add_sat_build(graph::RenderGraph& graph, const LightSpac
                                       const std::string& rows_pass, const std::string& columns_pass,
                                       const std::string& resource, const std::string& tag) const {
     const uint32_t w = ls.width, h = ls.height;
-    struct SumsData { ImageHandle in, out; BufferHandle t; }; // t: T alone, packed
+    struct SumsData {
+        ImageHandle in, out;
+        BufferHandle t;
+    }; // t: T alone, packed
     const SumsData& rows = graph.add_pass<SumsData>(
         rows_pass, PassKind::Compute,
         [&](PassBuilder& b, SumsData& d) {
@@ -120,7 +125,9 @@ SatBuild SunKernelPass::add_sat_build(graph::RenderGraph& graph, const LightSpac
 }
 
 ImageHandle SunKernelPass::add_tiles(graph::RenderGraph& graph, const LightSpace& ls, ImageHandle sat) const {
-    struct TilesData { ImageHandle sat, tiles; };
+    struct TilesData {
+        ImageHandle sat, tiles;
+    };
     const VkExtent2D grid = tile_grid(ls);
     return graph
         .add_pass<TilesData>(

@@ -13,7 +13,6 @@ struct SunMapPush {
 };
 static_assert(sizeof(SunMapPush) <= 128);
 
-
 } // namespace
 
 SunMapPass::SunMapPass(const vk::Context& ctx) : ctx_(ctx) {

@@ -1,10 +1,10 @@
 #include "komorebi/wind.hpp"
 
+#include "komorebi/base/error.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <string>
-
-#include "komorebi/base/error.hpp"
 
 namespace kmr {
 

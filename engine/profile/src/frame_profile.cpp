@@ -1,11 +1,10 @@
 #include "komorebi/profile/frame_profile.hpp"
 
+#include "komorebi/base/error.hpp"
+
 #include <algorithm>
 #include <fstream>
-
 #include <nlohmann/json.hpp>
-
-#include "komorebi/base/error.hpp"
 
 namespace kmr::profile {
 
@@ -22,7 +21,8 @@ void FrameProfile::add_frame(const std::map<std::string, double>& pass_gpu_ms, d
 
 void FrameProfile::add_frame_passes(const std::vector<std::pair<std::string, double>>& ordered, double cpu_ms) {
     std::map<std::string, double> grouped;
-    for (const auto& [name, ms] : ordered) grouped[name.substr(0, name.find('.'))] += ms;
+    for (const auto& [name, ms] : ordered)
+        grouped[name.substr(0, name.find('.'))] += ms;
     add_frame(grouped, cpu_ms);
     traced_.push_back({ordered, cpu_ms});
 }
@@ -32,18 +32,28 @@ std::string FrameProfile::to_chrome_trace(const std::string& device) const {
     auto meta = [&](int tid, const char* name) {
         events.push_back({{"name", "thread_name"}, {"ph", "M"}, {"pid", 1}, {"tid", tid}, {"args", {{"name", name}}}});
     };
-    events.push_back({{"name", "process_name"}, {"ph", "M"}, {"pid", 1}, {"args", {{"name", "komorebi on " + device}}}});
+    events.push_back(
+        {{"name", "process_name"}, {"ph", "M"}, {"pid", 1}, {"args", {{"name", "komorebi on " + device}}}});
     meta(1, "CPU frame");
     meta(2, "GPU passes");
     double start_us = 0;
     for (size_t f = 0; f < traced_.size(); ++f) {
         const TracedFrame& frame = traced_[f];
-        events.push_back({{"name", "frame " + std::to_string(f)}, {"ph", "X"}, {"pid", 1}, {"tid", 1},
-                          {"ts", start_us}, {"dur", frame.cpu_ms * 1e3}});
+        events.push_back({{"name", "frame " + std::to_string(f)},
+                          {"ph", "X"},
+                          {"pid", 1},
+                          {"tid", 1},
+                          {"ts", start_us},
+                          {"dur", frame.cpu_ms * 1e3}});
         double gpu_us = start_us;
         for (const auto& [name, ms] : frame.passes) {
-            events.push_back({{"name", name}, {"cat", name.substr(0, name.find('.'))}, {"ph", "X"}, {"pid", 1},
-                              {"tid", 2}, {"ts", gpu_us}, {"dur", ms * 1e3}});
+            events.push_back({{"name", name},
+                              {"cat", name.substr(0, name.find('.'))},
+                              {"ph", "X"},
+                              {"pid", 1},
+                              {"tid", 2},
+                              {"ts", gpu_us},
+                              {"dur", ms * 1e3}});
             gpu_us += ms * 1e3;
         }
         start_us += std::max(frame.cpu_ms * 1e3, gpu_us - start_us);
@@ -66,7 +76,8 @@ Stats FrameProfile::pass(const std::string& name) const {
 
 std::vector<std::string> FrameProfile::pass_names() const {
     std::vector<std::string> names;
-    for (const auto& [name, samples] : pass_ms_) names.push_back(name);
+    for (const auto& [name, samples] : pass_ms_)
+        names.push_back(name);
     return names;
 }
 
@@ -78,8 +89,11 @@ std::string FrameProfile::to_json(const std::string& device, const std::string& 
     nlohmann::ordered_json passes = nlohmann::ordered_json::object();
     for (const auto& [name, samples] : pass_ms_) {
         Stats s = summarize(samples);
-        passes[name] = {{"gpu_ms_median", s.median}, {"gpu_ms_min", s.min}, {"gpu_ms_p95", s.p95},
-                        {"gpu_ms_max", s.max},       {"frames", s.count}};
+        passes[name] = {{"gpu_ms_median", s.median},
+                        {"gpu_ms_min", s.min},
+                        {"gpu_ms_p95", s.p95},
+                        {"gpu_ms_max", s.max},
+                        {"frames", s.count}};
     }
     j["passes"] = passes;
     const Stats total = total_gpu();
@@ -91,8 +105,7 @@ std::string FrameProfile::to_json(const std::string& device, const std::string& 
     return j.dump(2) + "\n";
 }
 
-void FrameProfile::write_json(const std::string& path, const std::string& device,
-                              const std::string& method) const {
+void FrameProfile::write_json(const std::string& path, const std::string& device, const std::string& method) const {
     std::ofstream out(path);
     if (!out) throw InputError("--profile-out: cannot write '" + path + "'");
     out << to_json(device, method);

@@ -1,4 +1,7 @@
 // Building the Embree scene and tracing one transmittance ray through every surface.
+#include "impl.hpp"
+#include "komorebi/base/error.hpp"
+
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -6,9 +9,6 @@
 #include <limits>
 #include <string>
 #include <vector>
-
-#include "impl.hpp"
-#include "komorebi/base/error.hpp"
 
 namespace kmr::reference {
 namespace {
@@ -33,11 +33,12 @@ struct RayContext {
         const auto same = [&](const Seen& s) {
             return s.geom == geom && std::abs(s.t - t) <= 1e-6f * std::max(1.0f, t);
         };
-        if (std::any_of(seen.begin(), seen.begin() + seen_count, same) ||
-            std::any_of(more.begin(), more.end(), same))
+        if (std::any_of(seen.begin(), seen.begin() + seen_count, same) || std::any_of(more.begin(), more.end(), same))
             return false;
-        if (seen_count < seen.size()) seen[seen_count++] = {geom, t};
-        else more.push_back({geom, t});
+        if (seen_count < seen.size())
+            seen[seen_count++] = {geom, t};
+        else
+            more.push_back({geom, t});
         return true;
     }
 };
@@ -51,8 +52,7 @@ void occlusion_filter(const RTCFilterFunctionNArguments* args) {
     for (unsigned i = 0; i < args->N; ++i) {
         if (args->valid[i] != -1) continue;
         const unsigned prim = RTCHitN_primID(args->hit, args->N, i);
-        const float a = geom->alpha(prim, RTCHitN_u(args->hit, args->N, i),
-                                    RTCHitN_v(args->hit, args->N, i));
+        const float a = geom->alpha(prim, RTCHitN_u(args->hit, args->N, i), RTCHitN_v(args->hit, args->N, i));
         if (geom->mode == scene::AlphaMode::Mask) {
             if (a < geom->cutoff) args->valid[i] = 0; // cut out: the ray passes
         } else {
@@ -121,21 +121,20 @@ ReferenceScene::ReferenceScene(const scene::Scene& src) : impl_(std::make_unique
         if (!mesh.casts || mesh.indices.size() < 3) continue;
         const std::string what = "mesh '" + mesh.name + "': ";
         if (mesh.material >= src.materials.size())
-            throw InputError(what + "material index " + std::to_string(mesh.material) +
-                             " is out of range [0, " + std::to_string(src.materials.size()) + ")");
-        if (mesh.indices.size() % 3 != 0)
-            throw InputError(what + "index count must be a multiple of 3");
+            throw InputError(what + "material index " + std::to_string(mesh.material) + " is out of range [0, " +
+                             std::to_string(src.materials.size()) + ")");
+        if (mesh.indices.size() % 3 != 0) throw InputError(what + "index count must be a multiple of 3");
         for (uint32_t idx : mesh.indices)
             if (idx >= mesh.positions.size())
-                throw InputError(what + "vertex index " + std::to_string(idx) +
-                                 " is out of range [0, " + std::to_string(mesh.positions.size()) + ")");
+                throw InputError(what + "vertex index " + std::to_string(idx) + " is out of range [0, " +
+                                 std::to_string(mesh.positions.size()) + ")");
         const scene::Material& mat = src.materials[mesh.material];
 
         RTCGeometry g = rtcNewGeometry(s.device, RTC_GEOMETRY_TYPE_TRIANGLE);
-        auto* vb = static_cast<float*>(rtcSetNewGeometryBuffer(
-            g, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, 3 * sizeof(float), mesh.positions.size()));
-        auto* ib = static_cast<uint32_t*>(rtcSetNewGeometryBuffer(
-            g, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, 3 * sizeof(uint32_t), mesh.indices.size() / 3));
+        auto* vb = static_cast<float*>(rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3,
+                                                               3 * sizeof(float), mesh.positions.size()));
+        auto* ib = static_cast<uint32_t*>(rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3,
+                                                                  3 * sizeof(uint32_t), mesh.indices.size() / 3));
         check_device(s.device, "rtcSetNewGeometryBuffer");
         std::memcpy(vb, mesh.positions.data(), mesh.positions.size() * 3 * sizeof(float));
         std::memcpy(ib, mesh.indices.data(), mesh.indices.size() * sizeof(uint32_t));
@@ -146,8 +145,7 @@ ReferenceScene::ReferenceScene(const scene::Scene& src) : impl_(std::make_unique
             info->cutoff = mat.alpha_cutoff;
             info->factor_alpha = mat.base_color_factor.a;
             const int32_t tex = mat.base_color_texture;
-            if (tex >= 0 && static_cast<size_t>(tex) < s.textures.size() &&
-                mesh.uvs.size() == mesh.positions.size()) {
+            if (tex >= 0 && static_cast<size_t>(tex) < s.textures.size() && mesh.uvs.size() == mesh.positions.size()) {
                 const scene::Texture& t = s.textures[static_cast<size_t>(tex)];
                 if (t.width > 0 && t.height > 0 && t.rgba.size() >= size_t{4} * t.width * t.height) {
                     info->texture = &t;

@@ -2,13 +2,12 @@
 // ReferenceScene internals shared by the Embree build (embree_scene.cpp) and the samplers
 // (visibility.cpp). Private to komorebi_reference.
 
-#include <memory>
-#include <vector>
+#include "komorebi/reference/reference.hpp"
 
 #include <embree3/rtcore.h>
 #include <glm/glm.hpp>
-
-#include "komorebi/reference/reference.hpp"
+#include <memory>
+#include <vector>
 
 namespace kmr::reference {
 

@@ -1,12 +1,12 @@
 // Stratified sampling of the sun's shape per receiver, and the threaded ground map.
+#include "impl.hpp"
+#include "komorebi/base/error.hpp"
+
 #include <atomic>
 #include <cmath>
 #include <mutex>
 #include <string>
 #include <thread>
-
-#include "impl.hpp"
-#include "komorebi/base/error.hpp"
 
 namespace kmr::reference {
 namespace {
@@ -31,20 +31,17 @@ int grid_side(int samples) {
 
 void validate(const Options& o) {
     if (o.samples < 1 || o.samples > (1 << 20))
-        throw InputError("samples: must be in [1, 1048576] per receiver, got " +
-                         std::to_string(o.samples));
+        throw InputError("samples: must be in [1, 1048576] per receiver, got " + std::to_string(o.samples));
     if (o.threads < 0 || o.threads > 1024)
-        throw InputError("threads: must be in [0, 1024] (0 = all cores), got " +
-                         std::to_string(o.threads));
+        throw InputError("threads: must be in [0, 1024] (0 = all cores), got " + std::to_string(o.threads));
     if (!std::isfinite(o.ray_epsilon) || o.ray_epsilon < 0.0f)
         throw InputError("ray_epsilon: must be finite and >= 0 metres");
 }
 
 } // namespace
 
-double ReferenceScene::visibility(const glm::dvec3& p, const sun::Shape& shape,
-                                  const sun::SunFrame& frame, const Options& options,
-                                  uint64_t stream, bool ground_blocks) const {
+double ReferenceScene::visibility(const glm::dvec3& p, const sun::Shape& shape, const sun::SunFrame& frame,
+                                  const Options& options, uint64_t stream, bool ground_blocks) const {
     if (shape.fully_eclipsed()) return 0.0;
     const int m = grid_side(options.samples);
     const double h = shape.half_extent();
@@ -68,19 +65,18 @@ double ReferenceScene::visibility(const glm::dvec3& p, const sun::Shape& shape,
     return total > 0.0 ? weighted / total : 0.0;
 }
 
-std::vector<float> ground_visibility(const ReferenceScene& scene, const sun::Shape& shape,
-                                     const sun::SunFrame& frame, const GroundRect& rect,
-                                     const Options& options) {
+std::vector<float> ground_visibility(const ReferenceScene& scene, const sun::Shape& shape, const sun::SunFrame& frame,
+                                     const GroundRect& rect, const Options& options) {
     validate(options);
     if (!(std::isfinite(rect.x0) && std::isfinite(rect.x1) && rect.x0 < rect.x1))
-        throw InputError("ground rectangle: x0 < x1 must be finite, got " +
-                         std::to_string(rect.x0) + ", " + std::to_string(rect.x1));
+        throw InputError("ground rectangle: x0 < x1 must be finite, got " + std::to_string(rect.x0) + ", " +
+                         std::to_string(rect.x1));
     if (!(std::isfinite(rect.z0) && std::isfinite(rect.z1) && rect.z0 < rect.z1))
-        throw InputError("ground rectangle: z0 < z1 must be finite, got " +
-                         std::to_string(rect.z0) + ", " + std::to_string(rect.z1));
+        throw InputError("ground rectangle: z0 < z1 must be finite, got " + std::to_string(rect.z0) + ", " +
+                         std::to_string(rect.z1));
     if (rect.width < 1 || rect.width > 16384 || rect.height < 1 || rect.height > 16384)
-        throw InputError("map size: width and height must be in [1, 16384], got " +
-                         std::to_string(rect.width) + "x" + std::to_string(rect.height));
+        throw InputError("map size: width and height must be in [1, 16384], got " + std::to_string(rect.width) + "x" +
+                         std::to_string(rect.height));
 
     std::vector<float> out(static_cast<size_t>(rect.width) * rect.height, 0.0f);
     if (!frame.above_horizon() || shape.fully_eclipsed()) {
@@ -109,15 +105,17 @@ std::vector<float> ground_visibility(const ReferenceScene& scene, const sun::Sha
     const unsigned hw = std::max(1u, std::thread::hardware_concurrency());
     const int count = std::min(rect.height, options.threads > 0 ? options.threads : static_cast<int>(hw));
     std::vector<std::thread> threads;
-    for (int t = 1; t < count; ++t) threads.emplace_back(worker);
+    for (int t = 1; t < count; ++t)
+        threads.emplace_back(worker);
     worker(); // the calling thread works too
-    for (std::thread& t : threads) t.join();
+    for (std::thread& t : threads)
+        t.join();
     return out;
 }
 
-std::vector<float> ground_visibility(const scene::Scene& scene, const sun::Shape& shape,
-                                     const sun::SunFrame& frame, double x0, double z0, double x1,
-                                     double z1, int width, int height, const Options& options) {
+std::vector<float> ground_visibility(const scene::Scene& scene, const sun::Shape& shape, const sun::SunFrame& frame,
+                                     double x0, double z0, double x1, double z1, int width, int height,
+                                     const Options& options) {
     validate(options);
     const ReferenceScene rs(scene);
     return ground_visibility(rs, shape, frame, GroundRect{x0, z0, x1, z1, width, height}, options);

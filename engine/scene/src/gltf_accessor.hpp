@@ -14,11 +14,11 @@ namespace kmr::scene::detail {
 /// `where` names the referring element for messages ("mesh 3 primitive 0 POSITION").
 /// Throws kmr::InputError("<file>: <where>: ...") for any index or byte range that does
 /// not fit, or an element type that does not have `components` components.
-std::vector<float> read_float_accessor(const tinygltf::Model& model, int index, int components,
-                                       const std::string& file, const std::string& where);
+std::vector<float> read_float_accessor(const tinygltf::Model& model, int index, int components, const std::string& file,
+                                       const std::string& where);
 
 /// Reads a scalar unsigned-integer accessor (UNSIGNED_BYTE/SHORT/INT) as uint32 indices.
-std::vector<uint32_t> read_index_accessor(const tinygltf::Model& model, int index,
-                                          const std::string& file, const std::string& where);
+std::vector<uint32_t> read_index_accessor(const tinygltf::Model& model, int index, const std::string& file,
+                                          const std::string& where);
 
 } // namespace kmr::scene::detail

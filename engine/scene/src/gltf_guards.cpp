@@ -30,15 +30,14 @@ std::string glb_layout_error(const std::vector<unsigned char>& bytes) {
     const uint64_t bin_end = json_end + 8 + read_u32(&bytes[json_end]);
     if (bin_end > end)
         return "BIN chunk of " + std::to_string(bin_end - json_end - 8) + " bytes ends at byte " +
-               std::to_string(bin_end) + ", past the end of the data (" + std::to_string(end) +
-               " bytes)";
+               std::to_string(bin_end) + ", past the end of the data (" + std::to_string(end) + " bytes)";
     return "";
 }
 
 } // namespace
 
-bool load_glb(tinygltf::TinyGLTF& gltf, tinygltf::Model& model, std::string& err,
-              std::string& warn, const std::string& path) {
+bool load_glb(tinygltf::TinyGLTF& gltf, tinygltf::Model& model, std::string& err, std::string& warn,
+              const std::string& path) {
     std::error_code ec;
     const std::uintmax_t size = std::filesystem::file_size(path, ec);
     if (!ec && size > std::numeric_limits<uint32_t>::max()) {
@@ -54,8 +53,8 @@ bool load_glb(tinygltf::TinyGLTF& gltf, tinygltf::Model& model, std::string& err
     err = glb_layout_error(bytes);
     if (!err.empty()) return false;
     const std::string base_dir = std::filesystem::path(path).parent_path().string();
-    return gltf.LoadBinaryFromMemory(&model, &err, &warn, bytes.data(),
-                                     static_cast<unsigned int>(bytes.size()), base_dir);
+    return gltf.LoadBinaryFromMemory(&model, &err, &warn, bytes.data(), static_cast<unsigned int>(bytes.size()),
+                                     base_dir);
 }
 
 // A GLB whose image view ran 17 bytes past the BIN chunk: a heap overflow in stb_image.
@@ -63,17 +62,14 @@ std::string image_view_error(const tinygltf::Model& model, const tinygltf::Image
     if (image.bufferView < 0) return ""; // a file or data URI: tinygltf owns exact bytes
     const tinygltf::BufferView& view = model.bufferViews.at(size_t(image.bufferView));
     const size_t buffer_size = model.buffers.at(size_t(view.buffer)).data.size();
-    if (view.byteOffset <= buffer_size && view.byteLength <= buffer_size - view.byteOffset)
-        return "";
-    return "bufferView " + std::to_string(image.bufferView) + " (bytes " +
-           std::to_string(view.byteOffset) + " + " + std::to_string(view.byteLength) +
-           ") extends past the end of buffer " + std::to_string(view.buffer) + " (" +
+    if (view.byteOffset <= buffer_size && view.byteLength <= buffer_size - view.byteOffset) return "";
+    return "bufferView " + std::to_string(image.bufferView) + " (bytes " + std::to_string(view.byteOffset) + " + " +
+           std::to_string(view.byteLength) + ") extends past the end of buffer " + std::to_string(view.buffer) + " (" +
            std::to_string(buffer_size) + " bytes)";
 }
 
 // A buffer with "uri": "/": tinygltf's reader sized the directory at 9.2e18 bytes.
-bool read_whole_file(std::vector<unsigned char>* out, std::string* err, const std::string& path,
-                     void* /*user_data*/) {
+bool read_whole_file(std::vector<unsigned char>* out, std::string* err, const std::string& path, void* /*user_data*/) {
     std::error_code ec;
     if (!std::filesystem::is_regular_file(path, ec)) {
         if (err) *err += "not a regular file"; // tinygltf prefixes "File read error : PATH : "

@@ -21,7 +21,6 @@ std::string image_view_error(const tinygltf::Model& model, const tinygltf::Image
 
 /// A tinygltf ReadWholeFile callback for buffer and image URIs that refuses what is not a
 /// regular file: on a directory tinygltf's own asks for a 9.2e18-byte vector.
-bool read_whole_file(std::vector<unsigned char>* out, std::string* err, const std::string& path,
-                     void* user_data);
+bool read_whole_file(std::vector<unsigned char>* out, std::string* err, const std::string& path, void* user_data);
 
 } // namespace kmr::scene::detail

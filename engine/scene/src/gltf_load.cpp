@@ -31,17 +31,15 @@ struct DecodeFailures {
     const tinygltf::Model* model = nullptr; // being parsed: its buffers and views are read
 };
 
-bool decode_image(tinygltf::Image* image, const int index, std::string* err, std::string* warn,
-                  int req_width, int req_height, const unsigned char* bytes, int size,
-                  void* user_data) {
+bool decode_image(tinygltf::Image* image, const int index, std::string* err, std::string* warn, int req_width,
+                  int req_height, const unsigned char* bytes, int size, void* user_data) {
     auto* failures = static_cast<DecodeFailures*>(user_data);
     if (const std::string e = image_view_error(*failures->model, *image); !e.empty()) {
         *err += "image " + std::to_string(index) + ": " + e;
         return false;
     }
     std::string decode_err;
-    if (!tinygltf::LoadImageData(image, index, &decode_err, warn, req_width, req_height, bytes,
-                                 size, nullptr)) {
+    if (!tinygltf::LoadImageData(image, index, &decode_err, warn, req_width, req_height, bytes, size, nullptr)) {
         failures->by_image[index] = decode_err.empty() ? "cannot decode" : decode_err;
         image->image.clear();
     }
@@ -76,14 +74,12 @@ struct Loader {
     /// Returns the scene texture for image `image_index`, decoding it to RGBA8, or -1
     /// (with a warning) if it is missing and the options allow that.
     int convert_image(int image_index, const std::string& where) {
-        if (auto it = texture_of_image.find(image_index); it != texture_of_image.end())
-            return it->second;
+        if (auto it = texture_of_image.find(image_index); it != texture_of_image.end()) return it->second;
         if (image_index < 0 || static_cast<size_t>(image_index) >= model.images.size())
             fail(where + ": image " + std::to_string(image_index) + " out of range");
         const tinygltf::Image& img = model.images[image_index];
-        const std::string label =
-            "image " + std::to_string(image_index) +
-            (img.uri.empty() || img.uri.rfind("data:", 0) == 0 ? "" : " ('" + img.uri + "')");
+        const std::string label = "image " + std::to_string(image_index) +
+                                  (img.uri.empty() || img.uri.rfind("data:", 0) == 0 ? "" : " ('" + img.uri + "')");
         if (img.image.empty() || img.width <= 0 || img.height <= 0) {
             auto f = failures.by_image.find(image_index);
             const std::string reason = f != failures.by_image.end() ? "cannot be decoded"
@@ -94,17 +90,15 @@ struct Loader {
             return texture_of_image[image_index] = -1;
         }
         Texture tex;
-        tex.name = !img.name.empty() ? img.name
-                   : !img.uri.empty() && img.uri.rfind("data:", 0) != 0
-                       ? img.uri
-                       : "image " + std::to_string(image_index);
+        tex.name = !img.name.empty()                                    ? img.name
+                   : !img.uri.empty() && img.uri.rfind("data:", 0) != 0 ? img.uri
+                                                                        : "image " + std::to_string(image_index);
         tex.width = static_cast<uint32_t>(img.width);
         tex.height = static_cast<uint32_t>(img.height);
         const size_t texels = size_t(tex.width) * tex.height;
         const size_t bytes = static_cast<size_t>(img.bits / 8);
         const size_t comp = static_cast<size_t>(img.component);
-        if (comp < 1 || comp > 4 || (bytes != 1 && bytes != 2) ||
-            img.image.size() < texels * comp * bytes)
+        if (comp < 1 || comp > 4 || (bytes != 1 && bytes != 2) || img.image.size() < texels * comp * bytes)
             fail(where + ": " + label + " has an unsupported pixel layout");
         tex.rgba.resize(texels * 4);
         for (size_t i = 0; i < texels; ++i) {
@@ -136,8 +130,7 @@ struct Loader {
         };
         const glm::vec2 offset = vec2("offset", glm::vec2(0.0f));
         const glm::vec2 scale = vec2("scale", glm::vec2(1.0f));
-        const float r =
-            v.Has("rotation") ? static_cast<float>(v.Get("rotation").GetNumberAsDouble()) : 0.0f;
+        const float r = v.Has("rotation") ? static_cast<float>(v.Get("rotation").GetNumberAsDouble()) : 0.0f;
         if (v.Has("texCoord")) m.texcoord = v.Get("texCoord").GetNumberAsInt();
         // Column-major glm: columns are (cos, -sin), (sin, cos) for the spec's rotation.
         const glm::mat3 t(1, 0, 0, 0, 1, 0, offset.x, offset.y, 1);
@@ -170,9 +163,7 @@ struct Loader {
                 if (static_cast<size_t>(info.index) >= model.textures.size())
                     fail(tex_where + ": texture " + std::to_string(info.index) + " out of range");
                 const int source = model.textures[info.index].source;
-                if (source < 0)
-                    fail(tex_where + ": texture " + std::to_string(info.index) +
-                         " has no image source");
+                if (source < 0) fail(tex_where + ": texture " + std::to_string(info.index) + " has no image source");
                 m.base_color_texture = convert_image(source, tex_where);
                 uv = uv_mapping(info);
             }
@@ -214,8 +205,7 @@ struct Loader {
     void convert_primitive(const glm::mat4& world, int mesh_index, size_t prim_index) {
         const tinygltf::Mesh& src = model.meshes[mesh_index];
         const tinygltf::Primitive& prim = src.primitives[prim_index];
-        const std::string where =
-            "mesh " + std::to_string(mesh_index) + " primitive " + std::to_string(prim_index);
+        const std::string where = "mesh " + std::to_string(mesh_index) + " primitive " + std::to_string(prim_index);
         if (prim.mode != TINYGLTF_MODE_TRIANGLES && prim.mode != TINYGLTF_MODE_TRIANGLE_STRIP &&
             prim.mode != TINYGLTF_MODE_TRIANGLE_FAN) {
             warn(where + ": mode " + std::to_string(prim.mode) + " is not triangles, skipped");
@@ -234,16 +224,14 @@ struct Loader {
         mesh.material = material_for(prim.material, where);
         const UvMapping& uvmap = uv_mappings[mesh.material];
 
-        const std::vector<float> p =
-            read_float_accessor(model, pos_acc, 3, file, where + " POSITION");
+        const std::vector<float> p = read_float_accessor(model, pos_acc, 3, file, where + " POSITION");
         const size_t n = p.size() / 3;
         auto read_attr = [&](const std::string& name, int comps) {
             const int acc = attribute(name);
             if (acc < 0) return std::vector<float>{};
             std::vector<float> v = read_float_accessor(model, acc, comps, file, where + " " + name);
             if (v.size() != n * comps)
-                fail(where + " " + name + ": accessor " + std::to_string(acc) +
-                     " count differs from POSITION");
+                fail(where + " " + name + ": accessor " + std::to_string(acc) + " count differs from POSITION");
             return v;
         };
         const std::vector<float> nrm = read_attr("NORMAL", 3);
@@ -256,8 +244,8 @@ struct Loader {
             idx = read_index_accessor(model, prim.indices, file, where + " indices");
             for (uint32_t i : idx)
                 if (i >= n)
-                    fail(where + " indices: accessor " + std::to_string(prim.indices) + ": index " +
-                         std::to_string(i) + " out of range (" + std::to_string(n) + " vertices)");
+                    fail(where + " indices: accessor " + std::to_string(prim.indices) + ": index " + std::to_string(i) +
+                         " out of range (" + std::to_string(n) + " vertices)");
         } else {
             idx.resize(n);
             for (size_t i = 0; i < n; ++i)
@@ -277,13 +265,11 @@ struct Loader {
         const glm::mat3 normal_matrix = glm::transpose(glm::inverse(glm::mat3(world)));
         mesh.positions.resize(n);
         for (size_t i = 0; i < n; ++i)
-            mesh.positions[i] =
-                glm::vec3(world * glm::vec4(p[3 * i], p[3 * i + 1], p[3 * i + 2], 1.0f));
+            mesh.positions[i] = glm::vec3(world * glm::vec4(p[3 * i], p[3 * i + 1], p[3 * i + 2], 1.0f));
         if (!nrm.empty()) {
             mesh.normals.resize(n);
             for (size_t i = 0; i < n; ++i) {
-                const glm::vec3 v =
-                    normal_matrix * glm::vec3(nrm[3 * i], nrm[3 * i + 1], nrm[3 * i + 2]);
+                const glm::vec3 v = normal_matrix * glm::vec3(nrm[3 * i], nrm[3 * i + 1], nrm[3 * i + 2]);
                 const float len = glm::length(v);
                 mesh.normals[i] = len > 0.0f ? v / len : glm::vec3(0, 1, 0);
             }
@@ -293,8 +279,7 @@ struct Loader {
         if (!uv.empty()) {
             mesh.uvs.resize(n);
             for (size_t i = 0; i < n; ++i)
-                mesh.uvs[i] =
-                    glm::vec2(uvmap.transform * glm::vec3(uv[2 * i], uv[2 * i + 1], 1.0f));
+                mesh.uvs[i] = glm::vec2(uvmap.transform * glm::vec3(uv[2 * i], uv[2 * i + 1], 1.0f));
         } else if (scene.materials[mesh.material].base_color_texture >= 0) {
             warn(where + ": textured material without TEXCOORD_" + std::to_string(uvmap.texcoord) +
                  ", texture ignored");
@@ -302,8 +287,7 @@ struct Loader {
         if (!pivot.empty() && !wind.empty()) {
             mesh.wind.resize(n);
             for (size_t i = 0; i < n; ++i)
-                mesh.wind[i] = {glm::vec3(world * glm::vec4(pivot[3 * i], pivot[3 * i + 1],
-                                                            pivot[3 * i + 2], 1.0f)),
+                mesh.wind[i] = {glm::vec3(world * glm::vec4(pivot[3 * i], pivot[3 * i + 1], pivot[3 * i + 2], 1.0f)),
                                 wind[3 * i], wind[3 * i + 1], wind[3 * i + 2]};
         }
         if (src.extras.IsObject()) {
@@ -320,8 +304,7 @@ struct Loader {
         std::vector<glm::vec3> nrm(pos.size(), glm::vec3(0.0f));
         for (size_t t = 0; t + 2 < idx.size(); t += 3) {
             // Unnormalised cross product: area-weighted accumulation.
-            const glm::vec3 f =
-                glm::cross(pos[idx[t + 1]] - pos[idx[t]], pos[idx[t + 2]] - pos[idx[t]]);
+            const glm::vec3 f = glm::cross(pos[idx[t + 1]] - pos[idx[t]], pos[idx[t + 2]] - pos[idx[t]]);
             for (int k = 0; k < 3; ++k)
                 nrm[idx[t + k]] += f;
         }
@@ -337,14 +320,12 @@ struct Loader {
         }
         glm::mat4 m(1.0f);
         if (node.translation.size() == 3)
-            m = glm::translate(
-                m, glm::vec3(node.translation[0], node.translation[1], node.translation[2]));
+            m = glm::translate(m, glm::vec3(node.translation[0], node.translation[1], node.translation[2]));
         if (node.rotation.size() == 4) // glTF stores x, y, z, w
-            m *= glm::mat4_cast(glm::normalize(glm::quat(
-                static_cast<float>(node.rotation[3]), static_cast<float>(node.rotation[0]),
-                static_cast<float>(node.rotation[1]), static_cast<float>(node.rotation[2]))));
-        if (node.scale.size() == 3)
-            m = glm::scale(m, glm::vec3(node.scale[0], node.scale[1], node.scale[2]));
+            m *= glm::mat4_cast(
+                glm::normalize(glm::quat(static_cast<float>(node.rotation[3]), static_cast<float>(node.rotation[0]),
+                                         static_cast<float>(node.rotation[1]), static_cast<float>(node.rotation[2]))));
+        if (node.scale.size() == 3) m = glm::scale(m, glm::vec3(node.scale[0], node.scale[1], node.scale[2]));
         return m;
     }
 
@@ -352,14 +333,12 @@ struct Loader {
         if (node_index < 0 || static_cast<size_t>(node_index) >= model.nodes.size())
             fail("node " + std::to_string(node_index) + " out of range");
         if (std::find(path.begin(), path.end(), node_index) != path.end())
-            fail("node " + std::to_string(node_index) +
-                 " is its own ancestor (cycle in the node hierarchy)");
+            fail("node " + std::to_string(node_index) + " is its own ancestor (cycle in the node hierarchy)");
         const tinygltf::Node& node = model.nodes[node_index];
         const glm::mat4 world = parent * local_matrix(node);
         if (node.mesh >= 0) {
             if (static_cast<size_t>(node.mesh) >= model.meshes.size())
-                fail("node " + std::to_string(node_index) + ": mesh " + std::to_string(node.mesh) +
-                     " out of range");
+                fail("node " + std::to_string(node_index) + ": mesh " + std::to_string(node.mesh) + " out of range");
             for (size_t p = 0; p < model.meshes[node.mesh].primitives.size(); ++p)
                 convert_primitive(world, node.mesh, p);
         }
@@ -395,8 +374,7 @@ std::string trim(std::string s) {
 
 } // namespace
 
-Scene load_gltf(const std::string& path, std::vector<std::string>* warnings,
-                const GltfLoadOptions& options) {
+Scene load_gltf(const std::string& path, std::vector<std::string>* warnings, const GltfLoadOptions& options) {
     std::error_code ec;
     if (!std::filesystem::is_regular_file(path, ec)) throw InputError(path + ": file not found");
     char magic[4] = {};
@@ -408,11 +386,10 @@ Scene load_gltf(const std::string& path, std::vector<std::string>* warnings,
     DecodeFailures failures;
     failures.model = &model;
     gltf.SetImageLoader(decode_image, &failures);
-    gltf.SetFsCallbacks({&tinygltf::FileExists, &tinygltf::ExpandFilePath, &read_whole_file,
-                         &tinygltf::WriteWholeFile, nullptr});
+    gltf.SetFsCallbacks(
+        {&tinygltf::FileExists, &tinygltf::ExpandFilePath, &read_whole_file, &tinygltf::WriteWholeFile, nullptr});
     std::string err, warn;
-    const bool ok = binary ? load_glb(gltf, model, err, warn, path)
-                           : gltf.LoadASCIIFromFile(&model, &err, &warn, path);
+    const bool ok = binary ? load_glb(gltf, model, err, warn, path) : gltf.LoadASCIIFromFile(&model, &err, &warn, path);
     if (!ok || !err.empty())
         throw InputError(path + ": " + (binary ? "invalid GLB: " : "invalid glTF: ") +
                          (err.empty() ? "parse failed" : trim(err)));

@@ -33,12 +33,10 @@ struct ModelBuilder {
     }
 
     /// Adds a tightly packed float accessor of `components` per element.
-    template <typename Vec>
-    int add_floats(const std::vector<Vec>& data, int type, bool with_bounds = false) {
+    template <typename Vec> int add_floats(const std::vector<Vec>& data, int type, bool with_bounds = false) {
         constexpr int n = sizeof(Vec) / sizeof(float);
         tinygltf::Accessor acc;
-        acc.bufferView =
-            add_view(data.data(), data.size() * sizeof(Vec), TINYGLTF_TARGET_ARRAY_BUFFER);
+        acc.bufferView = add_view(data.data(), data.size() * sizeof(Vec), TINYGLTF_TARGET_ARRAY_BUFFER);
         acc.componentType = TINYGLTF_COMPONENT_TYPE_FLOAT;
         acc.count = data.size();
         acc.type = type;
@@ -76,24 +74,21 @@ void validate(const Scene& scene, const std::string& path) {
     auto fail = [&](const std::string& what) { throw InputError(path + ": cannot save: " + what); };
     for (size_t t = 0; t < scene.textures.size(); ++t) {
         const Texture& tex = scene.textures[t];
-        if (tex.width == 0 || tex.height == 0 ||
-            tex.rgba.size() != size_t(tex.width) * tex.height * 4)
-            fail("texture " + std::to_string(t) + " has " + std::to_string(tex.rgba.size()) +
-                 " bytes for " + std::to_string(tex.width) + "x" + std::to_string(tex.height));
+        if (tex.width == 0 || tex.height == 0 || tex.rgba.size() != size_t(tex.width) * tex.height * 4)
+            fail("texture " + std::to_string(t) + " has " + std::to_string(tex.rgba.size()) + " bytes for " +
+                 std::to_string(tex.width) + "x" + std::to_string(tex.height));
     }
     for (size_t m = 0; m < scene.materials.size(); ++m) {
         const int t = scene.materials[m].base_color_texture;
         if (t >= 0 && static_cast<size_t>(t) >= scene.textures.size())
-            fail("material " + std::to_string(m) + ": texture " + std::to_string(t) +
-                 " out of range");
+            fail("material " + std::to_string(m) + ": texture " + std::to_string(t) + " out of range");
     }
     for (size_t i = 0; i < scene.meshes.size(); ++i) {
         const Mesh& mesh = scene.meshes[i];
         const std::string where = "mesh " + std::to_string(i) + " ('" + mesh.name + "')";
         const size_t n = mesh.positions.size();
         if (mesh.material >= scene.materials.size()) fail(where + ": material out of range");
-        if ((!mesh.normals.empty() && mesh.normals.size() != n) ||
-            (!mesh.uvs.empty() && mesh.uvs.size() != n) ||
+        if ((!mesh.normals.empty() && mesh.normals.size() != n) || (!mesh.uvs.empty() && mesh.uvs.size() != n) ||
             (!mesh.wind.empty() && mesh.wind.size() != n))
             fail(where + ": attribute count differs from position count");
         if (mesh.indices.size() % 3 != 0) fail(where + ": index count is not a multiple of 3");
@@ -108,8 +103,7 @@ void save_gltf(const Scene& scene, const std::string& path) {
     std::string ext = std::filesystem::path(path).extension().string();
     std::transform(ext.begin(), ext.end(), ext.begin(),
                    [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-    if (ext != ".gltf" && ext != ".glb")
-        throw InputError(path + ": cannot save: extension must be .gltf or .glb");
+    if (ext != ".gltf" && ext != ".glb") throw InputError(path + ": cannot save: extension must be .gltf or .glb");
     const bool binary = ext == ".glb";
     validate(scene, path);
 
@@ -122,11 +116,9 @@ void save_gltf(const Scene& scene, const std::string& path) {
     for (size_t t = 0; t < scene.textures.size(); ++t) {
         const Texture& tex = scene.textures[t];
         std::vector<unsigned char> png;
-        if (!stbi_write_png_to_func(append_bytes, &png, static_cast<int>(tex.width),
-                                    static_cast<int>(tex.height), 4, tex.rgba.data(),
-                                    static_cast<int>(tex.width * 4)))
-            throw InputError(path + ": cannot save: texture " + std::to_string(t) +
-                             " failed to encode as PNG");
+        if (!stbi_write_png_to_func(append_bytes, &png, static_cast<int>(tex.width), static_cast<int>(tex.height), 4,
+                                    tex.rgba.data(), static_cast<int>(tex.width * 4)))
+            throw InputError(path + ": cannot save: texture " + std::to_string(t) + " failed to encode as PNG");
         tinygltf::Image img;
         img.name = tex.name;
         img.mimeType = "image/png";
@@ -157,10 +149,8 @@ void save_gltf(const Scene& scene, const std::string& path) {
         prim.mode = TINYGLTF_MODE_TRIANGLES;
         prim.material = static_cast<int>(src.material);
         prim.attributes["POSITION"] = b.add_floats(src.positions, TINYGLTF_TYPE_VEC3, true);
-        if (!src.normals.empty())
-            prim.attributes["NORMAL"] = b.add_floats(src.normals, TINYGLTF_TYPE_VEC3);
-        if (!src.uvs.empty())
-            prim.attributes["TEXCOORD_0"] = b.add_floats(src.uvs, TINYGLTF_TYPE_VEC2);
+        if (!src.normals.empty()) prim.attributes["NORMAL"] = b.add_floats(src.normals, TINYGLTF_TYPE_VEC3);
+        if (!src.uvs.empty()) prim.attributes["TEXCOORD_0"] = b.add_floats(src.uvs, TINYGLTF_TYPE_VEC2);
         if (!src.wind.empty()) {
             std::vector<glm::vec3> pivot, params;
             for (const WindVertex& w : src.wind) {
@@ -174,9 +164,8 @@ void save_gltf(const Scene& scene, const std::string& path) {
         tinygltf::Mesh mesh;
         mesh.name = src.name;
         mesh.primitives.push_back(prim);
-        mesh.extras = tinygltf::Value(
-            tinygltf::Value::Object{{"komorebi_casts", tinygltf::Value(src.casts)},
-                                    {"komorebi_receives", tinygltf::Value(src.receives)}});
+        mesh.extras = tinygltf::Value(tinygltf::Value::Object{{"komorebi_casts", tinygltf::Value(src.casts)},
+                                                              {"komorebi_receives", tinygltf::Value(src.receives)}});
         m.meshes.push_back(mesh);
         tinygltf::Node node;
         node.name = src.name;

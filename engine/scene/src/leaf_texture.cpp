@@ -77,10 +77,8 @@ Texture leaf_texture(LeafShape shape, uint32_t size) {
             float vein_sum = 0.0f;
             for (float sj = 0.0f; sj < kSub; sj += 1.0f)
                 for (float si = 0.0f; si < kSub; si += 1.0f) {
-                    const float u =
-                        (static_cast<float>(i) + (si + 0.5f) / kSub) / static_cast<float>(size);
-                    const float v =
-                        (static_cast<float>(j) + (sj + 0.5f) / kSub) / static_cast<float>(size);
+                    const float u = (static_cast<float>(i) + (si + 0.5f) / kSub) / static_cast<float>(size);
+                    const float v = (static_cast<float>(j) + (sj + 0.5f) / kSub) / static_cast<float>(size);
                     float vein = 0.0f;
                     if (inside_leaf(shape, {u - 0.5f, 1.0f - v}, vein)) { // row 0 = tip
                         ++covered;
@@ -91,12 +89,10 @@ Texture leaf_texture(LeafShape shape, uint32_t size) {
             // darker veins and a lighter tip; texels outside keep it to avoid dark fringes.
             const float vein = covered ? vein_sum / static_cast<float>(covered) : 0.0f;
             const float tone =
-                (1.0f - vein) *
-                (0.8f + 0.2f * (1.0f - static_cast<float>(j) / static_cast<float>(size)));
+                (1.0f - vein) * (0.8f + 0.2f * (1.0f - static_cast<float>(j) / static_cast<float>(size)));
             uint8_t* px = &tex.rgba[(size_t(j) * size + i) * 4];
             px[0] = px[1] = px[2] = to_srgb8(tone);
-            px[3] = static_cast<uint8_t>(
-                std::lround(255.0f * static_cast<float>(covered) / (kSub * kSub)));
+            px[3] = static_cast<uint8_t>(std::lround(255.0f * static_cast<float>(covered) / (kSub * kSub)));
         }
     return tex;
 }

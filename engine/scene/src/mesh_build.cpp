@@ -24,8 +24,7 @@ Material flat_material(const std::string& name, glm::vec3 color) {
     return m;
 }
 
-void add_quad(Mesh& mesh, glm::vec3 p0, glm::vec3 p1, glm::vec3 p2, glm::vec3 p3,
-              glm::vec3 normal) {
+void add_quad(Mesh& mesh, glm::vec3 p0, glm::vec3 p1, glm::vec3 p2, glm::vec3 p3, glm::vec3 normal) {
     const auto base = static_cast<uint32_t>(mesh.positions.size());
     mesh.positions.insert(mesh.positions.end(), {p0, p1, p2, p3});
     mesh.normals.insert(mesh.normals.end(), 4, normal);
@@ -46,8 +45,7 @@ void add_box(Mesh& mesh, const glm::mat4& xf, glm::vec3 half) {
             if (sign < 0) std::swap(u, v);
             const glm::vec3 c = n * half, du = u * half, dv = v * half;
             auto w = [&](glm::vec3 p) { return glm::vec3(xf * glm::vec4(p, 1.0f)); };
-            add_quad(mesh, w(c - du - dv), w(c + du - dv), w(c + du + dv), w(c - du + dv),
-                     glm::normalize(nm * n));
+            add_quad(mesh, w(c - du - dv), w(c + du - dv), w(c + du + dv), w(c - du + dv), glm::normalize(nm * n));
         }
 }
 
@@ -58,8 +56,7 @@ uint32_t add_frustum(Mesh& mesh, glm::vec3 a, glm::vec3 b, float ra, float rb, i
     const auto base = static_cast<uint32_t>(mesh.positions.size());
     const float slope = (ra - rb) / glm::length(b - a); // tilts normals of a cone
     for (int i = 0; i <= sides; ++i) {
-        const float phi =
-            glm::two_pi<float>() * static_cast<float>(i % sides) / static_cast<float>(sides);
+        const float phi = glm::two_pi<float>() * static_cast<float>(i % sides) / static_cast<float>(sides);
         const glm::vec3 radial = std::cos(phi) * e1 + std::sin(phi) * e2;
         const glm::vec3 n = glm::normalize(radial + slope * axis);
         const float u = static_cast<float>(i) / static_cast<float>(sides);

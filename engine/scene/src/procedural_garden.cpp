@@ -11,8 +11,7 @@ using namespace detail;
 
 Scene ground_plane(float half_size) {
     Scene scene;
-    Mesh& m = add_mesh(scene, "ground",
-                       add_material(scene, flat_material("ground", {0.22f, 0.20f, 0.15f})));
+    Mesh& m = add_mesh(scene, "ground", add_material(scene, flat_material("ground", {0.22f, 0.20f, 0.15f})));
     const float h = half_size;
     add_quad(m, {-h, 0, h}, {h, 0, h}, {h, 0, -h}, {-h, 0, -h}, {0, 1, 0});
     // UVs in metres so a detail texture tiles at 1 m.
@@ -23,21 +22,17 @@ Scene ground_plane(float half_size) {
 
 Scene box(glm::vec3 centre, glm::vec3 half_extents, const std::string& name) {
     Scene scene;
-    Mesh& m =
-        add_mesh(scene, name, add_material(scene, flat_material(name, {0.55f, 0.42f, 0.30f})));
+    Mesh& m = add_mesh(scene, name, add_material(scene, flat_material(name, {0.55f, 0.42f, 0.30f})));
     add_box(m, glm::translate(glm::mat4(1.0f), centre), half_extents);
     return scene;
 }
 
 Scene bench(glm::vec3 position, float yaw_degrees) {
     Scene scene;
-    Mesh& m = add_mesh(scene, "bench",
-                       add_material(scene, flat_material("bench", {0.45f, 0.30f, 0.18f})));
-    const glm::mat4 xf = glm::rotate(glm::translate(glm::mat4(1.0f), position),
-                                     glm::radians(yaw_degrees), glm::vec3(0, 1, 0));
-    auto part = [&](glm::vec3 centre, glm::vec3 half) {
-        add_box(m, glm::translate(xf, centre), half);
-    };
+    Mesh& m = add_mesh(scene, "bench", add_material(scene, flat_material("bench", {0.45f, 0.30f, 0.18f})));
+    const glm::mat4 xf =
+        glm::rotate(glm::translate(glm::mat4(1.0f), position), glm::radians(yaw_degrees), glm::vec3(0, 1, 0));
+    auto part = [&](glm::vec3 centre, glm::vec3 half) { add_box(m, glm::translate(xf, centre), half); };
     part({0.0f, 0.43f, 0.0f}, {0.80f, 0.025f, 0.20f});  // seat
     part({0.0f, 0.75f, 0.19f}, {0.80f, 0.12f, 0.015f}); // backrest
     for (float x : {-0.72f, 0.72f})

@@ -28,8 +28,7 @@ uint32_t plate_material(Scene& scene) {
 }
 
 /// Adds the plate with one hole as mesh `name` to `scene`.
-void add_pinhole_plate(Scene& scene, const std::string& name, float y, float half,
-                       const Hole& hole) {
+void add_pinhole_plate(Scene& scene, const std::string& name, float y, float half, const Hole& hole) {
     if (!(half > 0.0f) || !(hole.size > 0.0f))
         throw InputError(name + ": plate half size and hole size must be positive");
     // The hole's square keep-out region: the square hole itself, or a square 1.5x the
@@ -37,8 +36,8 @@ void add_pinhole_plate(Scene& scene, const std::string& name, float y, float hal
     const float r = hole.shape == HoleShape::Square ? hole.size / 2 : 0.75f * hole.size;
     const float x0 = hole.cx - r, x1 = hole.cx + r, z0 = hole.cz - r, z1 = hole.cz + r;
     if (x0 < -half || x1 > half || z0 < -half || z1 > half)
-        throw InputError(name + ": hole at (" + std::to_string(hole.cx) + ", " +
-                         std::to_string(hole.cz) + ") does not fit inside the plate");
+        throw InputError(name + ": hole at (" + std::to_string(hole.cx) + ", " + std::to_string(hole.cz) +
+                         ") does not fit inside the plate");
     Mesh& mesh = add_mesh(scene, name, plate_material(scene));
     // Frame around the keep-out square: full-width south and north strips, then west and
     // east pieces between them.
@@ -59,9 +58,8 @@ void add_pinhole_plate(Scene& scene, const std::string& name, float y, float hal
         mesh.positions.push_back({hole.cx + radius * d.x, y, hole.cz + radius * d.y});
         mesh.positions.push_back({hole.cx + sq.x, y, hole.cz + sq.y});
         mesh.normals.insert(mesh.normals.end(), 2, kUp);
-        mesh.uvs.insert(mesh.uvs.end(),
-                        {{0.5f + 0.5f * d.x * radius / r, 0.5f + 0.5f * d.y * radius / r},
-                         {0.5f + 0.5f * sq.x / r, 0.5f + 0.5f * sq.y / r}});
+        mesh.uvs.insert(mesh.uvs.end(), {{0.5f + 0.5f * d.x * radius / r, 0.5f + 0.5f * d.y * radius / r},
+                                         {0.5f + 0.5f * sq.x / r, 0.5f + 0.5f * sq.y / r}});
     }
     for (uint32_t i = 0; i < kSegments; ++i) {
         const uint32_t c0 = base + 2 * i, s0 = c0 + 1;
@@ -88,12 +86,9 @@ Scene stacked_plates(float h1, float h2, const Hole& hole1, const Hole& hole2, f
     return scene;
 }
 
-Scene random_mask_plate(float height, float half_size, float open_fraction, float cell_size,
-                        uint32_t seed) {
-    if (!(cell_size > 0.0f) || !(half_size >= cell_size) ||
-        !(open_fraction >= 0.0f && open_fraction <= 1.0f))
-        throw InputError(
-            "random_mask_plate: need 0 < cell_size <= half_size and open_fraction in [0, 1]");
+Scene random_mask_plate(float height, float half_size, float open_fraction, float cell_size, uint32_t seed) {
+    if (!(cell_size > 0.0f) || !(half_size >= cell_size) || !(open_fraction >= 0.0f && open_fraction <= 1.0f))
+        throw InputError("random_mask_plate: need 0 < cell_size <= half_size and open_fraction in [0, 1]");
     const auto n = static_cast<uint32_t>(std::floor(2.0f * half_size / cell_size));
     const size_t cells = size_t(n) * n;
     // Exactly round(f * cells) open cells: a seeded Fisher-Yates shuffle picks which.

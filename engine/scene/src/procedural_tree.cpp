@@ -44,8 +44,7 @@ struct Envelope {
 
     /// Lowest point of the envelope.
     float bottom() const {
-        return p.conical ? p.crown_base - 0.5f
-                         : p.height - 2.0f * 0.55f * (p.height - p.crown_base);
+        return p.conical ? p.crown_base - 0.5f : p.height - 2.0f * 0.55f * (p.height - p.crown_base);
     }
 
     /// Distance from q (inside) along unit d to the envelope surface, by bisection.
@@ -62,8 +61,7 @@ struct Envelope {
 
 /// Unit vector from elevation (radians above horizontal) and azimuth.
 glm::vec3 direction(float elevation, float azimuth) {
-    return {std::cos(elevation) * std::cos(azimuth), std::sin(elevation),
-            std::cos(elevation) * std::sin(azimuth)};
+    return {std::cos(elevation) * std::cos(azimuth), std::sin(elevation), std::cos(elevation) * std::sin(azimuth)};
 }
 
 class TreeBuilder {
@@ -76,21 +74,19 @@ class TreeBuilder {
         const float golden = glm::pi<float>() * (3.0f - std::sqrt(5.0f));
         const float top = p_.crown_base + 0.85f * (p_.height - p_.crown_base);
         for (int k = 0; k < p_.primary_branches; ++k) {
-            const float f = (static_cast<float>(k) + rng_.uniform(0.1f, 0.9f)) /
-                            static_cast<float>(p_.primary_branches);
+            const float f =
+                (static_cast<float>(k) + rng_.uniform(0.1f, 0.9f)) / static_cast<float>(p_.primary_branches);
             const float y = p_.crown_base + f * (top - p_.crown_base);
             // Primaries rise steeply low on a broadleaf and flatten near the top; a
             // conifer's stay near horizontal and droop.
             float elev = p_.conical ? glm::radians(rng_.uniform(-5.0f, 20.0f)) - p_.droop * 0.4f
                                     : glm::radians(rng_.uniform(25.0f, 55.0f) + 15.0f * f);
-            const glm::vec3 d =
-                direction(elev, golden * static_cast<float>(k) + rng_.uniform(-0.3f, 0.3f));
+            const glm::vec3 d = direction(elev, golden * static_cast<float>(k) + rng_.uniform(-0.3f, 0.3f));
             const Branch* parent = trunk_at(y, trunk_end);
             const float t = (y - parent->a.y) / (parent->b.y - parent->a.y);
             const glm::vec3 start = glm::mix(parent->a, parent->b, t);
             const float r = 0.55f * glm::mix(parent->ra, parent->rb, t);
-            grow_branch(start, d, 0.95f * env_.distance(start, d), r,
-                        glm::mix(parent->wa, parent->wb, t), 1);
+            grow_branch(start, d, 0.95f * env_.distance(start, d), r, glm::mix(parent->wa, parent->wb, t), 1);
         }
         return branches_;
     }
@@ -102,17 +98,14 @@ class TreeBuilder {
         glm::vec3 lean(rng_.uniform(-0.04f, 0.04f), 1.0f, rng_.uniform(-0.04f, 0.04f));
         glm::vec3 a(0.0f);
         for (int i = 0; i < kSegments; ++i) {
-            const float f0 = static_cast<float>(i) / kSegments,
-                        f1 = static_cast<float>(i + 1) / kSegments;
+            const float f0 = static_cast<float>(i) / kSegments, f1 = static_cast<float>(i + 1) / kSegments;
             // The first segment stands straight so its base ring lies on y = 0.
-            glm::vec3 b =
-                a + (top / kSegments) * (i == 0 ? glm::vec3(0, 1, 0) : glm::normalize(lean));
+            glm::vec3 b = a + (top / kSegments) * (i == 0 ? glm::vec3(0, 1, 0) : glm::normalize(lean));
             b.y = top * f1;
             lean += glm::vec3(rng_.uniform(-0.05f, 0.05f), 0.0f, rng_.uniform(-0.05f, 0.05f));
             auto radius = [&](float f) { return p_.trunk_radius * (1.0f - 0.8f * f); };
             auto weight = [&](float f) { return 0.1f * f * f; };
-            branches_.push_back(
-                {a, b, radius(f0), radius(f1), weight(f0), weight(f1), glm::vec3(0.0f), 0});
+            branches_.push_back({a, b, radius(f0), radius(f1), weight(f0), weight(f1), glm::vec3(0.0f), 0});
             a = b;
         }
     }
@@ -125,16 +118,15 @@ class TreeBuilder {
 
     void grow_branch(glm::vec3 a, glm::vec3 d, float length, float ra, float wa, int level) {
         if (length < 0.08f) return;
-        const float end_weight =
-            0.1f + 0.9f * static_cast<float>(level) / static_cast<float>(p_.depth);
+        const float end_weight = 0.1f + 0.9f * static_cast<float>(level) / static_cast<float>(p_.depth);
         const glm::vec3 b = a + length * d;
         const float rb = std::max(0.35f * ra, 0.004f);
         branches_.push_back({a, b, ra, rb, wa, end_weight, a, level});
         if (level >= p_.depth) return;
         const Branch self = branches_.back();
         for (int c = 0; c < p_.children; ++c) {
-            const float t = 0.3f + 0.65f * (static_cast<float>(c) + rng_.uniform(0.2f, 0.8f)) /
-                                       static_cast<float>(p_.children);
+            const float t =
+                0.3f + 0.65f * (static_cast<float>(c) + rng_.uniform(0.2f, 0.8f)) / static_cast<float>(p_.children);
             const glm::vec3 start = glm::mix(self.a, self.b, t);
             // Tilt away from the parent by branch_angle around a random roll, then pull
             // slightly toward the light (up) and outward from the trunk.
@@ -143,13 +135,10 @@ class TreeBuilder {
             const glm::vec3 side = std::cos(roll) * e1 + std::sin(roll) * e2;
             const float angle = glm::radians(p_.branch_angle * rng_.uniform(0.7f, 1.2f));
             glm::vec3 cd = std::cos(angle) * d + std::sin(angle) * side;
-            const glm::vec3 outward =
-                glm::normalize(glm::vec3(start.x, 0.0f, start.z) + glm::vec3(1e-4f, 0, 0));
+            const glm::vec3 outward = glm::normalize(glm::vec3(start.x, 0.0f, start.z) + glm::vec3(1e-4f, 0, 0));
             cd = glm::normalize(cd + 0.25f * glm::vec3(0, 1 - p_.droop, 0) + 0.2f * outward);
-            const float len = std::min(0.6f * length * rng_.uniform(0.8f, 1.1f),
-                                       0.95f * env_.distance(start, cd));
-            grow_branch(start, cd, len, 0.6f * glm::mix(self.ra, self.rb, t),
-                        glm::mix(self.wa, self.wb, t), level + 1);
+            const float len = std::min(0.6f * length * rng_.uniform(0.8f, 1.1f), 0.95f * env_.distance(start, cd));
+            grow_branch(start, cd, len, 0.6f * glm::mix(self.ra, self.rb, t), glm::mix(self.wa, self.wb, t), level + 1);
         }
     }
 
@@ -183,13 +172,12 @@ float closest_t(glm::vec3 a, glm::vec3 b, glm::vec3 q) {
 /// Leaves fill the crown volume where there is wood to hang on: a point drawn
 /// uniformly in the envelope is kept when a twig lies within leaf_spread. Uniform
 /// volume sampling makes the overhead column densest at the centre, like a real crown.
-void add_leaves(Mesh& mesh, const TreeParams& p, const Envelope& env,
-                const std::vector<Branch>& branches, glm::vec3 base, Rng& rng) {
+void add_leaves(Mesh& mesh, const TreeParams& p, const Envelope& env, const std::vector<Branch>& branches,
+                glm::vec3 base, Rng& rng) {
     std::vector<const Branch*> twigs; // the two outermost levels carry leaves
     for (const Branch& br : branches)
         if (br.level >= std::max(1, p.depth - 1)) twigs.push_back(&br);
-    if (twigs.empty())
-        throw InputError("procedural_tree '" + p.name + "': crown too small for any branch");
+    if (twigs.empty()) throw InputError("procedural_tree '" + p.name + "': crown too small for any branch");
     const float bottom = env.bottom();
     for (int k = 0; k < p.leaves; ++k) {
         glm::vec3 petiole(0.0f), offset(0.0f);
@@ -198,8 +186,7 @@ void add_leaves(Mesh& mesh, const TreeParams& p, const Envelope& env,
         for (int attempt = 0; attempt < 64; ++attempt) {
             glm::vec3 q;
             do
-                q = glm::vec3(rng.uniform(-p.crown_radius, p.crown_radius),
-                              rng.uniform(bottom, p.height),
+                q = glm::vec3(rng.uniform(-p.crown_radius, p.crown_radius), rng.uniform(bottom, p.height),
                               rng.uniform(-p.crown_radius, p.crown_radius));
             while (!env.inside(q));
             float best = 1e30f;
@@ -215,8 +202,7 @@ void add_leaves(Mesh& mesh, const TreeParams& p, const Envelope& env,
         const Branch& twig = *tw;
         // Leaf blades face mostly up (toward the light) with a random tilt; the axis
         // points away from the twig.
-        const glm::vec3 n =
-            glm::normalize(glm::vec3(rng.uniform(-0.7f, 0.7f), 1.0f, rng.uniform(-0.7f, 0.7f)));
+        const glm::vec3 n = glm::normalize(glm::vec3(rng.uniform(-0.7f, 0.7f), 1.0f, rng.uniform(-0.7f, 0.7f)));
         glm::vec3 axis = offset + glm::normalize(twig.b - twig.a) * 0.2f +
                          glm::vec3(rng.uniform(-0.3f, 0.3f), 0, rng.uniform(-0.3f, 0.3f));
         axis -= glm::dot(axis, n) * n;
@@ -284,9 +270,8 @@ TreeParams tree_preset(const std::string& name) {
 }
 
 Scene procedural_tree(const TreeParams& params, uint32_t seed, glm::vec3 base) {
-    if (!(params.height > params.crown_base && params.crown_base >= 0.0f &&
-          params.crown_radius > 0.0f && params.depth >= 1 && params.leaves >= 0 &&
-          params.leaf_min > 0.0f && params.leaf_max >= params.leaf_min))
+    if (!(params.height > params.crown_base && params.crown_base >= 0.0f && params.crown_radius > 0.0f &&
+          params.depth >= 1 && params.leaves >= 0 && params.leaf_min > 0.0f && params.leaf_max >= params.leaf_min))
         throw InputError("procedural_tree '" + params.name + "': inconsistent TreeParams");
     TreeBuilder builder(params, seed);
     const std::vector<Branch> branches = builder.grow();
@@ -300,8 +285,7 @@ Scene procedural_tree(const TreeParams& params, uint32_t seed, glm::vec3 base) {
     leaf.base_color_factor = glm::vec4(params.leaf_color, 1.0f);
     leaf.base_color_texture = 0;
     leaf.double_sided = true;
-    const uint32_t bark =
-        add_material(scene, flat_material(params.name + "/bark", params.bark_color));
+    const uint32_t bark = add_material(scene, flat_material(params.name + "/bark", params.bark_color));
     const uint32_t leaf_mat = add_material(scene, leaf);
 
     Mesh& wood = add_mesh(scene, params.name + "/wood", bark);

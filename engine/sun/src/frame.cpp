@@ -1,9 +1,9 @@
 #include "komorebi/sun/frame.hpp"
 
+#include "komorebi/base/error.hpp"
+
 #include <cmath>
 #include <string>
-
-#include "komorebi/base/error.hpp"
 
 namespace kmr::sun {
 namespace {
@@ -21,8 +21,7 @@ SunFrame make_sun_frame(double elevation_deg, double azimuth_deg) {
         throw InputError("elevation: must be a finite angle in [-90, 90] degrees, got " +
                          std::to_string(elevation_deg));
     if (!std::isfinite(azimuth_deg))
-        throw InputError("azimuth: must be a finite angle in degrees, got " +
-                         std::to_string(azimuth_deg));
+        throw InputError("azimuth: must be a finite angle in degrees, got " + std::to_string(azimuth_deg));
     // Reduce in double before the trig so 1e6 degrees gives the same frame as 280.
     double a = std::fmod(azimuth_deg, 360.0);
     if (a < 0.0) a += 360.0;
@@ -33,8 +32,7 @@ SunFrame make_sun_frame(double elevation_deg, double azimuth_deg) {
     SunFrame f;
     f.elevation_deg = elevation_deg;
     f.azimuth_deg = a;
-    f.L = glm::normalize(glm::dvec3(std::sin(ar) * std::cos(er), std::sin(er),
-                                    -std::cos(ar) * std::cos(er)));
+    f.L = glm::normalize(glm::dvec3(std::sin(ar) * std::cos(er), std::sin(er), -std::cos(ar) * std::cos(er)));
     f.R = glm::dvec3(std::cos(ar), 0.0, std::sin(ar));
     f.U = glm::normalize(glm::cross(f.R, f.L));
     return f;
@@ -43,9 +41,9 @@ SunFrame make_sun_frame(double elevation_deg, double azimuth_deg) {
 SpotPrediction predict_spot(const SunFrame& frame, const glm::dvec3& gap, double radius_deg) {
     if (!frame.above_horizon())
         throw InputError("elevation: the sun must be above the horizon (> 0 degrees) to cast a "
-                         "spot, got " + std::to_string(frame.elevation_deg));
-    if (!(gap.y > 0.0))
-        throw InputError("gap height: must be > 0 metres, got " + std::to_string(gap.y));
+                         "spot, got " +
+                         std::to_string(frame.elevation_deg));
+    if (!(gap.y > 0.0)) throw InputError("gap height: must be > 0 metres, got " + std::to_string(gap.y));
     const double ar = frame.azimuth_deg * kDegToRad;
     const double sin_e = frame.L.y;
     const double tan_alpha = std::tan(radius_deg * kDegToRad);

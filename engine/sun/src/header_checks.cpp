@@ -4,6 +4,8 @@
 
 #include "header_checks.hpp"
 
+#include "komorebi/base/error.hpp"
+
 #include <algorithm>
 #include <cstdint>
 #include <cstring>
@@ -11,8 +13,6 @@
 #include <iterator>
 #include <map>
 #include <vector>
-
-#include "komorebi/base/error.hpp"
 
 namespace kmr::sun::detail {
 namespace {
@@ -58,17 +58,15 @@ class ExrHeaderWalk {
     }
 
   private:
-    [[noreturn]] void fail(const std::string& problem) const {
-        throw InputError(what_ + "OpenEXR " + problem);
-    }
+    [[noreturn]] void fail(const std::string& problem) const { throw InputError(what_ + "OpenEXR " + problem); }
 
     std::string cstring() {
         const auto begin = bytes_.begin() + long(at_);
         const auto end = std::find(begin, bytes_.end(), '\0');
         if (end == bytes_.end()) fail("header is truncated");
         if (size_t(end - begin) > max_name_)
-            fail("header name of " + std::to_string(end - begin) + " characters; at most " +
-                 std::to_string(max_name_) + " are allowed");
+            fail("header name of " + std::to_string(end - begin) + " characters; at most " + std::to_string(max_name_) +
+                 " are allowed");
         at_ += size_t(end - begin) + 1;
         return {begin, end};
     }
@@ -98,18 +96,20 @@ class ExrHeaderWalk {
     /// The bytes OpenEXR reads for a value of `type` that starts at at_ and declares `size`.
     uint64_t bytes_read(const std::string& type, size_t size) const {
         static const std::map<std::string, uint64_t> fixed = {
-            {"box2i", 16},  {"box2f", 16},  {"chromaticities", 32}, {"compression", 1},
-            {"double", 8},  {"envmap", 1},  {"float", 4},           {"int", 4},
-            {"keycode", 28}, {"lineOrder", 1}, {"m33f", 36},        {"m33d", 72},
-            {"m44f", 64},   {"m44d", 128},  {"rational", 8},        {"tiledesc", 9},
-            {"timecode", 8}, {"v2i", 8},    {"v2f", 8},             {"v2d", 16},
-            {"v3i", 12},    {"v3f", 12},    {"v3d", 24},            {"deepImageState", 1}};
+            {"box2i", 16},      {"box2f", 16},   {"chromaticities", 32},
+            {"compression", 1}, {"double", 8},   {"envmap", 1},
+            {"float", 4},       {"int", 4},      {"keycode", 28},
+            {"lineOrder", 1},   {"m33f", 36},    {"m33d", 72},
+            {"m44f", 64},       {"m44d", 128},   {"rational", 8},
+            {"tiledesc", 9},    {"timecode", 8}, {"v2i", 8},
+            {"v2f", 8},         {"v2d", 16},     {"v3i", 12},
+            {"v3f", 12},        {"v3d", 24},     {"deepImageState", 1}};
         if (auto it = fixed.find(type); it != fixed.end()) return it->second;
         if (type == "chlist") return channel_list_bytes(size);
         if (type == "preview") {
             if (size < 8) return 8;
             const uint64_t pixels = uint64_t(u32_at(at_)) * u32_at(at_ + 4); // width x height
-            return pixels > bytes_.size() ? UINT64_MAX : 8 + pixels * 4;    // RGBA8, no wrap
+            return pixels > bytes_.size() ? UINT64_MAX : 8 + pixels * 4;     // RGBA8, no wrap
         }
         return size; // string, stringvector, floatvector, opaque types: read as declared
     }
@@ -139,10 +139,8 @@ class ExrHeaderWalk {
 void check_declared_sizes(const std::string& path, const std::string& what) {
     std::ifstream f(path, std::ios::binary);
     const Bytes bytes((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
-    if (bytes.size() >= 8 && std::memcmp(bytes.data(), "\x89PNG\r\n\x1a\n", 8) == 0)
-        check_png_chunks(bytes, what);
-    if (bytes.size() >= 8 && std::memcmp(bytes.data(), "\x76\x2f\x31\x01", 4) == 0)
-        ExrHeaderWalk(bytes, what).walk();
+    if (bytes.size() >= 8 && std::memcmp(bytes.data(), "\x89PNG\r\n\x1a\n", 8) == 0) check_png_chunks(bytes, what);
+    if (bytes.size() >= 8 && std::memcmp(bytes.data(), "\x76\x2f\x31\x01", 4) == 0) ExrHeaderWalk(bytes, what).walk();
 }
 
 } // namespace kmr::sun::detail

@@ -1,14 +1,13 @@
 #include "image_io.hpp"
 
+#include "header_checks.hpp"
+#include "komorebi/base/error.hpp"
+
+#include <OpenImageIO/imageio.h>
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <memory>
-
-#include <OpenImageIO/imageio.h>
-
-#include "header_checks.hpp"
-#include "komorebi/base/error.hpp"
 
 namespace kmr::sun::detail {
 
@@ -30,8 +29,8 @@ std::vector<float> load_sun_image(const std::string& path, int& size) {
     if (spec.width <= 0 || spec.height <= 0 || spec.nchannels <= 0)
         throw InputError(what + "is empty; a square image of at least 1x1 pixels is required");
     if (spec.width != spec.height)
-        throw InputError(what + "must be square (it covers 2 alpha x 2 alpha), got " +
-                         std::to_string(spec.width) + "x" + std::to_string(spec.height));
+        throw InputError(what + "must be square (it covers 2 alpha x 2 alpha), got " + std::to_string(spec.width) +
+                         "x" + std::to_string(spec.height));
     // The header alone decides the allocation: a 23 kB PNG can claim 40000 x 40000 pixels
     // (18 GB as float), so the size is checked before anything is read. The kernel is
     // rasterized at 256^2; larger images add nothing.

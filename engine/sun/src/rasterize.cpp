@@ -1,10 +1,10 @@
 // Shape -> normalised kernel grids (Shape::rasterize*).
+#include "komorebi/base/error.hpp"
+#include "komorebi/sun/shape.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <string>
-
-#include "komorebi/base/error.hpp"
-#include "komorebi/sun/shape.hpp"
 
 namespace kmr::sun {
 
@@ -15,8 +15,7 @@ KernelImage Shape::rasterize(int n, int supersample) const {
 
 KernelImage Shape::rasterize_texels(double radius_texels, int supersample) const {
     if (!std::isfinite(radius_texels) || radius_texels < 0.0)
-        throw InputError("kernel radius: must be finite and >= 0 texels, got " +
-                         std::to_string(radius_texels));
+        throw InputError("kernel radius: must be finite and >= 0 texels, got " + std::to_string(radius_texels));
     const int r = std::max(0, static_cast<int>(std::ceil(radius_texels - 0.5)));
     // A zero radius is a hard shadow: a single texel holding everything.
     const double cell = radius_texels > 0.0 ? half_ / radius_texels : 2.0 * half_;
@@ -24,8 +23,7 @@ KernelImage Shape::rasterize_texels(double radius_texels, int supersample) const
 }
 
 KernelImage Shape::rasterize_region(int n, double cell, int supersample) const {
-    if (supersample < 1)
-        throw InputError("supersample: must be >= 1, got " + std::to_string(supersample));
+    if (supersample < 1) throw InputError("supersample: must be >= 1, got " + std::to_string(supersample));
     KernelImage k;
     k.n = n;
     k.cell = cell;
@@ -56,10 +54,12 @@ KernelImage Shape::rasterize_region(int n, double cell, int supersample) const {
     // Fold the float rounding residual into the peak so the uploaded weights sum to 1 as
     // closely as float allows; weight_sum records what they really sum to.
     double fsum = 0.0;
-    for (float w : k.weights) fsum += w;
+    for (float w : k.weights)
+        fsum += w;
     k.weights[peak] = static_cast<float>(k.weights[peak] + (1.0 - fsum));
     k.weight_sum = 0.0;
-    for (float w : k.weights) k.weight_sum += w;
+    for (float w : k.weights)
+        k.weight_sum += w;
     return k;
 }
 

@@ -1,13 +1,12 @@
 #include "komorebi/sun/separable.hpp"
 
+#include "komorebi/base/error.hpp"
+
+#include <Eigen/SVD>
 #include <algorithm>
 #include <cmath>
 #include <string>
 #include <vector>
-
-#include <Eigen/SVD>
-
-#include "komorebi/base/error.hpp"
 
 namespace kmr::sun {
 namespace {
@@ -15,7 +14,8 @@ namespace {
 Eigen::MatrixXd to_matrix(const KernelImage& k) {
     Eigen::MatrixXd m(k.n, k.n);
     for (int y = 0; y < k.n; ++y)
-        for (int x = 0; x < k.n; ++x) m(y, x) = k.at(y, x);
+        for (int x = 0; x < k.n; ++x)
+            m(y, x) = k.at(y, x);
     return m;
 }
 
@@ -31,8 +31,7 @@ double SeparableKernel::at(int row, int col) const {
 
 SeparableKernel decompose(const KernelImage& kernel, int rank) {
     if (rank < 1 || rank > kernel.n)
-        throw InputError("rank: must be in [1, " + std::to_string(kernel.n) + "], got " +
-                         std::to_string(rank));
+        throw InputError("rank: must be in [1, " + std::to_string(kernel.n) + "], got " + std::to_string(rank));
     const Eigen::MatrixXd m = to_matrix(kernel);
     const Eigen::JacobiSVD<Eigen::MatrixXd> svd(m, Eigen::ComputeFullU | Eigen::ComputeFullV);
     const Eigen::VectorXd& sigma = svd.singularValues();
@@ -73,10 +72,8 @@ SeparableKernel decompose(const KernelImage& kernel, int rank) {
 
 int choose_rank(const KernelImage& kernel, double error_budget, int max_rank) {
     if (!std::isfinite(error_budget) || error_budget < 0.0)
-        throw InputError("error_budget: must be finite and >= 0, got " +
-                         std::to_string(error_budget));
-    if (max_rank < 1)
-        throw InputError("max_rank: must be >= 1, got " + std::to_string(max_rank));
+        throw InputError("error_budget: must be finite and >= 0, got " + std::to_string(error_budget));
+    if (max_rank < 1) throw InputError("max_rank: must be >= 1, got " + std::to_string(max_rank));
     const int top = std::min(max_rank, kernel.n);
     // The rank-k Frobenius error is the norm of the dropped singular values
     // (Eckart-Young), so one SVD ranks them all.
@@ -86,8 +83,7 @@ int choose_rank(const KernelImage& kernel, double error_budget, int max_rank) {
     for (long j = sigma.size() - 1; j >= 0; --j)
         tail[static_cast<size_t>(j)] = tail[static_cast<size_t>(j) + 1] + sigma(j) * sigma(j);
     for (int k = 1; k < top; ++k)
-        if (tail[0] <= 0.0 || std::sqrt(tail[static_cast<size_t>(k)] / tail[0]) <= error_budget)
-            return k;
+        if (tail[0] <= 0.0 || std::sqrt(tail[static_cast<size_t>(k)] / tail[0]) <= error_budget) return k;
     return top;
 }
 

@@ -1,11 +1,11 @@
 #include "komorebi/sun/shape.hpp"
 
+#include "image_io.hpp"
+#include "komorebi/base/error.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <string>
-
-#include "image_io.hpp"
-#include "komorebi/base/error.hpp"
 
 namespace kmr::sun {
 namespace {
@@ -14,19 +14,19 @@ constexpr double kPi = 3.14159265358979323846;
 constexpr double kDegToRad = kPi / 180.0;
 
 void require_finite(double v, const char* name) {
-    if (!std::isfinite(v))
-        throw InputError(std::string(name) + ": must be a finite number, got " + std::to_string(v));
+    if (!std::isfinite(v)) throw InputError(std::string(name) + ": must be a finite number, got " + std::to_string(v));
 }
 
 void require_radius(double v, const char* name) {
     require_finite(v, name);
     if (!(v > 0.0 && v <= 10.0))
-        throw InputError(std::string(name) + ": must be in (0, 10] degrees, got " +
-                         std::to_string(v));
+        throw InputError(std::string(name) + ": must be in (0, 10] degrees, got " + std::to_string(v));
 }
 
 // Limb darkening I(mu)/I(1) = 1 - u (1 - mu) at squared relative radius q = (rho/R)^2.
-double limb(double u, double q) { return 1.0 - u * (1.0 - std::sqrt(std::max(0.0, 1.0 - q))); }
+double limb(double u, double q) {
+    return 1.0 - u * (1.0 - std::sqrt(std::max(0.0, 1.0 - q)));
+}
 
 // Fraction of the circle of radius rho (about the sun's centre) inside the moon
 // (centre distance d, radius m).
@@ -81,10 +81,8 @@ Shape Shape::create(const ShapeDesc& desc) {
         s.moon_r_ = std::tan(desc.moon_radius_deg.value_or(desc.radius_deg) * kDegToRad);
         const double d = std::hypot(s.moon_x_, s.moon_y_);
         s.fully_eclipsed_ = d + s.half_ <= s.moon_r_;
-        s.visible_fraction_ =
-            s.fully_eclipsed_ ? 0.0 : visible_share(s.half_, desc.limb_u, d, s.moon_r_);
-        if (s.fully_eclipsed_)
-            s.warning_ = "eclipse: the moon hides the whole sun (total eclipse); V = 0 everywhere";
+        s.visible_fraction_ = s.fully_eclipsed_ ? 0.0 : visible_share(s.half_, desc.limb_u, d, s.moon_r_);
+        if (s.fully_eclipsed_) s.warning_ = "eclipse: the moon hides the whole sun (total eclipse); V = 0 everywhere";
     }
     return s;
 }
@@ -97,10 +95,14 @@ Shape Shape::disk(double radius_deg) {
 
 bool Shape::binary() const {
     switch (desc_.kind) {
-    case ShapeKind::Disk: return true;
-    case ShapeKind::Eclipse: return desc_.limb_u == 0.0;
-    case ShapeKind::LimbDarkened: return desc_.limb_u == 0.0;
-    case ShapeKind::Image: return false;
+    case ShapeKind::Disk:
+        return true;
+    case ShapeKind::Eclipse:
+        return desc_.limb_u == 0.0;
+    case ShapeKind::LimbDarkened:
+        return desc_.limb_u == 0.0;
+    case ShapeKind::Image:
+        return false;
     }
     return false;
 }
@@ -114,7 +116,8 @@ double Shape::disk_radiance(double dr, double du) const {
 double Shape::radiance(double dr, double du) const {
     switch (desc_.kind) {
     case ShapeKind::Disk:
-    case ShapeKind::LimbDarkened: return disk_radiance(dr, du);
+    case ShapeKind::LimbDarkened:
+        return disk_radiance(dr, du);
     case ShapeKind::Eclipse: {
         const double mx = dr - moon_x_;
         const double my = du - moon_y_;

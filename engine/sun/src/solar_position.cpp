@@ -1,9 +1,9 @@
 #include "komorebi/sun/solar_position.hpp"
 
+#include "komorebi/base/error.hpp"
+
 #include <algorithm>
 #include <cmath>
-#include <string>
-
 #include <libnova/dynamical_time.h>
 #include <libnova/julian_day.h>
 #include <libnova/nutation.h>
@@ -11,14 +11,15 @@
 #include <libnova/refraction.h>
 #include <libnova/sidereal_time.h>
 #include <libnova/solar.h>
-
-#include "komorebi/base/error.hpp"
+#include <string>
 
 namespace kmr::sun {
 
 namespace {
 
-bool leap_year(int y) { return (y % 4 == 0 && y % 100 != 0) || y % 400 == 0; }
+bool leap_year(int y) {
+    return (y % 4 == 0 && y % 100 != 0) || y % 400 == 0;
+}
 
 int days_in_month(int year, int month) {
     static const int days[12] = {31, 28, 31, 30, 31, 30, 31, 31, 30, 31, 30, 31};
@@ -52,8 +53,8 @@ SolarPosition solar_position(const CivilTime& t, const Observer& o) {
     // The civil clock to a UT Julian day: local midnight's day plus the clock, minus the
     // zone offset (in days, so a negative offset moves into the next UT day by itself).
     ln_date midnight{t.year, t.month, t.day, 0, 0, 0.0};
-    const double jd = ln_get_julian_day(&midnight) +
-                      (t.hour + t.minute / 60.0 + t.second / 3600.0 - t.utc_offset_hours) / 24.0;
+    const double jd =
+        ln_get_julian_day(&midnight) + (t.hour + t.minute / 60.0 + t.second / 3600.0 - t.utc_offset_hours) / 24.0;
     // The ephemeris runs on dynamical time; Earth's rotation (the hour angle) on UT.
     const double jde = ln_get_jde(jd);
 
@@ -72,10 +73,10 @@ SolarPosition solar_position(const CivilTime& t, const Observer& o) {
     const double beta = earth.B * kDeg;
     const double epsilon = (nutation.ecliptic + nutation.obliquity) * kDeg; // true obliquity
     ln_equ_posn geocentric{};
-    geocentric.ra = std::atan2(std::sin(lambda) * std::cos(epsilon) - std::tan(beta) * std::sin(epsilon),
-                               std::cos(lambda)) / kDeg;
-    geocentric.dec = std::asin(std::sin(beta) * std::cos(epsilon) +
-                               std::cos(beta) * std::sin(epsilon) * std::sin(lambda)) / kDeg;
+    geocentric.ra =
+        std::atan2(std::sin(lambda) * std::cos(epsilon) - std::tan(beta) * std::sin(epsilon), std::cos(lambda)) / kDeg;
+    geocentric.dec =
+        std::asin(std::sin(beta) * std::cos(epsilon) + std::cos(beta) * std::sin(epsilon) * std::sin(lambda)) / kDeg;
 
     // Topocentric: the observer sits up to 6400 km off the Earth's centre (8.8" parallax).
     ln_lnlat_posn where{o.longitude_deg, o.latitude_deg};
@@ -90,7 +91,8 @@ SolarPosition solar_position(const CivilTime& t, const Observer& o) {
         std::asin(std::clamp(std::sin(phi) * std::sin(dec) + std::cos(phi) * std::cos(dec) * std::cos(H), -1.0, 1.0));
     // Azimuth eastward from north: atan2(-sin H cos d, cos phi sin d - sin phi cos d cos H).
     double azimuth = std::atan2(-std::sin(H) * std::cos(dec),
-                                std::cos(phi) * std::sin(dec) - std::sin(phi) * std::cos(dec) * std::cos(H)) / kDeg;
+                                std::cos(phi) * std::sin(dec) - std::sin(phi) * std::cos(dec) * std::cos(H)) /
+                     kDeg;
     azimuth = std::fmod(azimuth + 360.0, 360.0);
 
     SolarPosition p;
@@ -114,6 +116,8 @@ CivilTime at_time_of_day(CivilTime time, double hours) {
     return time;
 }
 
-double time_of_day_hours(const CivilTime& time) { return time.hour + time.minute / 60.0 + time.second / 3600.0; }
+double time_of_day_hours(const CivilTime& time) {
+    return time.hour + time.minute / 60.0 + time.second / 3600.0;
+}
 
 } // namespace kmr::sun

@@ -1,25 +1,22 @@
 #include "komorebi/sun/spans.hpp"
 
+#include "komorebi/base/error.hpp"
+
+#include <Eigen/Dense>
 #include <algorithm>
 #include <cmath>
 #include <string>
-
-#include <Eigen/Dense>
-
-#include "komorebi/base/error.hpp"
 
 namespace kmr::sun {
 namespace {
 
 void require_odd(int n) {
     if (n < 1 || n % 2 == 0)
-        throw InputError("kernel size n: must be odd and >= 1 for row spans, got " +
-                         std::to_string(n));
+        throw InputError("kernel size n: must be odd and >= 1 for row spans, got " + std::to_string(n));
 }
 
 void require_levels(int levels) {
-    if (levels < 1 || levels > 64)
-        throw InputError("levels: must be in [1, 64], got " + std::to_string(levels));
+    if (levels < 1 || levels > 64) throw InputError("levels: must be in [1, 64], got " + std::to_string(levels));
 }
 
 double peak_of(const KernelImage& k) {
@@ -38,9 +35,13 @@ RowSpans row_spans(const std::vector<uint8_t>& mask, int n) {
     for (int y = 0; y < n; ++y) {
         const uint8_t* row = &mask[static_cast<size_t>(y) * n];
         for (int x = 0; x < n;) {
-            if (!row[x]) { ++x; continue; }
+            if (!row[x]) {
+                ++x;
+                continue;
+            }
             const int x0 = x;
-            while (x < n && row[x]) ++x;
+            while (x < n && row[x])
+                ++x;
             out.spans.insert(out.spans.end(), {y - out.radius, x0 - out.radius, x - 1 - out.radius});
             out.texel_count += x - x0;
         }
@@ -51,8 +52,7 @@ RowSpans row_spans(const std::vector<uint8_t>& mask, int n) {
 RowSpans row_spans(const KernelImage& kernel, double threshold) {
     require_odd(kernel.n);
     if (!(threshold > 0.0 && threshold <= 1.0))
-        throw InputError("threshold: must be in (0, 1] of the peak weight, got " +
-                         std::to_string(threshold));
+        throw InputError("threshold: must be in (0, 1] of the peak weight, got " + std::to_string(threshold));
     const double cut = threshold * peak_of(kernel);
     std::vector<uint8_t> mask(kernel.values.size());
     for (size_t i = 0; i < mask.size(); ++i)
@@ -73,7 +73,8 @@ IsoLayers iso_layers(const KernelImage& kernel, int levels) {
         const double cut = (l - 0.5) / levels * peak;
         std::vector<uint8_t> m(cells);
         int count = 0;
-        for (size_t i = 0; i < cells; ++i) count += m[i] = kernel.values[i] >= cut ? 1 : 0;
+        for (size_t i = 0; i < cells; ++i)
+            count += m[i] = kernel.values[i] >= cut ? 1 : 0;
         // Skip empty layers and layers identical to the previous one (no new information).
         if (count == 0 || (!area.empty() && count == area.back())) continue;
         out.thresholds.push_back(cut);
@@ -87,17 +88,20 @@ IsoLayers iso_layers(const KernelImage& kernel, int levels) {
     Eigen::MatrixXd G(L, L);
     Eigen::VectorXd b = Eigen::VectorXd::Zero(L);
     for (int l = 0; l < L; ++l) {
-        for (int m = 0; m < L; ++m) G(l, m) = area[static_cast<size_t>(std::max(l, m))];
+        for (int m = 0; m < L; ++m)
+            G(l, m) = area[static_cast<size_t>(std::max(l, m))];
         for (size_t i = 0; i < cells; ++i)
             if (out.masks[static_cast<size_t>(l) * cells + i]) b(l) += kernel.values[i];
     }
     Eigen::VectorXd w = G.ldlt().solve(b);
     double energy = 0.0;
-    for (int l = 0; l < L; ++l) energy += w(l) * area[static_cast<size_t>(l)];
+    for (int l = 0; l < L; ++l)
+        energy += w(l) * area[static_cast<size_t>(l)];
     w /= energy;
 
     out.weights.resize(static_cast<size_t>(L));
-    for (int l = 0; l < L; ++l) out.weights[static_cast<size_t>(l)] = static_cast<float>(w(l));
+    for (int l = 0; l < L; ++l)
+        out.weights[static_cast<size_t>(l)] = static_cast<float>(w(l));
     double err2 = 0.0;
     for (size_t i = 0; i < cells; ++i) {
         double v = 0.0;
@@ -115,7 +119,8 @@ std::vector<int> strip_edges(int radius) {
     const int n = 2 * radius + 1;
     std::vector<int> edges;
     if (radius <= kRowSpansUpToRadius) {
-        for (int y = 0; y <= n; ++y) edges.push_back(y);
+        for (int y = 0; y <= n; ++y)
+            edges.push_back(y);
         return edges;
     }
     // The upper half's boundaries at equal steps of the polar angle (distance from the top
@@ -129,7 +134,8 @@ std::vector<int> strip_edges(int radius) {
         const int e = std::min(std::max(static_cast<int>(std::lround(d)), edges.back() + 1), radius);
         if (e > edges.back()) edges.push_back(e);
     }
-    for (int j = static_cast<int>(edges.size()) - 1; j >= 0; --j) edges.push_back(n - edges[static_cast<size_t>(j)]);
+    for (int j = static_cast<int>(edges.size()) - 1; j >= 0; --j)
+        edges.push_back(n - edges[static_cast<size_t>(j)]);
     return edges;
 }
 
@@ -148,8 +154,10 @@ void append_strips(const std::vector<uint8_t>& mask, int n, const std::vector<in
         std::fill(cover.begin(), cover.end(), 0);
         long texels = 0;
         for (int y = y0; y <= y1; ++y)
-            for (int x = 0; x < n; ++x) cover[x] += mask[static_cast<size_t>(y) * n + x];
-        for (int c : cover) texels += c;
+            for (int x = 0; x < n; ++x)
+                cover[x] += mask[static_cast<size_t>(y) * n + x];
+        for (int c : cover)
+            texels += c;
         if (texels == 0) continue;
         // The columns covered in at least `cut` of the strip's rows, with the cut whose boxes
         // come closest to the strip's texel count (a disk's strip then has its mean width).
@@ -157,22 +165,28 @@ void append_strips(const std::vector<uint8_t>& mask, int n, const std::vector<in
         long best_gap = -1;
         for (int c = 1; c <= h; ++c) {
             long area = 0;
-            for (int k : cover) area += k >= c ? h : 0;
+            for (int k : cover)
+                area += k >= c ? h : 0;
             const long gap = area > 0 ? std::abs(area - texels) : -1;
             if (gap >= 0 && (best_gap < 0 || gap < best_gap)) best_gap = gap, cut = c;
         }
         long box_texels = 0;
         const size_t first = t.weights.size();
         for (int x = 0; x < n;) {
-            if (cover[x] < cut) { ++x; continue; }
+            if (cover[x] < cut) {
+                ++x;
+                continue;
+            }
             const int x0 = x;
-            while (x < n && cover[x] >= cut) ++x;
+            while (x < n && cover[x] >= cut)
+                ++x;
             t.spans.insert(t.spans.end(), {y0 - radius, x0 - radius, x - 1 - radius, y1 - radius});
             t.weights.push_back(0.0f);
             box_texels += static_cast<long>(x - x0) * h;
         }
         const float scale = static_cast<float>(static_cast<double>(texels) / static_cast<double>(box_texels));
-        for (size_t i = first; i < t.weights.size(); ++i) t.weights[i] = layer_weight * scale;
+        for (size_t i = first; i < t.weights.size(); ++i)
+            t.weights[i] = layer_weight * scale;
     }
 }
 
@@ -180,8 +194,7 @@ void append_strips(const std::vector<uint8_t>& mask, int n, const std::vector<in
 
 SpanTable build_span_table(const Shape& shape, int max_radius, int levels) {
     if (max_radius < 0 || max_radius > 1024)
-        throw InputError("max_radius: must be in [0, 1024] texels, got " +
-                         std::to_string(max_radius));
+        throw InputError("max_radius: must be in [0, 1024] texels, got " + std::to_string(max_radius));
     require_levels(levels);
     SpanTable t;
     t.max_radius = max_radius;

@@ -5,13 +5,12 @@
 //
 //   komorebi_sun_images <crescent.png> <star.png> <F.png>
 
+#include <OpenImageIO/imageio.h>
 #include <cmath>
 #include <cstdio>
 #include <functional>
 #include <string>
 #include <vector>
-
-#include <OpenImageIO/imageio.h>
 
 namespace {
 
@@ -80,13 +79,12 @@ int main(int argc, char** argv) {
         return 2;
     }
     // Crescent: the sun's disk minus a moon offset toward the upper right.
-    const auto crescent = render(64, [](double x, double y) {
-        return x * x + y * y < 0.97 * 0.97 && std::hypot(x - 0.45, y - 0.25) >= 0.97;
-    });
+    const auto crescent = render(
+        64, [](double x, double y) { return x * x + y * y < 0.97 * 0.97 && std::hypot(x - 0.45, y - 0.25) >= 0.97; });
     std::vector<unsigned char> f(16 * 16);
     for (int row = 0; row < 16; ++row)
-        for (int col = 0; col < 16; ++col) f[static_cast<size_t>(row) * 16 + col] = in_f(row, col) ? 255 : 0;
-    const bool ok = write(argv[1], 64, crescent) && write(argv[2], 64, render(64, in_star)) &&
-                    write(argv[3], 16, f);
+        for (int col = 0; col < 16; ++col)
+            f[static_cast<size_t>(row) * 16 + col] = in_f(row, col) ? 255 : 0;
+    const bool ok = write(argv[1], 64, crescent) && write(argv[2], 64, render(64, in_star)) && write(argv[3], 16, f);
     return ok ? 0 : 1;
 }

@@ -1,16 +1,17 @@
 #include "komorebi/vk/check.hpp"
 
+#include "komorebi/base/error.hpp"
+
 #include <string>
 #include <string_view>
-
-#include "komorebi/base/error.hpp"
 
 namespace kmr::vk {
 
 const char* result_name(VkResult result) {
     switch (result) {
-#define KMR_CASE(r) \
-    case r: return #r;
+#define KMR_CASE(r)                                                                                                    \
+    case r:                                                                                                            \
+        return #r;
         KMR_CASE(VK_SUCCESS)
         KMR_CASE(VK_NOT_READY)
         KMR_CASE(VK_TIMEOUT)
@@ -36,7 +37,8 @@ const char* result_name(VkResult result) {
         KMR_CASE(VK_ERROR_NATIVE_WINDOW_IN_USE_KHR)
         KMR_CASE(VK_ERROR_OUT_OF_DATE_KHR)
 #undef KMR_CASE
-    default: return "VkResult(unknown)";
+    default:
+        return "VkResult(unknown)";
     }
 }
 

@@ -9,18 +9,24 @@ namespace {
 
 VkDescriptorType descriptor_type(Slot slot) {
     switch (slot) {
-    case Slot::StorageImage: return VK_DESCRIPTOR_TYPE_STORAGE_IMAGE;
-    case Slot::SampledImage: return VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
-    case Slot::StorageBuffer: return VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
+    case Slot::StorageImage:
+        return VK_DESCRIPTOR_TYPE_STORAGE_IMAGE;
+    case Slot::SampledImage:
+        return VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
+    case Slot::StorageBuffer:
+        return VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
     }
     return VK_DESCRIPTOR_TYPE_MAX_ENUM;
 }
 
 const char* slot_name(Slot slot) {
     switch (slot) {
-    case Slot::StorageImage: return "storage image";
-    case Slot::SampledImage: return "sampled image";
-    case Slot::StorageBuffer: return "storage buffer";
+    case Slot::StorageImage:
+        return "storage image";
+    case Slot::SampledImage:
+        return "sampled image";
+    case Slot::StorageBuffer:
+        return "storage buffer";
     }
     return "?";
 }
@@ -52,10 +58,12 @@ Groups groups_2d(uint32_t width, uint32_t height, uint32_t group) {
     return {(width + group - 1) / group, (height + group - 1) / group, 1};
 }
 
-Groups groups_1d(uint32_t count, uint32_t group) { return {(count + group - 1) / group, 1, 1}; }
+Groups groups_1d(uint32_t count, uint32_t group) {
+    return {(count + group - 1) / group, 1, 1};
+}
 
-ComputeKernel::ComputeKernel(const Context& ctx, std::string shader, std::vector<Binding> bindings,
-                             uint32_t push_bytes, const std::vector<SpecConstant>& spec)
+ComputeKernel::ComputeKernel(const Context& ctx, std::string shader, std::vector<Binding> bindings, uint32_t push_bytes,
+                             const std::vector<SpecConstant>& spec)
     : ctx_(&ctx), shader_(std::move(shader)), bindings_(std::move(bindings)), push_bytes_(push_bytes) {
     std::vector<VkDescriptorSetLayoutBinding> layout;
     for (uint32_t i = 0; i < bindings_.size(); ++i)
@@ -63,8 +71,8 @@ ComputeKernel::ComputeKernel(const Context& ctx, std::string shader, std::vector
     pipeline_ = create_compute_pipeline(ctx, shader_, layout, push_bytes_, spec);
 }
 
-void ComputeKernel::record(VkCommandBuffer cmd, std::span<const Bound> resources, const void* push,
-                           uint32_t push_bytes, Groups groups) const {
+void ComputeKernel::record(VkCommandBuffer cmd, std::span<const Bound> resources, const void* push, uint32_t push_bytes,
+                           Groups groups) const {
     if (!ctx_) throw RuntimeError("ComputeKernel::dispatch on a kernel that was never created");
     if (resources.size() != bindings_.size())
         throw RuntimeError(shader_ + ": " + std::to_string(resources.size()) + " resources for " +
@@ -83,15 +91,16 @@ void ComputeKernel::record(VkCommandBuffer cmd, std::span<const Bound> resources
         w.dstBinding = i;
         w.descriptorCount = 1;
         w.descriptorType = descriptor_type(r.slot);
-        if (r.slot == Slot::StorageBuffer) w.pBufferInfo = &r.buffer;
-        else w.pImageInfo = &r.image;
+        if (r.slot == Slot::StorageBuffer)
+            w.pBufferInfo = &r.buffer;
+        else
+            w.pImageInfo = &r.image;
         writes.push_back(w);
         ++i;
     }
     vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipeline_.pipeline.get());
     ctx_->push_descriptors(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipeline_.layout.get(), 0, writes);
-    if (push_bytes)
-        vkCmdPushConstants(cmd, pipeline_.layout.get(), VK_SHADER_STAGE_COMPUTE_BIT, 0, push_bytes, push);
+    if (push_bytes) vkCmdPushConstants(cmd, pipeline_.layout.get(), VK_SHADER_STAGE_COMPUTE_BIT, 0, push_bytes, push);
     vkCmdDispatch(cmd, groups.x, groups.y, groups.z);
 }
 

@@ -1,11 +1,11 @@
 #include "komorebi/vk/context.hpp"
 
+#include "komorebi/base/error.hpp"
+#include "komorebi/vk/check.hpp"
+
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
-
-#include "komorebi/base/error.hpp"
-#include "komorebi/vk/check.hpp"
 
 namespace kmr::vk {
 
@@ -158,8 +158,8 @@ Context::Context(const HostVulkan& host) : borrowed_(true) {
     queue_family_ = host.queue_family;
     device_info_ = describe(physical_device_, VK_NULL_HANDLE);
     if (!device_info_.unsuitable_reason.empty())
-        throw RuntimeError("the host's device '" + device_info_.name + "' cannot run Komorebi: " +
-                           device_info_.unsuitable_reason);
+        throw RuntimeError("the host's device '" + device_info_.name +
+                           "' cannot run Komorebi: " + device_info_.unsuitable_reason);
     vkGetPhysicalDeviceProperties(physical_device_, &properties_);
     vkGetPhysicalDeviceMemoryProperties(physical_device_, &memory_properties_);
     // Debug names and labels only if the host enabled VK_EXT_debug_utils (null otherwise).
@@ -169,17 +169,18 @@ Context::Context(const HostVulkan& host) : borrowed_(true) {
         vkGetInstanceProcAddr(instance_, "vkCmdBeginDebugUtilsLabelEXT"));
     cmd_end_label_ = reinterpret_cast<PFN_vkCmdEndDebugUtilsLabelEXT>(
         vkGetInstanceProcAddr(instance_, "vkCmdEndDebugUtilsLabelEXT"));
-    cmd_push_descriptor_set_ = reinterpret_cast<PFN_vkCmdPushDescriptorSetKHR>(
-        vkGetDeviceProcAddr(device_, "vkCmdPushDescriptorSetKHR"));
-    if (!cmd_push_descriptor_set_)
-        throw RuntimeError("the host's device was created without VK_KHR_push_descriptor");
+    cmd_push_descriptor_set_ =
+        reinterpret_cast<PFN_vkCmdPushDescriptorSetKHR>(vkGetDeviceProcAddr(device_, "vkCmdPushDescriptorSetKHR"));
+    if (!cmd_push_descriptor_set_) throw RuntimeError("the host's device was created without VK_KHR_push_descriptor");
     VkCommandPoolCreateInfo pool{VK_STRUCTURE_TYPE_COMMAND_POOL_CREATE_INFO};
     pool.flags = VK_COMMAND_POOL_CREATE_TRANSIENT_BIT | VK_COMMAND_POOL_CREATE_RESET_COMMAND_BUFFER_BIT;
     pool.queueFamilyIndex = queue_family_;
     KMR_VK_CHECK(vkCreateCommandPool(device_, &pool, nullptr, &transient_pool_));
 }
 
-std::vector<const char*> Context::required_device_extensions() { return {VK_KHR_PUSH_DESCRIPTOR_EXTENSION_NAME}; }
+std::vector<const char*> Context::required_device_extensions() {
+    return {VK_KHR_PUSH_DESCRIPTOR_EXTENSION_NAME};
+}
 
 void Context::enable_required_features(VkPhysicalDeviceFeatures& f10, VkPhysicalDeviceVulkan12Features& f12,
                                        VkPhysicalDeviceVulkan13Features& f13) {
@@ -190,7 +191,9 @@ void Context::enable_required_features(VkPhysicalDeviceFeatures& f10, VkPhysical
     f13.maintenance4 = VK_TRUE; // glslang emits LocalSizeId for vulkan1.3 targets
 }
 
-Context::~Context() { destroy(); }
+Context::~Context() {
+    destroy();
+}
 
 void Context::destroy() {
     if (borrowed_) {
@@ -226,7 +229,8 @@ void Context::destroy() {
 
 void Context::create_instance(const ContextOptions& options) {
     std::vector<const char*> extensions = {VK_EXT_DEBUG_UTILS_EXTENSION_NAME};
-    for (const auto& e : options.instance_extensions) extensions.push_back(e.c_str());
+    for (const auto& e : options.instance_extensions)
+        extensions.push_back(e.c_str());
 
     std::vector<const char*> layers;
     if (validation_ != Validation::Off) {
@@ -235,7 +239,8 @@ void Context::create_instance(const ContextOptions& options) {
         std::vector<VkLayerProperties> available(n);
         KMR_VK_CHECK(vkEnumerateInstanceLayerProperties(&n, available.data()));
         bool found = false;
-        for (const auto& l : available) found |= std::strcmp(l.layerName, kValidationLayer) == 0;
+        for (const auto& l : available)
+            found |= std::strcmp(l.layerName, kValidationLayer) == 0;
         if (!found)
             throw RuntimeError(std::string("validation was requested but ") + kValidationLayer +
                                " is not installed (apt-get install vulkan-validationlayers), "
@@ -249,16 +254,15 @@ void Context::create_instance(const ContextOptions& options) {
     app.apiVersion = VK_API_VERSION_1_3;
 
     VkDebugUtilsMessengerCreateInfoEXT messenger_info{VK_STRUCTURE_TYPE_DEBUG_UTILS_MESSENGER_CREATE_INFO_EXT};
-    messenger_info.messageSeverity = VK_DEBUG_UTILS_MESSAGE_SEVERITY_WARNING_BIT_EXT |
-                                     VK_DEBUG_UTILS_MESSAGE_SEVERITY_ERROR_BIT_EXT;
+    messenger_info.messageSeverity =
+        VK_DEBUG_UTILS_MESSAGE_SEVERITY_WARNING_BIT_EXT | VK_DEBUG_UTILS_MESSAGE_SEVERITY_ERROR_BIT_EXT;
     messenger_info.messageType = VK_DEBUG_UTILS_MESSAGE_TYPE_GENERAL_BIT_EXT |
                                  VK_DEBUG_UTILS_MESSAGE_TYPE_VALIDATION_BIT_EXT |
                                  VK_DEBUG_UTILS_MESSAGE_TYPE_PERFORMANCE_BIT_EXT;
     messenger_info.pfnUserCallback = &Context::on_message;
     messenger_info.pUserData = this;
 
-    const VkValidationFeatureEnableEXT sync_feature =
-        VK_VALIDATION_FEATURE_ENABLE_SYNCHRONIZATION_VALIDATION_EXT;
+    const VkValidationFeatureEnableEXT sync_feature = VK_VALIDATION_FEATURE_ENABLE_SYNCHRONIZATION_VALIDATION_EXT;
     VkValidationFeaturesEXT features{VK_STRUCTURE_TYPE_VALIDATION_FEATURES_EXT};
     features.enabledValidationFeatureCount = 1;
     features.pEnabledValidationFeatures = &sync_feature;
@@ -291,7 +295,8 @@ void Context::create_instance(const ContextOptions& options) {
 void Context::choose_physical_device(const ContextOptions& options) {
     std::vector<VkPhysicalDevice> devices = enumerate_physical_devices(instance_);
     std::vector<DeviceInfo> infos;
-    for (VkPhysicalDevice pd : devices) infos.push_back(describe(pd, surface_));
+    for (VkPhysicalDevice pd : devices)
+        infos.push_back(describe(pd, surface_));
     std::string request = options.device.empty() ? env("KOMOREBI_DEVICE") : options.device;
     size_t index = select_device(infos, request);
     physical_device_ = devices[index];
@@ -323,8 +328,8 @@ void Context::create_device(bool want_swapchain) {
     info.ppEnabledExtensionNames = extensions.data();
     KMR_VK_CHECK(vkCreateDevice(physical_device_, &info, nullptr, &device_));
     vkGetDeviceQueue(device_, queue_family_, 0, &queue_);
-    cmd_push_descriptor_set_ = reinterpret_cast<PFN_vkCmdPushDescriptorSetKHR>(
-        vkGetDeviceProcAddr(device_, "vkCmdPushDescriptorSetKHR"));
+    cmd_push_descriptor_set_ =
+        reinterpret_cast<PFN_vkCmdPushDescriptorSetKHR>(vkGetDeviceProcAddr(device_, "vkCmdPushDescriptorSetKHR"));
 
     VkCommandPoolCreateInfo pool{VK_STRUCTURE_TYPE_COMMAND_POOL_CREATE_INFO};
     pool.flags = VK_COMMAND_POOL_CREATE_TRANSIENT_BIT | VK_COMMAND_POOL_CREATE_RESET_COMMAND_BUFFER_BIT;
@@ -334,8 +339,7 @@ void Context::create_device(bool want_swapchain) {
 
 VKAPI_ATTR VkBool32 VKAPI_CALL Context::on_message(VkDebugUtilsMessageSeverityFlagBitsEXT severity,
                                                    VkDebugUtilsMessageTypeFlagsEXT,
-                                                   const VkDebugUtilsMessengerCallbackDataEXT* data,
-                                                   void* user) {
+                                                   const VkDebugUtilsMessengerCallbackDataEXT* data, void* user) {
     auto* self = static_cast<Context*>(user);
     const bool error = severity & VK_DEBUG_UTILS_MESSAGE_SEVERITY_ERROR_BIT_EXT;
     (error ? self->errors_ : self->warnings_)++;
@@ -364,18 +368,14 @@ void Context::end_label(VkCommandBuffer cmd) const {
     if (cmd_end_label_) cmd_end_label_(cmd);
 }
 
-void Context::push_descriptors(VkCommandBuffer cmd, VkPipelineBindPoint bind_point,
-                               VkPipelineLayout layout, uint32_t set,
-                               const std::vector<VkWriteDescriptorSet>& writes) const {
-    cmd_push_descriptor_set_(cmd, bind_point, layout, set, static_cast<uint32_t>(writes.size()),
-                             writes.data());
+void Context::push_descriptors(VkCommandBuffer cmd, VkPipelineBindPoint bind_point, VkPipelineLayout layout,
+                               uint32_t set, const std::vector<VkWriteDescriptorSet>& writes) const {
+    cmd_push_descriptor_set_(cmd, bind_point, layout, set, static_cast<uint32_t>(writes.size()), writes.data());
 }
 
 uint32_t Context::find_memory_type(uint32_t type_bits, VkMemoryPropertyFlags flags) const {
     for (uint32_t i = 0; i < memory_properties_.memoryTypeCount; ++i)
-        if ((type_bits & (1u << i)) &&
-            (memory_properties_.memoryTypes[i].propertyFlags & flags) == flags)
-            return i;
+        if ((type_bits & (1u << i)) && (memory_properties_.memoryTypes[i].propertyFlags & flags) == flags) return i;
     throw RuntimeError("no memory type with flags " + std::to_string(flags) + " among bits " +
                        std::to_string(type_bits));
 }

@@ -20,8 +20,8 @@ UniqueDescriptorSetLayout create_set_layout(const Context& ctx,
     return UniqueDescriptorSetLayout(ctx.device(), layout);
 }
 
-UniquePipelineLayout create_layout(const Context& ctx, VkDescriptorSetLayout set_layout,
-                                   uint32_t push_bytes, VkShaderStageFlags stages) {
+UniquePipelineLayout create_layout(const Context& ctx, VkDescriptorSetLayout set_layout, uint32_t push_bytes,
+                                   VkShaderStageFlags stages) {
     VkPushConstantRange range{stages, 0, push_bytes};
     VkPipelineLayoutCreateInfo info{VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO};
     info.setLayoutCount = 1;
@@ -35,16 +35,19 @@ UniquePipelineLayout create_layout(const Context& ctx, VkDescriptorSetLayout set
 
 VkPipelineColorBlendAttachmentState blend_state(Blend mode) {
     VkPipelineColorBlendAttachmentState b{};
-    b.colorWriteMask = VK_COLOR_COMPONENT_R_BIT | VK_COLOR_COMPONENT_G_BIT | VK_COLOR_COMPONENT_B_BIT |
-                       VK_COLOR_COMPONENT_A_BIT;
+    b.colorWriteMask =
+        VK_COLOR_COMPONENT_R_BIT | VK_COLOR_COMPONENT_G_BIT | VK_COLOR_COMPONENT_B_BIT | VK_COLOR_COMPONENT_A_BIT;
     b.blendEnable = mode != Blend::None;
     b.srcColorBlendFactor = b.srcAlphaBlendFactor = VK_BLEND_FACTOR_ONE;
     b.dstColorBlendFactor = b.dstAlphaBlendFactor = VK_BLEND_FACTOR_ONE;
     b.colorBlendOp = b.alphaBlendOp = VK_BLEND_OP_ADD;
     switch (mode) {
     case Blend::None:
-    case Blend::Add: break;
-    case Blend::Max: b.colorBlendOp = b.alphaBlendOp = VK_BLEND_OP_MAX; break;
+    case Blend::Add:
+        break;
+    case Blend::Max:
+        b.colorBlendOp = b.alphaBlendOp = VK_BLEND_OP_MAX;
+        break;
     case Blend::AddRgbMultiplyA:
         b.srcAlphaBlendFactor = VK_BLEND_FACTOR_ZERO;
         b.dstAlphaBlendFactor = VK_BLEND_FACTOR_SRC_ALPHA;
@@ -69,7 +72,8 @@ UniqueShaderModule create_shader_module(const Context& ctx, const std::string& n
     std::span<const uint32_t> words = shaders::find(name);
     if (words.empty()) {
         std::string known;
-        for (auto n : shaders::names()) known += " " + std::string(n);
+        for (auto n : shaders::names())
+            known += " " + std::string(n);
         throw RuntimeError("shader '" + name + "' is not embedded; known:" + known);
     }
     VkShaderModuleCreateInfo info{VK_STRUCTURE_TYPE_SHADER_MODULE_CREATE_INFO};
@@ -122,9 +126,10 @@ Pipeline create_graphics_pipeline(const Context& ctx, const GraphicsPipelineDesc
     UniqueShaderModule vs = create_shader_module(ctx, desc.vertex_shader);
     UniqueShaderModule fs = create_shader_module(ctx, desc.fragment_shader);
 
-    VkPipelineShaderStageCreateInfo shader_stages[2] = {
-        {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO, nullptr, 0, VK_SHADER_STAGE_VERTEX_BIT, vs.get(), "main", nullptr},
-        {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO, nullptr, 0, VK_SHADER_STAGE_FRAGMENT_BIT, fs.get(), "main", nullptr}};
+    VkPipelineShaderStageCreateInfo shader_stages[2] = {{VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO, nullptr,
+                                                         0, VK_SHADER_STAGE_VERTEX_BIT, vs.get(), "main", nullptr},
+                                                        {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO, nullptr,
+                                                         0, VK_SHADER_STAGE_FRAGMENT_BIT, fs.get(), "main", nullptr}};
 
     VkPipelineVertexInputStateCreateInfo vertex_input{VK_STRUCTURE_TYPE_PIPELINE_VERTEX_INPUT_STATE_CREATE_INFO};
     vertex_input.vertexBindingDescriptionCount = static_cast<uint32_t>(desc.vertex_bindings.size());

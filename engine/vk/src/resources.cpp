@@ -1,10 +1,10 @@
 #include "komorebi/vk/resources.hpp"
 
-#include <atomic>
-
 #include "komorebi/base/error.hpp"
 #include "komorebi/vk/check.hpp"
 #include "komorebi/vk/context.hpp"
+
+#include <atomic>
 
 namespace kmr::vk {
 
@@ -28,7 +28,9 @@ void free_memory(VkDevice device, VkDeviceMemory memory, const VkAllocationCallb
     if (memory != VK_NULL_HANDLE) --g_live_allocations;
 }
 
-MemoryAllocationCounts memory_allocation_counts() { return {g_live_allocations.load(), g_total_allocations.load()}; }
+MemoryAllocationCounts memory_allocation_counts() {
+    return {g_live_allocations.load(), g_total_allocations.load()};
+}
 
 UniqueMemory allocate_memory(const Context& ctx, const VkMemoryAllocateInfo& info, const std::string& name) {
     VkDeviceMemory memory = VK_NULL_HANDLE;
@@ -62,18 +64,23 @@ VkImageAspectFlags aspect_of(VkFormat format) {
     switch (format) {
     case VK_FORMAT_D16_UNORM:
     case VK_FORMAT_D32_SFLOAT:
-    case VK_FORMAT_X8_D24_UNORM_PACK32: return VK_IMAGE_ASPECT_DEPTH_BIT;
+    case VK_FORMAT_X8_D24_UNORM_PACK32:
+        return VK_IMAGE_ASPECT_DEPTH_BIT;
     case VK_FORMAT_D24_UNORM_S8_UINT:
-    case VK_FORMAT_D32_SFLOAT_S8_UINT: return VK_IMAGE_ASPECT_DEPTH_BIT | VK_IMAGE_ASPECT_STENCIL_BIT;
-    default: return VK_IMAGE_ASPECT_COLOR_BIT;
+    case VK_FORMAT_D32_SFLOAT_S8_UINT:
+        return VK_IMAGE_ASPECT_DEPTH_BIT | VK_IMAGE_ASPECT_STENCIL_BIT;
+    default:
+        return VK_IMAGE_ASPECT_COLOR_BIT;
     }
 }
 
 uint32_t texel_size(VkFormat format) {
     switch (format) {
-    case VK_FORMAT_R8_UNORM: return 1;
+    case VK_FORMAT_R8_UNORM:
+        return 1;
     case VK_FORMAT_R16_SFLOAT:
-    case VK_FORMAT_D16_UNORM: return 2;
+    case VK_FORMAT_D16_UNORM:
+        return 2;
     case VK_FORMAT_R8G8B8A8_UNORM:
     case VK_FORMAT_R8G8B8A8_SRGB:
     case VK_FORMAT_B8G8R8A8_UNORM:
@@ -82,13 +89,17 @@ uint32_t texel_size(VkFormat format) {
     case VK_FORMAT_R32_UINT:
     case VK_FORMAT_R16G16_SFLOAT:
     case VK_FORMAT_D32_SFLOAT:
-    case VK_FORMAT_A2B10G10R10_UNORM_PACK32: return 4;
+    case VK_FORMAT_A2B10G10R10_UNORM_PACK32:
+        return 4;
     case VK_FORMAT_R32G32_SFLOAT:
     case VK_FORMAT_R32G32_UINT:
-    case VK_FORMAT_R16G16B16A16_SFLOAT: return 8;
+    case VK_FORMAT_R16G16B16A16_SFLOAT:
+        return 8;
     case VK_FORMAT_R32G32B32A32_SFLOAT:
-    case VK_FORMAT_R32G32B32A32_UINT: return 16;
-    default: throw RuntimeError("texel_size: format " + std::to_string(format) + " not in the table");
+    case VK_FORMAT_R32G32B32A32_UINT:
+        return 16;
+    default:
+        throw RuntimeError("texel_size: format " + std::to_string(format) + " not in the table");
     }
 }
 
@@ -117,8 +128,7 @@ void check_image_extent(const Context& ctx, const ImageDesc& desc) {
 }
 
 UniqueImage create_image_unbound(const Context& ctx, const ImageDesc& desc) {
-    if (desc.width == 0 || desc.height == 0)
-        throw RuntimeError("image '" + desc.name + "' has a zero extent");
+    if (desc.width == 0 || desc.height == 0) throw RuntimeError("image '" + desc.name + "' has a zero extent");
     check_image_extent(ctx, desc);
     const VkImageCreateInfo info = image_create_info(desc.width, desc.height, desc.format, desc.mip_levels, desc.usage);
     VkImage image = VK_NULL_HANDLE;

@@ -1,10 +1,10 @@
 #include "komorebi/vk/swapchain.hpp"
 
-#include <algorithm>
-
 #include "komorebi/base/error.hpp"
 #include "komorebi/vk/check.hpp"
 #include "komorebi/vk/context.hpp"
+
+#include <algorithm>
 
 namespace kmr::vk {
 
@@ -54,7 +54,9 @@ Swapchain::Swapchain(const Context& ctx, std::function<VkExtent2D()> framebuffer
     create();
 }
 
-Swapchain::~Swapchain() { vkDeviceWaitIdle(ctx_.device()); }
+Swapchain::~Swapchain() {
+    vkDeviceWaitIdle(ctx_.device());
+}
 
 void Swapchain::destroy_images() {
     views_.clear();
@@ -132,8 +134,8 @@ std::optional<Swapchain::Frame> Swapchain::acquire() {
     VkFence fence = in_flight_[slot_].get();
     KMR_VK_CHECK(vkWaitForFences(device, 1, &fence, VK_TRUE, UINT64_MAX));
     uint32_t index = 0;
-    VkResult r = vkAcquireNextImageKHR(device, swapchain_.get(), UINT64_MAX, acquired_[slot_].get(), VK_NULL_HANDLE,
-                                       &index);
+    VkResult r =
+        vkAcquireNextImageKHR(device, swapchain_.get(), UINT64_MAX, acquired_[slot_].get(), VK_NULL_HANDLE, &index);
     if (r == VK_ERROR_OUT_OF_DATE_KHR) {
         needs_recreate_ = true;
         return std::nullopt;

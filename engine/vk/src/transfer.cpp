@@ -1,10 +1,10 @@
 #include "komorebi/vk/transfer.hpp"
 
-#include <algorithm>
-#include <cstring>
-
 #include "komorebi/vk/context.hpp"
 #include "komorebi/vk/resources.hpp"
+
+#include <algorithm>
+#include <cstring>
 
 namespace kmr::vk {
 
@@ -27,8 +27,8 @@ VkDeviceSize image_bytes(const Image& image) {
 
 } // namespace
 
-void image_barrier(VkCommandBuffer cmd, VkImage image, VkImageAspectFlags aspect, ImageState from,
-                   ImageState to, uint32_t mip_levels) {
+void image_barrier(VkCommandBuffer cmd, VkImage image, VkImageAspectFlags aspect, ImageState from, ImageState to,
+                   uint32_t mip_levels) {
     VkImageMemoryBarrier2 barrier{VK_STRUCTURE_TYPE_IMAGE_MEMORY_BARRIER_2};
     barrier.srcStageMask = from.stage;
     barrier.srcAccessMask = from.access;
@@ -46,8 +46,7 @@ void image_barrier(VkCommandBuffer cmd, VkImage image, VkImageAspectFlags aspect
     vkCmdPipelineBarrier2(cmd, &dep);
 }
 
-void upload_buffer(const Context& ctx, const Buffer& dst, const void* data, VkDeviceSize bytes,
-                   VkDeviceSize offset) {
+void upload_buffer(const Context& ctx, const Buffer& dst, const void* data, VkDeviceSize bytes, VkDeviceSize offset) {
     if (bytes == 0) return;
     Buffer stage = staging(ctx, bytes, VK_BUFFER_USAGE_TRANSFER_SRC_BIT, "staging.upload");
     std::memcpy(stage.mapped(), data, bytes);
@@ -104,8 +103,7 @@ std::vector<uint8_t> download_image(const Context& ctx, const Image& src, ImageS
     ctx.submit_and_wait([&](VkCommandBuffer cmd) {
         image_barrier(cmd, src.handle(), aspect, before, transfer_src, src.desc().mip_levels);
         VkBufferImageCopy region = whole_mip0(src);
-        vkCmdCopyImageToBuffer(cmd, src.handle(), VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, stage.handle(), 1,
-                               &region);
+        vkCmdCopyImageToBuffer(cmd, src.handle(), VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, stage.handle(), 1, &region);
         // Back to the caller's layout; the next user synchronises against the copy read.
         ImageState back{before.layout, VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_NONE};
         if (back.layout == VK_IMAGE_LAYOUT_UNDEFINED) back.layout = VK_IMAGE_LAYOUT_GENERAL;

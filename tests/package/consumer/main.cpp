@@ -1,12 +1,12 @@
 // Fits the module's light space for a noon sun and checks the installed GLSL include is
 // where the package says. Exit 0 on success. Includes the whole integration API
 // (komorebi/komorebi.hpp), so every public header compiles in a consumer's build.
-#include <cstdio>
-#include <filesystem>
-
 #include "komorebi/komorebi.hpp"
 #include "komorebi/light_space.hpp"
 #include "komorebi/sun/frame.hpp"
+
+#include <cstdio>
+#include <filesystem>
 
 int main() {
     kmr::LightSpaceRequest q;

@@ -2,11 +2,10 @@
 // A pinhole camera, and the part of the ground it sees: the receivers that matter when
 // the module is fitted to the view rather than to a fixed rectangle.
 
-#include <optional>
+#include "komorebi/light_space.hpp"
 
 #include <glm/glm.hpp>
-
-#include "komorebi/light_space.hpp"
+#include <optional>
 
 namespace kmr {
 

@@ -15,10 +15,10 @@
 //   4. otherwise sat: exact row spans for binary shapes, iso-level layers for graded ones.
 // A requested method is kept as it is, with the map the receivers ask for.
 
-#include <string>
-
 #include "komorebi/kernel_method.hpp"
 #include "komorebi/light_space.hpp"
+
+#include <string>
 
 namespace kmr {
 

@@ -1,11 +1,10 @@
 #pragma once
 // Whole-image copies as render-graph passes (exports, read-backs).
 
-#include <string>
-
-#include <vulkan/vulkan.h>
-
 #include "komorebi/graph/graph.hpp"
+
+#include <string>
+#include <vulkan/vulkan.h>
 
 namespace kmr {
 

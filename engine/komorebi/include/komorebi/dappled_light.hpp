@@ -19,11 +19,6 @@
 //     the 8 x 8 tiles through the SAT, the kernel writes V = 1 or 0 there and stops;
 //   casters outside the fitted light volume are not drawn (CPU culling per mesh).
 
-#include <array>
-#include <memory>
-#include <string>
-#include <vector>
-
 #include "komorebi/gpu_scene.hpp"
 #include "komorebi/graph/graph.hpp"
 #include "komorebi/ground_map_pass.hpp"
@@ -35,6 +30,11 @@
 #include "komorebi/sun_kernel_pass.hpp"
 #include "komorebi/sun_map_pass.hpp"
 
+#include <array>
+#include <memory>
+#include <string>
+#include <vector>
+
 namespace kmr {
 
 class SunKernelMethod; // engine/komorebi/src/methods/method.hpp
@@ -45,15 +45,15 @@ struct DappledSettings {
     double sun_elevation_deg = 60.0;
     double sun_azimuth_deg = 180.0;
     KernelMethod method = KernelMethod::Auto;
-    SeparableOptions separable;       ///< rank (0: from the error budget) for separable
-    int layers = 4;                   ///< height slabs for layered, [1, 8]
-    JointOptions joint;               ///< layered: the joint integral where 2+ slabs are partial
-    PcssOptions pcss;                 ///< tap counts of the pcss baseline
-    GroundRect receivers;             ///< ground region whose visibility matters
-    double ground_texel = 0.01;       ///< metres per ground sample wanted
-    uint32_t sun_map_size = 0;        ///< 0: chosen from ground_texel and the sun
+    SeparableOptions separable; ///< rank (0: from the error budget) for separable
+    int layers = 4;             ///< height slabs for layered, [1, 8]
+    JointOptions joint;         ///< layered: the joint integral where 2+ slabs are partial
+    PcssOptions pcss;           ///< tap counts of the pcss baseline
+    GroundRect receivers;       ///< ground region whose visibility matters
+    double ground_texel = 0.01; ///< metres per ground sample wanted
+    uint32_t sun_map_size = 0;  ///< 0: chosen from ground_texel and the sun
     uint32_t max_sun_map_size = 4096;
-    WindGpu wind;                     ///< strength 0 = still
+    WindGpu wind; ///< strength 0 = still
     /// Apply the skip rules above (except the sun-down one, which always applies), and
     /// kmr::Module's reuse of an unchanged frame. Off only to measure what they save and
     /// that they change nothing.
@@ -70,18 +70,18 @@ struct DappledFrame {
     uint32_t casters_culled = 0;     ///< casting meshes outside the light volume
     LightSpace ls;
     KernelMethod method = KernelMethod::Auto; ///< the method that ran (auto resolved)
-    std::string method_reason;       ///< why auto chose it, plus the rank or slab count
-    float sun_scale = 0.0f;          ///< eclipse dimming: visible share of the sun's light
-    graph::ImageHandle sun_map;      ///< RGBA32F (sums, T)
-    graph::ImageHandle nearest;      ///< RG32F nearest and farthest caster depth
-    graph::ImageHandle visibility;   ///< R32F V in light space
+    std::string method_reason;                ///< why auto chose it, plus the rank or slab count
+    float sun_scale = 0.0f;                   ///< eclipse dimming: visible share of the sun's light
+    graph::ImageHandle sun_map;               ///< RGBA32F (sums, T)
+    graph::ImageHandle nearest;               ///< RG32F nearest and farthest caster depth
+    graph::ImageHandle visibility;            ///< R32F V in light space
     /// R32UI tile classes (SunKernelPass::TileClass) of sat and brute frames with
     /// skip_unneeded; invalid otherwise.
     graph::ImageHandle tiles;
 };
 
 class DappledLight {
-public:
+  public:
     /// `scene` must outlive this object; its origin is the light space's local origin.
     DappledLight(const vk::Context& ctx, const GpuScene& scene, const sun::Shape& shape);
     ~DappledLight();
@@ -97,7 +97,7 @@ public:
 
     const sun::Shape& shape() const { return kernel_.shape(); }
 
-private:
+  private:
     const vk::Context& ctx_;
     const GpuScene& scene_;
     SunMapPass sun_pass_;

@@ -4,10 +4,10 @@
 // the same visibility bit for bit, so kmr::Module hands out the kept image and records no
 // pass at all.
 
+#include "komorebi/dappled_light.hpp"
+
 #include <cstdint>
 #include <optional>
-
-#include "komorebi/dappled_light.hpp"
 
 namespace kmr {
 
@@ -18,7 +18,7 @@ bool same_visibility_inputs(const DappledSettings& a, const DappledSettings& b);
 
 /// Remembers what the kept visibility was computed from.
 class FrameReuse {
-public:
+  public:
     /// True when `settings` may reuse the kept visibility (and the rules are on).
     bool reusable(const DappledSettings& settings) const {
         return kept_ && settings.skip_unneeded && same_visibility_inputs(*kept_, settings);
@@ -28,7 +28,7 @@ public:
     /// Nothing is kept (casters replaced, a frame without a visibility image).
     void forget() { kept_.reset(); }
 
-private:
+  private:
     std::optional<DappledSettings> kept_;
 };
 

@@ -6,15 +6,15 @@
 //   VkCommandBuffer cmd = frames.begin();  ... record ...
 //   double ms = frames.submit_and_wait(); // submit to fence, CPU clock
 
-#include <vulkan/vulkan.h>
-
 #include "komorebi/vk/context.hpp"
 #include "komorebi/vk/unique.hpp"
+
+#include <vulkan/vulkan.h>
 
 namespace kmr {
 
 class FrameSubmitter {
-public:
+  public:
     explicit FrameSubmitter(const vk::Context& ctx);
     /// Resets the command buffer and begins it (one-time submit).
     VkCommandBuffer begin();
@@ -23,7 +23,7 @@ public:
     double submit_and_wait();
     VkCommandBuffer cmd() const { return cmd_; }
 
-private:
+  private:
     const vk::Context& ctx_;
     vk::UniqueCommandPool pool_;
     VkCommandBuffer cmd_ = VK_NULL_HANDLE;

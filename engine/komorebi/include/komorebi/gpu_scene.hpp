@@ -3,13 +3,12 @@
 // colour textures and a draw per mesh. Positions are stored relative to a local origin
 // so that scenes far from the world origin keep fp32 precision.
 
-#include <cstdint>
-#include <vector>
-
-#include <glm/glm.hpp>
-
 #include "komorebi/scene/scene.hpp"
 #include "komorebi/vk/resources.hpp"
+
+#include <cstdint>
+#include <glm/glm.hpp>
+#include <vector>
 
 namespace kmr {
 
@@ -18,8 +17,8 @@ struct GpuVertex {
     glm::vec3 position; ///< relative to GpuScene::origin
     glm::vec3 normal;
     glm::vec2 uv;
-    glm::vec3 pivot;    ///< relative to GpuScene::origin
-    glm::vec3 wind;     ///< branch weight, flutter weight, phase
+    glm::vec3 pivot; ///< relative to GpuScene::origin
+    glm::vec3 wind;  ///< branch weight, flutter weight, phase
 };
 static_assert(sizeof(GpuVertex) == 56);
 
@@ -53,7 +52,7 @@ struct GpuDraw {
 constexpr double kWindReach = 0.5;
 
 class GpuScene {
-public:
+  public:
     /// Uploads `scene`. `origin` becomes the local origin (use the receivers' centre).
     GpuScene(const vk::Context& ctx, const scene::Scene& scene, glm::dvec3 origin);
 
@@ -68,7 +67,7 @@ public:
     const scene::Bounds& caster_bounds() const { return caster_bounds_; }
     bool empty() const { return draws_.empty(); }
 
-private:
+  private:
     glm::dvec3 origin_;
     vk::Buffer vertices_;
     vk::Buffer indices_;

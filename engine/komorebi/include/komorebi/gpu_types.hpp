@@ -1,9 +1,9 @@
 #pragma once
 // CPU mirrors of the structs in shaders/common/*.glsl, packed as std430/push constants.
 
-#include <glm/glm.hpp>
-
 #include "komorebi/light_space.hpp"
+
+#include <glm/glm.hpp>
 
 namespace kmr {
 

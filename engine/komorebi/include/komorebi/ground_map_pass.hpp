@@ -2,16 +2,16 @@
 // Resamples light-space visibility onto the ground raster docs/design.md#ground-visibility-maps fixes (W x H R32F,
 // row 0 = north edge), the map `komorebi-render --visibility-out` writes.
 
-#include <vulkan/vulkan.h>
-
 #include "komorebi/gpu_types.hpp"
 #include "komorebi/light_space.hpp"
-#include "komorebi/vk/pipeline.hpp"
+#include "komorebi/vk/compute_kernel.hpp"
+
+#include <vulkan/vulkan.h>
 
 namespace kmr {
 
 class GroundMapPass {
-public:
+  public:
     static constexpr VkFormat kFormat = VK_FORMAT_R32_SFLOAT;
 
     explicit GroundMapPass(const vk::Context& ctx);
@@ -21,9 +21,8 @@ public:
     void record(VkCommandBuffer cmd, const LightSpace& ls, const GroundRect& rect, VkImageView visibility,
                 VkImageView ground, uint32_t width, uint32_t height, float scale = 1.0f) const;
 
-private:
-    const vk::Context& ctx_;
-    vk::Pipeline pipeline_;
+  private:
+    vk::ComputeKernel kernel_;
     vk::UniqueSampler sampler_;
 };
 

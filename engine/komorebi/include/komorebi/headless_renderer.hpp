@@ -2,15 +2,15 @@
 // Runs the module's frame graph offscreen (no window): dappled-light passes, the ground map and the lighting
 // pass, N frames in a row with GPU timestamps, then reads back what was asked for.
 
-#include <memory>
-#include <string>
-#include <vector>
-
 #include "komorebi/dappled_light.hpp"
 #include "komorebi/gpu_scene.hpp"
 #include "komorebi/image_io.hpp"
 #include "komorebi/lighting_pass.hpp"
 #include "komorebi/profile/frame_profile.hpp"
+
+#include <memory>
+#include <string>
+#include <vector>
 
 namespace kmr {
 
@@ -39,11 +39,11 @@ struct TileCounts {
 
 /// What came back.
 struct HeadlessResult {
-    FloatImage ground;              ///< empty unless requested
-    std::vector<uint8_t> rgba;      ///< view_width * view_height * 4, empty unless requested
-    FloatImage view_visibility;     ///< V per view pixel, with HeadlessRequest::view_visibility
-    profile::FrameProfile profile;  ///< passes grouped as sun, kernel, ground_map, lighting
-    std::string graph_dot;          ///< the last frame's compiled graph
+    FloatImage ground;             ///< empty unless requested
+    std::vector<uint8_t> rgba;     ///< view_width * view_height * 4, empty unless requested
+    FloatImage view_visibility;    ///< V per view pixel, with HeadlessRequest::view_visibility
+    profile::FrameProfile profile; ///< passes grouped as sun, kernel, ground_map, lighting
+    std::string graph_dot;         ///< the last frame's compiled graph
     std::string graph_text;
     uint64_t transient_bytes = 0;           ///< the last frame's transient memory, aliased
     uint64_t transient_bytes_unaliased = 0; ///< what it would take without aliasing
@@ -52,13 +52,13 @@ struct HeadlessResult {
 };
 
 class HeadlessRenderer {
-public:
+  public:
     HeadlessRenderer(const vk::Context& ctx, const scene::Scene& scene, const sun::Shape& shape, glm::dvec3 origin);
     ~HeadlessRenderer();
 
     HeadlessResult run(const HeadlessRequest& request);
 
-private:
+  private:
     struct Impl;
     std::unique_ptr<Impl> impl_;
 };

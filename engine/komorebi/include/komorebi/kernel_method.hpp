@@ -12,13 +12,13 @@
 namespace kmr {
 
 // X(Enumerator, "name", "what it does, one line (the README's method table)")
-#define KMR_KERNEL_METHODS(X)                                                                                  \
-    X(Brute, "brute", "gathers the rasterized shape at each receiver's radius, O(r^2): the yardstick")          \
-    X(Sat, "sat", "row spans over row prefix sums, 33 SAT strips beyond r = 16: exact for disks, O(1) in r")    \
-    X(Separable, "separable", "rank-k SVD of the shape in two 1D passes, O(k r); low ranks ring negative")     \
-    X(Layered, "layered", "K height slabs, each by sat at its own t; joint integral where 2+ slabs overlap")    \
-    X(Pcss, "pcss", "baseline: PCSS, Poisson-disk blocker search and PCF over the nearest-caster depth")       \
-    X(Hard, "hard", "V = T, no convolution: exact when every kernel is under half a texel") \
+#define KMR_KERNEL_METHODS(X)                                                                                          \
+    X(Brute, "brute", "gathers the rasterized shape at each receiver's radius, O(r^2): the yardstick")                 \
+    X(Sat, "sat", "row spans over row prefix sums, 33 SAT strips beyond r = 16: exact for disks, O(1) in r")           \
+    X(Separable, "separable", "rank-k SVD of the shape in two 1D passes, O(k r); low ranks ring negative")             \
+    X(Layered, "layered", "K height slabs, each by sat at its own t; joint integral where 2+ slabs overlap")           \
+    X(Pcss, "pcss", "baseline: PCSS, Poisson-disk blocker search and PCF over the nearest-caster depth")               \
+    X(Hard, "hard", "V = T, no convolution: exact when every kernel is under half a texel")                            \
     /* a new method: one line above this one */
 
 /// A sun-kernel method, or Auto (chosen per frame by kmr::choose_method).

@@ -18,12 +18,6 @@
 // GLSL includes: shaders/common in the source tree; ${KOMOREBI_GLSL_DIR} after
 // find_package(komorebi). docs/integration.md has the frame's passes and their costs.
 
-#include <array>
-#include <memory>
-
-#include <glm/glm.hpp>
-#include <vulkan/vulkan.h>
-
 #include "komorebi/dappled_light.hpp"
 #include "komorebi/frame_reuse.hpp"
 #include "komorebi/gpu_scene.hpp"
@@ -37,6 +31,11 @@
 #include "komorebi/vk/context.hpp"
 #include "komorebi/vk/resources.hpp"
 
+#include <array>
+#include <glm/glm.hpp>
+#include <memory>
+#include <vulkan/vulkan.h>
+
 namespace kmr {
 
 /// "0.1.0": the version this library was built as (KOMOREBI_VERSION_STRING).
@@ -44,7 +43,7 @@ const char* version_string();
 
 /// The dappled-light module for one set of casters and one sun shape.
 class Module {
-public:
+  public:
     /// Frames the host may have in flight when it uses record(): the output image of a
     /// frame is reused this many frames later.
     static constexpr uint32_t kFramesInFlight = 3;
@@ -60,7 +59,7 @@ public:
 
     /// What a frame gives a receiver's shader.
     struct Lighting {
-        bool sun_up = false;          ///< false: V = 0 everywhere (sun down or fully eclipsed)
+        bool sun_up = false; ///< false: V = 0 everywhere (sun down or fully eclipsed)
         /// True when V lives in the visibility image; false when the frame was skipped and
         /// V = uniform_visibility everywhere (0 sun down, 1 no caster in the way).
         bool mapped = false;
@@ -68,9 +67,9 @@ public:
         /// bit for bit, and the module recorded no pass (no GPU work).
         bool reused = false;
         float uniform_visibility = 0.0f;
-        float sun_scale = 0.0f;       ///< multiply the sun's irradiance by this (eclipse dimming)
+        float sun_scale = 0.0f; ///< multiply the sun's irradiance by this (eclipse dimming)
         glm::dvec3 sun_direction{0, 1, 0};
-        LightSpace light_space;       ///< the sun map's frame (CPU, double)
+        LightSpace light_space;           ///< the sun map's frame (CPU, double)
         LightSpaceGpu shader_constants{}; ///< what komorebi_visibility.glsl's functions take
         /// World position -> (u, v, depth, 1): u, v in [0, 1] over the visibility image,
         /// depth in metres along L above the map's near plane.
@@ -110,7 +109,7 @@ public:
     const GpuScene& scene() const { return *scene_; }
     const sun::Shape& shape() const { return shape_; }
 
-private:
+  private:
     /// What the last computed frame left for reuse: which path made it, its lighting and
     /// frame description, and the output image holding its V.
     enum class Path { Graph, Record };

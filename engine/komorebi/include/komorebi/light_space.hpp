@@ -9,12 +9,11 @@
 // with the map without flips. a0 and b0 are whole multiples of s from the local origin
 // (texel snapping), so a moving receiver region never makes the pattern swim.
 
-#include <cstdint>
-
-#include <glm/glm.hpp>
-
 #include "komorebi/scene/scene.hpp"
 #include "komorebi/sun/frame.hpp"
+
+#include <cstdint>
+#include <glm/glm.hpp>
 
 namespace kmr {
 
@@ -29,12 +28,13 @@ struct GroundRect {
 struct LightSpaceRequest {
     sun::SunFrame sun;
     double sun_radius_deg = 0.2666;
-    GroundRect receivers;           ///< ground region whose visibility is wanted
-    double ground_texel = 0.01;     ///< wanted ground sampling, metres per pixel
-    scene::Bounds casters;          ///< world bounds of every caster
-    glm::dvec3 local_origin{0.0};   ///< render relative to this (large worlds); y ignored
-    uint32_t max_map_size = 4096;   ///< cap on either side of the map
-    uint32_t forced_map_size = 0;   ///< non-zero: this many texels on the longer side (one more where snapping to whole texels needs it)
+    GroundRect receivers;         ///< ground region whose visibility is wanted
+    double ground_texel = 0.01;   ///< wanted ground sampling, metres per pixel
+    scene::Bounds casters;        ///< world bounds of every caster
+    glm::dvec3 local_origin{0.0}; ///< render relative to this (large worlds); y ignored
+    uint32_t max_map_size = 4096; ///< cap on either side of the map
+    uint32_t forced_map_size =
+        0; ///< non-zero: this many texels on the longer side (one more where snapping to whole texels needs it)
     /// Largest kernel radius (texels) the kernel pass can evaluate exactly; the texel is
     /// coarsened so that no receiver needs more (very low suns: spots are large and soft).
     double max_kernel_radius = 126.0;
@@ -42,15 +42,15 @@ struct LightSpaceRequest {
 
 /// The fitted frame.
 struct LightSpace {
-    glm::dvec3 origin{0.0};         ///< local origin (world)
+    glm::dvec3 origin{0.0}; ///< local origin (world)
     glm::dvec3 R{1, 0, 0}, U{0, 0, -1}, L{0, 1, 0};
-    double texel = 0.01;            ///< s, metres per texel (square texels)
-    double a0 = 0, b0 = 0;          ///< lateral position of the map's top-left corner
-    uint32_t width = 1, height = 1; ///< texels
-    double d_min = 0, d_max = 1;    ///< depth range along L covering receivers and casters
+    double texel = 0.01;                 ///< s, metres per texel (square texels)
+    double a0 = 0, b0 = 0;               ///< lateral position of the map's top-left corner
+    uint32_t width = 1, height = 1;      ///< texels
+    double d_min = 0, d_max = 1;         ///< depth range along L covering receivers and casters
     double max_kernel_radius_texels = 0; ///< t_max tan(alpha) / s over the receivers
-    bool capped = false;            ///< the wanted texel density exceeded max_map_size
-    bool kernel_capped = false;     ///< the texel was coarsened to keep kernels <= max_kernel_radius
+    bool capped = false;                 ///< the wanted texel density exceeded max_map_size
+    bool kernel_capped = false;          ///< the texel was coarsened to keep kernels <= max_kernel_radius
 
     /// Light coordinates (a, b, d) of a world point.
     glm::dvec3 to_light(const glm::dvec3& world) const;

@@ -2,19 +2,18 @@
 // The lighting pass: the camera's view of the scene, lit by sun irradiance x V x
 // max(0, n.L) plus a sky term in linear HDR, tonemapped into an sRGB colour target.
 
-#include <array>
-
-#include <glm/glm.hpp>
-#include <vulkan/vulkan.h>
-
 #include "komorebi/camera.hpp"
 #include "komorebi/dappled_light.hpp"
 #include "komorebi/gpu_scene.hpp"
-#include "komorebi/graph/graph.hpp"
 #include "komorebi/gpu_types.hpp"
+#include "komorebi/graph/graph.hpp"
 #include "komorebi/light_space.hpp"
 #include "komorebi/vk/pipeline.hpp"
 #include "komorebi/vk/resources.hpp"
+
+#include <array>
+#include <glm/glm.hpp>
+#include <vulkan/vulkan.h>
 
 namespace kmr {
 
@@ -40,7 +39,7 @@ struct LightingInputs {
 };
 
 class LightingPass {
-public:
+  public:
     static constexpr VkFormat kColorFormat = VK_FORMAT_R8G8B8A8_SRGB;
     static constexpr VkFormat kDepthFormat = VK_FORMAT_D32_SFLOAT;
     static constexpr uint32_t kFramesInFlight = 3;
@@ -59,7 +58,7 @@ public:
     void record(VkCommandBuffer cmd, uint64_t frame_index, const LightingInputs& in, VkImageView color,
                 VkImageView depth, VkExtent2D extent) const;
 
-private:
+  private:
     const vk::Context& ctx_;
     const GpuScene& scene_;
     vk::Pipeline depth_pipeline_, pipeline_; ///< depth pre-pass (alpha test), shading (depth EQUAL)

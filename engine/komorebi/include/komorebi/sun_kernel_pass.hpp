@@ -15,16 +15,15 @@
 //   visibility R32F, the result, in [0, 1]
 //   tiles      R32UI, one class per 8 x 8 tile (kernel.tiles): uniform tiles skip the kernel
 
-#include <algorithm>
-#include <string>
-
-#include <vulkan/vulkan.h>
-
 #include "komorebi/graph/graph.hpp"
 #include "komorebi/light_space.hpp"
 #include "komorebi/sun/shape.hpp"
 #include "komorebi/vk/compute_kernel.hpp"
 #include "komorebi/vk/resources.hpp"
+
+#include <algorithm>
+#include <string>
+#include <vulkan/vulkan.h>
 
 namespace kmr {
 
@@ -35,7 +34,7 @@ struct SatBuild {
 };
 
 class SunKernelPass {
-public:
+  public:
     static constexpr VkFormat kSatFormat = VK_FORMAT_R32G32B32A32_UINT;
     static constexpr VkFormat kVisibilityFormat = VK_FORMAT_R32_SFLOAT;
     /// Largest kernel radius in texels: a (2r + 1)^2 box of 16-bit values fits in uint32.
@@ -64,8 +63,8 @@ public:
     /// Both steps as the passes `rows_pass` and `columns_pass` on `sun_map`; their resources
     /// are named `resource` + "_rows", "_row_t", "", "_t", each followed by `tag`.
     SatBuild add_sat_build(graph::RenderGraph& graph, const LightSpace& ls, graph::ImageHandle sun_map,
-                           const std::string& rows_pass, const std::string& columns_pass,
-                           const std::string& resource, const std::string& tag) const;
+                           const std::string& rows_pass, const std::string& columns_pass, const std::string& resource,
+                           const std::string& tag) const;
 
     /// kernel.tiles: classifies every tile (tile_grid(ls)) as open when its footprint, grown
     /// by the largest kernel reach of its texels, holds only T = 1, opaque when only T = 0,
@@ -93,7 +92,7 @@ public:
     float tan_alpha() const { return float(tan_alpha_); }
     const sun::Shape& shape() const { return shape_; }
 
-private:
+  private:
     const vk::Context& ctx_;
     sun::Shape shape_;
     double tan_alpha_;

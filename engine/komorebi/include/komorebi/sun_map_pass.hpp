@@ -9,19 +9,18 @@
 // into the mean occluder depth over any box in O(1). `nearest` serves receivers off the
 // ground, which must ignore casters below themselves and their own surface.
 
-#include <vector>
-
-#include <vulkan/vulkan.h>
-
 #include "komorebi/gpu_scene.hpp"
 #include "komorebi/gpu_types.hpp"
 #include "komorebi/light_space.hpp"
 #include "komorebi/vk/pipeline.hpp"
 
+#include <vector>
+#include <vulkan/vulkan.h>
+
 namespace kmr {
 
 class SunMapPass {
-public:
+  public:
     static constexpr VkFormat kSumsFormat = VK_FORMAT_R32G32B32A32_SFLOAT;
     static constexpr VkFormat kNearestFormat = VK_FORMAT_R32G32_SFLOAT;
 
@@ -36,7 +35,7 @@ public:
     void record(VkCommandBuffer cmd, const GpuScene& scene, const std::vector<uint32_t>& draws, const LightSpace& ls,
                 const WindGpu& wind, VkImageView sums, VkImageView nearest) const;
 
-private:
+  private:
     const vk::Context& ctx_;
     vk::Pipeline pipeline_;
 };

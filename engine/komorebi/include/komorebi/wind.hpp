@@ -13,10 +13,10 @@ inline constexpr double kWindPeriod = 120.0;
 
 /// What a user sets.
 struct WindSettings {
-    double strength = 1.0;         ///< 0 = still (bit-for-bit constant frames); 1 = a fresh breeze, twig tips lean ~0.2 m
-    double direction_deg = 270.0;  ///< where the wind comes from, clockwise from north (270: a west wind, blowing east)
+    double strength = 1.0; ///< 0 = still (bit-for-bit constant frames); 1 = a fresh breeze, twig tips lean ~0.2 m
+    double direction_deg = 270.0; ///< where the wind comes from, clockwise from north (270: a west wind, blowing east)
     double gust_frequency_hz = 0.05; ///< gusts per second, rounded to whole cycles per kWindPeriod (at least one)
-    double flutter = 1.0;          ///< leaf flutter amount, 0 = leaves ride rigidly on their twigs
+    double flutter = 1.0;            ///< leaf flutter amount, 0 = leaves ride rigidly on their twigs
 };
 
 /// `seconds` wrapped to [0, kWindPeriod) in double (negative times wrap too).

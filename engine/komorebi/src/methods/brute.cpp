@@ -1,11 +1,11 @@
 // brute: gathers the rasterized sun shape at each receiver's own radius, O(r^2) taps a
 // texel, any shape: the yardstick of the fast methods (shaders/sun_kernel_brute.comp).
-#include <cmath>
-
 #include "komorebi/vk/check.hpp"
 #include "komorebi/vk/context.hpp"
 #include "komorebi/vk/transfer.hpp"
 #include "method.hpp"
+
+#include <cmath>
 
 namespace kmr {
 
@@ -27,16 +27,16 @@ std::vector<std::vector<float>> shape_mips(const sun::Shape& shape) {
         std::vector<float> next(size_t(n) * n);
         for (int y = 0; y < n; ++y)
             for (int x = 0; x < n; ++x)
-                next[size_t(y) * n + x] = 0.25f * (prev[size_t(2 * y) * 2 * n + 2 * x] + prev[size_t(2 * y) * 2 * n + 2 * x + 1] +
-                                                   prev[size_t(2 * y + 1) * 2 * n + 2 * x] +
-                                                   prev[size_t(2 * y + 1) * 2 * n + 2 * x + 1]);
+                next[size_t(y) * n + x] =
+                    0.25f * (prev[size_t(2 * y) * 2 * n + 2 * x] + prev[size_t(2 * y) * 2 * n + 2 * x + 1] +
+                             prev[size_t(2 * y + 1) * 2 * n + 2 * x] + prev[size_t(2 * y + 1) * 2 * n + 2 * x + 1]);
         mips.push_back(std::move(next));
     }
     return mips;
 }
 
 class Brute final : public SunKernelMethod {
-public:
+  public:
     explicit Brute(const MethodSetup& s)
         : core_(s.core), kernel_(s.ctx, "sun_kernel_brute.comp",
                                  {{"sat", Slot::StorageImage},
@@ -50,7 +50,8 @@ public:
                                    VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT,
                                    static_cast<uint32_t>(mips.size()), "sun.shape"});
         std::vector<const void*> levels;
-        for (const auto& m : mips) levels.push_back(m.data());
+        for (const auto& m : mips)
+            levels.push_back(m.data());
         vk::upload_image_levels(s.ctx, shape_, levels,
                                 {VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
                                  VK_ACCESS_2_SHADER_SAMPLED_READ_BIT});
@@ -68,7 +69,9 @@ public:
     ImageHandle add(KernelFrame& k) override {
         const SatBuild& sat = k.sun_sat();
         if (k.settings.skip_unneeded) k.frame.tiles = core_.add_tiles(k.graph, k.ls(), sat.sat);
-        struct Data { ImageHandle sat, map, tiles, visibility; };
+        struct Data {
+            ImageHandle sat, map, tiles, visibility;
+        };
         return k.graph
             .add_pass<Data>(
                 "kernel.brute", graph::PassKind::Compute,
@@ -92,7 +95,7 @@ public:
             .visibility;
     }
 
-private:
+  private:
     const SunKernelPass& core_;
     vk::ComputeKernel kernel_;
     vk::Image shape_;
@@ -101,8 +104,7 @@ private:
 
 } // namespace
 
-template <>
-std::unique_ptr<SunKernelMethod> make_kernel_method<KernelMethod::Brute>(const MethodSetup& setup) {
+template <> std::unique_ptr<SunKernelMethod> make_kernel_method<KernelMethod::Brute>(const MethodSetup& setup) {
     return std::make_unique<Brute>(setup);
 }
 

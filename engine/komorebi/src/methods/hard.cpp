@@ -11,13 +11,15 @@ using graph::ImageHandle;
 using vk::Slot;
 
 class Hard final : public SunKernelMethod {
-public:
+  public:
     explicit Hard(const MethodSetup& s)
         : kernel_(s.ctx, "sun_kernel_hard.comp", {{"sun_map", Slot::StorageImage}, {"visibility", Slot::StorageImage}},
                   0) {}
 
     ImageHandle add(KernelFrame& k) override {
-        struct Data { ImageHandle map, visibility; };
+        struct Data {
+            ImageHandle map, visibility;
+        };
         return k.graph
             .add_pass<Data>(
                 "kernel.hard", graph::PassKind::Compute,
@@ -26,20 +28,20 @@ public:
                     d.visibility = b.write_storage(k.create_visibility(b));
                 },
                 [this, ls = k.ls()](const Data& d, graph::PassContext& c) {
-                    kernel_.dispatch(c.cmd(), {vk::storage_image(c.view(d.map)), vk::storage_image(c.view(d.visibility))},
+                    kernel_.dispatch(c.cmd(),
+                                     {vk::storage_image(c.view(d.map)), vk::storage_image(c.view(d.visibility))},
                                      kernel_groups(ls));
                 })
             .visibility;
     }
 
-private:
+  private:
     vk::ComputeKernel kernel_;
 };
 
 } // namespace
 
-template <>
-std::unique_ptr<SunKernelMethod> make_kernel_method<KernelMethod::Hard>(const MethodSetup& setup) {
+template <> std::unique_ptr<SunKernelMethod> make_kernel_method<KernelMethod::Hard>(const MethodSetup& setup) {
     return std::make_unique<Hard>(setup);
 }
 

@@ -23,17 +23,17 @@
 // split across slabs at an oblique sun (a split along L leaks light at the seam).
 // Shaders: sun_map.vert + sun_layers.frag, sun_kernel_sat.comp, sun_kernel_layered_combine.comp,
 // sun_kernel_layered_joint.comp.
+#include "komorebi/base/error.hpp"
+#include "komorebi/vk/context.hpp"
+#include "komorebi/vk/transfer.hpp"
+#include "method.hpp"
+
 #include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdio>
 #include <string>
 #include <vector>
-
-#include "komorebi/base/error.hpp"
-#include "komorebi/vk/context.hpp"
-#include "komorebi/vk/transfer.hpp"
-#include "method.hpp"
 
 namespace kmr {
 
@@ -77,7 +77,7 @@ std::vector<vk::Binding> joint_bindings() {
 }
 
 class Layered final : public SunKernelMethod {
-public:
+  public:
     explicit Layered(const MethodSetup& s)
         : ctx_(s.ctx), scene_(s.scene), core_(s.core),
           combine_(s.ctx, "sun_kernel_layered_combine.comp", combine_bindings(), sizeof(gpu::CombinePush)),
@@ -105,34 +105,37 @@ public:
         const Slabs maps = add_slab_raster(k, plan);
 
         // Slab by slab, the sat method exactly as the single-layer frame runs it.
-        struct SpansData { ImageHandle sat, visibility; BufferHandle row_t, sat_t; };
+        struct SpansData {
+            ImageHandle sat, visibility;
+            BufferHandle row_t, sat_t;
+        };
         Slabs slab_v, slab_sat;
         for (int i = 0; i < K; ++i) {
             const std::string tag = "." + std::to_string(i);
             const SatBuild slab = core_.add_sat_build(k.graph, ls, maps[i], "kernel.layered_rows" + tag,
                                                       "kernel.layered_columns" + tag, "slab_sat", tag);
             slab_sat[i] = slab.sat;
-            slab_v[i] = k.graph
-                            .add_pass<SpansData>(
-                                "kernel.layered_spans" + tag, graph::PassKind::Compute,
-                                [&](graph::PassBuilder& b, SpansData& d) {
-                                    d.sat = b.read_storage(slab.sat);
-                                    d.row_t = b.read_storage(slab.row_t);
-                                    d.sat_t = b.read_storage(slab.sat_t);
-                                    d.visibility = b.write_storage(k.create_visibility(b, "slab_visibility" + tag));
-                                },
-                                [this, ls](const SpansData& d, graph::PassContext& c) {
-                                    core_.record_spans(c.cmd(), ls,
-                                                       {c.view(d.sat), c.buffer(d.row_t), c.buffer(d.sat_t)},
-                                                       c.view(d.visibility));
-                                })
-                            .visibility;
+            slab_v[i] =
+                k.graph
+                    .add_pass<SpansData>(
+                        "kernel.layered_spans" + tag, graph::PassKind::Compute,
+                        [&](graph::PassBuilder& b, SpansData& d) {
+                            d.sat = b.read_storage(slab.sat);
+                            d.row_t = b.read_storage(slab.row_t);
+                            d.sat_t = b.read_storage(slab.sat_t);
+                            d.visibility = b.write_storage(k.create_visibility(b, "slab_visibility" + tag));
+                        },
+                        [this, ls](const SpansData& d, graph::PassContext& c) {
+                            core_.record_spans(c.cmd(), ls, {c.view(d.sat), c.buffer(d.row_t), c.buffer(d.sat_t)},
+                                               c.view(d.visibility));
+                        })
+                    .visibility;
         }
         if (s.joint.enabled && K > 1) return add_joint(k, K, slab_sat, maps, slab_v);
         return add_combine(k, K, slab_v);
     }
 
-private:
+  private:
     /// Creates the raster pipeline for `plan.count` targets if it does not exist yet.
     void prepare_raster(const SlabPlan& plan) {
         vk::Pipeline& p = raster_.at(size_t(plan.count));
@@ -151,7 +154,9 @@ private:
 
     /// sun.layers: clears the plan.count targets (T = 1) and draws every caster into its slab's target.
     Slabs add_slab_raster(KernelFrame& k, const SlabPlan& plan) {
-        struct SlabsData { Slabs maps; };
+        struct SlabsData {
+            Slabs maps;
+        };
         const LightSpace ls = k.ls();
         return k.graph
             .add_pass<SlabsData>(
@@ -170,7 +175,8 @@ private:
     void record_slabs(VkCommandBuffer cmd, const LightSpace& ls, const WindGpu& wind, const SlabPlan& plan,
                       const Slabs& maps, graph::PassContext& c) const {
         const vk::Pipeline& pipeline = raster_.at(size_t(plan.count));
-        std::vector<VkRenderingAttachmentInfo> targets(size_t(plan.count), {VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO});
+        std::vector<VkRenderingAttachmentInfo> targets(size_t(plan.count),
+                                                       {VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO});
         for (int i = 0; i < plan.count; ++i) {
             targets[i].imageView = c.view(maps[i]);
             targets[i].imageLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
@@ -207,8 +213,8 @@ private:
                 ctx_.push_descriptors(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline.layout.get(), 0, {write});
                 push.material = {draw.material.alpha_mode, draw.material.alpha_cutoff, draw.material.base_alpha,
                                  draw.material.has_texture};
-                vkCmdPushConstants(cmd, pipeline.layout.get(), VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT,
-                                   0, sizeof push, &push);
+                vkCmdPushConstants(cmd, pipeline.layout.get(),
+                                   VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, 0, sizeof push, &push);
                 vkCmdDrawIndexed(cmd, draw.index_count, 1, draw.first_index, draw.vertex_offset, 0);
             }
         }
@@ -217,17 +223,22 @@ private:
 
     /// kernel.layered_combine: V = product of the K slab visibilities.
     ImageHandle add_combine(KernelFrame& k, int K, const Slabs& slab_v) {
-        struct CombineData { Slabs slabs; ImageHandle visibility; };
+        struct CombineData {
+            Slabs slabs;
+            ImageHandle visibility;
+        };
         return k.graph
             .add_pass<CombineData>(
                 "kernel.layered_combine", graph::PassKind::Compute,
                 [&](graph::PassBuilder& b, CombineData& d) {
-                    for (int i = 0; i < K; ++i) d.slabs[i] = b.read_storage(slab_v[i]);
+                    for (int i = 0; i < K; ++i)
+                        d.slabs[i] = b.read_storage(slab_v[i]);
                     d.visibility = b.write_storage(k.create_visibility(b));
                 },
                 [this, ls = k.ls(), K](const CombineData& d, graph::PassContext& c) {
                     std::vector<vk::Bound> bound;
-                    for (int i = 0; i < kMaxSlabs; ++i) bound.push_back(vk::storage_image(c.view(d.slabs[i < K ? i : 0])));
+                    for (int i = 0; i < kMaxSlabs; ++i)
+                        bound.push_back(vk::storage_image(c.view(d.slabs[i < K ? i : 0])));
                     bound.push_back(vk::storage_image(c.view(d.visibility)));
                     combine_.dispatch(c.cmd(), bound, gpu::CombinePush{K, 0, 0, 0}, kernel_groups(ls));
                 })
@@ -242,7 +253,10 @@ private:
         k.frame.method_reason += text;
         const int radius = std::max(core_.table_radius(), 1);
         const gpu::JointPush push{pack(k.ls()), core_.tan_alpha(), float(radius), radius, K, n, kShapeCells, 0, 0};
-        struct JointData { Slabs sats, maps, slabs; ImageHandle visibility; };
+        struct JointData {
+            Slabs sats, maps, slabs;
+            ImageHandle visibility;
+        };
         return k.graph
             .add_pass<JointData>(
                 "kernel.layered_joint", graph::PassKind::Compute,
@@ -302,8 +316,7 @@ int joint_samples_per_axis(const JointOptions& o) {
     return int(std::clamp(n, 4.0, 32.0));
 }
 
-template <>
-std::unique_ptr<SunKernelMethod> make_kernel_method<KernelMethod::Layered>(const MethodSetup& setup) {
+template <> std::unique_ptr<SunKernelMethod> make_kernel_method<KernelMethod::Layered>(const MethodSetup& setup) {
     return std::make_unique<Layered>(setup);
 }
 

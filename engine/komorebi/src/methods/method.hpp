@@ -5,14 +5,14 @@
 // and is registered by its line in KMR_KERNEL_METHODS (kernel_method.hpp), which also
 // declares its factory make_kernel_method<KernelMethod::Name> for the file to define.
 
-#include <memory>
-#include <optional>
-#include <string>
-
 #include "kernel_push.h"
 #include "komorebi/dappled_light.hpp"
 #include "komorebi/kernel_method.hpp"
 #include "komorebi/sun_kernel_pass.hpp"
+
+#include <memory>
+#include <optional>
+#include <string>
 
 namespace kmr {
 
@@ -25,7 +25,7 @@ struct MethodSetup {
 
 /// One frame, as a method's add() sees it.
 class KernelFrame {
-public:
+  public:
     KernelFrame(graph::RenderGraph& graph, DappledFrame& frame, const DappledSettings& settings,
                 const SunKernelPass& core)
         : graph(graph), frame(frame), settings(settings), core_(core) {}
@@ -38,8 +38,8 @@ public:
     /// The SAT build of the sun map (kernel.sat_rows, kernel.sat_columns), added on first call.
     const SatBuild& sun_sat() {
         if (!sun_sat_)
-            sun_sat_ = core_.add_sat_build(graph, frame.ls, frame.sun_map, "kernel.sat_rows", "kernel.sat_columns",
-                                           "sat", "");
+            sun_sat_ =
+                core_.add_sat_build(graph, frame.ls, frame.sun_map, "kernel.sat_rows", "kernel.sat_columns", "sat", "");
         return *sun_sat_;
     }
     /// A visibility image (R32F, the map's size) for the pass being declared to write.
@@ -47,24 +47,22 @@ public:
         return b.create_image(name, {frame.ls.width, frame.ls.height, SunKernelPass::kVisibilityFormat});
     }
 
-private:
+  private:
     const SunKernelPass& core_;
     std::optional<SatBuild> sun_sat_;
 };
 
 class SunKernelMethod {
-public:
+  public:
     virtual ~SunKernelMethod() = default;
     /// Declares this frame's passes (named "kernel.<name>..."); returns V (R32F, light space).
     virtual graph::ImageHandle add(KernelFrame& k) = 0;
 };
 
 /// The factory each method file defines, one per line of KMR_KERNEL_METHODS.
-template <KernelMethod M>
-std::unique_ptr<SunKernelMethod> make_kernel_method(const MethodSetup& setup);
-#define KMR_KERNEL_METHOD_FACTORY(id, name, summary)                                                             \
-    template <>                                                                                                  \
-    std::unique_ptr<SunKernelMethod> make_kernel_method<KernelMethod::id>(const MethodSetup& setup);
+template <KernelMethod M> std::unique_ptr<SunKernelMethod> make_kernel_method(const MethodSetup& setup);
+#define KMR_KERNEL_METHOD_FACTORY(id, name, summary)                                                                   \
+    template <> std::unique_ptr<SunKernelMethod> make_kernel_method<KernelMethod::id>(const MethodSetup& setup);
 KMR_KERNEL_METHODS(KMR_KERNEL_METHOD_FACTORY)
 #undef KMR_KERNEL_METHOD_FACTORY
 

@@ -4,17 +4,16 @@
 // (shaders/sun_kernel_pcss.comp). It is a yardstick for the benchmark, not one of the
 // module's methods: it assumes a disk, ignores partial opacity and samples instead of
 // integrating, so `auto` never picks it.
-#include <algorithm>
-#include <cmath>
-#include <limits>
-#include <string>
-#include <vector>
-
-#include <glm/glm.hpp>
-
 #include "komorebi/base/error.hpp"
 #include "komorebi/vk/transfer.hpp"
 #include "method.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <glm/glm.hpp>
+#include <limits>
+#include <string>
+#include <vector>
 
 namespace kmr {
 
@@ -55,7 +54,8 @@ std::vector<glm::vec2> poisson_disk(int count, uint32_t seed) {
             const double r = std::sqrt(rng.uniform()), a = 2.0 * M_PI * rng.uniform();
             const glm::vec2 q(float(r * std::cos(a)), float(r * std::sin(a)));
             double gap = std::numeric_limits<double>::max();
-            for (const glm::vec2& p : points) gap = std::min(gap, double(glm::dot(p - q, p - q)));
+            for (const glm::vec2& p : points)
+                gap = std::min(gap, double(glm::dot(p - q, p - q)));
             if (gap > best_gap) best_gap = gap, best = q;
         }
         points.push_back(best);
@@ -64,15 +64,14 @@ std::vector<glm::vec2> poisson_disk(int count, uint32_t seed) {
 }
 
 class Pcss final : public SunKernelMethod {
-public:
+  public:
     static constexpr int kMaxTaps = PcssOptions::kMaxTaps;
 
     explicit Pcss(const MethodSetup& s)
-        : core_(s.core), kernel_(s.ctx, "sun_kernel_pcss.comp",
-                                 {{"nearest", Slot::StorageImage},
-                                  {"taps", Slot::StorageBuffer},
-                                  {"visibility", Slot::StorageImage}},
-                                 sizeof(gpu::PcssPush)) {
+        : core_(s.core),
+          kernel_(s.ctx, "sun_kernel_pcss.comp",
+                  {{"nearest", Slot::StorageImage}, {"taps", Slot::StorageBuffer}, {"visibility", Slot::StorageImage}},
+                  sizeof(gpu::PcssPush)) {
         // The Poisson disks of n = 1..kMaxTaps points back to back (16 KiB).
         std::vector<glm::vec2> all;
         first_.assign(kMaxTaps + 1, 0);
@@ -95,9 +94,12 @@ public:
                                  std::to_string(kMaxTaps) + "]");
         // The same radius limit as the SAT kernels (a 127-texel search), so no method is
         // allowed a larger kernel than another.
-        const gpu::PcssPush push{pack(k.ls()), core_.tan_alpha(), float(SunKernelPass::kMaxRadius), kDepthBias, 0.0f,
-                                 o.blocker_taps, o.pcf_taps, first_[o.blocker_taps], first_[o.pcf_taps]};
-        struct Data { ImageHandle nearest, visibility; };
+        const gpu::PcssPush push{
+            pack(k.ls()),   core_.tan_alpha(), float(SunKernelPass::kMaxRadius), kDepthBias,        0.0f,
+            o.blocker_taps, o.pcf_taps,        first_[o.blocker_taps],           first_[o.pcf_taps]};
+        struct Data {
+            ImageHandle nearest, visibility;
+        };
         return k.graph
             .add_pass<Data>(
                 "kernel.pcss", graph::PassKind::Compute,
@@ -114,7 +116,7 @@ public:
             .visibility;
     }
 
-private:
+  private:
     const SunKernelPass& core_;
     vk::ComputeKernel kernel_;
     vk::Buffer taps_;
@@ -123,8 +125,7 @@ private:
 
 } // namespace
 
-template <>
-std::unique_ptr<SunKernelMethod> make_kernel_method<KernelMethod::Pcss>(const MethodSetup& setup) {
+template <> std::unique_ptr<SunKernelMethod> make_kernel_method<KernelMethod::Pcss>(const MethodSetup& setup) {
     return std::make_unique<Pcss>(setup);
 }
 

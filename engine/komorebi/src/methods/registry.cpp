@@ -1,8 +1,8 @@
 // The method table, expanded from KMR_KERNEL_METHODS: names, summaries, factories.
-#include <iterator>
-
 #include "komorebi/base/error.hpp"
 #include "method.hpp"
+
+#include <iterator>
 
 namespace kmr {
 
@@ -23,7 +23,9 @@ static_assert(int(KernelMethod::Auto) == kCount, "Auto follows the registered me
 
 } // namespace
 
-std::span<const KernelMethodInfo> kernel_methods() { return kMethods; }
+std::span<const KernelMethodInfo> kernel_methods() {
+    return kMethods;
+}
 
 const char* kernel_method_name(KernelMethod method) {
     const int i = int(method);
@@ -32,7 +34,8 @@ const char* kernel_method_name(KernelMethod method) {
 
 std::string kernel_method_choices() {
     std::string names = "auto";
-    for (const KernelMethodInfo& m : kMethods) names += std::string("|") + m.name;
+    for (const KernelMethodInfo& m : kMethods)
+        names += std::string("|") + m.name;
     return names;
 }
 

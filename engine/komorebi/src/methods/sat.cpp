@@ -12,13 +12,16 @@ using graph::BufferHandle;
 using graph::ImageHandle;
 
 class Sat final : public SunKernelMethod {
-public:
+  public:
     explicit Sat(const MethodSetup& s) : core_(s.core) {}
 
     ImageHandle add(KernelFrame& k) override {
         const SatBuild& sat = k.sun_sat();
         if (k.settings.skip_unneeded) k.frame.tiles = core_.add_tiles(k.graph, k.ls(), sat.sat);
-        struct Data { ImageHandle sat, tiles, visibility; BufferHandle row_t, sat_t; };
+        struct Data {
+            ImageHandle sat, tiles, visibility;
+            BufferHandle row_t, sat_t;
+        };
         return k.graph
             .add_pass<Data>(
                 "kernel.sat", graph::PassKind::Compute,
@@ -37,14 +40,13 @@ public:
             .visibility;
     }
 
-private:
+  private:
     const SunKernelPass& core_;
 };
 
 } // namespace
 
-template <>
-std::unique_ptr<SunKernelMethod> make_kernel_method<KernelMethod::Sat>(const MethodSetup& setup) {
+template <> std::unique_ptr<SunKernelMethod> make_kernel_method<KernelMethod::Sat>(const MethodSetup& setup) {
     return std::make_unique<Sat>(setup);
 }
 

@@ -12,15 +12,16 @@
 // locally constant (a plate), blurred where the occluders' depth changes. Low ranks ring:
 // the reconstructed kernel has negative lobes (SeparableKernel::min_value) and V may leave
 // [0, 1] near edges; nothing is clamped.
+#include "komorebi/sun/separable.hpp"
+
+#include "komorebi/base/error.hpp"
+#include "komorebi/vk/transfer.hpp"
+#include "method.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <vector>
-
-#include "komorebi/base/error.hpp"
-#include "komorebi/sun/separable.hpp"
-#include "komorebi/vk/transfer.hpp"
-#include "method.hpp"
 
 namespace kmr {
 
@@ -95,7 +96,7 @@ struct Decomposition {
 };
 
 class Separable final : public SunKernelMethod {
-public:
+  public:
     explicit Separable(const MethodSetup& s) : ctx_(s.ctx), core_(s.core) {}
 
     ImageHandle add(KernelFrame& k) override {
@@ -105,7 +106,8 @@ public:
         const sun::SeparableKernel& kernel = d_->kernel;
         double peak = 0.0;
         for (int row = 0; row < kernel.n; ++row)
-            for (int col = 0; col < kernel.n; ++col) peak = std::max(peak, kernel.at(row, col));
+            for (int col = 0; col < kernel.n; ++col)
+                peak = std::max(peak, kernel.at(row, col));
         char text[120];
         std::snprintf(text, sizeof text, "; rank %d: kernel error %.3f, negative lobe %.0f %% of the peak", kernel.rank,
                       kernel.relative_error, peak > 0 ? 100.0 * kernel.min_value / peak : 0.0);
@@ -119,7 +121,9 @@ public:
         const std::shared_ptr<const Decomposition> dec = d_;
         const gpu::SeparablePush push{pack(ls), core_.tan_alpha(), core_.max_radius(), kernel.n, kernel.rank};
 
-        struct HorizontalData { ImageHandle sat, row_sums, map, lo, hi; };
+        struct HorizontalData {
+            ImageHandle sat, row_sums, map, lo, hi;
+        };
         const HorizontalData& rows = k.graph.add_pass<HorizontalData>(
             "kernel.separable_h", graph::PassKind::Compute,
             [&](graph::PassBuilder& b, HorizontalData& d) {
@@ -138,7 +142,9 @@ public:
                                          push, kernel_groups(ls));
             });
 
-        struct ColumnsData { ImageHandle sat, map, lo, hi, visibility; };
+        struct ColumnsData {
+            ImageHandle sat, map, lo, hi, visibility;
+        };
         return k.graph
             .add_pass<ColumnsData>(
                 "kernel.separable_v", graph::PassKind::Compute,
@@ -160,7 +166,7 @@ public:
             .visibility;
     }
 
-private:
+  private:
     const vk::Context& ctx_;
     const SunKernelPass& core_;
     std::shared_ptr<Decomposition> d_; ///< built on first use and when the options change
@@ -168,8 +174,7 @@ private:
 
 } // namespace
 
-template <>
-std::unique_ptr<SunKernelMethod> make_kernel_method<KernelMethod::Separable>(const MethodSetup& setup) {
+template <> std::unique_ptr<SunKernelMethod> make_kernel_method<KernelMethod::Separable>(const MethodSetup& setup) {
     return std::make_unique<Separable>(setup);
 }
 

@@ -70,9 +70,7 @@ class Executor {
     /// (vkGetDeviceImageMemoryRequirements), restricted to device-local memory types.
     CompileOptions compile_options() const;
     /// graph.compile(compile_options()).
-    CompiledGraph compile(const RenderGraph& graph) const {
-        return graph.compile(compile_options());
-    }
+    CompiledGraph compile(const RenderGraph& graph) const { return graph.compile(compile_options()); }
 
     /// Records `graph` into `cmd` (which must be recording, outside any rendering).
     void execute(const CompiledGraph& graph, VkCommandBuffer cmd);

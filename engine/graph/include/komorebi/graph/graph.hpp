@@ -92,8 +92,7 @@ class PassBuilder {
     friend class RenderGraph;
     PassBuilder(RenderGraph& graph, uint32_t pass) : graph_(graph), pass_(pass) {}
     void read(uint32_t resource, uint32_t version, ResourceType type, Access access);
-    uint32_t write(uint32_t resource, uint32_t version, ResourceType type, Access access,
-                   LoadOp load);
+    uint32_t write(uint32_t resource, uint32_t version, ResourceType type, Access access, LoadOp load);
 
     RenderGraph& graph_;
     uint32_t pass_;
@@ -107,8 +106,7 @@ class RenderGraph {
     ///   graph.add_pass("clear", PassKind::Transfer,
     ///       [&](PassBuilder& b) { img = b.transfer_dst(img); },
     ///       [=](PassContext& ctx) { vkCmdClearColorImage(ctx.cmd(), ctx.image(img), ...); });
-    template <typename Setup>
-    PassId add_pass(std::string name, PassKind kind, Setup&& setup, ExecuteFn execute) {
+    template <typename Setup> PassId add_pass(std::string name, PassKind kind, Setup&& setup, ExecuteFn execute) {
         PassId id = begin_pass(std::move(name), kind);
         PassBuilder builder(*this, id.index);
         setup(builder);
@@ -128,8 +126,7 @@ class RenderGraph {
         PassId id = begin_pass(std::move(name), kind);
         PassBuilder builder(*this, id.index);
         setup(builder, *data);
-        passes_[id.index].execute = [data,
-                                     exec = std::forward<Execute>(execute)](PassContext& ctx) {
+        passes_[id.index].execute = [data, exec = std::forward<Execute>(execute)](PassContext& ctx) {
             exec(static_cast<const Data&>(*data), ctx);
         };
         return *data;

@@ -21,8 +21,7 @@ struct PhysicalResources {
 
 class PassContext {
   public:
-    PassContext(VkCommandBuffer cmd, const CompiledGraph& graph, uint32_t pass,
-                const PhysicalResources& physical)
+    PassContext(VkCommandBuffer cmd, const CompiledGraph& graph, uint32_t pass, const PhysicalResources& physical)
         : cmd_(cmd), graph_(graph), pass_(pass), physical_(physical) {}
 
     /// The command buffer to record into: vkCmdDispatch(ctx.cmd(), x, y, 1);

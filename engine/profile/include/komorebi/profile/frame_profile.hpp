@@ -4,17 +4,17 @@
 // {"device": "...", "frames": N, "method": "...",
 //  "passes": {"NAME": {"gpu_ms_median": X, "gpu_ms_min": Y, ...}}, "total_gpu_ms_median": Z}
 
+#include "komorebi/profile/stats.hpp"
+
 #include <map>
 #include <string>
 #include <utility>
 #include <vector>
 
-#include "komorebi/profile/stats.hpp"
-
 namespace kmr::profile {
 
 class FrameProfile {
-public:
+  public:
     /// Records one frame: GPU milliseconds per pass (passes that did not run are absent)
     /// and the frame's CPU time.
     void add_frame(const std::map<std::string, double>& pass_gpu_ms, double cpu_ms);
@@ -43,7 +43,7 @@ public:
     std::string to_chrome_trace(const std::string& device) const;
     void write_chrome_trace(const std::string& path, const std::string& device) const;
 
-private:
+  private:
     size_t frames_ = 0;
     std::map<std::string, std::vector<double>> pass_ms_;
     std::vector<double> total_gpu_ms_;

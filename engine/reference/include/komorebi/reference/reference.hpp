@@ -4,25 +4,24 @@
 // Slow by design; used by tests and the benchmark as the yardstick
 // (docs/design.md#reference).
 
-#include <cstdint>
-#include <functional>
-#include <memory>
-#include <vector>
-
-#include <glm/glm.hpp>
-
 #include "komorebi/scene/scene.hpp"
 #include "komorebi/sun/frame.hpp"
 #include "komorebi/sun/shape.hpp"
+
+#include <cstdint>
+#include <functional>
+#include <glm/glm.hpp>
+#include <memory>
+#include <vector>
 
 namespace kmr::reference {
 
 /// Sampling and scheduling knobs. Results depend only on (samples, seed), never on the
 /// thread count.
 struct Options {
-    int samples = 256;      ///< per receiver, rounded to the nearest square m^2; [1, 1 << 20]
-    uint64_t seed = 1;      ///< jitter seed; a fixed seed gives bit-identical maps
-    int threads = 0;        ///< worker threads; 0 = std::thread::hardware_concurrency()
+    int samples = 256;         ///< per receiver, rounded to the nearest square m^2; [1, 1 << 20]
+    uint64_t seed = 1;         ///< jitter seed; a fixed seed gives bit-identical maps
+    int threads = 0;           ///< worker threads; 0 = std::thread::hardware_concurrency()
     float ray_epsilon = 1e-4f; ///< ground rays start this far above y = 0 (metres)
     /// Called with the finished fraction in (0, 1] after each map row, from the worker
     /// threads but never concurrently. May be empty.
@@ -35,7 +34,7 @@ struct Options {
 /// multiplies the transmittance by 1 - alpha. Every surface along a ray counts, not only
 /// the first. Move-only; safe to query from many threads at once.
 class ReferenceScene {
-public:
+  public:
     /// Builds and commits the Embree scene. Throws kmr::InputError for a mesh whose indices
     /// or material are out of range and kmr::RuntimeError when Embree fails.
     explicit ReferenceScene(const scene::Scene& scene);
@@ -55,11 +54,10 @@ public:
     /// pixel index). With `ground_blocks`, directions at or below the horizon count as
     /// blocked (the receiver lies on the ground). Returns 0 when nothing of the sun is
     /// visible to sample (full eclipse).
-    double visibility(const glm::dvec3& p, const sun::Shape& shape, const sun::SunFrame& frame,
-                      const Options& options, uint64_t stream = 0,
-                      bool ground_blocks = false) const;
+    double visibility(const glm::dvec3& p, const sun::Shape& shape, const sun::SunFrame& frame, const Options& options,
+                      uint64_t stream = 0, bool ground_blocks = false) const;
 
-private:
+  private:
     struct Impl;
     std::unique_ptr<Impl> impl_;
 };
@@ -82,13 +80,12 @@ struct GroundRect {
 /// the sun is at or below the horizon or fully eclipsed. Rows run on options.threads
 /// threads. Throws kmr::InputError for a degenerate rectangle, a size outside
 /// [1, 16384] or samples outside [1, 1 << 20].
-std::vector<float> ground_visibility(const ReferenceScene& scene, const sun::Shape& shape,
-                                     const sun::SunFrame& frame, const GroundRect& rect,
-                                     const Options& options = {});
+std::vector<float> ground_visibility(const ReferenceScene& scene, const sun::Shape& shape, const sun::SunFrame& frame,
+                                     const GroundRect& rect, const Options& options = {});
 
 /// Same, building the Embree scene from `scene` first.
-std::vector<float> ground_visibility(const scene::Scene& scene, const sun::Shape& shape,
-                                     const sun::SunFrame& frame, double x0, double z0, double x1,
-                                     double z1, int width, int height, const Options& options = {});
+std::vector<float> ground_visibility(const scene::Scene& scene, const sun::Shape& shape, const sun::SunFrame& frame,
+                                     double x0, double z0, double x1, double z1, int width, int height,
+                                     const Options& options = {});
 
 } // namespace kmr::reference

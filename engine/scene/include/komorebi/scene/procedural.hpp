@@ -30,14 +30,12 @@ Scene pinhole_plate(float height, float half_size, const Hole& hole);
 
 /// Two pinhole plates at heights h1 and h2 (e.g. 3 m apart), each with its own hole,
 /// so light must pass both openings (offset holes test the layered kernel).
-Scene stacked_plates(float h1, float h2, const Hole& hole1, const Hole& hole2,
-                     float half_size = 1.0f);
+Scene stacked_plates(float h1, float h2, const Hole& hole1, const Hole& hole2, float half_size = 1.0f);
 
 /// A plate at `height` over |x|, |z| <= half_size divided into square cells of side
 /// `cell_size`; exactly round(open_fraction * cells) cells, chosen by `seed`, are open,
 /// the rest opaque (merged into row runs). Cells that do not fit whole are dropped.
-Scene random_mask_plate(float height, float half_size, float open_fraction, float cell_size,
-                        uint32_t seed);
+Scene random_mask_plate(float height, float half_size, float open_fraction, float cell_size, uint32_t seed);
 
 /// Silhouettes the procedural leaf textures can draw.
 enum class LeafShape : uint8_t {

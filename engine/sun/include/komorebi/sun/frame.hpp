@@ -13,11 +13,11 @@ namespace kmr::sun {
 /// (R, U, L) is orthonormal with R x U = -L: like a camera, (right, up, backward) is a
 /// right-handed basis.
 struct SunFrame {
-    glm::dvec3 L{0.0, 1.0, 0.0}; ///< unit vector toward the sun's centre
-    glm::dvec3 R{1.0, 0.0, 0.0}; ///< observer's right: (cos a, 0, sin a)
+    glm::dvec3 L{0.0, 1.0, 0.0};  ///< unit vector toward the sun's centre
+    glm::dvec3 R{1.0, 0.0, 0.0};  ///< observer's right: (cos a, 0, sin a)
     glm::dvec3 U{0.0, 0.0, -1.0}; ///< observer's up: R x L
-    double elevation_deg = 90.0; ///< degrees above the horizon, as given
-    double azimuth_deg = 0.0;    ///< degrees clockwise from north, reduced to [0, 360)
+    double elevation_deg = 90.0;  ///< degrees above the horizon, as given
+    double azimuth_deg = 0.0;     ///< degrees clockwise from north, reduced to [0, 360)
 
     /// True when the sun's centre is above the horizon (elevation > 0); the module is
     /// skipped (V = 0) otherwise.
@@ -36,18 +36,17 @@ SunFrame make_sun_frame(double elevation_deg, double azimuth_deg);
 
 /// Where and how large the spot of a small gap lands on the ground plane y = 0.
 struct SpotPrediction {
-    glm::dvec3 H{0.0};           ///< horizontal unit vector toward the sun (sin a, 0, -cos a)
-    double t = 0.0;              ///< distance gap -> ground along L: h / sin e
-    double centre_offset = 0.0;  ///< spot centre lies h / tan e from below the gap, along -H
-    glm::dvec3 centre{0.0};      ///< spot centre for a gap at (gap.x, h, gap.z)
-    double semi_across = 0.0;    ///< ellipse semi-axis along R: t tan(alpha)
-    double semi_along = 0.0;     ///< ellipse semi-axis along H: t tan(alpha) / sin e
+    glm::dvec3 H{0.0};          ///< horizontal unit vector toward the sun (sin a, 0, -cos a)
+    double t = 0.0;             ///< distance gap -> ground along L: h / sin e
+    double centre_offset = 0.0; ///< spot centre lies h / tan e from below the gap, along -H
+    glm::dvec3 centre{0.0};     ///< spot centre for a gap at (gap.x, h, gap.z)
+    double semi_across = 0.0;   ///< ellipse semi-axis along R: t tan(alpha)
+    double semi_along = 0.0;    ///< ellipse semi-axis along H: t tan(alpha) / sin e
 };
 
 /// Spot geometry for a gap at world position `gap` (height gap.y = h > 0) with the sun
 /// of angular radius `radius_deg` in `frame`. Throws kmr::InputError when the sun is not
 /// above the horizon or h <= 0.
-SpotPrediction predict_spot(const SunFrame& frame, const glm::dvec3& gap,
-                            double radius_deg = 0.2666);
+SpotPrediction predict_spot(const SunFrame& frame, const glm::dvec3& gap, double radius_deg = 0.2666);
 
 } // namespace kmr::sun

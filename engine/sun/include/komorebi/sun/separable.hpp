@@ -2,9 +2,9 @@
 // Separable approximation of a sun kernel: K ~ sum_k row_k[y] * col_k[x] (SVD), for the
 // two-pass 1D convolution method.
 
-#include <vector>
-
 #include "komorebi/sun/shape.hpp"
+
+#include <vector>
 
 namespace kmr::sun {
 

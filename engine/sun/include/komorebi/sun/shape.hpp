@@ -24,12 +24,12 @@ enum class ShapeKind {
 /// User-facing description of the sun's shape; Shape::create validates it.
 struct ShapeDesc {
     ShapeKind kind = ShapeKind::Disk;
-    double radius_deg = 0.2666; ///< angular radius alpha, (0, 10] degrees; images cover 2 alpha
-    double limb_u = 0.0;        ///< limb darkening coefficient, [0, 1]
-    double moon_dx_deg = 0.0;   ///< moon centre offset toward the observer's right
-    double moon_dy_deg = 0.0;   ///< moon centre offset toward the zenith side
+    double radius_deg = 0.2666;            ///< angular radius alpha, (0, 10] degrees; images cover 2 alpha
+    double limb_u = 0.0;                   ///< limb darkening coefficient, [0, 1]
+    double moon_dx_deg = 0.0;              ///< moon centre offset toward the observer's right
+    double moon_dy_deg = 0.0;              ///< moon centre offset toward the zenith side
     std::optional<double> moon_radius_deg; ///< (0, 10] degrees; default = radius_deg
-    std::string image_path;     ///< Image: linear radiance, RGB counts by luminance
+    std::string image_path;                ///< Image: linear radiance, RGB counts by luminance
 };
 
 /// A rasterized, normalised kernel: an n x n grid over a square centred on the sun.
@@ -53,7 +53,7 @@ struct KernelImage {
 
 /// A validated sun shape. Cheap to copy (an image shape holds its pixels, typically 64^2).
 class Shape {
-public:
+  public:
     /// Validates `desc` and builds the shape. Throws kmr::InputError naming the parameter
     /// and its allowed range for NaN/Inf, radius_deg or moon_radius_deg outside (0, 10],
     /// limb_u outside [0, 1], and an image that cannot be read, is empty, not square, larger than
@@ -95,14 +95,14 @@ public:
     /// Empty, or a message for the user (e.g. full eclipse).
     const std::string& warning() const { return warning_; }
 
-private:
+  private:
     Shape() = default;
     KernelImage rasterize_region(int n, double cell, int supersample) const;
     double disk_radiance(double dr, double du) const;
 
     ShapeDesc desc_;
-    double half_ = 0.0;        // tan(alpha)
-    double moon_x_ = 0.0;      // moon centre and radius, tangent units
+    double half_ = 0.0;   // tan(alpha)
+    double moon_x_ = 0.0; // moon centre and radius, tangent units
     double moon_y_ = 0.0;
     double moon_r_ = 0.0;
     int image_size_ = 0;

@@ -12,22 +12,22 @@ namespace kmr::sun {
 /// Denver in winter is -7 and Tokyo +9; daylight saving is the caller's business).
 struct CivilTime {
     int year = 2024;
-    int month = 6;  ///< 1..12
-    int day = 21;   ///< 1..days of the month
-    int hour = 10;  ///< 0..23
-    int minute = 0; ///< 0..59
-    double second = 0.0; ///< [0, 60)
+    int month = 6;                 ///< 1..12
+    int day = 21;                  ///< 1..days of the month
+    int hour = 10;                 ///< 0..23
+    int minute = 0;                ///< 0..59
+    double second = 0.0;           ///< [0, 60)
     double utc_offset_hours = 0.0; ///< [-14, 14]
 };
 
 /// Where the observer stands and, for refraction, the air around them.
 struct Observer {
-    double latitude_deg = 0.0;   ///< [-90, 90], north positive
-    double longitude_deg = 0.0;  ///< [-180, 180], east positive
-    double height_m = 0.0;       ///< above sea level, for parallax
+    double latitude_deg = 0.0;  ///< [-90, 90], north positive
+    double longitude_deg = 0.0; ///< [-180, 180], east positive
+    double height_m = 0.0;      ///< above sea level, for parallax
     double pressure_mbar = 1010.0;
     double temperature_c = 10.0;
-    bool refraction = true;      ///< lift the sun by the atmosphere's refraction
+    bool refraction = true; ///< lift the sun by the atmosphere's refraction
 };
 
 /// The sun's apparent position for an observer.

@@ -8,10 +8,10 @@
 // V(x) = sum S(delta) T(x + t delta) (docs/design.md#convolution-form) reads T at
 // light-space offset dx R - dy U.
 
+#include "komorebi/sun/shape.hpp"
+
 #include <cstdint>
 #include <vector>
-
-#include "komorebi/sun/shape.hpp"
 
 namespace kmr::sun {
 
@@ -62,10 +62,10 @@ IsoLayers iso_layers(const KernelImage& kernel, int levels);
 /// radius is r texels blends the entries for floor(r) and floor(r) + 1.
 struct SpanTable {
     int max_radius = 0;
-    int levels = 0;               ///< layers requested (1 for binary shapes)
-    std::vector<int32_t> offsets; ///< max_radius + 2 entries
-    std::vector<int32_t> spans;   ///< 4 per span
-    std::vector<float> weights;   ///< 1 per span
+    int levels = 0;                    ///< layers requested (1 for binary shapes)
+    std::vector<int32_t> offsets;      ///< max_radius + 2 entries
+    std::vector<int32_t> spans;        ///< 4 per span
+    std::vector<float> weights;        ///< 1 per span
     std::vector<double> max_abs_error; ///< per radius, layered vs rasterized kernel
 
     size_t count() const { return weights.size(); }

@@ -10,15 +10,14 @@
 //
 // Descriptors are pushed (VK_KHR_push_descriptor): no pools, no sets to free.
 
+#include "komorebi/vk/pipeline.hpp"
+
 #include <cstdint>
 #include <initializer_list>
 #include <span>
 #include <string>
 #include <vector>
-
 #include <vulkan/vulkan.h>
-
-#include "komorebi/vk/pipeline.hpp"
 
 namespace kmr::vk {
 
@@ -57,7 +56,7 @@ Groups groups_2d(uint32_t width, uint32_t height, uint32_t group);
 Groups groups_1d(uint32_t count, uint32_t group);
 
 class ComputeKernel {
-public:
+  public:
     ComputeKernel() = default;
     /// Creates the pipeline of the embedded `shader` over `bindings` (set 0) with
     /// `push_bytes` of push constants.
@@ -68,8 +67,7 @@ public:
     /// `push`, and dispatches `groups`. Throws kmr::RuntimeError naming the shader and the
     /// binding when a resource's kind or the count or the push size does not match.
     template <typename Push>
-    void dispatch(VkCommandBuffer cmd, std::initializer_list<Bound> resources, const Push& push,
-                  Groups groups) const {
+    void dispatch(VkCommandBuffer cmd, std::initializer_list<Bound> resources, const Push& push, Groups groups) const {
         record(cmd, std::span<const Bound>(resources.begin(), resources.size()), &push, sizeof push, groups);
     }
     /// The same with resources built in a loop.
@@ -86,7 +84,7 @@ public:
     const std::vector<Binding>& bindings() const { return bindings_; }
     uint32_t push_bytes() const { return push_bytes_; }
 
-private:
+  private:
     void record(VkCommandBuffer cmd, std::span<const Bound> resources, const void* push, uint32_t push_bytes,
                 Groups groups) const;
 

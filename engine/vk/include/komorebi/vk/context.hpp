@@ -3,17 +3,16 @@
 // graphics+compute queue. Owns the validation messenger that counts every error and
 // warning, so GPU tests can assert that validation stayed silent.
 
+#include "komorebi/vk/device_select.hpp"
+#include "komorebi/vk/unique.hpp"
+
 #include <atomic>
 #include <cstdint>
 #include <functional>
 #include <optional>
 #include <string>
 #include <vector>
-
 #include <vulkan/vulkan.h>
-
-#include "komorebi/vk/device_select.hpp"
-#include "komorebi/vk/unique.hpp"
 
 namespace kmr::vk {
 
@@ -55,7 +54,7 @@ struct MessageCounts {
 };
 
 class Context {
-public:
+  public:
     explicit Context(const ContextOptions& options = {});
     /// Runs the module on a host's device. The host must have created it with Vulkan 1.3,
     /// required_device_extensions() and the features enable_required_features() sets.
@@ -90,7 +89,10 @@ public:
     double timestamp_period_ns() const { return properties_.limits.timestampPeriod; }
 
     MessageCounts messages() const { return {errors_.load(), warnings_.load()}; }
-    void reset_message_counts() { errors_ = 0; warnings_ = 0; }
+    void reset_message_counts() {
+        errors_ = 0;
+        warnings_ = 0;
+    }
 
     /// Debug name for any object (shows in validation messages and captures).
     void set_name(VkObjectType type, uint64_t handle, const std::string& name) const;
@@ -102,8 +104,8 @@ public:
     void end_label(VkCommandBuffer cmd) const;
 
     /// VK_KHR_push_descriptor's entry point, loaded at device creation.
-    void push_descriptors(VkCommandBuffer cmd, VkPipelineBindPoint bind_point, VkPipelineLayout layout,
-                          uint32_t set, const std::vector<VkWriteDescriptorSet>& writes) const;
+    void push_descriptors(VkCommandBuffer cmd, VkPipelineBindPoint bind_point, VkPipelineLayout layout, uint32_t set,
+                          const std::vector<VkWriteDescriptorSet>& writes) const;
 
     /// A memory type index with `flags` among `type_bits`; throws if none exists.
     uint32_t find_memory_type(uint32_t type_bits, VkMemoryPropertyFlags flags) const;
@@ -112,7 +114,7 @@ public:
     /// For set-up work and read-backs, never inside a frame.
     void submit_and_wait(const std::function<void(VkCommandBuffer)>& record) const;
 
-private:
+  private:
     void create_instance(const ContextOptions& options);
     void choose_physical_device(const ContextOptions& options);
     void create_device(bool want_swapchain);
@@ -120,8 +122,7 @@ private:
 
     static VKAPI_ATTR VkBool32 VKAPI_CALL on_message(VkDebugUtilsMessageSeverityFlagBitsEXT severity,
                                                      VkDebugUtilsMessageTypeFlagsEXT types,
-                                                     const VkDebugUtilsMessengerCallbackDataEXT* data,
-                                                     void* user);
+                                                     const VkDebugUtilsMessengerCallbackDataEXT* data, void* user);
 
     bool borrowed_ = false; // made from a HostVulkan: destroy only our own objects
     Validation validation_ = Validation::Off;

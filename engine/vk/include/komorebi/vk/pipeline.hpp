@@ -3,13 +3,12 @@
 // compute, and graphics with dynamic rendering. Descriptors are pushed per dispatch
 // (VK_KHR_push_descriptor), so there are no pools to size or leak.
 
+#include "komorebi/vk/unique.hpp"
+
 #include <cstdint>
 #include <string>
 #include <vector>
-
 #include <vulkan/vulkan.h>
-
-#include "komorebi/vk/unique.hpp"
 
 namespace kmr::vk {
 
@@ -37,16 +36,15 @@ struct SpecConstant {
 /// push constants visible to the compute stage.
 Pipeline create_compute_pipeline(const Context& ctx, const std::string& shader,
                                  const std::vector<VkDescriptorSetLayoutBinding>& bindings,
-                                 uint32_t push_constant_bytes,
-                                 const std::vector<SpecConstant>& spec = {});
+                                 uint32_t push_constant_bytes, const std::vector<SpecConstant>& spec = {});
 
 /// How a colour target combines a fragment's output with what it holds.
 enum class Blend {
-    None,             ///< overwrite
-    Add,              ///< dst += src (all channels)
-    Max,              ///< dst = max(dst, src)
-    AddRgbMultiplyA,  ///< rgb: dst += src; alpha: dst *= src (sums plus a transmittance product)
-    Alpha,            ///< classic over: src * a + dst * (1 - a)
+    None,            ///< overwrite
+    Add,             ///< dst += src (all channels)
+    Max,             ///< dst = max(dst, src)
+    AddRgbMultiplyA, ///< rgb: dst += src; alpha: dst *= src (sums plus a transmittance product)
+    Alpha,           ///< classic over: src * a + dst * (1 - a)
 };
 
 /// One colour attachment of a graphics pipeline.

@@ -4,12 +4,11 @@
 // block per aliasing group of transients and binds several images into it (see
 // engine/graph). Counts stay in the tens, far below maxMemoryAllocationCount.
 
+#include "komorebi/vk/unique.hpp"
+
 #include <cstdint>
 #include <string>
-
 #include <vulkan/vulkan.h>
-
-#include "komorebi/vk/unique.hpp"
 
 namespace kmr::vk {
 
@@ -37,7 +36,7 @@ struct BufferDesc {
 };
 
 class Buffer {
-public:
+  public:
     Buffer() = default;
     Buffer(const Context& ctx, const BufferDesc& desc);
     Buffer(Buffer&&) noexcept = default;
@@ -49,7 +48,7 @@ public:
     /// Host pointer for host_visible buffers, nullptr otherwise.
     void* mapped() const { return mapped_; }
 
-private:
+  private:
     BufferDesc desc_;
     VkDevice device_ = VK_NULL_HANDLE;
     UniqueMemory memory_; // declared first so the buffer is destroyed before its memory
@@ -77,7 +76,7 @@ VkImageAspectFlags aspect_of(VkFormat format);
 uint32_t texel_size(VkFormat format);
 
 class Image {
-public:
+  public:
     Image() = default;
     /// Creates the image with its own memory and a view of all mips.
     Image(const Context& ctx, const ImageDesc& desc);
@@ -89,7 +88,7 @@ public:
     const ImageDesc& desc() const { return desc_; }
     VkExtent2D extent() const { return {desc_.width, desc_.height}; }
 
-private:
+  private:
     ImageDesc desc_;
     UniqueMemory memory_; // destruction runs bottom-up: view, image, then memory
     UniqueImage image_;

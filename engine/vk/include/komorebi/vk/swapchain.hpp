@@ -11,14 +11,13 @@
 //       swapchain.present(*frame);
 //   }
 
+#include "komorebi/vk/unique.hpp"
+
 #include <cstdint>
 #include <functional>
 #include <optional>
 #include <vector>
-
 #include <vulkan/vulkan.h>
-
-#include "komorebi/vk/unique.hpp"
 
 namespace kmr::vk {
 
@@ -27,7 +26,7 @@ class Context;
 using UniqueSwapchain = Unique<VkSwapchainKHR, vkDestroySwapchainKHR>;
 
 class Swapchain {
-public:
+  public:
     static constexpr uint32_t kFramesInFlight = 2;
 
     /// One acquired image and the per-frame objects to render it with. `cmd` is reset and
@@ -61,7 +60,7 @@ public:
     /// How many times the swapchain was (re)created.
     uint32_t generation() const { return generation_; }
 
-private:
+  private:
     void create();
     void destroy_images();
 

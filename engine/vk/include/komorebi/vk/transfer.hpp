@@ -5,7 +5,6 @@
 
 #include <cstdint>
 #include <vector>
-
 #include <vulkan/vulkan.h>
 
 namespace kmr::vk {
@@ -46,7 +45,7 @@ void memory_barrier(VkCommandBuffer cmd, VkPipelineStageFlags2 src_stage, VkAcce
                     VkPipelineStageFlags2 dst_stage, VkAccessFlags2 dst_access);
 
 /// Records one image layout transition covering every mip.
-void image_barrier(VkCommandBuffer cmd, VkImage image, VkImageAspectFlags aspect, ImageState from,
-                   ImageState to, uint32_t mip_levels = 1);
+void image_barrier(VkCommandBuffer cmd, VkImage image, VkImageAspectFlags aspect, ImageState from, ImageState to,
+                   uint32_t mip_levels = 1);
 
 } // namespace kmr::vk

@@ -3,7 +3,6 @@
 // type, so `UniquePipeline` cannot be destroyed with vkDestroyImage by mistake.
 
 #include <utility>
-
 #include <vulkan/vulkan.h>
 
 namespace kmr::vk {
@@ -12,13 +11,12 @@ namespace kmr::vk {
 void free_memory(VkDevice device, VkDeviceMemory memory, const VkAllocationCallbacks* allocator);
 
 template <typename T, auto DestroyFn> class Unique {
-public:
+  public:
     Unique() = default;
     Unique(VkDevice device, T handle) : device_(device), handle_(handle) {}
     Unique(const Unique&) = delete;
     Unique& operator=(const Unique&) = delete;
-    Unique(Unique&& other) noexcept
-        : device_(other.device_), handle_(std::exchange(other.handle_, VK_NULL_HANDLE)) {}
+    Unique(Unique&& other) noexcept : device_(other.device_), handle_(std::exchange(other.handle_, VK_NULL_HANDLE)) {}
     Unique& operator=(Unique&& other) noexcept {
         if (this != &other) {
             reset();
@@ -37,7 +35,7 @@ public:
     T get() const { return handle_; }
     explicit operator bool() const { return handle_ != VK_NULL_HANDLE; }
 
-private:
+  private:
     VkDevice device_ = VK_NULL_HANDLE;
     T handle_ = VK_NULL_HANDLE;
 };
