@@ -87,12 +87,14 @@ CanopyView canopy_view(const scene::Scene& scene, const sun::SunFrame& sun) {
 
 Camera close_up_camera(const CanopyView& view) {
     Camera c;
-    // Eye height 1.7 m, 3.2 m beyond the spots, looking toward the trunk: the spots fill
-    // the lower half, the trunk and the crown's underside the top.
+    // Eye height 1.6 m, standing in the shade 1.2 m beyond the middle of the spots and
+    // looking back toward the trunk and 22 degrees down: the dappled ground fills the frame,
+    // the trunk and the far ground its top.
     const double to_tree = glm::length(view.focus - view.tree);
-    c.position = view.focus + 3.2 * view.away + glm::dvec3(0.0, 1.7, 0.0);
-    c.target = view.focus - 0.8 * to_tree * view.away + glm::dvec3(0.0, 1.1, 0.0);
-    c.vertical_fov_deg = 65.0;
+    c.position = view.focus + 1.2 * view.away + glm::dvec3(0.0, 1.6, 0.0);
+    const glm::dvec3 ahead = -view.away * std::max(to_tree, 2.0); // horizontal, toward the trunk
+    c.target = c.position + ahead + glm::dvec3(0.0, -std::tan(glm::radians(22.0)) * glm::length(ahead), 0.0);
+    c.vertical_fov_deg = 62.0;
     return c;
 }
 

@@ -41,8 +41,9 @@ struct CanopyView {
 /// else every caster). With the sun down, the focus sits 2 m south-east of the trunk.
 CanopyView canopy_view(const scene::Scene& scene, const sun::SunFrame& sun);
 
-/// Standing at eye height beyond the spots, looking back down at them and at the trunk:
-/// the spots (~5 cm) fill the lower part of the frame, the canopy's underside the top.
+/// Standing at eye height (1.6 m) in the canopy's shade, just beyond the middle of its spots,
+/// looking back toward the trunk and down: the dappled ground (spots ~5 cm) fills the frame.
+/// The default camera of both samples for the built-in garden.
 Camera close_up_camera(const CanopyView& view);
 
 } // namespace kmr::samples

@@ -89,7 +89,10 @@ int run(int argc, char** argv) {
     request.frames = o.frames;
     if (!o.visibility_out.empty() && !reference) request.ground_width = o.width, request.ground_height = o.height;
     if (!o.image_out.empty()) request.view_width = o.view_width, request.view_height = o.view_height;
-    request.camera = o.camera ? *o.camera : samples::default_camera(rect, samples::raised_caster_bounds(scene));
+    // The built-in garden is seen at eye level in the maple's shade; other scenes from above.
+    request.camera = o.camera        ? *o.camera
+                     : o.scene.empty() ? samples::close_up_camera(samples::canopy_view(scene, sun))
+                                       : samples::default_camera(rect, samples::raised_caster_bounds(scene));
     request.curve = o.display == "gamma" ? DisplayCurve::ThesisGamma : DisplayCurve::Srgb;
 
     HeadlessResult result = renderer.run(request);

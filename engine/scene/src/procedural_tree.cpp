@@ -180,9 +180,11 @@ float closest_t(glm::vec3 a, glm::vec3 b, glm::vec3 q) {
     return std::clamp(glm::dot(q - a, ab) / std::max(glm::dot(ab, ab), 1e-12f), 0.0f, 1.0f);
 }
 
-/// Leaves fill the crown volume where there is wood to hang on: a point drawn
-/// uniformly in the envelope is kept when a twig lies within leaf_spread. Uniform
-/// volume sampling makes the overhead column densest at the centre, like a real crown.
+/// Leaves fill the crown volume where there is wood to hang on, in shoots of params.clump
+/// leaves: a shoot's point drawn uniformly in the envelope is kept when a twig lies within
+/// leaf_spread, and its leaves hang within clump_radius of it. Uniform volume sampling makes
+/// the overhead column densest at the centre, like a real crown; the shoots clump the
+/// foliage (a real crown's clumping index is ~0.7), which opens gaps between them.
 void add_leaves(Mesh& mesh, const TreeParams& p, const Envelope& env,
                 const std::vector<Branch>& branches, glm::vec3 base, Rng& rng) {
     std::vector<const Branch*> twigs; // the two outermost levels carry leaves
@@ -191,28 +193,44 @@ void add_leaves(Mesh& mesh, const TreeParams& p, const Envelope& env,
     if (twigs.empty())
         throw InputError("procedural_tree '" + p.name + "': crown too small for any branch");
     const float bottom = env.bottom();
+    const int clump = std::max(1, p.clump);
+    glm::vec3 shoot(0.0f);
+    const Branch* tw = nullptr;
+    float t = 0.0f;
     for (int k = 0; k < p.leaves; ++k) {
-        glm::vec3 petiole(0.0f), offset(0.0f);
-        const Branch* tw = nullptr;
-        float t = 0.0f;
-        for (int attempt = 0; attempt < 64; ++attempt) {
-            glm::vec3 q;
-            do
-                q = glm::vec3(rng.uniform(-p.crown_radius, p.crown_radius),
-                              rng.uniform(bottom, p.height),
-                              rng.uniform(-p.crown_radius, p.crown_radius));
-            while (!env.inside(q));
-            float best = 1e30f;
-            for (const Branch* b : twigs) {
-                const float bt = closest_t(b->a, b->b, q);
-                const float d = glm::length(q - glm::mix(b->a, b->b, bt));
-                if (d < best) best = d, tw = b, t = bt;
+        if (k % clump == 0) {
+            for (int attempt = 0; attempt < 64; ++attempt) {
+                glm::vec3 q;
+                do
+                    q = glm::vec3(rng.uniform(-p.crown_radius, p.crown_radius),
+                                  rng.uniform(bottom, p.height),
+                                  rng.uniform(-p.crown_radius, p.crown_radius));
+                while (!env.inside(q));
+                float best = 1e30f;
+                for (const Branch* b : twigs) {
+                    const float bt = closest_t(b->a, b->b, q);
+                    const float d = glm::length(q - glm::mix(b->a, b->b, bt));
+                    if (d < best) best = d, tw = b, t = bt;
+                }
+                shoot = q;
+                if (best <= p.leaf_spread) break;
             }
-            petiole = q;
-            offset = q - glm::mix(tw->a, tw->b, t);
-            if (best <= p.leaf_spread) break;
         }
+        // A leaf of the shoot: within clump_radius of its point (a uniform ball), kept
+        // inside the envelope.
+        glm::vec3 petiole = shoot;
+        if (clump > 1)
+            for (int attempt = 0; attempt < 8; ++attempt) {
+                const glm::vec3 d(rng.uniform(-1.0f, 1.0f), rng.uniform(-1.0f, 1.0f),
+                                  rng.uniform(-1.0f, 1.0f));
+                const glm::vec3 q = shoot + p.clump_radius * d;
+                if (glm::dot(d, d) <= 1.0f && env.inside(q)) {
+                    petiole = q;
+                    break;
+                }
+            }
         const Branch& twig = *tw;
+        const glm::vec3 offset = petiole - glm::mix(twig.a, twig.b, t);
         // Leaf blades face mostly up (toward the light) with a random tilt; the axis
         // points away from the twig.
         const glm::vec3 n =
@@ -241,7 +259,16 @@ void add_leaves(Mesh& mesh, const TreeParams& p, const Envelope& env,
 TreeParams tree_preset(const std::string& name) {
     TreeParams p;
     p.name = name;
-    if (name == "maple") return p; // the defaults
+    // Leaf counts, sizes and shoots chosen so that, seen from a sun 60 degrees up, 5-20 % of
+    // the crown's core is open, as in real crowns of leaf area index 3-5 (crown_test).
+    if (name == "maple") {
+        p.leaves = 16000;
+        p.leaf_min = 0.07f;
+        p.leaf_max = 0.10f;
+        p.clump = 6;
+        p.clump_radius = 0.15f;
+        return p;
+    }
     if (name == "birch") {
         p.height = 11.0f;
         p.crown_base = 4.0f;
@@ -249,11 +276,13 @@ TreeParams tree_preset(const std::string& name) {
         p.trunk_radius = 0.13f;
         p.primary_branches = 18;
         p.branch_angle = 35.0f;
-        p.leaves = 14000;
-        p.leaf_min = 0.045f;
-        p.leaf_max = 0.075f;
+        p.leaves = 16000;
+        p.leaf_min = 0.065f;
+        p.leaf_max = 0.095f;
         p.leaf_aspect = 0.7f;
         p.leaf_spread = 0.3f;
+        p.clump = 5;
+        p.clump_radius = 0.12f;
         p.leaf_shape = LeafShape::Ovate;
         p.leaf_color = {0.30f, 0.50f, 0.10f};
         p.bark_color = {0.75f, 0.73f, 0.68f};
@@ -270,9 +299,11 @@ TreeParams tree_preset(const std::string& name) {
         p.depth = 2;
         p.branch_angle = 40.0f;
         p.droop = 0.5f;
-        p.leaves = 8000;
-        p.leaf_min = 0.06f;
+        p.leaves = 10000;
+        p.leaf_min = 0.07f;
         p.leaf_max = 0.10f;
+        p.clump = 4;
+        p.clump_radius = 0.12f;
         p.leaf_aspect = 0.9f;
         p.leaf_spread = 0.3f;
         p.leaf_shape = LeafShape::Needles;

@@ -67,7 +67,9 @@ struct TreeParams {
     float leaf_min = 0.05f;     ///< card length range, metres (4-10 cm leaves)
     float leaf_max = 0.09f;
     float leaf_aspect = 0.85f; ///< card width / length
-    float leaf_spread = 0.35f; ///< how far a leaf may sit from the nearest twig, metres
+    float leaf_spread = 0.35f; ///< how far a shoot may sit from the nearest twig, metres
+    int clump = 1;             ///< leaves per shoot (1: every leaf placed on its own)
+    float clump_radius = 0.0f; ///< how far a shoot's leaves spread from its point, metres
     LeafShape leaf_shape = LeafShape::Lobed;
     glm::vec3 leaf_color{0.25f, 0.45f, 0.12f};
     glm::vec3 bark_color{0.30f, 0.23f, 0.17f};
