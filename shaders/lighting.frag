@@ -26,8 +26,9 @@ layout(location = 2) in vec2 in_uv;
 
 layout(location = 0) out vec4 out_color;
 
-const vec3 kSunRadiance = vec3(1.0, 0.96, 0.9) * 3.0;
-const vec3 kSky = vec3(0.28, 0.36, 0.5);
+// A clear day: a warm sun (~5000 K) and a blue sky fill that lights the shade.
+const vec3 kSunRadiance = vec3(1.0, 0.9, 0.76) * 3.2;
+const vec3 kSky = vec3(0.19, 0.28, 0.5);
 
 // Points of a Vogel (golden-angle) spiral filling the unit disk evenly.
 vec2 vogel(int i, int n, float rotation) {

@@ -87,13 +87,15 @@ CanopyView canopy_view(const scene::Scene& scene, const sun::SunFrame& sun) {
 
 Camera close_up_camera(const CanopyView& view) {
     Camera c;
-    // Eye height 1.6 m, standing in the shade 1.2 m beyond the middle of the spots and
-    // looking back toward the trunk and 22 degrees down: the dappled ground fills the frame,
-    // the trunk and the far ground its top.
-    const double to_tree = glm::length(view.focus - view.tree);
-    c.position = view.focus + 1.2 * view.away + glm::dvec3(0.0, 1.6, 0.0);
-    const glm::dvec3 ahead = -view.away * std::max(to_tree, 2.0); // horizontal, toward the trunk
-    c.target = c.position + ahead + glm::dvec3(0.0, -std::tan(glm::radians(22.0)) * glm::length(ahead), 0.0);
+    // Eye height 1.6 m in the canopy's shade, 2 m to the side of the middle of its spots,
+    // looking across the shade (30 degrees off the perpendicular to the sun's azimuth, toward
+    // the trunk, so the spots' long axes lie across the frame and the trunk stands in it) and
+    // 24 degrees down: the dappled ground fills the lower two thirds, the lit lawn beyond the
+    // shade the top.
+    const glm::dvec3 side = glm::cross(view.away, glm::dvec3(0.0, 1.0, 0.0));
+    const glm::dvec3 ahead = -std::cos(glm::radians(30.0)) * side - std::sin(glm::radians(30.0)) * view.away;
+    c.position = view.focus + 2.0 * side + glm::dvec3(0.0, 1.6, 0.0);
+    c.target = c.position + 3.0 * ahead - glm::dvec3(0.0, 3.0 * std::tan(glm::radians(24.0)), 0.0);
     c.vertical_fov_deg = 62.0;
     return c;
 }

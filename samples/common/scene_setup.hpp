@@ -41,8 +41,8 @@ struct CanopyView {
 /// else every caster). With the sun down, the focus sits 2 m south-east of the trunk.
 CanopyView canopy_view(const scene::Scene& scene, const sun::SunFrame& sun);
 
-/// Standing at eye height (1.6 m) in the canopy's shade, just beyond the middle of its spots,
-/// looking back toward the trunk and down: the dappled ground (spots ~5 cm) fills the frame.
+/// Standing at eye height (1.6 m) in the canopy's shade, beside the middle of its spots,
+/// looking across the shade and down: the dappled ground (spots ~5 cm) fills the frame.
 /// The default camera of both samples for the built-in garden.
 Camera close_up_camera(const CanopyView& view);
 

@@ -30,7 +30,7 @@ bool inside_leaf(LeafShape shape, glm::vec2 p, float& vein) {
         const float theta = std::atan2(d.x, d.y); // 0 toward the tip
         const float lobes = std::pow(std::abs(std::cos(2.5f * theta)), 2.0f);
         const float lower = 1.0f - 0.3f * (1.0f - std::cos(theta)) / 2.0f;
-        const float r = 0.58f * (0.42f + 0.58f * lobes) * lower;
+        const float r = 0.6f * (0.55f + 0.45f * lobes) * lower;
         const bool stem = std::abs(p.x) < 0.02f && p.y < c.y;
         vein = std::abs(std::sin(2.5f * theta)) < 0.06f ? 0.35f : 0.0f;
         return glm::length(d) < r || stem;

@@ -42,6 +42,15 @@ struct Envelope {
         return r2 / (p.crown_radius * p.crown_radius) + dy * dy <= 1.0f;
     }
 
+    /// Where q lies between the crown's axis (0) and its surface (1): the ellipsoid's
+    /// normalised radius (1 for a cone, whose foliage fills it).
+    float depth(glm::vec3 q) const {
+        if (p.conical) return 1.0f;
+        const float a = 0.55f * (p.height - p.crown_base);
+        const float dy = (q.y - (p.height - a)) / a;
+        return std::sqrt((q.x * q.x + q.z * q.z) / (p.crown_radius * p.crown_radius) + dy * dy);
+    }
+
     /// Lowest point of the envelope.
     float bottom() const {
         return p.conical ? p.crown_base - 0.5f
@@ -182,9 +191,10 @@ float closest_t(glm::vec3 a, glm::vec3 b, glm::vec3 q) {
 
 /// Leaves fill the crown volume where there is wood to hang on, in shoots of params.clump
 /// leaves: a shoot's point drawn uniformly in the envelope is kept when a twig lies within
-/// leaf_spread, and its leaves hang within clump_radius of it. Uniform volume sampling makes
-/// the overhead column densest at the centre, like a real crown; the shoots clump the
-/// foliage (a real crown's clumping index is ~0.7), which opens gaps between them.
+/// leaf_spread, and its leaves hang within clump_radius of it. Shoots fill the outer `shell`
+/// of the envelope (a real crown's interior is shaded and bare): the columns at the crown's
+/// edge get nearly the leaf area of the central ones, and the wood inside is hidden. The
+/// shoots clump the foliage (a real crown's clumping index is ~0.7), opening gaps between them.
 void add_leaves(Mesh& mesh, const TreeParams& p, const Envelope& env,
                 const std::vector<Branch>& branches, glm::vec3 base, Rng& rng) {
     std::vector<const Branch*> twigs; // the two outermost levels carry leaves
@@ -205,7 +215,7 @@ void add_leaves(Mesh& mesh, const TreeParams& p, const Envelope& env,
                     q = glm::vec3(rng.uniform(-p.crown_radius, p.crown_radius),
                                   rng.uniform(bottom, p.height),
                                   rng.uniform(-p.crown_radius, p.crown_radius));
-                while (!env.inside(q));
+                while (!env.inside(q) || env.depth(q) < 1.0f - p.shell);
                 float best = 1e30f;
                 for (const Branch* b : twigs) {
                     const float bt = closest_t(b->a, b->b, q);
@@ -265,8 +275,11 @@ TreeParams tree_preset(const std::string& name) {
         p.leaves = 16000;
         p.leaf_min = 0.07f;
         p.leaf_max = 0.10f;
+        p.leaf_aspect = 1.0f;
+        p.leaf_spread = 0.6f;
         p.clump = 6;
         p.clump_radius = 0.15f;
+        p.shell = 0.65f;
         return p;
     }
     if (name == "birch") {
@@ -283,6 +296,7 @@ TreeParams tree_preset(const std::string& name) {
         p.leaf_spread = 0.3f;
         p.clump = 5;
         p.clump_radius = 0.12f;
+        p.shell = 0.5f;
         p.leaf_shape = LeafShape::Ovate;
         p.leaf_color = {0.30f, 0.50f, 0.10f};
         p.bark_color = {0.75f, 0.73f, 0.68f};

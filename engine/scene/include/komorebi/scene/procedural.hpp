@@ -70,6 +70,7 @@ struct TreeParams {
     float leaf_spread = 0.35f; ///< how far a shoot may sit from the nearest twig, metres
     int clump = 1;             ///< leaves per shoot (1: every leaf placed on its own)
     float clump_radius = 0.0f; ///< how far a shoot's leaves spread from its point, metres
+    float shell = 1.0f;        ///< shoots in the envelope's outer shell, as a share of its radius (1: all of it)
     LeafShape leaf_shape = LeafShape::Lobed;
     glm::vec3 leaf_color{0.25f, 0.45f, 0.12f};
     glm::vec3 bark_color{0.30f, 0.23f, 0.17f};
