@@ -27,10 +27,10 @@ add_library(komorebi_walkthrough STATIC
   walkthrough/options.cpp walkthrough/walk_settings.cpp walkthrough/sun_setup.cpp walkthrough/stage.cpp
   walkthrough/camera_path.cpp walkthrough/camera_controller.cpp walkthrough/frame_stats.cpp
   walkthrough/readback.cpp walkthrough/contact_sheet.cpp walkthrough/scene_renderer.cpp walkthrough/hud.cpp
-  walkthrough/window_app.cpp walkthrough/headless_app.cpp)
+  walkthrough/window_app.cpp walkthrough/headless_app.cpp walkthrough/animation.cpp)
 target_include_directories(komorebi_walkthrough PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/walkthrough)
 target_link_libraries(komorebi_walkthrough PUBLIC komorebi_samples_common komorebi_imgui_backends komorebi::core
-  komorebi::graph komorebi::profile PRIVATE CLI11::CLI11)
+  komorebi::graph komorebi::profile PRIVATE CLI11::CLI11 komorebi::oiio)
 target_compile_definitions(komorebi_walkthrough PRIVATE KOMOREBI_ASSETS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/assets")
 komorebi_warnings(komorebi_walkthrough)
 

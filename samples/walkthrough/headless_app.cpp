@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <map>
 
+#include "animation.hpp"
 #include "apps.hpp"
 #include "camera_path.hpp"
 #include "contact_sheet.hpp"
@@ -54,6 +55,7 @@ int run_headless(const Options& o) {
     vk::Image color_image(ctx, {o.width, o.height, format,
                                 VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT, 1, "view"});
     ContactSheet sheet(o.width, o.height, o.frames);
+    Animation animation(o.width, o.height, o.animation_fps);
     profile::FrameProfile profile;
 
     const GroundRect& footprint = stage.footprint(settings.sun.elevation_deg, settings.sun.azimuth_deg);
@@ -88,6 +90,12 @@ int run_headless(const Options& o) {
         const std::vector<uint8_t> rgba = readback.rgba();
         write_png(frame_path(out, f), o.width, o.height, rgba.data());
         sheet.offer(f, rgba);
+        if (!o.animation.empty()) animation.add(rgba);
+    }
+    if (!o.animation.empty()) {
+        animation.write(o.animation);
+        std::fprintf(stderr, "wrote %s (%zu frames at %u fps, animated GIF)\n", o.animation.c_str(),
+                     animation.frames(), o.animation_fps);
     }
     sheet.write((out / "contact_sheet.png").string());
     const DappledFrame& last = renderer.last_frame();

@@ -5,6 +5,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include "animation.hpp"
 #include "camera_path.hpp"
 #include "komorebi/base/error.hpp"
 
@@ -75,6 +76,8 @@ Options parse_options(int argc, char** argv) {
     app.add_option("--camera-path", o.camera_path, "fixed|orbit|walk: scripted camera (default fixed)");
     app.add_flag("--headless", o.headless, "no window: fly the camera path, write PNGs, a contact sheet and a profile");
     app.add_option("--out", o.out, "folder for --headless output (default walkthrough-out)");
+    app.add_option("--animation", o.animation, "FILE.gif: --headless frames also as a looping animated GIF");
+    app.add_option("--animation-fps", o.animation_fps, "frames a second of --animation, [1, 50] (default 20; GIF delays are whole 1/100 s)");
     app.add_option("--time-step", o.time_step, "simulated seconds per frame (default 1/60)");
     app.add_option("--date", date, "YYYY-MM-DD (default 2024-06-21)");
     app.add_option("--time", clock, "local clock HH:MM (default 10:00)");
@@ -108,6 +111,11 @@ Options parse_options(int argc, char** argv) {
     } else if (o.headless) {
         o.frames = 120;
     }
+    if (!o.animation.empty()) {
+        if (!o.headless) throw InputError("--animation: needs --headless");
+        check_animation_path(o.animation);
+    }
+    if (o.animation_fps < 1 || o.animation_fps > 50) throw InputError("--animation-fps: must lie in [1, 50]");
     check_finite(o.wind, 0.0, 10.0, "--wind");
     check_finite(o.time_step, 1e-4, 10.0, "--time-step");
     if (o.ground_map < 16 || o.ground_map > 4096) throw InputError("--ground-map: must lie in [16, 4096]");

@@ -22,6 +22,8 @@ struct Options {
     std::string camera_path = "fixed"; ///< fixed | orbit | walk (see camera_path.hpp)
     bool headless = false;
     std::string out = "walkthrough-out"; ///< headless output folder
+    std::string animation;             ///< headless: also write the frames as this animated GIF
+    uint32_t animation_fps = 20;       ///< its frame rate (GIF delays are whole centiseconds: 20 fps is exact)
     double time_step = 1.0 / 60.0;     ///< seconds of simulated time per frame (fixed, deterministic)
     sun::CivilTime time = default_time();
     sun::Observer place = default_place();

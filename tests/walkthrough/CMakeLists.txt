@@ -1,7 +1,7 @@
 # komorebi-walkthrough: its parts without a device (unit), and the program itself run
 # headless, under Xvfb and with bad arguments.
 komorebi_add_test(NAME walkthrough_unit_tests SOURCES walkthrough_unit_test.cpp
-  LIBS komorebi_walkthrough komorebi::scene LABELS unit)
+  LIBS komorebi_walkthrough komorebi::scene komorebi::oiio LABELS unit)
 
 set(script ${CMAKE_CURRENT_SOURCE_DIR}/walkthrough_test.sh)
 foreach(case headless still window args)

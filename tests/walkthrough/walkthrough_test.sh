@@ -67,6 +67,14 @@ args)
     [ $rc -eq 2 ] || fail "'$a' exited $rc, expected 2"
     echo "$msg" | grep -q "komorebi-walkthrough:" || fail "'$a' printed no message"
   done
+  # --animation: a folder that does not exist, not a GIF, without --headless.
+  for a in "--headless --animation no/such/dir/a.gif:folder 'no/such/dir' does not exist" \
+           "--headless --animation a.webp:must end in .gif" "--animation a.gif:needs --headless"; do
+    # shellcheck disable=SC2086
+    msg=$("$bin" ${a%%:*} 2>&1); rc=$?
+    [ $rc -eq 2 ] || fail "'${a%%:*}' exited $rc, expected 2"
+    echo "$msg" | grep -qF -- "${a#*:}" || fail "'${a%%:*}' said '$msg', expected '${a#*:}'"
+  done
   ;;
 *) fail "unknown case $case_name" ;;
 esac

@@ -7,6 +7,9 @@
 
 #include <gtest/gtest.h>
 
+#include <OpenImageIO/imageio.h>
+
+#include "animation.hpp"
 #include "camera_controller.hpp"
 #include "camera_path.hpp"
 #include "contact_sheet.hpp"
@@ -65,6 +68,41 @@ TEST(WalkthroughOptions, BadValuesNameTheOption) {
     EXPECT_NE(error_of({"--sun-shape", "moon"}).find("--sun-shape"), std::string::npos);
     EXPECT_NE(error_of({"--method", "fastest"}).find("fastest"), std::string::npos);
     EXPECT_NE(error_of({"--no-such-flag"}).find("no-such-flag"), std::string::npos);
+    EXPECT_NE(error_of({"--headless", "--animation", "no/such/dir/a.gif"}).find("does not exist"), std::string::npos);
+    EXPECT_NE(error_of({"--headless", "--animation", "a.webp"}).find(".gif"), std::string::npos);
+    EXPECT_NE(error_of({"--animation", "a.gif"}).find("--headless"), std::string::npos);
+    EXPECT_NE(error_of({"--headless", "--animation-fps", "0"}).find("--animation-fps"), std::string::npos);
+}
+
+// The animated GIF holds every frame, in order, at the asked rate, looping forever.
+TEST(WalkthroughAnimation, WritesEveryFrameAsALoopingGif) {
+    const uint32_t w = 8, h = 4;
+    Animation a(w, h, 20);
+    for (uint8_t f = 0; f < 3; ++f) a.add(std::vector<uint8_t>(w * h * 4, uint8_t(40 + 80 * f)));
+    const std::string path = ::testing::TempDir() + "walkthrough_animation_test.gif";
+    a.write(path);
+    auto in = OIIO::ImageInput::open(path);
+    ASSERT_TRUE(in) << OIIO::geterror();
+    int subimages = 0;
+    std::vector<int> grey;
+    while (in->seek_subimage(subimages, 0)) {
+        const OIIO::ImageSpec& spec = in->spec();
+        EXPECT_EQ(spec.width, int(w));
+        std::vector<uint8_t> px(size_t(spec.width) * spec.height * spec.nchannels);
+        ASSERT_TRUE(in->read_image(subimages, 0, 0, -1, OIIO::TypeDesc::UINT8, px.data()));
+        grey.push_back(px[0]);
+        if (subimages == 0) {
+            const OIIO::ParamValue* fps = spec.find_attribute("FramesPerSecond", OIIO::TypeRational);
+            ASSERT_NE(fps, nullptr);
+            const int* r = static_cast<const int*>(fps->data());
+            EXPECT_NEAR(double(r[0]) / r[1], 20.0, 1e-9);
+            EXPECT_EQ(spec.get_int_attribute("oiio:LoopCount", -1), 0);
+        }
+        ++subimages;
+    }
+    EXPECT_EQ(subimages, 3);
+    ASSERT_EQ(grey.size(), 3u);
+    for (int f = 0; f < 3; ++f) EXPECT_NEAR(grey[size_t(f)], 40 + 80 * f, 2) << "frame " << f;
 }
 
 TEST(WalkthroughSun, DefaultIsTenInTheMorningInKyoto) {
@@ -110,7 +148,8 @@ TEST(WalkthroughCamera, PathsAreDeterministicAndFixedHoldsStill) {
     // The default close-up stands near the spots, not above the canopy.
     const Camera c = samples::close_up_camera(view);
     EXPECT_LT(glm::length(c.position - view.focus), 4.5);
-    EXPECT_LT(c.position.y, 2.0);
+    EXPECT_NEAR(c.position.y, 1.6, 1e-9) << "eye level";
+    EXPECT_LT(c.target.y, c.position.y) << "looking down at the spots";
 }
 
 TEST(WalkthroughCamera, CanopyViewFindsTheSpots) {
