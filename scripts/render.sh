@@ -1,20 +1,30 @@
 #!/usr/bin/env bash
 # README command 1: builds, then renders the built-in sample scene headless on the best
-# Vulkan device (lavapipe on a machine without a GPU) and writes a picture, the ground
-# visibility map and a frame-time profile into out/.
+# Vulkan device (lavapipe on a machine without a GPU) and writes into out/ the eye-level
+# picture under the maple, its ground visibility map and frame-time profile, the same view
+# in a partial eclipse and under a low sun, and an animated GIF of the flicker in the wind.
 set -euo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
 bash "$root/scripts/build.sh"
 export XDG_RUNTIME_DIR="${XDG_RUNTIME_DIR:-/tmp}"
 mkdir -p "$root/out"
+# 1. The dappled shade under the maple at eye level (the default view of the built-in garden).
 "$root/build/bin/komorebi-render" \
   --image-out "$root/out/komorebi.png" \
   --visibility-out "$root/out/visibility.exr" \
   --profile-out "$root/out/profile.json" \
   --trace-out "$root/out/trace.json" --frames 5 "$@"
-# The flicker: the walkthrough's fixed view for 8 frames in the wind, and their contact sheet.
-"$root/build/bin/komorebi-walkthrough" --headless --frames 8 --wind 1.5 --camera-path fixed --size 640x360 \
-  --out "$root/out/flicker"
+# 2. A partial eclipse, 70 % of the sun hidden (the moon 0.0897 deg right and up of its centre):
+#    every spot a crescent. A finer ground map (2048) so that a 6 cm spot spans 11 texels.
+"$root/build/bin/komorebi-render" --eclipse 0.0897,0.0897 --size 2048 --image-out "$root/out/komorebi_eclipse.png"
+# 3. A low sun, 15 deg: spots stretched 1/sin(15 deg) = 3.9x along the sun's azimuth, 23 m from the
+#    gaps; a coarser ground map (512) keeps the long shadows' sun map within 2048 texels.
+"$root/build/bin/komorebi-render" --sun-elevation 15 --size 512 --image-out "$root/out/komorebi_low_sun.png"
+# The flicker: 3.5 s of wind at 20 frames a second from the walkthrough's eye-level view, as an
+# animated GIF (--method sat: auto would run layered, ~3x slower a frame on lavapipe).
+"$root/build/bin/komorebi-walkthrough" --headless --frames 70 --time-step 0.05 --wind 1.5 --camera-path fixed \
+  --size 640x360 --method sat --out "$root/out/flicker" --animation "$root/out/flicker.gif"
 echo "wrote $root/out/komorebi.png (rendered view), $root/out/visibility.exr (ground visibility),"
 echo "      $root/out/profile.json and trace.json (frame-time profile; the trace opens in Perfetto),"
-echo "      $root/out/flicker/ (8 wind-blown frames, contact_sheet.png, profile.json, trace.json)"
+echo "      $root/out/komorebi_eclipse.png (crescents), $root/out/komorebi_low_sun.png (sun 15 deg),"
+echo "      $root/out/flicker.gif (3.5 s of wind-blown light; frames and contact sheet in $root/out/flicker/)"

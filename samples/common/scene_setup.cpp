@@ -77,7 +77,7 @@ CanopyView canopy_view(const scene::Scene& scene, const sun::SunFrame& sun) {
         // A gap at height h lights the ground h / tan(e) away from the sun (-H).
         const glm::dvec3 H = glm::normalize(glm::dvec3(sun.L.x, 0.0, sun.L.z) + glm::dvec3(1e-9, 0, 0));
         const double e = glm::radians(sun.elevation_deg);
-        shift = -H * std::min(mid_height / std::tan(e), 12.0);
+        shift = -H * std::min(mid_height / std::tan(e), 30.0);
         if (glm::length(shift) < 0.5) shift = glm::dvec3(0.0, 0.0, 0.5); // sun near the zenith
     }
     v.focus = v.tree + shift;

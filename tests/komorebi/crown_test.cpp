@@ -12,7 +12,8 @@
 // half: such a gap passes only part of the disk) are ellipses of axes 2 t tan(alpha) across
 // the sun's azimuth and 2 t tan(alpha) / sin(e) along it, with t the gap's distance along
 // the ray. t is measured here on the CPU, independently of the renderer: rays parallel to L
-// from the spot's centre through the leaf cards (alpha tested against the leaf texture).
+// from around the spot's centre through the leaf cards (alpha tested against the leaf
+// texture), as the distance of the leaf layer nearest the ground around the gap.
 
 #include <algorithm>
 #include <cmath>
@@ -297,26 +298,27 @@ TEST_F(GpuTest, MapleSpotsFollowThePinholeLaw) {
         const glm::dvec2 axis = std::abs(cov[1][0]) > 1e-18 ? glm::normalize(glm::dvec2(l1 - cov[1][1], cov[1][0]))
                                 : cov[0][0] >= cov[1][1]    ? glm::dvec2(1, 0)
                                                             : glm::dvec2(0, 1);
-        // The gap's distance: the mean depth of the leaves the rays around the spot's centre
-        // cross, within the sun image's radius of its ray (the occluders that frame the gap).
+        // The gap's distance: where the light's way through the crown is narrowest for this
+        // spot. Of the leaf layers around the gap, the one nearest the ground bounds the
+        // image (a receiver x off the spot's axis sees the sun through a hole at distance t_k
+        // only while x < t_k tan(alpha) + the hole's radius): the median, over rays parallel to
+        // L within the image's radius of the spot's centre, of the nearest leaf each crosses.
         const glm::dvec3 g(c.x, 0.0, c.y);
-        std::vector<double> depths;
-        double reach = 0.03;
-        for (int pass = 0; pass < 2; ++pass) {
-            depths.clear();
+        double t = 0.0, reach = 0.03;
+        for (int pass = 0; pass < 3; ++pass) {
+            std::vector<double> nearest;
             for (int a = -4; a <= 4; ++a)
                 for (int b = -4; b <= 4; ++b) {
                     if (a * a + b * b > 16) continue;
                     const glm::dvec3 o = g + reach * (a / 4.0) * f.R + reach * (b / 4.0) * f.U;
-                    for (double d : rays.hits(down_the_ray(f, o))) depths.push_back(d);
+                    const std::vector<double> h = rays.hits(down_the_ray(f, o));
+                    if (!h.empty()) nearest.push_back(*std::min_element(h.begin(), h.end()));
                 }
-            if (depths.empty()) break;
-            double mean = 0;
-            for (double d : depths) mean += d;
-            reach = mean / double(depths.size()) * kTanAlpha;
+            if (nearest.size() < 8) break; // the rays around it are mostly open: not a small gap
+            t = median(nearest);
+            reach = t * kTanAlpha;
         }
-        if (depths.empty()) continue;
-        const double t = reach / kTanAlpha;
+        if (t <= 0.0) continue;
         const double minor = 2 * t * kTanAlpha, major = minor / sin_e;
         major_ratio.push_back(2 * 2 * std::sqrt(l1) / major);
         minor_ratio.push_back(2 * 2 * std::sqrt(l2) / minor);

@@ -110,7 +110,7 @@ Scene bench(glm::vec3 position, float yaw_degrees) {
 }
 
 Scene sample_garden() {
-    Scene scene = lawn(20.0f);
+    Scene scene = lawn(40.0f); // 80 m: a 15 degree sun throws the crowns' spots 35 m
     scene.append(procedural_tree(tree_preset("maple"), 1u, {-3.0f, 0.0f, -2.0f}));
     scene.append(procedural_tree(tree_preset("birch"), 2u, {4.0f, 0.0f, 1.5f}));
     scene.append(procedural_tree(tree_preset("pine"), 3u, {-1.0f, 0.0f, 6.0f}));

@@ -98,7 +98,7 @@ Scene box(glm::vec3 centre, glm::vec3 half_extents, const std::string& name = "b
 /// y = 0 at `position`, rotated `yaw_degrees` about +Y. Receives, casts.
 Scene bench(glm::vec3 position, float yaw_degrees);
 
-/// The default demo scene: a 40 m ground, a maple, a birch and a pine, a bench under the
+/// The default demo scene: an 80 m lawn (textured: grass and soil), a maple, a birch and a pine, a bench under the
 /// maple and a box beside the birch; under 100k triangles so a CPU Vulkan driver copes.
 Scene sample_garden();
 
