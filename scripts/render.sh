@@ -20,11 +20,11 @@ mkdir -p "$root/out"
 # 3. A low sun, 15 deg: spots stretched 1/sin(15 deg) = 3.9x along the sun's azimuth, 23 m from the
 #    gaps; a coarser ground map (512) keeps the long shadows' sun map within 2048 texels.
 "$root/build/bin/komorebi-render" --sun-elevation 15 --size 512 --image-out "$root/out/komorebi_low_sun.png"
-# The flicker: 3.5 s of wind at 20 frames a second from the walkthrough's eye-level view, as an
+# The flicker: 3 s of wind at 20 frames a second (426x240: ~3.5 MB of GIF) from the walkthrough's eye-level view, as an
 # animated GIF (--method sat: auto would run layered, ~3x slower a frame on lavapipe).
-"$root/build/bin/komorebi-walkthrough" --headless --frames 70 --time-step 0.05 --wind 1.5 --camera-path fixed \
-  --size 640x360 --method sat --out "$root/out/flicker" --animation "$root/out/flicker.gif"
+"$root/build/bin/komorebi-walkthrough" --headless --frames 60 --time-step 0.05 --wind 1.5 --camera-path fixed \
+  --size 426x240 --method sat --out "$root/out/flicker" --animation "$root/out/flicker.gif"
 echo "wrote $root/out/komorebi.png (rendered view), $root/out/visibility.exr (ground visibility),"
 echo "      $root/out/profile.json and trace.json (frame-time profile; the trace opens in Perfetto),"
 echo "      $root/out/komorebi_eclipse.png (crescents), $root/out/komorebi_low_sun.png (sun 15 deg),"
-echo "      $root/out/flicker.gif (3.5 s of wind-blown light; frames and contact sheet in $root/out/flicker/)"
+echo "      $root/out/flicker.gif (3 s of wind-blown light; frames and contact sheet in $root/out/flicker/)"
