@@ -141,6 +141,32 @@ TEST(ProceduralTree, PresetsHaveRealisticSizeAndThousandsOfLeaves) {
     }
 }
 
+TEST(ProceduralTree, AnEmptyShellIsAnInputError) {
+    TreeParams p = tree_preset("maple");
+    p.shell = 0.0f; // no volume to draw shoots from
+    EXPECT_THROW(procedural_tree(p, 1u), InputError);
+    p.shell = 1.0f;
+    p.clump_radius = -0.1f;
+    EXPECT_THROW(procedural_tree(p, 1u), InputError);
+}
+
+// A shoot's leaves hang within clump_radius of its point: with one shoot per 6 leaves, each
+// run of 6 petioles lies within a ball of that radius (diameter 2 r apart at most).
+TEST(ProceduralTree, ShootsClumpTheirLeaves) {
+    TreeParams p = tree_preset("maple");
+    p.leaves = 600;
+    const Scene s = procedural_tree(p, 4u);
+    const Mesh& leaves = s.meshes[1];
+    double spread = 0.0;
+    for (size_t k = 0; k + 1 < size_t(p.leaves); ++k) {
+        const glm::vec3 a = leaves.positions[4 * k], b = leaves.positions[4 * (k + 1)];
+        const glm::vec3 pa = 0.5f * (a + leaves.positions[4 * k + 1]), pb = 0.5f * (b + leaves.positions[4 * (k + 1) + 1]);
+        if ((k + 1) % size_t(p.clump) != 0) spread = std::max(spread, double(glm::length(pa - pb)));
+    }
+    EXPECT_LE(spread, 2.0 * p.clump_radius + 1e-4);
+    EXPECT_GT(spread, 0.5 * p.clump_radius) << "the leaves of a shoot are not all at one point";
+}
+
 TEST(ProceduralTree, SameSeedSameTreeOtherSeedOtherTree) {
     const TreeParams p = tree_preset("birch");
     const Scene a = procedural_tree(p, 5u), b = procedural_tree(p, 5u), c = procedural_tree(p, 6u);

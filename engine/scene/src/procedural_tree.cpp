@@ -331,7 +331,8 @@ TreeParams tree_preset(const std::string& name) {
 Scene procedural_tree(const TreeParams& params, uint32_t seed, glm::vec3 base) {
     if (!(params.height > params.crown_base && params.crown_base >= 0.0f &&
           params.crown_radius > 0.0f && params.depth >= 1 && params.leaves >= 0 &&
-          params.leaf_min > 0.0f && params.leaf_max >= params.leaf_min))
+          params.leaf_min > 0.0f && params.leaf_max >= params.leaf_min && params.shell > 0.0f &&
+          params.shell <= 1.0f && params.clump_radius >= 0.0f))
         throw InputError("procedural_tree '" + params.name + "': inconsistent TreeParams");
     TreeBuilder builder(params, seed);
     const std::vector<Branch> branches = builder.grow();
