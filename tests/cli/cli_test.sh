@@ -120,7 +120,8 @@ expect 0 "wrote" --ground-rect -2,-5,0,-3 --size 32x24 --visibility-out "$work/a
 expect 0 "wrote" --ground-rect=-2,-5,0,-3 --size 32 --visibility-out "$work/b.exr" --image-out "$work/b.png" \
   --view-size 64x36 --profile-out "$work/b.json" --graph-out "$work/b.dot" --trace-out "$work/b.trace.json" --frames 2
 for m in brute sat separable layered auto; do
-  expect 0 "method $m|method sat|method brute" --method $m --ground-rect -4.5,-7,-1.5,-4 --size 32 --visibility-out "$work/$m.exr"
+  # auto names what it resolved to: layered over the maple's dense crown, sat or brute elsewhere.
+  expect 0 "method $m|method sat|method brute|method layered \(casters" --method $m --ground-rect -4.5,-7,-1.5,-4 --size 32 --visibility-out "$work/$m.exr"
 done
 expect 0 "rank 2" --method separable --separable-rank 2 --ground-rect -1,-1,1,1 --size 16 --visibility-out "$work/s2.exr"
 expect 0 "warning: eclipse: the moon hides the whole sun" --eclipse 0,0 --ground-rect -1,-1,1,1 --size 8 \
