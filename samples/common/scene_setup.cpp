@@ -79,7 +79,7 @@ CanopyView canopy_view(const scene::Scene& scene, const sun::SunFrame& sun) {
         // A gap at height h lights the ground h / tan(e) away from the sun (-H).
         const glm::dvec3 H = glm::normalize(glm::dvec3(sun.L.x, 0.0, sun.L.z) + glm::dvec3(1e-9, 0, 0));
         const double e = glm::radians(sun.elevation_deg);
-        shift = -H * std::min(mid_height / std::tan(e), 12.0);
+        shift = -H * std::min(mid_height / std::tan(e), 30.0);
         if (glm::length(shift) < 0.5) shift = glm::dvec3(0.0, 0.0, 0.5); // sun near the zenith
     }
     v.focus = v.tree + shift;
@@ -89,12 +89,16 @@ CanopyView canopy_view(const scene::Scene& scene, const sun::SunFrame& sun) {
 
 Camera close_up_camera(const CanopyView& view) {
     Camera c;
-    // Eye height 1.7 m, 3.2 m beyond the spots, looking toward the trunk: the spots fill
-    // the lower half, the trunk and the crown's underside the top.
-    const double to_tree = glm::length(view.focus - view.tree);
-    c.position = view.focus + 3.2 * view.away + glm::dvec3(0.0, 1.7, 0.0);
-    c.target = view.focus - 0.8 * to_tree * view.away + glm::dvec3(0.0, 1.1, 0.0);
-    c.vertical_fov_deg = 65.0;
+    // Eye height 1.6 m in the canopy's shade, 2 m to the side of the middle of its spots,
+    // looking across the shade (30 degrees off the perpendicular to the sun's azimuth, toward
+    // the trunk, so the spots' long axes lie across the frame and the trunk stands in it) and
+    // 24 degrees down: the dappled ground fills the lower two thirds, the lit lawn beyond the
+    // shade the top.
+    const glm::dvec3 side = glm::cross(view.away, glm::dvec3(0.0, 1.0, 0.0));
+    const glm::dvec3 ahead = -std::cos(glm::radians(30.0)) * side - std::sin(glm::radians(30.0)) * view.away;
+    c.position = view.focus + 2.0 * side + glm::dvec3(0.0, 1.6, 0.0);
+    c.target = c.position + 3.0 * ahead - glm::dvec3(0.0, 3.0 * std::tan(glm::radians(24.0)), 0.0);
+    c.vertical_fov_deg = 62.0;
     return c;
 }
 

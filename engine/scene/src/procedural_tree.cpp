@@ -42,6 +42,15 @@ struct Envelope {
         return r2 / (p.crown_radius * p.crown_radius) + dy * dy <= 1.0f;
     }
 
+    /// Where q lies between the crown's axis (0) and its surface (1): the ellipsoid's
+    /// normalised radius (1 for a cone, whose foliage fills it).
+    float depth(glm::vec3 q) const {
+        if (p.conical) return 1.0f;
+        const float a = 0.55f * (p.height - p.crown_base);
+        const float dy = (q.y - (p.height - a)) / a;
+        return std::sqrt((q.x * q.x + q.z * q.z) / (p.crown_radius * p.crown_radius) + dy * dy);
+    }
+
     /// Lowest point of the envelope.
     float bottom() const {
         return p.conical ? p.crown_base - 0.5f : p.height - 2.0f * 0.55f * (p.height - p.crown_base);
@@ -169,9 +178,12 @@ float closest_t(glm::vec3 a, glm::vec3 b, glm::vec3 q) {
     return std::clamp(glm::dot(q - a, ab) / std::max(glm::dot(ab, ab), 1e-12f), 0.0f, 1.0f);
 }
 
-/// Leaves fill the crown volume where there is wood to hang on: a point drawn
-/// uniformly in the envelope is kept when a twig lies within leaf_spread. Uniform
-/// volume sampling makes the overhead column densest at the centre, like a real crown.
+/// Leaves fill the crown volume where there is wood to hang on, in shoots of params.clump
+/// leaves: a shoot's point drawn uniformly in the envelope is kept when a twig lies within
+/// leaf_spread, and its leaves hang within clump_radius of it. Shoots fill the outer `shell`
+/// of the envelope (a real crown's interior is shaded and bare): the columns at the crown's
+/// edge get nearly the leaf area of the central ones, and the wood inside is hidden. The
+/// shoots clump the foliage (a real crown's clumping index is ~0.7), opening gaps between them.
 void add_leaves(Mesh& mesh, const TreeParams& p, const Envelope& env, const std::vector<Branch>& branches,
                 glm::vec3 base, Rng& rng) {
     std::vector<const Branch*> twigs; // the two outermost levels carry leaves
@@ -179,27 +191,42 @@ void add_leaves(Mesh& mesh, const TreeParams& p, const Envelope& env, const std:
         if (br.level >= std::max(1, p.depth - 1)) twigs.push_back(&br);
     if (twigs.empty()) throw InputError("procedural_tree '" + p.name + "': crown too small for any branch");
     const float bottom = env.bottom();
+    const int clump = std::max(1, p.clump);
+    glm::vec3 shoot(0.0f);
+    const Branch* tw = nullptr;
+    float t = 0.0f;
     for (int k = 0; k < p.leaves; ++k) {
-        glm::vec3 petiole(0.0f), offset(0.0f);
-        const Branch* tw = nullptr;
-        float t = 0.0f;
-        for (int attempt = 0; attempt < 64; ++attempt) {
-            glm::vec3 q;
-            do
-                q = glm::vec3(rng.uniform(-p.crown_radius, p.crown_radius), rng.uniform(bottom, p.height),
-                              rng.uniform(-p.crown_radius, p.crown_radius));
-            while (!env.inside(q));
-            float best = 1e30f;
-            for (const Branch* b : twigs) {
-                const float bt = closest_t(b->a, b->b, q);
-                const float d = glm::length(q - glm::mix(b->a, b->b, bt));
-                if (d < best) best = d, tw = b, t = bt;
+        if (k % clump == 0) {
+            for (int attempt = 0; attempt < 64; ++attempt) {
+                glm::vec3 q;
+                do
+                    q = glm::vec3(rng.uniform(-p.crown_radius, p.crown_radius), rng.uniform(bottom, p.height),
+                                  rng.uniform(-p.crown_radius, p.crown_radius));
+                while (!env.inside(q) || env.depth(q) < 1.0f - p.shell);
+                float best = 1e30f;
+                for (const Branch* b : twigs) {
+                    const float bt = closest_t(b->a, b->b, q);
+                    const float d = glm::length(q - glm::mix(b->a, b->b, bt));
+                    if (d < best) best = d, tw = b, t = bt;
+                }
+                shoot = q;
+                if (best <= p.leaf_spread) break;
             }
-            petiole = q;
-            offset = q - glm::mix(tw->a, tw->b, t);
-            if (best <= p.leaf_spread) break;
         }
+        // A leaf of the shoot: within clump_radius of its point (a uniform ball), kept
+        // inside the envelope.
+        glm::vec3 petiole = shoot;
+        if (clump > 1)
+            for (int attempt = 0; attempt < 8; ++attempt) {
+                const glm::vec3 d(rng.uniform(-1.0f, 1.0f), rng.uniform(-1.0f, 1.0f), rng.uniform(-1.0f, 1.0f));
+                const glm::vec3 q = shoot + p.clump_radius * d;
+                if (glm::dot(d, d) <= 1.0f && env.inside(q)) {
+                    petiole = q;
+                    break;
+                }
+            }
         const Branch& twig = *tw;
+        const glm::vec3 offset = petiole - glm::mix(twig.a, twig.b, t);
         // Leaf blades face mostly up (toward the light) with a random tilt; the axis
         // points away from the twig.
         const glm::vec3 n = glm::normalize(glm::vec3(rng.uniform(-0.7f, 0.7f), 1.0f, rng.uniform(-0.7f, 0.7f)));
@@ -227,7 +254,19 @@ void add_leaves(Mesh& mesh, const TreeParams& p, const Envelope& env, const std:
 TreeParams tree_preset(const std::string& name) {
     TreeParams p;
     p.name = name;
-    if (name == "maple") return p; // the defaults
+    // Leaf counts, sizes and shoots chosen so that, seen from a sun 60 degrees up, 5-20 % of
+    // the crown's core is open, as in real crowns of leaf area index 3-5 (crown_test).
+    if (name == "maple") {
+        p.leaves = 16000;
+        p.leaf_min = 0.07f;
+        p.leaf_max = 0.10f;
+        p.leaf_aspect = 1.0f;
+        p.leaf_spread = 0.6f;
+        p.clump = 6;
+        p.clump_radius = 0.15f;
+        p.shell = 0.65f;
+        return p;
+    }
     if (name == "birch") {
         p.height = 11.0f;
         p.crown_base = 4.0f;
@@ -235,11 +274,14 @@ TreeParams tree_preset(const std::string& name) {
         p.trunk_radius = 0.13f;
         p.primary_branches = 18;
         p.branch_angle = 35.0f;
-        p.leaves = 14000;
-        p.leaf_min = 0.045f;
-        p.leaf_max = 0.075f;
+        p.leaves = 16000;
+        p.leaf_min = 0.065f;
+        p.leaf_max = 0.095f;
         p.leaf_aspect = 0.7f;
         p.leaf_spread = 0.3f;
+        p.clump = 5;
+        p.clump_radius = 0.12f;
+        p.shell = 0.5f;
         p.leaf_shape = LeafShape::Ovate;
         p.leaf_color = {0.30f, 0.50f, 0.10f};
         p.bark_color = {0.75f, 0.73f, 0.68f};
@@ -256,9 +298,11 @@ TreeParams tree_preset(const std::string& name) {
         p.depth = 2;
         p.branch_angle = 40.0f;
         p.droop = 0.5f;
-        p.leaves = 8000;
-        p.leaf_min = 0.06f;
+        p.leaves = 10000;
+        p.leaf_min = 0.07f;
         p.leaf_max = 0.10f;
+        p.clump = 4;
+        p.clump_radius = 0.12f;
         p.leaf_aspect = 0.9f;
         p.leaf_spread = 0.3f;
         p.leaf_shape = LeafShape::Needles;
@@ -271,7 +315,8 @@ TreeParams tree_preset(const std::string& name) {
 
 Scene procedural_tree(const TreeParams& params, uint32_t seed, glm::vec3 base) {
     if (!(params.height > params.crown_base && params.crown_base >= 0.0f && params.crown_radius > 0.0f &&
-          params.depth >= 1 && params.leaves >= 0 && params.leaf_min > 0.0f && params.leaf_max >= params.leaf_min))
+          params.depth >= 1 && params.leaves >= 0 && params.leaf_min > 0.0f && params.leaf_max >= params.leaf_min &&
+          params.shell > 0.0f && params.shell <= 1.0f && params.clump_radius >= 0.0f))
         throw InputError("procedural_tree '" + params.name + "': inconsistent TreeParams");
     TreeBuilder builder(params, seed);
     const std::vector<Branch> branches = builder.grow();

@@ -65,7 +65,10 @@ struct TreeParams {
     float leaf_min = 0.05f;     ///< card length range, metres (4-10 cm leaves)
     float leaf_max = 0.09f;
     float leaf_aspect = 0.85f; ///< card width / length
-    float leaf_spread = 0.35f; ///< how far a leaf may sit from the nearest twig, metres
+    float leaf_spread = 0.35f; ///< how far a shoot may sit from the nearest twig, metres
+    int clump = 1;             ///< leaves per shoot (1: every leaf placed on its own)
+    float clump_radius = 0.0f; ///< how far a shoot's leaves spread from its point, metres
+    float shell = 1.0f;        ///< shoots in the envelope's outer shell, as a share of its radius (1: all of it)
     LeafShape leaf_shape = LeafShape::Lobed;
     glm::vec3 leaf_color{0.25f, 0.45f, 0.12f};
     glm::vec3 bark_color{0.30f, 0.23f, 0.17f};
@@ -93,7 +96,7 @@ Scene box(glm::vec3 centre, glm::vec3 half_extents, const std::string& name = "b
 /// y = 0 at `position`, rotated `yaw_degrees` about +Y. Receives, casts.
 Scene bench(glm::vec3 position, float yaw_degrees);
 
-/// The default demo scene: a 40 m ground, a maple, a birch and a pine, a bench under the
+/// The default demo scene: an 80 m lawn (textured: grass and soil), a maple, a birch and a pine, a bench under the
 /// maple and a box beside the birch; under 100k triangles so a CPU Vulkan driver copes.
 Scene sample_garden();
 
