@@ -26,7 +26,8 @@ FrameResult run_whole_frame(const vk::Context& ctx, const FrameSetting& fs, cons
     r.settings.sun_map_size = fs.map_size;
     r.view_width = fs.view_width;
     r.view_height = fs.view_height;
-    // komorebi-render's default view: south-east of the footprint, above the canopy.
+    // The overhead view (south-east of the footprint, above the canopy) that komorebi-render used
+    // by default before the eye-level camera; kept so the frame rows stay comparable across runs.
     const glm::dvec3 centre(0.5 * (rect.x0 + rect.x1), 0.0, 0.5 * (rect.z0 + rect.z1));
     const double size = std::max(rect.width(), rect.depth()), top = raised.max.y;
     r.camera.target = centre + glm::dvec3(0, 0.1 * top, 0);
