@@ -26,9 +26,8 @@ struct MethodSetup {
 /// One frame, as a method's add() sees it.
 class KernelFrame {
   public:
-    KernelFrame(graph::RenderGraph& graph, DappledFrame& frame, const DappledSettings& settings,
-                const SunKernelPass& core)
-        : graph(graph), frame(frame), settings(settings), core_(core) {}
+    KernelFrame(graph::RenderGraph& g, DappledFrame& f, const DappledSettings& s, const SunKernelPass& core)
+        : graph(g), frame(f), settings(s), core_(core) {}
 
     graph::RenderGraph& graph;
     DappledFrame& frame; ///< ls, sun_map, nearest; a method may add to method_reason and set tiles
