@@ -1,4 +1,4 @@
-// The separable method's kernel factors (engine/komorebi/separable_kernel.hpp): the sun
+// The separable method's kernel factors (engine/komorebi/src/methods/separable.cpp): the sun
 // shape K ~ sum_j row_j[y] col_j[x] on an n-cell grid over its 2 alpha square, uploaded
 // as running sums so that a tap's weight is the factor's exact integral over the tap's
 // footprint (what brute's mipmapped shape gives it), at any kernel radius.
