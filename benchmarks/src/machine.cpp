@@ -30,8 +30,7 @@ Bandwidth measure_bandwidth(const vk::Context& ctx, uint64_t bytes, int frames) 
         const Copy& cd = g.add_pass<Copy>(
             "bandwidth.copy", graph::PassKind::Transfer,
             [&](graph::PassBuilder& b, Copy& d) {
-                d.src = fd.src;
-                b.transfer_src(d.src);
+                d.src = b.transfer_src(fd.src);
                 d.dst = b.transfer_dst(b.create_buffer("bandwidth.dst", {bytes}));
             },
             [bytes](const Copy& d, graph::PassContext& c) {

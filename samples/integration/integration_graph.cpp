@@ -66,8 +66,7 @@ int run(int argc, char** argv) {
         const HostData& h = g.add_pass<HostData>(
             "host_ground", graph::PassKind::Compute,
             [&](graph::PassBuilder& b, HostData& d) {
-                d.visibility = frame.visibility;
-                b.sample(d.visibility, graph::Shader::Compute);
+                d.visibility = b.sample(frame.visibility, graph::Shader::Compute);
                 d.ground = b.write_storage(ground);
             },
             [&, lighting = static_cast<Module::Lighting>(frame)](const HostData& d, graph::PassContext& c) {

@@ -41,8 +41,7 @@ void ImageReadback::add_copy(graph::RenderGraph& graph, graph::ImageHandle image
     const Copy& copy = graph.add_pass<Copy>(
         "readback", graph::PassKind::Transfer,
         [&](graph::PassBuilder& b, Copy& d) {
-            d.image = image;
-            b.transfer_src(d.image);
+            d.image = b.transfer_src(image);
             d.buffer = b.transfer_dst(target);
         },
         [extent](const Copy& d, graph::PassContext& c) {

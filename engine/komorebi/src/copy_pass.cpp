@@ -19,8 +19,7 @@ graph::ImageHandle add_copy_pass(graph::RenderGraph& graph, std::string name, gr
         .add_pass<CopyData>(
             std::move(name), graph::PassKind::Transfer,
             [&](graph::PassBuilder& b, CopyData& d) {
-                d.from = from;
-                b.transfer_src(d.from);
+                d.from = b.transfer_src(from);
                 d.to = b.transfer_dst(to);
             },
             [extent](const CopyData& d, graph::PassContext& c) { copy_image(c, d.from, d.to, extent); })

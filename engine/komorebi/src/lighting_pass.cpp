@@ -188,12 +188,9 @@ graph::ImageHandle LightingPass::add_to_graph(graph::RenderGraph& graph, const D
         "lighting", graph::PassKind::Graphics,
         [&](graph::PassBuilder& b, LightData& d) {
             if (frame.active) {
-                d.visibility = frame.visibility;
-                d.sun_map = frame.sun_map;
-                d.nearest = frame.nearest;
-                b.sample(d.visibility, graph::Shader::Fragment);
-                b.sample(d.sun_map, graph::Shader::Fragment);
-                b.sample(d.nearest, graph::Shader::Fragment);
+                d.visibility = b.sample(frame.visibility, graph::Shader::Fragment);
+                d.sun_map = b.sample(frame.sun_map, graph::Shader::Fragment);
+                d.nearest = b.sample(frame.nearest, graph::Shader::Fragment);
             }
             d.color = b.color_output(color);
             d.depth = b.depth_output(b.create_image("view_depth", {extent.width, extent.height, kDepthFormat}));

@@ -114,8 +114,7 @@ graph::ImageHandle Module::add_export(graph::RenderGraph& graph, const DappledFr
         "kernel.export", graph::PassKind::Transfer,
         [&](graph::PassBuilder& b, ExportData& d) {
             if (frame.active) {
-                d.from = frame.visibility;
-                b.transfer_src(d.from);
+                d.from = b.transfer_src(frame.visibility);
             }
             d.to = b.transfer_dst(exported);
         },
