@@ -10,7 +10,6 @@ layout(location = 3) in vec3 in_pivot;
 layout(location = 4) in vec3 in_wind;
 
 layout(set = 0, binding = 3) uniform Frame {
-    LightSpaceGpu ls;
     WindGpu wind;
     vec4 sun;
 } frame;

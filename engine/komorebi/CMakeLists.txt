@@ -16,6 +16,8 @@ add_library(komorebi_core
   src/sun_kernel_pass.cpp
   src/choose_method.cpp
   src/ground_map_pass.cpp
+  src/cascades.cpp
+  src/view_visibility_pass.cpp
   src/dappled_light.cpp
   src/lighting_pass.cpp
   src/image_io.cpp

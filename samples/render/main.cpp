@@ -93,35 +93,55 @@ int run(int argc, char** argv) {
     request.settings.sun_azimuth_deg = o.sun_azimuth;
     request.settings.method = reference ? KernelMethod::Auto : parse_kernel_method(o.method);
     request.settings.receivers = rect;
-    request.settings.ground_texel = std::min(rect.width() / o.width, rect.depth() / o.height);
+    // The ground map's own sampling; a view alone keeps the default finest texel (1 cm).
+    if (!o.visibility_out.empty())
+        request.settings.ground_texel = std::min(rect.width() / o.width, rect.depth() / o.height);
     request.settings.sun_map_size = o.sun_map_size;
     request.settings.separable.rank = o.separable_rank;
     request.settings.layers = o.layers;
     request.frames = o.frames;
+    request.cascades.levels = o.cascades;
     if (!o.visibility_out.empty() && !reference) request.ground_width = o.width, request.ground_height = o.height;
-    if (!o.image_out.empty()) request.view_width = o.view_width, request.view_height = o.view_height;
+    if (!o.image_out.empty() || !o.view_visibility_out.empty())
+        request.view_width = o.view_width, request.view_height = o.view_height;
+    request.view_visibility = !o.view_visibility_out.empty();
+    request.view_picture = !o.image_out.empty();
     // The built-in garden is seen at eye level in the maple's shade; other scenes from above.
     request.camera = o.camera          ? *o.camera
                      : o.scene.empty() ? samples::close_up_camera(samples::canopy_view(scene, sun))
                                        : samples::default_camera(rect, samples::raised_caster_bounds(scene));
+    if (request.view_width)
+        std::fprintf(stderr, "camera %.3f,%.3f,%.3f,%.3f,%.3f,%.3f,%.1f\n", request.camera.position.x,
+                     request.camera.position.y, request.camera.position.z, request.camera.target.x,
+                     request.camera.target.y, request.camera.target.z, request.camera.vertical_fov_deg);
     request.curve = o.display == "gamma" ? DisplayCurve::ThesisGamma : DisplayCurve::Srgb;
 
     HeadlessResult result = renderer.run(request);
     const DappledFrame& frame = result.last_frame;
-    if (frame.active) {
-        std::fprintf(stderr, "sun map %ux%u, texel %.2f mm, kernel radius up to %.1f texels, method %s (%s)\n",
-                     frame.ls.width, frame.ls.height, frame.ls.texel * 1e3, frame.ls.max_kernel_radius_texels,
-                     kernel_method_name(frame.method), frame.method_reason.c_str());
-        std::fprintf(stderr, "transient memory %.1f MiB with aliasing (%.1f MiB without)\n",
-                     double(result.transient_bytes) / (1 << 20), double(result.transient_bytes_unaliased) / (1 << 20));
-        if (frame.ls.kernel_capped)
+    auto describe = [](const char* what, const DappledFrame& f) {
+        if (!f.active) {
+            std::fprintf(stderr, "%s: no pass (%s)\n", what, f.skipped.c_str());
+            return;
+        }
+        std::fprintf(stderr, "%s: sun map %ux%u, texel %.2f mm, kernel radius up to %.1f texels, method %s (%s)\n",
+                     what, f.ls.width, f.ls.height, f.ls.texel * 1e3, f.ls.max_kernel_radius_texels,
+                     kernel_method_name(f.method), f.method_reason.c_str());
+        if (f.ls.kernel_capped)
             std::fprintf(stderr,
                          "note: texel coarsened so that no kernel exceeds %d texels (low sun: large, soft spots)\n",
                          SunKernelPass::kMaxRadius - 1);
-        if (frame.ls.capped)
+        if (f.ls.capped)
             std::fprintf(stderr,
                          "note: the sun map reached its size limit; the ground is sampled coarser than asked\n");
+    };
+    if (request.ground_width) describe("ground map", frame);
+    for (size_t k = 0; k < result.view.levels.size(); ++k) {
+        char what[64];
+        std::snprintf(what, sizeof what, "view level %zu (to %.0f m)", k, result.view.plan[k].distance);
+        describe(what, result.view.levels[k]);
     }
+    std::fprintf(stderr, "transient memory %.1f MiB with aliasing (%.1f MiB without)\n",
+                 double(result.transient_bytes) / (1 << 20), double(result.transient_bytes_unaliased) / (1 << 20));
     if (!o.visibility_out.empty()) {
         write_exr(o.visibility_out, reference ? reference_ground_map(scene, shape, sun, rect, o) : result.ground);
         std::fprintf(stderr, "wrote %s (ground %ux%u over x %.3f..%.3f, z %.3f..%.3f)\n", o.visibility_out.c_str(),
@@ -130,6 +150,10 @@ int run(int argc, char** argv) {
     if (!o.image_out.empty()) {
         write_png(o.image_out, o.view_width, o.view_height, result.rgba.data());
         std::fprintf(stderr, "wrote %s\n", o.image_out.c_str());
+    }
+    if (!o.view_visibility_out.empty()) {
+        write_view_exr(o.view_visibility_out, result.view_visibility, result.view_positions);
+        std::fprintf(stderr, "wrote %s\n", o.view_visibility_out.c_str());
     }
     if (!o.profile_out.empty()) {
         const std::string method = reference ? "reference" : frame.active ? kernel_method_name(frame.method) : "none";

@@ -4,7 +4,9 @@
 
 #include <CLI/CLI.hpp>
 #include <cmath>
+#include <filesystem>
 #include <sstream>
+#include <unistd.h>
 
 namespace kmr::render {
 
@@ -36,6 +38,20 @@ std::vector<double> numbers(const std::string& option, const std::string& text, 
 
 void require_finite(const char* option, double v) {
     if (!std::isfinite(v)) throw InputError(std::string(option) + ": must be a finite number");
+}
+
+/// An output path whose directory exists and may be written (empty: not asked for).
+void require_writable(const char* option, const std::string& path) {
+    if (path.empty()) return;
+    const std::filesystem::path dir = std::filesystem::path(path).parent_path();
+    const std::string where = dir.empty() ? "." : dir.string();
+    std::error_code error;
+    if (!std::filesystem::is_directory(where, error) || ::access(where.c_str(), W_OK) != 0 ||
+        std::filesystem::is_directory(path, error))
+        throw InputError(std::string(option) + ": cannot write '" + path + "' (" +
+                         (std::filesystem::is_directory(path, error) ? "it is a directory"
+                                                                     : "'" + where + "' is not a writable directory") +
+                         ")");
 }
 
 void parse_size(const std::string& text, uint32_t& w, uint32_t& h, const char* option, uint32_t max) {
@@ -80,8 +96,14 @@ RenderOptions parse_render_options(int argc, const char* const* argv) {
     app.add_option("--separable-rank", o.separable_rank,
                    "rank for --method separable, [1, 8]; 0 = from the error budget");
     app.add_option("--layers", o.layers, "height slabs for --method layered, [1, 8] (4)");
+    app.add_option(
+        "--ground-plane", o.ground_plane,
+        "on|off: draw the ground plane y = 0 as a receiver (default: on unless the scene has its own ground)");
+    app.add_option("--cascades", o.cascades, "sun-map levels of the view, [1, 4] (4)");
     app.add_option("--visibility-out", o.visibility_out, "ground visibility map, OpenEXR");
     app.add_option("--image-out", o.image_out, "rendered view, PNG");
+    app.add_option("--view-visibility-out", o.view_visibility_out,
+                   "the view's visibility per pixel (before n.L) and world positions: OpenEXR V, X, Y, Z, A");
     app.add_option("--profile-out", o.profile_out, "frame-time profile, JSON");
     app.add_option("--trace-out", o.trace_out, "per-pass GPU and CPU frame times as a Chrome trace (Perfetto)");
     app.add_option("--graph-out", o.graph_out, "compiled render graph, Graphviz DOT");
@@ -151,7 +173,20 @@ RenderOptions parse_render_options(int argc, const char* const* argv) {
         throw InputError("--separable-rank: must be in [0, 8] (0 = from the error budget), got " +
                          std::to_string(o.separable_rank));
     if (o.layers < 1 || o.layers > 8) throw InputError("--layers: must be in [1, 8], got " + std::to_string(o.layers));
+    if (o.cascades < 1 || o.cascades > CascadeOptions::kMaxLevels)
+        throw InputError("--cascades: must be in [1, " + std::to_string(CascadeOptions::kMaxLevels) + "], got " +
+                         std::to_string(o.cascades));
     if (o.method != "reference") parse_kernel_method(o.method); // validates the name
+    if (o.ground_plane != "auto" && o.ground_plane != "on" && o.ground_plane != "off")
+        throw InputError("--ground-plane: '" + o.ground_plane + "' is not on or off");
+    // Fail before minutes of rendering, not after.
+    for (const auto& [option, path] : {std::pair<const char*, const std::string&>{"--visibility-out", o.visibility_out},
+                                       {"--view-visibility-out", o.view_visibility_out},
+                                       {"--image-out", o.image_out},
+                                       {"--profile-out", o.profile_out},
+                                       {"--trace-out", o.trace_out},
+                                       {"--graph-out", o.graph_out}})
+        require_writable(option, path);
     return o;
 }
 

@@ -1,4 +1,5 @@
 #pragma once
+#include "komorebi/cascades.hpp"
 // komorebi-render's command line, parsed and validated. The contract is fixed (see
 // README.md): other tools call it exactly.
 
@@ -23,9 +24,12 @@ struct RenderOptions {
     uint32_t width = 1024, height = 1024;  ///< ground map
     uint32_t sun_map_size = 0;             ///< 0: automatic
     std::string method = "auto";
-    int separable_rank = 0; ///< 0: from the error budget
-    int layers = 4;         ///< height slabs for --method layered
+    int separable_rank = 0;                 ///< 0: from the error budget
+    int layers = 4;                         ///< height slabs for --method layered
+    int cascades = CascadeOptions{}.levels; ///< sun-map levels of the view, [1, 4]
     std::string visibility_out;
+    std::string ground_plane = "auto"; ///< on, off, or auto: on unless the scene has its own ground
+    std::string view_visibility_out;   ///< the view's V, X, Y, Z, A as OpenEXR
     std::string image_out;
     std::string profile_out;
     std::string trace_out; ///< Chrome trace-event JSON (Perfetto)

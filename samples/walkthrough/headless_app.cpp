@@ -58,13 +58,11 @@ int run_headless(const Options& o) {
     Animation animation(o.width, o.height, o.animation_fps);
     profile::FrameProfile profile;
 
-    const GroundRect& footprint = stage.footprint(settings.sun.elevation_deg, settings.sun.azimuth_deg);
     for (uint32_t f = 0; f < o.frames; ++f) {
         const auto start = std::chrono::steady_clock::now();
         const double seconds = f * o.time_step; // fixed step: the same frames every run
         const Camera camera = path(stage.canopy(), seconds);
-        const DappledSettings dappled =
-            dappled_settings(settings, receivers_for_view(camera, double(o.width) / o.height, footprint), seconds);
+        const DappledSettings dappled = dappled_settings(settings, seconds);
 
         graph::RenderGraph g;
         graph::ImportedImage imported;

@@ -92,7 +92,8 @@ Options parse_options(int argc, char** argv) {
     app.add_option("--eclipse", o.eclipse_percent, "percent of the sun the moon hides, [0, 95] (default 60)");
     const std::string method_help = kernel_method_choices() + ": sun-kernel method (default auto)";
     app.add_option("--method", method, method_help);
-    app.add_option("--ground-map", o.ground_map, "ground samples on the receivers' longer side (default 1024)");
+    app.add_option("--ground-map", o.ground_map,
+                   "ground samples per 10 m at the finest sun-map level (default 1024: ~1 cm)");
     app.add_option("--screenshot-dir", o.screenshot_dir, "where F12 / P screenshots go (default .)");
     app.add_option("--screenshot-at", o.screenshot_at, "take a screenshot at frame F, as F12 would (for tests)");
     app.add_option("--resize-at", o.resize_at, "F:WxH: resize the window at frame F (for tests)");

@@ -31,7 +31,7 @@ struct Options {
     std::string sun_shape = "disk";                   ///< disk | eclipse | star
     double eclipse_percent = 60.0;                    ///< share of the disk hidden, for eclipse
     KernelMethod method = KernelMethod::Auto;
-    uint32_t ground_map = 1024;            ///< ground samples on the receivers' longer side
+    uint32_t ground_map = 1024;            ///< ground samples per 10 m at the finest sun-map level
     std::string screenshot_dir = ".";      ///< where F12 / P screenshots go
     std::optional<uint32_t> screenshot_at; ///< take a screenshot at this frame, as F12 would (tests)
     std::string resize_at;                 ///< "F:WxH": resize the window at frame F (tests)

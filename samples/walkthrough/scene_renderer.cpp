@@ -2,21 +2,7 @@
 
 #include "komorebi/vk/context.hpp"
 
-#include <algorithm>
-#include <cmath>
-
 namespace kmr::walkthrough {
-
-GroundRect receivers_for_view(const Camera& camera, double aspect, const GroundRect& footprint) {
-    const std::optional<GroundRect> seen = view_ground_rect(camera, aspect, 25.0);
-    if (!seen) return footprint;
-    GroundRect r{std::floor(std::max(seen->x0, footprint.x0) * 2.0) / 2.0,
-                 std::floor(std::max(seen->z0, footprint.z0) * 2.0) / 2.0,
-                 std::ceil(std::min(seen->x1, footprint.x1) * 2.0) / 2.0,
-                 std::ceil(std::min(seen->z1, footprint.z1) * 2.0) / 2.0};
-    if (!(r.x1 > r.x0) || !(r.z1 > r.z0)) return footprint;
-    return r;
-}
 
 SceneRenderer::SceneRenderer(const vk::Context& ctx, const scene::Scene& scene, glm::dvec3 origin,
                              VkFormat color_format, const sun::Shape& shape)
@@ -30,11 +16,9 @@ void SceneRenderer::set_shape(const sun::Shape& shape) {
 
 graph::ImageHandle SceneRenderer::add(graph::RenderGraph& graph, graph::ImageHandle target, VkExtent2D extent,
                                       const DappledSettings& settings, const Camera& camera, uint64_t frame_index) {
-    frame_ = dappled_->add_passes(graph, settings);
-    LightingInputs view;
-    view.camera = camera;
-    view.wind = settings.wind;
-    return lighting_.add_to_graph(graph, frame_, target, extent, view, frame_index);
+    const LitView lit = add_lit_view(graph, *dappled_, lighting_, {settings, camera}, target, extent, frame_index);
+    frame_ = lit.view.levels.empty() ? DappledFrame{} : lit.view.levels.front();
+    return lit.color;
 }
 
 } // namespace kmr::walkthrough

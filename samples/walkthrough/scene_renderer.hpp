@@ -1,6 +1,7 @@
 #pragma once
-// One frame of the walkthrough as render-graph passes: the dappled-light module fitted to
-// the ground the camera sees, then the lighting pass into the caller's colour target.
+// One frame of the walkthrough as render-graph passes: the view's depth, the module's
+// cascades around the camera and its per-pixel visibility, then the lighting pass into the
+// caller's colour target (kmr::add_lit_view).
 // Shared by the window and --headless, so both draw the same pictures.
 
 #include "komorebi/camera.hpp"
@@ -13,11 +14,6 @@
 #include <memory>
 
 namespace kmr::walkthrough {
-
-/// The receivers worth computing for `camera`: the ground it sees within 25 m, inside the
-/// shadows' `footprint`, snapped outward to 0.5 m so that small camera moves keep the
-/// graph's shape (and its allocations). The footprint itself when the view holds none of it.
-GroundRect receivers_for_view(const Camera& camera, double aspect, const GroundRect& footprint);
 
 class SceneRenderer {
   public:
@@ -32,7 +28,7 @@ class SceneRenderer {
     /// Adds this frame's passes, ending in `target`; returns the target's written version.
     graph::ImageHandle add(graph::RenderGraph& graph, graph::ImageHandle target, VkExtent2D extent,
                            const DappledSettings& settings, const Camera& camera, uint64_t frame_index);
-    /// What the last add() fitted (light space, method, eclipse dimming).
+    /// What the last add() fitted at the finest cascade level (light space, method, eclipse dimming).
     const DappledFrame& last_frame() const { return frame_; }
 
   private:

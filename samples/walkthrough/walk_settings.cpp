@@ -24,15 +24,15 @@ WalkSettings settings_from(const Options& o) {
     return s;
 }
 
-DappledSettings dappled_settings(const WalkSettings& s, const GroundRect& receivers, double seconds) {
+DappledSettings dappled_settings(const WalkSettings& s, double seconds) {
     DappledSettings d;
     d.sun_elevation_deg = s.sun.elevation_deg;
     d.sun_azimuth_deg = s.sun.azimuth_deg;
     d.method = s.method;
     d.layers = s.layers;
     d.separable.rank = s.separable_rank;
-    d.receivers = receivers;
-    d.ground_texel = std::max(receivers.width(), receivers.depth()) / s.ground_map;
+    // The cascades fit their own receivers; ground_map sets the finest level's texel.
+    d.ground_texel = kGroundMapMetres / s.ground_map;
     d.wind = make_wind_gpu(s.wind, seconds);
     return d;
 }

@@ -134,10 +134,7 @@ int run_window(const Options& o) {
             camera = path(stage.canopy(), sim_seconds);
         }
 
-        const GroundRect& footprint = stage.footprint(settings.sun.elevation_deg, settings.sun.azimuth_deg);
-        const double aspect = double(frame->extent.width) / frame->extent.height;
-        const DappledSettings dappled =
-            dappled_settings(settings, receivers_for_view(camera, aspect, footprint), sim_seconds);
+        const DappledSettings dappled = dappled_settings(settings, sim_seconds);
 
         graph::RenderGraph g;
         graph::ImageHandle color = g.import_image("swapchain", swapchain_import(*frame));

@@ -81,11 +81,11 @@ class FrameDriver {
             v.image = view_->handle();
             v.view = view_->view();
             v.desc = {view_->desc().width, view_->desc().height, LightingPass::kColorFormat, 1, view_->desc().usage};
-            LightingInputs in;
-            in.wind = settings.wind;
-            in.sun_radius_deg = dappled_.shape().desc().radius_deg;
-            g.mark_output(lighting_.add_to_graph(g, out.frame, g.import_image("view", v), {v.desc.width, v.desc.height},
-                                                 in, frame_index_));
+            LitViewRequest view;
+            view.settings = settings;
+            g.mark_output(add_lit_view(g, dappled_, lighting_, view, g.import_image("view", v),
+                                       {v.desc.width, v.desc.height}, frame_index_)
+                              .color);
         }
         ++frame_index_;
 

@@ -13,7 +13,7 @@ using graph::Shader;
 
 DappledLight::DappledLight(const vk::Context& ctx, const GpuScene& scene, const sun::Shape& shape)
     : ctx_(ctx), scene_(scene), sun_pass_(ctx), kernel_(ctx, shape), ground_pass_(ctx),
-      methods_(kernel_methods().size()) {}
+      view_pass_(ctx, shape.desc().radius_deg), methods_(kernel_methods().size()) {}
 
 DappledLight::~DappledLight() = default;
 
@@ -125,6 +125,39 @@ graph::ImageHandle DappledLight::add_ground_map(graph::RenderGraph& graph, Dappl
                 ground_pass_.record(c.cmd(), ls, rect, c.view(d.visibility), c.view(d.ground), e.width, e.height);
             })
         .ground;
+}
+
+ViewFrame DappledLight::add_view(graph::RenderGraph& graph, const DappledSettings& settings, const ViewRequest& view,
+                                 VkExtent2D extent, uint64_t frame_index) {
+    ViewFrame out;
+    const double aspect = double(extent.width) / double(extent.height);
+    out.plan = plan_cascades(view.camera, aspect, extent.height, settings.ground_texel, view.cascades);
+    for (const CascadeLevel& level : out.plan) {
+        DappledSettings s = settings;
+        s.receivers = level.receivers;
+        s.ground_texel = level.ground_texel;
+        s.sun_map_size = 0; // each level's texel comes from its footprint
+        out.levels.push_back(add_passes(graph, s));
+        if (!out.levels.back().sun_up) break; // the sun is down: one level says V = 0
+    }
+    const sun::SunFrame sun = sun::make_sun_frame(settings.sun_elevation_deg, settings.sun_azimuth_deg);
+    out.sun_direction = sun.L;
+    out.sun_up = !out.levels.empty() && out.levels.front().sun_up;
+    out.sun_scale = out.sun_up ? out.levels.front().sun_scale : 0.0f;
+    out.mask =
+        graph.create_image("view_visibility_mask", {extent.width, extent.height, ViewVisibilityPass::kMaskFormat});
+    if (view.write_positions)
+        out.positions =
+            graph.create_image("view_positions", {extent.width, extent.height, ViewVisibilityPass::kPositionFormat});
+    if (!out.sun_up) { // V = 0 where a surface is seen; the sky keeps V = 1 (no position, A = 0)
+        out.levels.clear();
+    }
+    const ViewVisibilityPass::Written written =
+        view_pass_.add(graph, out.levels, view.depth, view.transform, scene_.origin(), out.mask, out.positions,
+                       frame_index, out.sun_up ? -1.0f : 0.0f);
+    out.mask = written.mask;
+    out.positions = written.positions;
+    return out;
 }
 
 } // namespace kmr

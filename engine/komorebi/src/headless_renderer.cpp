@@ -48,7 +48,6 @@ struct HeadlessRenderer::Impl {
     GpuScene gpu_scene;
     DappledLight dappled;
     LightingPass lighting;
-    std::unique_ptr<LightingPass> measuring; ///< float target for view_visibility, made on demand
     graph::Executor executor;
     FrameSubmitter frames;
 
@@ -84,30 +83,48 @@ struct HeadlessRenderer::Impl {
         return n;
     }
 
-    /// Declares one frame. Returns the compiled graph's frame description.
+    /// Read-back targets of the view's mask and positions.
+    struct ViewImages {
+        vk::Image mask, positions;
+    };
+
+    /// Declares one frame. Returns the ground map's frame description, or the view's finest
+    /// level when there is no ground map.
     DappledFrame declare(graph::RenderGraph& g, const HeadlessRequest& r, uint64_t frame_index,
-                         const vk::Image* ground_image, const vk::Image* color_image, bool read_tiles) {
-        DappledFrame frame = dappled.add_passes(g, r.settings);
-        if (read_tiles && frame.tiles.valid()) add_tiles_readback(g, frame);
+                         const vk::Image* ground_image, const vk::Image* color_image, const ViewImages* view_images,
+                         bool read_tiles, ViewFrame& view_out) {
+        DappledFrame frame;
         bool any_output = false;
         if (ground_image) {
+            frame = dappled.add_passes(g, r.settings);
+            if (read_tiles && frame.tiles.valid()) add_tiles_readback(g, frame);
             ImageHandle ground = g.import_image("ground_visibility", import(*ground_image));
             g.mark_output(dappled.add_ground_map(g, frame, r.settings.receivers, ground));
             any_output = true;
         }
-        if (color_image) {
-            LightingInputs in;
-            in.wind = r.settings.wind;
-            in.camera = r.camera;
-            in.curve = r.curve;
-            in.sun_radius_deg = dappled.shape().desc().radius_deg;
-            in.output_visibility = r.view_visibility;
-            LightingPass& pass = r.view_visibility ? *measuring : lighting;
-            ImageHandle color = g.import_image("view", import(*color_image));
-            g.mark_output(pass.add_to_graph(g, frame, color, {r.view_width, r.view_height}, in, frame_index));
+        if (r.view_width) {
+            const VkExtent2D extent{r.view_width, r.view_height};
+            const ImageHandle color = color_image ? g.import_image("view", import(*color_image)) : ImageHandle{};
+            const LitView lit =
+                add_lit_view(g, dappled, lighting, {r.settings, r.camera, r.curve, r.cascades, view_images != nullptr},
+                             color, extent, frame_index);
+            view_out = lit.view;
+            if (!ground_image && !view_out.levels.empty()) frame = view_out.levels.front();
+            if (read_tiles && !ground_image && frame.tiles.valid()) add_tiles_readback(g, frame);
+            if (lit.color.valid()) g.mark_output(lit.color);
+            if (view_images) {
+                g.mark_output(add_copy_pass(g, "readback.view_visibility", view_out.mask,
+                                            g.import_image("view_visibility", import(view_images->mask)), extent));
+                g.mark_output(add_copy_pass(g, "readback.view_positions", view_out.positions,
+                                            g.import_image("view_positions", import(view_images->positions)), extent));
+            }
             any_output = true;
         }
-        if (!any_output && frame.active) g.mark_output(frame.visibility);
+        if (!any_output) {
+            frame = dappled.add_passes(g, r.settings);
+            if (read_tiles && frame.tiles.valid()) add_tiles_readback(g, frame);
+            if (frame.active) g.mark_output(frame.visibility);
+        }
         return frame;
     }
 };
@@ -128,19 +145,26 @@ HeadlessResult HeadlessRenderer::run(const HeadlessRequest& r) {
                                  VK_IMAGE_USAGE_STORAGE_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT |
                                      VK_IMAGE_USAGE_TRANSFER_DST_BIT,
                                  1, "ground_visibility"});
-    const VkFormat view_format = r.view_visibility ? VK_FORMAT_R32G32B32A32_SFLOAT : LightingPass::kColorFormat;
-    if (r.view_visibility && !m.measuring)
-        m.measuring = std::make_unique<LightingPass>(m.ctx, m.gpu_scene, view_format);
-    if (r.view_width)
+    if (r.view_width && r.view_picture)
         color_image = std::make_unique<vk::Image>(
-            m.ctx, vk::ImageDesc{r.view_width, r.view_height, view_format,
+            m.ctx, vk::ImageDesc{r.view_width, r.view_height, LightingPass::kColorFormat,
                                  VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT, 1, "view"});
+    std::unique_ptr<Impl::ViewImages> view_images;
+    if (r.view_width && r.view_visibility) {
+        const VkImageUsageFlags usage = VK_IMAGE_USAGE_TRANSFER_SRC_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT;
+        view_images = std::make_unique<Impl::ViewImages>(
+            Impl::ViewImages{vk::Image(m.ctx, {r.view_width, r.view_height, ViewVisibilityPass::kMaskFormat, usage, 1,
+                                               "view_visibility_readback"}),
+                             vk::Image(m.ctx, {r.view_width, r.view_height, ViewVisibilityPass::kPositionFormat, usage,
+                                               1, "view_positions_readback"})});
+    }
 
     for (uint32_t f = 0; f < r.frames; ++f) {
         const auto start = std::chrono::steady_clock::now();
         graph::RenderGraph g;
         const bool read_tiles = r.count_tiles && f + 1 == r.frames;
-        result.last_frame = m.declare(g, r, f, ground_image.get(), color_image.get(), read_tiles);
+        result.last_frame =
+            m.declare(g, r, f, ground_image.get(), color_image.get(), view_images.get(), read_tiles, result.view);
         if (read_tiles && !result.last_frame.tiles.valid()) m.tiles_image.reset();
         graph::CompiledGraph compiled = m.executor.compile(g);
         m.executor.execute(compiled, m.frames.begin());
@@ -170,15 +194,20 @@ HeadlessResult HeadlessRenderer::run(const HeadlessRequest& r) {
         result.ground.values.resize(size_t(r.ground_width) * r.ground_height);
         std::memcpy(result.ground.values.data(), bytes.data(), bytes.size());
     }
-    if (color_image && !r.view_visibility) result.rgba = vk::download_image(m.ctx, *color_image, kCopySource);
-    if (color_image && r.view_visibility) {
-        std::vector<uint8_t> bytes = vk::download_image(m.ctx, *color_image, kCopySource);
-        std::vector<float> rgba(bytes.size() / sizeof(float));
-        std::memcpy(rgba.data(), bytes.data(), bytes.size());
+    if (color_image) result.rgba = vk::download_image(m.ctx, *color_image, kCopySource);
+    if (view_images) {
+        const std::vector<uint8_t> mask = vk::download_image(m.ctx, view_images->mask, kCopySource);
+        const std::vector<uint8_t> positions = vk::download_image(m.ctx, view_images->positions, kCopySource);
         result.view_visibility.width = r.view_width;
         result.view_visibility.height = r.view_height;
-        for (size_t i = 0; i < rgba.size(); i += 4)
-            result.view_visibility.values.push_back(rgba[i]);
+        result.view_visibility.values.resize(mask.size() / sizeof(uint16_t));
+        for (size_t i = 0; i < result.view_visibility.values.size(); ++i) {
+            uint16_t v;
+            std::memcpy(&v, mask.data() + i * sizeof v, sizeof v);
+            result.view_visibility.values[i] = float(v) / 65535.0f; // R16_UNORM
+        }
+        result.view_positions.resize(positions.size() / sizeof(float));
+        std::memcpy(result.view_positions.data(), positions.data(), positions.size());
     }
     return result;
 }

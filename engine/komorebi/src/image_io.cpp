@@ -23,6 +23,22 @@ void write_exr(const std::string& path, const FloatImage& image) {
     write(path, spec, OIIO::TypeDesc::FLOAT, image.values.data());
 }
 
+void write_view_exr(const std::string& path, const FloatImage& visibility, const std::vector<float>& positions) {
+    const size_t n = size_t(visibility.width) * visibility.height;
+    if (visibility.values.size() != n || positions.size() != 4 * n)
+        throw RuntimeError("write_view_exr: " + std::to_string(n) + " pixels, but the channels do not match");
+    std::vector<float> vxyza(5 * n);
+    for (size_t i = 0; i < n; ++i) {
+        vxyza[5 * i] = visibility.values[i];
+        for (size_t c = 0; c < 4; ++c)
+            vxyza[5 * i + 1 + c] = positions[4 * i + c];
+    }
+    OIIO::ImageSpec spec(int(visibility.width), int(visibility.height), 5, OIIO::TypeDesc::FLOAT);
+    spec.channelnames = {"V", "X", "Y", "Z", "A"};
+    spec.alpha_channel = -1; // A marks surfaces; it is not a coverage to premultiply by
+    write(path, spec, OIIO::TypeDesc::FLOAT, vxyza.data());
+}
+
 FloatImage read_float_image(const std::string& path) {
     auto in = OIIO::ImageInput::open(path);
     if (!in) throw InputError("cannot read '" + path + "': " + OIIO::geterror());

@@ -84,13 +84,16 @@ LightSpace fit_light_space(const LightSpaceRequest& q) {
     ls.d_min = d_lo;
     ls.d_max = std::max(d_hi, d_lo + 1e-3);
 
-    // Largest distance from a receiver to an occluder, and the kernel radius it gives.
-    const double t_bound = ls.d_max - d_lo;
+    // Largest distance from a receiver to an occluder, and the kernel radius it gives: no
+    // caster is farther than the depth range, and from the ground no caster is farther
+    // than its height over sin(e) (the tighter bound over a wide map).
+    const double sin_e = std::max(q.sun.L.y, 1e-6);
+    double t_bound = ls.d_max - d_lo;
+    if (!q.casters.empty()) t_bound = std::min(t_bound, std::max(double(q.casters.max.y), 1e-3) / sin_e);
     const double margin = t_bound * tan_alpha;
     lo -= glm::dvec2(margin);
     hi += glm::dvec2(margin);
 
-    const double sin_e = std::max(q.sun.L.y, 1e-6);
     double texel = q.ground_texel * std::min(1.0, sin_e);
     const double extent = std::max(hi.x - lo.x, hi.y - lo.y);
     if (q.forced_map_size) {

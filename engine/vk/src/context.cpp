@@ -63,6 +63,7 @@ std::string unsuitable_reason(VkPhysicalDevice pd, VkSurfaceKHR surface) {
     if (!f13.dynamicRendering) return "no dynamicRendering";
     if (!f13.synchronization2) return "no synchronization2";
     if (!f2.features.independentBlend) return "no independentBlend";
+    if (!f2.features.shaderStorageImageExtendedFormats) return "no shaderStorageImageExtendedFormats";
     auto exts = device_extensions(pd);
     if (!has_extension(exts, VK_KHR_PUSH_DESCRIPTOR_EXTENSION_NAME)) return "no VK_KHR_push_descriptor";
     if (surface != VK_NULL_HANDLE && !has_extension(exts, VK_KHR_SWAPCHAIN_EXTENSION_NAME))
@@ -184,7 +185,8 @@ std::vector<const char*> Context::required_device_extensions() {
 
 void Context::enable_required_features(VkPhysicalDeviceFeatures& f10, VkPhysicalDeviceVulkan12Features& f12,
                                        VkPhysicalDeviceVulkan13Features& f13) {
-    f10.independentBlend = VK_TRUE; // the sun map blends its targets differently
+    f10.independentBlend = VK_TRUE;                  // the sun map blends its targets differently
+    f10.shaderStorageImageExtendedFormats = VK_TRUE; // the view's R16_UNORM visibility mask
     f12.hostQueryReset = VK_TRUE;
     f13.dynamicRendering = VK_TRUE;
     f13.synchronization2 = VK_TRUE;

@@ -79,6 +79,7 @@ uint32_t texel_size(VkFormat format) {
     case VK_FORMAT_R8_UNORM:
         return 1;
     case VK_FORMAT_R16_SFLOAT:
+    case VK_FORMAT_R16_UNORM:
     case VK_FORMAT_D16_UNORM:
         return 2;
     case VK_FORMAT_R8G8B8A8_UNORM:

@@ -19,6 +19,8 @@
 //     the 8 x 8 tiles through the SAT, the kernel writes V = 1 or 0 there and stops;
 //   casters outside the fitted light volume are not drawn (CPU culling per mesh).
 
+#include "komorebi/camera.hpp"
+#include "komorebi/cascades.hpp"
 #include "komorebi/gpu_scene.hpp"
 #include "komorebi/graph/graph.hpp"
 #include "komorebi/ground_map_pass.hpp"
@@ -29,6 +31,7 @@
 #include "komorebi/sun/shape.hpp"
 #include "komorebi/sun_kernel_pass.hpp"
 #include "komorebi/sun_map_pass.hpp"
+#include "komorebi/view_visibility_pass.hpp"
 
 #include <array>
 #include <memory>
@@ -80,6 +83,26 @@ struct DappledFrame {
     graph::ImageHandle tiles;
 };
 
+/// A view to light per pixel: the host's camera and depth buffer.
+struct ViewRequest {
+    Camera camera;
+    ViewTransform transform;      ///< how the depth buffer maps back to world positions
+    graph::ImageHandle depth;     ///< the host's depth buffer, sampled by view_visibility
+    CascadeOptions cascades;      ///< how many levels, how far
+    bool write_positions = false; ///< also write each pixel's world position (ViewFrame::positions)
+};
+
+/// A per-pixel frame: the cascade levels' passes and the screen-space mask.
+struct ViewFrame {
+    bool sun_up = false;
+    float sun_scale = 0.0f; ///< eclipse dimming: multiply the sun's irradiance by it
+    glm::dvec3 sun_direction{0, 1, 0};
+    std::vector<CascadeLevel> plan;   ///< what each level was fitted to
+    std::vector<DappledFrame> levels; ///< each level's passes (finest first)
+    graph::ImageHandle mask;          ///< ViewVisibilityPass::kMaskFormat, V per pixel before n.L
+    graph::ImageHandle positions;     ///< ViewVisibilityPass::kPositionFormat, with write_positions
+};
+
 class DappledLight {
   public:
     /// `scene` must outlive this object; its origin is the light space's local origin.
@@ -95,6 +118,12 @@ class DappledLight {
     graph::ImageHandle add_ground_map(graph::RenderGraph& graph, DappledFrame& frame, const GroundRect& rect,
                                       graph::ImageHandle ground);
 
+    /// Fits the cascades to `view.camera`, adds each level's passes (as add_passes, with the
+    /// level's receivers and texel) and view_visibility, which writes the mask over the
+    /// depth buffer's extent. `frame_index` picks per-frame buffer slots.
+    ViewFrame add_view(graph::RenderGraph& graph, const DappledSettings& settings, const ViewRequest& view,
+                       VkExtent2D extent, uint64_t frame_index);
+
     const sun::Shape& shape() const { return kernel_.shape(); }
 
   private:
@@ -103,6 +132,7 @@ class DappledLight {
     SunMapPass sun_pass_;
     SunKernelPass kernel_; ///< what the methods share: SAT build, tiles, span tables
     GroundMapPass ground_pass_;
+    ViewVisibilityPass view_pass_;
     /// The methods, by KernelMethod, each built on its first frame.
     std::vector<std::unique_ptr<SunKernelMethod>> methods_;
 };

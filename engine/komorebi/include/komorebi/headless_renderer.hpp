@@ -1,6 +1,7 @@
 #pragma once
-// Runs the module's frame graph offscreen (no window): dappled-light passes, the ground map and the lighting
-// pass, N frames in a row with GPU timestamps, then reads back what was asked for.
+// Runs the module's frame graph offscreen (no window), N frames in a row with GPU timestamps,
+// then reads back what was asked for. A ground map runs the module fitted to its rectangle;
+// a view runs the depth pre-pass, the camera's cascades and view_visibility, then lighting.
 
 #include "komorebi/dappled_light.hpp"
 #include "komorebi/gpu_scene.hpp"
@@ -20,9 +21,12 @@ struct HeadlessRequest {
     uint32_t frames = 1;
     uint32_t ground_width = 0, ground_height = 0; ///< 0: no ground map
     uint32_t view_width = 0, view_height = 0;     ///< 0: no picture
-    /// Measurement mode: the view holds V per pixel (float, unlit) instead of a picture.
+    /// Read the view's per-pixel visibility and positions back (HeadlessResult::view_*).
     bool view_visibility = false;
+    /// Render the lit picture of the view (HeadlessResult::rgba); off when only V is wanted.
+    bool view_picture = true;
     Camera camera;
+    CascadeOptions cascades; ///< the view's sun-map levels
     DisplayCurve curve = DisplayCurve::Srgb;
     /// Read the last frame's tile classes back (HeadlessResult::tiles); adds a small copy
     /// pass, readback.tiles, to that frame.
@@ -39,9 +43,12 @@ struct TileCounts {
 
 /// What came back.
 struct HeadlessResult {
-    FloatImage ground;             ///< empty unless requested
-    std::vector<uint8_t> rgba;     ///< view_width * view_height * 4, empty unless requested
-    FloatImage view_visibility;    ///< V per view pixel, with HeadlessRequest::view_visibility
+    FloatImage ground;          ///< empty unless requested
+    std::vector<uint8_t> rgba;  ///< view_width * view_height * 4, empty unless requested
+    FloatImage view_visibility; ///< V per view pixel (before n.L), with HeadlessRequest::view_visibility
+    /// World x, y, z and A (1 surface, 0 sky) per view pixel, row-major, with view_visibility.
+    std::vector<float> view_positions;
+    ViewFrame view;                ///< the last frame's cascade levels (handles no longer valid)
     profile::FrameProfile profile; ///< passes grouped as sun, kernel, ground_map, lighting
     std::string graph_dot;         ///< the last frame's compiled graph
     std::string graph_text;

@@ -20,51 +20,71 @@ namespace kmr {
 /// How the picture is shown.
 enum class DisplayCurve { Srgb, ThesisGamma }; ///< sRGB, or the thesis's y = x^(1/2)
 
-/// Inputs of one lighting frame. Views are null when the sun is down (V = 0).
+/// Inputs of one lighting frame.
 struct LightingInputs {
-    bool sun_active = false;          ///< the sun is up (n.L lighting applies)
-    float uniform_visibility = -1.0f; ///< >= 0: V everywhere (a skipped frame); < 0: read the maps
-    LightSpace ls;
+    bool sun_active = false; ///< the sun is up (n.L lighting applies)
     glm::dvec3 sun_direction{0, 1, 0};
-    float sun_scale = 0.0f;
+    float sun_scale = 0.0f; ///< eclipse dimming
     WindGpu wind;
-    VkImageView visibility = VK_NULL_HANDLE; ///< SHADER_READ_ONLY_OPTIMAL
-    VkImageView sun_map = VK_NULL_HANDLE;    ///< SHADER_READ_ONLY_OPTIMAL
-    VkImageView nearest = VK_NULL_HANDLE;    ///< SHADER_READ_ONLY_OPTIMAL
     Camera camera;
     DisplayCurve curve = DisplayCurve::Srgb;
-    double sun_radius_deg = 0.2666; ///< for receivers off the ground (their kernel radius)
-    /// Measurement mode: write V itself (unlit, no tonemap) into a float target.
-    bool output_visibility = false;
 };
 
+/// The camera's view in two passes around the module's per-pixel visibility: `view_depth`
+/// (the depth pre-pass: alpha test only, reversed Z) and `lighting` (shading, depth tested
+/// EQUAL and not written, so each pixel is shaded once however many leaves overlap it),
+/// which multiplies the sun's irradiance by the view_visibility mask.
 class LightingPass {
   public:
     static constexpr VkFormat kColorFormat = VK_FORMAT_R8G8B8A8_SRGB;
     static constexpr VkFormat kDepthFormat = VK_FORMAT_D32_SFLOAT;
+    static constexpr bool kReversedZ = true;
     static constexpr uint32_t kFramesInFlight = 3;
 
     /// `color_format` is the target's format (a swapchain's, or kColorFormat offscreen).
     LightingPass(const vk::Context& ctx, const GpuScene& scene, VkFormat color_format = kColorFormat);
 
-    /// Adds the pass to `graph`: samples the frame's V and sun map (when the sun is up),
-    /// renders into `color` with a transient depth buffer, returns the written version.
-    /// `inputs` supplies everything but the views, which the graph resolves.
-    graph::ImageHandle add_to_graph(graph::RenderGraph& graph, const DappledFrame& frame, graph::ImageHandle color,
-                                    VkExtent2D extent, const LightingInputs& inputs, uint64_t frame_index);
+    /// World -> clip of the view this pass renders (reversed Z), for ViewTransform.
+    static glm::dmat4 view_proj(const Camera& camera, VkExtent2D extent);
 
-    /// Records the pass into `color` (COLOR_ATTACHMENT_OPTIMAL) and `depth`
-    /// (DEPTH_ATTACHMENT_OPTIMAL), both cleared. `frame_index` picks the uniform slot.
-    void record(VkCommandBuffer cmd, uint64_t frame_index, const LightingInputs& in, VkImageView color,
-                VkImageView depth, VkExtent2D extent) const;
+    /// Adds "view_depth": a new kDepthFormat image of `extent` holding the scene's depth.
+    graph::ImageHandle add_depth(graph::RenderGraph& graph, VkExtent2D extent, const LightingInputs& inputs,
+                                 uint64_t frame_index);
+
+    /// Adds "lighting": shades `color` over `depth` (from add_depth) with V per pixel from
+    /// `mask` (ViewVisibilityPass::kMaskFormat; invalid: V = 0, the sun is down). Returns
+    /// the written colour.
+    graph::ImageHandle add_to_graph(graph::RenderGraph& graph, graph::ImageHandle color, graph::ImageHandle depth,
+                                    graph::ImageHandle mask, const LightingInputs& inputs, uint64_t frame_index);
 
   private:
+    /// Draws every mesh with `pipeline`; `mask` is bound for the shading draws.
+    void draw(VkCommandBuffer cmd, const vk::Pipeline& pipeline, uint64_t frame_index, const LightingInputs& in,
+              VkImageView mask, VkExtent2D extent) const;
+
     const vk::Context& ctx_;
     const GpuScene& scene_;
     vk::Pipeline depth_pipeline_, pipeline_; ///< depth pre-pass (alpha test), shading (depth EQUAL)
-    vk::UniqueSampler linear_, nearest_;
-    vk::Image dummy_; ///< bound where the sun is down
+    vk::UniqueSampler nearest_;
+    vk::Image dummy_; ///< bound as the mask where the sun is down, and in the depth pre-pass
     std::array<vk::Buffer, kFramesInFlight> uniforms_;
 };
+
+/// One lit view, as every sample draws it: view_depth, the module's cascades and
+/// view_visibility over that depth (DappledLight::add_view), then lighting into `color`
+/// (skipped when `color` is invalid: only V is wanted).
+struct LitView {
+    ViewFrame view;           ///< the levels, the mask and (with write_positions) the positions
+    graph::ImageHandle color; ///< the written colour, invalid without a target
+};
+struct LitViewRequest {
+    DappledSettings settings;
+    Camera camera;
+    DisplayCurve curve = DisplayCurve::Srgb;
+    CascadeOptions cascades;
+    bool write_positions = false;
+};
+LitView add_lit_view(graph::RenderGraph& graph, DappledLight& dappled, LightingPass& lighting,
+                     const LitViewRequest& request, graph::ImageHandle color, VkExtent2D extent, uint64_t frame_index);
 
 } // namespace kmr

@@ -1,0 +1,45 @@
+#pragma once
+// Camera-centred cascades of the sun map: N nested levels, each fitted to the ground the
+// camera sees within its distance, with a texel chosen from the pixel footprint it serves.
+//
+// Level k holds every ground point seen within far_k metres of the eye, so a pixel finds
+// its finest level by testing them in order (the view pass blends across each boundary).
+// Distances grow geometrically from `first_distance` to `max_distance`; the texel is the
+// larger of DappledSettings::ground_texel (the finest worth resolving: sun images under a
+// few metres of canopy are a few centimetres across) and the pixel footprint (across the
+// view) at the level's far edge, so every level costs about the same number of texels. The receiver
+// rectangles snap outward to a grid of 32 texels: a camera moving by centimetres keeps
+// every level's window, and texel snapping in the fit keeps the pattern still when it moves.
+
+#include "komorebi/camera.hpp"
+#include "komorebi/light_space.hpp"
+
+#include <cstdint>
+#include <vector>
+
+namespace kmr {
+
+struct CascadeOptions {
+    static constexpr int kMaxLevels = 4;
+    /// 4 levels: at eye level (1.6 m) with a 50 degree field of view, level 0 (6 m) holds the
+    /// ground where sun images span several pixels; each further level doubles to triples
+    /// the distance at half the pixel footprint, and the last reaches max_distance.
+    int levels = 4;
+    double first_distance = 6.0; ///< metres from the eye that level 0 covers
+    double max_distance = 100.0; ///< metres the last level covers; beyond it V = 1
+};
+
+/// One level: the receivers it serves and the ground texel it is fitted with.
+struct CascadeLevel {
+    GroundRect receivers;
+    double ground_texel = 0.01; ///< metres per ground sample
+    double distance = 0.0;      ///< metres from the eye it covers
+};
+
+/// The levels for `camera` with a view of `view_height` pixels and aspect `aspect`; fewer
+/// than options.levels when the camera sees no ground (none at all: empty). Throws
+/// kmr::InputError for options out of range or a non-positive texel.
+std::vector<CascadeLevel> plan_cascades(const Camera& camera, double aspect, uint32_t view_height,
+                                        double finest_ground_texel, const CascadeOptions& options = {});
+
+} // namespace kmr

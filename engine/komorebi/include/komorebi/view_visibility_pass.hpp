@@ -1,0 +1,61 @@
+#pragma once
+// view_visibility: the screen-space sun-visibility mask. Reads the host's depth buffer and
+// the cascade levels' maps, writes V per pixel (before n.L) and, on request, the world
+// position each pixel centre sees. shaders/view_visibility.comp says how each pixel is
+// evaluated.
+//
+// The mask is R16_UNORM: V lies in [0, 1], and 16 bits keep a still scene's mask steady to
+// 1.5e-5 (R8's 1/255 steps would band soft penumbrae and flicker as the camera moves), at
+// half the bandwidth of R32F.
+
+#include "komorebi/light_space.hpp"
+#include "komorebi/gpu_types.hpp"
+#include "komorebi/graph/graph.hpp"
+#include "komorebi/vk/compute_kernel.hpp"
+#include "komorebi/vk/resources.hpp"
+
+#include <array>
+#include <glm/glm.hpp>
+#include <span>
+#include <vulkan/vulkan.h>
+
+namespace kmr {
+
+struct DappledFrame; // dappled_light.hpp
+
+/// How the host's depth buffer maps to positions.
+struct ViewTransform {
+    glm::dmat4 view_proj{1.0}; ///< world -> Vulkan clip space (y down, depth in [0, 1])
+    bool reversed_z = false;   ///< depth 1 at the near plane, 0 at the far plane (sky)
+};
+
+class ViewVisibilityPass {
+  public:
+    static constexpr VkFormat kMaskFormat = VK_FORMAT_R16_UNORM;
+    static constexpr VkFormat kPositionFormat = VK_FORMAT_R32G32B32A32_SFLOAT; ///< world x, y, z; w = 1 surface, 0 sky
+    static constexpr uint32_t kMaxLevels = 4;
+    static constexpr uint32_t kFramesInFlight = 3;
+
+    ViewVisibilityPass(const vk::Context& ctx, double sun_radius_deg);
+
+    /// Adds "view_visibility": samples `depth` (any depth format, sampled usage) and each
+    /// active level's V, sun map and nearest depths; writes `mask` (kMaskFormat) and, when
+    /// valid, `positions` (kPositionFormat). `origin` is the levels' local origin (world);
+    /// `frame_index` picks the slot of the levels' buffer; `surface_visibility` >= 0 gives
+    /// every surface that V instead (the sun is down). Returns the written versions.
+    struct Written {
+        graph::ImageHandle mask, positions;
+    };
+    Written add(graph::RenderGraph& graph, std::span<const DappledFrame> levels, graph::ImageHandle depth,
+                           const ViewTransform& view, glm::dvec3 origin, graph::ImageHandle mask,
+                           graph::ImageHandle positions, uint64_t frame_index, float surface_visibility = -1.0f);
+
+  private:
+    vk::ComputeKernel kernel_;
+    vk::UniqueSampler linear_, nearest_;
+    vk::Image dummy_; ///< bound for levels without maps, and for positions when not written
+    std::array<vk::Buffer, kFramesInFlight> levels_;
+    float tan_alpha_;
+};
+
+} // namespace kmr

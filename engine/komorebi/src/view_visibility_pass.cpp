@@ -1,0 +1,136 @@
+#include "komorebi/view_visibility_pass.hpp"
+
+#include "kernel_push.h"
+#include "komorebi/dappled_light.hpp"
+#include "komorebi/base/error.hpp"
+#include "komorebi/vk/check.hpp"
+#include "komorebi/vk/context.hpp"
+#include "komorebi/vk/transfer.hpp"
+
+#include <cmath>
+#include <cstring>
+#include <glm/gtc/matrix_transform.hpp>
+#include <string>
+#include <vector>
+
+namespace kmr {
+
+using graph::ImageHandle;
+using graph::PassBuilder;
+using graph::PassContext;
+using graph::PassKind;
+using graph::Shader;
+using vk::Slot;
+
+namespace {
+
+vk::UniqueSampler make_sampler(const vk::Context& ctx, VkFilter filter) {
+    VkSamplerCreateInfo info{VK_STRUCTURE_TYPE_SAMPLER_CREATE_INFO};
+    info.magFilter = info.minFilter = filter;
+    info.addressModeU = info.addressModeV = info.addressModeW = VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE;
+    VkSampler sampler = VK_NULL_HANDLE;
+    KMR_VK_CHECK(vkCreateSampler(ctx.device(), &info, nullptr, &sampler));
+    return vk::UniqueSampler(ctx.device(), sampler);
+}
+
+/// Binding list of view_visibility.comp, in binding order.
+std::vector<vk::Binding> bindings() {
+    std::vector<vk::Binding> b = {{"view_depth", Slot::SampledImage}, {"levels", Slot::StorageBuffer}};
+    for (const char* name : {"visibility", "sun_map", "nearest"})
+        for (uint32_t k = 0; k < ViewVisibilityPass::kMaxLevels; ++k)
+            b.push_back({name, Slot::SampledImage});
+    b.push_back({"mask", Slot::StorageImage});
+    b.push_back({"positions", Slot::StorageImage});
+    return b;
+}
+
+} // namespace
+
+ViewVisibilityPass::ViewVisibilityPass(const vk::Context& ctx, double sun_radius_deg)
+    : kernel_(ctx, "view_visibility.comp", bindings(), sizeof(gpu::ViewVisibilityPush)),
+      linear_(make_sampler(ctx, VK_FILTER_LINEAR)), nearest_(make_sampler(ctx, VK_FILTER_NEAREST)),
+      tan_alpha_(float(std::tan(sun_radius_deg * M_PI / 180.0))) {
+    dummy_ = vk::Image(ctx, {1, 1, VK_FORMAT_R32G32B32A32_SFLOAT,
+                             VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_STORAGE_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT,
+                             1, "view_visibility.none"});
+    const float one[4] = {1, 1, 1, 1};
+    // GENERAL serves both as a sampled image and as the unwritten positions target.
+    vk::upload_image(ctx, dummy_, one,
+                     {VK_IMAGE_LAYOUT_GENERAL, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
+                      VK_ACCESS_2_SHADER_SAMPLED_READ_BIT});
+    for (uint32_t i = 0; i < kFramesInFlight; ++i)
+        levels_[i] = vk::Buffer(ctx, {kMaxLevels * sizeof(gpu::ViewLevel), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, true,
+                                      "view_visibility.levels" + std::to_string(i)});
+}
+
+ViewVisibilityPass::Written ViewVisibilityPass::add(graph::RenderGraph& graph, std::span<const DappledFrame> levels,
+                                    ImageHandle depth, const ViewTransform& view, glm::dvec3 origin, ImageHandle mask,
+                                    ImageHandle positions, uint64_t frame_index, float surface_visibility) {
+    if (levels.size() > kMaxLevels)
+        throw InputError("view_visibility: at most " + std::to_string(kMaxLevels) + " cascade levels, got " +
+                         std::to_string(levels.size()));
+    struct Maps {
+        ImageHandle visibility, sun_map, nearest;
+    };
+    struct ViewData {
+        ImageHandle depth, mask, positions;
+        std::array<Maps, kMaxLevels> levels;
+    };
+    std::vector<gpu::ViewLevel> gpu_levels;
+    for (const DappledFrame& f : levels) {
+        gpu::ViewLevel lv{};
+        lv.ls = pack(f.ls);
+        lv.margin = float(std::ceil(f.ls.max_kernel_radius_texels) + 1.0);
+        // Wide enough that the two levels' sampling differences fade out unseen, narrow
+        // enough that the finer level keeps most of its window.
+        lv.blend = float(std::max(8.0, 0.05 * std::min(f.ls.width, f.ls.height)));
+        lv.uniform_visibility = f.active ? -1.0f : f.uniform_visibility;
+        gpu_levels.push_back(lv);
+    }
+    // Positions relative to the local origin: clip = VP * T(origin) * local.
+    const glm::dmat4 local_to_clip = view.view_proj * glm::translate(glm::dmat4(1.0), origin);
+    gpu::ViewVisibilityPush push{};
+    push.inverse_view_proj = glm::mat4(glm::inverse(local_to_clip));
+    push.origin = glm::vec4(glm::vec3(origin), surface_visibility);
+    push.tan_alpha = tan_alpha_;
+    push.levels = int(levels.size());
+    push.reversed_z = view.reversed_z ? 1 : 0;
+    push.write_positions = positions.valid() ? 1 : 0;
+
+    const ViewData& written = graph.add_pass<ViewData>(
+            "view_visibility", PassKind::Compute,
+            [&](PassBuilder& b, ViewData& d) {
+                d.depth = b.sample(depth, Shader::Compute);
+                for (size_t k = 0; k < levels.size(); ++k)
+                    if (levels[k].active) {
+                        d.levels[k].visibility = b.sample(levels[k].visibility, Shader::Compute);
+                        d.levels[k].sun_map = b.sample(levels[k].sun_map, Shader::Compute);
+                        d.levels[k].nearest = b.sample(levels[k].nearest, Shader::Compute);
+                    }
+                d.mask = b.write_storage(mask);
+                if (positions.valid()) d.positions = b.write_storage(positions);
+            },
+            [this, push, gpu_levels, frame_index](const ViewData& d, PassContext& c) {
+                const vk::Buffer& buffer = levels_[frame_index % kFramesInFlight];
+                std::memcpy(buffer.mapped(), gpu_levels.data(), gpu_levels.size() * sizeof(gpu::ViewLevel));
+                const vk::Bound none = vk::sampled_image(dummy_.view(), nearest_.get(), VK_IMAGE_LAYOUT_GENERAL);
+                std::vector<vk::Bound> r = {vk::sampled_image(c.view(d.depth), nearest_.get()),
+                                            vk::storage_buffer(buffer.handle())};
+                auto level_image = [&](ImageHandle Maps::*which, VkSampler sampler) {
+                    for (uint32_t k = 0; k < kMaxLevels; ++k) {
+                        const ImageHandle h = d.levels[k].*which;
+                        r.push_back(h.valid() ? vk::sampled_image(c.view(h), sampler) : none);
+                    }
+                };
+                level_image(&Maps::visibility, linear_.get());
+                level_image(&Maps::sun_map, nearest_.get());
+                level_image(&Maps::nearest, nearest_.get());
+                r.push_back(vk::storage_image(c.view(d.mask)));
+                r.push_back(vk::storage_image(d.positions.valid() ? c.view(d.positions) : dummy_.view()));
+                const VkExtent2D e = c.extent(d.mask);
+                kernel_.dispatch(c.cmd(), std::span<const vk::Bound>(r), push, vk::groups_2d(e.width, e.height, 8));
+            });
+    return {written.mask, written.positions};
+}
+
+} // namespace kmr
