@@ -9,6 +9,7 @@ add_library(komorebi_scene
   src/leaf_texture.cpp
   src/procedural_plates.cpp
   src/procedural_tree.cpp
+  src/lawn.cpp
   src/procedural_garden.cpp
 )
 add_library(komorebi::scene ALIAS komorebi_scene)
