@@ -11,6 +11,7 @@ add_library(komorebi_scene
   src/procedural_tree.cpp
   src/lawn.cpp
   src/procedural_garden.cpp
+  src/ground.cpp
 )
 add_library(komorebi::scene ALIAS komorebi_scene)
 target_include_directories(komorebi_scene PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
