@@ -11,6 +11,9 @@ add_library(komorebi_scene
   src/procedural_tree.cpp
   src/lawn.cpp
   src/procedural_garden.cpp
+  src/terrain.cpp
+  src/procedural_forest.cpp
+  src/builtin_scenes.cpp
   src/ground.cpp
 )
 add_library(komorebi::scene ALIAS komorebi_scene)

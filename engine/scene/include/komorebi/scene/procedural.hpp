@@ -100,4 +100,32 @@ Scene bench(glm::vec3 position, float yaw_degrees);
 /// maple and a box beside the birch; under 100k triangles so a CPU Vulkan driver copes.
 Scene sample_garden();
 
+/// Parameters of procedural_forest. The defaults give 1.22M triangles (45 000 of them
+/// ground), built in about 1 s and 160 MB.
+struct ForestParams {
+    int trees = 40;            ///< maple, birch and pine presets, mixed at random; [0, 1000]
+    float side = 150.0f;       ///< side of the square of ground, centred on the origin, metres
+    float min_spacing = 8.0f;  ///< least distance between two trunks, metres
+    float cell_size = 1.0f;    ///< ground grid cells, metres (whole cells fill the side; at most 1024 a side)
+    float hill_height = 0.0f;  ///< hills rise from y = 0 to this height; 0: flat ground at y = 0
+    float leaves_scale = 1.0f; ///< multiplies every preset's leaf count (a light forest for tests)
+};
+
+/// A forest: params.trees trees from tree_preset scattered over the square by dart
+/// throwing (no two trunks closer than min_spacing, trunks kept a crown radius inside the
+/// edges so the crowns stay over the ground) on a grid ground mesh "ground" with the
+/// garden's lawn, the first mesh. With hills every trunk base stands at the ground mesh's
+/// height under it. Tree k's meshes are "<preset>_<k>/wood" and "<preset>_<k>/leaves".
+/// InputError for parameters out of range or trees that do not fit at that spacing.
+Scene procedural_forest(const ForestParams& params, uint32_t seed);
+
+/// A small benchmark scene: a dense maple and a dense birch 6-8 m apart (distance and
+/// direction from `seed`), centred on the origin, on a flat 40 m grid ground mesh.
+Scene procedural_glade(uint32_t seed);
+
+/// The scenes a program can name: "garden" (sample_garden), "forest" (procedural_forest
+/// with the defaults, seed 1) and "glade" (procedural_glade, seed 1). InputError listing
+/// these names for any other.
+Scene builtin_scene(const std::string& name);
+
 } // namespace kmr::scene
