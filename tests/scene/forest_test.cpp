@@ -1,6 +1,7 @@
 // procedural_forest, procedural_glade and builtin_scene: placement, ground and determinism.
 
 #include "komorebi/base/error.hpp"
+#include "komorebi/scene/gltf.hpp"
 #include "komorebi/scene/ground.hpp"
 #include "komorebi/scene/procedural.hpp"
 #include "scene_test_util.hpp"
@@ -216,6 +217,15 @@ TEST(Glade, TwoDenseTreesSixToEightMetresApart) {
     EXPECT_NEAR(glm::length(bases[0] + bases[1]), 0.0f, 1e-3f) << "centred on the origin";
     EXPECT_EQ(s.meshes[0].indices.size() / 3, 40u * 40u * 2u);
     EXPECT_TRUE(has_own_ground(s));
+}
+
+TEST(Glade, SavesAsGlbAndKeepsItsGround) {
+    const Scene s = procedural_glade(2u);
+    const std::string path = (test::temp_dir() / "glade.glb").string();
+    save_gltf(s, path);
+    const Scene back = load_gltf(path);
+    EXPECT_EQ(back.triangle_count(), s.triangle_count());
+    EXPECT_TRUE(has_own_ground(back));
 }
 
 TEST(BuiltinScene, KnowsGardenForestAndGlade) {
