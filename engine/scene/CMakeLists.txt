@@ -9,7 +9,12 @@ add_library(komorebi_scene
   src/leaf_texture.cpp
   src/procedural_plates.cpp
   src/procedural_tree.cpp
+  src/lawn.cpp
   src/procedural_garden.cpp
+  src/terrain.cpp
+  src/procedural_forest.cpp
+  src/builtin_scenes.cpp
+  src/ground.cpp
 )
 add_library(komorebi::scene ALIAS komorebi_scene)
 target_include_directories(komorebi_scene PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
