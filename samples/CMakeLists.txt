@@ -1,11 +1,11 @@
-add_library(komorebi_samples_common STATIC common/scene_setup.cpp common/window.cpp)
+add_library(komorebi_samples_common STATIC common/scene_setup.cpp common/option_values.cpp common/window.cpp)
 target_include_directories(komorebi_samples_common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/common)
 target_link_libraries(komorebi_samples_common PUBLIC komorebi::core komorebi::scene glfw)
 komorebi_warnings(komorebi_samples_common)
 
 add_executable(komorebi-render render/main.cpp render/render_options.cpp)
 target_link_libraries(komorebi-render PRIVATE komorebi_samples_common komorebi::core komorebi::graph
-  komorebi::profile komorebi::reference CLI11::CLI11)
+  komorebi::profile komorebi::reference komorebi::scene CLI11::CLI11)
 komorebi_warnings(komorebi-render)
 
 # The walkthrough's parts as a library, so tests/walkthrough can check them without a window.

@@ -1,21 +1,30 @@
 #include "scene_setup.hpp"
 
 #include "komorebi/scene/gltf.hpp"
+#include "komorebi/scene/ground.hpp"
 #include "komorebi/scene/procedural.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 
 namespace kmr::samples {
 
 scene::Scene load_scene(const std::string& path) {
     if (path.empty()) return scene::sample_garden();
+    if (path.rfind(kBuiltinPrefix, 0) == 0) return scene::builtin_scene(path.substr(std::strlen(kBuiltinPrefix)));
     std::vector<std::string> warnings;
     scene::Scene s = scene::load_gltf(path, &warnings);
     for (const auto& w : warnings)
         std::fprintf(stderr, "warning: %s\n", w.c_str());
     return s;
+}
+
+bool apply_ground_plane(scene::Scene& scene, const std::string& mode) {
+    const bool add = mode == "on" || (mode == "auto" && !scene::has_own_ground(scene));
+    if (add) scene::add_ground_plane(scene);
+    return add;
 }
 
 scene::Bounds raised_caster_bounds(const scene::Scene& scene) {

@@ -11,9 +11,18 @@
 
 namespace kmr::samples {
 
-/// The glTF file at `path`, or the built-in sample garden when `path` is empty. Warnings
-/// go to stderr. Throws kmr::InputError for files that cannot be used.
+/// `--scene builtin:NAME` names a procedural scene (kmr::scene::builtin_scene: garden,
+/// forest, glade) instead of a file.
+inline constexpr const char* kBuiltinPrefix = "builtin:";
+
+/// The glTF file at `path`, a built-in scene ("builtin:forest"), or the sample garden when
+/// `path` is empty. Warnings go to stderr. Throws kmr::InputError for files that cannot be used.
 scene::Scene load_scene(const std::string& path);
+
+/// `--ground-plane on|off|auto`: adds the ground plane y = 0 as a receiver when asked
+/// (on), or when the scene has no ground of its own (auto; kmr::scene::has_own_ground
+/// says how that is decided). Returns whether it was added.
+bool apply_ground_plane(scene::Scene& scene, const std::string& mode);
 
 /// Bounds of the casters that stand above the ground (y > 1 mm): the ground plane itself
 /// shadows nothing.

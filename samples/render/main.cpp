@@ -7,6 +7,7 @@
 #include "komorebi/headless_renderer.hpp"
 #include "komorebi/kernel_method.hpp"
 #include "komorebi/reference/reference.hpp"
+#include "komorebi/scene/gltf.hpp"
 #include "komorebi/vk/context.hpp"
 #include "render_options.hpp"
 #include "scene_setup.hpp"
@@ -75,7 +76,14 @@ int run(int argc, char** argv) {
     if (!sun.above_horizon())
         std::fprintf(stderr,
                      "note: the sun is at or below the horizon; the dappled-light passes are skipped (V = 0)\n");
-    const scene::Scene scene = samples::load_scene(o.scene);
+    scene::Scene scene = samples::load_scene(o.scene);
+    if (samples::apply_ground_plane(scene, o.ground_plane))
+        std::fprintf(stderr,
+                     "note: the scene has no ground of its own: the ground plane y = 0 is drawn as a receiver\n");
+    if (!o.save_scene.empty()) {
+        scene::save_gltf(scene, o.save_scene);
+        std::fprintf(stderr, "wrote %s\n", o.save_scene.c_str());
+    }
     const GroundRect rect = o.ground_rect ? *o.ground_rect : samples::shadow_footprint(scene, sun);
 
     vk::ContextOptions ctx_options{"komorebi-render"};

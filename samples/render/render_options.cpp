@@ -1,40 +1,16 @@
 #include "render_options.hpp"
 
 #include "komorebi/base/error.hpp"
+#include "option_values.hpp"
 
 #include <CLI/CLI.hpp>
 #include <cmath>
 #include <filesystem>
-#include <sstream>
 #include <unistd.h>
 
 namespace kmr::render {
 
 namespace {
-
-std::vector<double> numbers(const std::string& option, const std::string& text, size_t min_count, size_t max_count) {
-    std::vector<double> out;
-    std::stringstream ss(text);
-    std::string item;
-    while (std::getline(ss, item, ',')) {
-        size_t used = 0;
-        double v = 0;
-        try {
-            v = std::stod(item, &used);
-        } catch (const std::exception&) {
-            used = 0;
-        }
-        if (used == 0 || used != item.size() || !std::isfinite(v))
-            throw InputError(option + ": '" + item + "' is not a finite number (in '" + text + "')");
-        out.push_back(v);
-    }
-    if (out.size() < min_count || out.size() > max_count)
-        throw InputError(option + ": expected " +
-                         (min_count == max_count ? std::to_string(min_count)
-                                                 : std::to_string(min_count) + " or " + std::to_string(max_count)) +
-                         " comma-separated numbers, got '" + text + "'");
-    return out;
-}
 
 void require_finite(const char* option, double v) {
     if (!std::isfinite(v)) throw InputError(std::string(option) + ": must be a finite number");
@@ -81,7 +57,9 @@ RenderOptions parse_render_options(int argc, const char* const* argv) {
     std::string ground_rect, size, eclipse, view_size, camera;
     double radius = o.shape.radius_deg, limb = 0.0;
     std::string sun_image;
-    app.add_option("--scene", o.scene, ".glb or .gltf scene (default: the built-in sample garden)");
+    app.add_option("--scene", o.scene,
+                   ".glb or .gltf scene, or builtin:garden|forest|glade (default: the built-in sample garden)");
+    app.add_option("--save-scene", o.save_scene, "write the scene as .glb/.gltf (with any ground plane added)");
     app.add_option("--sun-elevation", o.sun_elevation, "degrees above the horizon, [-90, 90] (default 60)");
     app.add_option("--sun-azimuth", o.sun_azimuth, "degrees clockwise from north (default 180)");
     app.add_option("--sun-radius", radius, "angular radius in degrees, (0, 10] (default 0.2666)");
@@ -135,7 +113,7 @@ RenderOptions parse_render_options(int argc, const char* const* argv) {
     o.shape.kind = limb > 0 ? sun::ShapeKind::LimbDarkened : sun::ShapeKind::Disk;
     if (!eclipse.empty()) {
         if (!sun_image.empty()) throw InputError("--eclipse and --sun-image exclude each other");
-        std::vector<double> e = numbers("--eclipse", eclipse, 2, 3);
+        std::vector<double> e = samples::parse_numbers("--eclipse", eclipse, 2, 3);
         o.shape.kind = sun::ShapeKind::Eclipse;
         o.shape.moon_dx_deg = e[0];
         o.shape.moon_dy_deg = e[1];
@@ -146,21 +124,12 @@ RenderOptions parse_render_options(int argc, const char* const* argv) {
         o.shape.image_path = sun_image;
     }
     if (!ground_rect.empty()) {
-        std::vector<double> r = numbers("--ground-rect", ground_rect, 4, 4);
+        std::vector<double> r = samples::parse_numbers("--ground-rect", ground_rect, 4, 4);
         if (!(r[2] > r[0]) || !(r[3] > r[1]))
             throw InputError("--ground-rect: need X0 < X1 and Z0 < Z1, got '" + ground_rect + "'");
         o.ground_rect = GroundRect{r[0], r[1], r[2], r[3]};
     }
-    if (!camera.empty()) {
-        std::vector<double> c = numbers("--camera", camera, 6, 7);
-        Camera cam;
-        cam.position = {c[0], c[1], c[2]};
-        cam.target = {c[3], c[4], c[5]};
-        if (c.size() == 7) cam.vertical_fov_deg = c[6];
-        if (glm::length(cam.target - cam.position) <= 0 || cam.vertical_fov_deg <= 0 || cam.vertical_fov_deg >= 180)
-            throw InputError("--camera: the target must differ from the eye and the field of view lie in (0, 180)");
-        o.camera = cam;
-    }
+    if (!camera.empty()) o.camera = samples::parse_camera("--camera", camera);
     if (!size.empty()) parse_size(size, o.width, o.height, "--size", 16384);
     if (!view_size.empty()) parse_size(view_size, o.view_width, o.view_height, "--view-size", 8192);
     if (o.frames < 1 || o.frames > 100000) throw InputError("--frames: must be in [1, 100000]");
@@ -185,7 +154,8 @@ RenderOptions parse_render_options(int argc, const char* const* argv) {
                                        {"--image-out", o.image_out},
                                        {"--profile-out", o.profile_out},
                                        {"--trace-out", o.trace_out},
-                                       {"--graph-out", o.graph_out}})
+                                       {"--graph-out", o.graph_out},
+                                       {"--save-scene", o.save_scene}})
         require_writable(option, path);
     return o;
 }

@@ -29,7 +29,9 @@ struct RenderOptions {
     int cascades = CascadeOptions{}.levels; ///< sun-map levels of the view, [1, 4]
     std::string visibility_out;
     std::string ground_plane = "auto"; ///< on, off, or auto: on unless the scene has its own ground
-    std::string view_visibility_out;   ///< the view's V, X, Y, Z, A as OpenEXR
+    std::string view_visibility_out;
+    std::string save_scene; ///< write the scene (with any ground plane added) as glTF   ///< the view's V, X, Y, Z, A
+                            ///< as OpenEXR
     std::string image_out;
     std::string profile_out;
     std::string trace_out; ///< Chrome trace-event JSON (Perfetto)

@@ -41,7 +41,7 @@ int run_headless(const Options& o) {
     if (ec) throw InputError("--out: cannot create '" + o.out + "': " + ec.message());
 
     WalkSettings settings = settings_from(o);
-    Stage stage(settings.sun);
+    Stage stage(settings.sun, o.scene, o.ground_plane);
     const CameraPath path = find_camera_path(o.camera_path);
     vk::Context ctx(vk::ContextOptions{"komorebi-walkthrough"});
     std::fprintf(stderr, "device: %s\n", ctx.device_info().name.c_str());
@@ -61,7 +61,8 @@ int run_headless(const Options& o) {
     for (uint32_t f = 0; f < o.frames; ++f) {
         const auto start = std::chrono::steady_clock::now();
         const double seconds = f * o.time_step; // fixed step: the same frames every run
-        const Camera camera = path(stage.canopy(), seconds);
+        // --camera with the fixed path holds the view still; the other paths fly as scripted.
+        const Camera camera = o.camera && o.camera_path == "fixed" ? *o.camera : path(stage.canopy(), seconds);
         const DappledSettings dappled = dappled_settings(settings, seconds);
 
         graph::RenderGraph g;

@@ -3,6 +3,7 @@
 #include "animation.hpp"
 #include "camera_path.hpp"
 #include "komorebi/base/error.hpp"
+#include "option_values.hpp"
 
 #include <CLI/CLI.hpp>
 #include <cmath>
@@ -75,6 +76,12 @@ Options parse_options(int argc, char** argv) {
     app.add_option("--size", size, "window or picture size WxH (default 1280x720)");
     app.add_option("--wind", o.wind, "wind strength, 0 = still (default 1)");
     app.add_option("--camera-path", o.camera_path, "fixed|orbit|walk: scripted camera (default fixed)");
+    std::string camera;
+    app.add_option("--camera", camera, "X,Y,Z,TX,TY,TZ[,FOV]: start here, eye and target in metres (fixed: stay)");
+    app.add_option("--scene", o.scene, ".glb or .gltf scene, or builtin:garden|forest|glade (default: the garden)");
+    app.add_option(
+        "--ground-plane", o.ground_plane,
+        "on|off: draw the ground plane y = 0 as a receiver (default: on unless the scene has its own ground)");
     app.add_flag("--headless", o.headless, "no window: fly the camera path, write PNGs, a contact sheet and a profile");
     app.add_option("--out", o.out, "folder for --headless output (default walkthrough-out)");
     app.add_option("--animation", o.animation, "FILE.gif: --headless frames also as a looping animated GIF");
@@ -136,6 +143,9 @@ Options parse_options(int argc, char** argv) {
     if (o.sun_shape != "disk" && o.sun_shape != "eclipse" && o.sun_shape != "star")
         throw InputError("--sun-shape: '" + o.sun_shape + "' is not one of disk, eclipse, star");
     check_finite(o.eclipse_percent, 0.0, 95.0, "--eclipse");
+    if (!camera.empty()) o.camera = samples::parse_camera("--camera", camera);
+    if (o.ground_plane != "auto" && o.ground_plane != "on" && o.ground_plane != "off")
+        throw InputError("--ground-plane: '" + o.ground_plane + "' is not on or off");
     if (!find_camera_path(o.camera_path))
         throw InputError("--camera-path: '" + o.camera_path + "' is not one of " + camera_path_names());
     if (!o.resize_at.empty()) {

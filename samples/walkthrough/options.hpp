@@ -2,6 +2,7 @@
 // komorebi-walkthrough's command line, parsed and validated (user errors are
 // kmr::InputError, exit code 2).
 
+#include "komorebi/camera.hpp"
 #include "komorebi/kernel_method.hpp"
 #include "komorebi/sun/solar_position.hpp"
 
@@ -20,6 +21,9 @@ struct Options {
     uint32_t width = 1280, height = 720;
     double wind = 1.0;                 ///< wind strength, 0 = still
     std::string camera_path = "fixed"; ///< fixed | orbit | walk (see camera_path.hpp)
+    std::string scene;                 ///< glTF file or builtin:NAME; empty: the sample garden
+    std::string ground_plane = "auto"; ///< on | off | auto (on unless the scene has its own ground)
+    std::optional<Camera> camera;      ///< set: start here (fixed path: stay here)
     bool headless = false;
     std::string out = "walkthrough-out"; ///< headless output folder
     std::string animation;               ///< headless: also write the frames as this animated GIF

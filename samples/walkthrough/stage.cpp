@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 namespace kmr::walkthrough {
 
@@ -13,17 +14,13 @@ sun::SunFrame frame_for(double elevation, double azimuth) {
 
 } // namespace
 
-Stage::Stage(const SunSettings& sun) : scene_(samples::load_scene("")) {
+Stage::Stage(const SunSettings& sun, const std::string& scene_path, const std::string& ground_plane)
+    : scene_(samples::load_scene(scene_path)) {
+    if (samples::apply_ground_plane(scene_, ground_plane))
+        std::fprintf(stderr,
+                     "note: the scene has no ground of its own: the ground plane y = 0 is drawn as a receiver\n");
     canopy_ = samples::canopy_view(scene_, frame_for(sun.elevation_deg, sun.azimuth_deg));
     origin_ = glm::dvec3(std::round(canopy_.focus.x), 0.0, std::round(canopy_.focus.z));
-}
-
-const GroundRect& Stage::footprint(double elevation, double azimuth) {
-    if (elevation != footprint_sun_[0] || azimuth != footprint_sun_[1]) {
-        footprint_ = samples::shadow_footprint(scene_, frame_for(elevation, azimuth));
-        footprint_sun_[0] = elevation, footprint_sun_[1] = azimuth;
-    }
-    return footprint_;
 }
 
 } // namespace kmr::walkthrough

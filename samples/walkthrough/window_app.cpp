@@ -61,7 +61,7 @@ std::string screenshot_path(const std::string& dir, uint32_t n) {
 
 int run_window(const Options& o) {
     WalkSettings settings = settings_from(o);
-    Stage stage(settings.sun);
+    Stage stage(settings.sun, o.scene, o.ground_plane);
     const CameraPath path = find_camera_path(o.camera_path);
 
     samples::Window window("Komorebi walkthrough", o.width, o.height);
@@ -77,7 +77,7 @@ int run_window(const Options& o) {
     graph::Executor executor(ctx, {vk::Swapchain::kFramesInFlight + 1});
     ImageReadback readback(ctx);
     FrameStats stats;
-    FlyCamera fly(path(stage.canopy(), 0.0));
+    FlyCamera fly(o.camera ? *o.camera : path(stage.canopy(), 0.0));
     CursorState cursor;
     KeyEdge f12, p_key;
     std::string last_screenshot;
@@ -115,7 +115,7 @@ int run_window(const Options& o) {
                 std::fprintf(stderr, "sun shape: %s\n", e.what());
             }
         }
-        if (actions.reset_camera) fly = FlyCamera(path(stage.canopy(), sim_seconds));
+        if (actions.reset_camera) fly = FlyCamera(o.camera ? *o.camera : path(stage.canopy(), sim_seconds));
         GLFWwindow* w = window.handle();
         bool screenshot = actions.screenshot || (o.screenshot_at && frame_index == *o.screenshot_at);
         if (!hud.wants_keyboard()) {

@@ -1,6 +1,6 @@
-// Receivers off the ground (a box top 0.6 m high under a pinhole plate at 2 m) find their
-// own distance to the occluders (lighting.frag, off_ground_visibility): the spot on the box
-// is the sun image of t = (2 - 0.6) / sin e, not the ground's, and V stays within a stated
+// Receivers off the ground (a table top 0.76 m high under a pinhole plate at 2 m) find their
+// own distance to the occluders (view_visibility.comp, off_ground_visibility): the spot on the top
+// is the sun image of t = (2 - 0.76) / sin e, not the ground's, and V stays within a stated
 // error of the Embree reference. The errors are printed: they measure the approximation.
 
 #include "gpu_test.hpp"
@@ -18,7 +18,7 @@ using kmr::test::GpuTest;
 
 namespace {
 
-constexpr double kPlate = 2.0, kTop = 0.6, kHole = 0.004;
+constexpr double kPlate = 2.0, kTop = 0.76, kHole = 0.004;
 
 struct BoxTopView {
     Camera camera;
@@ -42,7 +42,7 @@ struct BoxTopView {
 
 } // namespace
 
-TEST_F(GpuTest, BoxTopReceiverFindsItsOwnDistance) {
+TEST_F(GpuTest, TableTopReceiverFindsItsOwnDistance) {
     for (double e : {90.0, 70.0}) {
         const sun::SunFrame sun = sun::make_sun_frame(e, 180);
         const sun::SpotPrediction spot = sun::predict_spot(sun, {0, kPlate - kTop, 0});
@@ -69,6 +69,11 @@ TEST_F(GpuTest, BoxTopReceiverFindsItsOwnDistance) {
         r.view_width = r.view_height = view.size;
         r.view_visibility = true;
         r.camera = view.camera;
+        // A close-up: level 0 reaches 0.15 m, so its texel (the pixel footprint there, 0.3 mm)
+        // draws the 4 mm hole 12 texels across.
+        r.cascades.levels = 2;
+        r.cascades.first_distance = 0.15;
+        r.cascades.max_distance = 6.0;
         const HeadlessResult result = renderer.run(r);
         const FloatImage& v = result.view_visibility;
         ASSERT_EQ(v.values.size(), size_t(view.size) * view.size);
@@ -94,12 +99,12 @@ TEST_F(GpuTest, BoxTopReceiverFindsItsOwnDistance) {
         centroid /= energy;
         centroid_ref /= energy_ref;
         const double rmse = std::sqrt(err2 / double(v.values.size()));
-        std::printf("[ measured ] box-top receiver, e %.0f: rmse %.4f (peak %.3f, %.1f %% of it), energy %.3g vs "
+        std::printf("[ measured ] table-top receiver, e %.0f: rmse %.4f (peak %.3f, %.1f %% of it), energy %.3g vs "
                     "reference %.3g, "
                     "centroid %.2f mm from the reference's\n",
                     e, rmse, peak, 100 * rmse / peak, energy, energy_ref, 1e3 * glm::length(centroid - centroid_ref));
-        // A wrong t (the ground's, 2 m instead of 1.4 m) would shift the spot by
-        // 0.6 / tan e and spread it by 40 %: both show in these bounds.
+        // A wrong t (the ground's, 2 m instead of 1.24 m) would shift the spot by
+        // 0.76 / tan e and spread it by 60 %: both show in these bounds.
         EXPECT_LT(glm::length(centroid_ref - glm::dvec2(centre.x, centre.z)), 0.1 * spot.semi_along)
             << "the reference itself must see the predicted spot";
         EXPECT_LT(glm::length(centroid - centroid_ref), 0.15 * spot.semi_along);

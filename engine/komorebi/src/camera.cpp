@@ -38,6 +38,46 @@ std::optional<GroundRect> view_ground_rect(const Camera& camera, double aspect, 
     return GroundRect{x0, z0, x1, z1};
 }
 
+std::optional<GroundRect> view_light_footprint(const Camera& camera, double aspect, double max_distance,
+                                               const glm::dvec3& L, double bottom, double top) {
+    const glm::dvec3 eye = camera.position;
+    const glm::dvec3 forward = glm::normalize(camera.target - eye);
+    glm::dvec3 right = glm::cross(forward, glm::dvec3(0, 1, 0));
+    right = glm::length(right) < 1e-9 ? glm::dvec3(1, 0, 0) : glm::normalize(right);
+    const glm::dvec3 up = glm::cross(right, forward);
+    const double ty = std::tan(camera.vertical_fov_deg * M_PI / 360.0), tx = ty * aspect;
+
+    double x0 = 1e300, z0 = 1e300, x1 = -1e300, z1 = -1e300;
+    auto add = [&](const glm::dvec3& p) { // carried along L down to y = 0
+        const glm::dvec3 q = p - (p.y / L.y) * L;
+        x0 = std::min(x0, q.x), x1 = std::max(x1, q.x);
+        z0 = std::min(z0, q.z), z1 = std::max(z1, q.z);
+    };
+    // The frustum (a convex pyramid) clipped by the slab bottom <= y <= top is convex, and
+    // so is its footprint: the hull of the clipped border rays' end points.
+    const int steps = 8;
+    for (int i = 0; i <= steps; ++i)
+        for (int j = 0; j <= steps; ++j) {
+            if (i != 0 && i != steps && j != 0 && j != steps && !(i == steps / 2 && j == steps / 2)) continue;
+            const double u = 2.0 * i / steps - 1.0, v = 2.0 * j / steps - 1.0;
+            const glm::dvec3 dir = glm::normalize(forward + u * tx * right + v * ty * up);
+            // The ray's part inside the slab, s in [s0, s1].
+            double s0 = 0.0, s1 = max_distance;
+            if (std::abs(dir.y) < 1e-12) {
+                if (eye.y < bottom || eye.y > top) continue;
+            } else {
+                const double a = (bottom - eye.y) / dir.y, b = (top - eye.y) / dir.y;
+                s0 = std::max(s0, std::min(a, b));
+                s1 = std::min(s1, std::max(a, b));
+            }
+            if (s1 < s0) continue;
+            add(eye + s0 * dir);
+            add(eye + s1 * dir);
+        }
+    if (!(x1 > x0) || !(z1 > z0)) return std::nullopt;
+    return GroundRect{x0, z0, x1, z1};
+}
+
 glm::dmat4 view_projection(const Camera& camera, double aspect, bool reversed_z, glm::dvec3 origin) {
     const glm::dmat4 view = glm::lookAt(camera.position - origin, camera.target - origin, glm::dvec3(0, 1, 0));
     // Vulkan's clip depth is [0, 1]: the _ZO projection (glm's default is OpenGL's [-1, 1]).

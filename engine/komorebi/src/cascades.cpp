@@ -8,7 +8,8 @@
 namespace kmr {
 
 std::vector<CascadeLevel> plan_cascades(const Camera& camera, double aspect, uint32_t view_height,
-                                        double finest_ground_texel, const CascadeOptions& o) {
+                                        double finest_ground_texel, const CascadeScene& scene,
+                                        const CascadeOptions& o) {
     if (o.levels < 1 || o.levels > CascadeOptions::kMaxLevels)
         throw InputError("cascades: levels must lie in [1, " + std::to_string(CascadeOptions::kMaxLevels) + "], got " +
                          std::to_string(o.levels));
@@ -16,6 +17,8 @@ std::vector<CascadeLevel> plan_cascades(const Camera& camera, double aspect, uin
         throw InputError("cascades: need 0 < first_distance <= max_distance (finite)");
     if (!(finest_ground_texel > 0.0) || !(aspect > 0.0) || view_height == 0)
         throw InputError("cascades: the ground texel, the aspect and the view height must be positive");
+    if (!(scene.sun_direction.y > 0.0) || !(scene.top >= scene.bottom))
+        throw InputError("cascades: need the sun above the horizon and bottom <= top");
 
     // Radians per pixel at the centre of the view.
     const double pixel = 2.0 * std::tan(camera.vertical_fov_deg * M_PI / 360.0) / double(view_height);
@@ -23,7 +26,8 @@ std::vector<CascadeLevel> plan_cascades(const Camera& camera, double aspect, uin
     std::vector<CascadeLevel> levels;
     for (int k = 0; k < o.levels; ++k) {
         const double distance = o.levels > 1 ? o.first_distance * std::pow(ratio, k) : o.max_distance;
-        const std::optional<GroundRect> seen = view_ground_rect(camera, aspect, distance);
+        const std::optional<GroundRect> seen =
+            view_light_footprint(camera, aspect, distance, scene.sun_direction, scene.bottom, scene.top);
         if (!seen) break;
         CascadeLevel level;
         level.distance = distance;

@@ -130,20 +130,27 @@ graph::ImageHandle DappledLight::add_ground_map(graph::RenderGraph& graph, Dappl
 ViewFrame DappledLight::add_view(graph::RenderGraph& graph, const DappledSettings& settings, const ViewRequest& view,
                                  VkExtent2D extent, uint64_t frame_index) {
     ViewFrame out;
-    const double aspect = double(extent.width) / double(extent.height);
-    out.plan = plan_cascades(view.camera, aspect, extent.height, settings.ground_texel, view.cascades);
+    const sun::SunFrame sun = sun::make_sun_frame(settings.sun_elevation_deg, settings.sun_azimuth_deg);
+    out.sun_direction = sun.L;
+    if (sun.above_horizon()) {
+        const double aspect = double(extent.width) / double(extent.height);
+        const scene::Bounds& casters = scene_.caster_bounds();
+        CascadeScene shading{sun.L, 0.0, 0.0};
+        if (!casters.empty()) shading.bottom = std::min(0.0, double(casters.min.y)), shading.top = casters.max.y;
+        out.plan = plan_cascades(view.camera, aspect, extent.height, settings.ground_texel, shading, view.cascades);
+    }
     for (const CascadeLevel& level : out.plan) {
         DappledSettings s = settings;
         s.receivers = level.receivers;
         s.ground_texel = level.ground_texel;
         s.sun_map_size = 0; // each level's texel comes from its footprint
         out.levels.push_back(add_passes(graph, s));
-        if (!out.levels.back().sun_up) break; // the sun is down: one level says V = 0
+        if (!out.levels.back().sun_up) break; // fully eclipsed: one level says V = 0
     }
-    const sun::SunFrame sun = sun::make_sun_frame(settings.sun_elevation_deg, settings.sun_azimuth_deg);
-    out.sun_direction = sun.L;
-    out.sun_up = !out.levels.empty() && out.levels.front().sun_up;
-    out.sun_scale = out.sun_up ? out.levels.front().sun_scale : 0.0f;
+    // No level: the sun is down (V = 0), or nothing the camera sees lies between the
+    // casters' heights (V = 1, sun_up with no level).
+    out.sun_up = out.levels.empty() ? sun.above_horizon() && !shape().fully_eclipsed() : out.levels.front().sun_up;
+    out.sun_scale = out.sun_up ? float(shape().visible_fraction()) : 0.0f;
     out.mask =
         graph.create_image("view_visibility_mask", {extent.width, extent.height, ViewVisibilityPass::kMaskFormat});
     if (view.write_positions)

@@ -151,7 +151,8 @@ HeadlessResult HeadlessRenderer::run(const HeadlessRequest& r) {
                                  VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT, 1, "view"});
     std::unique_ptr<Impl::ViewImages> view_images;
     if (r.view_width && r.view_visibility) {
-        const VkImageUsageFlags usage = VK_IMAGE_USAGE_TRANSFER_SRC_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT;
+        const VkImageUsageFlags usage =
+            VK_IMAGE_USAGE_STORAGE_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT;
         view_images = std::make_unique<Impl::ViewImages>(
             Impl::ViewImages{vk::Image(m.ctx, {r.view_width, r.view_height, ViewVisibilityPass::kMaskFormat, usage, 1,
                                                "view_visibility_readback"}),

@@ -1,8 +1,8 @@
 #include "komorebi/view_visibility_pass.hpp"
 
 #include "kernel_push.h"
-#include "komorebi/dappled_light.hpp"
 #include "komorebi/base/error.hpp"
+#include "komorebi/dappled_light.hpp"
 #include "komorebi/vk/check.hpp"
 #include "komorebi/vk/context.hpp"
 #include "komorebi/vk/transfer.hpp"
@@ -55,17 +55,18 @@ ViewVisibilityPass::ViewVisibilityPass(const vk::Context& ctx, double sun_radius
                              1, "view_visibility.none"});
     const float one[4] = {1, 1, 1, 1};
     // GENERAL serves both as a sampled image and as the unwritten positions target.
-    vk::upload_image(ctx, dummy_, one,
-                     {VK_IMAGE_LAYOUT_GENERAL, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
-                      VK_ACCESS_2_SHADER_SAMPLED_READ_BIT});
+    vk::upload_image(
+        ctx, dummy_, one,
+        {VK_IMAGE_LAYOUT_GENERAL, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_SAMPLED_READ_BIT});
     for (uint32_t i = 0; i < kFramesInFlight; ++i)
         levels_[i] = vk::Buffer(ctx, {kMaxLevels * sizeof(gpu::ViewLevel), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, true,
                                       "view_visibility.levels" + std::to_string(i)});
 }
 
 ViewVisibilityPass::Written ViewVisibilityPass::add(graph::RenderGraph& graph, std::span<const DappledFrame> levels,
-                                    ImageHandle depth, const ViewTransform& view, glm::dvec3 origin, ImageHandle mask,
-                                    ImageHandle positions, uint64_t frame_index, float surface_visibility) {
+                                                    ImageHandle depth, const ViewTransform& view, glm::dvec3 origin,
+                                                    ImageHandle mask, ImageHandle positions, uint64_t frame_index,
+                                                    float surface_visibility) {
     if (levels.size() > kMaxLevels)
         throw InputError("view_visibility: at most " + std::to_string(kMaxLevels) + " cascade levels, got " +
                          std::to_string(levels.size()));
@@ -98,38 +99,38 @@ ViewVisibilityPass::Written ViewVisibilityPass::add(graph::RenderGraph& graph, s
     push.write_positions = positions.valid() ? 1 : 0;
 
     const ViewData& written = graph.add_pass<ViewData>(
-            "view_visibility", PassKind::Compute,
-            [&](PassBuilder& b, ViewData& d) {
-                d.depth = b.sample(depth, Shader::Compute);
-                for (size_t k = 0; k < levels.size(); ++k)
-                    if (levels[k].active) {
-                        d.levels[k].visibility = b.sample(levels[k].visibility, Shader::Compute);
-                        d.levels[k].sun_map = b.sample(levels[k].sun_map, Shader::Compute);
-                        d.levels[k].nearest = b.sample(levels[k].nearest, Shader::Compute);
-                    }
-                d.mask = b.write_storage(mask);
-                if (positions.valid()) d.positions = b.write_storage(positions);
-            },
-            [this, push, gpu_levels, frame_index](const ViewData& d, PassContext& c) {
-                const vk::Buffer& buffer = levels_[frame_index % kFramesInFlight];
-                std::memcpy(buffer.mapped(), gpu_levels.data(), gpu_levels.size() * sizeof(gpu::ViewLevel));
-                const vk::Bound none = vk::sampled_image(dummy_.view(), nearest_.get(), VK_IMAGE_LAYOUT_GENERAL);
-                std::vector<vk::Bound> r = {vk::sampled_image(c.view(d.depth), nearest_.get()),
-                                            vk::storage_buffer(buffer.handle())};
-                auto level_image = [&](ImageHandle Maps::*which, VkSampler sampler) {
-                    for (uint32_t k = 0; k < kMaxLevels; ++k) {
-                        const ImageHandle h = d.levels[k].*which;
-                        r.push_back(h.valid() ? vk::sampled_image(c.view(h), sampler) : none);
-                    }
-                };
-                level_image(&Maps::visibility, linear_.get());
-                level_image(&Maps::sun_map, nearest_.get());
-                level_image(&Maps::nearest, nearest_.get());
-                r.push_back(vk::storage_image(c.view(d.mask)));
-                r.push_back(vk::storage_image(d.positions.valid() ? c.view(d.positions) : dummy_.view()));
-                const VkExtent2D e = c.extent(d.mask);
-                kernel_.dispatch(c.cmd(), std::span<const vk::Bound>(r), push, vk::groups_2d(e.width, e.height, 8));
-            });
+        "view_visibility", PassKind::Compute,
+        [&](PassBuilder& b, ViewData& d) {
+            d.depth = b.sample(depth, Shader::Compute);
+            for (size_t k = 0; k < levels.size(); ++k)
+                if (levels[k].active) {
+                    d.levels[k].visibility = b.sample(levels[k].visibility, Shader::Compute);
+                    d.levels[k].sun_map = b.sample(levels[k].sun_map, Shader::Compute);
+                    d.levels[k].nearest = b.sample(levels[k].nearest, Shader::Compute);
+                }
+            d.mask = b.write_storage(mask);
+            if (positions.valid()) d.positions = b.write_storage(positions);
+        },
+        [this, push, gpu_levels, frame_index](const ViewData& d, PassContext& c) {
+            const vk::Buffer& buffer = levels_[frame_index % kFramesInFlight];
+            std::memcpy(buffer.mapped(), gpu_levels.data(), gpu_levels.size() * sizeof(gpu::ViewLevel));
+            const vk::Bound none = vk::sampled_image(dummy_.view(), nearest_.get(), VK_IMAGE_LAYOUT_GENERAL);
+            std::vector<vk::Bound> r = {vk::sampled_image(c.view(d.depth), nearest_.get()),
+                                        vk::storage_buffer(buffer.handle())};
+            auto level_image = [&](ImageHandle Maps::*which, VkSampler sampler) {
+                for (uint32_t k = 0; k < kMaxLevels; ++k) {
+                    const ImageHandle h = d.levels[k].*which;
+                    r.push_back(h.valid() ? vk::sampled_image(c.view(h), sampler) : none);
+                }
+            };
+            level_image(&Maps::visibility, linear_.get());
+            level_image(&Maps::sun_map, nearest_.get());
+            level_image(&Maps::nearest, nearest_.get());
+            r.push_back(vk::storage_image(c.view(d.mask)));
+            r.push_back(vk::storage_image(d.positions.valid() ? c.view(d.positions) : dummy_.view()));
+            const VkExtent2D e = c.extent(d.mask);
+            kernel_.dispatch(c.cmd(), std::span<const vk::Bound>(r), push, vk::groups_2d(e.width, e.height, 8));
+        });
     return {written.mask, written.positions};
 }
 

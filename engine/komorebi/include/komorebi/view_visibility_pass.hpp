@@ -8,9 +8,9 @@
 // 1.5e-5 (R8's 1/255 steps would band soft penumbrae and flicker as the camera moves), at
 // half the bandwidth of R32F.
 
-#include "komorebi/light_space.hpp"
 #include "komorebi/gpu_types.hpp"
 #include "komorebi/graph/graph.hpp"
+#include "komorebi/light_space.hpp"
 #include "komorebi/vk/compute_kernel.hpp"
 #include "komorebi/vk/resources.hpp"
 
@@ -47,8 +47,8 @@ class ViewVisibilityPass {
         graph::ImageHandle mask, positions;
     };
     Written add(graph::RenderGraph& graph, std::span<const DappledFrame> levels, graph::ImageHandle depth,
-                           const ViewTransform& view, glm::dvec3 origin, graph::ImageHandle mask,
-                           graph::ImageHandle positions, uint64_t frame_index, float surface_visibility = -1.0f);
+                const ViewTransform& view, glm::dvec3 origin, graph::ImageHandle mask, graph::ImageHandle positions,
+                uint64_t frame_index, float surface_visibility = -1.0f);
 
   private:
     vk::ComputeKernel kernel_;

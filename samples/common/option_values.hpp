@@ -1,0 +1,20 @@
+#pragma once
+// Values the sample programs' options share: comma-separated numbers and cameras. Each
+// throws kmr::InputError naming the option.
+
+#include "komorebi/camera.hpp"
+
+#include <string>
+#include <vector>
+
+namespace kmr::samples {
+
+/// `text` as min_count..max_count comma-separated finite numbers.
+std::vector<double> parse_numbers(const std::string& option, const std::string& text, size_t min_count,
+                                  size_t max_count);
+
+/// "X,Y,Z,TX,TY,TZ[,FOV]": eye, target (metres) and vertical field of view (degrees). The
+/// eye must differ from the target and the field of view lie in (0, 180).
+Camera parse_camera(const std::string& option, const std::string& text);
+
+} // namespace kmr::samples

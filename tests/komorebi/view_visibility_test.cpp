@@ -1,0 +1,305 @@
+// Per-pixel visibility through the camera-centred cascades (view_visibility): each view
+// pixel's V against the Embree reference at that pixel's own world position, for ground
+// under a tree, a hillside, a table top and a box side; the pattern holds still while the
+// camera moves; no seam at a level boundary; the same tree 5 km away gives the same mask.
+// The errors are printed: they measure the method.
+
+#include "gpu_test.hpp"
+#include "komorebi/headless_renderer.hpp"
+#include "komorebi/reference/reference.hpp"
+#include "komorebi/scene/procedural.hpp"
+#include "komorebi/sun/frame.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <functional>
+#include <gtest/gtest.h>
+
+using namespace kmr;
+using kmr::test::GpuTest;
+
+namespace {
+
+/// A view's V and the world position each pixel sees.
+struct ViewPixels {
+    uint32_t width = 0, height = 0;
+    std::vector<float> v;
+    std::vector<float> xyza; ///< x, y, z, A per pixel
+    bool surface(size_t i) const { return xyza[4 * i + 3] > 0.5f; }
+    glm::dvec3 position(size_t i) const { return {xyza[4 * i], xyza[4 * i + 1], xyza[4 * i + 2]}; }
+};
+
+struct ViewSetup {
+    Camera camera;
+    /// The view's size decides the cascades' texels (the pixel footprint they serve), so
+    /// tests render at 1280 x 720 and compare a subset of the pixels.
+    uint32_t width = 1280, height = 720;
+    double elevation = 60, azimuth = 180;
+    glm::dvec3 origin{0.0};
+    CascadeOptions cascades;
+    KernelMethod method = KernelMethod::Auto;
+};
+
+ViewPixels render_view(HeadlessRenderer& renderer, const ViewSetup& setup) {
+    HeadlessRequest r;
+    r.settings.sun_elevation_deg = setup.elevation;
+    r.settings.sun_azimuth_deg = setup.azimuth;
+    r.settings.method = setup.method;
+    r.view_width = setup.width;
+    r.view_height = setup.height;
+    r.view_visibility = true;
+    r.view_picture = false;
+    r.camera = setup.camera;
+    r.cascades = setup.cascades;
+    const HeadlessResult result = renderer.run(r);
+    return {setup.width, setup.height, result.view_visibility.values, result.view_positions};
+}
+
+ViewPixels render_view(const vk::Context& ctx, const scene::Scene& s, const ViewSetup& setup) {
+    HeadlessRenderer renderer(ctx, s, sun::Shape::disk(), setup.origin);
+    return render_view(renderer, setup);
+}
+
+/// Root-mean-square difference from the reference over the surface pixels `select` keeps
+/// (the reference starts its rays 2 mm toward the sun, off the receiver's own surface).
+/// The reference is the mean of two independent estimates (seeds 1 and 2); their
+/// difference measures its own sampling noise, which `rmse` has taken out.
+struct Comparison {
+    double rmse = 0;     ///< against the reference, its sampling noise removed
+    double raw_rmse = 0; ///< against the reference as it is
+    double noise = 0;    ///< the reference's own sampling noise (rms)
+    double mean = 0, mean_ref = 0;
+    size_t pixels = 0;
+};
+Comparison compare_with_reference(const scene::Scene& s, const ViewPixels& view, const ViewSetup& setup,
+                                  const std::function<bool(const glm::dvec3&)>& select) {
+    const sun::SunFrame sun = sun::make_sun_frame(setup.elevation, setup.azimuth);
+    reference::ReferenceScene ref(s);
+    reference::Options first, second;
+    first.samples = second.samples = 256;
+    second.seed = 2;
+    Comparison c;
+    double err2 = 0, split2 = 0;
+    constexpr uint32_t kStride = 5; // every 5th pixel of every 5th row
+    for (size_t i = 0; i < view.v.size(); ++i) {
+        if ((i % view.width) % kStride != 0 || (i / view.width) % kStride != 0 || !view.surface(i)) continue;
+        const glm::dvec3 p = view.position(i);
+        if (glm::length(p - setup.camera.position) > setup.cascades.first_distance || !select(p)) continue;
+        const glm::dvec3 from = p + 2e-3 * sun.L;
+        const double a = ref.visibility(from, sun::Shape::disk(), sun, first, i);
+        const double b = ref.visibility(from, sun::Shape::disk(), sun, second, i);
+        const double truth = 0.5 * (a + b);
+        err2 += (view.v[i] - truth) * (view.v[i] - truth);
+        split2 += (a - b) * (a - b);
+        c.mean += view.v[i];
+        c.mean_ref += truth;
+        ++c.pixels;
+    }
+    if (c.pixels) {
+        const double n = double(c.pixels);
+        // Var(a - b) = 2 sigma^2, and the mean of the two has variance sigma^2 / 2.
+        const double noise2 = split2 / n / 4.0;
+        c.raw_rmse = std::sqrt(err2 / n);
+        c.noise = std::sqrt(noise2);
+        c.rmse = std::sqrt(std::max(0.0, err2 / n - noise2));
+        c.mean /= n;
+        c.mean_ref /= n;
+    }
+    return c;
+}
+
+void print(const char* what, const Comparison& c) {
+    std::printf("[ measured ] %s: rmse %.4f (%.4f before taking out the reference's noise of %.4f) over %zu pixels "
+                "within level 0, mean V %.3f vs reference %.3f\n",
+                what, c.rmse, c.raw_rmse, c.noise, c.pixels, c.mean, c.mean_ref);
+}
+
+scene::Scene maple_on_ground() {
+    scene::Scene s = scene::procedural_tree(scene::tree_preset("maple"), 1);
+    s.append(scene::ground_plane(20));
+    return s;
+}
+
+/// The camera at eye level south-east of the maple's trunk, looking down north-west into
+/// the shade (the sun is south at 60 degrees: the shade lies north of the crown's centre).
+Camera eye_level_under_maple() {
+    Camera c;
+    c.position = {1.5, 1.6, 1.0};
+    c.target = {-1.0, 0.0, -2.5};
+    c.vertical_fov_deg = 60;
+    return c;
+}
+
+bool on_ground(const glm::dvec3& p) { return std::abs(p.y) < 2e-3; }
+
+} // namespace
+
+TEST_F(GpuTest, GroundUnderATreeAtEyeLevelMatchesTheReference) {
+    const scene::Scene s = maple_on_ground();
+    ViewSetup setup;
+    setup.camera = eye_level_under_maple();
+    const ViewPixels view = render_view(*ctx, s, setup);
+    const Comparison c = compare_with_reference(s, view, setup, on_ground);
+    print("ground under the maple, eye level", c);
+    ASSERT_GT(c.pixels, 2000u) << "the view must see the shaded ground near the camera";
+    EXPECT_GT(c.mean_ref, 0.05) << "some sun must come through";
+    EXPECT_LT(c.mean_ref, 0.7) << "much of the ground seen must be in the crown's shade";
+    EXPECT_LT(c.rmse, 0.02);
+    EXPECT_NEAR(c.mean, c.mean_ref, 0.01) << "energy";
+}
+
+TEST_F(GpuTest, HillsideUnderATreeFindsItsOwnDistance) {
+    // A 15 degree slope rising northward from y = 0.05 under the maple's crown.
+    scene::Scene s = scene::procedural_tree(scene::tree_preset("maple"), 1);
+    scene::Scene hill = scene::ground_plane(4);
+    const double slope = 15.0 * M_PI / 180.0;
+    for (glm::vec3& p : hill.meshes[0].positions)
+        p = glm::vec3(p.x, 0.05 + (4.0 - p.z) * std::tan(slope), p.z - 2.0f);
+    for (glm::vec3& n : hill.meshes[0].normals)
+        n = glm::vec3(0, std::cos(slope), std::sin(slope));
+    s.append(hill);
+    ViewSetup setup;
+    setup.camera = eye_level_under_maple();
+    setup.camera.position.y = 2.2;
+    const ViewPixels view = render_view(*ctx, s, setup);
+    const Comparison c =
+        compare_with_reference(s, view, setup, [](const glm::dvec3& p) { return p.y > 0.05 && p.z < 1.5; });
+    print("15 degree hillside under the maple", c);
+    ASSERT_GT(c.pixels, 1000u);
+    // Measured 0.037: receivers off the ground find their distance with a blocker search
+    // and 64 taps of the level's nearest-filtered map, not the ground's kernel methods.
+    EXPECT_LT(c.rmse, 0.05);
+    EXPECT_NEAR(c.mean, c.mean_ref, 0.02) << "energy";
+}
+
+TEST_F(GpuTest, TableTopAndBoxSideUnderATree) {
+    // A table top 0.76 m high in the shade and a box whose south side faces the sun.
+    scene::Scene s = maple_on_ground();
+    s.append(scene::box({-0.5, 0.74, -1.5}, {0.6, 0.02, 0.4}, "table_top"));
+    s.append(scene::box({1.0, 0.5, -1.0}, {0.3, 0.5, 0.3}, "crate"));
+    ViewSetup setup;
+    setup.camera = eye_level_under_maple();
+    const ViewPixels view = render_view(*ctx, s, setup);
+    const Comparison top = compare_with_reference(
+        s, view, setup, [](const glm::dvec3& p) { return std::abs(p.y - 0.76) < 2e-3 && p.x < 0.2; });
+    print("table top 0.76 m under the maple", top);
+    const Comparison side = compare_with_reference(
+        s, view, setup, [](const glm::dvec3& p) { return std::abs(p.z + 0.7) < 2e-3 && p.y > 0.01; });
+    print("box side facing the sun", side);
+    ASSERT_GT(top.pixels, 100u);
+    ASSERT_GT(side.pixels, 50u);
+    EXPECT_LT(top.rmse, 0.05);  // measured 0.040
+    EXPECT_LT(side.rmse, 0.10); // measured 0.081, 7 % too dark on average
+    EXPECT_NEAR(top.mean, top.mean_ref, 0.02);
+    EXPECT_NEAR(side.mean, side.mean_ref, 0.04);
+}
+
+TEST_F(GpuTest, PatternHoldsStillAsTheCameraMoves) {
+    // The camera moves 1 cm a frame along its own axis for 100 frames, so the centre pixel
+    // (odd view size) keeps seeing the same ground point while every cascade window is
+    // refitted and re-snapped. Still wind: V there may change only by rounding. The point
+    // is one on the edge of a sun spot (V near 1/2), where a shift of the pattern shows most,
+    // and stays well inside level 0 (8 m), whose texel is the 33-pixel view's footprint.
+    const scene::Scene s = maple_on_ground();
+    HeadlessRenderer renderer(*ctx, s, sun::Shape::disk(), glm::dvec3(0.0));
+    ViewSetup setup;
+    setup.camera = eye_level_under_maple(); // its field of view; the loop moves it
+    setup.width = setup.height = 33;
+    setup.cascades.levels = 2;
+    setup.cascades.first_distance = 8.0;
+    setup.cascades.max_distance = 20.0;
+    const glm::dvec3 start = eye_level_under_maple().position;
+    glm::dvec3 target(0.0);
+    {
+        const ViewSetup& survey = setup;
+        const ViewPixels view = render_view(renderer, survey);
+        double best = 1.0;
+        for (size_t i = 0; i < view.v.size(); ++i)
+            if (view.surface(i) && on_ground(view.position(i)) && std::abs(view.v[i] - 0.5f) < best) {
+                best = std::abs(view.v[i] - 0.5f);
+                target = view.position(i);
+            }
+        ASSERT_LT(best, 0.1) << "the survey must find a spot's edge";
+        target.y = 0.0;
+    }
+    const glm::dvec3 step = 0.01 * glm::normalize(target - start);
+    const size_t centre = size_t(setup.height / 2) * setup.width + setup.width / 2;
+    double v0 = 0, worst = 0;
+    for (int f = 0; f < 100; ++f) {
+        setup.camera.position = start + double(f) * step;
+        setup.camera.target = target;
+        const ViewPixels view = render_view(renderer, setup);
+        ASSERT_TRUE(view.surface(centre));
+        ASSERT_LT(glm::length(view.position(centre) - target), 2e-3);
+        if (f == 0) v0 = view.v[centre];
+        worst = std::max(worst, std::abs(view.v[centre] - v0));
+    }
+    std::printf("[ measured ] V at a fixed ground point (a spot's edge) over 100 frames of 1 cm: %.4f, largest change "
+                "%.2g\n",
+                v0, worst);
+    EXPECT_GT(v0, 0.2);
+    EXPECT_LT(v0, 0.8);
+    EXPECT_LE(worst, 1e-3);
+}
+
+TEST_F(GpuTest, NoSeamAtACascadeBoundary) {
+    // The same view with two levels (the boundary at 4 m) and with one fine level reaching
+    // past it: near the boundary the two masks agree, so the blend shows no seam.
+    const scene::Scene s = maple_on_ground();
+    ViewSetup two;
+    two.camera = eye_level_under_maple();
+    two.cascades.levels = 2;
+    two.cascades.first_distance = 4.0;
+    two.cascades.max_distance = 12.0;
+    ViewSetup one = two;
+    one.cascades.levels = 1;
+    one.cascades.first_distance = one.cascades.max_distance = 6.0;
+    const ViewPixels a = render_view(*ctx, s, two);
+    const ViewPixels b = render_view(*ctx, s, one);
+    double worst = 0, sum = 0;
+    size_t n = 0;
+    for (size_t i = 0; i < a.v.size(); ++i) {
+        if (!a.surface(i) || !on_ground(a.position(i))) continue;
+        const double d = glm::length(a.position(i) - two.camera.position);
+        if (d < 3.5 || d > 4.5) continue;
+        worst = std::max(worst, double(std::abs(a.v[i] - b.v[i])));
+        sum += std::abs(a.v[i] - b.v[i]);
+        ++n;
+    }
+    std::printf("[ measured ] across the level boundary (%zu pixels): mean |dV| %.4f, largest %.4f\n", n, sum / double(n),
+                worst);
+    ASSERT_GT(n, 200u);
+    EXPECT_LT(sum / double(n), 0.02);
+}
+
+TEST_F(GpuTest, SameMaskFiveKilometresFromTheOrigin) {
+    const glm::dvec3 far(5000.0, 0.0, -5000.0);
+    const scene::Scene near_scene = maple_on_ground();
+    scene::Scene far_scene = near_scene;
+    for (scene::Mesh& m : far_scene.meshes)
+        for (glm::vec3& p : m.positions)
+            p += glm::vec3(far);
+    ViewSetup a;
+    a.camera = eye_level_under_maple();
+    ViewSetup b = a;
+    b.camera.position += far;
+    b.camera.target += far;
+    b.origin = far;
+    const ViewPixels va = render_view(*ctx, near_scene, a);
+    const ViewPixels vb = render_view(*ctx, far_scene, b);
+    double worst = 0, sum = 0;
+    size_t n = 0;
+    for (size_t i = 0; i < va.v.size(); ++i) {
+        if (va.surface(i) != vb.surface(i)) continue;
+        const double d = std::abs(va.v[i] - vb.v[i]);
+        worst = std::max(worst, d);
+        sum += d;
+        ++n;
+    }
+    std::printf("[ measured ] the maple at the origin and 5 km away: mean |dV| %.2g, largest %.2g\n", sum / double(n), worst);
+    EXPECT_GT(double(n), 0.99 * double(va.v.size()));
+    // The scene's float positions 5 km out are rounded to 0.5 mm, which moves leaf edges:
+    // the rare pixels on such an edge differ, the mask as a whole does not.
+    EXPECT_LT(sum / double(n), 3e-3);
+}
