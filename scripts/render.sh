@@ -15,11 +15,11 @@ mkdir -p "$root/out"
   --profile-out "$root/out/profile.json" \
   --trace-out "$root/out/trace.json" --frames 5 "$@"
 # 2. A partial eclipse, 70 % of the sun hidden (the moon 0.0897 deg right and up of its centre):
-#    every spot a crescent. A finer ground map (2048) so that a 6 cm spot spans 11 texels.
-"$root/build/bin/komorebi-render" --eclipse 0.0897,0.0897 --size 2048 --image-out "$root/out/komorebi_eclipse.png"
+#    every spot a crescent. The view's cascades set the picture's resolution (level 0: 1 cm).
+"$root/build/bin/komorebi-render" --eclipse 0.0897,0.0897 --image-out "$root/out/komorebi_eclipse.png"
 # 3. A low sun, 15 deg: spots stretched 1/sin(15 deg) = 3.9x along the sun's azimuth, 23 m from the
-#    gaps; a coarser ground map (512) keeps the long shadows' sun map within 2048 texels.
-"$root/build/bin/komorebi-render" --sun-elevation 15 --size 512 --image-out "$root/out/komorebi_low_sun.png"
+#    gaps.
+"$root/build/bin/komorebi-render" --sun-elevation 15 --image-out "$root/out/komorebi_low_sun.png"
 # The flicker: 3 s of wind at 20 frames a second (426x240: ~3.5 MB of GIF) from the walkthrough's eye-level view, as an
 # animated GIF (--method sat: auto would run layered, ~3x slower a frame on lavapipe).
 "$root/build/bin/komorebi-walkthrough" --headless --frames 60 --time-step 0.05 --wind 1.5 --camera-path fixed \

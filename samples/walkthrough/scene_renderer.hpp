@@ -1,12 +1,11 @@
 #pragma once
-// One frame of the walkthrough as render-graph passes: the view's depth, the module's
+// One frame of the walkthrough as render-graph passes: the view's depth, then kmr::Module's
 // cascades around the camera and its per-pixel visibility, then the lighting pass into the
-// caller's colour target (kmr::add_lit_view).
+// caller's colour target (kmr::add_lit_view), as a host drives the module.
 // Shared by the window and --headless, so both draw the same pictures.
 
 #include "komorebi/camera.hpp"
-#include "komorebi/dappled_light.hpp"
-#include "komorebi/gpu_scene.hpp"
+#include "komorebi/komorebi.hpp"
 #include "komorebi/lighting_pass.hpp"
 #include "komorebi/scene/scene.hpp"
 #include "komorebi/sun/shape.hpp"
@@ -23,7 +22,7 @@ class SceneRenderer {
 
     /// Swaps the sun's shape (rebuilds its tables). Waits for the device to go idle.
     void set_shape(const sun::Shape& shape);
-    const sun::Shape& shape() const { return dappled_->shape(); }
+    const sun::Shape& shape() const { return module_.shape(); }
 
     /// Adds this frame's passes, ending in `target`; returns the target's written version.
     graph::ImageHandle add(graph::RenderGraph& graph, graph::ImageHandle target, VkExtent2D extent,
@@ -32,9 +31,7 @@ class SceneRenderer {
     const DappledFrame& last_frame() const { return frame_; }
 
   private:
-    const vk::Context& ctx_;
-    GpuScene scene_;
-    std::unique_ptr<DappledLight> dappled_;
+    Module module_;
     LightingPass lighting_;
     DappledFrame frame_;
 };

@@ -51,6 +51,19 @@ expect 2 "scene_invalid_json" --scene "$src/tests/data/scene_invalid_json.gltf"
 expect 2 "scene_no_meshes" --scene "$src/tests/data/scene_no_meshes.gltf"
 expect 2 "nonexistent.png" --sun-image "$work/nonexistent.png"
 expect 2 "cannot write" --visibility-out "$work/no/such/dir/v.exr" --size 16
+expect 2 "view-visibility-out: cannot write" --view-visibility-out "$work/no/such/dir/v.exr" --size 16
+expect 2 "image-out: cannot write" --image-out "$work/no/such/dir/v.png" --size 16
+# The view: a camera whose eye is its target, a field of view outside (0, 180), values that
+# are not finite, an empty view, a bad ground-plane mode or cascade count.
+expect 2 "camera.*target must differ" --camera 1,2,3,1,2,3
+expect 2 "camera.*field of view" --camera 0,1,0,0,0,-1,180
+expect 2 "camera.*field of view" --camera 0,1,0,0,0,-1,0
+expect 2 "camera.*finite" --camera 0,1,nan,0,0,-1
+expect 2 "camera.*6 or 7" --camera 0,1,0
+expect 2 "view-size" --view-size 0x0
+expect 2 "ground-plane.*on or off" --ground-plane maybe
+expect 2 "cascades.*\[1, 4\]" --cascades 5
+expect 2 "built-in scene 'jungle'.*garden" --scene builtin:jungle
 # Devices.
 expect 0 "llvmpipe" --list-devices
 expect 2 "no Vulkan device matches .no-such-gpu" --device no-such-gpu

@@ -131,7 +131,9 @@ Camera eye_level_under_maple() {
     return c;
 }
 
-bool on_ground(const glm::dvec3& p) { return std::abs(p.y) < 2e-3; }
+bool on_ground(const glm::dvec3& p) {
+    return std::abs(p.y) < 2e-3;
+}
 
 } // namespace
 
@@ -267,8 +269,8 @@ TEST_F(GpuTest, NoSeamAtACascadeBoundary) {
         sum += std::abs(a.v[i] - b.v[i]);
         ++n;
     }
-    std::printf("[ measured ] across the level boundary (%zu pixels): mean |dV| %.4f, largest %.4f\n", n, sum / double(n),
-                worst);
+    std::printf("[ measured ] across the level boundary (%zu pixels): mean |dV| %.4f, largest %.4f\n", n,
+                sum / double(n), worst);
     ASSERT_GT(n, 200u);
     EXPECT_LT(sum / double(n), 0.02);
 }
@@ -297,7 +299,8 @@ TEST_F(GpuTest, SameMaskFiveKilometresFromTheOrigin) {
         sum += d;
         ++n;
     }
-    std::printf("[ measured ] the maple at the origin and 5 km away: mean |dV| %.2g, largest %.2g\n", sum / double(n), worst);
+    std::printf("[ measured ] the maple at the origin and 5 km away: mean |dV| %.2g, largest %.2g\n", sum / double(n),
+                worst);
     EXPECT_GT(double(n), 0.99 * double(va.v.size()));
     // The scene's float positions 5 km out are rounded to 0.5 mm, which moves leaf edges:
     // the rare pixels on such an edge differ, the mask as a whole does not.

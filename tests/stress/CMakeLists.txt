@@ -1,11 +1,18 @@
 # Numerical stress (issue 5), label `stress`: sun directions, radii and kernel radii at their
 # limits, map sizes from 1x1 to the device's maximum, geometry far from the origin, degenerate
 # and huge, and a 10 000-frame soak. Every GPU test runs under synchronization validation
-# (kmr::test::GpuTest) and asserts zero messages.
+# (kmr::test::GpuTest) and asserts zero messages; the soak runs once more without it, for
+# resident memory alone.
 komorebi_add_test(NAME stress_tests
   SOURCES sun_extremes_test.cpp map_sizes_test.cpp geometry_test.cpp
   LIBS komorebi::core LABELS stress TIMEOUT 900)
 komorebi_add_test(NAME stress_soak_tests SOURCES soak_test.cpp LIBS komorebi::core LABELS stress TIMEOUT 600)
+# The same soak without the validation layers, whose own bookkeeping grows: resident memory
+# must stay flat (5000 frames).
+add_test(NAME stress.soak_without_validation
+  COMMAND stress_soak_tests --gtest_filter=GpuTest.TenThousandFramesGrowNothing)
+set_tests_properties(stress.soak_without_validation PROPERTIES LABELS stress TIMEOUT 600
+  ENVIRONMENT "KOMOREBI_VALIDATION=off;KOMOREBI_SOAK_FRAMES=5000;XDG_RUNTIME_DIR=/tmp")
 
 # Stress cases that live with the code they test, run again under this label so `ctest -L
 # stress` is the whole list: SAT box sums at 4096^2 (random, all open, all opaque) against

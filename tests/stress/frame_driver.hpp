@@ -4,10 +4,9 @@
 // light-space V) besides the ground map, so invariants are checked on each pass's output,
 // not only the last one.
 
-#include "komorebi/dappled_light.hpp"
 #include "komorebi/frame_submitter.hpp"
-#include "komorebi/gpu_scene.hpp"
 #include "komorebi/graph/executor.hpp"
+#include "komorebi/komorebi.hpp"
 #include "komorebi/lighting_pass.hpp"
 #include "komorebi/vk/context.hpp"
 #include "komorebi/vk/resources.hpp"
@@ -42,8 +41,7 @@ struct FrameOutputs {
 class FrameDriver {
   public:
     FrameDriver(const vk::Context& ctx, const scene::Scene& scene, const sun::Shape& shape, glm::dvec3 origin)
-        : ctx_(ctx), gpu_scene_(ctx, scene, origin), dappled_(ctx, gpu_scene_, shape), lighting_(ctx, gpu_scene_),
-          executor_(ctx) {}
+        : ctx_(ctx), module_(ctx, scene, shape.desc(), origin), lighting_(ctx, module_.scene()), executor_(ctx) {}
 
     /// Lit view of `view` pixels a side added to every frame from now on (0: none).
     void set_view(uint32_t view) {
@@ -67,7 +65,9 @@ class FrameDriver {
         }
         FrameOutputs out;
         graph::RenderGraph g;
-        out.frame = dappled_.add_passes(g, settings);
+        module_.invalidate(); // every frame computed: the suite stresses the passes
+        const Module::GraphFrame frame = module_.add_to_graph(g, settings);
+        out.frame = frame.passes;
         graph::ImportedImage imp;
         imp.image = ground_->handle();
         imp.view = ground_->view();
@@ -75,7 +75,7 @@ class FrameDriver {
         imp.initial = {VK_PIPELINE_STAGE_2_NONE, VK_ACCESS_2_NONE, VK_IMAGE_LAYOUT_UNDEFINED};
         imp.final = {VK_PIPELINE_STAGE_2_NONE, VK_ACCESS_2_NONE, VK_IMAGE_LAYOUT_GENERAL};
         graph::ImageHandle ground = g.import_image("ground", imp);
-        ground = dappled_.add_ground_map(g, out.frame, settings.receivers, ground);
+        ground = module_.add_ground_map(g, frame, settings.receivers, ground);
         if (view_) {
             graph::ImportedImage v = imp;
             v.image = view_->handle();
@@ -83,7 +83,7 @@ class FrameDriver {
             v.desc = {view_->desc().width, view_->desc().height, LightingPass::kColorFormat, 1, view_->desc().usage};
             LitViewRequest view;
             view.settings = settings;
-            g.mark_output(add_lit_view(g, dappled_, lighting_, view, g.import_image("view", v),
+            g.mark_output(add_lit_view(g, module_, lighting_, view, g.import_image("view", v),
                                        {v.desc.width, v.desc.height}, frame_index_)
                               .color);
         }
@@ -146,8 +146,7 @@ class FrameDriver {
     }
 
     const vk::Context& ctx_;
-    GpuScene gpu_scene_;
-    DappledLight dappled_;
+    Module module_;
     LightingPass lighting_;
     graph::Executor executor_;
     std::unique_ptr<vk::Image> ground_, view_;

@@ -76,8 +76,12 @@ TEST_F(GpuTest, TenThousandFramesGrowNothing) {
         EXPECT_EQ(counts[i].live, counts[0].live) << "checkpoint " << i;
     }
     EXPECT_GT(counts.back().total, counts.front().total) << "the transients were rebuilt when the sun moved";
-    // After the first checkpoint the caches are warm; 4 MiB covers allocator noise.
-    if (rss.size() >= 3) {
+    // After the first checkpoint the caches are warm; 4 MiB covers allocator noise. The
+    // validation layers keep bookkeeping of their own that grows with the passes recorded
+    // (measured: 3 MiB per 1000 frames of the 4-level view, with or without synchronization
+    // validation), so resident memory is checked in the run without them
+    // (stress.soak_without_validation), the allocation counts and messages in this one.
+    if (rss.size() >= 3 && ctx->validation() == vk::Validation::Off) {
         EXPECT_LE(rss.back() - rss[1], 4 * 1024) << "resident memory grew";
     }
 }

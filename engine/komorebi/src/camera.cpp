@@ -6,14 +6,29 @@
 
 namespace kmr {
 
+namespace {
+
+/// The camera's axes, scaled so that forward + u * x + v * y with u, v in [-1, 1] spans the
+/// view frustum.
+struct FrustumBasis {
+    glm::dvec3 forward, x, y;
+    FrustumBasis(const Camera& camera, double aspect) {
+        forward = glm::normalize(camera.target - camera.position);
+        glm::dvec3 right = glm::cross(forward, glm::dvec3(0, 1, 0));
+        right = glm::length(right) < 1e-9 ? glm::dvec3(1, 0, 0) : glm::normalize(right);
+        const double ty = std::tan(camera.vertical_fov_deg * M_PI / 360.0);
+        x = right * (ty * aspect);
+        y = glm::cross(right, forward) * ty;
+    }
+    glm::dvec3 ray(double u, double v) const { return glm::normalize(forward + u * x + v * y); }
+};
+
+} // namespace
+
 std::optional<GroundRect> view_ground_rect(const Camera& camera, double aspect, double max_distance) {
     const glm::dvec3 eye = camera.position;
     if (eye.y <= 0.0) return std::nullopt;
-    const glm::dvec3 forward = glm::normalize(camera.target - eye);
-    glm::dvec3 right = glm::cross(forward, glm::dvec3(0, 1, 0));
-    right = glm::length(right) < 1e-9 ? glm::dvec3(1, 0, 0) : glm::normalize(right);
-    const glm::dvec3 up = glm::cross(right, forward);
-    const double ty = std::tan(camera.vertical_fov_deg * M_PI / 360.0), tx = ty * aspect;
+    const FrustumBasis f(camera, aspect);
 
     double x0 = 1e300, z0 = 1e300, x1 = -1e300, z1 = -1e300;
     bool any = false;
@@ -24,7 +39,7 @@ std::optional<GroundRect> view_ground_rect(const Camera& camera, double aspect, 
         for (int j = 0; j <= steps; ++j) {
             if (i != 0 && i != steps && j != 0 && j != steps) continue;
             const double u = 2.0 * i / steps - 1.0, v = 2.0 * j / steps - 1.0;
-            const glm::dvec3 dir = glm::normalize(forward + u * tx * right + v * ty * up);
+            const glm::dvec3 dir = f.ray(u, v);
             // Where the ray meets y = 0, or its point at max_distance pulled down to it.
             double s = dir.y < 0 ? -eye.y / dir.y : max_distance;
             s = std::min(s, max_distance);
@@ -41,11 +56,7 @@ std::optional<GroundRect> view_ground_rect(const Camera& camera, double aspect, 
 std::optional<GroundRect> view_light_footprint(const Camera& camera, double aspect, double max_distance,
                                                const glm::dvec3& L, double bottom, double top) {
     const glm::dvec3 eye = camera.position;
-    const glm::dvec3 forward = glm::normalize(camera.target - eye);
-    glm::dvec3 right = glm::cross(forward, glm::dvec3(0, 1, 0));
-    right = glm::length(right) < 1e-9 ? glm::dvec3(1, 0, 0) : glm::normalize(right);
-    const glm::dvec3 up = glm::cross(right, forward);
-    const double ty = std::tan(camera.vertical_fov_deg * M_PI / 360.0), tx = ty * aspect;
+    const FrustumBasis f(camera, aspect);
 
     double x0 = 1e300, z0 = 1e300, x1 = -1e300, z1 = -1e300;
     auto add = [&](const glm::dvec3& p) { // carried along L down to y = 0
@@ -60,7 +71,7 @@ std::optional<GroundRect> view_light_footprint(const Camera& camera, double aspe
         for (int j = 0; j <= steps; ++j) {
             if (i != 0 && i != steps && j != 0 && j != steps && !(i == steps / 2 && j == steps / 2)) continue;
             const double u = 2.0 * i / steps - 1.0, v = 2.0 * j / steps - 1.0;
-            const glm::dvec3 dir = glm::normalize(forward + u * tx * right + v * ty * up);
+            const glm::dvec3 dir = f.ray(u, v);
             // The ray's part inside the slab, s in [s0, s1].
             double s0 = 0.0, s1 = max_distance;
             if (std::abs(dir.y) < 1e-12) {

@@ -45,15 +45,13 @@ std::string profile_category(const std::string& pass) {
 
 struct HeadlessRenderer::Impl {
     const vk::Context& ctx;
-    GpuScene gpu_scene;
-    DappledLight dappled;
+    Module module; ///< the frame driver, as a host uses it
     LightingPass lighting;
     graph::Executor executor;
     FrameSubmitter frames;
 
     Impl(const vk::Context& c, const scene::Scene& scene, const sun::Shape& shape, glm::dvec3 origin)
-        : ctx(c), gpu_scene(c, scene, origin), dappled(c, gpu_scene, shape), lighting(c, gpu_scene), executor(c),
-          frames(c) {}
+        : ctx(c), module(c, scene, shape.desc(), origin), lighting(c, module.scene()), executor(c), frames(c) {}
 
     ~Impl() { vkDeviceWaitIdle(ctx.device()); }
 
@@ -96,17 +94,18 @@ struct HeadlessRenderer::Impl {
         DappledFrame frame;
         bool any_output = false;
         if (ground_image) {
-            frame = dappled.add_passes(g, r.settings);
+            const Module::GraphFrame f = module.add_to_graph(g, r.settings);
+            frame = f.passes;
             if (read_tiles && frame.tiles.valid()) add_tiles_readback(g, frame);
             ImageHandle ground = g.import_image("ground_visibility", import(*ground_image));
-            g.mark_output(dappled.add_ground_map(g, frame, r.settings.receivers, ground));
+            g.mark_output(module.add_ground_map(g, f, r.settings.receivers, ground));
             any_output = true;
         }
         if (r.view_width) {
             const VkExtent2D extent{r.view_width, r.view_height};
             const ImageHandle color = color_image ? g.import_image("view", import(*color_image)) : ImageHandle{};
             const LitView lit =
-                add_lit_view(g, dappled, lighting, {r.settings, r.camera, r.curve, r.cascades, view_images != nullptr},
+                add_lit_view(g, module, lighting, {r.settings, r.camera, r.curve, r.cascades, view_images != nullptr},
                              color, extent, frame_index);
             view_out = lit.view;
             if (!ground_image && !view_out.levels.empty()) frame = view_out.levels.front();
@@ -120,10 +119,9 @@ struct HeadlessRenderer::Impl {
             }
             any_output = true;
         }
-        if (!any_output) {
-            frame = dappled.add_passes(g, r.settings);
+        if (!any_output) { // the light-space map alone (kernel.export keeps it)
+            frame = module.add_to_graph(g, r.settings).passes;
             if (read_tiles && frame.tiles.valid()) add_tiles_readback(g, frame);
-            if (frame.active) g.mark_output(frame.visibility);
         }
         return frame;
     }
@@ -163,6 +161,9 @@ HeadlessResult HeadlessRenderer::run(const HeadlessRequest& r) {
     for (uint32_t f = 0; f < r.frames; ++f) {
         const auto start = std::chrono::steady_clock::now();
         graph::RenderGraph g;
+        // Every frame computed in full: the frames measure the passes, not the module's
+        // reuse of an unchanged frame.
+        m.module.invalidate();
         const bool read_tiles = r.count_tiles && f + 1 == r.frames;
         result.last_frame =
             m.declare(g, r, f, ground_image.get(), color_image.get(), view_images.get(), read_tiles, result.view);

@@ -205,7 +205,7 @@ graph::ImageHandle LightingPass::add_to_graph(graph::RenderGraph& graph, graph::
         .color;
 }
 
-LitView add_lit_view(graph::RenderGraph& graph, DappledLight& dappled, LightingPass& lighting, const LitViewRequest& r,
+LitView add_lit_view(graph::RenderGraph& graph, Module& module, LightingPass& lighting, const LitViewRequest& r,
                      graph::ImageHandle color, VkExtent2D extent, uint64_t frame_index) {
     LightingInputs in;
     in.wind = r.settings.wind;
@@ -218,7 +218,7 @@ LitView add_lit_view(graph::RenderGraph& graph, DappledLight& dappled, LightingP
     view.cascades = r.cascades;
     view.write_positions = r.write_positions;
     LitView out;
-    out.view = dappled.add_view(graph, r.settings, view, extent, frame_index);
+    out.view = module.add_view_to_graph(graph, r.settings, view, extent);
     in.sun_active = out.view.sun_up;
     in.sun_direction = out.view.sun_direction;
     in.sun_scale = out.view.sun_scale;

@@ -155,6 +155,27 @@ Module::GraphFrame Module::add_to_graph(graph::RenderGraph& graph, const Dappled
     return f;
 }
 
+ViewFrame Module::add_view_to_graph(graph::RenderGraph& graph, const DappledSettings& settings, const ViewRequest& view,
+                                    VkExtent2D extent) {
+    return dappled_->add_view(graph, settings, view, extent, view_frame_++);
+}
+
+graph::ImageHandle Module::add_ground_map(graph::RenderGraph& graph, const GraphFrame& frame, const GroundRect& rect,
+                                          graph::ImageHandle ground) {
+    DappledFrame f = frame.passes;
+    f.active = frame.mapped;
+    f.visibility = frame.visibility; // the exported (or kept) image: it outlives the frame
+    return dappled_->add_ground_map(graph, f, rect, ground);
+}
+
+void Module::set_shape(const sun::ShapeDesc& shape) {
+    sun::Shape created = sun::Shape::create(shape);
+    vkQueueWaitIdle(ctx_.queue());
+    shape_ = std::move(created);
+    dappled_ = std::make_unique<DappledLight>(ctx_, *scene_, shape_);
+    reuse_.forget();
+}
+
 Module::RecordedFrame Module::record(VkCommandBuffer cmd, const DappledSettings& settings) {
     RecordedFrame out;
     uint32_t output = 0;

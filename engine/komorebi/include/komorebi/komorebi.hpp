@@ -9,6 +9,8 @@
 //     kmr::Module::GraphFrame f = komorebi.add_to_graph(graph, s);  // sample f.visibility
 //     // b) or into the host's own command buffer:
 //     kmr::Module::RecordedFrame r = komorebi.record(cmd, s);       // sample r.view
+//     // c) per pixel, for the host's camera and depth buffer (deferred lighting's mask):
+//     kmr::ViewFrame v = komorebi.add_view_to_graph(graph, s, {camera, transform, depth}, extent);
 //   receivers' shaders: #include "komorebi_visibility.glsl" and call
 //     komorebi_ground_visibility(ls, visibility, position)  with ls = the frame's shader_constants.
 //   A frame whose settings equal the last computed one's (still wind, same sun and
@@ -98,6 +100,25 @@ class Module {
     };
     RecordedFrame record(VkCommandBuffer cmd, const DappledSettings& settings);
 
+    /// Per-pixel visibility for the host's view, in the caller's graph: the cascades fitted
+    /// to view.camera (view.cascades), each level's passes and view_visibility over
+    /// view.depth (the host's depth buffer of `extent` pixels, reversed Z or not as
+    /// view.transform says). Sample the returned mask (ViewVisibilityPass::kMaskFormat, V
+    /// before n.L; 1 where the depth is the far plane) and multiply the sun's irradiance by
+    /// it and by sun_scale. settings.receivers is not used: the view decides what receives.
+    ViewFrame add_view_to_graph(graph::RenderGraph& graph, const DappledSettings& settings, const ViewRequest& view,
+                                VkExtent2D extent);
+
+    /// Resamples `frame`'s light-space V onto the ground raster `rect` (the --visibility-out
+    /// contract: pixel (i, j) centred at x0 + (i + 1/2)(x1 - x0)/W, row 0 north) into `ground`
+    /// (R32F storage). Returns the written version.
+    graph::ImageHandle add_ground_map(graph::RenderGraph& graph, const GraphFrame& frame, const GroundRect& rect,
+                                      graph::ImageHandle ground);
+
+    /// Replaces the sun's shape (an eclipse starting, a new sun image). Waits for the queue
+    /// first, as set_casters does. Throws kmr::InputError for a bad shape.
+    void set_shape(const sun::ShapeDesc& shape);
+
     /// Replaces the casters (the next frame recomputes V). Waits for the queue first: frames
     /// in flight may still draw the old ones.
     void set_casters(const scene::Scene& casters);
@@ -142,6 +163,7 @@ class Module {
     /// computed frames later (reused frames do not advance the turn).
     std::array<vk::Image, kFramesInFlight> outputs_;
     uint64_t frame_ = 0;
+    uint64_t view_frame_ = 0; ///< per-frame slots of add_view_to_graph
     FrameReuse reuse_;
     Kept kept_;
 };

@@ -7,6 +7,7 @@
 #include "komorebi/gpu_scene.hpp"
 #include "komorebi/gpu_types.hpp"
 #include "komorebi/graph/graph.hpp"
+#include "komorebi/komorebi.hpp"
 #include "komorebi/light_space.hpp"
 #include "komorebi/vk/pipeline.hpp"
 #include "komorebi/vk/resources.hpp"
@@ -71,7 +72,7 @@ class LightingPass {
 };
 
 /// One lit view, as every sample draws it: view_depth, the module's cascades and
-/// view_visibility over that depth (DappledLight::add_view), then lighting into `color`
+/// view_visibility over that depth (Module::add_view_to_graph), then lighting into `color`
 /// (skipped when `color` is invalid: only V is wanted).
 struct LitView {
     ViewFrame view;           ///< the levels, the mask and (with write_positions) the positions
@@ -84,7 +85,7 @@ struct LitViewRequest {
     CascadeOptions cascades;
     bool write_positions = false;
 };
-LitView add_lit_view(graph::RenderGraph& graph, DappledLight& dappled, LightingPass& lighting,
-                     const LitViewRequest& request, graph::ImageHandle color, VkExtent2D extent, uint64_t frame_index);
+LitView add_lit_view(graph::RenderGraph& graph, Module& module, LightingPass& lighting, const LitViewRequest& request,
+                     graph::ImageHandle color, VkExtent2D extent, uint64_t frame_index);
 
 } // namespace kmr
