@@ -53,6 +53,22 @@ const int kKernelTaps = 64;
 // through texelFetch: on a CPU driver a sampler's filtering costs several times more).
 ivec2 texel_at(vec2 t, vec2 size) { return clamp(ivec2(floor(t)), ivec2(0), ivec2(size) - 1); }
 
+// Transmittance toward the sun at continuous texel coordinates t for a receiver at depth
+// d_above (its depth plus the bias): each of the four texels around t blocks only where a
+// caster lies above the receiver, and the four blend bilinearly. Nearest texels would
+// quantize a kernel of a few texels to whole texels and make V step as the receiver moves.
+float transmittance_above(sampler2D sun_map, sampler2D nearest, vec2 t, vec2 size, float d_above) {
+    vec2 f = t - 0.5;
+    vec2 corner = floor(f);
+    vec2 w = f - corner;
+    vec2 uv = (corner + 1.0) / size; // the corner the four texels share
+    vec4 n = textureGather(nearest, uv, 0);
+    vec4 T = textureGather(sun_map, uv, 3);
+    vec4 v = mix(vec4(1.0), T, greaterThan(n, vec4(d_above)));
+    // Gather order: (i0, j1), (i1, j1), (i1, j0), (i0, j0).
+    return mix(mix(v.w, v.z, w.x), mix(v.x, v.y, w.x), w.y);
+}
+
 // V of a receiver off the ground at light coordinates l (lateral a, b and depth d).
 float off_ground_visibility(LightSpaceGpu ls, sampler2D sun_map, sampler2D nearest, vec3 l, float rotation) {
     vec2 centre = light_to_texel(ls, l.xy);
@@ -85,15 +101,10 @@ float off_ground_visibility(LightSpaceGpu ls, sampler2D sun_map, sampler2D neare
     if (blockers == 0.0) return 1.0;
     float t = depth_sum / blockers - d;
     float radius = t * pc.tan_alpha / texel;
-    if (radius < 0.5) {
-        ivec2 tap = texel_at(centre, size);
-        return texelFetch(nearest, tap, 0).r > d + bias ? texelFetch(sun_map, tap, 0).a : 1.0;
-    }
+    if (radius < 0.5) return transmittance_above(sun_map, nearest, centre, size, d + bias);
     float sum = 0.0;
-    for (int i = 0; i < kKernelTaps; ++i) {
-        ivec2 tap = texel_at(centre + vogel(i, kKernelTaps, rotation) * radius, size);
-        sum += texelFetch(nearest, tap, 0).r > d + bias ? texelFetch(sun_map, tap, 0).a : 1.0;
-    }
+    for (int i = 0; i < kKernelTaps; ++i)
+        sum += transmittance_above(sun_map, nearest, centre + vogel(i, kKernelTaps, rotation) * radius, size, d + bias);
     return sum / float(kKernelTaps);
 }
 
