@@ -114,10 +114,11 @@ int run(int argc, char** argv) {
         request.view_width = o.view_width, request.view_height = o.view_height;
     request.view_visibility = !o.view_visibility_out.empty();
     request.view_picture = !o.image_out.empty();
-    // The built-in garden is seen at eye level in the maple's shade; other scenes from above.
-    request.camera = o.camera          ? *o.camera
-                     : o.scene.empty() ? samples::close_up_camera(samples::canopy_view(scene, sun))
-                                       : samples::default_camera(rect, samples::raised_caster_bounds(scene));
+    // The built-in scenes are seen at eye level in a crown's shade; files from above.
+    const bool builtin = o.scene.empty() || o.scene.rfind(samples::kBuiltinPrefix, 0) == 0;
+    request.camera = o.camera ? *o.camera
+                     : builtin ? samples::close_up_camera(samples::canopy_view(scene, sun))
+                               : samples::default_camera(rect, samples::raised_caster_bounds(scene));
     if (request.view_width)
         std::fprintf(stderr, "camera %.3f,%.3f,%.3f,%.3f,%.3f,%.3f,%.1f\n", request.camera.position.x,
                      request.camera.position.y, request.camera.position.z, request.camera.target.x,

@@ -57,6 +57,10 @@ MethodChoice choose_method(const MethodQuery& q) {
     } else {
         c.method = casters_need_layers(request.casters, c.ls, request.sun_radius_deg, &c.reason) ? KernelMethod::Layered
                                                                                                  : KernelMethod::Sat;
+        if (c.method == KernelMethod::Layered && !q.allow_layered) {
+            c.method = KernelMethod::Sat;
+            c.reason += "; sat on a coarser cascade level";
+        }
     }
     if (c.texel_scale < 1.0) {
         char text[80];

@@ -18,6 +18,10 @@ DappledLight::DappledLight(const vk::Context& ctx, const GpuScene& scene, const 
 DappledLight::~DappledLight() = default;
 
 DappledFrame DappledLight::add_passes(graph::RenderGraph& graph, const DappledSettings& s) {
+    return add_level_passes(graph, s, true);
+}
+
+DappledFrame DappledLight::add_level_passes(graph::RenderGraph& graph, const DappledSettings& s, bool allow_layered) {
     DappledFrame frame;
     const sun::SunFrame sun = sun::make_sun_frame(s.sun_elevation_deg, s.sun_azimuth_deg);
     const sun::Shape& shape = kernel_.shape();
@@ -30,6 +34,7 @@ DappledFrame DappledLight::add_passes(graph::RenderGraph& graph, const DappledSe
 
     MethodQuery query;
     query.requested = s.method;
+    query.allow_layered = allow_layered;
     LightSpaceRequest& request = query.light;
     request.sun = sun;
     request.sun_radius_deg = shape.desc().radius_deg;
@@ -144,7 +149,7 @@ ViewFrame DappledLight::add_view(graph::RenderGraph& graph, const DappledSetting
         s.receivers = level.receivers;
         s.ground_texel = level.ground_texel;
         s.sun_map_size = 0; // each level's texel comes from its footprint
-        out.levels.push_back(add_passes(graph, s));
+        out.levels.push_back(add_level_passes(graph, s, out.levels.empty()));
         if (!out.levels.back().sun_up) break; // fully eclipsed: one level says V = 0
     }
     // No level: the sun is down (V = 0), or nothing the camera sees lies between the

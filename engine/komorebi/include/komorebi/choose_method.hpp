@@ -11,7 +11,7 @@
 //   2. kernels of at most 1 texel: brute (it gathers as few taps as the spans);
 //   3. casters whose heights make ground kernels differ by a texel or more (trees,
 //      stacked plates): layered, since one mean depth per receiver blurs near and far
-//      casters alike;
+//      casters alike (not on the view's coarser cascade levels: MethodQuery::allow_layered);
 //   4. otherwise sat: exact row spans for binary shapes, iso-level layers for graded ones.
 // A requested method is kept as it is, with the map the receivers ask for.
 
@@ -26,6 +26,11 @@ namespace kmr {
 struct MethodQuery {
     KernelMethod requested = KernelMethod::Auto;
     LightSpaceRequest light; ///< the frame's light-space fit, at the receivers' density
+    /// False on a view's cascade levels beyond the first: their pixels span 2-15 cm of
+    /// ground, and the kernels that layers would tell apart differ by 1-3 texels there
+    /// (measured at the garden's eye level: layered costs ~1.5 s a level on lavapipe, sat
+    /// 0.3 s). Rule 3 then gives sat.
+    bool allow_layered = true;
 };
 
 /// The choice and why.

@@ -127,6 +127,9 @@ class DappledLight {
     const sun::Shape& shape() const { return kernel_.shape(); }
 
   private:
+    /// add_passes, with auto's choice limited on a view's coarser levels (MethodQuery::allow_layered).
+    DappledFrame add_level_passes(graph::RenderGraph& graph, const DappledSettings& settings, bool allow_layered);
+
     const vk::Context& ctx_;
     const GpuScene& scene_;
     SunMapPass sun_pass_;
