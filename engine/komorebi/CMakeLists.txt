@@ -8,6 +8,7 @@ add_library(komorebi_core
   src/camera.cpp
   src/module.cpp
   src/frame_reuse.cpp
+  src/level_reuse.cpp
   src/frame_submitter.cpp
   src/copy_pass.cpp
   src/wind.cpp

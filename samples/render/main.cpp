@@ -116,7 +116,7 @@ int run(int argc, char** argv) {
     request.view_picture = !o.image_out.empty();
     // The built-in scenes are seen at eye level in a crown's shade; files from above.
     const bool builtin = o.scene.empty() || o.scene.rfind(samples::kBuiltinPrefix, 0) == 0;
-    request.camera = o.camera ? *o.camera
+    request.camera = o.camera  ? *o.camera
                      : builtin ? samples::close_up_camera(samples::canopy_view(scene, sun))
                                : samples::default_camera(rect, samples::raised_caster_bounds(scene));
     if (request.view_width)

@@ -9,6 +9,7 @@
 #include "komorebi/reference/reference.hpp"
 #include "komorebi/scene/procedural.hpp"
 #include "komorebi/sun/frame.hpp"
+#include "maple_scene.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -17,7 +18,9 @@
 #include <gtest/gtest.h>
 
 using namespace kmr;
+using kmr::test::eye_level_under_maple;
 using kmr::test::GpuTest;
+using kmr::test::maple_on_ground;
 
 namespace {
 
@@ -113,22 +116,6 @@ void print(const char* what, const Comparison& c) {
     std::printf("[ measured ] %s: rmse %.4f (%.4f before taking out the reference's noise of %.4f) over %zu pixels "
                 "within level 0, mean V %.3f vs reference %.3f\n",
                 what, c.rmse, c.raw_rmse, c.noise, c.pixels, c.mean, c.mean_ref);
-}
-
-scene::Scene maple_on_ground() {
-    scene::Scene s = scene::procedural_tree(scene::tree_preset("maple"), 1);
-    s.append(scene::ground_plane(20));
-    return s;
-}
-
-/// The camera at eye level south-east of the maple's trunk, looking down north-west into
-/// the shade (the sun is south at 60 degrees: the shade lies north of the crown's centre).
-Camera eye_level_under_maple() {
-    Camera c;
-    c.position = {1.5, 1.6, 1.0};
-    c.target = {-1.0, 0.0, -2.5};
-    c.vertical_fov_deg = 60;
-    return c;
 }
 
 bool on_ground(const glm::dvec3& p) {

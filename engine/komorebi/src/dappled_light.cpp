@@ -1,6 +1,7 @@
 #include "komorebi/dappled_light.hpp"
 
 #include "komorebi/choose_method.hpp"
+#include "komorebi/level_reuse.hpp"
 #include "methods/method.hpp"
 
 namespace kmr {
@@ -133,7 +134,7 @@ graph::ImageHandle DappledLight::add_ground_map(graph::RenderGraph& graph, Dappl
 }
 
 ViewFrame DappledLight::add_view(graph::RenderGraph& graph, const DappledSettings& settings, const ViewRequest& view,
-                                 VkExtent2D extent, uint64_t frame_index) {
+                                 VkExtent2D extent, uint64_t frame_index, LevelReuse* reuse) {
     ViewFrame out;
     const sun::SunFrame sun = sun::make_sun_frame(settings.sun_elevation_deg, settings.sun_azimuth_deg);
     out.sun_direction = sun.L;
@@ -149,7 +150,14 @@ ViewFrame DappledLight::add_view(graph::RenderGraph& graph, const DappledSetting
         s.receivers = level.receivers;
         s.ground_texel = level.ground_texel;
         s.sun_map_size = 0; // each level's texel comes from its footprint
-        out.levels.push_back(add_level_passes(graph, s, out.levels.empty()));
+        const size_t k = out.levels.size();
+        if (std::optional<DappledFrame> kept = reuse ? reuse->reuse(graph, k, s) : std::nullopt) {
+            out.levels.push_back(*kept);
+            ++out.levels_reused;
+            continue;
+        }
+        out.levels.push_back(add_level_passes(graph, s, k == 0));
+        if (reuse) reuse->keep(graph, k, s, out.levels.back());
         if (!out.levels.back().sun_up) break; // fully eclipsed: one level says V = 0
     }
     // No level: the sun is down (V = 0), or nothing the camera sees lies between the

@@ -161,9 +161,7 @@ HeadlessResult HeadlessRenderer::run(const HeadlessRequest& r) {
     for (uint32_t f = 0; f < r.frames; ++f) {
         const auto start = std::chrono::steady_clock::now();
         graph::RenderGraph g;
-        // Every frame computed in full: the frames measure the passes, not the module's
-        // reuse of an unchanged frame.
-        m.module.invalidate();
+        if (!r.reuse_unchanged) m.module.invalidate();
         const bool read_tiles = r.count_tiles && f + 1 == r.frames;
         result.last_frame =
             m.declare(g, r, f, ground_image.get(), color_image.get(), view_images.get(), read_tiles, result.view);

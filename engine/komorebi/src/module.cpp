@@ -21,7 +21,7 @@ const char* version_string() {
 Module::Module(const vk::Context& ctx, const scene::Scene& casters, const sun::ShapeDesc& shape,
                glm::dvec3 local_origin)
     : ctx_(ctx), shape_(sun::Shape::create(shape)), origin_(local_origin.x, 0.0, local_origin.z),
-      executor_(ctx, {kFramesInFlight}) {
+      executor_(ctx, {kFramesInFlight}), level_reuse_(ctx) {
     set_casters(casters);
 }
 
@@ -34,7 +34,7 @@ void Module::set_casters(const scene::Scene& casters) {
     dappled_.reset(); // it refers to the scene
     scene_ = std::make_unique<GpuScene>(ctx_, casters, origin_);
     dappled_ = std::make_unique<DappledLight>(ctx_, *scene_, shape_);
-    reuse_.forget();
+    invalidate();
 }
 
 Module::Lighting Module::lighting_of(const DappledFrame& frame) const {
@@ -157,7 +157,7 @@ Module::GraphFrame Module::add_to_graph(graph::RenderGraph& graph, const Dappled
 
 ViewFrame Module::add_view_to_graph(graph::RenderGraph& graph, const DappledSettings& settings, const ViewRequest& view,
                                     VkExtent2D extent) {
-    return dappled_->add_view(graph, settings, view, extent, view_frame_++);
+    return dappled_->add_view(graph, settings, view, extent, view_frame_++, &level_reuse_);
 }
 
 graph::ImageHandle Module::add_ground_map(graph::RenderGraph& graph, const GraphFrame& frame, const GroundRect& rect,
@@ -173,7 +173,7 @@ void Module::set_shape(const sun::ShapeDesc& shape) {
     vkQueueWaitIdle(ctx_.queue());
     shape_ = std::move(created);
     dappled_ = std::make_unique<DappledLight>(ctx_, *scene_, shape_);
-    reuse_.forget();
+    invalidate();
 }
 
 Module::RecordedFrame Module::record(VkCommandBuffer cmd, const DappledSettings& settings) {

@@ -41,6 +41,7 @@
 namespace kmr {
 
 class SunKernelMethod; // engine/komorebi/src/methods/method.hpp
+class LevelReuse;      // level_reuse.hpp
 
 /// Everything that decides one frame's dappled light. kmr::same_visibility_inputs
 /// (frame_reuse.hpp) compares every field: add a new one there too.
@@ -99,6 +100,7 @@ struct ViewFrame {
     glm::dvec3 sun_direction{0, 1, 0};
     std::vector<CascadeLevel> plan;   ///< what each level was fitted to
     std::vector<DappledFrame> levels; ///< each level's passes (finest first)
+    uint32_t levels_reused = 0;       ///< levels whose kept images stood in for their passes (LevelReuse)
     graph::ImageHandle mask;          ///< ViewVisibilityPass::kMaskFormat, V per pixel before n.L
     graph::ImageHandle positions;     ///< ViewVisibilityPass::kPositionFormat, with write_positions
 };
@@ -120,9 +122,11 @@ class DappledLight {
 
     /// Fits the cascades to `view.camera`, adds each level's passes (as add_passes, with the
     /// level's receivers and texel) and view_visibility, which writes the mask over the
-    /// depth buffer's extent. `frame_index` picks per-frame buffer slots.
+    /// depth buffer's extent. `frame_index` picks per-frame buffer slots. With `reuse`, a
+    /// level it holds for the level's settings stands in for that level's passes, and each
+    /// computed level is offered to it for later frames.
     ViewFrame add_view(graph::RenderGraph& graph, const DappledSettings& settings, const ViewRequest& view,
-                       VkExtent2D extent, uint64_t frame_index);
+                       VkExtent2D extent, uint64_t frame_index, LevelReuse* reuse = nullptr);
 
     const sun::Shape& shape() const { return kernel_.shape(); }
 

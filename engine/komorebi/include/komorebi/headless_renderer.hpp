@@ -31,6 +31,10 @@ struct HeadlessRequest {
     /// Read the last frame's tile classes back (HeadlessResult::tiles); adds a small copy
     /// pass, readback.tiles, to that frame.
     bool count_tiles = false;
+    /// Let the module reuse what did not change since the previous frame, as a host's
+    /// frames do (an unchanged frame, a still view's levels). Off: every frame is computed
+    /// in full, so the frames measure the passes.
+    bool reuse_unchanged = false;
 };
 
 /// How many of a frame's 8 x 8 sun-map tiles kernel.tiles found open, opaque or mixed.

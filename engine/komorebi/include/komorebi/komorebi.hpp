@@ -26,6 +26,7 @@
 #include "komorebi/gpu_types.hpp"
 #include "komorebi/graph/executor.hpp"
 #include "komorebi/graph/graph.hpp"
+#include "komorebi/level_reuse.hpp"
 #include "komorebi/light_space.hpp"
 #include "komorebi/scene/scene.hpp"
 #include "komorebi/sun/shape.hpp"
@@ -106,6 +107,8 @@ class Module {
     /// view.transform says). Sample the returned mask (ViewVisibilityPass::kMaskFormat, V
     /// before n.L; 1 where the depth is the far plane) and multiply the sun's irradiance by
     /// it and by sun_scale. settings.receivers is not used: the view decides what receives.
+    /// With still wind, a level whose window did not move since the frame that computed it
+    /// runs no pass: its kept map and V are sampled (ViewFrame::levels_reused, LevelReuse).
     ViewFrame add_view_to_graph(graph::RenderGraph& graph, const DappledSettings& settings, const ViewRequest& view,
                                 VkExtent2D extent);
 
@@ -123,7 +126,10 @@ class Module {
     /// in flight may still draw the old ones.
     void set_casters(const scene::Scene& casters);
     /// Forgets the kept visibility, so the next frame recomputes it even if nothing changed.
-    void invalidate() { reuse_.forget(); }
+    void invalidate() {
+        reuse_.forget();
+        level_reuse_.forget();
+    }
 
     /// GPU time of record()'s passes, a few frames late (see graph::Executor::timings).
     const graph::FrameTimings& timings() { return executor_.timings(); }
@@ -166,6 +172,7 @@ class Module {
     uint64_t view_frame_ = 0; ///< per-frame slots of add_view_to_graph
     FrameReuse reuse_;
     Kept kept_;
+    LevelReuse level_reuse_; ///< add_view_to_graph's still levels
 };
 
 } // namespace kmr
