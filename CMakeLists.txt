@@ -15,7 +15,7 @@ set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/lib)
 
 option(KOMOREBI_BUILD_TESTS "Build the test suite" ON)
 option(KOMOREBI_BUILD_SAMPLES "Build the sample programs" ON)
-option(KOMOREBI_BUILD_BENCHMARKS "Build komorebi-bench" ON)
+option(KOMOREBI_BUILD_BENCHMARKS "Build komorebi-bench (needs the samples: their cameras)" ON)
 
 find_program(CCACHE_PROGRAM ccache)
 if(CCACHE_PROGRAM)
@@ -44,6 +44,9 @@ if(KOMOREBI_BUILD_SAMPLES)
   add_subdirectory(samples/integration)
 endif()
 if(KOMOREBI_BUILD_BENCHMARKS)
+  if(NOT KOMOREBI_BUILD_SAMPLES)
+    message(FATAL_ERROR "KOMOREBI_BUILD_BENCHMARKS needs KOMOREBI_BUILD_SAMPLES: the view rows stand where the samples' cameras do")
+  endif()
   add_subdirectory(benchmarks)
 endif()
 

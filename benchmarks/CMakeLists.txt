@@ -3,7 +3,8 @@
 # file: sweep.* (what is measured), scenes.* (the fixed scenes and the radius knob),
 # gpu_runner.* (frames and per-pass timings), errors.* (reference and error statistics),
 # machine.* (bandwidth and byte bounds), whole_frame.*, skip_rows.* (the skip rules on and
-# off), targets.cpp, report.* (CSV, JSON, Markdown); plots.py draws the charts.
+# off), view_rows.* (the per-pixel view through kmr::Module), targets.cpp, report.* (CSV, JSON,
+# Markdown); plots.py draws the charts.
 add_executable(komorebi-bench
   src/main.cpp
   src/sweep.cpp
@@ -13,9 +14,10 @@ add_executable(komorebi-bench
   src/machine.cpp
   src/whole_frame.cpp
   src/skip_rows.cpp
+  src/view_rows.cpp
   src/targets.cpp
   src/report.cpp)
-target_link_libraries(komorebi-bench PRIVATE komorebi::core komorebi::graph komorebi::profile komorebi::reference
+target_link_libraries(komorebi-bench PRIVATE komorebi_samples_common komorebi::core komorebi::graph komorebi::profile komorebi::reference
   komorebi::scene komorebi::sun CLI11::CLI11 nlohmann_json::nlohmann_json)
 # The plots need Debian's python3-matplotlib: prefer the system interpreter to any other
 # python3 on PATH (pyenv shims and the like).

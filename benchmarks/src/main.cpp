@@ -79,7 +79,7 @@ int run(int argc, char** argv) {
     app.add_flag("--quick", o.quick, "small sweep for the smoke test (under 3 minutes on 2 cores)");
     app.add_option("--out", o.out, "output folder (created)");
     app.add_option("--device", o.device, "Vulkan device index or name substring");
-    app.add_option("--only", o.only, "slices to run: radius, size, thesis, shape, stacked, frame, skip")
+    app.add_option("--only", o.only, "slices to run: radius, size, thesis, shape, stacked, frame, skip, view")
         ->delimiter(',');
     app.add_option("--methods", o.methods,
                    "method variants to run, by name (sat, brute, auto, separable.k4, layered.K2, pcss32, ...)")
@@ -170,6 +170,14 @@ int run(int argc, char** argv) {
                         r.off.median, r.max_abs_diff);
     }
 
+    if (wanted("view")) {
+        rep.view = run_view_rows(ctx, o.quick ? 2 : 3, o.quick);
+        for (const ViewRow& r : rep.view)
+            std::printf("  %-7s %-40s %4ux%-4u %s: %8.1f ms (median), %.2f M texels computed\n", r.varies.c_str(),
+                        r.scene.c_str(), r.view_w, r.view_h, r.still ? "still" : "     ", r.wall.median,
+                        r.level_mtexels);
+    }
+
     // Everything is written after each setting, so an interrupted full run keeps what it measured.
     auto write_outputs = [&] {
         rep.load_after = load_average();
@@ -178,6 +186,7 @@ int run(int argc, char** argv) {
         rep.validation_warnings = ctx.messages().warnings;
         write_csv(o.out + "/bench.csv", rep.rows);
         if (!rep.skip.empty()) write_skip_csv(o.out + "/skip.csv", rep.skip);
+        if (!rep.view.empty()) write_view_csv(o.out + "/view.csv", rep.view);
         write_json(o.out + "/bench.json", rep);
         write_markdown(o.out + "/BENCHMARKS.section.md", rep, "");
     };

@@ -144,6 +144,7 @@ void write_json(const std::string& path, const Report& rep) {
         frame["passes"][name] = stats_json(s);
     j["whole_frame"] = frame;
     j["skip_rules"] = skip_json(rep.skip);
+    j["view_rows"] = view_json(rep.view);
     j["pareto_counts"] = pareto_counts(rep.rows);
     nlohmann::json rows = nlohmann::json::array();
     const std::vector<bool> front = on_pareto_front(rep.rows);
@@ -342,6 +343,7 @@ void write_markdown(const std::string& path, const Report& rep, const std::strin
     }
 
     o << skip_markdown(rep.skip);
+    o << view_markdown(rep.view);
 
     {
         std::vector<std::vector<std::string>> body;

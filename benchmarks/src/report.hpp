@@ -7,6 +7,7 @@
 #include "gpu_runner.hpp"
 #include "machine.hpp"
 #include "skip_rows.hpp"
+#include "view_rows.hpp"
 #include "sweep.hpp"
 
 #include <map>
@@ -61,6 +62,7 @@ struct Report {
     std::vector<Row> rows;
     FrameResult frame;
     std::vector<SkipRow> skip;      ///< the skip slice, one row per rule
+    std::vector<ViewRow> view;      ///< the view slice
     std::vector<std::string> notes; ///< skipped settings and other caveats
     double seconds = 0;
 };

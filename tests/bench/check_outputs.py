@@ -86,8 +86,26 @@ def main():
     if not os.path.exists(os.path.join(out, "skip.csv")):
         fail("skip.csv is missing")
 
+    # The view slice: a computed frame and a still one, whose levels are all kept (no texel
+    # computed) while the computed frame computes every level it lists.
+    view = j.get("view_rows", [])
+    computed = [r for r in view if not r["still"]]
+    still = [r for r in view if r["still"]]
+    if not computed or not still:
+        fail(f"bench.json view_rows needs a computed and a still row, has {len(computed)} and {len(still)}")
+    for r in computed:
+        if r["levels_reused"] != 0 or not r["level_mtexels"] > 0 or not r["frame_ms_median"] > 0:
+            fail(f"view row '{r['scene']}' {r['view']}: a computed frame must compute its levels: {r}")
+    for r in still:
+        levels = len(r["levels"].split(", "))
+        if r["levels_reused"] != levels or r["level_mtexels"] != 0:
+            fail(f"view row '{r['scene']}' still: {r['levels_reused']} of {levels} levels kept, "
+                 f"{r['level_mtexels']} M texels computed")
+    if not os.path.exists(os.path.join(out, "view.csv")):
+        fail("view.csv is missing")
+
     section = open(os.path.join(out, "BENCHMARKS.section.md")).read()
-    for heading in ("#### Targets", "#### Whole frame", "#### Skip rules", "#### Plots"):
+    for heading in ("#### Targets", "#### Whole frame", "#### Skip rules", "#### The per-pixel view", "#### Plots"):
         if heading not in section:
             fail(f"BENCHMARKS.section.md lacks '{heading}'")
     if importlib.util.find_spec("matplotlib"):
