@@ -46,7 +46,7 @@ endforeach()
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/shaders/include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(FILES ${PROJECT_BINARY_DIR}/generated/include/komorebi/version.hpp DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/komorebi)
 # The GLSL a receiver's shader includes to read dappled sun visibility.
-install(FILES ${PROJECT_SOURCE_DIR}/shaders/common/komorebi_visibility.glsl ${PROJECT_SOURCE_DIR}/shaders/common/light_space.glsl
+install(FILES ${PROJECT_SOURCE_DIR}/shaders/common/komorebi_visibility.glsl ${PROJECT_SOURCE_DIR}/shaders/common/komorebi_cascades.glsl ${PROJECT_SOURCE_DIR}/shaders/common/light_space.glsl
   DESTINATION ${CMAKE_INSTALL_DATADIR}/komorebi/glsl)
 
 install(EXPORT komorebiTargets NAMESPACE komorebi:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/komorebi)

@@ -90,7 +90,7 @@ struct GroundMapPush {
 };
 
 // view_visibility.comp: the host's depth buffer back to positions relative to the local
-// origin, and what the per-pixel pass needs besides the levels (ViewLevel, below).
+// origin, and what the per-pixel pass needs besides the levels (komorebi_cascades.glsl).
 struct ViewVisibilityPush {
     mat4 inverse_view_proj; // clip (x, y, depth, 1) -> local position (homogeneous)
     vec4 origin;            // xyz: the local origin (world metres; positions are written in world metres);
@@ -101,17 +101,8 @@ struct ViewVisibilityPush {
     int write_positions; // 1: the positions image is bound and written
 };
 
-// One cascade level as view_visibility.comp reads it (a storage buffer of these).
-struct ViewLevel {
-    LightSpaceGpu ls;
-    float margin;             // texels at the map's edge whose V is not valid (the kernels' reach)
-    float blend;              // texels over which a level fades into the next coarser one
-    float uniform_visibility; // >= 0: the level was skipped and V is this everywhere in it
-    float pad0;
-};
-
 #ifdef __cplusplus
-static_assert(sizeof(GroundMapPush) == 96 && sizeof(ViewVisibilityPush) == 96 && sizeof(ViewLevel) == 80);
+static_assert(sizeof(GroundMapPush) == 96 && sizeof(ViewVisibilityPush) == 96);
 static_assert(sizeof(RowSumsPush) == 64 && sizeof(ReceiverKernelPush) == 80 && sizeof(SeparablePush) == 80 &&
               sizeof(JointPush) == 96 && sizeof(CombinePush) == 16 && sizeof(PcssPush) == 96);
 } // namespace kmr::gpu

@@ -177,6 +177,8 @@ ViewFrame DappledLight::add_view(graph::RenderGraph& graph, const DappledSetting
                        frame_index, out.sun_up ? -1.0f : 0.0f);
     out.mask = written.mask;
     out.positions = written.positions;
+    out.shader_levels = ViewVisibilityPass::shader_levels(out.levels);
+    out.tan_alpha = view_pass_.tan_alpha();
     return out;
 }
 

@@ -1,3 +1,4 @@
+#include "komorebi/base/error.hpp"
 #include "komorebi/copy_pass.hpp"
 #include "komorebi/komorebi.hpp"
 
@@ -21,7 +22,7 @@ const char* version_string() {
 Module::Module(const vk::Context& ctx, const scene::Scene& casters, const sun::ShapeDesc& shape,
                glm::dvec3 local_origin)
     : ctx_(ctx), shape_(sun::Shape::create(shape)), origin_(local_origin.x, 0.0, local_origin.z),
-      executor_(ctx, {kFramesInFlight}), level_reuse_(ctx) {
+      executor_(ctx, {kFramesInFlight}), view_executor_(ctx, {kFramesInFlight}), level_reuse_(ctx) {
     set_casters(casters);
 }
 
@@ -174,6 +175,52 @@ void Module::set_shape(const sun::ShapeDesc& shape) {
     shape_ = std::move(created);
     dappled_ = std::make_unique<DappledLight>(ctx_, *scene_, shape_);
     invalidate();
+}
+
+Module::RecordedView Module::record_view(VkCommandBuffer cmd, const DappledSettings& settings, const HostView& view) {
+    const HostDepth& d = view.depth;
+    if (!d.image || !d.view || !d.extent.width || !d.extent.height)
+        throw InputError("record_view: the depth buffer needs an image, a view and a non-zero extent");
+    graph::RenderGraph graph;
+    graph::ImportedImage depth;
+    depth.image = d.image;
+    depth.view = d.view;
+    depth.desc = {d.extent.width, d.extent.height, d.format, 1, d.usage};
+    depth.initial = depth.final = d.state;
+    ViewRequest request;
+    request.camera = view.camera;
+    request.transform = view.transform;
+    request.cascades = view.cascades;
+    request.depth = graph.import_image("host_depth", depth);
+    const ViewFrame frame = add_view_to_graph(graph, settings, request, d.extent);
+
+    vk::Image& mask = view_masks_[view_frame_ % kFramesInFlight];
+    if (mask.desc().width != d.extent.width || mask.desc().height != d.extent.height)
+        mask = vk::Image(ctx_, {d.extent.width, d.extent.height, ViewVisibilityPass::kMaskFormat,
+                                VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT |
+                                    VK_IMAGE_USAGE_TRANSFER_DST_BIT,
+                                1, "komorebi.view_mask"});
+    graph::ImportedImage out;
+    out.image = mask.handle();
+    out.view = mask.view();
+    out.desc = {d.extent.width, d.extent.height, ViewVisibilityPass::kMaskFormat, 1, mask.desc().usage};
+    // Overwritten whole, after the reads of the frame that used it kFramesInFlight frames ago.
+    out.initial = {kReaderStages, VK_ACCESS_2_NONE, VK_IMAGE_LAYOUT_UNDEFINED};
+    out.final = kReadable;
+    graph.mark_output(add_copy_pass(graph, "view_visibility.export", frame.mask, graph.import_image("komorebi.view_mask", out),
+                                    d.extent));
+    view_executor_.execute(view_executor_.compile(graph), cmd);
+
+    RecordedView r;
+    r.sun_up = frame.sun_up;
+    r.sun_scale = frame.sun_scale;
+    r.sun_direction = frame.sun_direction;
+    r.levels = uint32_t(frame.levels.size());
+    r.levels_reused = frame.levels_reused;
+    r.image = mask.handle();
+    r.view = mask.view();
+    r.extent = d.extent;
+    return r;
 }
 
 Module::RecordedFrame Module::record(VkCommandBuffer cmd, const DappledSettings& settings) {

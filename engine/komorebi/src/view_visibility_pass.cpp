@@ -59,8 +59,23 @@ ViewVisibilityPass::ViewVisibilityPass(const vk::Context& ctx, double sun_radius
         ctx, dummy_, one,
         {VK_IMAGE_LAYOUT_GENERAL, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_SAMPLED_READ_BIT});
     for (uint32_t i = 0; i < kFramesInFlight; ++i)
-        levels_[i] = vk::Buffer(ctx, {kMaxLevels * sizeof(gpu::ViewLevel), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, true,
+        levels_[i] = vk::Buffer(ctx, {kMaxLevels * sizeof(CascadeLevelGpu), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, true,
                                       "view_visibility.levels" + std::to_string(i)});
+}
+
+std::vector<CascadeLevelGpu> ViewVisibilityPass::shader_levels(std::span<const DappledFrame> levels) {
+    std::vector<CascadeLevelGpu> out;
+    for (const DappledFrame& f : levels) {
+        CascadeLevelGpu lv{};
+        lv.ls = pack(f.ls);
+        lv.margin = float(std::ceil(f.ls.max_kernel_radius_texels) + 1.0);
+        // Wide enough that the two levels' sampling differences fade out unseen, narrow
+        // enough that the finer level keeps most of its window.
+        lv.blend = float(std::max(8.0, 0.05 * std::min(f.ls.width, f.ls.height)));
+        lv.uniform_visibility = f.active ? -1.0f : f.uniform_visibility;
+        out.push_back(lv);
+    }
+    return out;
 }
 
 ViewVisibilityPass::Written ViewVisibilityPass::add(graph::RenderGraph& graph, std::span<const DappledFrame> levels,
@@ -77,17 +92,7 @@ ViewVisibilityPass::Written ViewVisibilityPass::add(graph::RenderGraph& graph, s
         ImageHandle depth, mask, positions;
         std::array<Maps, kMaxLevels> levels;
     };
-    std::vector<gpu::ViewLevel> gpu_levels;
-    for (const DappledFrame& f : levels) {
-        gpu::ViewLevel lv{};
-        lv.ls = pack(f.ls);
-        lv.margin = float(std::ceil(f.ls.max_kernel_radius_texels) + 1.0);
-        // Wide enough that the two levels' sampling differences fade out unseen, narrow
-        // enough that the finer level keeps most of its window.
-        lv.blend = float(std::max(8.0, 0.05 * std::min(f.ls.width, f.ls.height)));
-        lv.uniform_visibility = f.active ? -1.0f : f.uniform_visibility;
-        gpu_levels.push_back(lv);
-    }
+    const std::vector<CascadeLevelGpu> gpu_levels = shader_levels(levels);
     // Positions relative to the local origin: clip = VP * T(origin) * local.
     const glm::dmat4 local_to_clip = view.view_proj * glm::translate(glm::dmat4(1.0), origin);
     gpu::ViewVisibilityPush push{};
@@ -113,7 +118,7 @@ ViewVisibilityPass::Written ViewVisibilityPass::add(graph::RenderGraph& graph, s
         },
         [this, push, gpu_levels, frame_index](const ViewData& d, PassContext& c) {
             const vk::Buffer& buffer = levels_[frame_index % kFramesInFlight];
-            std::memcpy(buffer.mapped(), gpu_levels.data(), gpu_levels.size() * sizeof(gpu::ViewLevel));
+            std::memcpy(buffer.mapped(), gpu_levels.data(), gpu_levels.size() * sizeof(CascadeLevelGpu));
             const vk::Bound none = vk::sampled_image(dummy_.view(), nearest_.get(), VK_IMAGE_LAYOUT_GENERAL);
             std::vector<vk::Bound> r = {vk::sampled_image(c.view(d.depth), nearest_.get()),
                                         vk::storage_buffer(buffer.handle())};

@@ -103,6 +103,10 @@ struct ViewFrame {
     uint32_t levels_reused = 0;       ///< levels whose kept images stood in for their passes (LevelReuse)
     graph::ImageHandle mask;          ///< ViewVisibilityPass::kMaskFormat, V per pixel before n.L
     graph::ImageHandle positions;     ///< ViewVisibilityPass::kPositionFormat, with write_positions
+    /// For a forward shader's komorebi_cascades.glsl: its storage buffer's contents (one per
+    /// level of `levels`, whose visibility, sun_map and nearest images it samples) and tan_alpha.
+    std::vector<CascadeLevelGpu> shader_levels;
+    float tan_alpha = 0.0f;
 };
 
 class DappledLight {

@@ -23,6 +23,17 @@ inline LightSpaceGpu pack(const LightSpace& ls) {
             glm::vec4(float(ls.width), float(ls.height), float(ls.d_min), float(ls.d_max - ls.d_min))};
 }
 
+/// shaders/common/komorebi_cascades.glsl: CascadeLevelGpu (80 bytes), one cascade level as
+/// the per-position evaluator reads it (ViewFrame::shader_levels).
+struct CascadeLevelGpu {
+    LightSpaceGpu ls;
+    float margin = 0;             ///< texels at the map's edge whose V is not valid (the kernels' reach)
+    float blend = 0;              ///< texels over which a level fades into the next coarser one
+    float uniform_visibility = 0; ///< >= 0: the level was skipped and V is this everywhere in it
+    float pad0 = 0;
+};
+static_assert(sizeof(CascadeLevelGpu) == 80);
+
 /// shaders/common/wind.glsl: WindGpu (32 bytes).
 struct WindGpu {
     glm::vec4 dir_strength{1, 0, 0, 0}; ///< dir.x, dir.z, strength, flutter

@@ -11,6 +11,8 @@
 //     kmr::Module::RecordedFrame r = komorebi.record(cmd, s);       // sample r.view
 //     // c) per pixel, for the host's camera and depth buffer (deferred lighting's mask):
 //     kmr::ViewFrame v = komorebi.add_view_to_graph(graph, s, {camera, transform, depth}, extent);
+//     // d) or per pixel into the host's own command buffer:
+//     kmr::Module::RecordedView m = komorebi.record_view(cmd, s, {camera, transform, {}, depth});
 //   receivers' shaders: #include "komorebi_visibility.glsl" and call
 //     komorebi_ground_visibility(ls, visibility, position)  with ls = the frame's shader_constants.
 //   A frame whose settings equal the last computed one's (still wind, same sun and
@@ -112,6 +114,42 @@ class Module {
     ViewFrame add_view_to_graph(graph::RenderGraph& graph, const DappledSettings& settings, const ViewRequest& view,
                                 VkExtent2D extent);
 
+    /// The host's depth buffer for record_view(), as the host's commands before it left it.
+    struct HostDepth {
+        VkImage image = VK_NULL_HANDLE;
+        VkImageView view = VK_NULL_HANDLE; ///< of the depth aspect
+        VkFormat format = VK_FORMAT_D32_SFLOAT;
+        VkImageUsageFlags usage = 0; ///< what the image was created with (SAMPLED among them)
+        VkExtent2D extent{};
+        /// Its last use (say, late fragment tests writing it in ATTACHMENT_OPTIMAL): the
+        /// module's first barrier waits for it, and its last one returns the image to this
+        /// layout, visible to the stages and accesses named here.
+        graph::ResourceState state;
+    };
+    /// What record_view() needs of the host's view.
+    struct HostView {
+        Camera camera;
+        ViewTransform transform; ///< how `depth` maps back to world positions
+        CascadeOptions cascades;
+        HostDepth depth;
+    };
+    /// The mask record_view() leaves: R16_UNORM (ViewVisibilityPass::kMaskFormat) of the
+    /// depth's extent, an image the module owns (one of kFramesInFlight), in
+    /// SHADER_READ_ONLY_OPTIMAL and visible to fragment and compute shaders after the commands.
+    struct RecordedView {
+        bool sun_up = false;
+        float sun_scale = 0.0f;
+        glm::dvec3 sun_direction{0, 1, 0};
+        uint32_t levels = 0, levels_reused = 0; ///< cascade levels, and those whose kept maps served
+        VkImage image = VK_NULL_HANDLE;
+        VkImageView view = VK_NULL_HANDLE;
+        VkImageLayout layout = VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL;
+        VkExtent2D extent{};
+    };
+    /// add_view_to_graph for a host without the render graph: records the cascade levels'
+    /// passes and view_visibility into `cmd` (recording, outside any rendering).
+    RecordedView record_view(VkCommandBuffer cmd, const DappledSettings& settings, const HostView& view);
+
     /// Resamples `frame`'s light-space V onto the ground raster `rect` (the --visibility-out
     /// contract: pixel (i, j) centred at x0 + (i + 1/2)(x1 - x0)/W, row 0 north) into `ground`
     /// (R32F storage). Returns the written version.
@@ -164,10 +202,12 @@ class Module {
     glm::dvec3 origin_;
     std::unique_ptr<GpuScene> scene_;
     std::unique_ptr<DappledLight> dappled_;
-    graph::Executor executor_;
+    graph::Executor executor_;      ///< record()'s graphs
+    graph::Executor view_executor_; ///< record_view()'s (each executor runs once a frame)
     /// V of the last frames, used in turn: a frame's image is rewritten kFramesInFlight
     /// computed frames later (reused frames do not advance the turn).
     std::array<vk::Image, kFramesInFlight> outputs_;
+    std::array<vk::Image, kFramesInFlight> view_masks_; ///< record_view()'s masks, in turn
     uint64_t frame_ = 0;
     uint64_t view_frame_ = 0; ///< per-frame slots of add_view_to_graph
     FrameReuse reuse_;

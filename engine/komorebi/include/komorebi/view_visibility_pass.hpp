@@ -1,8 +1,8 @@
 #pragma once
 // view_visibility: the screen-space sun-visibility mask. Reads the host's depth buffer and
 // the cascade levels' maps, writes V per pixel (before n.L) and, on request, the world
-// position each pixel centre sees. shaders/view_visibility.comp says how each pixel is
-// evaluated.
+// position each pixel centre sees. Each pixel runs shaders/common/komorebi_cascades.glsl,
+// the per-position evaluator a forward shader can include too.
 //
 // The mask is R16_UNORM: V lies in [0, 1], and 16 bits keep a still scene's mask steady to
 // 1.5e-5 (R8's 1/255 steps would band soft penumbrae and flicker as the camera moves), at
@@ -17,6 +17,7 @@
 #include <array>
 #include <glm/glm.hpp>
 #include <span>
+#include <vector>
 #include <vulkan/vulkan.h>
 
 namespace kmr {
@@ -37,6 +38,11 @@ class ViewVisibilityPass {
     static constexpr uint32_t kFramesInFlight = 3;
 
     ViewVisibilityPass(const vk::Context& ctx, double sun_radius_deg);
+
+    /// The levels as komorebi_cascades.glsl reads them (its storage buffer), finest first.
+    static std::vector<CascadeLevelGpu> shader_levels(std::span<const DappledFrame> levels);
+    /// tan of the sun's angular radius, the evaluator's tan_alpha.
+    float tan_alpha() const { return tan_alpha_; }
 
     /// Adds "view_visibility": samples `depth` (any depth format, sampled usage) and each
     /// active level's V, sun map and nearest depths; writes `mask` (kMaskFormat) and, when

@@ -1,0 +1,178 @@
+// Per-position sun visibility from the view's cascade levels, for any shader: the function
+// shaders/view_visibility.comp runs at every pixel of the host's depth buffer, and a forward
+// shader can run at a fragment's position. #include "komorebi_cascades.glsl" (installed with
+// light_space.glsl) after defining where its 13 bindings start:
+//
+//   #define KOMOREBI_CASCADE_SET 0      // descriptor set
+//   #define KOMOREBI_CASCADE_BINDING 1  // first binding:
+//     +0       readonly storage buffer of CascadeLevelGpu (ViewFrame::shader_levels, finest first)
+//     +1..+4   each level's V (ViewFrame::levels[k].visibility), bilinear, clamp to edge
+//     +5..+8   each level's sun map (levels[k].sun_map), nearest, clamp to edge
+//     +9..+12  each level's nearest depths (levels[k].nearest), nearest, clamp to edge
+//   Bind any image for levels that are not there (they are not read).
+//
+// Then komorebi_cascade_visibility(local_position, levels, tan_alpha, pixel) gives V in
+// [0, 1] before n.L (multiply the sun's irradiance by V * sun_scale * max(0, dot(n, L))).
+// Ground receivers (y = 0) read their level's V; any other receiver finds its own distance
+// to the casters above it (a blocker search, then a disk of taps of radius t tan(alpha)), so
+// no receiver shades itself. docs/design.md#per-pixel-visibility.
+#ifndef KOMOREBI_CASCADES_GLSL
+#define KOMOREBI_CASCADES_GLSL
+
+#include "light_space.glsl"
+
+#ifndef KOMOREBI_CASCADE_SET
+#define KOMOREBI_CASCADE_SET 0
+#endif
+#ifndef KOMOREBI_CASCADE_BINDING
+#error "define KOMOREBI_CASCADE_BINDING, the first of the cascades' 13 bindings"
+#endif
+
+// One cascade level (kmr::CascadeLevelGpu, 80 bytes).
+struct CascadeLevelGpu {
+    LightSpaceGpu ls;
+    float margin;             // texels at the map's edge whose V is not valid (the kernels' reach)
+    float blend;              // texels over which a level fades into the next coarser one
+    float uniform_visibility; // >= 0: the level was skipped and V is this everywhere in it
+    float pad0;
+};
+
+layout(std430, set = KOMOREBI_CASCADE_SET, binding = KOMOREBI_CASCADE_BINDING) readonly buffer KomorebiLevels {
+    CascadeLevelGpu komorebi_level[];
+};
+layout(set = KOMOREBI_CASCADE_SET, binding = KOMOREBI_CASCADE_BINDING + 1) uniform sampler2D komorebi_visibility0;
+layout(set = KOMOREBI_CASCADE_SET, binding = KOMOREBI_CASCADE_BINDING + 2) uniform sampler2D komorebi_visibility1;
+layout(set = KOMOREBI_CASCADE_SET, binding = KOMOREBI_CASCADE_BINDING + 3) uniform sampler2D komorebi_visibility2;
+layout(set = KOMOREBI_CASCADE_SET, binding = KOMOREBI_CASCADE_BINDING + 4) uniform sampler2D komorebi_visibility3;
+layout(set = KOMOREBI_CASCADE_SET, binding = KOMOREBI_CASCADE_BINDING + 5) uniform sampler2D komorebi_sun_map0;
+layout(set = KOMOREBI_CASCADE_SET, binding = KOMOREBI_CASCADE_BINDING + 6) uniform sampler2D komorebi_sun_map1;
+layout(set = KOMOREBI_CASCADE_SET, binding = KOMOREBI_CASCADE_BINDING + 7) uniform sampler2D komorebi_sun_map2;
+layout(set = KOMOREBI_CASCADE_SET, binding = KOMOREBI_CASCADE_BINDING + 8) uniform sampler2D komorebi_sun_map3;
+layout(set = KOMOREBI_CASCADE_SET, binding = KOMOREBI_CASCADE_BINDING + 9) uniform sampler2D komorebi_nearest0;
+layout(set = KOMOREBI_CASCADE_SET, binding = KOMOREBI_CASCADE_BINDING + 10) uniform sampler2D komorebi_nearest1;
+layout(set = KOMOREBI_CASCADE_SET, binding = KOMOREBI_CASCADE_BINDING + 11) uniform sampler2D komorebi_nearest2;
+layout(set = KOMOREBI_CASCADE_SET, binding = KOMOREBI_CASCADE_BINDING + 12) uniform sampler2D komorebi_nearest3;
+
+// Metres within which a position counts as lying on the ground plane.
+const float kKomorebiGroundTolerance = 2e-3;
+const int kKomorebiSearchTaps = 16;
+const int kKomorebiKernelTaps = 64;
+
+// Points of a Vogel (golden-angle) spiral filling the unit disk evenly.
+vec2 komorebi_vogel(int i, int n, float rotation) {
+    float r = sqrt((float(i) + 0.5) / float(n));
+    float theta = float(i) * 2.39996323 + rotation;
+    return r * vec2(cos(theta), sin(theta));
+}
+
+// The texel under continuous texel coordinates t, clamped to the map (nearest filtering
+// through texelFetch: on a CPU driver a sampler's filtering costs several times more).
+ivec2 komorebi_texel_at(vec2 t, vec2 size) { return clamp(ivec2(floor(t)), ivec2(0), ivec2(size) - 1); }
+
+// Transmittance toward the sun at continuous texel coordinates t for a receiver at depth
+// d_above (its depth plus the bias): each of the four texels around t blocks only where a
+// caster lies above the receiver, and the four blend bilinearly. Nearest texels would
+// quantize a kernel of a few texels to whole texels and make V step as the receiver moves.
+float komorebi_transmittance_above(sampler2D sun_map, sampler2D nearest, vec2 t, vec2 size, float d_above) {
+    vec2 f = t - 0.5;
+    vec2 corner = floor(f);
+    vec2 w = f - corner;
+    vec2 uv = (corner + 1.0) / size; // the corner the four texels share
+    vec4 n = textureGather(nearest, uv, 0);
+    vec4 T = textureGather(sun_map, uv, 3);
+    vec4 v = mix(vec4(1.0), T, greaterThan(n, vec4(d_above)));
+    // Gather order: (i0, j1), (i1, j1), (i1, j0), (i0, j0).
+    return mix(mix(v.w, v.z, w.x), mix(v.x, v.y, w.x), w.y);
+}
+
+// V of a receiver off the ground at light coordinates l (lateral a, b and depth d).
+float komorebi_off_ground_visibility(LightSpaceGpu ls, sampler2D sun_map, sampler2D nearest, vec3 l,
+                                     float tan_alpha, float rotation) {
+    vec2 centre = light_to_texel(ls, l.xy);
+    vec2 size = ls.map.xy;
+    float d = l.z - ls.map.z;
+    float texel = ls.L_texel.w;
+    float bias = 1.5 * texel + 0.01; // metres along L: the receiver's own surface
+    float search = clamp((ls.map.w - d) * tan_alpha / texel, 1.0, 127.0);
+
+    float blockers = 0.0, depth_sum = 0.0;
+    for (int i = 0; i < kKomorebiSearchTaps; ++i) {
+        ivec2 tap = komorebi_texel_at(centre + komorebi_vogel(i, kKomorebiSearchTaps, rotation) * search, size);
+        vec2 extremes = texelFetch(nearest, tap, 0).rg;
+        if (extremes.x <= d + bias) continue; // nothing above the receiver on this ray
+        vec4 sums = texelFetch(sun_map, tap, 0);
+        // The opacity-weighted mean counts every caster on the ray. Use it when every caster
+        // lies above the receiver; when the lowest is the receiver's own surface, take one
+        // opaque layer at its depth out; when casters lie below the receiver too, the mean
+        // cannot be split, and the nearest caster's depth stands in (exact for one layer,
+        // too far for a deep canopy).
+        float lowest = -extremes.y;
+        float mean = sums.y > 0.0 ? sums.x / sums.y : extremes.x;
+        if (abs(lowest - d) <= bias && sums.y > 1.0)
+            mean = (sums.x - lowest) / (sums.y - 1.0);
+        else if (lowest < d - bias)
+            mean = extremes.x;
+        depth_sum += mean > d + bias ? mean : extremes.x;
+        blockers += 1.0;
+    }
+    if (blockers == 0.0) return 1.0;
+    float t = depth_sum / blockers - d;
+    float radius = t * tan_alpha / texel;
+    if (radius < 0.5) return komorebi_transmittance_above(sun_map, nearest, centre, size, d + bias);
+    float sum = 0.0;
+    for (int i = 0; i < kKomorebiKernelTaps; ++i)
+        sum += komorebi_transmittance_above(sun_map, nearest,
+                                            centre + komorebi_vogel(i, kKomorebiKernelTaps, rotation) * radius, size,
+                                            d + bias);
+    return sum / float(kKomorebiKernelTaps);
+}
+
+// How much level `lv` holds the position at light coordinates l: 1 inside, fading to 0
+// over `blend` texels before the margin where its V stops being valid.
+float komorebi_level_weight(CascadeLevelGpu lv, vec3 l) {
+    vec2 t = light_to_texel(lv.ls, l.xy);
+    vec2 size = lv.ls.map.xy;
+    float inside = min(min(t.x, size.x - t.x), min(t.y, size.y - t.y)) - lv.margin;
+    float depth = l.z - lv.ls.map.z;
+    if (depth < 0.0 || depth > lv.ls.map.w) return 0.0; // outside the map's depth range
+    return clamp(inside / lv.blend, 0.0, 1.0);
+}
+
+float komorebi_level_visibility(CascadeLevelGpu lv, sampler2D visibility, sampler2D sun_map, sampler2D nearest,
+                                vec3 p, vec3 l, float tan_alpha, float rotation) {
+    if (lv.uniform_visibility >= 0.0) return lv.uniform_visibility;
+    if (abs(p.y) <= kKomorebiGroundTolerance)
+        return textureLod(visibility, light_to_texel(lv.ls, l.xy) / lv.ls.map.xy, 0.0).r;
+    return komorebi_off_ground_visibility(lv.ls, sun_map, nearest, l, tan_alpha, rotation);
+}
+
+// V at `p` (relative to the module's local origin) from the first `levels` levels;
+// `tan_alpha` is the sun's angular radius's tangent (ViewFrame::tan_alpha), `pixel` the
+// screen pixel (gl_FragCoord.xy in a fragment shader), which turns the tap pattern.
+float komorebi_cascade_visibility(vec3 p, int levels, float tan_alpha, vec2 pixel) {
+    // Interleaved gradient noise turns each pixel's tap pattern (deterministic).
+    float rotation = 6.2831853 * fract(52.9829189 * fract(dot(floor(pixel) + 0.5, vec2(0.06711056, 0.00583715))));
+    // Finest level first: each takes its weight of what the finer ones left; beyond the
+    // last level the module knows of no caster (V = 1).
+    float v = 0.0, left = 1.0;
+    for (int k = 0; k < levels && left > 0.0; ++k) {
+        CascadeLevelGpu lv = komorebi_level[k];
+        vec3 l = to_light(lv.ls, p);
+        float w = komorebi_level_weight(lv, l) * left;
+        if (w <= 0.0) continue;
+        float vk =
+            k == 0   ? komorebi_level_visibility(lv, komorebi_visibility0, komorebi_sun_map0, komorebi_nearest0, p, l,
+                                                 tan_alpha, rotation)
+            : k == 1 ? komorebi_level_visibility(lv, komorebi_visibility1, komorebi_sun_map1, komorebi_nearest1, p, l,
+                                                 tan_alpha, rotation)
+            : k == 2 ? komorebi_level_visibility(lv, komorebi_visibility2, komorebi_sun_map2, komorebi_nearest2, p, l,
+                                                 tan_alpha, rotation)
+                     : komorebi_level_visibility(lv, komorebi_visibility3, komorebi_sun_map3, komorebi_nearest3, p, l,
+                                                 tan_alpha, rotation);
+        v += w * vk;
+        left -= w;
+    }
+    return v + left;
+}
+
+#endif

@@ -1,0 +1,184 @@
+// kmr::Module::record_view, the per-pixel path for a host without the render graph, against
+// add_view_to_graph: the host's own depth buffer (cleared by the host's commands to one depth,
+// a plane through the maple's shade, and left as the clear left it) gives the same mask
+// through both paths, bit for bit; a still frame after it keeps every level; the far plane
+// gives V = 1.
+
+#include "gpu_test.hpp"
+#include "komorebi/base/error.hpp"
+#include "komorebi/copy_pass.hpp"
+#include "komorebi/frame_submitter.hpp"
+#include "komorebi/komorebi.hpp"
+#include "komorebi/vk/transfer.hpp"
+#include "maple_scene.hpp"
+
+#include <cstring>
+#include <gtest/gtest.h>
+
+using namespace kmr;
+using kmr::test::GpuTest;
+
+namespace {
+
+constexpr VkExtent2D kExtent{96, 54};
+// The host's depth as its clear leaves it.
+const graph::ResourceState kCleared{VK_PIPELINE_STAGE_2_CLEAR_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT,
+                                    VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL};
+const graph::ResourceState kMaskReadable{VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_SAMPLED_READ_BIT,
+                                         VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
+
+/// A host with a depth buffer of its own and a read-back image for the mask.
+class DepthHost {
+  public:
+    explicit DepthHost(const vk::Context& ctx)
+        : ctx_(ctx), executor_(ctx), frames_(ctx),
+          depth_(ctx, {kExtent.width, kExtent.height, VK_FORMAT_D32_SFLOAT,
+                       VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT, 1, "host.depth"}),
+          readback_(ctx, {kExtent.width, kExtent.height, ViewVisibilityPass::kMaskFormat,
+                          VK_IMAGE_USAGE_STORAGE_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT, 1,
+                          "host.readback"}) {}
+
+    Module::HostDepth depth() const {
+        return {depth_.handle(), depth_.view(), VK_FORMAT_D32_SFLOAT, depth_.desc().usage, kExtent, kCleared};
+    }
+
+    /// The mask through record_view(), read back.
+    std::vector<uint16_t> record_frame(Module& module, const DappledSettings& s, const Module::HostView& view,
+                                       Module::RecordedView* out) {
+        VkCommandBuffer cmd = frames_.begin();
+        clear_depth(cmd, depth_value_);
+        *out = module.record_view(cmd, s, view);
+        graph::RenderGraph g;
+        graph::ImportedImage mask;
+        mask.image = out->image;
+        mask.view = out->view;
+        mask.desc = {out->extent.width, out->extent.height, ViewVisibilityPass::kMaskFormat, 1,
+                     VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT};
+        mask.initial = mask.final = kMaskReadable;
+        add_readback(g, g.import_image("module.mask", mask));
+        return finish(cmd, g);
+    }
+
+    /// The mask through add_view_to_graph() in the host's graph, read back.
+    std::vector<uint16_t> graph_frame(Module& module, const DappledSettings& s, const Module::HostView& view) {
+        VkCommandBuffer cmd = frames_.begin();
+        clear_depth(cmd, depth_value_);
+        graph::RenderGraph g;
+        graph::ImportedImage depth;
+        depth.image = depth_.handle();
+        depth.view = depth_.view();
+        depth.desc = {kExtent.width, kExtent.height, VK_FORMAT_D32_SFLOAT, 1, depth_.desc().usage};
+        depth.initial = depth.final = kCleared;
+        ViewRequest request{view.camera, view.transform, g.import_image("host.depth", depth), view.cascades};
+        add_readback(g, module.add_view_to_graph(g, s, request, kExtent).mask);
+        return finish(cmd, g);
+    }
+
+    float depth_value_ = 0.0f;
+
+  private:
+    void clear_depth(VkCommandBuffer cmd, float value) {
+        VkImageMemoryBarrier2 b{VK_STRUCTURE_TYPE_IMAGE_MEMORY_BARRIER_2};
+        // The previous frame's module passes sampled it; this frame's clear overwrites it.
+        b.srcStageMask = VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT;
+        b.dstStageMask = VK_PIPELINE_STAGE_2_CLEAR_BIT;
+        b.dstAccessMask = VK_ACCESS_2_TRANSFER_WRITE_BIT;
+        b.oldLayout = VK_IMAGE_LAYOUT_UNDEFINED;
+        b.newLayout = VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL;
+        b.image = depth_.handle();
+        b.subresourceRange = {VK_IMAGE_ASPECT_DEPTH_BIT, 0, 1, 0, 1};
+        VkDependencyInfo dep{VK_STRUCTURE_TYPE_DEPENDENCY_INFO};
+        dep.imageMemoryBarrierCount = 1;
+        dep.pImageMemoryBarriers = &b;
+        vkCmdPipelineBarrier2(cmd, &dep);
+        const VkClearDepthStencilValue clear{value, 0};
+        vkCmdClearDepthStencilImage(cmd, depth_.handle(), VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, &clear, 1,
+                                    &b.subresourceRange);
+    }
+
+    void add_readback(graph::RenderGraph& g, graph::ImageHandle mask) {
+        graph::ImportedImage imp;
+        imp.image = readback_.handle();
+        imp.view = readback_.view();
+        imp.desc = {kExtent.width, kExtent.height, ViewVisibilityPass::kMaskFormat, 1, readback_.desc().usage};
+        imp.initial = {VK_PIPELINE_STAGE_2_NONE, VK_ACCESS_2_NONE, VK_IMAGE_LAYOUT_UNDEFINED};
+        imp.final = {VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT,
+                     VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL};
+        g.mark_output(add_copy_pass(g, "readback", mask, g.import_image("readback", imp), kExtent));
+    }
+
+    std::vector<uint16_t> finish(VkCommandBuffer cmd, graph::RenderGraph& g) {
+        executor_.execute(executor_.compile(g), cmd);
+        frames_.submit_and_wait();
+        const std::vector<uint8_t> bytes = vk::download_image(
+            ctx_, readback_, {VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_NONE});
+        std::vector<uint16_t> v(bytes.size() / sizeof(uint16_t));
+        std::memcpy(v.data(), bytes.data(), bytes.size());
+        return v;
+    }
+
+    const vk::Context& ctx_;
+    graph::Executor executor_;
+    FrameSubmitter frames_;
+    vk::Image depth_, readback_;
+};
+
+double mean(const std::vector<uint16_t>& v) {
+    double s = 0;
+    for (uint16_t x : v)
+        s += x / 65535.0;
+    return v.empty() ? 0.0 : s / double(v.size());
+}
+
+} // namespace
+
+TEST_F(GpuTest, RecordViewGivesTheGraphPathsMask) {
+    Module module(*ctx, test::maple_on_ground(), sun::ShapeDesc{});
+    DepthHost host(*ctx);
+    Module::HostView view;
+    view.camera = test::eye_level_under_maple();
+    const double aspect = double(kExtent.width) / kExtent.height;
+    view.transform = {view_projection(view.camera, aspect, true), true};
+    view.depth = host.depth();
+    // One depth everywhere: the plane through the point the camera looks at, facing it.
+    const glm::dvec4 clip = view.transform.view_proj * glm::dvec4(view.camera.target, 1.0);
+    host.depth_value_ = float(clip.z / clip.w);
+    DappledSettings s; // still wind, sun 60 degrees south
+
+    const std::vector<uint16_t> through_graph = host.graph_frame(module, s, view);
+    module.invalidate(); // computed again, not kept
+    Module::RecordedView recorded;
+    const std::vector<uint16_t> through_record = host.record_frame(module, s, view, &recorded);
+    ASSERT_EQ(through_record.size(), size_t(kExtent.width) * kExtent.height);
+    EXPECT_TRUE(recorded.sun_up);
+    EXPECT_GE(recorded.levels, 1u);
+    EXPECT_EQ(recorded.levels_reused, 0u);
+    EXPECT_EQ(through_record, through_graph);
+    // The plane runs through the crown's shade and out of it: some shade, some sun.
+    const double m = mean(through_record);
+    std::printf("[ measured ] mean V over the plane: %.3f\n", m);
+    EXPECT_GT(m, 0.05);
+    EXPECT_LT(m, 0.95);
+
+    Module::RecordedView still;
+    EXPECT_EQ(host.record_frame(module, s, view, &still), through_record);
+    EXPECT_EQ(still.levels_reused, still.levels);
+
+    host.depth_value_ = 0.0f; // reversed Z: the far plane, sky everywhere
+    Module::RecordedView sky;
+    for (uint16_t v : host.record_frame(module, s, view, &sky))
+        ASSERT_EQ(v, 65535);
+}
+
+TEST_F(GpuTest, RecordViewRejectsAMissingDepthBuffer) {
+    Module module(*ctx, test::maple_on_ground(), sun::ShapeDesc{});
+    FrameSubmitter frames(*ctx);
+    Module::HostView view;
+    try {
+        module.record_view(frames.begin(), DappledSettings{}, view);
+        FAIL() << "no depth buffer accepted";
+    } catch (const InputError& e) {
+        EXPECT_NE(std::string(e.what()).find("depth buffer"), std::string::npos) << e.what();
+    }
+    frames.submit_and_wait();
+}
