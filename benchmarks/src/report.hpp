@@ -7,8 +7,8 @@
 #include "gpu_runner.hpp"
 #include "machine.hpp"
 #include "skip_rows.hpp"
-#include "view_rows.hpp"
 #include "sweep.hpp"
+#include "view_rows.hpp"
 
 #include <map>
 #include <string>

@@ -138,10 +138,9 @@ std::vector<ViewRow> run_view_rows(const vk::Context& ctx, int frames, bool quic
     }
     const scene::Scene glade = scene::procedural_glade(1);
     rows.push_back(run_case(ctx, {"scene", "sample garden", garden, 3}, frames));
-    rows.push_back(run_case(ctx, {"scene", "glade (two dense trees, ground mesh)", glade, 2, 1280, 720, false, true},
-                            frames));
-    rows.push_back(run_case(ctx, {"scene", "forest (150 m, ground mesh)", scene::builtin_scene("forest"), 40},
-                            frames));
+    rows.push_back(
+        run_case(ctx, {"scene", "glade (two dense trees, ground mesh)", glade, 2, 1280, 720, false, true}, frames));
+    rows.push_back(run_case(ctx, {"scene", "forest (150 m, ground mesh)", scene::builtin_scene("forest"), 40}, frames));
     rows.push_back(run_case(ctx, {"reuse", "sample garden", garden, 3, 1280, 720, true}, frames));
     for (const auto& [w, h] : {std::pair{640u, 360u}, {1920u, 1080u}})
         rows.push_back(run_case(ctx, {"pixels", "sample garden", garden, 3, w, h}, frames));
@@ -207,8 +206,9 @@ std::string view_markdown(const std::vector<ViewRow>& rows) {
                       "| %s | %s%s | %u | %u×%u | %s%s | %s | %.2f | %.0f | %.1f %% | %.0f | %.0f | %.0f | %.2f× | "
                       "%s |\n",
                       r.varies.c_str(), r.scene.c_str(), r.still ? ", still frame" : "", r.trees, r.view_w, r.view_h,
-                      r.levels.c_str(), kept.c_str(), r.method.c_str(), r.level_mtexels, r.level_mib, 100.0 * r.off_ground_share, r.reads_per_pixel,
-                      r.transient_mib, r.wall.median, base > 0 ? r.wall.median / base : 0.0, rmse);
+                      r.levels.c_str(), kept.c_str(), r.method.c_str(), r.level_mtexels, r.level_mib,
+                      100.0 * r.off_ground_share, r.reads_per_pixel, r.transient_mib, r.wall.median,
+                      base > 0 ? r.wall.median / base : 0.0, rmse);
         o << line;
     }
     o << "\nratio: against the first row. Reads / pixel estimates view_visibility's texel reads per surface pixel "

@@ -29,11 +29,11 @@ struct ViewRow {
     /// MiB the computed levels' images hold: sums and T (16 B), nearest depths (8 B) and V
     /// (4 B) per texel; every method writes and reads at least these once.
     double level_mib = 0;
-    double off_ground_share = 0;    ///< of the view's surface pixels, those not on y = 0
-    double reads_per_pixel = 0;     ///< texels view_visibility reads per surface pixel
-    double transient_mib = 0;       ///< the frame's transient memory, aliased
-    profile::Stats wall;            ///< frame ms, CPU clock (declare, record, submit, wait)
-    double rmse = -1;               ///< against Embree at level 0's ground pixels; < 0 not measured
+    double off_ground_share = 0; ///< of the view's surface pixels, those not on y = 0
+    double reads_per_pixel = 0;  ///< texels view_visibility reads per surface pixel
+    double transient_mib = 0;    ///< the frame's transient memory, aliased
+    profile::Stats wall;         ///< frame ms, CPU clock (declare, record, submit, wait)
+    double rmse = -1;            ///< against Embree at level 0's ground pixels; < 0 not measured
     size_t rmse_pixels = 0;
 };
 

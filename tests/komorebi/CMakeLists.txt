@@ -4,8 +4,10 @@ komorebi_add_test(NAME komorebi_physics_tests SOURCES open_sky_test.cpp pinhole_
   methods_test.cpp separable_test.cpp layered_test.cpp LIBS komorebi::core komorebi::reference LABELS vk)
 
 # Accuracy against the Embree reference, SAT precision at 4096², materials and sun-direction
-# edge cases through the GPU path. The SAT test gathers box sums with a tiny shader of its own.
+# edge cases through the GPU path. The SAT test gathers box sums with a tiny shader of its own;
+# forward_cascades.frag builds the public cascade include as a host's forward shader would.
 komorebi_add_shaders(TARGET komorebi_accuracy_test_shaders SOURCES shaders/sat_gather_boxes.comp
+  shaders/forward_cascades.frag
   INCLUDE_DIRS ${PROJECT_SOURCE_DIR}/shaders ${PROJECT_SOURCE_DIR}/shaders/common)
 komorebi_add_test(NAME komorebi_accuracy_tests
   SOURCES accuracy_test.cpp sat_precision_test.cpp materials_test.cpp

@@ -4,9 +4,9 @@
 // new sun or any wind recomputes every level.
 
 #include "gpu_test.hpp"
-#include "maple_scene.hpp"
 #include "komorebi/headless_renderer.hpp"
 #include "komorebi/wind.hpp"
+#include "maple_scene.hpp"
 
 #include <algorithm>
 #include <cmath>

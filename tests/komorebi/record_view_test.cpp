@@ -34,9 +34,10 @@ class DepthHost {
         : ctx_(ctx), executor_(ctx), frames_(ctx),
           depth_(ctx, {kExtent.width, kExtent.height, VK_FORMAT_D32_SFLOAT,
                        VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT, 1, "host.depth"}),
-          readback_(ctx, {kExtent.width, kExtent.height, ViewVisibilityPass::kMaskFormat,
-                          VK_IMAGE_USAGE_STORAGE_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT, 1,
-                          "host.readback"}) {}
+          readback_(ctx,
+                    {kExtent.width, kExtent.height, ViewVisibilityPass::kMaskFormat,
+                     VK_IMAGE_USAGE_STORAGE_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT, 1,
+                     "host.readback"}) {}
 
     Module::HostDepth depth() const {
         return {depth_.handle(), depth_.view(), VK_FORMAT_D32_SFLOAT, depth_.desc().usage, kExtent, kCleared};

@@ -26,8 +26,8 @@ graph::ImageHandle import(graph::RenderGraph& graph, const vk::Image& image, con
 /// `image`, reallocated when it does not have `format` and the light space's size.
 void fit(const vk::Context& ctx, vk::Image& image, const LightSpace& ls, VkFormat format, const char* name) {
     if (image.handle() && image.desc().width == ls.width && image.desc().height == ls.height) return;
-    image = vk::Image(ctx, {ls.width, ls.height, format, VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT,
-                            1, name});
+    image = vk::Image(
+        ctx, {ls.width, ls.height, format, VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT, 1, name});
 }
 
 } // namespace

@@ -196,10 +196,10 @@ Module::RecordedView Module::record_view(VkCommandBuffer cmd, const DappledSetti
 
     vk::Image& mask = view_masks_[view_frame_ % kFramesInFlight];
     if (mask.desc().width != d.extent.width || mask.desc().height != d.extent.height)
-        mask = vk::Image(ctx_, {d.extent.width, d.extent.height, ViewVisibilityPass::kMaskFormat,
-                                VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT |
-                                    VK_IMAGE_USAGE_TRANSFER_DST_BIT,
-                                1, "komorebi.view_mask"});
+        mask = vk::Image(
+            ctx_, {d.extent.width, d.extent.height, ViewVisibilityPass::kMaskFormat,
+                   VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT, 1,
+                   "komorebi.view_mask"});
     graph::ImportedImage out;
     out.image = mask.handle();
     out.view = mask.view();
@@ -207,8 +207,8 @@ Module::RecordedView Module::record_view(VkCommandBuffer cmd, const DappledSetti
     // Overwritten whole, after the reads of the frame that used it kFramesInFlight frames ago.
     out.initial = {kReaderStages, VK_ACCESS_2_NONE, VK_IMAGE_LAYOUT_UNDEFINED};
     out.final = kReadable;
-    graph.mark_output(add_copy_pass(graph, "view_visibility.export", frame.mask, graph.import_image("komorebi.view_mask", out),
-                                    d.extent));
+    graph.mark_output(add_copy_pass(graph, "view_visibility.export", frame.mask,
+                                    graph.import_image("komorebi.view_mask", out), d.extent));
     view_executor_.execute(view_executor_.compile(graph), cmd);
 
     RecordedView r;

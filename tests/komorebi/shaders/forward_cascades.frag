@@ -1,0 +1,26 @@
+#version 460
+// A forward shader's use of komorebi_cascades.glsl, compiled with the tests (a build error
+// if the include stops working outside view_visibility.comp): the cascades in set 1 from
+// binding 0, the fragment's position relative to the module's local origin from the vertex
+// shader. Its V is view_visibility's, which the receiver tests check against Embree.
+#extension GL_GOOGLE_include_directive : require
+#define KOMOREBI_CASCADE_SET 1
+#define KOMOREBI_CASCADE_BINDING 0
+#include "komorebi_cascades.glsl"
+
+layout(location = 0) in vec3 local_position;
+layout(location = 1) in vec3 normal;
+layout(location = 0) out vec4 color;
+
+layout(push_constant) uniform Sun {
+    vec4 direction_scale; // L (toward the sun), sun_scale
+    vec4 irradiance;      // rgb
+    int levels;           // ViewFrame::shader_levels.size()
+    float tan_alpha;      // ViewFrame::tan_alpha
+} sun;
+
+void main() {
+    float v = komorebi_cascade_visibility(local_position, sun.levels, sun.tan_alpha, gl_FragCoord.xy);
+    float cosine = max(dot(normalize(normal), sun.direction_scale.xyz), 0.0);
+    color = vec4(sun.irradiance.rgb * sun.direction_scale.w * v * cosine, 1.0);
+}
