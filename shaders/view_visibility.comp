@@ -19,6 +19,35 @@ layout(set = 0, binding = 15, rgba32f) uniform writeonly image2D positions;
 
 layout(push_constant) uniform PushBlock { ViewVisibilityPush pc; };
 
+// The local position the pixel at integer coordinates q sees (clamped to the view), and
+// whether it is a surface (not the sky).
+vec3 position_at(ivec2 q, ivec2 size, out bool surface) {
+    q = clamp(q, ivec2(0), size - 1);
+    float depth = texelFetch(view_depth, q, 0).r;
+    surface = pc.reversed_z == 1 ? depth > 0.0 : depth < 1.0;
+    vec2 ndc = (vec2(q) + 0.5) / vec2(size) * 2.0 - 1.0;
+    vec4 h = pc.inverse_view_proj * vec4(ndc, depth, 1.0);
+    return h.xyz / h.w;
+}
+
+// The surface's normal from the depth buffer: along each axis the neighbour nearer in
+// position (so an edge takes the side of the surface the pixel is on). Where both
+// neighbours of an axis are sky the surface is taken as facing the sun (no plane offset).
+vec3 normal_at(ivec2 pixel, ivec2 size, vec3 p) {
+    bool s0, s1;
+    vec3 axes[2];
+    for (int a = 0; a < 2; ++a) {
+        ivec2 step = a == 0 ? ivec2(1, 0) : ivec2(0, 1);
+        vec3 forward = position_at(pixel + step, size, s0) - p;
+        vec3 back = p - position_at(pixel - step, size, s1);
+        if (!s0 && !s1) return vec3(0.0);
+        axes[a] = !s1 || (s0 && dot(forward, forward) < dot(back, back)) ? forward : back;
+    }
+    vec3 n = cross(axes[0], axes[1]);
+    float len = length(n);
+    return len > 0.0 ? n / len : vec3(0.0);
+}
+
 void main() {
     ivec2 pixel = ivec2(gl_GlobalInvocationID.xy);
     ivec2 size = imageSize(mask);
@@ -30,11 +59,14 @@ void main() {
         if (pc.write_positions == 1) imageStore(positions, pixel, vec4(0.0));
         return;
     }
-    vec2 ndc = (vec2(pixel) + 0.5) / vec2(size) * 2.0 - 1.0;
-    vec4 h = pc.inverse_view_proj * vec4(ndc, depth, 1.0);
-    vec3 p = h.xyz / h.w;
-    // No light space this frame (the sun is down): every surface gets pc.origin.w.
-    float v = pc.origin.w >= 0.0 ? pc.origin.w : komorebi_cascade_visibility(p, pc.levels, pc.tan_alpha, vec2(pixel));
+    bool surface;
+    vec3 p = position_at(pixel, size, surface);
+    float v = pc.origin.w; // >= 0: no light space this frame (the sun is down), every surface gets it
+    if (v < 0.0) {
+        // Ground pixels need no normal (they read their level's V); others find their plane.
+        vec3 n = abs(p.y) <= kKomorebiGroundTolerance ? vec3(0, 1, 0) : normal_at(pixel, size, p);
+        v = komorebi_cascade_visibility(p, n, pc.levels, pc.tan_alpha, vec2(pixel));
+    }
     imageStore(mask, pixel, vec4(v));
     if (pc.write_positions == 1) imageStore(positions, pixel, vec4(p + pc.origin.xyz, 1.0));
 }

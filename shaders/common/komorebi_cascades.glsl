@@ -11,7 +11,7 @@
 //     +9..+12  each level's nearest depths (levels[k].nearest), nearest, clamp to edge
 //   Bind any image for levels that are not there (they are not read).
 //
-// Then komorebi_cascade_visibility(local_position, levels, tan_alpha, pixel) gives V in
+// Then komorebi_cascade_visibility(local_position, normal, levels, tan_alpha, pixel) gives V in
 // [0, 1] before n.L (multiply the sun's irradiance by V * sun_scale * max(0, dot(n, L))).
 // Ground receivers (y = 0) read their level's V; any other receiver finds its own distance
 // to the casters above it (a blocker search, then a disk of taps of radius t tan(alpha)), so
@@ -69,37 +69,56 @@ vec2 komorebi_vogel(int i, int n, float rotation) {
 // through texelFetch: on a CPU driver a sampler's filtering costs several times more).
 ivec2 komorebi_texel_at(vec2 t, vec2 size) { return clamp(ivec2(floor(t)), ivec2(0), ivec2(size) - 1); }
 
-// Transmittance toward the sun at continuous texel coordinates t for a receiver at depth
-// d_above (its depth plus the bias): each of the four texels around t blocks only where a
-// caster lies above the receiver, and the four blend bilinearly. Nearest texels would
-// quantize a kernel of a few texels to whole texels and make V step as the receiver moves.
-float komorebi_transmittance_above(sampler2D sun_map, sampler2D nearest, vec2 t, vec2 size, float d_above) {
+// The receiver's plane in the sun map: its depth along L at a lateral offset of one texel in
+// x and in y (texel coordinates; rows grow along -U). A caster counts as above the receiver
+// only where it lies above this plane, so a wall or a slope facing the sun does not shade
+// itself at the taps beside it. |n.L| is held at 0.2 or more: a surface almost parallel to
+// the sun's rays gets little light anyway, and its plane would leave every tap below it.
+vec2 komorebi_plane_gradient(LightSpaceGpu ls, vec3 n) {
+    float nl = dot(n, ls.L_texel.xyz);
+    nl = nl < 0.0 ? min(nl, -0.2) : max(nl, 0.2);
+    return -vec2(dot(n, ls.R_a0.xyz), -dot(n, ls.U_b0.xyz)) * ls.L_texel.w / nl;
+}
+
+// Transmittance toward the sun at continuous texel coordinates t for a receiver whose plane
+// lies at depth d_above (its depth plus the bias) at `centre` and slopes by `gradient` per
+// texel: each of the four texels around t blocks only where a caster lies above that plane,
+// and the four blend bilinearly. Nearest texels would quantize a kernel of a few texels to
+// whole texels and make V step as the receiver moves.
+float komorebi_transmittance_above(sampler2D sun_map, sampler2D nearest, vec2 t, vec2 size, vec2 centre,
+                                   float d_above, vec2 gradient) {
     vec2 f = t - 0.5;
     vec2 corner = floor(f);
     vec2 w = f - corner;
     vec2 uv = (corner + 1.0) / size; // the corner the four texels share
     vec4 n = textureGather(nearest, uv, 0);
     vec4 T = textureGather(sun_map, uv, 3);
-    vec4 v = mix(vec4(1.0), T, greaterThan(n, vec4(d_above)));
-    // Gather order: (i0, j1), (i1, j1), (i1, j0), (i0, j0).
+    // Gather order: (i0, j1), (i1, j1), (i1, j0), (i0, j0); texel centres at corner + 0.5.
+    vec2 c = corner + 0.5 - centre;
+    vec4 plane = d_above + vec4(dot(gradient, c + vec2(0, 1)), dot(gradient, c + vec2(1, 1)),
+                                dot(gradient, c + vec2(1, 0)), dot(gradient, c));
+    vec4 v = mix(vec4(1.0), T, greaterThan(n, plane));
     return mix(mix(v.w, v.z, w.x), mix(v.x, v.y, w.x), w.y);
 }
 
-// V of a receiver off the ground at light coordinates l (lateral a, b and depth d).
-float komorebi_off_ground_visibility(LightSpaceGpu ls, sampler2D sun_map, sampler2D nearest, vec3 l,
+// V of a receiver off the ground at light coordinates l (lateral a, b and depth d) with
+// unit normal n (either side).
+float komorebi_off_ground_visibility(LightSpaceGpu ls, sampler2D sun_map, sampler2D nearest, vec3 l, vec3 normal,
                                      float tan_alpha, float rotation) {
     vec2 centre = light_to_texel(ls, l.xy);
     vec2 size = ls.map.xy;
     float d = l.z - ls.map.z;
     float texel = ls.L_texel.w;
     float bias = 1.5 * texel + 0.01; // metres along L: the receiver's own surface
+    vec2 gradient = komorebi_plane_gradient(ls, normal);
     float search = clamp((ls.map.w - d) * tan_alpha / texel, 1.0, 127.0);
 
     float blockers = 0.0, depth_sum = 0.0;
     for (int i = 0; i < kKomorebiSearchTaps; ++i) {
         ivec2 tap = komorebi_texel_at(centre + komorebi_vogel(i, kKomorebiSearchTaps, rotation) * search, size);
+        float d_tap = d + dot(gradient, vec2(tap) + 0.5 - centre); // the receiver's plane there
         vec2 extremes = texelFetch(nearest, tap, 0).rg;
-        if (extremes.x <= d + bias) continue; // nothing above the receiver on this ray
+        if (extremes.x <= d_tap + bias) continue; // nothing above the receiver on this ray
         vec4 sums = texelFetch(sun_map, tap, 0);
         // The opacity-weighted mean counts every caster on the ray. Use it when every caster
         // lies above the receiver; when the lowest is the receiver's own surface, take one
@@ -108,22 +127,22 @@ float komorebi_off_ground_visibility(LightSpaceGpu ls, sampler2D sun_map, sample
         // too far for a deep canopy).
         float lowest = -extremes.y;
         float mean = sums.y > 0.0 ? sums.x / sums.y : extremes.x;
-        if (abs(lowest - d) <= bias && sums.y > 1.0)
+        if (abs(lowest - d_tap) <= bias && sums.y > 1.0)
             mean = (sums.x - lowest) / (sums.y - 1.0);
-        else if (lowest < d - bias)
+        else if (lowest < d_tap - bias)
             mean = extremes.x;
-        depth_sum += mean > d + bias ? mean : extremes.x;
+        depth_sum += mean > d_tap + bias ? mean : extremes.x;
         blockers += 1.0;
     }
     if (blockers == 0.0) return 1.0;
     float t = depth_sum / blockers - d;
     float radius = t * tan_alpha / texel;
-    if (radius < 0.5) return komorebi_transmittance_above(sun_map, nearest, centre, size, d + bias);
+    if (radius < 0.5) return komorebi_transmittance_above(sun_map, nearest, centre, size, centre, d + bias, gradient);
     float sum = 0.0;
     for (int i = 0; i < kKomorebiKernelTaps; ++i)
         sum += komorebi_transmittance_above(sun_map, nearest,
                                             centre + komorebi_vogel(i, kKomorebiKernelTaps, rotation) * radius, size,
-                                            d + bias);
+                                            centre, d + bias, gradient);
     return sum / float(kKomorebiKernelTaps);
 }
 
@@ -139,17 +158,18 @@ float komorebi_level_weight(CascadeLevelGpu lv, vec3 l) {
 }
 
 float komorebi_level_visibility(CascadeLevelGpu lv, sampler2D visibility, sampler2D sun_map, sampler2D nearest,
-                                vec3 p, vec3 l, float tan_alpha, float rotation) {
+                                vec3 p, vec3 n, vec3 l, float tan_alpha, float rotation) {
     if (lv.uniform_visibility >= 0.0) return lv.uniform_visibility;
     if (abs(p.y) <= kKomorebiGroundTolerance)
         return textureLod(visibility, light_to_texel(lv.ls, l.xy) / lv.ls.map.xy, 0.0).r;
-    return komorebi_off_ground_visibility(lv.ls, sun_map, nearest, l, tan_alpha, rotation);
+    return komorebi_off_ground_visibility(lv.ls, sun_map, nearest, l, n, tan_alpha, rotation);
 }
 
-// V at `p` (relative to the module's local origin) from the first `levels` levels;
+// V at `p` (relative to the module's local origin) on a surface of unit normal `n` (either
+// side; the geometric normal: it places the receiver's plane) from the first `levels` levels;
 // `tan_alpha` is the sun's angular radius's tangent (ViewFrame::tan_alpha), `pixel` the
 // screen pixel (gl_FragCoord.xy in a fragment shader), which turns the tap pattern.
-float komorebi_cascade_visibility(vec3 p, int levels, float tan_alpha, vec2 pixel) {
+float komorebi_cascade_visibility(vec3 p, vec3 n, int levels, float tan_alpha, vec2 pixel) {
     // Interleaved gradient noise turns each pixel's tap pattern (deterministic).
     float rotation = 6.2831853 * fract(52.9829189 * fract(dot(floor(pixel) + 0.5, vec2(0.06711056, 0.00583715))));
     // Finest level first: each takes its weight of what the finer ones left; beyond the
@@ -161,14 +181,14 @@ float komorebi_cascade_visibility(vec3 p, int levels, float tan_alpha, vec2 pixe
         float w = komorebi_level_weight(lv, l) * left;
         if (w <= 0.0) continue;
         float vk =
-            k == 0   ? komorebi_level_visibility(lv, komorebi_visibility0, komorebi_sun_map0, komorebi_nearest0, p, l,
-                                                 tan_alpha, rotation)
-            : k == 1 ? komorebi_level_visibility(lv, komorebi_visibility1, komorebi_sun_map1, komorebi_nearest1, p, l,
-                                                 tan_alpha, rotation)
-            : k == 2 ? komorebi_level_visibility(lv, komorebi_visibility2, komorebi_sun_map2, komorebi_nearest2, p, l,
-                                                 tan_alpha, rotation)
-                     : komorebi_level_visibility(lv, komorebi_visibility3, komorebi_sun_map3, komorebi_nearest3, p, l,
-                                                 tan_alpha, rotation);
+            k == 0   ? komorebi_level_visibility(lv, komorebi_visibility0, komorebi_sun_map0, komorebi_nearest0, p, n,
+                                                 l, tan_alpha, rotation)
+            : k == 1 ? komorebi_level_visibility(lv, komorebi_visibility1, komorebi_sun_map1, komorebi_nearest1, p, n,
+                                                 l, tan_alpha, rotation)
+            : k == 2 ? komorebi_level_visibility(lv, komorebi_visibility2, komorebi_sun_map2, komorebi_nearest2, p, n,
+                                                 l, tan_alpha, rotation)
+                     : komorebi_level_visibility(lv, komorebi_visibility3, komorebi_sun_map3, komorebi_nearest3, p, n,
+                                                 l, tan_alpha, rotation);
         v += w * vk;
         left -= w;
     }

@@ -156,9 +156,10 @@ TEST_F(GpuTest, HillsideUnderATreeFindsItsOwnDistance) {
         compare_with_reference(s, view, setup, [](const glm::dvec3& p) { return p.y > 0.05 && p.z < 1.5; });
     print("15 degree hillside under the maple", c);
     ASSERT_GT(c.pixels, 1000u);
-    // Measured 0.034: receivers off the ground find their distance with a blocker search
-    // and 64 bilinear taps of the level's map, not the ground's kernel methods.
-    EXPECT_LT(c.rmse, 0.05);
+    // Measured 0.029: receivers off the ground find their distance with a blocker search
+    // and 64 bilinear taps of the level's map above their own plane, one distance for the
+    // whole canopy (the ground's layered method gives each height slab its own).
+    EXPECT_LT(c.rmse, 0.035);
     EXPECT_NEAR(c.mean, c.mean_ref, 0.02) << "energy";
 }
 
@@ -178,10 +179,10 @@ TEST_F(GpuTest, TableTopAndBoxSideUnderATree) {
     print("box side facing the sun", side);
     ASSERT_GT(top.pixels, 100u);
     ASSERT_GT(side.pixels, 50u);
-    EXPECT_LT(top.rmse, 0.05);  // measured 0.039
-    EXPECT_LT(side.rmse, 0.10); // measured 0.079, 8 % too dark on average
+    EXPECT_LT(top.rmse, 0.05);   // measured 0.040
+    EXPECT_LT(side.rmse, 0.035); // measured 0.029 (0.079 before taps compared casters with the side's own plane)
     EXPECT_NEAR(top.mean, top.mean_ref, 0.02);
-    EXPECT_NEAR(side.mean, side.mean_ref, 0.04);
+    EXPECT_NEAR(side.mean, side.mean_ref, 0.01);
 }
 
 TEST_F(GpuTest, PatternHoldsStillAsTheCameraMoves) {

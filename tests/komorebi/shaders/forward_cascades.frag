@@ -20,7 +20,7 @@ layout(push_constant) uniform Sun {
 } sun;
 
 void main() {
-    float v = komorebi_cascade_visibility(local_position, sun.levels, sun.tan_alpha, gl_FragCoord.xy);
+    float v = komorebi_cascade_visibility(local_position, normalize(normal), sun.levels, sun.tan_alpha, gl_FragCoord.xy);
     float cosine = max(dot(normalize(normal), sun.direction_scale.xyz), 0.0);
     color = vec4(sun.irradiance.rgb * sun.direction_scale.w * v * cosine, 1.0);
 }
