@@ -17,7 +17,7 @@ namespace kmr::bench {
 
 namespace {
 
-constexpr double kElevation = 60, kAzimuth = 180;
+constexpr double kElevation = 60, kLowElevation = 15, kAzimuth = 180;
 // view_visibility's taps (shaders/view_visibility.comp): a ground pixel reads its level's V
 // bilinearly (4 texels); any other pixel runs a 16-tap blocker search (sums and nearest
 // depths: 2 reads a tap) and 64 kernel taps of two 4-texel gathers. Pixels in a blend zone
@@ -32,6 +32,7 @@ struct ViewCase {
     uint32_t width = 1280, height = 720;
     bool still = false;
     bool rmse = false;
+    double elevation = kElevation;
 };
 
 /// A forest of `trees` at the 150 m forest's density (40 trees), so that only its extent grows.
@@ -46,8 +47,8 @@ scene::Scene forest_of(uint32_t trees) {
 /// within level 0, the reference's sampling noise removed (two seeds: their difference
 /// measures it).
 std::pair<double, size_t> ground_rmse(const scene::Scene& s, const HeadlessResult& res, const Camera& camera,
-                                      double within) {
-    const sun::SunFrame sun = sun::make_sun_frame(kElevation, kAzimuth);
+                                      double within, double elevation) {
+    const sun::SunFrame sun = sun::make_sun_frame(elevation, kAzimuth);
     const reference::ReferenceScene ref(s);
     reference::Options a, b;
     a.samples = b.samples = 256;
@@ -76,9 +77,9 @@ ViewRow run_case(const vk::Context& ctx, const ViewCase& c, int frames) {
     std::printf("view: %s, %s, %ux%u%s\n", c.varies.c_str(), c.scene_name.c_str(), c.width, c.height,
                 c.still ? ", still" : "");
     std::fflush(stdout);
-    const sun::SunFrame sun = sun::make_sun_frame(kElevation, kAzimuth);
+    const sun::SunFrame sun = sun::make_sun_frame(c.elevation, kAzimuth);
     HeadlessRequest r;
-    r.settings.sun_elevation_deg = kElevation;
+    r.settings.sun_elevation_deg = c.elevation;
     r.settings.sun_azimuth_deg = kAzimuth;
     r.view_width = c.width;
     r.view_height = c.height;
@@ -121,7 +122,7 @@ ViewRow run_case(const vk::Context& ctx, const ViewCase& c, int frames) {
     row.reads_per_pixel = (1.0 - row.off_ground_share) * kGroundReads + row.off_ground_share * kOffGroundReads;
     if (c.rmse) {
         const CascadeOptions levels;
-        std::tie(row.rmse, row.rmse_pixels) = ground_rmse(c.scene, res, r.camera, levels.first_distance);
+        std::tie(row.rmse, row.rmse_pixels) = ground_rmse(c.scene, res, r.camera, levels.first_distance, c.elevation);
     }
     return row;
 }
@@ -142,6 +143,8 @@ std::vector<ViewRow> run_view_rows(const vk::Context& ctx, int frames, bool quic
         run_case(ctx, {"scene", "glade (two dense trees, ground mesh)", glade, 2, 1280, 720, false, true}, frames));
     rows.push_back(run_case(ctx, {"scene", "forest (150 m, ground mesh)", scene::builtin_scene("forest"), 40}, frames));
     rows.push_back(run_case(ctx, {"reuse", "sample garden", garden, 3, 1280, 720, true}, frames));
+    rows.push_back(run_case(ctx, {"sun", "sample garden, sun 15°", garden, 3, 1280, 720, false, false, kLowElevation},
+                            frames));
     for (const auto& [w, h] : {std::pair{640u, 360u}, {1920u, 1080u}})
         rows.push_back(run_case(ctx, {"pixels", "sample garden", garden, 3, w, h}, frames));
     for (uint32_t trees : {1u, 10u, 40u, 160u}) {
@@ -190,7 +193,7 @@ nlohmann::json view_json(const std::vector<ViewRow>& rows) {
 std::string view_markdown(const std::vector<ViewRow>& rows) {
     if (rows.empty()) return "";
     std::ostringstream o;
-    o << "#### The per-pixel view (kmr::Module, cascades, auto; eye level in a crown's shade, sun 60° S; frame ms by "
+    o << "#### The per-pixel view (kmr::Module, cascades, auto; eye level in a crown's shade, sun 60° S unless the row says; frame ms by "
          "the CPU clock, median of "
       << rows.front().wall.count << " frames)\n\n"
       << "| varies | scene | trees | view | levels (texel, map) | level 0 | computed texels (M) | their images MiB | "
