@@ -143,8 +143,8 @@ std::vector<ViewRow> run_view_rows(const vk::Context& ctx, int frames, bool quic
         run_case(ctx, {"scene", "glade (two dense trees, ground mesh)", glade, 2, 1280, 720, false, true}, frames));
     rows.push_back(run_case(ctx, {"scene", "forest (150 m, ground mesh)", scene::builtin_scene("forest"), 40}, frames));
     rows.push_back(run_case(ctx, {"reuse", "sample garden", garden, 3, 1280, 720, true}, frames));
-    rows.push_back(run_case(ctx, {"sun", "sample garden, sun 15°", garden, 3, 1280, 720, false, false, kLowElevation},
-                            frames));
+    rows.push_back(
+        run_case(ctx, {"sun", "sample garden, sun 15°", garden, 3, 1280, 720, false, false, kLowElevation}, frames));
     for (const auto& [w, h] : {std::pair{640u, 360u}, {1920u, 1080u}})
         rows.push_back(run_case(ctx, {"pixels", "sample garden", garden, 3, w, h}, frames));
     for (uint32_t trees : {1u, 10u, 40u, 160u}) {
@@ -193,7 +193,8 @@ nlohmann::json view_json(const std::vector<ViewRow>& rows) {
 std::string view_markdown(const std::vector<ViewRow>& rows) {
     if (rows.empty()) return "";
     std::ostringstream o;
-    o << "#### The per-pixel view (kmr::Module, cascades, auto; eye level in a crown's shade, sun 60° S unless the row says; frame ms by "
+    o << "#### The per-pixel view (kmr::Module, cascades, auto; eye level in a crown's shade, sun 60° S unless the row "
+         "says; frame ms by "
          "the CPU clock, median of "
       << rows.front().wall.count << " frames)\n\n"
       << "| varies | scene | trees | view | levels (texel, map) | level 0 | computed texels (M) | their images MiB | "

@@ -137,8 +137,8 @@ int run(int argc, char** argv) {
                      kernel_method_name(f.method), f.method_reason.c_str());
         if (f.ls.kernel_capped)
             std::fprintf(stderr,
-                         "note: texel coarsened so that no kernel exceeds %d texels (low sun: large, soft spots)\n",
-                         SunKernelPass::kMaxRadius - 1);
+                         "note: texel coarsened so that no kernel exceeds %.0f texels (low sun: large, soft spots)\n",
+                         f.ls.max_kernel_radius_texels);
         if (f.ls.capped)
             std::fprintf(stderr,
                          "note: the sun map reached its size limit; the ground is sampled coarser than asked\n");

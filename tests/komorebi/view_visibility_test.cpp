@@ -138,6 +138,29 @@ TEST_F(GpuTest, GroundUnderATreeAtEyeLevelMatchesTheReference) {
     EXPECT_NEAR(c.mean, c.mean_ref, 0.01) << "energy";
 }
 
+TEST_F(GpuTest, GroundInALowSunsShadeMatchesTheReference) {
+    // A 15 degree sun from the south throws the maple's shade 11-40 m north: the gaps are
+    // 12-35 m from the ground along the rays, and the levels' texels are coarsened so that no
+    // kernel exceeds CascadeOptions::kMaxKernelTexels (level 0: 8.3 mm, not 2.6 mm).
+    scene::Scene s = scene::procedural_tree(scene::tree_preset("maple"), 1);
+    s.append(scene::ground_plane(45));
+    ViewSetup setup;
+    setup.elevation = 15;
+    setup.camera.position = {1.5, 1.6, -16.0};
+    setup.camera.target = {-0.5, 0.0, -21.0};
+    setup.camera.vertical_fov_deg = 60;
+    const ViewPixels view = render_view(*ctx, s, setup);
+    const Comparison c = compare_with_reference(s, view, setup, on_ground);
+    print("ground in the maple's shade, sun 15 degrees", c);
+    ASSERT_GT(c.pixels, 2000u);
+    EXPECT_LT(c.mean_ref, 0.6) << "the view must see the crown's shade";
+    // Measured 0.053 with V 3.4 % too bright on average: not the 0.02 of a 60 degree sun.
+    // brute, layered with 4 or 8 slabs, and the uncoarsened 2.6 mm texel all give the same
+    // 0.053, so it is neither the kernel method nor the texel; where it comes from is open.
+    EXPECT_LT(c.rmse, 0.06);
+    EXPECT_NEAR(c.mean, c.mean_ref, 0.025) << "energy";
+}
+
 TEST_F(GpuTest, HillsideUnderATreeFindsItsOwnDistance) {
     // A 15 degree slope rising northward from y = 0.05 under the maple's crown.
     scene::Scene s = scene::procedural_tree(scene::tree_preset("maple"), 1);

@@ -19,10 +19,11 @@ DappledLight::DappledLight(const vk::Context& ctx, const GpuScene& scene, const 
 DappledLight::~DappledLight() = default;
 
 DappledFrame DappledLight::add_passes(graph::RenderGraph& graph, const DappledSettings& s) {
-    return add_level_passes(graph, s, true);
+    return add_level_passes(graph, s, LevelLimits{});
 }
 
-DappledFrame DappledLight::add_level_passes(graph::RenderGraph& graph, const DappledSettings& s, bool allow_layered) {
+DappledFrame DappledLight::add_level_passes(graph::RenderGraph& graph, const DappledSettings& s,
+                                            const LevelLimits& limits) {
     DappledFrame frame;
     const sun::SunFrame sun = sun::make_sun_frame(s.sun_elevation_deg, s.sun_azimuth_deg);
     const sun::Shape& shape = kernel_.shape();
@@ -35,7 +36,7 @@ DappledFrame DappledLight::add_level_passes(graph::RenderGraph& graph, const Dap
 
     MethodQuery query;
     query.requested = s.method;
-    query.allow_layered = allow_layered;
+    query.allow_layered = limits.allow_layered;
     LightSpaceRequest& request = query.light;
     request.sun = sun;
     request.sun_radius_deg = shape.desc().radius_deg;
@@ -45,7 +46,7 @@ DappledFrame DappledLight::add_level_passes(graph::RenderGraph& graph, const Dap
     request.local_origin = scene_.origin();
     request.max_map_size = s.max_sun_map_size;
     request.forced_map_size = s.sun_map_size;
-    request.max_kernel_radius = SunKernelPass::kMaxRadius - 1; // the fractional blend reads r0 + 1
+    request.max_kernel_radius = limits.max_kernel_texels;
     const MethodChoice choice = choose_method(query);
     frame.ls = choice.ls;
 
@@ -156,7 +157,7 @@ ViewFrame DappledLight::add_view(graph::RenderGraph& graph, const DappledSetting
             ++out.levels_reused;
             continue;
         }
-        out.levels.push_back(add_level_passes(graph, s, k == 0));
+        out.levels.push_back(add_level_passes(graph, s, LevelLimits{k == 0, CascadeOptions::kMaxKernelTexels}));
         if (reuse) reuse->keep(graph, k, s, out.levels.back());
         if (!out.levels.back().sun_up) break; // fully eclipsed: one level says V = 0
     }

@@ -22,6 +22,12 @@ namespace kmr {
 
 struct CascadeOptions {
     static constexpr int kMaxLevels = 4;
+    /// The widest kernel a level's map may hold, in its texels: a level whose pixel
+    /// footprint would give wider kernels (a low sun: the light texel is the ground texel x
+    /// sin e, the canopy tens of metres along the rays) gets a coarser texel instead. At 24
+    /// the narrowest sun images (the canopy's bottom, a third of its top's distance) keep a
+    /// radius of ~8 texels, enough for a crescent, and a 15 degree sun's maps shrink ~8x.
+    static constexpr double kMaxKernelTexels = 24.0;
     /// 4 levels: at eye level (1.6 m) with a 50 degree field of view, level 0 (6 m) holds the
     /// ground where sun images span several pixels; each further level doubles to triples
     /// the distance at half the pixel footprint, and the last reaches max_distance.

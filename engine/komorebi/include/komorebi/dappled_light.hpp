@@ -135,8 +135,15 @@ class DappledLight {
     const sun::Shape& shape() const { return kernel_.shape(); }
 
   private:
-    /// add_passes, with auto's choice limited on a view's coarser levels (MethodQuery::allow_layered).
-    DappledFrame add_level_passes(graph::RenderGraph& graph, const DappledSettings& settings, bool allow_layered);
+    /// What a view's cascade level changes in add_passes.
+    struct LevelLimits {
+        bool allow_layered = true; ///< MethodQuery::allow_layered: off on a view's coarser levels
+        /// The widest kernel in texels (LightSpaceRequest::max_kernel_radius): the kernel
+        /// pass's limit, CascadeOptions::kMaxKernelTexels on a view's levels.
+        double max_kernel_texels = SunKernelPass::kMaxRadius - 1; // the fractional blend reads r0 + 1
+    };
+    DappledFrame add_level_passes(graph::RenderGraph& graph, const DappledSettings& settings,
+                                  const LevelLimits& limits);
 
     const vk::Context& ctx_;
     const GpuScene& scene_;
