@@ -138,25 +138,39 @@ TEST_F(GpuTest, GroundUnderATreeAtEyeLevelMatchesTheReference) {
     EXPECT_NEAR(c.mean, c.mean_ref, 0.01) << "energy";
 }
 
-TEST_F(GpuTest, GroundInALowSunsShadeMatchesTheReference) {
-    // A 15 degree sun from the south throws the maple's shade 11-40 m north: the gaps are
-    // 12-35 m from the ground along the rays, and the levels' texels are coarsened so that no
-    // kernel exceeds CascadeOptions::kMaxKernelTexels (level 0: 8.3 mm, not 2.6 mm).
-    scene::Scene s = scene::procedural_tree(scene::tree_preset("maple"), 1);
-    s.append(scene::ground_plane(45));
+// A 15 degree sun from the south throws a crown's shade 11-40 m north: the gaps are 12-35 m
+// from the ground along the rays, and the levels' texels are coarsened so that no kernel
+// exceeds CascadeOptions::kMaxKernelTexels (level 0: 8.3 mm, not 2.6 mm).
+Comparison low_sun_shade(const vk::Context& ctx, const scene::Scene& s, const Camera& camera, const char* what) {
     ViewSetup setup;
     setup.elevation = 15;
-    setup.camera.position = {1.5, 1.6, -16.0};
-    setup.camera.target = {-0.5, 0.0, -21.0};
-    setup.camera.vertical_fov_deg = 60;
-    const ViewPixels view = render_view(*ctx, s, setup);
+    setup.camera = camera;
+    const ViewPixels view = render_view(ctx, s, setup);
     const Comparison c = compare_with_reference(s, view, setup, on_ground);
-    print("ground in the maple's shade, sun 15 degrees", c);
+    print(what, c);
+    return c;
+}
+
+TEST_F(GpuTest, GroundInALowSunsShadeMatchesTheReference) {
+    // The garden's maple (trunk at -3, -2), standing 15 m north of it in its shade.
+    const Comparison c = low_sun_shade(*ctx, scene::sample_garden(), Camera{{-2, 1.6, -17}, {-3.5, 0, -21}, 60},
+                                       "the garden maple's shade, sun 15 degrees");
     ASSERT_GT(c.pixels, 2000u);
     EXPECT_LT(c.mean_ref, 0.6) << "the view must see the crown's shade";
-    // Measured 0.053 with V 3.4 % too bright on average: not the 0.02 of a 60 degree sun.
-    // brute, layered with 4 or 8 slabs, and the uncoarsened 2.6 mm texel all give the same
-    // 0.053, so it is neither the kernel method nor the texel; where it comes from is open.
+    EXPECT_LT(c.rmse, 0.02); // measured 0.012
+    EXPECT_NEAR(c.mean, c.mean_ref, 0.01) << "energy";
+}
+
+TEST_F(GpuTest, LoneMapleInALowSunsShade) {
+    // The same maple alone at the origin on a 90 m ground plane, seen from a like place. It
+    // measures 0.053 with V 3.4 % too bright on average, where the garden gives 0.012; brute,
+    // layered with 4 or 8 slabs and the uncoarsened 2.6 mm texel all give the same 0.053, so it
+    // is neither the kernel method nor the texel. Why is open: the bound keeps it from growing.
+    scene::Scene s = scene::procedural_tree(scene::tree_preset("maple"), 1);
+    s.append(scene::ground_plane(45));
+    const Comparison c =
+        low_sun_shade(*ctx, s, Camera{{1.5, 1.6, -16}, {-0.5, 0, -21}, 60}, "a lone maple's shade, sun 15 degrees");
+    ASSERT_GT(c.pixels, 2000u);
     EXPECT_LT(c.rmse, 0.06);
     EXPECT_NEAR(c.mean, c.mean_ref, 0.025) << "energy";
 }
