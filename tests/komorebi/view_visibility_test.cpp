@@ -162,10 +162,12 @@ TEST_F(GpuTest, GroundInALowSunsShadeMatchesTheReference) {
 }
 
 TEST_F(GpuTest, LoneMapleInALowSunsShade) {
-    // The same maple alone at the origin on a 90 m ground plane, seen from a like place. It
-    // measures 0.053 with V 3.4 % too bright on average, where the garden gives 0.012; brute,
-    // layered with 4 or 8 slabs and the uncoarsened 2.6 mm texel all give the same 0.053, so it
-    // is neither the kernel method nor the texel. Why is open: the bound keeps it from growing.
+    // The same maple alone at the origin on a 90 m ground plane, looking a few metres deeper
+    // into its shade than the garden test. It measures 0.053 with V 3.4 % too bright on
+    // average; from the garden test's place relative to the trunk it gives 0.011, and brute,
+    // layered with 4 or 8 slabs, the uncoarsened 2.6 mm texel and a ground that casts nothing
+    // all give the same 0.053, so it is neither the kernel method, the texel nor the ground.
+    // Why is open: the bound keeps it from growing.
     scene::Scene s = scene::procedural_tree(scene::tree_preset("maple"), 1);
     s.append(scene::ground_plane(45));
     const Comparison c =
