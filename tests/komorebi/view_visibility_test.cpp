@@ -163,18 +163,18 @@ TEST_F(GpuTest, GroundInALowSunsShadeMatchesTheReference) {
 
 TEST_F(GpuTest, LoneMapleInALowSunsShade) {
     // The same maple alone at the origin on a 90 m ground plane, looking a few metres deeper
-    // into its shade than the garden test. It measures 0.053 with V 3.4 % too bright on
-    // average; from the garden test's place relative to the trunk it gives 0.011, and brute,
-    // layered with 4 or 8 slabs, the uncoarsened 2.6 mm texel and a ground that casts nothing
-    // all give the same 0.053, so it is neither the kernel method, the texel nor the ground.
-    // Why is open: the bound keeps it from growing.
+    // into its shade. The ground nearest the camera lies at level 0's southern edge; when the
+    // level faded into the next over a band inside its receivers, that band reached ~1.3 m
+    // into the ground at 15 degrees (texels stretch 1/sin e along the azimuth) and V there
+    // came out 3.4 % too bright (RMSE 0.053). The band now lies outside them
+    // (CascadeOptions::kBlendTexels): measured 0.012, no bias.
     scene::Scene s = scene::procedural_tree(scene::tree_preset("maple"), 1);
     s.append(scene::ground_plane(45));
     const Comparison c =
         low_sun_shade(*ctx, s, Camera{{1.5, 1.6, -16}, {-0.5, 0, -21}, 60}, "a lone maple's shade, sun 15 degrees");
     ASSERT_GT(c.pixels, 2000u);
-    EXPECT_LT(c.rmse, 0.06);
-    EXPECT_NEAR(c.mean, c.mean_ref, 0.025) << "energy";
+    EXPECT_LT(c.rmse, 0.02);
+    EXPECT_NEAR(c.mean, c.mean_ref, 0.01) << "energy";
 }
 
 TEST_F(GpuTest, HillsideUnderATreeFindsItsOwnDistance) {

@@ -12,7 +12,8 @@ namespace {
 double refined_texel_scale(const LightSpace& ls) {
     const double r = ls.max_kernel_radius_texels;
     if (r < kAutoRefineFrom || r >= kAutoMinKernelTexels || ls.capped || ls.kernel_capped) return 1.0;
-    const double side = double(std::max(ls.width, ls.height));
+    // The receivers' own extent: a view level's blend band (edge_texels) does not count.
+    const double side = double(std::max(ls.width, ls.height)) - 2.0 * ls.edge_texels;
     return std::min(1.0, std::max({r / kAutoMinKernelTexels, 0.5, side / kAutoRefinedMapMax}));
 }
 

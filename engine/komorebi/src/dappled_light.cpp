@@ -47,6 +47,7 @@ DappledFrame DappledLight::add_level_passes(graph::RenderGraph& graph, const Dap
     request.max_map_size = s.max_sun_map_size;
     request.forced_map_size = s.sun_map_size;
     request.max_kernel_radius = limits.max_kernel_texels;
+    request.edge_texels = limits.edge_texels;
     const MethodChoice choice = choose_method(query);
     frame.ls = choice.ls;
 
@@ -157,7 +158,8 @@ ViewFrame DappledLight::add_view(graph::RenderGraph& graph, const DappledSetting
             ++out.levels_reused;
             continue;
         }
-        out.levels.push_back(add_level_passes(graph, s, LevelLimits{k == 0, CascadeOptions::kMaxKernelTexels}));
+        out.levels.push_back(add_level_passes(
+            graph, s, LevelLimits{k == 0, CascadeOptions::kMaxKernelTexels, CascadeOptions::kBlendTexels + 2}));
         if (reuse) reuse->keep(graph, k, s, out.levels.back());
         if (!out.levels.back().sun_up) break; // fully eclipsed: one level says V = 0
     }

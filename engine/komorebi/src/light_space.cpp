@@ -109,6 +109,9 @@ LightSpace fit_light_space(const LightSpaceRequest& q) {
         ls.kernel_capped = true;
     }
     ls.texel = texel;
+    ls.edge_texels = q.edge_texels;
+    lo -= glm::dvec2(q.edge_texels * texel);
+    hi += glm::dvec2(q.edge_texels * texel);
     // Snap the corner to whole texels from the local origin.
     ls.a0 = std::floor(lo.x / texel) * texel;
     const double b_top = std::ceil(hi.y / texel) * texel;

@@ -69,9 +69,12 @@ std::vector<CascadeLevelGpu> ViewVisibilityPass::shader_levels(std::span<const D
         CascadeLevelGpu lv{};
         lv.ls = pack(f.ls);
         lv.margin = float(std::ceil(f.ls.max_kernel_radius_texels) + 1.0);
-        // Wide enough that the two levels' sampling differences fade out unseen, narrow
-        // enough that the finer level keeps most of its window.
-        lv.blend = float(std::max(8.0, 0.05 * std::min(f.ls.width, f.ls.height)));
+        // A view level's band outside its receivers (CascadeOptions::kBlendTexels; the map's
+        // 2 more texels cover the margin's rounding); otherwise wide enough that the two
+        // levels' sampling differences fade out unseen, narrow enough that the finer level
+        // keeps most of its window.
+        lv.blend = f.ls.edge_texels > 2 ? float(f.ls.edge_texels - 2)
+                                        : float(std::max(8.0, 0.05 * std::min(f.ls.width, f.ls.height)));
         lv.uniform_visibility = f.active ? -1.0f : f.uniform_visibility;
         out.push_back(lv);
     }

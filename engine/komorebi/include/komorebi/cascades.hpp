@@ -28,6 +28,11 @@ struct CascadeOptions {
     /// the narrowest sun images (the canopy's bottom, a third of its top's distance) keep a
     /// radius of ~8 texels, enough for a crescent, and a 15 degree sun's maps shrink ~8x.
     static constexpr double kMaxKernelTexels = 24.0;
+    /// Texels over which a level fades into the next coarser one (view_visibility), in a
+    /// band each level's map adds around its receivers, so the level holds all of them at
+    /// full weight: at a low sun a band inside would reach metres into the ground it serves
+    /// (its texels stretch 1/sin e along the azimuth there).
+    static constexpr uint32_t kBlendTexels = 16;
     /// 4 levels: at eye level (1.6 m) with a 50 degree field of view, level 0 (6 m) holds the
     /// ground where sun images span several pixels; each further level doubles to triples
     /// the distance at half the pixel footprint, and the last reaches max_distance.

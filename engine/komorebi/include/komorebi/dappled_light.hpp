@@ -141,6 +141,7 @@ class DappledLight {
         /// The widest kernel in texels (LightSpaceRequest::max_kernel_radius): the kernel
         /// pass's limit, CascadeOptions::kMaxKernelTexels on a view's levels.
         double max_kernel_texels = SunKernelPass::kMaxRadius - 1; // the fractional blend reads r0 + 1
+        uint32_t edge_texels = 0; ///< LightSpaceRequest::edge_texels: a view level's blend band
     };
     DappledFrame add_level_passes(graph::RenderGraph& graph, const DappledSettings& settings,
                                   const LevelLimits& limits);

@@ -38,6 +38,9 @@ struct LightSpaceRequest {
     /// Largest kernel radius (texels) the kernel pass can evaluate exactly; the texel is
     /// coarsened so that no receiver needs more (very low suns: spots are large and soft).
     double max_kernel_radius = 126.0;
+    /// Texels added on every side beyond the kernels' margin: a view's cascade level fades
+    /// into the next over a band there, outside the receivers it must serve.
+    uint32_t edge_texels = 0;
 };
 
 /// The fitted frame.
@@ -51,6 +54,7 @@ struct LightSpace {
     double max_kernel_radius_texels = 0; ///< t_max tan(alpha) / s over the receivers
     bool capped = false;                 ///< the wanted texel density exceeded max_map_size
     bool kernel_capped = false;          ///< the texel was coarsened to keep kernels <= max_kernel_radius
+    uint32_t edge_texels = 0;            ///< LightSpaceRequest::edge_texels
 
     /// Light coordinates (a, b, d) of a world point.
     glm::dvec3 to_light(const glm::dvec3& world) const;
