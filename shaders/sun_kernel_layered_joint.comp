@@ -16,6 +16,8 @@
 #include "kernel_push.h"
 layout(push_constant) uniform PushBlock { JointPush pc; };
 #include "sun_kernel.glsl" // binding 0 (sat) is slab 0's SAT
+#define KOMOREBI_TILES_BINDING 26
+#include "kernel_tiles.glsl" // the view's marks only: mixed or unseen
 
 layout(local_size_x = 8, local_size_y = 8) in;
 
@@ -117,6 +119,7 @@ vec2 jitter(ivec2 p, int cell) {
 void main() {
     ivec2 p = ivec2(gl_GlobalInvocationID.xy);
     if (any(greaterThanEqual(p, map_size()))) return;
+    if (tile_class() == kTileUnseen) return; // the view reads no texel of it: V stays unwritten
     int count = pc.slab_count;
     int search = search_radius(p);
 

@@ -55,6 +55,7 @@ void main() {
     ivec2 p = ivec2(gl_GlobalInvocationID.xy);
     if (any(greaterThanEqual(p, map_size()))) return;
     uint tile = tile_class();
+    if (tile == kTileUnseen) return; // the view reads no texel of it: V stays unwritten
     if (tile != kTileMixed) { // a uniform tile: exact, and the whole workgroup stops here
         imageStore(visibility, p, vec4(tile == kTileOpen ? 1.0 : 0.0));
         return;

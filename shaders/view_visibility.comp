@@ -9,6 +9,7 @@
 #define KOMOREBI_CASCADE_SET 0
 #define KOMOREBI_CASCADE_BINDING 1
 #include "komorebi_cascades.glsl"
+#include "view_depth.glsl"
 
 layout(local_size_x = 8, local_size_y = 8) in;
 
@@ -22,12 +23,7 @@ layout(push_constant) uniform PushBlock { ViewVisibilityPush pc; };
 // The local position the pixel at integer coordinates q sees (clamped to the view), and
 // whether it is a surface (not the sky).
 vec3 position_at(ivec2 q, ivec2 size, out bool surface) {
-    q = clamp(q, ivec2(0), size - 1);
-    float depth = texelFetch(view_depth, q, 0).r;
-    surface = pc.reversed_z == 1 ? depth > 0.0 : depth < 1.0;
-    vec2 ndc = (vec2(q) + 0.5) / vec2(size) * 2.0 - 1.0;
-    vec4 h = pc.inverse_view_proj * vec4(ndc, depth, 1.0);
-    return h.xyz / h.w;
+    return komorebi_view_position(view_depth, pc.inverse_view_proj, pc.reversed_z, q, size, surface);
 }
 
 // The surface's normal from the depth buffer: along each axis the neighbour nearer in
@@ -52,9 +48,7 @@ void main() {
     ivec2 pixel = ivec2(gl_GlobalInvocationID.xy);
     ivec2 size = imageSize(mask);
     if (any(greaterThanEqual(pixel, size))) return;
-    float depth = texelFetch(view_depth, pixel, 0).r;
-    bool sky = pc.reversed_z == 1 ? depth <= 0.0 : depth >= 1.0;
-    if (sky) { // nothing to shade: V = 1, no position
+    if (!komorebi_is_surface(texelFetch(view_depth, pixel, 0).r, pc.reversed_z)) { // nothing to shade: V = 1, no position
         imageStore(mask, pixel, vec4(1.0));
         if (pc.write_positions == 1) imageStore(positions, pixel, vec4(0.0));
         return;

@@ -18,6 +18,7 @@ add_library(komorebi_core
   src/choose_method.cpp
   src/ground_map_pass.cpp
   src/cascades.cpp
+  src/view_tiles_pass.cpp
   src/view_visibility_pass.cpp
   src/dappled_light.cpp
   src/lighting_pass.cpp

@@ -108,6 +108,7 @@ int run(int argc, char** argv) {
     request.settings.separable.rank = o.separable_rank;
     request.settings.layers = o.layers;
     request.frames = o.frames;
+    request.clock_passes = o.clock_passes;
     request.cascades.levels = o.cascades;
     if (!o.visibility_out.empty() && !reference) request.ground_width = o.width, request.ground_height = o.height;
     if (!o.image_out.empty() || !o.view_visibility_out.empty())

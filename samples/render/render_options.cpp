@@ -84,6 +84,8 @@ RenderOptions parse_render_options(int argc, const char* const* argv) {
                    "the view's visibility per pixel (before n.L) and world positions: OpenEXR V, X, Y, Z, A");
     app.add_option("--profile-out", o.profile_out, "frame-time profile, JSON");
     app.add_option("--trace-out", o.trace_out, "per-pass GPU and CPU frame times as a Chrome trace (Perfetto)");
+    app.add_flag("--clock-passes", o.clock_passes,
+                 "time each pass by the CPU clock, one submission a pass (lavapipe's timestamps miss compute)");
     app.add_option("--graph-out", o.graph_out, "compiled render graph, Graphviz DOT");
     app.add_option("--frames", o.frames, "render the frame N times for timing (default 1)");
     app.add_option("--view-size", view_size, "rendered view WxH (default 1280x720)");

@@ -37,6 +37,7 @@ struct RenderOptions {
     std::string trace_out; ///< Chrome trace-event JSON (Perfetto)
     std::string graph_out; ///< DOT dump of the compiled graph
     uint32_t frames = 1;
+    bool clock_passes = false;
     uint32_t view_width = 1280, view_height = 720;
     std::optional<Camera> camera; ///< unset: framing the receivers
     std::string display = "srgb"; ///< srgb | gamma (the thesis's y = x^(1/2))

@@ -27,10 +27,14 @@ struct RowSumsPush {
 // The receiver search and the span tables: sun_kernel_brute, _sat and _tiles.comp.
 struct ReceiverKernelPush {
     LightSpaceGpu ls;
-    float tan_alpha;  // of the sun's angular radius
-    float max_radius; // kernel radii are clamped to this (texels): the span tables' reach
-    int table_radius; // radius the span tables were built for (sat's fractional blend)
-    int tiles_on;     // 1: the tile classes of kernel.tiles are bound, 0: every tile is mixed
+    float tan_alpha;   // of the sun's angular radius
+    float max_radius;  // kernel radii are clamped to this (texels): the span tables' reach
+    int table_radius;  // radius the span tables were built for (sat's fractional blend)
+    int tiles_on;      // 1: the tile classes of kernel.tiles are bound, 0: every tile is mixed
+    int view_tiles_on; // kernel.tiles only: 1: the view's marks (view_tiles.comp) are bound
+    int pad0;
+    int pad1;
+    int pad2;
 };
 
 // sun_kernel_separable_h and _v.comp.
@@ -51,7 +55,7 @@ struct JointPush {
     int slab_count;  // K
     int grid_n;      // n of the n x n quadrature grid over the sun's square
     int shape_cells; // side of the shape table the points are weighted with
-    int pad0;
+    int tiles_on;    // 1: the view's tile marks are bound (kernel_tiles.glsl): unseen tiles stop
     int pad1;
 };
 
@@ -101,9 +105,18 @@ struct ViewVisibilityPush {
     int write_positions; // 1: the positions image is bound and written
 };
 
+// view_tiles.comp: the same depth-to-position transform, and which levels' tiles to mark.
+struct ViewTilesPush {
+    mat4 inverse_view_proj;
+    int levels;        // cascade levels in the buffer, [0, 4]
+    int marked_levels; // bit k: level k's tiles are marked (its image is bound)
+    int reversed_z;
+    int clear; // 1: write kTileUnseen to every tile of the marked levels (one invocation per tile)
+};
+
 #ifdef __cplusplus
-static_assert(sizeof(GroundMapPush) == 96 && sizeof(ViewVisibilityPush) == 96);
-static_assert(sizeof(RowSumsPush) == 64 && sizeof(ReceiverKernelPush) == 80 && sizeof(SeparablePush) == 80 &&
+static_assert(sizeof(GroundMapPush) == 96 && sizeof(ViewVisibilityPush) == 96 && sizeof(ViewTilesPush) == 80);
+static_assert(sizeof(RowSumsPush) == 64 && sizeof(ReceiverKernelPush) == 96 && sizeof(SeparablePush) == 80 &&
               sizeof(JointPush) == 96 && sizeof(CombinePush) == 16 && sizeof(PcssPush) == 96);
 } // namespace kmr::gpu
 #endif

@@ -13,19 +13,13 @@
 #include <gtest/gtest.h>
 
 using namespace kmr;
-using kmr::test::eye_level_under_maple;
 using kmr::test::GpuTest;
 using kmr::test::maple_on_ground;
 
 namespace {
 
 HeadlessRequest eye_level_request() {
-    HeadlessRequest r;
-    r.view_width = 160;
-    r.view_height = 90;
-    r.view_visibility = true;
-    r.view_picture = false;
-    r.camera = eye_level_under_maple();
+    HeadlessRequest r = kmr::test::eye_level_mask_request(160, 90);
     r.reuse_unchanged = true;
     return r;
 }

@@ -3,6 +3,7 @@
 // seen at eye level from south-east of its trunk.
 
 #include "komorebi/camera.hpp"
+#include "komorebi/headless_renderer.hpp"
 #include "komorebi/scene/procedural.hpp"
 
 namespace kmr::test {
@@ -21,6 +22,17 @@ inline Camera eye_level_under_maple() {
     c.target = {-1.0, 0.0, -2.5};
     c.vertical_fov_deg = 60;
     return c;
+}
+
+/// The mask (and positions) of a `width` x `height` view from eye_level_under_maple(), no picture.
+inline HeadlessRequest eye_level_mask_request(uint32_t width, uint32_t height) {
+    HeadlessRequest r;
+    r.view_width = width;
+    r.view_height = height;
+    r.view_visibility = true;
+    r.view_picture = false;
+    r.camera = eye_level_under_maple();
+    return r;
 }
 
 } // namespace kmr::test

@@ -227,6 +227,14 @@ void Executor::record_barriers(VkCommandBuffer cmd, const Barriers& barriers) co
 }
 
 void Executor::execute(const CompiledGraph& graph, VkCommandBuffer cmd) {
+    record(graph, cmd, nullptr);
+}
+
+void Executor::execute_clocked(const CompiledGraph& graph, VkCommandBuffer& cmd, const SubmitAndBegin& split) {
+    record(graph, cmd, &split);
+}
+
+void Executor::record(const CompiledGraph& graph, VkCommandBuffer& cmd, const SubmitAndBegin* split) {
     ++frame_;
     poll_timings();
     prepare_transients(graph);
@@ -251,6 +259,9 @@ void Executor::execute(const CompiledGraph& graph, VkCommandBuffer cmd) {
     slot.pending = timed > 0;
     slot.names.clear();
     slot.culled = culled_;
+    clock_timings_.clear();
+    // Work recorded before the graph is not a pass's.
+    if (split) (*split)(cmd);
 
     for (size_t pos = 0; pos < graph.order.size(); ++pos) {
         const uint32_t p = graph.order[pos];
@@ -269,6 +280,7 @@ void Executor::execute(const CompiledGraph& graph, VkCommandBuffer cmd) {
         if (time)
             vkCmdWriteTimestamp2(cmd, VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT, slot.pool.get(), uint32_t(2 * pos + 1));
         ctx_.end_label(cmd);
+        if (split) clock_timings_.push_back({pass.name, (*split)(cmd)});
     }
     record_barriers(cmd, graph.final_barriers);
 }

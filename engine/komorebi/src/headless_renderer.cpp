@@ -76,7 +76,10 @@ struct HeadlessRenderer::Impl {
         for (size_t i = 0; i + sizeof(uint32_t) <= bytes.size(); i += sizeof(uint32_t)) {
             uint32_t c;
             std::memcpy(&c, bytes.data() + i, sizeof c);
-            (c == SunKernelPass::kTileOpen ? n.open : c == SunKernelPass::kTileOpaque ? n.opaque : n.mixed) += 1;
+            (c == SunKernelPass::kTileOpen     ? n.open
+             : c == SunKernelPass::kTileOpaque ? n.opaque
+             : c == SunKernelPass::kTileUnseen ? n.unseen
+                                               : n.mixed) += 1;
         }
         return n;
     }
@@ -104,8 +107,11 @@ struct HeadlessRenderer::Impl {
         if (r.view_width) {
             const VkExtent2D extent{r.view_width, r.view_height};
             const ImageHandle color = color_image ? g.import_image("view", import(*color_image)) : ImageHandle{};
+            CascadeOptions cascades = r.cascades;
+            // Frames that are all computed anyway keep nothing, and compute only what they read.
+            cascades.keep_still_levels = cascades.keep_still_levels && r.reuse_unchanged;
             const LitView lit =
-                add_lit_view(g, module, lighting, {r.settings, r.camera, r.curve, r.cascades, view_images != nullptr},
+                add_lit_view(g, module, lighting, {r.settings, r.camera, r.curve, cascades, view_images != nullptr},
                              color, extent, frame_index);
             view_out = lit.view;
             if (!ground_image && !view_out.levels.empty()) frame = view_out.levels.front();
@@ -167,14 +173,25 @@ HeadlessResult HeadlessRenderer::run(const HeadlessRequest& r) {
             m.declare(g, r, f, ground_image.get(), color_image.get(), view_images.get(), read_tiles, result.view);
         if (read_tiles && !result.last_frame.tiles.valid()) m.tiles_image.reset();
         graph::CompiledGraph compiled = m.executor.compile(g);
-        m.executor.execute(compiled, m.frames.begin());
+        VkCommandBuffer cmd = m.frames.begin();
+        if (r.clock_passes)
+            m.executor.execute_clocked(compiled, cmd, [&m](VkCommandBuffer& c) {
+                const double ms = m.frames.submit_and_wait();
+                c = m.frames.begin();
+                return ms;
+            });
+        else
+            m.executor.execute(compiled, cmd);
         m.frames.submit_and_wait();
         const double cpu_ms =
             std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
         // The frame has finished, so its timestamps are ready; group them by category.
         const graph::FrameTimings& timings = m.executor.timings();
         std::vector<std::pair<std::string, double>> passes;
-        if (timings.frame == m.executor.frame())
+        if (r.clock_passes)
+            for (const graph::PassTiming& t : m.executor.clock_timings())
+                passes.emplace_back(t.name, t.gpu_ms);
+        else if (timings.frame == m.executor.frame())
             for (const graph::PassTiming& t : timings.passes)
                 passes.emplace_back(t.name, t.gpu_ms);
         result.profile.add_frame_passes(passes, cpu_ms);

@@ -48,7 +48,8 @@ std::optional<DappledFrame> LevelReuse::reuse(graph::RenderGraph& graph, size_t 
 void LevelReuse::keep(graph::RenderGraph& graph, size_t k, const DappledSettings& s, const DappledFrame& frame) {
     if (k >= levels_.size()) return;
     Level& level = levels_[k];
-    if (!frame.active || !s.skip_unneeded || s.wind.dir_strength.z != 0.0f) {
+    // A level computed for one view's tiles (DappledFrame::view_tiles) lacks V elsewhere.
+    if (!frame.active || !s.skip_unneeded || s.wind.dir_strength.z != 0.0f || frame.view_tiles.valid()) {
         level.reuse.forget();
         return;
     }
@@ -69,6 +70,10 @@ void LevelReuse::keep(graph::RenderGraph& graph, size_t k, const DappledSettings
 void LevelReuse::forget() {
     for (Level& level : levels_)
         level.reuse.forget();
+}
+
+void LevelReuse::forget(size_t k) {
+    if (k < levels_.size()) levels_[k].reuse.forget();
 }
 
 } // namespace kmr

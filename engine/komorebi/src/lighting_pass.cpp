@@ -24,15 +24,6 @@ struct FrameUniforms {
     glm::vec4 sun; ///< 1 where the mask is bound (the sun is up), 0 otherwise
 };
 
-vk::UniqueSampler make_sampler(const vk::Context& ctx, VkFilter filter) {
-    VkSamplerCreateInfo info{VK_STRUCTURE_TYPE_SAMPLER_CREATE_INFO};
-    info.magFilter = info.minFilter = filter;
-    info.addressModeU = info.addressModeV = info.addressModeW = VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE;
-    VkSampler sampler = VK_NULL_HANDLE;
-    KMR_VK_CHECK(vkCreateSampler(ctx.device(), &info, nullptr, &sampler));
-    return vk::UniqueSampler(ctx.device(), sampler);
-}
-
 VkWriteDescriptorSet image_write(uint32_t binding, const VkDescriptorImageInfo* info) {
     VkWriteDescriptorSet w{VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
     w.dstBinding = binding;
@@ -73,7 +64,7 @@ LightingPass::LightingPass(const vk::Context& ctx, const GpuScene& scene, VkForm
     depth_desc.depth_write = true;
     depth_desc.depth_compare = kReversedZ ? VK_COMPARE_OP_GREATER : VK_COMPARE_OP_LESS;
     depth_pipeline_ = vk::create_graphics_pipeline(ctx, depth_desc);
-    nearest_ = make_sampler(ctx, VK_FILTER_NEAREST);
+    nearest_ = vk::create_clamped_sampler(ctx, VK_FILTER_NEAREST);
     dummy_ = vk::Image(ctx, {1, 1, VK_FORMAT_R32G32B32A32_SFLOAT,
                              VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT, 1, "lighting.no_sun"});
     const float zero[4] = {0, 0, 0, 1};

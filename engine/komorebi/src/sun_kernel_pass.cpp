@@ -35,9 +35,10 @@ SunKernelPass::SunKernelPass(const vk::Context& ctx, const sun::Shape& shape)
     columns_ = vk::ComputeKernel(
         ctx, "sat_columns.comp",
         {{"row_sums", Slot::StorageImage}, {"sat", Slot::StorageImage}, {"sat_t", Slot::StorageBuffer}}, 0);
-    tiles_ =
-        vk::ComputeKernel(ctx, "sun_kernel_tiles.comp", {{"sat", Slot::StorageImage}, {"tiles", Slot::StorageImage}},
-                          sizeof(gpu::ReceiverKernelPush));
+    tiles_ = vk::ComputeKernel(
+        ctx, "sun_kernel_tiles.comp",
+        {{"sat", Slot::StorageImage}, {"tiles", Slot::StorageImage}, {"view_tiles", Slot::StorageImage}},
+        sizeof(gpu::ReceiverKernelPush));
     spans_kernel_ = vk::ComputeKernel(ctx, "sun_kernel_sat.comp",
                                       {{"sat", Slot::StorageImage},
                                        {"row_t", Slot::StorageBuffer},
@@ -124,9 +125,10 @@ SatBuild SunKernelPass::add_sat_build(graph::RenderGraph& graph, const LightSpac
     return {rows.out, table.out, rows.t, table.t};
 }
 
-ImageHandle SunKernelPass::add_tiles(graph::RenderGraph& graph, const LightSpace& ls, ImageHandle sat) const {
+ImageHandle SunKernelPass::add_tiles(graph::RenderGraph& graph, const LightSpace& ls, ImageHandle sat,
+                                     ImageHandle view_tiles) const {
     struct TilesData {
-        ImageHandle sat, tiles;
+        ImageHandle sat, view_tiles, tiles;
     };
     const VkExtent2D grid = tile_grid(ls);
     return graph
@@ -134,13 +136,18 @@ ImageHandle SunKernelPass::add_tiles(graph::RenderGraph& graph, const LightSpace
             "kernel.tiles", PassKind::Compute,
             [&](PassBuilder& b, TilesData& d) {
                 d.sat = b.read_storage(sat);
+                if (view_tiles.valid()) d.view_tiles = b.read_storage(view_tiles);
                 d.tiles = b.write_storage(b.create_image("tiles", {grid.width, grid.height, kTileFormat}));
             },
             [this, ls](const TilesData& d, PassContext& c) {
-                const gpu::ReceiverKernelPush push{pack(ls), tan_alpha(), max_radius(), std::max(table_radius_, 1), 0};
+                const bool view = d.view_tiles.valid();
+                const gpu::ReceiverKernelPush push{pack(ls), tan_alpha(), max_radius(), std::max(table_radius_, 1),
+                                                   0,        view ? 1 : 0};
                 const VkExtent2D g = tile_grid(ls);
-                tiles_.dispatch(c.cmd(), {vk::storage_image(c.view(d.sat)), vk::storage_image(c.view(d.tiles))}, push,
-                                vk::groups_2d(g.width, g.height, kGroup2d));
+                tiles_.dispatch(c.cmd(),
+                                {vk::storage_image(c.view(d.sat)), vk::storage_image(c.view(d.tiles)),
+                                 vk::storage_image(tiles_or_none(view ? c.view(d.view_tiles) : VK_NULL_HANDLE))},
+                                push, vk::groups_2d(g.width, g.height, kGroup2d));
             })
         .tiles;
 }

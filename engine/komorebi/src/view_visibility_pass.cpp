@@ -24,15 +24,6 @@ using vk::Slot;
 
 namespace {
 
-vk::UniqueSampler make_sampler(const vk::Context& ctx, VkFilter filter) {
-    VkSamplerCreateInfo info{VK_STRUCTURE_TYPE_SAMPLER_CREATE_INFO};
-    info.magFilter = info.minFilter = filter;
-    info.addressModeU = info.addressModeV = info.addressModeW = VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE;
-    VkSampler sampler = VK_NULL_HANDLE;
-    KMR_VK_CHECK(vkCreateSampler(ctx.device(), &info, nullptr, &sampler));
-    return vk::UniqueSampler(ctx.device(), sampler);
-}
-
 /// Binding list of view_visibility.comp, in binding order.
 std::vector<vk::Binding> bindings() {
     std::vector<vk::Binding> b = {{"view_depth", Slot::SampledImage}, {"levels", Slot::StorageBuffer}};
@@ -46,9 +37,15 @@ std::vector<vk::Binding> bindings() {
 
 } // namespace
 
+glm::mat4 clip_to_local(const ViewTransform& view, glm::dvec3 origin) {
+    // clip = VP * T(origin) * local.
+    return glm::mat4(glm::inverse(view.view_proj * glm::translate(glm::dmat4(1.0), origin)));
+}
+
 ViewVisibilityPass::ViewVisibilityPass(const vk::Context& ctx, double sun_radius_deg)
     : kernel_(ctx, "view_visibility.comp", bindings(), sizeof(gpu::ViewVisibilityPush)),
-      linear_(make_sampler(ctx, VK_FILTER_LINEAR)), nearest_(make_sampler(ctx, VK_FILTER_NEAREST)),
+      linear_(vk::create_clamped_sampler(ctx, VK_FILTER_LINEAR)),
+      nearest_(vk::create_clamped_sampler(ctx, VK_FILTER_NEAREST)),
       tan_alpha_(float(std::tan(sun_radius_deg * M_PI / 180.0))) {
     dummy_ = vk::Image(ctx, {1, 1, VK_FORMAT_R32G32B32A32_SFLOAT,
                              VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_STORAGE_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT,
@@ -96,10 +93,8 @@ ViewVisibilityPass::Written ViewVisibilityPass::add(graph::RenderGraph& graph, s
         std::array<Maps, kMaxLevels> levels;
     };
     const std::vector<CascadeLevelGpu> gpu_levels = shader_levels(levels);
-    // Positions relative to the local origin: clip = VP * T(origin) * local.
-    const glm::dmat4 local_to_clip = view.view_proj * glm::translate(glm::dmat4(1.0), origin);
     gpu::ViewVisibilityPush push{};
-    push.inverse_view_proj = glm::mat4(glm::inverse(local_to_clip));
+    push.inverse_view_proj = clip_to_local(view, origin);
     push.origin = glm::vec4(glm::vec3(origin), surface_visibility);
     push.tan_alpha = tan_alpha_;
     push.levels = int(levels.size());

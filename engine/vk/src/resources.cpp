@@ -160,3 +160,16 @@ Image::Image(const Context& ctx, const ImageDesc& desc) : desc_(desc) {
 }
 
 } // namespace kmr::vk
+
+namespace kmr::vk {
+
+UniqueSampler create_clamped_sampler(const Context& ctx, VkFilter filter) {
+    VkSamplerCreateInfo info{VK_STRUCTURE_TYPE_SAMPLER_CREATE_INFO};
+    info.magFilter = info.minFilter = filter;
+    info.addressModeU = info.addressModeV = info.addressModeW = VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE;
+    VkSampler sampler = VK_NULL_HANDLE;
+    KMR_VK_CHECK(vkCreateSampler(ctx.device(), &info, nullptr, &sampler));
+    return UniqueSampler(ctx.device(), sampler);
+}
+
+} // namespace kmr::vk

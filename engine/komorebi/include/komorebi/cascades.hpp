@@ -39,6 +39,11 @@ struct CascadeOptions {
     int levels = 4;
     double first_distance = 6.0; ///< metres from the eye that level 0 covers
     double max_distance = 100.0; ///< metres the last level covers; beyond it V = 1
+    /// With still wind, keep each level's images for later frames (kmr::Module's LevelReuse),
+    /// so a still view reruns only the per-pixel pass. A kept level computes V over its
+    /// whole map (a later view may read any of it); a level not kept computes only the
+    /// tiles this view reads (ViewTilesPass). Off for hosts whose frames never repeat.
+    bool keep_still_levels = true;
 };
 
 /// One level: the receivers it serves and the ground texel it is fitted with.

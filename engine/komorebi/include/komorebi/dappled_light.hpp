@@ -31,6 +31,7 @@
 #include "komorebi/sun/shape.hpp"
 #include "komorebi/sun_kernel_pass.hpp"
 #include "komorebi/sun_map_pass.hpp"
+#include "komorebi/view_tiles_pass.hpp"
 #include "komorebi/view_visibility_pass.hpp"
 
 #include <array>
@@ -82,6 +83,10 @@ struct DappledFrame {
     /// R32UI tile classes (SunKernelPass::TileClass) of sat and brute frames with
     /// skip_unneeded; invalid otherwise.
     graph::ImageHandle tiles;
+    /// A view level's marks of the tiles its pixels read (ViewTilesPass): the kernels write V
+    /// there only. Invalid: V is written everywhere (the ground map, a level kept for later
+    /// frames, which may read other tiles).
+    graph::ImageHandle view_tiles;
 };
 
 /// A view to light per pixel: the host's camera and depth buffer.
@@ -143,8 +148,17 @@ class DappledLight {
         double max_kernel_texels = SunKernelPass::kMaxRadius - 1; // the fractional blend reads r0 + 1
         uint32_t edge_texels = 0; ///< LightSpaceRequest::edge_texels: a view level's blend band
     };
-    DappledFrame add_level_passes(graph::RenderGraph& graph, const DappledSettings& settings,
-                                  const LevelLimits& limits);
+    /// A frame's light space, method and casters, decided before any pass is declared.
+    struct LevelPlan {
+        DappledFrame frame;                    ///< no handles yet; active: declare_level() adds its passes
+        std::vector<uint32_t> draws;           ///< the casters the sun pass draws
+        KernelMethod run = KernelMethod::Auto; ///< the kernel that runs (hard where every kernel is tiny)
+    };
+    LevelPlan plan_level(const DappledSettings& settings, const LevelLimits& limits) const;
+    /// The sun pass and the kernel of an active plan; with `view_tiles` (ViewTilesPass's
+    /// marks) the kernels compute only the tiles marked.
+    void declare_level(graph::RenderGraph& graph, const DappledSettings& settings, LevelPlan& plan,
+                       graph::ImageHandle view_tiles);
 
     const vk::Context& ctx_;
     const GpuScene& scene_;
@@ -152,6 +166,7 @@ class DappledLight {
     SunKernelPass kernel_; ///< what the methods share: SAT build, tiles, span tables
     GroundMapPass ground_pass_;
     ViewVisibilityPass view_pass_;
+    ViewTilesPass view_tiles_;
     /// The methods, by KernelMethod, each built on its first frame.
     std::vector<std::unique_ptr<SunKernelMethod>> methods_;
 };

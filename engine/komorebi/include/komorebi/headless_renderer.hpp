@@ -35,14 +35,19 @@ struct HeadlessRequest {
     /// frames do (an unchanged frame, a still view's levels). Off: every frame is computed
     /// in full, so the frames measure the passes.
     bool reuse_unchanged = false;
+    /// Time every pass by the CPU clock (graph::Executor::execute_clocked: one submission a
+    /// pass) instead of by timestamps, which miss lavapipe's compute dispatches. The profile's
+    /// passes are then the clock's; the frame is slower, as passes no longer overlap.
+    bool clock_passes = false;
 };
 
-/// How many of a frame's 8 x 8 sun-map tiles kernel.tiles found open, opaque or mixed.
+/// How many of a frame's 8 x 8 sun-map tiles kernel.tiles found open, opaque or mixed, and
+/// (a view level's) left unseen by the view.
 struct TileCounts {
-    uint64_t open = 0, opaque = 0, mixed = 0;
-    uint64_t total() const { return open + opaque + mixed; }
+    uint64_t open = 0, opaque = 0, mixed = 0, unseen = 0;
+    uint64_t total() const { return open + opaque + mixed + unseen; }
     /// Share of the tiles the kernel skipped (0 when there were none).
-    double skipped_fraction() const { return total() ? double(open + opaque) / double(total()) : 0.0; }
+    double skipped_fraction() const { return total() ? double(open + opaque + unseen) / double(total()) : 0.0; }
 };
 
 /// What came back.

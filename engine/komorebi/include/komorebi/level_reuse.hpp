@@ -33,6 +33,8 @@ class LevelReuse {
 
     /// Nothing is kept (casters or sun shape replaced, Module::invalidate()).
     void forget();
+    /// Level `k` is not kept (computed anew this frame and not to be kept: its copy is stale).
+    void forget(size_t k);
 
   private:
     struct Level {

@@ -42,7 +42,8 @@ class SunKernelPass {
     /// Tiles of the kernels' early-out: kTile x kTile texels, one class each (kernel_tiles.glsl).
     static constexpr uint32_t kTile = 8;
     static constexpr VkFormat kTileFormat = VK_FORMAT_R32_UINT;
-    enum TileClass : uint32_t { kTileMixed = 0, kTileOpen = 1, kTileOpaque = 2 };
+    /// kTileUnseen: no pixel of the view reads the tile (ViewTilesPass); its V is not written.
+    enum TileClass : uint32_t { kTileMixed = 0, kTileOpen = 1, kTileOpaque = 2, kTileUnseen = 3 };
     /// The tile grid of a map: ceil(width / kTile) x ceil(height / kTile).
     static VkExtent2D tile_grid(const LightSpace& ls);
     /// Bytes of the row T and sat T buffers.
@@ -69,7 +70,10 @@ class SunKernelPass {
     /// kernel.tiles: classifies every tile (tile_grid(ls)) as open when its footprint, grown
     /// by the largest kernel reach of its texels, holds only T = 1, opaque when only T = 0,
     /// else mixed. O(1) a tile through the SAT. Returns the tiles image.
-    graph::ImageHandle add_tiles(graph::RenderGraph& graph, const LightSpace& ls, graph::ImageHandle sat) const;
+    /// With `view_tiles` (a view level's marks, ViewTilesPass) the tiles it leaves unseen are
+    /// kTileUnseen.
+    graph::ImageHandle add_tiles(graph::RenderGraph& graph, const LightSpace& ls, graph::ImageHandle sat,
+                                 graph::ImageHandle view_tiles = {}) const;
     /// `tiles`, or a 1x1 stand-in when it is VK_NULL_HANDLE (the binding must be valid;
     /// the push constant's tiles_on = 0 keeps it unread).
     VkImageView tiles_or_none(VkImageView tiles) const { return tiles ? tiles : no_tiles_.view(); }

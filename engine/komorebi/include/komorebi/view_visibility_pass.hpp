@@ -30,6 +30,10 @@ struct ViewTransform {
     bool reversed_z = false;   ///< depth 1 at the near plane, 0 at the far plane (sky)
 };
 
+/// Clip (x, y, depth, 1) to positions relative to `origin` (homogeneous): what the passes
+/// that read the host's depth buffer take it back to positions with.
+glm::mat4 clip_to_local(const ViewTransform& view, glm::dvec3 origin);
+
 class ViewVisibilityPass {
   public:
     static constexpr VkFormat kMaskFormat = VK_FORMAT_R16_UNORM;

@@ -68,7 +68,7 @@ class Brute final : public SunKernelMethod {
 
     ImageHandle add(KernelFrame& k) override {
         const SatBuild& sat = k.sun_sat();
-        if (k.settings.skip_unneeded) k.frame.tiles = core_.add_tiles(k.graph, k.ls(), sat.sat);
+        if (k.settings.skip_unneeded) k.frame.tiles = core_.add_tiles(k.graph, k.ls(), sat.sat, k.frame.view_tiles);
         struct Data {
             ImageHandle sat, map, tiles, visibility;
         };

@@ -6,7 +6,8 @@
 //   sun.layers               casters                -> K slab maps (the sun map's format)
 //   kernel.layered_rows.k    slab map k             -> row prefix sums       } SunKernelPass,
 //   kernel.layered_columns.k row sums               -> SAT                   } as the sat
-//   kernel.layered_spans.k   SAT + row sums         -> V_k                   } method
+//   kernel.tiles             SAT (+ the view's marks) -> uniform tiles       } method
+//   kernel.layered_spans.k   SAT + row sums         -> V_k                   }
 //   kernel.layered_combine   V_0 .. V_{K-1}         -> V = prod V_k
 //     or kernel.layered_joint  V_k, SATs, slab maps -> V (the joint integral where needed)
 //
@@ -59,7 +60,7 @@ static_assert(sizeof(LayersPush) <= 128);
 using Slabs = std::array<ImageHandle, kMaxSlabs>;
 
 /// Binding lists of the combine (slab V_k, then V) and the joint pass (slab SATs, slab
-/// maps, slab V_k, the shape table, V). Slabs past the plan's count repeat slab 0 and
+/// maps, slab V_k, the shape table, V, the view's tile marks). Slabs past the plan's count repeat slab 0 and
 /// are not read.
 std::vector<vk::Binding> combine_bindings() {
     std::vector<vk::Binding> b(kMaxSlabs, {"slab_visibility", Slot::StorageImage});
@@ -73,6 +74,7 @@ std::vector<vk::Binding> joint_bindings() {
         b.insert(b.end(), kMaxSlabs, {name, Slot::StorageImage});
     b.push_back({"shape_cells", Slot::StorageBuffer});
     b.push_back({"visibility", Slot::StorageImage});
+    b.push_back({"view_tiles", Slot::StorageImage});
     return b;
 }
 
@@ -106,7 +108,7 @@ class Layered final : public SunKernelMethod {
 
         // Slab by slab, the sat method exactly as the single-layer frame runs it.
         struct SpansData {
-            ImageHandle sat, visibility;
+            ImageHandle sat, tiles, visibility;
             BufferHandle row_t, sat_t;
         };
         Slabs slab_v, slab_sat;
@@ -115,21 +117,26 @@ class Layered final : public SunKernelMethod {
             const SatBuild slab = core_.add_sat_build(k.graph, ls, maps[i], "kernel.layered_rows" + tag,
                                                       "kernel.layered_columns" + tag, "slab_sat", tag);
             slab_sat[i] = slab.sat;
-            slab_v[i] =
-                k.graph
-                    .add_pass<SpansData>(
-                        "kernel.layered_spans" + tag, graph::PassKind::Compute,
-                        [&](graph::PassBuilder& b, SpansData& d) {
-                            d.sat = b.read_storage(slab.sat);
-                            d.row_t = b.read_storage(slab.row_t);
-                            d.sat_t = b.read_storage(slab.sat_t);
-                            d.visibility = b.write_storage(k.create_visibility(b, "slab_visibility" + tag));
-                        },
-                        [this, ls](const SpansData& d, graph::PassContext& c) {
-                            core_.record_spans(c.cmd(), ls, {c.view(d.sat), c.buffer(d.row_t), c.buffer(d.sat_t)},
-                                               c.view(d.visibility));
-                        })
-                    .visibility;
+            // A slab's uniform tiles: V_k is exactly 0 or 1 there (and unseen ones are skipped).
+            const ImageHandle slab_tiles =
+                s.skip_unneeded ? core_.add_tiles(k.graph, ls, slab.sat, k.frame.view_tiles) : ImageHandle{};
+            slab_v[i] = k.graph
+                            .add_pass<SpansData>(
+                                "kernel.layered_spans" + tag, graph::PassKind::Compute,
+                                [&](graph::PassBuilder& b, SpansData& d) {
+                                    d.sat = b.read_storage(slab.sat);
+                                    d.row_t = b.read_storage(slab.row_t);
+                                    d.sat_t = b.read_storage(slab.sat_t);
+                                    if (slab_tiles.valid()) d.tiles = b.read_storage(slab_tiles);
+                                    d.visibility = b.write_storage(k.create_visibility(b, "slab_visibility" + tag));
+                                },
+                                [this, ls](const SpansData& d, graph::PassContext& c) {
+                                    const VkImageView tiles = d.tiles.valid() ? c.view(d.tiles) : VK_NULL_HANDLE;
+                                    core_.record_spans(c.cmd(), ls,
+                                                       {c.view(d.sat), c.buffer(d.row_t), c.buffer(d.sat_t), tiles},
+                                                       c.view(d.visibility));
+                                })
+                            .visibility;
         }
         if (s.joint.enabled && K > 1) return add_joint(k, K, slab_sat, maps, slab_v);
         return add_combine(k, K, slab_v);
@@ -252,10 +259,18 @@ class Layered final : public SunKernelMethod {
         std::snprintf(text, sizeof text, "; joint integral (%d x %d points) where 2+ slabs are partial", n, n);
         k.frame.method_reason += text;
         const int radius = std::max(core_.table_radius(), 1);
-        const gpu::JointPush push{pack(k.ls()), core_.tan_alpha(), float(radius), radius, K, n, kShapeCells, 0, 0};
+        const gpu::JointPush push{pack(k.ls()),
+                                  core_.tan_alpha(),
+                                  float(radius),
+                                  radius,
+                                  K,
+                                  n,
+                                  kShapeCells,
+                                  k.frame.view_tiles.valid() ? 1 : 0,
+                                  0};
         struct JointData {
             Slabs sats, maps, slabs;
-            ImageHandle visibility;
+            ImageHandle view_tiles, visibility;
         };
         return k.graph
             .add_pass<JointData>(
@@ -266,6 +281,7 @@ class Layered final : public SunKernelMethod {
                         d.maps[i] = b.read_storage(maps[i]);
                         d.slabs[i] = b.read_storage(slab_v[i]);
                     }
+                    if (k.frame.view_tiles.valid()) d.view_tiles = b.read_storage(k.frame.view_tiles);
                     d.visibility = b.write_storage(k.create_visibility(b));
                 },
                 [this, push, ls = k.ls(), K](const JointData& d, graph::PassContext& c) {
@@ -275,6 +291,8 @@ class Layered final : public SunKernelMethod {
                             bound.push_back(vk::storage_image(c.view((*slabs)[i < K ? i : 0])));
                     bound.push_back(vk::storage_buffer(shape_cells_.handle()));
                     bound.push_back(vk::storage_image(c.view(d.visibility)));
+                    bound.push_back(vk::storage_image(
+                        core_.tiles_or_none(d.view_tiles.valid() ? c.view(d.view_tiles) : VK_NULL_HANDLE)));
                     joint_.dispatch(c.cmd(), bound, push, kernel_groups(ls));
                 })
             .visibility;

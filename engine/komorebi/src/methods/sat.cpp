@@ -17,7 +17,7 @@ class Sat final : public SunKernelMethod {
 
     ImageHandle add(KernelFrame& k) override {
         const SatBuild& sat = k.sun_sat();
-        if (k.settings.skip_unneeded) k.frame.tiles = core_.add_tiles(k.graph, k.ls(), sat.sat);
+        if (k.settings.skip_unneeded) k.frame.tiles = core_.add_tiles(k.graph, k.ls(), sat.sat, k.frame.view_tiles);
         struct Data {
             ImageHandle sat, tiles, visibility;
             BufferHandle row_t, sat_t;

@@ -23,6 +23,7 @@
 
 #include <cstdint>
 #include <deque>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -75,6 +76,17 @@ class Executor {
     /// Records `graph` into `cmd` (which must be recording, outside any rendering).
     void execute(const CompiledGraph& graph, VkCommandBuffer cmd);
 
+    /// Submits the commands recorded so far, waits for them and returns the milliseconds that
+    /// took; `cmd` is then a command buffer begun anew.
+    using SubmitAndBegin = std::function<double(VkCommandBuffer& cmd)>;
+    /// Profiling for devices whose timestamps miss work (lavapipe takes them when its
+    /// rasterizer reaches them, not when a compute dispatch runs): execute() with every pass
+    /// submitted and waited for on its own through `split`, so each pass's time is the CPU
+    /// clock's (clock_timings()). Slower than execute(): passes no longer overlap.
+    void execute_clocked(const CompiledGraph& graph, VkCommandBuffer& cmd, const SubmitAndBegin& split);
+    /// The passes of the last execute_clocked() frame, in order, with gpu_ms = the clock's.
+    const std::vector<PassTiming>& clock_timings() const { return clock_timings_; }
+
     /// The latest frame whose timestamps are available, read without waiting: the frame
     /// just submitted once the GPU has finished it, else an older one (a few frames late).
     /// Polls first; never returns timings of a frame that has not finished.
@@ -118,6 +130,7 @@ class Executor {
     Transients create_transients(const CompiledGraph& graph, std::string shape) const;
     void poll_timings();
     void record_barriers(VkCommandBuffer cmd, const Barriers& barriers) const;
+    void record(const CompiledGraph& graph, VkCommandBuffer& cmd, const SubmitAndBegin* split);
 
     const vk::Context& ctx_;
     ExecutorOptions options_;
@@ -130,6 +143,7 @@ class Executor {
     std::vector<QuerySlot> slots_;
     FrameTimings latest_;
     std::vector<std::string> culled_;
+    std::vector<PassTiming> clock_timings_;
     uint64_t frame_ = 0;
     uint64_t rebuilds_ = 0;
     uint64_t lost_timings_ = 0;

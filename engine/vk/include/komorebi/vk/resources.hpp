@@ -105,4 +105,7 @@ UniqueImage create_image_unbound(const Context& ctx, const ImageDesc& desc);
 /// A view of every mip of a 2D image.
 UniqueImageView create_view(const Context& ctx, VkImage image, const ImageDesc& desc);
 
+/// A sampler with `filter` for magnification and minification, clamped to the edge.
+UniqueSampler create_clamped_sampler(const Context& ctx, VkFilter filter);
+
 } // namespace kmr::vk
