@@ -15,6 +15,7 @@ add_executable(komorebi-bench
   src/whole_frame.cpp
   src/skip_rows.cpp
   src/view_rows.cpp
+  src/view_passes.cpp
   src/targets.cpp
   src/report.cpp)
 target_link_libraries(komorebi-bench PRIVATE komorebi_samples_common komorebi::core komorebi::graph komorebi::profile komorebi::reference

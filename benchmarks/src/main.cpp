@@ -176,6 +176,10 @@ int run(int argc, char** argv) {
             std::printf("  %-7s %-40s %4ux%-4u %s: %8.1f ms (median), %.2f M texels computed\n", r.varies.c_str(),
                         r.scene.c_str(), r.view_w, r.view_h, r.still ? "still" : "     ", r.wall.median,
                         r.level_mtexels);
+        rep.view_passes = run_view_passes(ctx, o.quick ? 2 : 3, o.quick);
+        for (const ViewPassRow& r : rep.view_passes)
+            std::printf("  %-32s x%u %8.1f ms, %7.1f MiB read, %7.1f MiB written\n", r.pass.c_str(), r.runs, r.clock_ms,
+                        r.mib_read, r.mib_written);
     }
 
     // Everything is written after each setting, so an interrupted full run keeps what it measured.
@@ -187,6 +191,7 @@ int run(int argc, char** argv) {
         write_csv(o.out + "/bench.csv", rep.rows);
         if (!rep.skip.empty()) write_skip_csv(o.out + "/skip.csv", rep.skip);
         if (!rep.view.empty()) write_view_csv(o.out + "/view.csv", rep.view);
+        if (!rep.view_passes.empty()) write_view_passes_csv(o.out + "/view_passes.csv", rep.view_passes);
         write_json(o.out + "/bench.json", rep);
         write_markdown(o.out + "/BENCHMARKS.section.md", rep, "");
     };

@@ -145,6 +145,7 @@ void write_json(const std::string& path, const Report& rep) {
     j["whole_frame"] = frame;
     j["skip_rules"] = skip_json(rep.skip);
     j["view_rows"] = view_json(rep.view);
+    j["view_passes"] = view_passes_json(rep.view_passes);
     j["pareto_counts"] = pareto_counts(rep.rows);
     nlohmann::json rows = nlohmann::json::array();
     const std::vector<bool> front = on_pareto_front(rep.rows);
@@ -344,6 +345,7 @@ void write_markdown(const std::string& path, const Report& rep, const std::strin
 
     o << skip_markdown(rep.skip);
     o << view_markdown(rep.view);
+    o << view_passes_markdown(rep.view_passes);
 
     {
         std::vector<std::vector<std::string>> body;

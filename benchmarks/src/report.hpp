@@ -8,6 +8,7 @@
 #include "machine.hpp"
 #include "skip_rows.hpp"
 #include "sweep.hpp"
+#include "view_passes.hpp"
 #include "view_rows.hpp"
 
 #include <map>
@@ -61,9 +62,10 @@ struct Report {
     Bandwidth bandwidth;
     std::vector<Row> rows;
     FrameResult frame;
-    std::vector<SkipRow> skip;      ///< the skip slice, one row per rule
-    std::vector<ViewRow> view;      ///< the view slice
-    std::vector<std::string> notes; ///< skipped settings and other caveats
+    std::vector<SkipRow> skip;            ///< the skip slice, one row per rule
+    std::vector<ViewRow> view;            ///< the view slice
+    std::vector<ViewPassRow> view_passes; ///< the view slice's glade frame, pass by pass
+    std::vector<std::string> notes;       ///< skipped settings and other caveats
     double seconds = 0;
 };
 

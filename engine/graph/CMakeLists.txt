@@ -14,6 +14,7 @@ add_library(komorebi_graph_core
   src/barriers.cpp
   src/names.cpp
   src/dump.cpp
+  src/traffic.cpp
   src/pass_context.cpp)
 add_library(komorebi::graph_core ALIAS komorebi_graph_core)
 target_include_directories(komorebi_graph_core PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)

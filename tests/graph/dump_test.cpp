@@ -12,41 +12,6 @@ using namespace kmr::graph::test;
 
 namespace {
 
-CompiledGraph frame() {
-    RenderGraph g;
-    auto swap = g.import_image("swap", swapchain_image());
-    ImageHandle depth, t, v, debug;
-    g.add_pass(
-        "sun", PassKind::Graphics, [&](PassBuilder& b) { depth = b.depth_output(b.create_image("depth", kDepth)); },
-        no_op);
-    g.add_pass(
-        "kernel", PassKind::Compute,
-        [&](PassBuilder& b) {
-            b.sample(depth, Shader::Compute);
-            v = b.write_storage(b.create_image("visibility", kMask));
-        },
-        no_op);
-    g.add_pass(
-        "refine", PassKind::Compute, [&](PassBuilder& b) { v = b.write_storage(v); }, no_op);
-    g.add_pass(
-        "debug", PassKind::Compute,
-        [&](PassBuilder& b) {
-            b.sample(depth, Shader::Compute);
-            debug = b.write_storage(b.create_image("debug", kMask));
-        },
-        no_op);
-    g.add_pass(
-        "light", PassKind::Graphics,
-        [&](PassBuilder& b) {
-            b.sample(v, Shader::Fragment);
-            swap = b.color_output(swap);
-        },
-        no_op);
-    (void)t;
-    g.present(swap);
-    return g.compile(mock_options());
-}
-
 struct Dot {
     std::string kind, name;
     std::map<std::string, std::map<std::string, std::string>> nodes;
@@ -153,7 +118,7 @@ class DotParser {
 } // namespace
 
 TEST(GraphDump, TextListsOrderBarriersCulledAndResources) {
-    CompiledGraph c = frame();
+    CompiledGraph c = small_frame();
     std::string text = to_text(c);
     SCOPED_TRACE(text);
     EXPECT_NE(text.find("graph: 5 passes (4 run, 1 culled)"), std::string::npos);
@@ -171,7 +136,7 @@ TEST(GraphDump, TextListsOrderBarriersCulledAndResources) {
 }
 
 TEST(GraphDump, DotParsesAsADigraphOfPassesAndResources) {
-    CompiledGraph c = frame();
+    CompiledGraph c = small_frame();
     std::string text = to_dot(c);
     SCOPED_TRACE(text);
     Dot dot;

@@ -57,4 +57,40 @@ template <typename Fn> std::string expect_graph_error(Fn&& fn, const std::string
 
 inline void no_op(PassContext&) {}
 
+/// A small frame: sun -> kernel -> refine -> light into the swapchain image, and a "debug"
+/// pass nothing reads (culled).
+inline CompiledGraph small_frame() {
+    RenderGraph g;
+    auto swap = g.import_image("swap", swapchain_image());
+    ImageHandle depth, v, debug;
+    g.add_pass(
+        "sun", PassKind::Graphics, [&](PassBuilder& b) { depth = b.depth_output(b.create_image("depth", kDepth)); },
+        no_op);
+    g.add_pass(
+        "kernel", PassKind::Compute,
+        [&](PassBuilder& b) {
+            b.sample(depth, Shader::Compute);
+            v = b.write_storage(b.create_image("visibility", kMask));
+        },
+        no_op);
+    g.add_pass(
+        "refine", PassKind::Compute, [&](PassBuilder& b) { v = b.write_storage(v); }, no_op);
+    g.add_pass(
+        "debug", PassKind::Compute,
+        [&](PassBuilder& b) {
+            b.sample(depth, Shader::Compute);
+            debug = b.write_storage(b.create_image("debug", kMask));
+        },
+        no_op);
+    g.add_pass(
+        "light", PassKind::Graphics,
+        [&](PassBuilder& b) {
+            b.sample(v, Shader::Fragment);
+            swap = b.color_output(swap);
+        },
+        no_op);
+    g.present(swap);
+    return g.compile(mock_options());
+}
+
 } // namespace kmr::graph::test

@@ -188,16 +188,18 @@ HeadlessResult HeadlessRenderer::run(const HeadlessRequest& r) {
         // The frame has finished, so its timestamps are ready; group them by category.
         const graph::FrameTimings& timings = m.executor.timings();
         std::vector<std::pair<std::string, double>> passes;
-        if (r.clock_passes)
+        if (r.clock_passes) {
+            result.clocked_frames.push_back(m.executor.clock_timings());
             for (const graph::PassTiming& t : m.executor.clock_timings())
                 passes.emplace_back(t.name, t.gpu_ms);
-        else if (timings.frame == m.executor.frame())
+        } else if (timings.frame == m.executor.frame())
             for (const graph::PassTiming& t : timings.passes)
                 passes.emplace_back(t.name, t.gpu_ms);
         result.profile.add_frame_passes(passes, cpu_ms);
         if (f + 1 == r.frames) {
             result.graph_dot = graph::to_dot(compiled);
             result.graph_text = graph::to_text(compiled);
+            result.traffic = graph::pass_traffic(compiled);
             result.transient_bytes = compiled.memory.aliased_bytes;
             result.transient_bytes_unaliased = compiled.memory.unaliased_bytes;
         }

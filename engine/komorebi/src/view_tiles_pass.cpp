@@ -83,7 +83,7 @@ ViewTilesPass::Marks ViewTilesPass::add(graph::RenderGraph& graph, const View& v
                     }
             },
             [this, push, gpu_levels, largest, slot = view.frame_index % kFramesInFlight](const Data& d,
-                                                                                        PassContext& c) {
+                                                                                         PassContext& c) {
                 const vk::Buffer& buffer = levels_[slot];
                 std::memcpy(buffer.mapped(), gpu_levels.data(), gpu_levels.size() * sizeof(CascadeLevelGpu));
                 std::vector<vk::Bound> bound = {vk::sampled_image(c.view(d.depth), nearest_.get())};
@@ -103,8 +103,7 @@ ViewTilesPass::Marks ViewTilesPass::add(graph::RenderGraph& graph, const View& v
                 dep.pMemoryBarriers = &after_clear;
                 vkCmdPipelineBarrier2(c.cmd(), &dep);
                 const VkExtent2D e = c.extent(d.depth);
-                kernel_.dispatch(c.cmd(), std::span<const vk::Bound>(bound), push,
-                                 vk::groups_2d(e.width, e.height, 8));
+                kernel_.dispatch(c.cmd(), std::span<const vk::Bound>(bound), push, vk::groups_2d(e.width, e.height, 8));
             })
         .marks;
 }

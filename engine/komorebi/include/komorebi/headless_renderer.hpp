@@ -5,6 +5,8 @@
 
 #include "komorebi/dappled_light.hpp"
 #include "komorebi/gpu_scene.hpp"
+#include "komorebi/graph/executor.hpp"
+#include "komorebi/graph/traffic.hpp"
 #include "komorebi/image_io.hpp"
 #include "komorebi/lighting_pass.hpp"
 #include "komorebi/profile/frame_profile.hpp"
@@ -61,8 +63,11 @@ struct HeadlessResult {
     profile::FrameProfile profile; ///< passes grouped as sun, kernel, ground_map, lighting
     std::string graph_dot;         ///< the last frame's compiled graph
     std::string graph_text;
-    uint64_t transient_bytes = 0;           ///< the last frame's transient memory, aliased
-    uint64_t transient_bytes_unaliased = 0; ///< what it would take without aliasing
+    /// With HeadlessRequest::clock_passes: every frame's passes in order, by the CPU clock.
+    std::vector<std::vector<graph::PassTiming>> clocked_frames;
+    std::vector<graph::PassTraffic> traffic; ///< the last frame's bytes per pass (graph::pass_traffic)
+    uint64_t transient_bytes = 0;            ///< the last frame's transient memory, aliased
+    uint64_t transient_bytes_unaliased = 0;  ///< what it would take without aliasing
     DappledFrame last_frame;
     TileCounts tiles; ///< with HeadlessRequest::count_tiles, when the frame had kernel.tiles
 };
