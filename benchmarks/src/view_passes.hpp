@@ -16,10 +16,10 @@ namespace kmr::bench {
 /// One pass name of the frame (a name that runs once per level or slab sums them).
 struct ViewPassRow {
     std::string pass;
-    uint32_t runs = 0;       ///< times it ran in the frame
-    double clock_ms = 0;     ///< median over the frames of its summed clock time
-    double mib_read = 0;     ///< resources read, each once whole
-    double mib_written = 0;  ///< resources written, each once whole
+    uint32_t runs = 0;      ///< times it ran in the frame
+    double clock_ms = 0;    ///< median over the frames of its summed clock time
+    double mib_read = 0;    ///< resources read, each once whole
+    double mib_written = 0; ///< resources written, each once whole
 };
 
 /// The passes in the order they first run; `quick` renders 320x180.
