@@ -1,22 +1,23 @@
 #version 460
-// layered, last step, where slabs can overlap: V(x) = int S(d) prod_k T_k(x + t_k d) dd / int S.
+// layered, the kernel where slabs can overlap: V(x) = int S(d) prod_k T_k(x + t_k d) dd / int S.
 //
-// The product of per-slab visibilities prod_k V_k equals that integral wherever at most
-// one slab is partial over its kernel (every other slab is 0 or 1 across the sun's
-// footprint), so those receivers keep it, exactly as kernel.layered_combine gives it.
-// Receivers with two or more partial slabs are integrated jointly: one jittered point in
-// each cell of an n x n grid over the sun's 2 alpha square (unbiased; ~n^-1.5 error on an
-// edge, also on the axis-aligned steps of a texel raster, where one shift shared by all
-// cells errs ~1/n), each point weighted by the shape and reading every partial slab's
-// transmittance at its own offset t_k d. Where the widest partial kernel spans fewer
-// texels than n, the cells are that slab's texels instead: fewer points, and that slab's
-// transmittance is exact per cell. Slab k's t_k is the sat method's: the opacity-weighted mean
-// depth of the slab's casters over the receiver's blocker search (its own SAT).
+// Each slab k first gets its own distance t_k, the sat method's: the opacity-weighted mean
+// depth of the slab's casters over the receiver's blocker search (its own SAT), and its
+// kernel's bounding box is tested in O(1) through that SAT: all T = 0 gives V = 0, all
+// T = 1 (or a kernel under half a texel, whose V is the texel's own T) a factor. Where one
+// slab is left partial, V is the factors times that slab's span kernel (sun_spans.glsl,
+// exactly kernel.sat's V_k): prod_k V_k, exact there. Receivers with two or more partial
+// slabs are integrated jointly: one jittered point in each cell of an n x n grid over the
+// sun's 2 alpha square (unbiased; ~n^-1.5 error on an edge, also on the axis-aligned
+// steps of a texel raster, where one shift shared by all cells errs ~1/n), each point
+// weighted by the shape and reading every partial slab's transmittance at its own offset
+// t_k d. Where the widest partial kernel spans fewer texels than n, the cells are that
+// slab's texels instead: fewer points, and that slab's transmittance is exact per cell.
 #extension GL_GOOGLE_include_directive : require
 #include "kernel_push.h"
 layout(push_constant) uniform PushBlock { JointPush pc; };
 #include "sun_kernel.glsl" // binding 0 (sat) is slab 0's SAT
-#define KOMOREBI_TILES_BINDING 26
+#define KOMOREBI_TILES_BINDING 21
 #include "kernel_tiles.glsl" // the view's marks only: mixed or unseen
 
 layout(local_size_x = 8, local_size_y = 8) in;
@@ -38,18 +39,10 @@ layout(set = 0, binding = 12, rgba32f) uniform readonly image2D map4;
 layout(set = 0, binding = 13, rgba32f) uniform readonly image2D map5;
 layout(set = 0, binding = 14, rgba32f) uniform readonly image2D map6;
 layout(set = 0, binding = 15, rgba32f) uniform readonly image2D map7;
-// V_k from kernel.layered_spans.k.
-layout(set = 0, binding = 16, r32f) uniform readonly image2D vis0;
-layout(set = 0, binding = 17, r32f) uniform readonly image2D vis1;
-layout(set = 0, binding = 18, r32f) uniform readonly image2D vis2;
-layout(set = 0, binding = 19, r32f) uniform readonly image2D vis3;
-layout(set = 0, binding = 20, r32f) uniform readonly image2D vis4;
-layout(set = 0, binding = 21, r32f) uniform readonly image2D vis5;
-layout(set = 0, binding = 22, r32f) uniform readonly image2D vis6;
-layout(set = 0, binding = 23, r32f) uniform readonly image2D vis7;
 // The sun's shape over its 2 alpha square, cells x cells, row 0 on the zenith side.
-layout(set = 0, binding = 24, std430) readonly buffer Shape { float shape_cells[]; };
-layout(set = 0, binding = 25, r32f) uniform writeonly image2D visibility;
+layout(set = 0, binding = 16, std430) readonly buffer Shape { float shape_cells[]; };
+layout(set = 0, binding = 17, r32f) uniform writeonly image2D visibility;
+// Bindings 18-20: the span tables (sun_spans.glsl).
 
 const int kMaxSlabs = 8;
 
@@ -81,19 +74,6 @@ float slab_transmittance(int k, ivec2 p) {
     }
 }
 
-float slab_visibility(int k, ivec2 p) {
-    switch (k) {
-    case 0: return imageLoad(vis0, p).x;
-    case 1: return imageLoad(vis1, p).x;
-    case 2: return imageLoad(vis2, p).x;
-    case 3: return imageLoad(vis3, p).x;
-    case 4: return imageLoad(vis4, p).x;
-    case 5: return imageLoad(vis5, p).x;
-    case 6: return imageLoad(vis6, p).x;
-    default: return imageLoad(vis7, p).x;
-    }
-}
-
 // box_sum of sun_kernel.glsl on slab k's SAT.
 uvec4 slab_box_sum(int k, ivec2 lo, ivec2 hi) {
     lo = max(lo, ivec2(0));
@@ -102,6 +82,14 @@ uvec4 slab_box_sum(int k, ivec2 lo, ivec2 hi) {
     return slab_sat(k, hi) - slab_sat(k, ivec2(lo.x - 1, hi.y)) - slab_sat(k, ivec2(hi.x, lo.y - 1)) +
            slab_sat(k, lo - 1);
 }
+
+// The span kernel (sun_spans.glsl) on slab `spans_slab`'s SAT: a row is a box of one row,
+// the same integer sums as kernel.sat's row prefix sums.
+int spans_slab = 0;
+uint spans_box_sum(int x0, int y0, int x1, int y1) { return slab_box_sum(spans_slab, ivec2(x0, y0), ivec2(x1, y1)).x; }
+uint spans_row_sum(int x0, int x1, int y) { return spans_box_sum(x0, y, x1, y); }
+#define KOMOREBI_SPANS_BINDING 18
+#include "sun_spans.glsl"
 
 // The jitter of grid cell `cell` at receiver p, uniform in [0, 1)^2: pcg3d (Jarzynski and
 // Olano 2020), an integer hash, so a still scene gives the same points every frame.
@@ -123,31 +111,38 @@ void main() {
     int count = pc.slab_count;
     int search = search_radius(p);
 
-    // Slabs that are uniform (V_k 0 or 1) or hard (kernel under half a texel) are factors;
-    // the others are partial and go into the joint integral.
-    float factor = 1.0, last_partial = 1.0;
+    // Slabs uniform over their kernel's box (V_k 0 or 1) or hard (a kernel under half a
+    // texel) are factors; the others are partial and go into the joint integral.
+    float factor = 1.0;
     int partial[kMaxSlabs];
     float radius[kMaxSlabs];
     int n_partial = 0;
     for (int k = 0; k < count; ++k) {
-        float v = slab_visibility(k, p);
-        if (v == 1.0) continue;
-        if (v == 0.0) {
-            imageStore(visibility, p, vec4(0.0));
-            return;
-        }
         Receiver rc = receiver_from_search(slab_box_sum(k, p - search, p + search));
         if (rc.open || rc.radius < 0.5) {
-            factor *= v;
+            factor *= float(slab_box_sum(k, p, p).x) / kFixedOne;
             continue;
+        }
+        int reach = min(int(floor(rc.radius)), pc.table_radius - 1) + 1;
+        ivec2 lo = p - reach, hi = p + reach;
+        uint t_sum = slab_box_sum(k, lo, hi).x;
+        if (t_sum == box_area(lo, hi) * 65535u) continue;
+        if (t_sum == 0u) factor = 0.0;
+        if (factor == 0.0) {
+            imageStore(visibility, p, vec4(0.0));
+            return;
         }
         partial[n_partial] = k;
         radius[n_partial] = rc.radius;
         ++n_partial;
-        last_partial = v;
     }
     if (n_partial < 2) { // prod V_k is exact here
-        imageStore(visibility, p, vec4(factor * last_partial));
+        float v = factor;
+        if (n_partial == 1) {
+            spans_slab = partial[0];
+            v *= blended_spans_visibility(p, radius[0]);
+        }
+        imageStore(visibility, p, vec4(v));
         return;
     }
 

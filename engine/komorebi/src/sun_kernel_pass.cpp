@@ -157,10 +157,9 @@ void SunKernelPass::record_spans(VkCommandBuffer cmd, const LightSpace& ls, cons
     if (table_radius_ < 1) throw RuntimeError("SunKernelPass::record_spans before prepare()");
     const gpu::ReceiverKernelPush push{pack(ls), tan_alpha(), max_radius(), table_radius_, in.tiles ? 1 : 0};
     spans_kernel_.dispatch(cmd,
-                           {vk::storage_image(in.sat), vk::storage_buffer(in.row_t),
-                            vk::storage_buffer(span_offsets_.handle()), vk::storage_buffer(spans_.handle()),
-                            vk::storage_buffer(span_weights_.handle()), vk::storage_image(visibility),
-                            vk::storage_image(tiles_or_none(in.tiles)), vk::storage_buffer(in.sat_t)},
+                           {vk::storage_image(in.sat), vk::storage_buffer(in.row_t), span_tables()[0], span_tables()[1],
+                            span_tables()[2], vk::storage_image(visibility), vk::storage_image(tiles_or_none(in.tiles)),
+                            vk::storage_buffer(in.sat_t)},
                            push, vk::groups_2d(ls.width, ls.height, kGroup2d));
 }
 

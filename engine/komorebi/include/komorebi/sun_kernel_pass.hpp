@@ -22,6 +22,7 @@
 #include "komorebi/vk/resources.hpp"
 
 #include <algorithm>
+#include <array>
 #include <string>
 #include <vulkan/vulkan.h>
 
@@ -88,6 +89,12 @@ class SunKernelPass {
         VkImageView tiles = VK_NULL_HANDLE; ///< optional
     };
     void record_spans(VkCommandBuffer cmd, const LightSpace& ls, const SpanInputs& in, VkImageView visibility) const;
+
+    /// The span tables as sun_spans.glsl binds them: offsets, spans, weights (after prepare()).
+    std::array<vk::Bound, 3> span_tables() const {
+        return {vk::storage_buffer(span_offsets_.handle()), vk::storage_buffer(spans_.handle()),
+                vk::storage_buffer(span_weights_.handle())};
+    }
 
     /// Kernel radius limit the tables were built for (>= 1 once prepared).
     int table_radius() const { return table_radius_; }

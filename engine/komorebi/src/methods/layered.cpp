@@ -5,14 +5,16 @@
 //
 //   sun.layers               casters                -> K slab maps (the sun map's format)
 //   kernel.layered_rows.k    slab map k             -> row prefix sums       } SunKernelPass,
-//   kernel.layered_columns.k row sums               -> SAT                   } as the sat
-//   kernel.tiles             SAT (+ the view's marks) -> uniform tiles       } method
-//   kernel.layered_spans.k   SAT + row sums         -> V_k                   }
+//   kernel.layered_columns.k row sums               -> SAT                   } as the sat method
+//   kernel.layered_joint     SATs, slab maps        -> V: each slab's t_k and box test, the
+//                                                      span kernel where one slab is partial,
+//                                                      the joint integral where more are
+//   or, without the joint (JointOptions::enabled = false):
+//   kernel.tiles, kernel.layered_spans.k  SAT + row sums -> V_k (the sat method's kernel)
 //   kernel.layered_combine   V_0 .. V_{K-1}         -> V = prod V_k
-//     or kernel.layered_joint  V_k, SATs, slab maps -> V (the joint integral where needed)
 //
-// Cost: one raster of the casters into K targets, then K times the sat method (memory:
-// K slab maps, row sums and SATs of 16 bytes a texel each, K R32F V_k), then the combine.
+// Cost: one raster of the casters into K targets, K SAT builds (memory: K slab maps, row
+// sums and SATs of 16 bytes a texel each), then one kernel pass.
 // The product prod V_k assumes the slabs' transmittances are independent over the sun's
 // footprint: exact where at most one slab is partial over a receiver's kernel, wrong
 // where gaps in two slabs line up (too dark) or are offset (too bright). The joint
@@ -60,7 +62,7 @@ static_assert(sizeof(LayersPush) <= 128);
 using Slabs = std::array<ImageHandle, kMaxSlabs>;
 
 /// Binding lists of the combine (slab V_k, then V) and the joint pass (slab SATs, slab
-/// maps, slab V_k, the shape table, V, the view's tile marks). Slabs past the plan's count repeat slab 0 and
+/// maps, the shape table, V, the span tables, the view's tile marks). Slabs past the plan's count repeat slab 0 and
 /// are not read.
 std::vector<vk::Binding> combine_bindings() {
     std::vector<vk::Binding> b(kMaxSlabs, {"slab_visibility", Slot::StorageImage});
@@ -70,10 +72,12 @@ std::vector<vk::Binding> combine_bindings() {
 
 std::vector<vk::Binding> joint_bindings() {
     std::vector<vk::Binding> b;
-    for (const char* name : {"slab_sat", "slab_map", "slab_visibility"})
+    for (const char* name : {"slab_sat", "slab_map"})
         b.insert(b.end(), kMaxSlabs, {name, Slot::StorageImage});
     b.push_back({"shape_cells", Slot::StorageBuffer});
     b.push_back({"visibility", Slot::StorageImage});
+    for (const char* name : {"span_offsets", "spans", "span_weights"})
+        b.push_back({name, Slot::StorageBuffer});
     b.push_back({"view_tiles", Slot::StorageImage});
     return b;
 }
@@ -106,20 +110,33 @@ class Layered final : public SunKernelMethod {
         const int K = plan.count;
         const Slabs maps = add_slab_raster(k, plan);
 
-        // Slab by slab, the sat method exactly as the single-layer frame runs it.
+        Slabs slab_sat;
+        std::array<SatBuild, kMaxSlabs> builds;
+        for (int i = 0; i < K; ++i) {
+            const std::string tag = "." + std::to_string(i);
+            builds[i] = core_.add_sat_build(k.graph, ls, maps[i], "kernel.layered_rows" + tag,
+                                            "kernel.layered_columns" + tag, "slab_sat", tag);
+            slab_sat[i] = builds[i].sat;
+        }
+        if (s.joint.enabled && K > 1) return add_joint(k, K, slab_sat, maps);
+        return add_combine(k, K, add_slab_spans(k, K, builds));
+    }
+
+  private:
+    /// kernel.layered_spans.k: slab by slab, the sat method exactly as the single-layer frame runs it.
+    Slabs add_slab_spans(KernelFrame& k, int K, const std::array<SatBuild, kMaxSlabs>& builds) {
         struct SpansData {
             ImageHandle sat, tiles, visibility;
             BufferHandle row_t, sat_t;
         };
-        Slabs slab_v, slab_sat;
+        const LightSpace ls = k.ls();
+        Slabs slab_v;
         for (int i = 0; i < K; ++i) {
+            const SatBuild& slab = builds[i];
             const std::string tag = "." + std::to_string(i);
-            const SatBuild slab = core_.add_sat_build(k.graph, ls, maps[i], "kernel.layered_rows" + tag,
-                                                      "kernel.layered_columns" + tag, "slab_sat", tag);
-            slab_sat[i] = slab.sat;
             // A slab's uniform tiles: V_k is exactly 0 or 1 there (and unseen ones are skipped).
             const ImageHandle slab_tiles =
-                s.skip_unneeded ? core_.add_tiles(k.graph, ls, slab.sat, k.frame.view_tiles) : ImageHandle{};
+                k.settings.skip_unneeded ? core_.add_tiles(k.graph, ls, slab.sat, k.frame.view_tiles) : ImageHandle{};
             slab_v[i] = k.graph
                             .add_pass<SpansData>(
                                 "kernel.layered_spans" + tag, graph::PassKind::Compute,
@@ -138,11 +155,9 @@ class Layered final : public SunKernelMethod {
                                 })
                             .visibility;
         }
-        if (s.joint.enabled && K > 1) return add_joint(k, K, slab_sat, maps, slab_v);
-        return add_combine(k, K, slab_v);
+        return slab_v;
     }
 
-  private:
     /// Creates the raster pipeline for `plan.count` targets if it does not exist yet.
     void prepare_raster(const SlabPlan& plan) {
         vk::Pipeline& p = raster_.at(size_t(plan.count));
@@ -253,7 +268,7 @@ class Layered final : public SunKernelMethod {
     }
 
     /// kernel.layered_joint: prod V_k where at most one slab is partial, the joint integral elsewhere.
-    ImageHandle add_joint(KernelFrame& k, int K, const Slabs& slab_sat, const Slabs& maps, const Slabs& slab_v) {
+    ImageHandle add_joint(KernelFrame& k, int K, const Slabs& slab_sat, const Slabs& maps) {
         const int n = joint_samples_per_axis(k.settings.joint);
         char text[96];
         std::snprintf(text, sizeof text, "; joint integral (%d x %d points) where 2+ slabs are partial", n, n);
@@ -269,7 +284,7 @@ class Layered final : public SunKernelMethod {
                                   k.frame.view_tiles.valid() ? 1 : 0,
                                   0};
         struct JointData {
-            Slabs sats, maps, slabs;
+            Slabs sats, maps;
             ImageHandle view_tiles, visibility;
         };
         return k.graph
@@ -279,18 +294,19 @@ class Layered final : public SunKernelMethod {
                     for (int i = 0; i < K; ++i) {
                         d.sats[i] = b.read_storage(slab_sat[i]);
                         d.maps[i] = b.read_storage(maps[i]);
-                        d.slabs[i] = b.read_storage(slab_v[i]);
                     }
                     if (k.frame.view_tiles.valid()) d.view_tiles = b.read_storage(k.frame.view_tiles);
                     d.visibility = b.write_storage(k.create_visibility(b));
                 },
                 [this, push, ls = k.ls(), K](const JointData& d, graph::PassContext& c) {
                     std::vector<vk::Bound> bound;
-                    for (const Slabs* slabs : {&d.sats, &d.maps, &d.slabs})
+                    for (const Slabs* slabs : {&d.sats, &d.maps})
                         for (int i = 0; i < kMaxSlabs; ++i)
                             bound.push_back(vk::storage_image(c.view((*slabs)[i < K ? i : 0])));
                     bound.push_back(vk::storage_buffer(shape_cells_.handle()));
                     bound.push_back(vk::storage_image(c.view(d.visibility)));
+                    for (const vk::Bound& table : core_.span_tables())
+                        bound.push_back(table);
                     bound.push_back(vk::storage_image(
                         core_.tiles_or_none(d.view_tiles.valid() ? c.view(d.view_tiles) : VK_NULL_HANDLE)));
                     joint_.dispatch(c.cmd(), bound, push, kernel_groups(ls));
