@@ -42,7 +42,16 @@ layout(set = 0, binding = 15, rgba32f) uniform readonly image2D map7;
 // The sun's shape over its 2 alpha square, cells x cells, row 0 on the zenith side.
 layout(set = 0, binding = 16, std430) readonly buffer Shape { float shape_cells[]; };
 layout(set = 0, binding = 17, r32f) uniform writeonly image2D visibility;
-// Bindings 18-20: the span tables (sun_spans.glsl).
+// Bindings 18-20: the span tables (sun_spans.glsl); 21: the view's tile marks.
+// Each slab's T row prefix sums (kernel.layered_rows.k), the span kernel's row taps.
+layout(set = 0, binding = 22, std430) readonly buffer RowT0 { uint row_t0[]; };
+layout(set = 0, binding = 23, std430) readonly buffer RowT1 { uint row_t1[]; };
+layout(set = 0, binding = 24, std430) readonly buffer RowT2 { uint row_t2[]; };
+layout(set = 0, binding = 25, std430) readonly buffer RowT3 { uint row_t3[]; };
+layout(set = 0, binding = 26, std430) readonly buffer RowT4 { uint row_t4[]; };
+layout(set = 0, binding = 27, std430) readonly buffer RowT5 { uint row_t5[]; };
+layout(set = 0, binding = 28, std430) readonly buffer RowT6 { uint row_t6[]; };
+layout(set = 0, binding = 29, std430) readonly buffer RowT7 { uint row_t7[]; };
 
 const int kMaxSlabs = 8;
 
@@ -83,11 +92,29 @@ uvec4 slab_box_sum(int k, ivec2 lo, ivec2 hi) {
            slab_sat(k, lo - 1);
 }
 
-// The span kernel (sun_spans.glsl) on slab `spans_slab`'s SAT: a row is a box of one row,
-// the same integer sums as kernel.sat's row prefix sums.
+// Slab k's T summed over row y up to column x (x >= -1 and inside the map).
+uint slab_row_prefix(int k, int x, int y) {
+    if (x < 0) return 0u;
+    int i = y * map_size().x + x;
+    switch (k) {
+    case 0: return row_t0[i];
+    case 1: return row_t1[i];
+    case 2: return row_t2[i];
+    case 3: return row_t3[i];
+    case 4: return row_t4[i];
+    case 5: return row_t5[i];
+    case 6: return row_t6[i];
+    default: return row_t7[i];
+    }
+}
+
+// The span kernel (sun_spans.glsl) on slab `spans_slab`: rows from its row prefix sums,
+// strips from its SAT, the same integer sums as kernel.sat's.
 int spans_slab = 0;
+uint spans_row_sum(int x0, int x1, int y) {
+    return slab_row_prefix(spans_slab, x1, y) - slab_row_prefix(spans_slab, x0 - 1, y);
+}
 uint spans_box_sum(int x0, int y0, int x1, int y1) { return slab_box_sum(spans_slab, ivec2(x0, y0), ivec2(x1, y1)).x; }
-uint spans_row_sum(int x0, int x1, int y) { return spans_box_sum(x0, y, x1, y); }
 #define KOMOREBI_SPANS_BINDING 18
 #include "sun_spans.glsl"
 

@@ -62,8 +62,8 @@ static_assert(sizeof(LayersPush) <= 128);
 using Slabs = std::array<ImageHandle, kMaxSlabs>;
 
 /// Binding lists of the combine (slab V_k, then V) and the joint pass (slab SATs, slab
-/// maps, the shape table, V, the span tables, the view's tile marks). Slabs past the plan's count repeat slab 0 and
-/// are not read.
+/// maps, the shape table, V, the span tables, the view's tile marks, slab row sums). Slabs past the plan's count repeat
+/// slab 0 and are not read.
 std::vector<vk::Binding> combine_bindings() {
     std::vector<vk::Binding> b(kMaxSlabs, {"slab_visibility", Slot::StorageImage});
     b.push_back({"visibility", Slot::StorageImage});
@@ -79,6 +79,7 @@ std::vector<vk::Binding> joint_bindings() {
     for (const char* name : {"span_offsets", "spans", "span_weights"})
         b.push_back({name, Slot::StorageBuffer});
     b.push_back({"view_tiles", Slot::StorageImage});
+    b.insert(b.end(), kMaxSlabs, {"slab_row_t", Slot::StorageBuffer});
     return b;
 }
 
@@ -110,15 +111,13 @@ class Layered final : public SunKernelMethod {
         const int K = plan.count;
         const Slabs maps = add_slab_raster(k, plan);
 
-        Slabs slab_sat;
         std::array<SatBuild, kMaxSlabs> builds;
         for (int i = 0; i < K; ++i) {
             const std::string tag = "." + std::to_string(i);
             builds[i] = core_.add_sat_build(k.graph, ls, maps[i], "kernel.layered_rows" + tag,
                                             "kernel.layered_columns" + tag, "slab_sat", tag);
-            slab_sat[i] = builds[i].sat;
         }
-        if (s.joint.enabled && K > 1) return add_joint(k, K, slab_sat, maps);
+        if (s.joint.enabled && K > 1) return add_joint(k, K, builds, maps);
         return add_combine(k, K, add_slab_spans(k, K, builds));
     }
 
@@ -268,7 +267,7 @@ class Layered final : public SunKernelMethod {
     }
 
     /// kernel.layered_joint: prod V_k where at most one slab is partial, the joint integral elsewhere.
-    ImageHandle add_joint(KernelFrame& k, int K, const Slabs& slab_sat, const Slabs& maps) {
+    ImageHandle add_joint(KernelFrame& k, int K, const std::array<SatBuild, kMaxSlabs>& builds, const Slabs& maps) {
         const int n = joint_samples_per_axis(k.settings.joint);
         char text[96];
         std::snprintf(text, sizeof text, "; joint integral (%d x %d points) where 2+ slabs are partial", n, n);
@@ -285,6 +284,7 @@ class Layered final : public SunKernelMethod {
                                   0};
         struct JointData {
             Slabs sats, maps;
+            std::array<BufferHandle, kMaxSlabs> row_t;
             ImageHandle view_tiles, visibility;
         };
         return k.graph
@@ -292,8 +292,9 @@ class Layered final : public SunKernelMethod {
                 "kernel.layered_joint", graph::PassKind::Compute,
                 [&](graph::PassBuilder& b, JointData& d) {
                     for (int i = 0; i < K; ++i) {
-                        d.sats[i] = b.read_storage(slab_sat[i]);
+                        d.sats[i] = b.read_storage(builds[i].sat);
                         d.maps[i] = b.read_storage(maps[i]);
+                        d.row_t[i] = b.read_storage(builds[i].row_t);
                     }
                     if (k.frame.view_tiles.valid()) d.view_tiles = b.read_storage(k.frame.view_tiles);
                     d.visibility = b.write_storage(k.create_visibility(b));
@@ -309,6 +310,8 @@ class Layered final : public SunKernelMethod {
                         bound.push_back(table);
                     bound.push_back(vk::storage_image(
                         core_.tiles_or_none(d.view_tiles.valid() ? c.view(d.view_tiles) : VK_NULL_HANDLE)));
+                    for (int i = 0; i < kMaxSlabs; ++i)
+                        bound.push_back(vk::storage_buffer(c.buffer(d.row_t[i < K ? i : 0])));
                     joint_.dispatch(c.cmd(), bound, push, kernel_groups(ls));
                 })
             .visibility;
