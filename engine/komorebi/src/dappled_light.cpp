@@ -110,7 +110,7 @@ void DappledLight::declare_level(graph::RenderGraph& graph, const DappledSetting
 
     std::unique_ptr<SunKernelMethod>& method = methods_.at(size_t(plan.run));
     if (!method) method = create_kernel_method(plan.run, {ctx_, scene_, kernel_});
-    KernelFrame k(graph, frame, s, kernel_);
+    KernelFrame k(graph, frame, s, plan.draws, kernel_);
     frame.visibility = method->add(k);
 }
 

@@ -173,7 +173,7 @@ class Layered final : public SunKernelMethod {
         p = vk::create_graphics_pipeline(ctx_, desc);
     }
 
-    /// sun.layers: clears the plan.count targets (T = 1) and draws every caster into its slab's target.
+    /// sun.layers: clears the plan.count targets (T = 1) and draws the sun pass's casters into their slabs' targets.
     Slabs add_slab_raster(KernelFrame& k, const SlabPlan& plan) {
         struct SlabsData {
             Slabs maps;
@@ -187,14 +187,15 @@ class Layered final : public SunKernelMethod {
                         d.maps[i] = b.color_output(
                             b.create_image("sun_slab." + std::to_string(i), {ls.width, ls.height, kSlabFormat}));
                 },
-                [this, ls, wind = k.settings.wind, plan](const SlabsData& d, graph::PassContext& c) {
-                    record_slabs(c.cmd(), ls, wind, plan, d.maps, c);
+                [this, ls, wind = k.settings.wind, plan, draws = k.draws](const SlabsData& d, graph::PassContext& c) {
+                    record_slabs(c.cmd(), ls, wind, plan, draws, d.maps, c);
                 })
             .maps;
     }
 
+    /// Draws `draws` (the sun pass's culled casters) into the slabs.
     void record_slabs(VkCommandBuffer cmd, const LightSpace& ls, const WindGpu& wind, const SlabPlan& plan,
-                      const Slabs& maps, graph::PassContext& c) const {
+                      const std::vector<uint32_t>& draws, const Slabs& maps, graph::PassContext& c) const {
         const vk::Pipeline& pipeline = raster_.at(size_t(plan.count));
         std::vector<VkRenderingAttachmentInfo> targets(size_t(plan.count),
                                                        {VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO});
@@ -211,7 +212,7 @@ class Layered final : public SunKernelMethod {
         info.colorAttachmentCount = uint32_t(plan.count);
         info.pColorAttachments = targets.data();
         vkCmdBeginRendering(cmd, &info);
-        if (!scene_.empty()) {
+        if (!draws.empty()) {
             VkViewport viewport{0, 0, float(ls.width), float(ls.height), 0, 1};
             VkRect2D scissor{{0, 0}, {ls.width, ls.height}};
             vkCmdSetViewport(cmd, 0, 1, &viewport);
@@ -222,8 +223,8 @@ class Layered final : public SunKernelMethod {
             vkCmdBindVertexBuffers(cmd, 0, 1, &vb, &offset);
             vkCmdBindIndexBuffer(cmd, scene_.indices().handle(), 0, VK_INDEX_TYPE_UINT32);
             LayersPush push{pack(ls), wind, {}, {plan.lowest, plan.per_metre, float(plan.count), 0.0f}};
-            for (const GpuDraw& draw : scene_.draws()) {
-                if (!draw.casts) continue;
+            for (uint32_t index : draws) {
+                const GpuDraw& draw = scene_.draws()[index];
                 VkDescriptorImageInfo image{scene_.sampler(), scene_.texture_view(draw.texture),
                                             VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
                 VkWriteDescriptorSet write{VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};

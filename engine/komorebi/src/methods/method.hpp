@@ -13,6 +13,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <vector>
 
 namespace kmr {
 
@@ -26,12 +27,14 @@ struct MethodSetup {
 /// One frame, as a method's add() sees it.
 class KernelFrame {
   public:
-    KernelFrame(graph::RenderGraph& g, DappledFrame& f, const DappledSettings& s, const SunKernelPass& core)
-        : graph(g), frame(f), settings(s), core_(core) {}
+    KernelFrame(graph::RenderGraph& g, DappledFrame& f, const DappledSettings& s, const std::vector<uint32_t>& d,
+                const SunKernelPass& core)
+        : graph(g), frame(f), settings(s), draws(d), core_(core) {}
 
     graph::RenderGraph& graph;
     DappledFrame& frame; ///< ls, sun_map, nearest; a method may add to method_reason and set tiles
     const DappledSettings& settings;
+    const std::vector<uint32_t>& draws; ///< the casters the sun pass draws (indices into scene.draws())
 
     const LightSpace& ls() const { return frame.ls; }
     /// The SAT build of the sun map (kernel.sat_rows, kernel.sat_columns), added on first call.
