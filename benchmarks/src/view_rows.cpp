@@ -217,7 +217,8 @@ std::string view_markdown(const std::vector<ViewRow>& rows) {
     }
     o << "\nratio: against the first row. Reads / pixel estimates view_visibility's texel reads per surface pixel "
          "(ground pixels 4, others 544). A GPU's cost follows from the texels and bytes; lavapipe's timestamps "
-         "miss compute dispatches, so only the whole frame is timed.\n\n";
+         "miss compute dispatches, so the frame is timed by the clock, and the next table clocks each pass in a run "
+         "of its own.\n\n";
     return o.str();
 }
 
