@@ -184,12 +184,16 @@ ViewFrame DappledLight::add_view(graph::RenderGraph& graph, const DappledSetting
         out.levels.push_back(plans.back()->frame);
         if (!out.levels.back().sun_up) break; // fully eclipsed: one level says V = 0
     }
+    // What the shaders read of each level is fixed once its light space is: packed once for
+    // the marks, the mask and a host's forward shaders.
+    out.shader_levels = ViewVisibilityPass::shader_levels(out.levels);
     ViewTilesPass::Marks marks{};
     if (!keep_for_later && settings.skip_unneeded) {
         std::array<bool, CascadeOptions::kMaxLevels> wanted{};
         for (size_t k = 0; k < plans.size(); ++k)
             wanted[k] = plans[k] && plans[k]->frame.active && ViewTilesPass::kernel_reads_marks(plans[k]->run);
-        marks = view_tiles_.add(graph, {view.depth, view.transform, scene_.origin(), frame_index}, out.levels, wanted);
+        marks = view_tiles_.add(graph, {view.depth, view.transform, scene_.origin(), frame_index}, out.levels,
+                                out.shader_levels, wanted);
     }
     for (size_t k = 0; k < plans.size(); ++k) {
         if (!plans[k]) continue;
@@ -211,13 +215,13 @@ ViewFrame DappledLight::add_view(graph::RenderGraph& graph, const DappledSetting
             graph.create_image("view_positions", {extent.width, extent.height, ViewVisibilityPass::kPositionFormat});
     if (!out.sun_up) { // V = 0 where a surface is seen; the sky keeps V = 1 (no position, A = 0)
         out.levels.clear();
+        out.shader_levels.clear();
     }
     const ViewVisibilityPass::Written written =
-        view_pass_.add(graph, out.levels, view.depth, view.transform, scene_.origin(), out.mask, out.positions,
-                       frame_index, out.sun_up ? -1.0f : 0.0f);
+        view_pass_.add(graph, out.levels, out.shader_levels, view.depth, view.transform, scene_.origin(), out.mask,
+                       out.positions, frame_index, out.sun_up ? -1.0f : 0.0f);
     out.mask = written.mask;
     out.positions = written.positions;
-    out.shader_levels = ViewVisibilityPass::shader_levels(out.levels);
     out.tan_alpha = view_pass_.tan_alpha();
     return out;
 }

@@ -52,6 +52,7 @@ bool ViewTilesPass::kernel_reads_marks(KernelMethod run) {
 
 ViewTilesPass::Marks ViewTilesPass::add(graph::RenderGraph& graph, const View& view,
                                         std::span<const DappledFrame> levels,
+                                        std::span<const CascadeLevelGpu> shader_levels,
                                         const std::array<bool, kLevels>& marked) const {
     gpu::ViewTilesPush push{};
     VkExtent2D largest{0, 0};
@@ -62,7 +63,7 @@ ViewTilesPass::Marks ViewTilesPass::add(graph::RenderGraph& graph, const View& v
             largest = {std::max(largest.width, g.width), std::max(largest.height, g.height)};
         }
     if (!push.marked_levels) return {};
-    const std::vector<CascadeLevelGpu> gpu_levels = ViewVisibilityPass::shader_levels(levels);
+    const std::vector<CascadeLevelGpu> gpu_levels(shader_levels.begin(), shader_levels.end());
     push.inverse_view_proj = clip_to_local(view.transform, view.origin);
     push.levels = int(levels.size());
     push.reversed_z = view.transform.reversed_z ? 1 : 0;

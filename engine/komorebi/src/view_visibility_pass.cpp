@@ -79,8 +79,9 @@ std::vector<CascadeLevelGpu> ViewVisibilityPass::shader_levels(std::span<const D
 }
 
 ViewVisibilityPass::Written ViewVisibilityPass::add(graph::RenderGraph& graph, std::span<const DappledFrame> levels,
-                                                    ImageHandle depth, const ViewTransform& view, glm::dvec3 origin,
-                                                    ImageHandle mask, ImageHandle positions, uint64_t frame_index,
+                                                    std::span<const CascadeLevelGpu> shader_levels, ImageHandle depth,
+                                                    const ViewTransform& view, glm::dvec3 origin, ImageHandle mask,
+                                                    ImageHandle positions, uint64_t frame_index,
                                                     float surface_visibility) {
     if (levels.size() > kMaxLevels)
         throw InputError("view_visibility: at most " + std::to_string(kMaxLevels) + " cascade levels, got " +
@@ -92,7 +93,10 @@ ViewVisibilityPass::Written ViewVisibilityPass::add(graph::RenderGraph& graph, s
         ImageHandle depth, mask, positions;
         std::array<Maps, kMaxLevels> levels;
     };
-    const std::vector<CascadeLevelGpu> gpu_levels = shader_levels(levels);
+    if (shader_levels.size() != levels.size())
+        throw RuntimeError("view_visibility: " + std::to_string(shader_levels.size()) + " shader levels for " +
+                           std::to_string(levels.size()) + " levels");
+    const std::vector<CascadeLevelGpu> gpu_levels(shader_levels.begin(), shader_levels.end());
     gpu::ViewVisibilityPush push{};
     push.inverse_view_proj = clip_to_local(view, origin);
     push.origin = glm::vec4(glm::vec3(origin), surface_visibility);

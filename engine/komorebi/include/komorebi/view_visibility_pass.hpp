@@ -49,16 +49,18 @@ class ViewVisibilityPass {
     float tan_alpha() const { return tan_alpha_; }
 
     /// Adds "view_visibility": samples `depth` (any depth format, sampled usage) and each
-    /// active level's V, sun map and nearest depths; writes `mask` (kMaskFormat) and, when
+    /// active level's V, sun map and nearest depths (`gpu_levels`: shader_levels(levels));
+    /// writes `mask` (kMaskFormat) and, when
     /// valid, `positions` (kPositionFormat). `origin` is the levels' local origin (world);
     /// `frame_index` picks the slot of the levels' buffer; `surface_visibility` >= 0 gives
     /// every surface that V instead (the sun is down). Returns the written versions.
     struct Written {
         graph::ImageHandle mask, positions;
     };
-    Written add(graph::RenderGraph& graph, std::span<const DappledFrame> levels, graph::ImageHandle depth,
-                const ViewTransform& view, glm::dvec3 origin, graph::ImageHandle mask, graph::ImageHandle positions,
-                uint64_t frame_index, float surface_visibility = -1.0f);
+    Written add(graph::RenderGraph& graph, std::span<const DappledFrame> levels,
+                std::span<const CascadeLevelGpu> gpu_levels, graph::ImageHandle depth, const ViewTransform& view,
+                glm::dvec3 origin, graph::ImageHandle mask, graph::ImageHandle positions, uint64_t frame_index,
+                float surface_visibility = -1.0f);
 
   private:
     vk::ComputeKernel kernel_;
