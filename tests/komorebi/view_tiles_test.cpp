@@ -1,7 +1,8 @@
 // A view level computed for one frame only runs its kernel on the tiles the view's ground
 // pixels read (ViewTilesPass): the mask is the one a level computed over its whole map
 // gives, bit for bit, while a large share of the map is left unseen. Levels kept for later
-// frames (still wind, CascadeOptions::keep_still_levels) are computed in full.
+// frames (still wind, CascadeOptions::keep_still_levels), and any level with
+// CascadeOptions::skip_unseen_tiles off, are computed in full.
 
 #include "gpu_test.hpp"
 #include "komorebi/headless_renderer.hpp"
@@ -58,6 +59,13 @@ TEST_F(GpuTest, TilesTheViewDoesNotReadAreSkippedAndChangeNothing) {
         EXPECT_EQ(largest_difference(whole, seen), 0.0f) << "the view reads no tile it skipped";
         std::printf("%s: level 0 tiles unseen %.0f %%\n", kernel_method_name(method),
                     seen.tiles.total() ? 100.0 * double(seen.tiles.unseen) / double(seen.tiles.total()) : 0.0);
+        // Asked to compute every tile (a host's forward shading beyond this depth): no marks.
+        HeadlessRequest every = r;
+        every.cascades.skip_unseen_tiles = false;
+        const HeadlessResult all = renderer.run(every);
+        EXPECT_FALSE(has_pass(all, "kernel.view_tiles")) << all.graph_text;
+        EXPECT_EQ(all.tiles.unseen, 0u);
+        EXPECT_EQ(largest_difference(whole, all), 0.0f);
         if (method == KernelMethod::Sat) { // level 0's classes: sat keeps them in DappledFrame::tiles
             ASSERT_GT(seen.tiles.total(), 0u);
             EXPECT_GT(double(seen.tiles.unseen) / double(seen.tiles.total()), 0.25)

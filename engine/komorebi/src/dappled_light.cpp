@@ -188,7 +188,7 @@ ViewFrame DappledLight::add_view(graph::RenderGraph& graph, const DappledSetting
     // the marks, the mask and a host's forward shaders.
     out.shader_levels = ViewVisibilityPass::shader_levels(out.levels);
     ViewTilesPass::Marks marks{};
-    if (!keep_for_later && settings.skip_unneeded) {
+    if (!keep_for_later && settings.skip_unneeded && view.cascades.skip_unseen_tiles) {
         std::array<bool, CascadeOptions::kMaxLevels> wanted{};
         for (size_t k = 0; k < plans.size(); ++k)
             wanted[k] = plans[k] && plans[k]->frame.active && ViewTilesPass::kernel_reads_marks(plans[k]->run);

@@ -44,6 +44,11 @@ struct CascadeOptions {
     /// whole map (a later view may read any of it); a level not kept computes only the
     /// tiles this view reads (ViewTilesPass). Off for hosts whose frames never repeat.
     bool keep_still_levels = true;
+    /// A level not kept computes V only on the tiles whose texels the view's ground pixels
+    /// read (ViewTilesPass): the mask is the same. Turn it off when a forward shader reads
+    /// the cascades (komorebi_cascades.glsl) at ground positions the depth buffer handed to
+    /// the module does not show (another camera, ground drawn after that depth).
+    bool skip_unseen_tiles = true;
 };
 
 /// One level: the receivers it serves and the ground texel it is fitted with.
