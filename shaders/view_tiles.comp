@@ -55,15 +55,12 @@ void main() {
     vec3 p = komorebi_view_position(view_depth, pc.inverse_view_proj, pc.reversed_z, q, size, surface);
     // Off the ground a pixel reads the sun map and nearest depths, not V.
     if (!surface || abs(p.y) > kKomorebiGroundTolerance) return;
-    // The levels' weights as komorebi_cascade_visibility takes them, finest first.
+    // The levels' shares as komorebi_cascade_visibility takes them, finest first.
     float left = 1.0;
     for (int k = 0; k < pc.levels && left > 0.0; ++k) {
         CascadeLevelGpu lv = komorebi_level[k];
         vec3 l = to_light(lv.ls, p);
-        float w = komorebi_level_weight(lv, l) * left;
-        if (w <= 0.0) continue;
-        left -= w;
-        if (!marked(k)) continue;
+        if (komorebi_take_share(lv, l, left) <= 0.0 || !marked(k)) continue;
         vec2 t = light_to_texel(lv.ls, l.xy);
         ivec2 last = grid_size(k) - 1;
         ivec2 lo = clamp(ivec2(floor(t - 0.51)) / kTile, ivec2(0), last);

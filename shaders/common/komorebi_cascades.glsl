@@ -157,6 +157,15 @@ float komorebi_level_weight(CascadeLevelGpu lv, vec3 l) {
     return clamp(inside / lv.blend, 0.0, 1.0);
 }
 
+// The share of V that level lv gives at light coordinates l out of what the finer levels
+// left (`left`, lowered by it): the one weighting of the levels, read by
+// komorebi_cascade_visibility and by view_tiles.comp, which marks what it will sample.
+float komorebi_take_share(CascadeLevelGpu lv, vec3 l, inout float left) {
+    float w = komorebi_level_weight(lv, l) * left;
+    if (w > 0.0) left -= w;
+    return w;
+}
+
 float komorebi_level_visibility(CascadeLevelGpu lv, sampler2D visibility, sampler2D sun_map, sampler2D nearest,
                                 vec3 p, vec3 n, vec3 l, float tan_alpha, float rotation) {
     if (lv.uniform_visibility >= 0.0) return lv.uniform_visibility;
@@ -178,7 +187,7 @@ float komorebi_cascade_visibility(vec3 p, vec3 n, int levels, float tan_alpha, v
     for (int k = 0; k < levels && left > 0.0; ++k) {
         CascadeLevelGpu lv = komorebi_level[k];
         vec3 l = to_light(lv.ls, p);
-        float w = komorebi_level_weight(lv, l) * left;
+        float w = komorebi_take_share(lv, l, left);
         if (w <= 0.0) continue;
         float vk =
             k == 0   ? komorebi_level_visibility(lv, komorebi_visibility0, komorebi_sun_map0, komorebi_nearest0, p, n,
@@ -190,7 +199,6 @@ float komorebi_cascade_visibility(vec3 p, vec3 n, int levels, float tan_alpha, v
                      : komorebi_level_visibility(lv, komorebi_visibility3, komorebi_sun_map3, komorebi_nearest3, p, n,
                                                  l, tan_alpha, rotation);
         v += w * vk;
-        left -= w;
     }
     return v + left;
 }
