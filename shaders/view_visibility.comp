@@ -8,6 +8,7 @@
 #include "kernel_push.h"
 #define KOMOREBI_CASCADE_SET 0
 #define KOMOREBI_CASCADE_BINDING 1
+#define KOMOREBI_CASCADE_SLAB_BINDING 16
 #include "komorebi_cascades.glsl"
 #include "view_depth.glsl"
 
@@ -17,6 +18,7 @@ layout(set = 0, binding = 0) uniform sampler2D view_depth; // nearest
 // Bindings 1-13: the cascades (komorebi_cascades.glsl).
 layout(set = 0, binding = 14, r16) uniform writeonly image2D mask;
 layout(set = 0, binding = 15, rgba32f) uniform writeonly image2D positions;
+// Bindings 16-23: level 0's height slabs (komorebi_cascades.glsl).
 
 layout(push_constant) uniform PushBlock { ViewVisibilityPush pc; };
 
@@ -44,6 +46,13 @@ vec3 normal_at(ivec2 pixel, ivec2 size, vec3 p) {
     return len > 0.0 ? n / len : vec3(0.0);
 }
 
+// From the camera toward the surface the pixel sees at p (its near-plane point to p).
+vec3 view_ray(ivec2 pixel, ivec2 size, vec3 p) {
+    vec2 ndc = (vec2(pixel) + 0.5) / vec2(size) * 2.0 - 1.0;
+    vec4 h = pc.inverse_view_proj * vec4(ndc, pc.reversed_z == 1 ? 1.0 : 0.0, 1.0);
+    return p - h.xyz / h.w;
+}
+
 void main() {
     ivec2 pixel = ivec2(gl_GlobalInvocationID.xy);
     ivec2 size = imageSize(mask);
@@ -59,7 +68,14 @@ void main() {
     if (v < 0.0) {
         // Ground pixels need no normal (they read their level's V); others find their plane.
         vec3 n = abs(p.y) <= kKomorebiGroundTolerance ? vec3(0, 1, 0) : normal_at(pixel, size, p);
-        v = komorebi_cascade_visibility(p, n, pc.levels, pc.tan_alpha, vec2(pixel));
+        // The side the camera sees of a surface facing away from the sun gets no direct
+        // light: the surface itself is in the way (a trunk's shaded side, a leaf's
+        // underside). Its neighbours in the sun map cannot tell it from the sunlit side a
+        // texel away, so it is decided here, by the normal turned toward the camera.
+        if (dot(n, view_ray(pixel, size, p)) > 0.0) n = -n;
+        v = pc.levels > 0 && dot(n, komorebi_level[0].ls.L_texel.xyz) < 0.0
+                ? 0.0
+                : komorebi_cascade_visibility(p, n, pc.levels, pc.tan_alpha, vec2(pixel));
     }
     imageStore(mask, pixel, vec4(v));
     if (pc.write_positions == 1) imageStore(positions, pixel, vec4(p + pc.origin.xyz, 1.0));

@@ -10,12 +10,18 @@
 //     +5..+8   each level's sun map (levels[k].sun_map), nearest, clamp to edge
 //     +9..+12  each level's nearest depths (levels[k].nearest), nearest, clamp to edge
 //   Bind any image for levels that are not there (they are not read).
+//   Optionally #define KOMOREBI_CASCADE_SLAB_BINDING too, where 8 more bindings start: level
+//   0's height slab maps (ViewFrame::levels[0].slab_maps, nearest, clamp to edge; any image
+//   past their count). Off-ground receivers in level 0 then give each slab above them its
+//   own distance; without them they take one distance for the whole canopy.
 //
 // Then komorebi_cascade_visibility(local_position, normal, levels, tan_alpha, pixel) gives V in
 // [0, 1] before n.L (multiply the sun's irradiance by V * sun_scale * max(0, dot(n, L))).
 // Ground receivers (y = 0) read their level's V; any other receiver finds its own distance
 // to the casters above it (a blocker search, then a disk of taps of radius t tan(alpha)), so
-// no receiver shades itself. docs/design.md#per-pixel-visibility.
+// no receiver shades itself; with the slab bindings, one distance per height slab above it.
+// A surface facing away from the sun is the caller's to darken (n.L <= 0: the surface itself
+// is in the way; view_visibility.comp writes V = 0 there). docs/design.md#per-pixel-visibility.
 #ifndef KOMOREBI_CASCADES_GLSL
 #define KOMOREBI_CASCADES_GLSL
 
@@ -28,13 +34,14 @@
 #error "define KOMOREBI_CASCADE_BINDING, the first of the cascades' 13 bindings"
 #endif
 
-// One cascade level (kmr::CascadeLevelGpu, 80 bytes).
+// One cascade level (kmr::CascadeLevelGpu, 96 bytes).
 struct CascadeLevelGpu {
     LightSpaceGpu ls;
     float margin;             // texels at the map's edge whose V is not valid (the kernels' reach)
     float blend;              // texels over which a level fades into the next coarser one
     float uniform_visibility; // >= 0: the level was skipped and V is this everywhere in it
     float pad0;
+    vec4 slabs; // level 0's height slabs: lowest caster height, slabs per metre, count (0: none)
 };
 
 layout(std430, set = KOMOREBI_CASCADE_SET, binding = KOMOREBI_CASCADE_BINDING) readonly buffer KomorebiLevels {
@@ -52,6 +59,17 @@ layout(set = KOMOREBI_CASCADE_SET, binding = KOMOREBI_CASCADE_BINDING + 9) unifo
 layout(set = KOMOREBI_CASCADE_SET, binding = KOMOREBI_CASCADE_BINDING + 10) uniform sampler2D komorebi_nearest1;
 layout(set = KOMOREBI_CASCADE_SET, binding = KOMOREBI_CASCADE_BINDING + 11) uniform sampler2D komorebi_nearest2;
 layout(set = KOMOREBI_CASCADE_SET, binding = KOMOREBI_CASCADE_BINDING + 12) uniform sampler2D komorebi_nearest3;
+
+#ifdef KOMOREBI_CASCADE_SLAB_BINDING
+layout(set = KOMOREBI_CASCADE_SET, binding = KOMOREBI_CASCADE_SLAB_BINDING + 0) uniform sampler2D komorebi_slab0;
+layout(set = KOMOREBI_CASCADE_SET, binding = KOMOREBI_CASCADE_SLAB_BINDING + 1) uniform sampler2D komorebi_slab1;
+layout(set = KOMOREBI_CASCADE_SET, binding = KOMOREBI_CASCADE_SLAB_BINDING + 2) uniform sampler2D komorebi_slab2;
+layout(set = KOMOREBI_CASCADE_SET, binding = KOMOREBI_CASCADE_SLAB_BINDING + 3) uniform sampler2D komorebi_slab3;
+layout(set = KOMOREBI_CASCADE_SET, binding = KOMOREBI_CASCADE_SLAB_BINDING + 4) uniform sampler2D komorebi_slab4;
+layout(set = KOMOREBI_CASCADE_SET, binding = KOMOREBI_CASCADE_SLAB_BINDING + 5) uniform sampler2D komorebi_slab5;
+layout(set = KOMOREBI_CASCADE_SET, binding = KOMOREBI_CASCADE_SLAB_BINDING + 6) uniform sampler2D komorebi_slab6;
+layout(set = KOMOREBI_CASCADE_SET, binding = KOMOREBI_CASCADE_SLAB_BINDING + 7) uniform sampler2D komorebi_slab7;
+#endif
 
 // Metres within which a position counts as lying on the ground plane.
 const float kKomorebiGroundTolerance = 2e-3;
@@ -146,6 +164,116 @@ float komorebi_off_ground_visibility(LightSpaceGpu ls, sampler2D sun_map, sample
     return sum / float(kKomorebiKernelTaps);
 }
 
+#ifdef KOMOREBI_CASCADE_SLAB_BINDING
+const int kKomorebiMaxSlabs = 8;
+const float kKomorebiBilinearBelow = 4.0; // texels of kernel radius
+
+// Slab k's (sum opacity * depth, sum opacity, 0, T) at texel q.
+vec4 komorebi_slab_texel(int k, ivec2 q) {
+    switch (k) {
+    case 0: return texelFetch(komorebi_slab0, q, 0);
+    case 1: return texelFetch(komorebi_slab1, q, 0);
+    case 2: return texelFetch(komorebi_slab2, q, 0);
+    case 3: return texelFetch(komorebi_slab3, q, 0);
+    case 4: return texelFetch(komorebi_slab4, q, 0);
+    case 5: return texelFetch(komorebi_slab5, q, 0);
+    case 6: return texelFetch(komorebi_slab6, q, 0);
+    default: return texelFetch(komorebi_slab7, q, 0);
+    }
+}
+
+// Slab k's casters at texel q that lie above the receiver's plane (depth `plane` there,
+// plus the bias): (their mean depth, their transmittance), or (-1, 1) where there are none.
+// The receiver's own surface lies on the plane and so counts as none.
+vec2 komorebi_slab_above(int k, ivec2 q, float plane, float bias) {
+    vec4 t = komorebi_slab_texel(k, q);
+    if (t.y <= 0.0 || t.x <= (plane + bias) * t.y) return vec2(-1.0, 1.0);
+    return vec2(t.x / t.y, t.w);
+}
+
+// Slab k's transmittance above the receiver's plane at continuous texel coordinates t:
+// the four texels around t blend bilinearly (as komorebi_transmittance_above).
+float komorebi_slab_transmittance_above(int k, vec2 t, vec2 size, vec2 centre, float d, vec2 gradient,
+                                        float bias) {
+    vec2 f = t - 0.5;
+    vec2 corner = floor(f);
+    vec2 w = f - corner;
+    float v[4];
+    for (int i = 0; i < 4; ++i) {
+        ivec2 o = ivec2(i & 1, i >> 1);
+        ivec2 q = clamp(ivec2(corner) + o, ivec2(0), ivec2(size) - 1);
+        v[i] = komorebi_slab_above(k, q, d + dot(gradient, corner + vec2(o) + 0.5 - centre), bias).y;
+    }
+    return mix(mix(v[0], v[1], w.x), mix(v[2], v[3], w.x), w.y);
+}
+
+// V of an off-ground receiver at height `height` from level 0's height slabs: slabs below
+// the receiver's own cannot shade it (a ray toward the sun only rises); each slab from its
+// own up finds its distance t_k with a blocker search over its own map, and every tap of
+// the kernel reads each slab at its own offset t_k tan(alpha) d, the product of their
+// transmittances (layered's joint integral, per position). A canopy metres deep then
+// gives near leaves small images and far ones large, where one distance gives all the
+// same size.
+float komorebi_slab_visibility(LightSpaceGpu ls, vec4 slabs, vec3 l, float height, vec3 normal, float tan_alpha,
+                               float rotation) {
+    vec2 centre = light_to_texel(ls, l.xy);
+    vec2 size = ls.map.xy;
+    float d = l.z - ls.map.z;
+    float texel = ls.L_texel.w;
+    float bias = 1.5 * texel + 0.01; // as komorebi_off_ground_visibility
+    vec2 gradient = komorebi_plane_gradient(ls, normal);
+    float search = clamp((ls.map.w - d) * tan_alpha / texel, 1.0, 127.0);
+    int count = int(slabs.z);
+    int own = clamp(int(floor((height - slabs.x) * slabs.y)), 0, count - 1);
+
+    int slab[kKomorebiMaxSlabs];
+    float radius[kKomorebiMaxSlabs];
+    int n = 0;
+    for (int k = own; k < count; ++k) {
+        float blockers = 0.0, depth_sum = 0.0;
+        for (int i = 0; i < kKomorebiSearchTaps; ++i) {
+            ivec2 tap = komorebi_texel_at(centre + komorebi_vogel(i, kKomorebiSearchTaps, rotation) * search, size);
+            vec2 above = komorebi_slab_above(k, tap, d + dot(gradient, vec2(tap) + 0.5 - centre), bias);
+            if (above.x < 0.0) continue;
+            depth_sum += above.x;
+            blockers += 1.0;
+        }
+        if (blockers == 0.0) continue;
+        slab[n] = k;
+        radius[n] = (depth_sum / blockers - d) * tan_alpha / texel;
+        ++n;
+    }
+    if (n == 0) return 1.0;
+    // Each tap reads a slab at the slab's distance, then once more at the distance of the
+    // casters it found there: a slab a metre or two deep gives each texel its own.
+    float sum = 0.0;
+    for (int i = 0; i < kKomorebiKernelTaps; ++i) {
+        vec2 offset = komorebi_vogel(i, kKomorebiKernelTaps, rotation);
+        float through = 1.0;
+        for (int m = 0; m < n && through > 0.0; ++m) {
+            float r = radius[m];
+            ivec2 q = komorebi_texel_at(centre + offset * r, size);
+            vec2 found = komorebi_slab_above(slab[m], q, d + dot(gradient, vec2(q) + 0.5 - centre), bias);
+            if (found.x >= 0.0)
+                r = (found.x - d) * tan_alpha / texel;
+            else if (r >= kKomorebiBilinearBelow)
+                continue; // nothing there at this slab's distance
+            // A kernel of a few texels reads bilinearly (nearest texels would make V step as
+            // the receiver moves); a wider one has taps enough to smooth the texels out.
+            if (r < kKomorebiBilinearBelow) {
+                through *= komorebi_slab_transmittance_above(slab[m], centre + offset * r, size, centre, d, gradient,
+                                                             bias);
+            } else {
+                q = komorebi_texel_at(centre + offset * r, size);
+                through *= komorebi_slab_above(slab[m], q, d + dot(gradient, vec2(q) + 0.5 - centre), bias).y;
+            }
+        }
+        sum += through;
+    }
+    return sum / float(kKomorebiKernelTaps);
+}
+#endif
+
 // How much level `lv` holds the position at light coordinates l: 1 inside, fading to 0
 // over `blend` texels before the margin where its V stops being valid.
 float komorebi_level_weight(CascadeLevelGpu lv, vec3 l) {
@@ -184,7 +312,20 @@ float komorebi_cascade_visibility(vec3 p, vec3 n, int levels, float tan_alpha, v
     // Finest level first: each takes its weight of what the finer ones left; beyond the
     // last level the module knows of no caster (V = 1).
     float v = 0.0, left = 1.0;
-    for (int k = 0; k < levels && left > 0.0; ++k) {
+    int first = 0;
+#ifdef KOMOREBI_CASCADE_SLAB_BINDING
+    // Level 0's height slabs, off the ground: its share here, outside the levels' loop (a
+    // CPU driver runs the loop several times slower with the slab kernel inside it).
+    if (levels > 0 && komorebi_level[0].slabs.z > 0.0 && komorebi_level[0].uniform_visibility < 0.0 &&
+        abs(p.y) > kKomorebiGroundTolerance) {
+        CascadeLevelGpu lv = komorebi_level[0];
+        vec3 l = to_light(lv.ls, p);
+        float w = komorebi_take_share(lv, l, left);
+        if (w > 0.0) v += w * komorebi_slab_visibility(lv.ls, lv.slabs, l, p.y, n, tan_alpha, rotation);
+        first = 1;
+    }
+#endif
+    for (int k = first; k < levels && left > 0.0; ++k) {
         CascadeLevelGpu lv = komorebi_level[k];
         vec3 l = to_light(lv.ls, p);
         float w = komorebi_take_share(lv, l, left);

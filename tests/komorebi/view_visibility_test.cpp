@@ -195,10 +195,11 @@ TEST_F(GpuTest, HillsideUnderATreeFindsItsOwnDistance) {
         compare_with_reference(s, view, setup, [](const glm::dvec3& p) { return p.y > 0.05 && p.z < 1.5; });
     print("15 degree hillside under the maple", c);
     ASSERT_GT(c.pixels, 1000u);
-    // Measured 0.029: receivers off the ground find their distance with a blocker search
-    // and 64 bilinear taps of the level's map above their own plane, one distance for the
-    // whole canopy (the ground's layered method gives each height slab its own).
-    EXPECT_LT(c.rmse, 0.035);
+    // Measured 0.0196 (0.029 with one distance for the whole canopy): receivers off the
+    // ground give each of level 0's height slabs above them its own distance. The pixels
+    // include the trunk, whose side facing away from the sun has V = 0 (RMSE 0.08 over the
+    // trunk when that side took its neighbours' light).
+    EXPECT_LT(c.rmse, 0.02);
     EXPECT_NEAR(c.mean, c.mean_ref, 0.02) << "energy";
 }
 
@@ -218,8 +219,11 @@ TEST_F(GpuTest, TableTopAndBoxSideUnderATree) {
     print("box side facing the sun", side);
     ASSERT_GT(top.pixels, 100u);
     ASSERT_GT(side.pixels, 50u);
-    EXPECT_LT(top.rmse, 0.05);   // measured 0.040
-    EXPECT_LT(side.rmse, 0.035); // measured 0.029 (0.079 before taps compared casters with the side's own plane)
+    // Measured 0.023 (0.040 with one distance for the whole canopy): 0.76 m nearer the
+    // crown the sun images are ~1.3 texels of level 0 across. The side 0.028, most of it
+    // on the crate's edge pixels.
+    EXPECT_LT(top.rmse, 0.03);
+    EXPECT_LT(side.rmse, 0.035); // 0.079 before taps compared casters with the side's own plane
     EXPECT_NEAR(top.mean, top.mean_ref, 0.02);
     EXPECT_NEAR(side.mean, side.mean_ref, 0.01);
 }

@@ -204,6 +204,8 @@ ViewFrame DappledLight::add_view(graph::RenderGraph& graph, const DappledSetting
         else if (reuse)
             reuse->forget(k); // computed anew: any copy it had is stale
     }
+    if (!out.levels.empty()) // level 0's slab maps exist now that its passes are declared
+        out.shader_levels.front().slabs = ViewVisibilityPass::slab_constants(out.levels.front());
     // No level: the sun is down (V = 0), or nothing the camera sees lies between the
     // casters' heights (V = 1, sun_up with no level).
     out.sun_up = out.levels.empty() ? sun.above_horizon() && !shape().fully_eclipsed() : out.levels.front().sun_up;

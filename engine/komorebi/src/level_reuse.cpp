@@ -2,6 +2,8 @@
 
 #include "komorebi/copy_pass.hpp"
 
+#include <string>
+
 namespace kmr {
 
 namespace {
@@ -39,6 +41,8 @@ std::optional<DappledFrame> LevelReuse::reuse(graph::RenderGraph& graph, size_t 
     f.visibility = import(graph, level.visibility, kSampled);
     f.sun_map = import(graph, level.sun_map, kSampled);
     f.nearest = import(graph, level.nearest, kSampled);
+    for (size_t i = 0; i < f.slab_maps.size(); ++i)
+        f.slab_maps[i] = import(graph, level.slab_maps[i], kSampled);
     f.tiles = {};
     f.casters_drawn = 0;
     f.skipped = "its window did not move and nothing changed: the kept map and visibility are reused";
@@ -63,6 +67,13 @@ void LevelReuse::keep(graph::RenderGraph& graph, size_t k, const DappledSettings
         add_copy_pass(graph, "keep.sun_map", frame.sun_map, import(graph, level.sun_map, kOverwritten), extent));
     graph.mark_output(
         add_copy_pass(graph, "keep.nearest", frame.nearest, import(graph, level.nearest, kOverwritten), extent));
+    level.slab_maps.resize(frame.slab_maps.size());
+    for (size_t i = 0; i < frame.slab_maps.size(); ++i) {
+        const std::string tag = "slab_map." + std::to_string(i);
+        fit(ctx_, level.slab_maps[i], frame.ls, SunMapPass::kSumsFormat, ("komorebi.kept_" + tag).c_str());
+        graph.mark_output(add_copy_pass(graph, "keep." + tag, frame.slab_maps[i],
+                                        import(graph, level.slab_maps[i], kOverwritten), extent));
+    }
     level.frame = frame;
     level.reuse.kept(s);
 }

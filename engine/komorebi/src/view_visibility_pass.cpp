@@ -32,6 +32,7 @@ std::vector<vk::Binding> bindings() {
             b.push_back({name, Slot::SampledImage});
     b.push_back({"mask", Slot::StorageImage});
     b.push_back({"positions", Slot::StorageImage});
+    b.insert(b.end(), kMaxSlabs, {"slab_map", Slot::SampledImage}); // level 0's
     return b;
 }
 
@@ -60,6 +61,11 @@ ViewVisibilityPass::ViewVisibilityPass(const vk::Context& ctx, double sun_radius
                                       "view_visibility.levels" + std::to_string(i)});
 }
 
+glm::vec4 ViewVisibilityPass::slab_constants(const DappledFrame& f) {
+    if (!f.active || f.slab_maps.empty()) return glm::vec4(0.0f);
+    return {f.slab_plan.lowest, f.slab_plan.per_metre, float(f.slab_maps.size()), 0.0f};
+}
+
 std::vector<CascadeLevelGpu> ViewVisibilityPass::shader_levels(std::span<const DappledFrame> levels) {
     std::vector<CascadeLevelGpu> out;
     for (const DappledFrame& f : levels) {
@@ -73,6 +79,7 @@ std::vector<CascadeLevelGpu> ViewVisibilityPass::shader_levels(std::span<const D
         lv.blend = f.ls.edge_texels > 2 ? float(f.ls.edge_texels - 2)
                                         : float(std::max(8.0, 0.05 * std::min(f.ls.width, f.ls.height)));
         lv.uniform_visibility = f.active ? -1.0f : f.uniform_visibility;
+        if (out.empty()) lv.slabs = slab_constants(f);
         out.push_back(lv);
     }
     return out;
@@ -92,6 +99,7 @@ ViewVisibilityPass::Written ViewVisibilityPass::add(graph::RenderGraph& graph, s
     struct ViewData {
         ImageHandle depth, mask, positions;
         std::array<Maps, kMaxLevels> levels;
+        std::array<ImageHandle, kMaxSlabs> slabs; ///< level 0's, when it has them
     };
     if (shader_levels.size() != levels.size())
         throw RuntimeError("view_visibility: " + std::to_string(shader_levels.size()) + " shader levels for " +
@@ -115,6 +123,9 @@ ViewVisibilityPass::Written ViewVisibilityPass::add(graph::RenderGraph& graph, s
                     d.levels[k].sun_map = b.sample(levels[k].sun_map, Shader::Compute);
                     d.levels[k].nearest = b.sample(levels[k].nearest, Shader::Compute);
                 }
+            if (!gpu_levels.empty() && gpu_levels.front().slabs.z > 0.0f)
+                for (size_t i = 0; i < levels.front().slab_maps.size(); ++i)
+                    d.slabs[i] = b.sample(levels.front().slab_maps[i], Shader::Compute);
             d.mask = b.write_storage(mask);
             if (positions.valid()) d.positions = b.write_storage(positions);
         },
@@ -135,6 +146,8 @@ ViewVisibilityPass::Written ViewVisibilityPass::add(graph::RenderGraph& graph, s
             level_image(&Maps::nearest, nearest_.get());
             r.push_back(vk::storage_image(c.view(d.mask)));
             r.push_back(vk::storage_image(d.positions.valid() ? c.view(d.positions) : dummy_.view()));
+            for (const ImageHandle& h : d.slabs)
+                r.push_back(h.valid() ? vk::sampled_image(c.view(h), nearest_.get()) : none);
             const VkExtent2D e = c.extent(d.mask);
             kernel_.dispatch(c.cmd(), std::span<const vk::Bound>(r), push, vk::groups_2d(e.width, e.height, 8));
         });

@@ -87,6 +87,11 @@ struct DappledFrame {
     /// there only. Invalid: V is written everywhere (the ground map, a level kept for later
     /// frames, which may read other tiles).
     graph::ImageHandle view_tiles;
+    /// layered with 2+ slabs: each height slab's map (sun.layers, the sun map's format) and
+    /// their plan. Off-ground receivers read them (komorebi_cascades.glsl): each slab above
+    /// the receiver's height gets its own distance. Empty for the other methods.
+    std::vector<graph::ImageHandle> slab_maps;
+    SlabPlan slab_plan;
 };
 
 /// A view to light per pixel: the host's camera and depth buffer.

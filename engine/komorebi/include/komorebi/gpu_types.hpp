@@ -23,7 +23,7 @@ inline LightSpaceGpu pack(const LightSpace& ls) {
             glm::vec4(float(ls.width), float(ls.height), float(ls.d_min), float(ls.d_max - ls.d_min))};
 }
 
-/// shaders/common/komorebi_cascades.glsl: CascadeLevelGpu (80 bytes), one cascade level as
+/// shaders/common/komorebi_cascades.glsl: CascadeLevelGpu (96 bytes), one cascade level as
 /// the per-position evaluator reads it (ViewFrame::shader_levels).
 struct CascadeLevelGpu {
     LightSpaceGpu ls;
@@ -31,8 +31,11 @@ struct CascadeLevelGpu {
     float blend = 0;              ///< texels over which a level fades into the next coarser one
     float uniform_visibility = 0; ///< >= 0: the level was skipped and V is this everywhere in it
     float pad0 = 0;
+    /// layered's height slabs (DappledFrame::slab_maps), level 0 only: lowest caster height,
+    /// slabs per metre, slab count (0: none; off-ground receivers read the sun map), 0.
+    glm::vec4 slabs{0.0f};
 };
-static_assert(sizeof(CascadeLevelGpu) == 80);
+static_assert(sizeof(CascadeLevelGpu) == 96);
 
 /// shaders/common/wind.glsl: WindGpu (32 bytes).
 struct WindGpu {

@@ -7,7 +7,8 @@
 // few centimetres keeps them; a level it walks out of is computed again.
 //
 // Kept only for still frames: with wind every frame's leaves move, and the copy would be
-// wasted. The kept images cost 28 bytes a texel (V, sums and T, nearest depths) per level.
+// wasted. The kept images cost 28 bytes a texel (V, sums and T, nearest depths) per level,
+// and 16 more per height slab where layered gives off-ground receivers its slabs.
 
 #include "komorebi/dappled_light.hpp"
 #include "komorebi/frame_reuse.hpp"
@@ -15,6 +16,7 @@
 
 #include <array>
 #include <optional>
+#include <vector>
 
 namespace kmr {
 
@@ -41,6 +43,7 @@ class LevelReuse {
         FrameReuse reuse;
         DappledFrame frame; ///< its description (handles of the graph that made it)
         vk::Image visibility, sun_map, nearest;
+        std::vector<vk::Image> slab_maps; ///< as many as the kept frame's slab_maps
     };
     const vk::Context& ctx_;
     std::array<Level, CascadeOptions::kMaxLevels> levels_;

@@ -45,6 +45,10 @@ class ViewVisibilityPass {
 
     /// The levels as komorebi_cascades.glsl reads them (its storage buffer), finest first.
     static std::vector<CascadeLevelGpu> shader_levels(std::span<const DappledFrame> levels);
+    /// CascadeLevelGpu::slabs of the finest level (only its height slabs are bound: the
+    /// receivers nearest the camera, where a spot's size shows); zero without slab maps,
+    /// which exist once the level's passes are declared.
+    static glm::vec4 slab_constants(const DappledFrame& finest);
     /// tan of the sun's angular radius, the evaluator's tan_alpha.
     float tan_alpha() const { return tan_alpha_; }
 

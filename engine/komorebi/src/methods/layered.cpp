@@ -110,6 +110,10 @@ class Layered final : public SunKernelMethod {
         const LightSpace ls = k.ls();
         const int K = plan.count;
         const Slabs maps = add_slab_raster(k, plan);
+        if (K > 1) { // off-ground receivers read the slabs (K = 1 is the sun map itself)
+            k.frame.slab_maps.assign(maps.begin(), maps.begin() + K);
+            k.frame.slab_plan = plan;
+        }
 
         std::array<SatBuild, kMaxSlabs> builds;
         for (int i = 0; i < K; ++i) {
