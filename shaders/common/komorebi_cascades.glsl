@@ -230,9 +230,13 @@ float komorebi_slab_visibility(LightSpaceGpu ls, vec4 slabs, vec3 l, float heigh
     float radius[kKomorebiMaxSlabs];
     int n = 0;
     for (int k = own; k < count; ++k) {
+        // The slab's casters lie at most (its top - height) / sin e along the rays: no
+        // farther out can one of them be in the receiver's kernel.
+        float top = slabs.x + float(k + 1) / slabs.y;
+        float reach = clamp((top - height) / max(ls.L_texel.y, 1e-3) * tan_alpha / texel, 1.0, search);
         float blockers = 0.0, depth_sum = 0.0;
         for (int i = 0; i < kKomorebiSearchTaps; ++i) {
-            ivec2 tap = komorebi_texel_at(centre + komorebi_vogel(i, kKomorebiSearchTaps, rotation) * search, size);
+            ivec2 tap = komorebi_texel_at(centre + komorebi_vogel(i, kKomorebiSearchTaps, rotation) * reach, size);
             vec2 above = komorebi_slab_above(k, tap, d + dot(gradient, vec2(tap) + 0.5 - centre), bias);
             if (above.x < 0.0) continue;
             depth_sum += above.x;
