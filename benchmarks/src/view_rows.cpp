@@ -20,9 +20,17 @@ namespace {
 constexpr double kElevation = 60, kLowElevation = 15, kAzimuth = 180;
 // view_visibility's taps (shaders/view_visibility.comp): a ground pixel reads its level's V
 // bilinearly (4 texels); any other pixel runs a 16-tap blocker search (sums and nearest
-// depths: 2 reads a tap) and 64 kernel taps of two 4-texel gathers. Pixels in a blend zone
+// depths: 2 reads a tap) and 64 kernel taps of two 4-texel gathers, or, in a level 0 with
+// height slabs, per slab above it 16 search reads and 64 taps of up to 5 reads (counted for
+// every slab: an upper bound, as taps stop at the first opaque slab). Pixels in a blend zone
 // read two levels; the estimate counts one.
-constexpr double kGroundReads = 4, kOffGroundReads = 16 * 2 + 64 * 8;
+constexpr double kGroundReads = 4, kOneDistanceReads = 16 * 2 + 64 * 8, kReadsPerSlab = 16 + 64 * 5;
+
+/// The off-ground reads of a view whose level 0 is `finest`.
+double off_ground_reads(const DappledFrame& finest) {
+    if (!finest.active || finest.slab_maps.empty()) return kOneDistanceReads;
+    return kReadsPerSlab * double(finest.slab_maps.size());
+}
 constexpr double kLevelBytesPerTexel = 16 + 8 + 4;
 
 struct ViewCase {
@@ -119,7 +127,8 @@ ViewRow run_case(const vk::Context& ctx, const ViewCase& c, int frames) {
         off_ground += std::abs(res.view_positions[4 * i + 1]) > 2e-3f ? 1 : 0;
     }
     row.off_ground_share = surface ? double(off_ground) / double(surface) : 0.0;
-    row.reads_per_pixel = (1.0 - row.off_ground_share) * kGroundReads + row.off_ground_share * kOffGroundReads;
+    const double off_reads = res.view.levels.empty() ? 0.0 : off_ground_reads(res.view.levels.front());
+    row.reads_per_pixel = (1.0 - row.off_ground_share) * kGroundReads + row.off_ground_share * off_reads;
     if (c.rmse) {
         const CascadeOptions levels;
         std::tie(row.rmse, row.rmse_pixels) = ground_rmse(c.scene, res, r.camera, levels.first_distance, c.elevation);
@@ -216,7 +225,8 @@ std::string view_markdown(const std::vector<ViewRow>& rows) {
         o << line;
     }
     o << "\nratio: against the first row. Reads / pixel estimates view_visibility's texel reads per surface pixel "
-         "(ground pixels 4, others 544). A GPU's cost follows from the texels and bytes; lavapipe's timestamps "
+         "(ground pixels 4, others 544, or up to 336 per height slab where level 0 has them). A GPU's cost follows "
+         "from the texels and bytes; lavapipe's timestamps "
          "miss compute dispatches, so the frame is timed by the clock, and the next table clocks each pass in a run "
          "of its own.\n\n";
     return o.str();

@@ -166,7 +166,6 @@ float komorebi_off_ground_visibility(LightSpaceGpu ls, sampler2D sun_map, sample
 
 #ifdef KOMOREBI_CASCADE_SLAB_BINDING
 const int kKomorebiMaxSlabs = 8;
-const float kKomorebiBilinearBelow = 4.0; // texels of kernel radius
 
 // Slab k's (sum opacity * depth, sum opacity, 0, T) at texel q.
 vec4 komorebi_slab_texel(int k, ivec2 q) {
@@ -258,19 +257,10 @@ float komorebi_slab_visibility(LightSpaceGpu ls, vec4 slabs, vec3 l, float heigh
             float r = radius[m];
             ivec2 q = komorebi_texel_at(centre + offset * r, size);
             vec2 found = komorebi_slab_above(slab[m], q, d + dot(gradient, vec2(q) + 0.5 - centre), bias);
-            if (found.x >= 0.0)
-                r = (found.x - d) * tan_alpha / texel;
-            else if (r >= kKomorebiBilinearBelow)
-                continue; // nothing there at this slab's distance
-            // A kernel of a few texels reads bilinearly (nearest texels would make V step as
-            // the receiver moves); a wider one has taps enough to smooth the texels out.
-            if (r < kKomorebiBilinearBelow) {
-                through *= komorebi_slab_transmittance_above(slab[m], centre + offset * r, size, centre, d, gradient,
-                                                             bias);
-            } else {
-                q = komorebi_texel_at(centre + offset * r, size);
-                through *= komorebi_slab_above(slab[m], q, d + dot(gradient, vec2(q) + 0.5 - centre), bias).y;
-            }
+            if (found.x >= 0.0) r = (found.x - d) * tan_alpha / texel;
+            // Bilinear, whatever the kernel's size: nearest texels for kernels over 2 or 4
+            // texels measured worse (hillside 0.023 and 0.0197 against 0.0193) and no faster.
+            through *= komorebi_slab_transmittance_above(slab[m], centre + offset * r, size, centre, d, gradient, bias);
         }
         sum += through;
     }

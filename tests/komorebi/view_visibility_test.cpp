@@ -195,7 +195,7 @@ TEST_F(GpuTest, HillsideUnderATreeFindsItsOwnDistance) {
         compare_with_reference(s, view, setup, [](const glm::dvec3& p) { return p.y > 0.05 && p.z < 1.5; });
     print("15 degree hillside under the maple", c);
     ASSERT_GT(c.pixels, 1000u);
-    // Measured 0.0197 (0.029 with one distance for the whole canopy): receivers off the
+    // Measured 0.0193 (0.029 with one distance for the whole canopy): receivers off the
     // ground give each of level 0's height slabs above them its own distance. The pixels
     // include the trunk, whose side facing away from the sun has V = 0 (RMSE 0.08 over the
     // trunk when that side took its neighbours' light).
@@ -219,7 +219,7 @@ TEST_F(GpuTest, TableTopAndBoxSideUnderATree) {
     print("box side facing the sun", side);
     ASSERT_GT(top.pixels, 100u);
     ASSERT_GT(side.pixels, 50u);
-    // Measured 0.023 (0.040 with one distance for the whole canopy): 0.76 m nearer the
+    // Measured 0.022 (0.040 with one distance for the whole canopy): 0.76 m nearer the
     // crown the sun images are ~1.3 texels of level 0 across. The side 0.027, most of it
     // on the crate's edge pixels.
     EXPECT_LT(top.rmse, 0.03);
