@@ -185,7 +185,7 @@ ViewFrame DappledLight::add_view(graph::RenderGraph& graph, const DappledSetting
         if (!out.levels.back().sun_up) break; // fully eclipsed: one level says V = 0
     }
     // What the shaders read of each level is fixed once its light space is: packed once for
-    // the marks, the mask and a host's forward shaders.
+    // the marks, the mask and a host's forward shaders (level 0's slabs once declared, below).
     out.shader_levels = ViewVisibilityPass::shader_levels(out.levels);
     ViewTilesPass::Marks marks{};
     if (!keep_for_later && settings.skip_unneeded && view.cascades.skip_unseen_tiles) {

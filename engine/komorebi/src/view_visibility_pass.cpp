@@ -79,7 +79,6 @@ std::vector<CascadeLevelGpu> ViewVisibilityPass::shader_levels(std::span<const D
         lv.blend = f.ls.edge_texels > 2 ? float(f.ls.edge_texels - 2)
                                         : float(std::max(8.0, 0.05 * std::min(f.ls.width, f.ls.height)));
         lv.uniform_visibility = f.active ? -1.0f : f.uniform_visibility;
-        if (out.empty()) lv.slabs = slab_constants(f);
         out.push_back(lv);
     }
     return out;

@@ -43,7 +43,8 @@ class ViewVisibilityPass {
 
     ViewVisibilityPass(const vk::Context& ctx, double sun_radius_deg);
 
-    /// The levels as komorebi_cascades.glsl reads them (its storage buffer), finest first.
+    /// The levels as komorebi_cascades.glsl reads them (its storage buffer), finest first,
+    /// fixed once their light spaces are; `slabs` is left zero (slab_constants).
     static std::vector<CascadeLevelGpu> shader_levels(std::span<const DappledFrame> levels);
     /// CascadeLevelGpu::slabs of the finest level (only its height slabs are bound: the
     /// receivers nearest the camera, where a spot's size shows); zero without slab maps,
