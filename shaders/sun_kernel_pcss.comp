@@ -8,7 +8,11 @@
 //   2. PCF: the share of Poisson-disk taps within r whose depth test passes.
 // Taps are rotated per texel (a hash), which turns banding into noise, as engines do.
 // The shape is always a disk: limb darkening, eclipses and sun images are ignored, and
-// partial opacity is a binary depth test. Both are what the baseline gives up.
+// partial opacity is a binary depth test. Both are what the baseline gives up. An engine's
+// depth map alpha-tests a leaf at the texel's centre, which blocks the texel with the
+// probability that the leaves cover it; the sun map keeps that coverage (T = the share left
+// open), so a texel here blocks where T is at most a per-texel hash in [0, 1): with
+// probability 1 - T, as the engine's map would.
 #extension GL_GOOGLE_include_directive : require
 #include "kernel_push.h"
 
@@ -17,12 +21,30 @@ layout(local_size_x = 8, local_size_y = 8) in;
 layout(set = 0, binding = 0, r32f) uniform readonly image2D nearest; // -1 where no caster
 layout(set = 0, binding = 1, std430) readonly buffer Taps { vec2 taps[]; }; // unit-disk Poisson disks of every size
 layout(set = 0, binding = 2, r32f) uniform writeonly image2D visibility;
+layout(set = 0, binding = 3, rgba32f) uniform readonly image2D sun_map; // T in .w
 
 layout(push_constant) uniform PushBlock { PcssPush pc; };
 
 ivec2 map_size() { return ivec2(pc.ls.map.xy); }
 
-float depth_at(ivec2 p) { return imageLoad(nearest, clamp(p, ivec2(0), map_size() - 1)).r; }
+// A uniform number in [0, 1) per texel (pcg2d, Jarzynski and Olano 2020).
+float texel_hash(ivec2 p) {
+    uvec2 v = uvec2(p) * 1664525u + 1013904223u;
+    v.x += v.y * 1664525u;
+    v.y += v.x * 1664525u;
+    v ^= v >> 16u;
+    v.x += v.y * 1664525u;
+    v.y += v.x * 1664525u;
+    v ^= v >> 16u;
+    return float(v.x >> 8u) / 16777216.0;
+}
+
+// The nearest caster's depth at p as an engine's depth map holds it: -1 where the texel's
+// alpha test would find no caster.
+float depth_at(ivec2 p) {
+    p = clamp(p, ivec2(0), map_size() - 1);
+    return imageLoad(sun_map, p).w <= texel_hash(p) ? imageLoad(nearest, p).r : -1.0;
+}
 
 // Interleaved gradient noise (Jimenez 2014): a cheap per-texel rotation angle.
 float rotation_angle(ivec2 p) {

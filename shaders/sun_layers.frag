@@ -18,6 +18,8 @@ layout(push_constant) uniform Push {
     vec4 slabs; // lowest caster height, slabs per metre, slab count K, 0
 } pc;
 
+#include "caster_opacity.glsl"
+
 layout(location = 0) in vec2 in_uv;
 layout(location = 1) in float in_depth;
 layout(location = 2) in float in_height;
@@ -29,16 +31,10 @@ layout(location = 0) out vec4 out_slab[kMaxSlabs];
 const float kMinCasterHeight = 1e-3;
 
 void main() {
+    vec2 du = dFdx(in_uv), dv = dFdy(in_uv);
     if (in_height <= kMinCasterHeight) discard;
-    float alpha = pc.material.z;
-    if (pc.material.w > 0.5) alpha *= texture(base_color, in_uv).a;
-    float opacity = 1.0;
-    if (pc.material.x == 1.0) {
-        if (alpha < pc.material.y) discard;
-    } else if (pc.material.x == 2.0) {
-        opacity = clamp(alpha, 0.0, 1.0);
-        if (opacity <= 0.0) discard;
-    }
+    float opacity = caster_opacity(in_uv, du, dv);
+    if (opacity <= 0.0) discard;
     int count = int(pc.slabs.z);
     int slab = clamp(int(floor((in_height - pc.slabs.x) * pc.slabs.y)), 0, count - 1);
     for (int k = 0; k < kMaxSlabs; ++k)

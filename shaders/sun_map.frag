@@ -15,6 +15,8 @@ layout(push_constant) uniform Push {
     vec4 material;
 } pc;
 
+#include "caster_opacity.glsl"
+
 layout(location = 0) in vec2 in_uv;
 layout(location = 1) in float in_depth;
 layout(location = 2) in float in_height;
@@ -26,16 +28,10 @@ layout(location = 1) out vec2 out_extremes;
 const float kMinCasterHeight = 1e-3;
 
 void main() {
+    vec2 du = dFdx(in_uv), dv = dFdy(in_uv);
     if (in_height <= kMinCasterHeight) discard;
-    float alpha = pc.material.z;
-    if (pc.material.w > 0.5) alpha *= texture(base_color, in_uv).a;
-    float opacity = 1.0;
-    if (pc.material.x == 1.0) {
-        if (alpha < pc.material.y) discard;
-    } else if (pc.material.x == 2.0) {
-        opacity = clamp(alpha, 0.0, 1.0);
-        if (opacity <= 0.0) discard;
-    }
+    float opacity = caster_opacity(in_uv, du, dv);
+    if (opacity <= 0.0) discard;
     out_sums = vec4(opacity * in_depth, opacity, 0.0, 1.0 - opacity);
     out_extremes = vec2(in_depth, -in_depth); // max blend: nearest and farthest from the sun
 }

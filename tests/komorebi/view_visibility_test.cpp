@@ -195,7 +195,8 @@ TEST_F(GpuTest, HillsideUnderATreeFindsItsOwnDistance) {
         compare_with_reference(s, view, setup, [](const glm::dvec3& p) { return p.y > 0.05 && p.z < 1.5; });
     print("15 degree hillside under the maple", c);
     ASSERT_GT(c.pixels, 1000u);
-    // Measured 0.0193 (0.029 with one distance for the whole canopy): receivers off the
+    // Measured 0.0150 (0.029 with one distance for the whole canopy, 0.0193 before the sun map
+    // took leaves' coverage of a texel): receivers off the
     // ground give each of level 0's height slabs above them its own distance. The pixels
     // include the trunk, whose side facing away from the sun has V = 0 (RMSE 0.08 over the
     // trunk when that side took its neighbours' light).
@@ -214,16 +215,20 @@ TEST_F(GpuTest, TableTopAndBoxSideUnderATree) {
     const Comparison top = compare_with_reference(
         s, view, setup, [](const glm::dvec3& p) { return std::abs(p.y - 0.76) < 2e-3 && p.x < 0.2; });
     print("table top 0.76 m under the maple", top);
-    const Comparison side = compare_with_reference(
-        s, view, setup, [](const glm::dvec3& p) { return std::abs(p.z + 0.7) < 2e-3 && p.y > 0.01; });
+    // The side's own pixels: on its plane and 2 mm or more inside its edges. A pixel on the
+    // crate's east face within 2 mm of the side's plane is not on the side (that face lies
+    // along the sun's rays, n.L = 0, and the reference's rays, started on the edge, hit it).
+    const Comparison side = compare_with_reference(s, view, setup, [](const glm::dvec3& p) {
+        return std::abs(p.z + 0.7) < 2e-3 && p.x > 0.702 && p.x < 1.298 && p.y > 0.01 && p.y < 0.998;
+    });
     print("box side facing the sun", side);
     ASSERT_GT(top.pixels, 100u);
     ASSERT_GT(side.pixels, 50u);
-    // Measured 0.022 (0.040 with one distance for the whole canopy): 0.76 m nearer the
-    // crown the sun images are ~1.3 texels of level 0 across. The side 0.027, most of it
-    // on the crate's edge pixels.
-    EXPECT_LT(top.rmse, 0.03);
-    EXPECT_LT(side.rmse, 0.035); // 0.079 before taps compared casters with the side's own plane
+    // Measured 0.018 (0.040 with one distance for the whole canopy, 0.022 before the sun map
+    // took leaves' coverage of a texel): 0.76 m nearer the crown the sun images are ~1.3
+    // texels of level 0 across. The side 0.015 (0.020 before coverage).
+    EXPECT_LT(top.rmse, 0.02);
+    EXPECT_LT(side.rmse, 0.02); // 0.079 before taps compared casters with the side's own plane
     EXPECT_NEAR(top.mean, top.mean_ref, 0.02);
     EXPECT_NEAR(side.mean, side.mean_ref, 0.01);
 }

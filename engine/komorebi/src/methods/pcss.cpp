@@ -68,10 +68,12 @@ class Pcss final : public SunKernelMethod {
     static constexpr int kMaxTaps = PcssOptions::kMaxTaps;
 
     explicit Pcss(const MethodSetup& s)
-        : core_(s.core),
-          kernel_(s.ctx, "sun_kernel_pcss.comp",
-                  {{"nearest", Slot::StorageImage}, {"taps", Slot::StorageBuffer}, {"visibility", Slot::StorageImage}},
-                  sizeof(gpu::PcssPush)) {
+        : core_(s.core), kernel_(s.ctx, "sun_kernel_pcss.comp",
+                                 {{"nearest", Slot::StorageImage},
+                                  {"taps", Slot::StorageBuffer},
+                                  {"visibility", Slot::StorageImage},
+                                  {"sun_map", Slot::StorageImage}},
+                                 sizeof(gpu::PcssPush)) {
         // The Poisson disks of n = 1..kMaxTaps points back to back (16 KiB).
         std::vector<glm::vec2> all;
         first_.assign(kMaxTaps + 1, 0);
@@ -98,19 +100,20 @@ class Pcss final : public SunKernelMethod {
             pack(k.ls()),   core_.tan_alpha(), float(SunKernelPass::kMaxRadius), kDepthBias,        0.0f,
             o.blocker_taps, o.pcf_taps,        first_[o.blocker_taps],           first_[o.pcf_taps]};
         struct Data {
-            ImageHandle nearest, visibility;
+            ImageHandle nearest, visibility, sun_map;
         };
         return k.graph
             .add_pass<Data>(
                 "kernel.pcss", graph::PassKind::Compute,
                 [&](graph::PassBuilder& b, Data& d) {
                     d.nearest = b.read_storage(k.frame.nearest);
+                    d.sun_map = b.read_storage(k.frame.sun_map);
                     d.visibility = b.write_storage(k.create_visibility(b));
                 },
                 [this, push, ls = k.ls()](const Data& d, graph::PassContext& c) {
                     kernel_.dispatch(c.cmd(),
                                      {vk::storage_image(c.view(d.nearest)), vk::storage_buffer(taps_.handle()),
-                                      vk::storage_image(c.view(d.visibility))},
+                                      vk::storage_image(c.view(d.visibility)), vk::storage_image(c.view(d.sun_map))},
                                      push, kernel_groups(ls));
                 })
             .visibility;
