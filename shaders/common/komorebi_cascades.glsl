@@ -288,11 +288,10 @@ float komorebi_take_share(CascadeLevelGpu lv, vec3 l, inout float left) {
     return w;
 }
 
-float komorebi_level_visibility(CascadeLevelGpu lv, sampler2D visibility, sampler2D sun_map, sampler2D nearest,
-                                vec3 p, vec3 n, vec3 l, float tan_alpha, float rotation) {
+// V of an off-ground receiver from level lv's sun map and nearest depths.
+float komorebi_level_visibility(CascadeLevelGpu lv, sampler2D sun_map, sampler2D nearest, vec3 n, vec3 l,
+                                float tan_alpha, float rotation) {
     if (lv.uniform_visibility >= 0.0) return lv.uniform_visibility;
-    if (abs(p.y) <= kKomorebiGroundTolerance)
-        return textureLod(visibility, light_to_texel(lv.ls, l.xy) / lv.ls.map.xy, 0.0).r;
     return komorebi_off_ground_visibility(lv.ls, sun_map, nearest, l, n, tan_alpha, rotation);
 }
 
@@ -300,18 +299,35 @@ float komorebi_level_visibility(CascadeLevelGpu lv, sampler2D visibility, sample
 // side; the geometric normal: it places the receiver's plane) from the first `levels` levels;
 // `tan_alpha` is the sun's angular radius's tangent (ViewFrame::tan_alpha), `pixel` the
 // screen pixel (gl_FragCoord.xy in a fragment shader), which turns the tap pattern.
+// Finest level first: each takes its weight of what the finer ones left; beyond the last
+// level the module knows of no caster (V = 1). Ground and off-ground receivers run loops of
+// their own: a CPU driver runs a loop whose body holds the off-ground kernel several times
+// slower, even where no pixel takes it (view_visibility on lavapipe: ~0.64 -> ~0.45 s in the
+// glade with the ground's loop apart, the same mask).
 float komorebi_cascade_visibility(vec3 p, vec3 n, int levels, float tan_alpha, vec2 pixel) {
+    float v = 0.0, left = 1.0;
+    if (abs(p.y) <= kKomorebiGroundTolerance) { // the ground: its level's V, bilinear
+        for (int k = 0; k < levels && left > 0.0; ++k) {
+            CascadeLevelGpu lv = komorebi_level[k];
+            vec3 l = to_light(lv.ls, p);
+            float w = komorebi_take_share(lv, l, left);
+            if (w <= 0.0) continue;
+            vec2 uv = light_to_texel(lv.ls, l.xy) / lv.ls.map.xy;
+            float vk = lv.uniform_visibility >= 0.0 ? lv.uniform_visibility
+                       : k == 0                     ? textureLod(komorebi_visibility0, uv, 0.0).r
+                       : k == 1                     ? textureLod(komorebi_visibility1, uv, 0.0).r
+                       : k == 2                     ? textureLod(komorebi_visibility2, uv, 0.0).r
+                                                    : textureLod(komorebi_visibility3, uv, 0.0).r;
+            v += w * vk;
+        }
+        return v + left;
+    }
     // Interleaved gradient noise turns each pixel's tap pattern (deterministic).
     float rotation = 6.2831853 * fract(52.9829189 * fract(dot(floor(pixel) + 0.5, vec2(0.06711056, 0.00583715))));
-    // Finest level first: each takes its weight of what the finer ones left; beyond the
-    // last level the module knows of no caster (V = 1).
-    float v = 0.0, left = 1.0;
     int first = 0;
 #ifdef KOMOREBI_CASCADE_SLAB_BINDING
-    // Level 0's height slabs, off the ground: its share here, outside the levels' loop (a
-    // CPU driver runs the loop several times slower with the slab kernel inside it).
-    if (levels > 0 && komorebi_level[0].slabs.z > 0.0 && komorebi_level[0].uniform_visibility < 0.0 &&
-        abs(p.y) > kKomorebiGroundTolerance) {
+    // Level 0's height slabs: its share here, outside the levels' loop (for the same reason).
+    if (levels > 0 && komorebi_level[0].slabs.z > 0.0 && komorebi_level[0].uniform_visibility < 0.0) {
         CascadeLevelGpu lv = komorebi_level[0];
         vec3 l = to_light(lv.ls, p);
         float w = komorebi_take_share(lv, l, left);
@@ -324,15 +340,10 @@ float komorebi_cascade_visibility(vec3 p, vec3 n, int levels, float tan_alpha, v
         vec3 l = to_light(lv.ls, p);
         float w = komorebi_take_share(lv, l, left);
         if (w <= 0.0) continue;
-        float vk =
-            k == 0   ? komorebi_level_visibility(lv, komorebi_visibility0, komorebi_sun_map0, komorebi_nearest0, p, n,
-                                                 l, tan_alpha, rotation)
-            : k == 1 ? komorebi_level_visibility(lv, komorebi_visibility1, komorebi_sun_map1, komorebi_nearest1, p, n,
-                                                 l, tan_alpha, rotation)
-            : k == 2 ? komorebi_level_visibility(lv, komorebi_visibility2, komorebi_sun_map2, komorebi_nearest2, p, n,
-                                                 l, tan_alpha, rotation)
-                     : komorebi_level_visibility(lv, komorebi_visibility3, komorebi_sun_map3, komorebi_nearest3, p, n,
-                                                 l, tan_alpha, rotation);
+        float vk = k == 0   ? komorebi_level_visibility(lv, komorebi_sun_map0, komorebi_nearest0, n, l, tan_alpha, rotation)
+                   : k == 1 ? komorebi_level_visibility(lv, komorebi_sun_map1, komorebi_nearest1, n, l, tan_alpha, rotation)
+                   : k == 2 ? komorebi_level_visibility(lv, komorebi_sun_map2, komorebi_nearest2, n, l, tan_alpha, rotation)
+                            : komorebi_level_visibility(lv, komorebi_sun_map3, komorebi_nearest3, n, l, tan_alpha, rotation);
         v += w * vk;
     }
     return v + left;
