@@ -15,7 +15,7 @@ komorebi_add_test(NAME komorebi_accuracy_tests
 add_dependencies(komorebi_accuracy_tests komorebi_accuracy_test_shaders)
 komorebi_add_test(NAME komorebi_receiver_tests SOURCES off_ground_test.cpp view_visibility_test.cpp level_reuse_test.cpp record_view_test.cpp skip_test.cpp reuse_test.cpp
   view_tiles_test.cpp clocked_passes_test.cpp
-  LIBS komorebi::core komorebi::reference LABELS vk)
+  LIBS komorebi::core komorebi::reference komorebi_samples_common LABELS vk)
 # The procedural crowns against real ones: gap fraction seen from the sun, and the sun images
 # under the maple against the pinhole law (gap distances ray cast on the CPU).
 komorebi_add_test(NAME komorebi_crown_tests SOURCES crown_test.cpp LIBS komorebi::core LABELS vk)

@@ -1,7 +1,8 @@
 // Per-pixel visibility through the camera-centred cascades (view_visibility): each view
 // pixel's V against the Embree reference at that pixel's own world position, for ground
-// under a tree, a hillside, a table top and a box side; the pattern holds still while the
-// camera moves; no seam at a level boundary; the same tree 5 km away gives the same mask.
+// under a tree (alone and in the 150 m forest), a hillside, a table top and a box side; the
+// pattern holds still while the camera moves; no seam at a level boundary; the same tree
+// 5 km away gives the same mask.
 // The errors are printed: they measure the method.
 
 #include "gpu_test.hpp"
@@ -10,6 +11,7 @@
 #include "komorebi/scene/procedural.hpp"
 #include "komorebi/sun/frame.hpp"
 #include "maple_scene.hpp"
+#include "scene_setup.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -122,6 +124,16 @@ bool on_ground(const glm::dvec3& p) {
     return std::abs(p.y) < 2e-3;
 }
 
+/// Ground seen at eye level in a crown's shade: enough of it, dappled, and within 0.02 RMSE
+/// of the reference with its energy.
+void expect_shaded_ground_matches(const Comparison& c) {
+    ASSERT_GT(c.pixels, 2000u) << "the view must see the shaded ground near the camera";
+    EXPECT_GT(c.mean_ref, 0.05) << "some sun must come through";
+    EXPECT_LT(c.mean_ref, 0.7) << "much of the ground seen must be in the crown's shade";
+    EXPECT_LT(c.rmse, 0.02);
+    EXPECT_NEAR(c.mean, c.mean_ref, 0.01) << "energy";
+}
+
 } // namespace
 
 TEST_F(GpuTest, GroundUnderATreeAtEyeLevelMatchesTheReference) {
@@ -131,11 +143,21 @@ TEST_F(GpuTest, GroundUnderATreeAtEyeLevelMatchesTheReference) {
     const ViewPixels view = render_view(*ctx, s, setup);
     const Comparison c = compare_with_reference(s, view, setup, on_ground);
     print("ground under the maple, eye level", c);
-    ASSERT_GT(c.pixels, 2000u) << "the view must see the shaded ground near the camera";
-    EXPECT_GT(c.mean_ref, 0.05) << "some sun must come through";
-    EXPECT_LT(c.mean_ref, 0.7) << "much of the ground seen must be in the crown's shade";
-    EXPECT_LT(c.rmse, 0.02);
-    EXPECT_NEAR(c.mean, c.mean_ref, 0.01) << "energy";
+    expect_shaded_ground_matches(c);
+}
+
+TEST_F(GpuTest, GroundUnderATreeInTheForestMatchesTheReference) {
+    // The 150 m forest (40 trees, its own ground mesh), at eye level in the shade of its
+    // densest crown as the samples frame it: one sun map fitted to the whole forest gave
+    // 141 mm texels there and no sun image; level 0 resolves them. Measured 0.0156.
+    const scene::Scene s = scene::builtin_scene("forest");
+    ViewSetup setup;
+    setup.camera =
+        samples::close_up_camera(samples::canopy_view(s, sun::make_sun_frame(setup.elevation, setup.azimuth)));
+    const ViewPixels view = render_view(*ctx, s, setup);
+    const Comparison c = compare_with_reference(s, view, setup, on_ground);
+    print("ground in the 150 m forest, eye level", c);
+    expect_shaded_ground_matches(c);
 }
 
 // A 15 degree sun from the south throws a crown's shade 11-40 m north: the gaps are 12-35 m
