@@ -85,7 +85,7 @@ std::vector<float> ground_visibility(const ReferenceScene& scene, const sun::Sha
     }
 
     std::atomic<int> next_row{0};
-    std::atomic<int> rows_done{0};
+    int rows_done = 0; // under progress_mutex
     std::mutex progress_mutex;
     auto worker = [&] {
         for (int j = next_row++; j < rect.height; j = next_row++) {
@@ -95,10 +95,10 @@ std::vector<float> ground_visibility(const ReferenceScene& scene, const sun::Sha
                 const uint64_t pixel = static_cast<uint64_t>(j) * rect.width + i;
                 out[pixel] = static_cast<float>(scene.visibility(p, shape, frame, options, pixel, true));
             }
-            const int done = ++rows_done;
             if (options.progress) {
+                // Counted under the lock, so the fractions reported only ever grow.
                 std::lock_guard<std::mutex> lock(progress_mutex);
-                options.progress(static_cast<double>(done) / rect.height);
+                options.progress(static_cast<double>(++rows_done) / rect.height);
             }
         }
     };
