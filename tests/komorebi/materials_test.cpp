@@ -295,3 +295,48 @@ INSTANTIATE_TEST_SUITE_P(Materials, Mask,
                                            MaskCase{"e35_a300_factor06", 35, 300, 0.6f, 0.5f, false},
                                            MaskCase{"e50_a120_factor06_cutoff07", 50, 120, 0.6f, 0.7f, true}),
                          [](const ::testing::TestParamInfo<MaskCase>& p) { return std::string(p.param.name); });
+
+// ---------------------------------------------------------------- MASK coverage
+
+// The sun map keeps the share of each texel a MASK caster covers (caster_opacity.glsl), so
+// a straight cut-out edge lands where it is, not on the nearest texel boundary. A plate
+// 1 m up whose texture is open for u < 20/64 (the 0.5 iso-line of the bilinear alpha) and
+// opaque beyond, under a tiny sun at the zenith (kernels far under a texel: V = T), is
+// moved by eighths of a light texel: the shade's width across the ground must follow the
+// edge to within 1/4 of a texel at every shift. Measured: within 0.094 texels; tested at
+// the texel's centre alone the edge moved in whole texels (errors up to 0.47).
+TEST_F(GpuTest, MaskEdgeLandsWhereItIsWithinTheTexel) {
+    constexpr uint32_t kWide = 64, kOpenColumns = 20;
+    test::GroundRequest q;
+    q.shape.radius_deg = 0.01;
+    q.rect = {-0.45, -0.1, 0.45, 0.1};
+    q.width = 360; // 2.5 mm pixels
+    q.height = 80;
+    q.sun_map_size = 128;
+    q.method = KernelMethod::Hard; // V = T at each texel: the map itself, resampled
+    double texel = 0.0, worst = 0.0;
+    for (int eighth = 0; eighth < 8; ++eighth) {
+        scene::Scene s;
+        s.textures.push_back(alpha_texture(kWide, [](uint32_t c, uint32_t) { return c < kOpenColumns; }));
+        s.meshes.push_back(plate(1.0, 0.5, add_material(s, scene::AlphaMode::Mask, 1.0f, 0)));
+        DappledFrame frame;
+        if (eighth > 0) { // shift by eighths of the texel the first run was fitted with
+            for (glm::vec3& p : s.meshes[0].positions)
+                p.x += float(eighth * texel / 8.0);
+        }
+        const FloatImage v = test::render_ground(*ctx, s, q, &frame);
+        if (eighth == 0) texel = frame.ls.texel;
+        // The shade's width along x: the ground under the plate's opaque part, from the edge
+        // at x = -0.5 + 20/64 (+ the shift) to x = 0.45, the rectangle's end.
+        double shade = 0.0;
+        for (float x : v.values)
+            shade += 1.0 - x;
+        shade *= q.rect.width() / q.width / double(q.height);
+        const double edge = -0.5 + double(kOpenColumns) / kWide + eighth * texel / 8.0;
+        const double error = (shade - (q.rect.x1 - edge)) / texel;
+        std::printf("[ measured ] mask edge shifted by %d/8 texel (%.2f mm texels): shade width off by %+.3f texels\n",
+                    eighth, 1e3 * texel, error);
+        worst = std::max(worst, std::abs(error));
+    }
+    EXPECT_LT(worst, 0.25);
+}
