@@ -11,7 +11,7 @@
 // partial opacity is a binary depth test. Both are what the baseline gives up. An engine's
 // depth map alpha-tests a leaf at the texel's centre, which blocks the texel with the
 // probability that the leaves cover it; the sun map keeps that coverage (T = the share left
-// open), so a texel here blocks where T is at most a per-texel hash in [0, 1): with
+// open), so a texel here blocks where T is at most a per-texel noise value in [0, 1): with
 // probability 1 - T, as the engine's map would.
 #extension GL_GOOGLE_include_directive : require
 #include "kernel_push.h"
@@ -27,29 +27,21 @@ layout(push_constant) uniform PushBlock { PcssPush pc; };
 
 ivec2 map_size() { return ivec2(pc.ls.map.xy); }
 
-// A uniform number in [0, 1) per texel (pcg2d, Jarzynski and Olano 2020).
-float texel_hash(ivec2 p) {
-    uvec2 v = uvec2(p) * 1664525u + 1013904223u;
-    v.x += v.y * 1664525u;
-    v.y += v.x * 1664525u;
-    v ^= v >> 16u;
-    v.x += v.y * 1664525u;
-    v.y += v.x * 1664525u;
-    v ^= v >> 16u;
-    return float(v.x >> 8u) / 16777216.0;
+// Interleaved gradient noise (Jimenez 2014): a cheap per-texel number in [0, 1), spread
+// evenly over any small neighbourhood.
+float interleaved_gradient_noise(ivec2 p) {
+    return fract(52.9829189 * fract(dot(vec2(p), vec2(0.06711056, 0.00583715))));
 }
 
 // The nearest caster's depth at p as an engine's depth map holds it: -1 where the texel's
 // alpha test would find no caster.
 float depth_at(ivec2 p) {
     p = clamp(p, ivec2(0), map_size() - 1);
-    return imageLoad(sun_map, p).w <= texel_hash(p) ? imageLoad(nearest, p).r : -1.0;
+    return imageLoad(sun_map, p).w <= interleaved_gradient_noise(p) ? imageLoad(nearest, p).r : -1.0;
 }
 
-// Interleaved gradient noise (Jimenez 2014): a cheap per-texel rotation angle.
-float rotation_angle(ivec2 p) {
-    return 6.2831853 * fract(52.9829189 * fract(dot(vec2(p), vec2(0.06711056, 0.00583715))));
-}
+// A per-texel rotation angle of the tap pattern.
+float rotation_angle(ivec2 p) { return 6.2831853 * interleaved_gradient_noise(p); }
 
 void main() {
     ivec2 p = ivec2(gl_GlobalInvocationID.xy);

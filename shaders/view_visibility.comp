@@ -48,9 +48,7 @@ vec3 normal_at(ivec2 pixel, ivec2 size, vec3 p) {
 
 // From the camera toward the surface the pixel sees at p (its near-plane point to p).
 vec3 view_ray(ivec2 pixel, ivec2 size, vec3 p) {
-    vec2 ndc = (vec2(pixel) + 0.5) / vec2(size) * 2.0 - 1.0;
-    vec4 h = pc.inverse_view_proj * vec4(ndc, pc.reversed_z == 1 ? 1.0 : 0.0, 1.0);
-    return p - h.xyz / h.w;
+    return p - komorebi_unproject(pc.inverse_view_proj, pixel, size, pc.reversed_z == 1 ? 1.0 : 0.0);
 }
 
 void main() {

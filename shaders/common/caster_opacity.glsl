@@ -1,18 +1,20 @@
 // A caster fragment's opacity over its whole sun-map texel, for sun_map.frag and
 // sun_layers.frag. An alpha-masked leaf is opaque where its texture's alpha reaches the
 // cutoff; tested at the texel's centre alone, its outline would land on whole texels and
-// every kernel would see it up to half a texel off. Instead the mask is tested at 8 points
+// every kernel would see it up to half a texel off. Instead the mask is tested at 4 points
 // spread over the texel (the texel's footprint in the texture, from the UV derivatives) and
 // the opacity is the share that passes: the texel's transmittance is the leaf's coverage
-// of it, as the light through it is. docs/design.md#the-sun-map.
+// of it, as the light through it is. docs/design.md#light-space.
 //
 // Before including: `base_color` (the material's texture) and the push block `pc` whose
 // `material` is (alpha mode: 0 opaque, 1 mask, 2 blend; cutoff; base alpha; has texture).
 #ifndef KOMOREBI_CASTER_OPACITY_GLSL
 #define KOMOREBI_CASTER_OPACITY_GLSL
 
-// Vulkan's standard 8-sample positions, about the texel's centre.
-const vec2 kCoverageOffsets[4] = vec2[4](vec2(-0.125, -0.375), vec2(0.375, -0.125), vec2(-0.375, 0.125), vec2(0.125, 0.375));
+// Vulkan's standard 4-sample positions, about the texel's centre (8 points measured only
+// 0.0004-0.0006 more accurate and cost the raster about twice as much).
+const vec2 kCoverageOffsets[4] =
+    vec2[4](vec2(-0.125, -0.375), vec2(0.375, -0.125), vec2(-0.375, 0.125), vec2(0.125, 0.375));
 
 // The fragment's opacity in [0, 1]; 0: it casts nothing here (the caller discards it).
 // du, dv: dFdx(uv), dFdy(uv), taken before any discard (derivatives need the whole quad).
