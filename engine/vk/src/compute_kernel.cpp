@@ -73,6 +73,12 @@ ComputeKernel::ComputeKernel(const Context& ctx, std::string shader, std::vector
 
 void ComputeKernel::record(VkCommandBuffer cmd, std::span<const Bound> resources, const void* push, uint32_t push_bytes,
                            Groups groups) const {
+    bind(cmd, resources, push, push_bytes);
+    vkCmdDispatch(cmd, groups.x, groups.y, groups.z);
+}
+
+void ComputeKernel::bind(VkCommandBuffer cmd, std::span<const Bound> resources, const void* push,
+                         uint32_t push_bytes) const {
     if (!ctx_) throw RuntimeError("ComputeKernel::dispatch on a kernel that was never created");
     if (resources.size() != bindings_.size())
         throw RuntimeError(shader_ + ": " + std::to_string(resources.size()) + " resources for " +
@@ -101,7 +107,6 @@ void ComputeKernel::record(VkCommandBuffer cmd, std::span<const Bound> resources
     vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipeline_.pipeline.get());
     ctx_->push_descriptors(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipeline_.layout.get(), 0, writes);
     if (push_bytes) vkCmdPushConstants(cmd, pipeline_.layout.get(), VK_SHADER_STAGE_COMPUTE_BIT, 0, push_bytes, push);
-    vkCmdDispatch(cmd, groups.x, groups.y, groups.z);
 }
 
 } // namespace kmr::vk

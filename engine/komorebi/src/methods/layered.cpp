@@ -6,9 +6,12 @@
 //   sun.layers               casters                -> K slab maps (the sun map's format)
 //   kernel.layered_rows.k    slab map k             -> row prefix sums       } SunKernelPass,
 //   kernel.layered_columns.k row sums               -> SAT                   } as the sat method
-//   kernel.layered_joint     SATs, slab maps        -> V: each slab's t_k and box test, the
-//                                                      span kernel where one slab is partial,
-//                                                      the joint integral where more are
+//   kernel.layered_lists     -                      -> the work lists' counts zeroed
+//   kernel.layered_classify  SATs                   -> V where no slab is partial (each
+//                                                      slab's t_k and box test); the other
+//                                                      texels listed by how many are
+//   kernel.layered_partial   list, row sums, SAT    -> V: one partial slab's span kernel
+//   kernel.layered_joint     list, slab maps        -> V: the joint integral of 2+ slabs
 //   or, without the joint (JointOptions::enabled = false):
 //   kernel.tiles, kernel.layered_spans.k  SAT + row sums -> V_k (the sat method's kernel)
 //   kernel.layered_combine   V_0 .. V_{K-1}         -> V = prod V_k
@@ -25,7 +28,8 @@
 // t = h / sin e, so equal heights share a kernel radius, and a horizontal layer is never
 // split across slabs at an oblique sun (a split along L leaks light at the seam).
 // Shaders: sun_map.vert + sun_layers.frag, sun_kernel_sat.comp, sun_kernel_layered_combine.comp,
-// sun_kernel_layered_joint.comp.
+// sun_kernel_layered_classify.comp, _partial.comp and _joint.comp (common/layered_slabs.glsl:
+// why three passes).
 #include "komorebi/base/error.hpp"
 #include "komorebi/vk/context.hpp"
 #include "komorebi/vk/transfer.hpp"
@@ -61,9 +65,10 @@ static_assert(sizeof(LayersPush) <= 128);
 
 using Slabs = std::array<ImageHandle, kMaxSlabs>;
 
-/// Binding lists of the combine (slab V_k, then V) and the joint pass (slab SATs, slab
-/// maps, the shape table, V, the span tables, the view's tile marks, slab row sums). Slabs past the plan's count repeat
-/// slab 0 and are not read.
+/// Binding lists of the combine (slab V_k, then V) and the joint passes, all three the same
+/// (slab SATs, slab maps, the shape table, V, the span tables, the view's tile marks, slab
+/// row sums, the two work lists and their dispatches: common/layered_slabs.glsl). Slabs
+/// past the plan's count repeat slab 0 and are not read.
 std::vector<vk::Binding> combine_bindings() {
     std::vector<vk::Binding> b(kMaxSlabs, {"slab_visibility", Slot::StorageImage});
     b.push_back({"visibility", Slot::StorageImage});
@@ -80,14 +85,23 @@ std::vector<vk::Binding> joint_bindings() {
         b.push_back({name, Slot::StorageBuffer});
     b.push_back({"view_tiles", Slot::StorageImage});
     b.insert(b.end(), kMaxSlabs, {"slab_row_t", Slot::StorageBuffer});
+    b.push_back({"lists", Slot::StorageBuffer});
     return b;
 }
+
+/// The start of the joint passes' lists buffer each frame: two VkDispatchIndirectCommand of
+/// no groups, each followed by its list's count (common/layered_slabs.glsl).
+constexpr std::array<uint32_t, 8> kEmptyWork{0, 1, 1, 0, 0, 1, 1, 0};
+/// Bytes of one list record (a uvec4) and the offsets of the two dispatches in the buffer.
+constexpr VkDeviceSize kRecordBytes = 16, kPartialArgs = 0, kJointArgs = 16;
 
 class Layered final : public SunKernelMethod {
   public:
     explicit Layered(const MethodSetup& s)
         : ctx_(s.ctx), scene_(s.scene), core_(s.core),
           combine_(s.ctx, "sun_kernel_layered_combine.comp", combine_bindings(), sizeof(gpu::CombinePush)),
+          classify_(s.ctx, "sun_kernel_layered_classify.comp", joint_bindings(), sizeof(gpu::JointPush)),
+          partial_(s.ctx, "sun_kernel_layered_partial.comp", joint_bindings(), sizeof(gpu::JointPush)),
           joint_(s.ctx, "sun_kernel_layered_joint.comp", joint_bindings(), sizeof(gpu::JointPush)) {
         // Cell-averaged radiance; the weights' scale does not matter (the shader normalises).
         const sun::KernelImage k = core_.shape().rasterize(kShapeCells, 4);
@@ -271,62 +285,117 @@ class Layered final : public SunKernelMethod {
             .visibility;
     }
 
-    /// kernel.layered_joint: prod V_k where at most one slab is partial, the joint integral elsewhere.
+    /// The joint passes' resources, in their shared binding order (joint_bindings).
+    struct JointData {
+        Slabs sats, maps;
+        std::array<BufferHandle, kMaxSlabs> row_t;
+        ImageHandle view_tiles, visibility;
+        BufferHandle lists;
+    };
+
+    std::vector<vk::Bound> joint_bound(const JointData& d, int K, graph::PassContext& c) const {
+        std::vector<vk::Bound> bound;
+        for (const Slabs* slabs : {&d.sats, &d.maps})
+            for (int i = 0; i < kMaxSlabs; ++i)
+                bound.push_back(vk::storage_image(c.view((*slabs)[i < K ? i : 0])));
+        bound.push_back(vk::storage_buffer(shape_cells_.handle()));
+        bound.push_back(vk::storage_image(c.view(d.visibility)));
+        for (const vk::Bound& table : core_.span_tables())
+            bound.push_back(table);
+        bound.push_back(
+            vk::storage_image(core_.tiles_or_none(d.view_tiles.valid() ? c.view(d.view_tiles) : VK_NULL_HANDLE)));
+        for (int i = 0; i < kMaxSlabs; ++i)
+            bound.push_back(vk::storage_buffer(c.buffer(d.row_t[i < K ? i : 0])));
+        bound.push_back(vk::storage_buffer(c.buffer(d.lists)));
+        return bound;
+    }
+
+    /// prod V_k where at most one slab is partial, the joint integral elsewhere, in four
+    /// passes: kernel.layered_lists zeroes the lists, kernel.layered_classify writes V where
+    /// no slab is partial and lists the other texels, kernel.layered_partial and
+    /// kernel.layered_joint each run over their list (dispatched indirectly, by its length).
     ImageHandle add_joint(KernelFrame& k, int K, const std::array<SatBuild, kMaxSlabs>& builds, const Slabs& maps) {
         const int n = joint_samples_per_axis(k.settings.joint);
         char text[96];
         std::snprintf(text, sizeof text, "; joint integral (%d x %d points) where 2+ slabs are partial", n, n);
         k.frame.method_reason += text;
+        const LightSpace ls = k.ls();
+        if (ls.width > 0xffff || ls.height > 0xffff) // list records pack x | y << 16
+            throw InputError("layered: sun map " + std::to_string(ls.width) + "x" + std::to_string(ls.height) +
+                             " is wider than the 65535 texels its work lists can address");
         const int radius = std::max(core_.table_radius(), 1);
-        const gpu::JointPush push{pack(k.ls()),
-                                  core_.tan_alpha(),
-                                  float(radius),
-                                  radius,
-                                  K,
-                                  n,
-                                  kShapeCells,
-                                  k.frame.view_tiles.valid() ? 1 : 0,
-                                  0};
-        struct JointData {
-            Slabs sats, maps;
-            std::array<BufferHandle, kMaxSlabs> row_t;
-            ImageHandle view_tiles, visibility;
+        const gpu::JointPush push{
+            pack(ls), core_.tan_alpha(), float(radius), radius, K, n, kShapeCells, k.frame.view_tiles.valid() ? 1 : 0,
+            0};
+
+        // Two lists of records (one a texel at most, each list as long as the map) after the
+        // dispatches; kernel.layered_lists zeroes the dispatches.
+        const VkDeviceSize list_bytes = sizeof kEmptyWork + 2 * VkDeviceSize(ls.width) * ls.height * kRecordBytes;
+        struct ListsData {
+            BufferHandle lists;
         };
-        return k.graph
-            .add_pass<JointData>(
-                "kernel.layered_joint", graph::PassKind::Compute,
-                [&](graph::PassBuilder& b, JointData& d) {
-                    for (int i = 0; i < K; ++i) {
-                        d.sats[i] = b.read_storage(builds[i].sat);
-                        d.maps[i] = b.read_storage(maps[i]);
-                        d.row_t[i] = b.read_storage(builds[i].row_t);
-                    }
-                    if (k.frame.view_tiles.valid()) d.view_tiles = b.read_storage(k.frame.view_tiles);
-                    d.visibility = b.write_storage(k.create_visibility(b));
-                },
-                [this, push, ls = k.ls(), K](const JointData& d, graph::PassContext& c) {
-                    std::vector<vk::Bound> bound;
-                    for (const Slabs* slabs : {&d.sats, &d.maps})
-                        for (int i = 0; i < kMaxSlabs; ++i)
-                            bound.push_back(vk::storage_image(c.view((*slabs)[i < K ? i : 0])));
-                    bound.push_back(vk::storage_buffer(shape_cells_.handle()));
-                    bound.push_back(vk::storage_image(c.view(d.visibility)));
-                    for (const vk::Bound& table : core_.span_tables())
-                        bound.push_back(table);
-                    bound.push_back(vk::storage_image(
-                        core_.tiles_or_none(d.view_tiles.valid() ? c.view(d.view_tiles) : VK_NULL_HANDLE)));
-                    for (int i = 0; i < kMaxSlabs; ++i)
-                        bound.push_back(vk::storage_buffer(c.buffer(d.row_t[i < K ? i : 0])));
-                    joint_.dispatch(c.cmd(), bound, push, kernel_groups(ls));
-                })
-            .visibility;
+        const BufferHandle empty =
+            k.graph
+                .add_pass<ListsData>(
+                    "kernel.layered_lists", graph::PassKind::Transfer,
+                    [&](graph::PassBuilder& b, ListsData& d) {
+                        d.lists = b.transfer_dst(b.create_buffer("layered_lists", {list_bytes}));
+                    },
+                    [](const ListsData& d, graph::PassContext& c) {
+                        vkCmdUpdateBuffer(c.cmd(), c.buffer(d.lists), 0, sizeof kEmptyWork, kEmptyWork.data());
+                    })
+                .lists;
+
+        JointData lists = k.graph.add_pass<JointData>(
+            "kernel.layered_classify", graph::PassKind::Compute,
+            [&](graph::PassBuilder& b, JointData& d) {
+                for (int i = 0; i < K; ++i) {
+                    d.sats[i] = b.read_storage(builds[i].sat);
+                    d.maps[i] = b.read_storage(maps[i]);
+                    d.row_t[i] = b.read_storage(builds[i].row_t);
+                }
+                if (k.frame.view_tiles.valid()) d.view_tiles = b.read_storage(k.frame.view_tiles);
+                d.visibility = b.write_storage(k.create_visibility(b));
+                d.lists = b.write_storage(empty);
+            },
+            [this, push, ls, K](const JointData& d, graph::PassContext& c) {
+                classify_.dispatch(c.cmd(), std::span<const vk::Bound>(joint_bound(d, K, c)), push, kernel_groups(ls));
+            });
+
+        // The list passes: each reads its list and writes V at the texels listed.
+        ImageHandle visibility = lists.visibility;
+        for (const bool joint : {false, true}) {
+            visibility =
+                k.graph
+                    .add_pass<JointData>(
+                        joint ? "kernel.layered_joint" : "kernel.layered_partial", graph::PassKind::Compute,
+                        [&](graph::PassBuilder& b, JointData& d) {
+                            d = lists;
+                            d.view_tiles = {}; // classify stopped at unseen tiles: none is listed
+                            for (int i = 0; i < K; ++i) {
+                                d.sats[i] = b.read_storage(builds[i].sat);
+                                d.maps[i] = b.read_storage(maps[i]);
+                                d.row_t[i] = b.read_storage(builds[i].row_t);
+                            }
+                            d.lists = b.read_storage(lists.lists);
+                            b.indirect(lists.lists);
+                            d.visibility = b.write_storage(visibility);
+                        },
+                        [this, push, K, joint](const JointData& d, graph::PassContext& c) {
+                            const vk::ComputeKernel& kernel = joint ? joint_ : partial_;
+                            kernel.dispatch_indirect(c.cmd(), std::span<const vk::Bound>(joint_bound(d, K, c)), push,
+                                                     c.buffer(d.lists), joint ? kJointArgs : kPartialArgs);
+                        })
+                    .visibility;
+        }
+        return visibility;
     }
 
     const vk::Context& ctx_;
     const GpuScene& scene_;
     const SunKernelPass& core_;
     std::array<vk::Pipeline, kMaxSlabs + 1> raster_; ///< by slab count
-    vk::ComputeKernel combine_, joint_;
+    vk::ComputeKernel combine_, classify_, partial_, joint_;
     vk::Buffer shape_cells_; ///< the shape over its 2 alpha square, kShapeCells^2 floats
 };
 

@@ -79,6 +79,14 @@ class ComputeKernel {
     void dispatch(VkCommandBuffer cmd, std::initializer_list<Bound> resources, Groups groups) const {
         record(cmd, std::span<const Bound>(resources.begin(), resources.size()), nullptr, 0, groups);
     }
+    /// The same, with the group counts read on the device from `args` at `offset` (a
+    /// VkDispatchIndirectCommand that an earlier pass wrote: work it compacted into a list).
+    template <typename Push>
+    void dispatch_indirect(VkCommandBuffer cmd, std::span<const Bound> resources, const Push& push, VkBuffer args,
+                           VkDeviceSize offset) const {
+        bind(cmd, resources, &push, sizeof push);
+        vkCmdDispatchIndirect(cmd, args, offset);
+    }
 
     const std::string& shader() const { return shader_; }
     const std::vector<Binding>& bindings() const { return bindings_; }
@@ -87,6 +95,7 @@ class ComputeKernel {
   private:
     void record(VkCommandBuffer cmd, std::span<const Bound> resources, const void* push, uint32_t push_bytes,
                 Groups groups) const;
+    void bind(VkCommandBuffer cmd, std::span<const Bound> resources, const void* push, uint32_t push_bytes) const;
 
     const Context* ctx_ = nullptr;
     std::string shader_;

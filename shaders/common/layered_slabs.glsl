@@ -1,0 +1,133 @@
+// layered's slabs and work lists, shared by its three kernel passes (one binding list,
+// methods/layered.cpp): kernel.layered_classify tests every slab at each receiver texel,
+// writes V where no slab is partial and appends the other texels to one of two lists;
+// kernel.layered_partial (one partial slab: its span kernel) and kernel.layered_joint (two
+// or more: the joint integral) each run over their own list only.
+//
+// Why three passes and not one with branches: a CPU driver (lavapipe) runs a shader's
+// branches under a lane mask, never skipping one, and every loop body at least once, so
+// each texel paid for the joint integral and the span kernel whether it took them or not
+// (the joint pass spent ~0.2 s of its ~1 s on texels that return at once). Lists make each
+// pass's code the code its texels take; a GPU gains the same coherence.
+//
+// Before including: the push block `pc` (JointPush) and sun_kernel.glsl (binding 0 is
+// slab 0's SAT).
+#ifndef KOMOREBI_LAYERED_SLABS_GLSL
+#define KOMOREBI_LAYERED_SLABS_GLSL
+
+// Separate bindings rather than arrays: constant indices need no dynamic-indexing feature.
+layout(set = 0, binding = 1, rgba32ui) uniform readonly uimage2D sat1;
+layout(set = 0, binding = 2, rgba32ui) uniform readonly uimage2D sat2;
+layout(set = 0, binding = 3, rgba32ui) uniform readonly uimage2D sat3;
+layout(set = 0, binding = 4, rgba32ui) uniform readonly uimage2D sat4;
+layout(set = 0, binding = 5, rgba32ui) uniform readonly uimage2D sat5;
+layout(set = 0, binding = 6, rgba32ui) uniform readonly uimage2D sat6;
+layout(set = 0, binding = 7, rgba32ui) uniform readonly uimage2D sat7;
+// The slab maps (sun.layers): transmittance in .w.
+layout(set = 0, binding = 8, rgba32f) uniform readonly image2D map0;
+layout(set = 0, binding = 9, rgba32f) uniform readonly image2D map1;
+layout(set = 0, binding = 10, rgba32f) uniform readonly image2D map2;
+layout(set = 0, binding = 11, rgba32f) uniform readonly image2D map3;
+layout(set = 0, binding = 12, rgba32f) uniform readonly image2D map4;
+layout(set = 0, binding = 13, rgba32f) uniform readonly image2D map5;
+layout(set = 0, binding = 14, rgba32f) uniform readonly image2D map6;
+layout(set = 0, binding = 15, rgba32f) uniform readonly image2D map7;
+// The sun's shape over its 2 alpha square, cells x cells, row 0 on the zenith side.
+layout(set = 0, binding = 16, std430) readonly buffer Shape { float shape_cells[]; };
+layout(set = 0, binding = 17, r32f) uniform writeonly image2D visibility;
+// Bindings 18-20: the span tables (sun_spans.glsl); 21: the view's tile marks (kernel_tiles.glsl).
+// Each slab's T row prefix sums (kernel.layered_rows.k), the span kernel's row taps.
+layout(set = 0, binding = 22, std430) readonly buffer RowT0 { uint row_t0[]; };
+layout(set = 0, binding = 23, std430) readonly buffer RowT1 { uint row_t1[]; };
+layout(set = 0, binding = 24, std430) readonly buffer RowT2 { uint row_t2[]; };
+layout(set = 0, binding = 25, std430) readonly buffer RowT3 { uint row_t3[]; };
+layout(set = 0, binding = 26, std430) readonly buffer RowT4 { uint row_t4[]; };
+layout(set = 0, binding = 27, std430) readonly buffer RowT5 { uint row_t5[]; };
+layout(set = 0, binding = 28, std430) readonly buffer RowT6 { uint row_t6[]; };
+layout(set = 0, binding = 29, std430) readonly buffer RowT7 { uint row_t7[]; };
+// The work lists and their dispatches, one buffer: work[0..3] = (groups, 1, 1, records)
+// for the list of texels with one partial slab, work[4..7] the same for those with two or
+// more (VkDispatchIndirectCommand + a count; zeroed each frame); then the records, one a
+// texel, the first list's from 0 and the second's from the map's texel count:
+// (x | y << 16, slab, radius bits, factor bits) for one partial slab,
+// (x | y << 16, factor bits, partial slabs 3 bits each, their count) for two or more.
+// Only the classify pass (KOMOREBI_LAYERED_LISTS_WRITE) writes it.
+#ifdef KOMOREBI_LAYERED_LISTS_WRITE
+#define KOMOREBI_LISTS_ACCESS
+#else
+#define KOMOREBI_LISTS_ACCESS readonly
+#endif
+layout(set = 0, binding = 30, std430) KOMOREBI_LISTS_ACCESS buffer Lists {
+    uint work[8];
+    uvec4 records[];
+};
+
+const int kMaxSlabs = 8;
+const uint kListGroup = 64u; // the list passes' local size
+
+uvec4 slab_sat(int k, ivec2 p) {
+    if (p.x < 0 || p.y < 0) return uvec4(0);
+    p = sat_texel(min(p, map_size() - 1));
+    switch (k) {
+    case 0: return imageLoad(sat, p);
+    case 1: return imageLoad(sat1, p);
+    case 2: return imageLoad(sat2, p);
+    case 3: return imageLoad(sat3, p);
+    case 4: return imageLoad(sat4, p);
+    case 5: return imageLoad(sat5, p);
+    case 6: return imageLoad(sat6, p);
+    default: return imageLoad(sat7, p);
+    }
+}
+
+float slab_transmittance(int k, ivec2 p) {
+    switch (k) {
+    case 0: return imageLoad(map0, p).w;
+    case 1: return imageLoad(map1, p).w;
+    case 2: return imageLoad(map2, p).w;
+    case 3: return imageLoad(map3, p).w;
+    case 4: return imageLoad(map4, p).w;
+    case 5: return imageLoad(map5, p).w;
+    case 6: return imageLoad(map6, p).w;
+    default: return imageLoad(map7, p).w;
+    }
+}
+
+// box_sum of sun_kernel.glsl on slab k's SAT.
+uvec4 slab_box_sum(int k, ivec2 lo, ivec2 hi) {
+    lo = max(lo, ivec2(0));
+    hi = min(hi, map_size() - 1);
+    if (hi.x < lo.x || hi.y < lo.y) return uvec4(0);
+    return slab_sat(k, hi) - slab_sat(k, ivec2(lo.x - 1, hi.y)) - slab_sat(k, ivec2(hi.x, lo.y - 1)) +
+           slab_sat(k, lo - 1);
+}
+
+// Slab k's T summed over row y up to column x (x >= -1 and inside the map).
+uint slab_row_prefix(int k, int x, int y) {
+    if (x < 0) return 0u;
+    int i = y * map_size().x + x;
+    switch (k) {
+    case 0: return row_t0[i];
+    case 1: return row_t1[i];
+    case 2: return row_t2[i];
+    case 3: return row_t3[i];
+    case 4: return row_t4[i];
+    case 5: return row_t5[i];
+    case 6: return row_t6[i];
+    default: return row_t7[i];
+    }
+}
+
+// Slab k's receiver at texel p: its kernel radius (sat's blocker search on the slab's SAT).
+Receiver slab_receiver(int k, ivec2 p) {
+    int search = search_radius(p);
+    return receiver_from_search(slab_box_sum(k, p - search, p + search));
+}
+
+uint pack_texel(ivec2 p) { return uint(p.x) | uint(p.y) << 16; }
+ivec2 unpack_texel(uint packed) { return ivec2(packed & 0xffffu, packed >> 16); }
+
+const uint kPartialWork = 0u, kJointWork = 4u;
+// Where record i of the list whose dispatch is at work[base] lies in `records`.
+uint record_index(uint base, uint i) { return base == kPartialWork ? i : uint(map_size().x * map_size().y) + i; }
+#endif
