@@ -54,7 +54,7 @@ void main() {
     bool surface;
     vec3 p = komorebi_view_position(view_depth, pc.inverse_view_proj, pc.reversed_z, q, size, surface);
     // Off the ground a pixel reads the sun map and nearest depths, not V.
-    if (!surface || abs(p.y) > kKomorebiGroundTolerance) return;
+    if (!surface || !komorebi_on_ground(p)) return;
     // The levels' shares as komorebi_cascade_visibility takes them, finest first.
     float left = 1.0;
     for (int k = 0; k < pc.levels && left > 0.0; ++k) {

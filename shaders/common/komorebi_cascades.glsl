@@ -295,38 +295,44 @@ float komorebi_level_visibility(CascadeLevelGpu lv, sampler2D sun_map, sampler2D
     return komorebi_off_ground_visibility(lv.ls, sun_map, nearest, l, n, tan_alpha, rotation);
 }
 
-// V at `p` (relative to the module's local origin) on a surface of unit normal `n` (either
-// side; the geometric normal: it places the receiver's plane) from the first `levels` levels;
-// `tan_alpha` is the sun's angular radius's tangent (ViewFrame::tan_alpha), `pixel` the
-// screen pixel (gl_FragCoord.xy in a fragment shader), which turns the tap pattern.
-// Finest level first: each takes its weight of what the finer ones left; beyond the last
-// level the module knows of no caster (V = 1). Ground and off-ground receivers run loops of
-// their own: a CPU driver runs a loop whose body holds the off-ground kernel several times
-// slower, even where no pixel takes it (view_visibility on lavapipe: ~0.64 -> ~0.45 s in the
-// glade with the ground's loop apart, the same mask).
-float komorebi_cascade_visibility(vec3 p, vec3 n, int levels, float tan_alpha, vec2 pixel) {
+// Whether the position `p` (relative to the local origin) lies on the ground plane, where
+// its level's V is the answer.
+bool komorebi_on_ground(vec3 p) { return abs(p.y) <= kKomorebiGroundTolerance; }
+
+// V at a ground position p from the first `levels` levels: each level's V, bilinear, the
+// finest first, each taking its weight of what the finer ones left; beyond the last level
+// the module knows of no caster (V = 1). Every method, the joint integral and the
+// reference included, has already evaluated there.
+float komorebi_cascade_ground_visibility(vec3 p, int levels) {
     float v = 0.0, left = 1.0;
-    if (abs(p.y) <= kKomorebiGroundTolerance) { // the ground: its level's V, bilinear
-        for (int k = 0; k < levels && left > 0.0; ++k) {
-            CascadeLevelGpu lv = komorebi_level[k];
-            vec3 l = to_light(lv.ls, p);
-            float w = komorebi_take_share(lv, l, left);
-            if (w <= 0.0) continue;
-            vec2 uv = light_to_texel(lv.ls, l.xy) / lv.ls.map.xy;
-            float vk = lv.uniform_visibility >= 0.0 ? lv.uniform_visibility
-                       : k == 0                     ? textureLod(komorebi_visibility0, uv, 0.0).r
-                       : k == 1                     ? textureLod(komorebi_visibility1, uv, 0.0).r
-                       : k == 2                     ? textureLod(komorebi_visibility2, uv, 0.0).r
-                                                    : textureLod(komorebi_visibility3, uv, 0.0).r;
-            v += w * vk;
-        }
-        return v + left;
+    for (int k = 0; k < levels && left > 0.0; ++k) {
+        CascadeLevelGpu lv = komorebi_level[k];
+        vec3 l = to_light(lv.ls, p);
+        float w = komorebi_take_share(lv, l, left);
+        if (w <= 0.0) continue;
+        vec2 uv = light_to_texel(lv.ls, l.xy) / lv.ls.map.xy;
+        float vk = lv.uniform_visibility >= 0.0 ? lv.uniform_visibility
+                   : k == 0                     ? textureLod(komorebi_visibility0, uv, 0.0).r
+                   : k == 1                     ? textureLod(komorebi_visibility1, uv, 0.0).r
+                   : k == 2                     ? textureLod(komorebi_visibility2, uv, 0.0).r
+                                                : textureLod(komorebi_visibility3, uv, 0.0).r;
+        v += w * vk;
     }
+    return v + left;
+}
+
+// V at an off-ground position p on a surface of unit normal n (either side; the geometric
+// normal: it places the receiver's plane): its own distance to the casters above it in the
+// finest level that holds it (level 0's height slabs where bound), blended as the ground's.
+// `pixel` turns the tap pattern.
+float komorebi_cascade_off_ground_visibility(vec3 p, vec3 n, int levels, float tan_alpha, vec2 pixel) {
+    float v = 0.0, left = 1.0;
     // Interleaved gradient noise turns each pixel's tap pattern (deterministic).
     float rotation = 6.2831853 * fract(52.9829189 * fract(dot(floor(pixel) + 0.5, vec2(0.06711056, 0.00583715))));
     int first = 0;
 #ifdef KOMOREBI_CASCADE_SLAB_BINDING
-    // Level 0's height slabs: its share here, outside the levels' loop (for the same reason).
+    // Level 0's height slabs: its share here, outside the levels' loop (inside it, lavapipe
+    // ran the whole shader ~2x slower even where no pixel took it).
     if (levels > 0 && komorebi_level[0].slabs.z > 0.0 && komorebi_level[0].uniform_visibility < 0.0) {
         CascadeLevelGpu lv = komorebi_level[0];
         vec3 l = to_light(lv.ls, p);
@@ -347,6 +353,17 @@ float komorebi_cascade_visibility(vec3 p, vec3 n, int levels, float tan_alpha, v
         v += w * vk;
     }
     return v + left;
+}
+
+// V at `p` (relative to the module's local origin) on a surface of unit normal `n` (either
+// side) from the first `levels` levels; `tan_alpha` is the sun's angular radius's tangent
+// (ViewFrame::tan_alpha), `pixel` the screen pixel (gl_FragCoord.xy in a fragment shader),
+// which turns the tap pattern. The one call for a forward shader; view_visibility runs the
+// two halves as passes of their own (a CPU driver runs a branch it skips under a lane mask,
+// so ground pixels paid for the off-ground kernel: docs/design.md#per-pixel-visibility).
+float komorebi_cascade_visibility(vec3 p, vec3 n, int levels, float tan_alpha, vec2 pixel) {
+    return komorebi_on_ground(p) ? komorebi_cascade_ground_visibility(p, levels)
+                                 : komorebi_cascade_off_ground_visibility(p, n, levels, tan_alpha, pixel);
 }
 
 #endif

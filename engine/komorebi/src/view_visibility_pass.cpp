@@ -33,8 +33,13 @@ std::vector<vk::Binding> bindings() {
     b.push_back({"mask", Slot::StorageImage});
     b.push_back({"positions", Slot::StorageImage});
     b.insert(b.end(), kMaxSlabs, {"slab_map", Slot::SampledImage}); // level 0's
+    b.push_back({"off_ground", Slot::StorageBuffer});
     return b;
 }
+
+/// The off-ground list's head as each frame starts: a VkDispatchIndirectCommand of no groups
+/// and a count of 0 (common/view_visibility_passes.glsl).
+constexpr std::array<uint32_t, 4> kEmptyList{0, 1, 1, 0};
 
 } // namespace
 
@@ -44,7 +49,8 @@ glm::mat4 clip_to_local(const ViewTransform& view, glm::dvec3 origin) {
 }
 
 ViewVisibilityPass::ViewVisibilityPass(const vk::Context& ctx, double sun_radius_deg)
-    : kernel_(ctx, "view_visibility.comp", bindings(), sizeof(gpu::ViewVisibilityPush)),
+    : ground_(ctx, "view_visibility.comp", bindings(), sizeof(gpu::ViewVisibilityPush)),
+      off_ground_(ctx, "view_visibility_off_ground.comp", bindings(), sizeof(gpu::ViewVisibilityPush)),
       linear_(vk::create_clamped_sampler(ctx, VK_FILTER_LINEAR)),
       nearest_(vk::create_clamped_sampler(ctx, VK_FILTER_NEAREST)),
       tan_alpha_(float(std::tan(sun_radius_deg * M_PI / 180.0))) {
@@ -52,10 +58,16 @@ ViewVisibilityPass::ViewVisibilityPass(const vk::Context& ctx, double sun_radius
                              VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_STORAGE_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT,
                              1, "view_visibility.none"});
     const float one[4] = {1, 1, 1, 1};
-    // GENERAL serves both as a sampled image and as the unwritten positions target.
     vk::upload_image(
         ctx, dummy_, one,
         {VK_IMAGE_LAYOUT_GENERAL, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_SAMPLED_READ_BIT});
+    // Its own image: the ground pass may write what is bound there, and the off-ground pass
+    // samples `dummy_` after it.
+    no_positions_ = vk::Image(ctx, {1, 1, kPositionFormat, VK_IMAGE_USAGE_STORAGE_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT,
+                                    1, "view_visibility.no_positions"});
+    vk::upload_image(
+        ctx, no_positions_, one,
+        {VK_IMAGE_LAYOUT_GENERAL, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT});
     for (uint32_t i = 0; i < kFramesInFlight; ++i)
         levels_[i] = vk::Buffer(ctx, {kMaxLevels * sizeof(CascadeLevelGpu), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, true,
                                       "view_visibility.levels" + std::to_string(i)});
@@ -99,6 +111,7 @@ ViewVisibilityPass::Written ViewVisibilityPass::add(graph::RenderGraph& graph, s
         ImageHandle depth, mask, positions;
         std::array<Maps, kMaxLevels> levels;
         std::array<ImageHandle, kMaxSlabs> slabs; ///< level 0's, when it has them
+        graph::BufferHandle off_ground;           ///< the list of off-ground pixels
     };
     if (shader_levels.size() != levels.size())
         throw RuntimeError("view_visibility: " + std::to_string(shader_levels.size()) + " shader levels for " +
@@ -112,45 +125,88 @@ ViewVisibilityPass::Written ViewVisibilityPass::add(graph::RenderGraph& graph, s
     push.reversed_z = view.reversed_z ? 1 : 0;
     push.write_positions = positions.valid() ? 1 : 0;
 
+    // The off-ground list: its dispatch and count, then a pixel a word at most.
+    const graph::ImageDesc& mask_desc = graph.resources().at(mask.index).image;
+    struct ListData {
+        graph::BufferHandle list;
+    };
+    const graph::BufferHandle empty_list =
+        graph
+            .add_pass<ListData>(
+                "view_visibility.lists", PassKind::Transfer,
+                [&](PassBuilder& b, ListData& d) {
+                    const VkDeviceSize bytes =
+                        sizeof kEmptyList + VkDeviceSize(mask_desc.width) * mask_desc.height * sizeof(uint32_t);
+                    d.list = b.transfer_dst(b.create_buffer("view_visibility.off_ground_list", {bytes}));
+                },
+                [](const ListData& d, PassContext& c) {
+                    vkCmdUpdateBuffer(c.cmd(), c.buffer(d.list), 0, sizeof kEmptyList, kEmptyList.data());
+                })
+            .list;
+
+    // Both passes bind the same list of resources (bindings()).
+    auto declare_reads = [&](PassBuilder& b, ViewData& d) {
+        d.depth = b.sample(depth, Shader::Compute);
+        for (size_t k = 0; k < levels.size(); ++k)
+            if (levels[k].active) {
+                d.levels[k].visibility = b.sample(levels[k].visibility, Shader::Compute);
+                d.levels[k].sun_map = b.sample(levels[k].sun_map, Shader::Compute);
+                d.levels[k].nearest = b.sample(levels[k].nearest, Shader::Compute);
+            }
+        if (!gpu_levels.empty() && gpu_levels.front().slabs.z > 0.0f)
+            for (size_t i = 0; i < levels.front().slab_maps.size(); ++i)
+                d.slabs[i] = b.sample(levels.front().slab_maps[i], Shader::Compute);
+    };
+    auto resources = [this, frame_index](const ViewData& d, PassContext& c) {
+        const vk::Buffer& buffer = levels_[frame_index % kFramesInFlight];
+        const vk::Bound none = vk::sampled_image(dummy_.view(), nearest_.get(), VK_IMAGE_LAYOUT_GENERAL);
+        std::vector<vk::Bound> r = {vk::sampled_image(c.view(d.depth), nearest_.get()),
+                                    vk::storage_buffer(buffer.handle())};
+        auto level_image = [&](ImageHandle Maps::*which, VkSampler sampler) {
+            for (uint32_t k = 0; k < kMaxLevels; ++k) {
+                const ImageHandle h = d.levels[k].*which;
+                r.push_back(h.valid() ? vk::sampled_image(c.view(h), sampler) : none);
+            }
+        };
+        level_image(&Maps::visibility, linear_.get());
+        level_image(&Maps::sun_map, nearest_.get());
+        level_image(&Maps::nearest, nearest_.get());
+        r.push_back(vk::storage_image(c.view(d.mask)));
+        r.push_back(vk::storage_image(d.positions.valid() ? c.view(d.positions) : no_positions_.view()));
+        for (const ImageHandle& h : d.slabs)
+            r.push_back(h.valid() ? vk::sampled_image(c.view(h), nearest_.get()) : none);
+        r.push_back(vk::storage_buffer(c.buffer(d.off_ground)));
+        return r;
+    };
+
     const ViewData& written = graph.add_pass<ViewData>(
         "view_visibility", PassKind::Compute,
         [&](PassBuilder& b, ViewData& d) {
-            d.depth = b.sample(depth, Shader::Compute);
-            for (size_t k = 0; k < levels.size(); ++k)
-                if (levels[k].active) {
-                    d.levels[k].visibility = b.sample(levels[k].visibility, Shader::Compute);
-                    d.levels[k].sun_map = b.sample(levels[k].sun_map, Shader::Compute);
-                    d.levels[k].nearest = b.sample(levels[k].nearest, Shader::Compute);
-                }
-            if (!gpu_levels.empty() && gpu_levels.front().slabs.z > 0.0f)
-                for (size_t i = 0; i < levels.front().slab_maps.size(); ++i)
-                    d.slabs[i] = b.sample(levels.front().slab_maps[i], Shader::Compute);
+            declare_reads(b, d);
             d.mask = b.write_storage(mask);
             if (positions.valid()) d.positions = b.write_storage(positions);
+            d.off_ground = b.write_storage(empty_list);
         },
-        [this, push, gpu_levels, frame_index](const ViewData& d, PassContext& c) {
+        [this, push, gpu_levels, frame_index, resources](const ViewData& d, PassContext& c) {
             const vk::Buffer& buffer = levels_[frame_index % kFramesInFlight];
             std::memcpy(buffer.mapped(), gpu_levels.data(), gpu_levels.size() * sizeof(CascadeLevelGpu));
-            const vk::Bound none = vk::sampled_image(dummy_.view(), nearest_.get(), VK_IMAGE_LAYOUT_GENERAL);
-            std::vector<vk::Bound> r = {vk::sampled_image(c.view(d.depth), nearest_.get()),
-                                        vk::storage_buffer(buffer.handle())};
-            auto level_image = [&](ImageHandle Maps::*which, VkSampler sampler) {
-                for (uint32_t k = 0; k < kMaxLevels; ++k) {
-                    const ImageHandle h = d.levels[k].*which;
-                    r.push_back(h.valid() ? vk::sampled_image(c.view(h), sampler) : none);
-                }
-            };
-            level_image(&Maps::visibility, linear_.get());
-            level_image(&Maps::sun_map, nearest_.get());
-            level_image(&Maps::nearest, nearest_.get());
-            r.push_back(vk::storage_image(c.view(d.mask)));
-            r.push_back(vk::storage_image(d.positions.valid() ? c.view(d.positions) : dummy_.view()));
-            for (const ImageHandle& h : d.slabs)
-                r.push_back(h.valid() ? vk::sampled_image(c.view(h), nearest_.get()) : none);
             const VkExtent2D e = c.extent(d.mask);
-            kernel_.dispatch(c.cmd(), std::span<const vk::Bound>(r), push, vk::groups_2d(e.width, e.height, 8));
+            ground_.dispatch(c.cmd(), std::span<const vk::Bound>(resources(d, c)), push,
+                             vk::groups_2d(e.width, e.height, 8));
         });
-    return {written.mask, written.positions};
+    const ViewData& off_ground = graph.add_pass<ViewData>(
+        "view_visibility.off_ground", PassKind::Compute,
+        [&](PassBuilder& b, ViewData& d) {
+            declare_reads(b, d);
+            d.off_ground = b.read_storage(written.off_ground);
+            b.indirect(written.off_ground);
+            d.mask = b.write_storage(written.mask);
+        },
+        [this, push, resources](const ViewData& d, PassContext& c) {
+            off_ground_.dispatch_indirect(c.cmd(), std::span<const vk::Bound>(resources(d, c)), push,
+                                          c.buffer(d.off_ground), 0);
+        });
+    return {off_ground.mask, written.positions};
 }
 
 } // namespace kmr

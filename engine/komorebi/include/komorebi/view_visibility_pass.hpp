@@ -68,9 +68,10 @@ class ViewVisibilityPass {
                 float surface_visibility = -1.0f);
 
   private:
-    vk::ComputeKernel kernel_;
+    vk::ComputeKernel ground_, off_ground_; ///< view_visibility, view_visibility.off_ground
     vk::UniqueSampler linear_, nearest_;
-    vk::Image dummy_; ///< bound for levels without maps, and for positions when not written
+    vk::Image dummy_;        ///< bound for levels without maps
+    vk::Image no_positions_; ///< bound for positions when they are not written
     std::array<vk::Buffer, kFramesInFlight> levels_;
     float tan_alpha_;
 };
