@@ -14,7 +14,7 @@ layout(push_constant) uniform PushBlock { JointPush pc; };
 #include "sun_kernel.glsl" // binding 0 (sat) is slab 0's SAT
 #define KOMOREBI_LAYERED_LISTS_WRITE
 #include "layered_slabs.glsl"
-#define KOMOREBI_TILES_BINDING 21
+#define KOMOREBI_TILES_BINDING 13
 #include "kernel_tiles.glsl" // the view's marks only: mixed or unseen
 
 layout(local_size_x = 8, local_size_y = 8) in;
@@ -33,12 +33,12 @@ uint classify(ivec2 p, inout float factor, out int n_partial, out float first_ra
     for (int k = 0; k < pc.slab_count && factor > 0.0; ++k) {
         Receiver rc = receiver_from_search(slab_box_sum(k, p - search, p + search));
         if (rc.open || rc.radius < 0.5) {
-            factor *= float(slab_box_sum(k, p, p).x) / kFixedOne;
+            factor *= float(slab_t(k, p)) / kFixedOne;
             continue;
         }
         int reach = min(int(floor(rc.radius)), pc.table_radius - 1) + 1;
         ivec2 lo = p - reach, hi = p + reach;
-        uint t_sum = slab_box_sum(k, lo, hi).x;
+        uint t_sum = slab_t_box_sum(k, lo, hi);
         if (t_sum == box_area(lo, hi) * 65535u) continue;
         if (t_sum == 0u) factor = 0.0;
         if (n_partial == 0) first_radius = rc.radius;

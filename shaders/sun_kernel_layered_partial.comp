@@ -11,13 +11,13 @@ layout(push_constant) uniform PushBlock { JointPush pc; };
 layout(local_size_x = 64) in;
 
 // The span kernel (sun_spans.glsl) on slab `spans_slab`: rows from its row prefix sums,
-// strips from its SAT, the same integer sums as kernel.sat's.
+// strips from its T SAT, the same integer sums as kernel.sat's.
 int spans_slab = 0;
 uint spans_row_sum(int x0, int x1, int y) {
     return slab_row_prefix(spans_slab, x1, y) - slab_row_prefix(spans_slab, x0 - 1, y);
 }
-uint spans_box_sum(int x0, int y0, int x1, int y1) { return slab_box_sum(spans_slab, ivec2(x0, y0), ivec2(x1, y1)).x; }
-#define KOMOREBI_SPANS_BINDING 18
+uint spans_box_sum(int x0, int y0, int x1, int y1) { return slab_t_box_sum(spans_slab, ivec2(x0, y0), ivec2(x1, y1)); }
+#define KOMOREBI_SPANS_BINDING 10
 #include "sun_spans.glsl"
 
 void main() {

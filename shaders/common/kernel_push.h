@@ -56,7 +56,7 @@ struct JointPush {
     int grid_n;      // n of the n x n quadrature grid over the sun's square
     int shape_cells; // side of the shape table the points are weighted with
     int tiles_on;    // 1: the view's tile marks are bound (kernel_tiles.glsl): unseen tiles stop
-    int pad1;
+    int slab_stride; // uints from one slab's T row sums (and T SAT) to the next (layered_slabs.glsl)
 };
 
 // sun_kernel_layered_combine.comp.

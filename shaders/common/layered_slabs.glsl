@@ -23,28 +23,15 @@ layout(set = 0, binding = 4, rgba32ui) uniform readonly uimage2D sat4;
 layout(set = 0, binding = 5, rgba32ui) uniform readonly uimage2D sat5;
 layout(set = 0, binding = 6, rgba32ui) uniform readonly uimage2D sat6;
 layout(set = 0, binding = 7, rgba32ui) uniform readonly uimage2D sat7;
-// The slab maps (sun.layers): transmittance in .w.
-layout(set = 0, binding = 8, rgba32f) uniform readonly image2D map0;
-layout(set = 0, binding = 9, rgba32f) uniform readonly image2D map1;
-layout(set = 0, binding = 10, rgba32f) uniform readonly image2D map2;
-layout(set = 0, binding = 11, rgba32f) uniform readonly image2D map3;
-layout(set = 0, binding = 12, rgba32f) uniform readonly image2D map4;
-layout(set = 0, binding = 13, rgba32f) uniform readonly image2D map5;
-layout(set = 0, binding = 14, rgba32f) uniform readonly image2D map6;
-layout(set = 0, binding = 15, rgba32f) uniform readonly image2D map7;
 // The sun's shape over its 2 alpha square, cells x cells, row 0 on the zenith side.
-layout(set = 0, binding = 16, std430) readonly buffer Shape { float shape_cells[]; };
-layout(set = 0, binding = 17, r32f) uniform writeonly image2D visibility;
-// Bindings 18-20: the span tables (sun_spans.glsl); 21: the view's tile marks (kernel_tiles.glsl).
-// Each slab's T row prefix sums (kernel.layered_rows.k), the span kernel's row taps.
-layout(set = 0, binding = 22, std430) readonly buffer RowT0 { uint row_t0[]; };
-layout(set = 0, binding = 23, std430) readonly buffer RowT1 { uint row_t1[]; };
-layout(set = 0, binding = 24, std430) readonly buffer RowT2 { uint row_t2[]; };
-layout(set = 0, binding = 25, std430) readonly buffer RowT3 { uint row_t3[]; };
-layout(set = 0, binding = 26, std430) readonly buffer RowT4 { uint row_t4[]; };
-layout(set = 0, binding = 27, std430) readonly buffer RowT5 { uint row_t5[]; };
-layout(set = 0, binding = 28, std430) readonly buffer RowT6 { uint row_t6[]; };
-layout(set = 0, binding = 29, std430) readonly buffer RowT7 { uint row_t7[]; };
+layout(set = 0, binding = 8, std430) readonly buffer Shape { float shape_cells[]; };
+layout(set = 0, binding = 9, r32f) uniform writeonly image2D visibility;
+// Bindings 10-12: the span tables (sun_spans.glsl); 13: the view's tile marks (kernel_tiles.glsl).
+// Every slab's T row prefix sums (kernel.layered_rows.k; y * width + x) and T SAT
+// (kernel.layered_columns.k; sat_t_index()), slab k's from k * pc.slab_stride: one buffer
+// each, indexed by slab, where a binding per slab would need a branch per read.
+layout(set = 0, binding = 14, std430) readonly buffer SlabRowT { uint slab_row_t[]; };
+layout(set = 0, binding = 15, std430) readonly buffer SlabSatT { uint slab_sat_t[]; };
 // The work lists and their dispatches, one buffer: work[0..3] = (groups, 1, 1, records)
 // for the list of texels with one partial slab, work[4..7] the same for those with two or
 // more (VkDispatchIndirectCommand + a count; zeroed each frame); then the records, one a
@@ -57,10 +44,20 @@ layout(set = 0, binding = 29, std430) readonly buffer RowT7 { uint row_t7[]; };
 #else
 #define KOMOREBI_LISTS_ACCESS readonly
 #endif
-layout(set = 0, binding = 30, std430) KOMOREBI_LISTS_ACCESS buffer Lists {
+layout(set = 0, binding = 16, std430) KOMOREBI_LISTS_ACCESS buffer Lists {
     uint work[8];
     uvec4 records[];
 };
+// The slab maps (sun.layers), for the joint integral's transmittance in .w: fp32, and an
+// image load through a branch costs lavapipe less than the two buffer reads of a row sum.
+layout(set = 0, binding = 17, rgba32f) uniform readonly image2D map0;
+layout(set = 0, binding = 18, rgba32f) uniform readonly image2D map1;
+layout(set = 0, binding = 19, rgba32f) uniform readonly image2D map2;
+layout(set = 0, binding = 20, rgba32f) uniform readonly image2D map3;
+layout(set = 0, binding = 21, rgba32f) uniform readonly image2D map4;
+layout(set = 0, binding = 22, rgba32f) uniform readonly image2D map5;
+layout(set = 0, binding = 23, rgba32f) uniform readonly image2D map6;
+layout(set = 0, binding = 24, rgba32f) uniform readonly image2D map7;
 
 const int kMaxSlabs = 8;
 const uint kListGroup = 64u; // the list passes' local size
@@ -93,7 +90,7 @@ float slab_transmittance(int k, ivec2 p) {
     }
 }
 
-// box_sum of sun_kernel.glsl on slab k's SAT.
+// box_sum of sun_kernel.glsl on slab k's SAT (T, w, w h), for the blocker search.
 uvec4 slab_box_sum(int k, ivec2 lo, ivec2 hi) {
     lo = max(lo, ivec2(0));
     hi = min(hi, map_size() - 1);
@@ -104,18 +101,23 @@ uvec4 slab_box_sum(int k, ivec2 lo, ivec2 hi) {
 
 // Slab k's T summed over row y up to column x (x >= -1 and inside the map).
 uint slab_row_prefix(int k, int x, int y) {
-    if (x < 0) return 0u;
-    int i = y * map_size().x + x;
-    switch (k) {
-    case 0: return row_t0[i];
-    case 1: return row_t1[i];
-    case 2: return row_t2[i];
-    case 3: return row_t3[i];
-    case 4: return row_t4[i];
-    case 5: return row_t5[i];
-    case 6: return row_t6[i];
-    default: return row_t7[i];
-    }
+    return x < 0 ? 0u : slab_row_t[k * pc.slab_stride + y * map_size().x + x];
+}
+
+// Slab k's T at texel p, 16-bit fixed point (as the SAT holds it).
+uint slab_t(int k, ivec2 p) { return slab_row_prefix(k, p.x, p.y) - slab_row_prefix(k, p.x - 1, p.y); }
+
+// Slab k's T summed over the texels of [lo, hi] (inclusive) that lie inside the map: box_sum
+// of sun_kernel.glsl on the slab's T SAT (uint32 wrap-around, as there).
+uint slab_t_sat(int k, int x, int y) {
+    return x < 0 || y < 0 ? 0u : slab_sat_t[k * pc.slab_stride + sat_t_index(ivec2(x, y), map_size())];
+}
+uint slab_t_box_sum(int k, ivec2 lo, ivec2 hi) {
+    lo = max(lo, ivec2(0));
+    hi = min(hi, map_size() - 1);
+    if (hi.x < lo.x || hi.y < lo.y) return 0u;
+    return slab_t_sat(k, hi.x, hi.y) - slab_t_sat(k, lo.x - 1, hi.y) - slab_t_sat(k, hi.x, lo.y - 1) +
+           slab_t_sat(k, lo.x - 1, lo.y - 1);
 }
 
 // Slab k's receiver at texel p: its kernel radius (sat's blocker search on the slab's SAT).

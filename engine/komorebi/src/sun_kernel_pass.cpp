@@ -82,20 +82,25 @@ VkExtent2D SunKernelPass::tile_grid(const LightSpace& ls) {
 }
 
 void SunKernelPass::record_row_sums(VkCommandBuffer cmd, const LightSpace& ls, VkImageView sun_map,
-                                    VkImageView row_sums, VkBuffer row_t) const {
-    row_sums_.dispatch(cmd, {vk::storage_image(sun_map), vk::storage_image(row_sums), vk::storage_buffer(row_t)},
-                       gpu::RowSumsPush{pack(ls)}, vk::groups_1d(ls.height, kGroup1d));
+                                    VkImageView row_sums, VkBuffer row_t, VkDeviceSize offset) const {
+    row_sums_.dispatch(
+        cmd,
+        {vk::storage_image(sun_map), vk::storage_image(row_sums), vk::storage_buffer(row_t, offset, row_t_bytes(ls))},
+        gpu::RowSumsPush{pack(ls)}, vk::groups_1d(ls.height, kGroup1d));
 }
 
 void SunKernelPass::record_columns(VkCommandBuffer cmd, const LightSpace& ls, VkImageView row_sums, VkImageView sat,
-                                   VkBuffer sat_t) const {
-    columns_.dispatch(cmd, {vk::storage_image(row_sums), vk::storage_image(sat), vk::storage_buffer(sat_t)},
-                      vk::groups_1d(ls.width, kGroup1d));
+                                   VkBuffer sat_t, VkDeviceSize offset) const {
+    columns_.dispatch(
+        cmd, {vk::storage_image(row_sums), vk::storage_image(sat), vk::storage_buffer(sat_t, offset, row_t_bytes(ls))},
+        vk::groups_1d(ls.width, kGroup1d));
 }
 
 SatBuild SunKernelPass::add_sat_build(graph::RenderGraph& graph, const LightSpace& ls, ImageHandle sun_map,
                                       const std::string& rows_pass, const std::string& columns_pass,
-                                      const std::string& resource, const std::string& tag) const {
+                                      const std::string& resource, const std::string& tag,
+                                      const SharedTables* shared) const {
+    const VkDeviceSize offset = shared ? shared->offset : 0;
     const uint32_t w = ls.width, h = ls.height;
     struct SumsData {
         ImageHandle in, out;
@@ -106,10 +111,11 @@ SatBuild SunKernelPass::add_sat_build(graph::RenderGraph& graph, const LightSpac
         [&](PassBuilder& b, SumsData& d) {
             d.in = b.read_storage(sun_map);
             d.out = b.write_storage(b.create_image(resource + "_rows" + tag, {w, h, kSatFormat}));
-            d.t = b.write_storage(b.create_buffer(resource + "_row_t" + tag, {row_t_bytes(ls)}));
+            d.t =
+                b.write_storage(shared ? shared->row_t : b.create_buffer(resource + "_row_t" + tag, {row_t_bytes(ls)}));
         },
-        [this, ls](const SumsData& d, PassContext& c) {
-            record_row_sums(c.cmd(), ls, c.view(d.in), c.view(d.out), c.buffer(d.t));
+        [this, ls, offset](const SumsData& d, PassContext& c) {
+            record_row_sums(c.cmd(), ls, c.view(d.in), c.view(d.out), c.buffer(d.t), offset);
         });
     const SumsData& table = graph.add_pass<SumsData>(
         columns_pass, PassKind::Compute,
@@ -117,10 +123,10 @@ SatBuild SunKernelPass::add_sat_build(graph::RenderGraph& graph, const LightSpac
             d.in = b.read_storage(rows.out);
             // Transposed: height x width (sat_layout.glsl).
             d.out = b.write_storage(b.create_image(resource + tag, {h, w, kSatFormat}));
-            d.t = b.write_storage(b.create_buffer(resource + "_t" + tag, {row_t_bytes(ls)}));
+            d.t = b.write_storage(shared ? shared->sat_t : b.create_buffer(resource + "_t" + tag, {row_t_bytes(ls)}));
         },
-        [this, ls](const SumsData& d, PassContext& c) {
-            record_columns(c.cmd(), ls, c.view(d.in), c.view(d.out), c.buffer(d.t));
+        [this, ls, offset](const SumsData& d, PassContext& c) {
+            record_columns(c.cmd(), ls, c.view(d.in), c.view(d.out), c.buffer(d.t), offset);
         });
     return {rows.out, table.out, rows.t, table.t};
 }

@@ -48,9 +48,13 @@ Bound sampled_image(VkImageView view, VkSampler sampler, VkImageLayout layout) {
 }
 
 Bound storage_buffer(VkBuffer buffer) {
+    return storage_buffer(buffer, 0, VK_WHOLE_SIZE);
+}
+
+Bound storage_buffer(VkBuffer buffer, VkDeviceSize offset, VkDeviceSize range) {
     Bound b;
     b.slot = Slot::StorageBuffer;
-    b.buffer = {buffer, 0, VK_WHOLE_SIZE};
+    b.buffer = {buffer, offset, range};
     return b;
 }
 

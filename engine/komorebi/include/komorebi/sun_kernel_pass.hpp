@@ -34,6 +34,14 @@ struct SatBuild {
     graph::BufferHandle row_t, sat_t; ///< T's row sums and SAT alone, packed
 };
 
+/// Buffers that hold several maps' T row sums and T SATs, one map every `stride` bytes:
+/// layered's slabs share two, so its kernels index them by slab instead of branching
+/// between bindings. A SAT build into them writes the range at `offset`.
+struct SharedTables {
+    graph::BufferHandle row_t, sat_t;
+    VkDeviceSize offset = 0;
+};
+
 class SunKernelPass {
   public:
     static constexpr VkFormat kSatFormat = VK_FORMAT_R32G32B32A32_UINT;
@@ -49,6 +57,9 @@ class SunKernelPass {
     static VkExtent2D tile_grid(const LightSpace& ls);
     /// Bytes of the row T and sat T buffers.
     static VkDeviceSize row_t_bytes(const LightSpace& ls) { return VkDeviceSize(ls.width) * ls.height * 4; }
+    /// Bytes from one map's tables to the next in SharedTables: row_t_bytes rounded up to
+    /// 256, the largest storage-buffer offset alignment a device may ask for.
+    static VkDeviceSize shared_stride(const LightSpace& ls) { return (row_t_bytes(ls) + 255) / 256 * 256; }
 
     SunKernelPass(const vk::Context& ctx, const sun::Shape& shape);
 
@@ -58,15 +69,18 @@ class SunKernelPass {
 
     /// Step 1 and 2 of the SAT. Images in GENERAL layout; `row_t` and `sat_t` hold
     /// row_t_bytes(ls); `sat` is height x width (transposed, see above).
+    /// `offset`: where in the buffer the map's row_t_bytes(ls) start.
     void record_row_sums(VkCommandBuffer cmd, const LightSpace& ls, VkImageView sun_map, VkImageView row_sums,
-                         VkBuffer row_t) const;
+                         VkBuffer row_t, VkDeviceSize offset = 0) const;
     void record_columns(VkCommandBuffer cmd, const LightSpace& ls, VkImageView row_sums, VkImageView sat,
-                        VkBuffer sat_t) const;
+                        VkBuffer sat_t, VkDeviceSize offset = 0) const;
     /// Both steps as the passes `rows_pass` and `columns_pass` on `sun_map`; their resources
-    /// are named `resource` + "_rows", "_row_t", "", "_t", each followed by `tag`.
+    /// are named `resource` + "_rows", "_row_t", "", "_t", each followed by `tag`. With
+    /// `shared`, T's row sums and SAT go into its buffers at its offset instead of buffers of
+    /// their own (the returned handles are the buffers' new versions).
     SatBuild add_sat_build(graph::RenderGraph& graph, const LightSpace& ls, graph::ImageHandle sun_map,
                            const std::string& rows_pass, const std::string& columns_pass, const std::string& resource,
-                           const std::string& tag) const;
+                           const std::string& tag, const SharedTables* shared = nullptr) const;
 
     /// kernel.tiles: classifies every tile (tile_grid(ls)) as open when its footprint, grown
     /// by the largest kernel reach of its texels, holds only T = 1, opaque when only T = 0,

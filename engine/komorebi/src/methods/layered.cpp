@@ -7,11 +7,12 @@
 //   kernel.layered_rows.k    slab map k             -> row prefix sums       } SunKernelPass,
 //   kernel.layered_columns.k row sums               -> SAT                   } as the sat method
 //   kernel.layered_lists     -                      -> the work lists' counts zeroed
-//   kernel.layered_classify  SATs                   -> V where no slab is partial (each
+//   kernel.layered_classify  SATs, T SATs           -> V where no slab is partial (each
 //                                                      slab's t_k and box test); the other
 //                                                      texels listed by how many are
-//   kernel.layered_partial   list, row sums, SAT    -> V: one partial slab's span kernel
+//   kernel.layered_partial   list, T row sums, SAT  -> V: one partial slab's span kernel
 //   kernel.layered_joint     list, slab maps        -> V: the joint integral of 2+ slabs
+//   (the joint passes' T row sums and T SATs: every slab's in one buffer each)
 //   or, without the joint (JointOptions::enabled = false):
 //   kernel.tiles, kernel.layered_spans.k  SAT + row sums -> V_k (the sat method's kernel)
 //   kernel.layered_combine   V_0 .. V_{K-1}         -> V = prod V_k
@@ -66,9 +67,10 @@ static_assert(sizeof(LayersPush) <= 128);
 using Slabs = std::array<ImageHandle, kMaxSlabs>;
 
 /// Binding lists of the combine (slab V_k, then V) and the joint passes, all three the same
-/// (slab SATs, slab maps, the shape table, V, the span tables, the view's tile marks, slab
-/// row sums, the two work lists and their dispatches: common/layered_slabs.glsl). Slabs
-/// past the plan's count repeat slab 0 and are not read.
+/// (slab SATs, the shape table, V, the span tables, the view's tile marks, every slab's T row
+/// sums and T SAT, the two work lists and their dispatches, the slab maps:
+/// common/layered_slabs.glsl).
+/// Slabs past the plan's count repeat slab 0 and are not read.
 std::vector<vk::Binding> combine_bindings() {
     std::vector<vk::Binding> b(kMaxSlabs, {"slab_visibility", Slot::StorageImage});
     b.push_back({"visibility", Slot::StorageImage});
@@ -76,16 +78,15 @@ std::vector<vk::Binding> combine_bindings() {
 }
 
 std::vector<vk::Binding> joint_bindings() {
-    std::vector<vk::Binding> b;
-    for (const char* name : {"slab_sat", "slab_map"})
-        b.insert(b.end(), kMaxSlabs, {name, Slot::StorageImage});
+    std::vector<vk::Binding> b(kMaxSlabs, {"slab_sat", Slot::StorageImage});
     b.push_back({"shape_cells", Slot::StorageBuffer});
     b.push_back({"visibility", Slot::StorageImage});
     for (const char* name : {"span_offsets", "spans", "span_weights"})
         b.push_back({name, Slot::StorageBuffer});
     b.push_back({"view_tiles", Slot::StorageImage});
-    b.insert(b.end(), kMaxSlabs, {"slab_row_t", Slot::StorageBuffer});
-    b.push_back({"lists", Slot::StorageBuffer});
+    for (const char* name : {"slab_row_t", "slab_sat_t", "lists"})
+        b.push_back({name, Slot::StorageBuffer});
+    b.insert(b.end(), kMaxSlabs, {"slab_map", Slot::StorageImage});
     return b;
 }
 
@@ -129,13 +130,23 @@ class Layered final : public SunKernelMethod {
             k.frame.slab_plan = plan;
         }
 
+        // The joint passes index every slab's T row sums and T SAT in two buffers.
+        const bool joint = s.joint.enabled && K > 1;
+        const VkDeviceSize stride = SunKernelPass::shared_stride(ls);
+        SharedTables shared;
+        if (joint) {
+            shared.row_t = k.graph.create_buffer("slab_row_t", {stride * VkDeviceSize(K)});
+            shared.sat_t = k.graph.create_buffer("slab_sat_t", {stride * VkDeviceSize(K)});
+        }
         std::array<SatBuild, kMaxSlabs> builds;
         for (int i = 0; i < K; ++i) {
             const std::string tag = "." + std::to_string(i);
+            shared.offset = stride * VkDeviceSize(i);
             builds[i] = core_.add_sat_build(k.graph, ls, maps[i], "kernel.layered_rows" + tag,
-                                            "kernel.layered_columns" + tag, "slab_sat", tag);
+                                            "kernel.layered_columns" + tag, "slab_sat", tag, joint ? &shared : nullptr);
+            if (joint) shared = {builds[i].row_t, builds[i].sat_t, 0};
         }
-        if (s.joint.enabled && K > 1) return add_joint(k, K, builds, maps);
+        if (joint) return add_joint(k, K, builds, shared, maps);
         return add_combine(k, K, add_slab_spans(k, K, builds));
     }
 
@@ -288,25 +299,35 @@ class Layered final : public SunKernelMethod {
     /// The joint passes' resources, in their shared binding order (joint_bindings).
     struct JointData {
         Slabs sats, maps;
-        std::array<BufferHandle, kMaxSlabs> row_t;
         ImageHandle view_tiles, visibility;
-        BufferHandle lists;
+        BufferHandle row_t, sat_t, lists;
     };
+
+    /// Declares the reads the three joint passes share: the slab SATs and T tables.
+    static void read_slabs(graph::PassBuilder& b, JointData& d, int K, const std::array<SatBuild, kMaxSlabs>& builds,
+                           const SharedTables& tables, const Slabs& maps) {
+        for (int i = 0; i < K; ++i) {
+            d.sats[i] = b.read_storage(builds[i].sat);
+            d.maps[i] = b.read_storage(maps[i]);
+        }
+        d.row_t = b.read_storage(tables.row_t);
+        d.sat_t = b.read_storage(tables.sat_t);
+    }
 
     std::vector<vk::Bound> joint_bound(const JointData& d, int K, graph::PassContext& c) const {
         std::vector<vk::Bound> bound;
-        for (const Slabs* slabs : {&d.sats, &d.maps})
-            for (int i = 0; i < kMaxSlabs; ++i)
-                bound.push_back(vk::storage_image(c.view((*slabs)[i < K ? i : 0])));
+        for (int i = 0; i < kMaxSlabs; ++i)
+            bound.push_back(vk::storage_image(c.view(d.sats[i < K ? i : 0])));
         bound.push_back(vk::storage_buffer(shape_cells_.handle()));
         bound.push_back(vk::storage_image(c.view(d.visibility)));
         for (const vk::Bound& table : core_.span_tables())
             bound.push_back(table);
         bound.push_back(
             vk::storage_image(core_.tiles_or_none(d.view_tiles.valid() ? c.view(d.view_tiles) : VK_NULL_HANDLE)));
+        for (BufferHandle b : {d.row_t, d.sat_t, d.lists})
+            bound.push_back(vk::storage_buffer(c.buffer(b)));
         for (int i = 0; i < kMaxSlabs; ++i)
-            bound.push_back(vk::storage_buffer(c.buffer(d.row_t[i < K ? i : 0])));
-        bound.push_back(vk::storage_buffer(c.buffer(d.lists)));
+            bound.push_back(vk::storage_image(c.view(d.maps[i < K ? i : 0])));
         return bound;
     }
 
@@ -314,7 +335,8 @@ class Layered final : public SunKernelMethod {
     /// passes: kernel.layered_lists zeroes the lists, kernel.layered_classify writes V where
     /// no slab is partial and lists the other texels, kernel.layered_partial and
     /// kernel.layered_joint each run over their list (dispatched indirectly, by its length).
-    ImageHandle add_joint(KernelFrame& k, int K, const std::array<SatBuild, kMaxSlabs>& builds, const Slabs& maps) {
+    ImageHandle add_joint(KernelFrame& k, int K, const std::array<SatBuild, kMaxSlabs>& builds,
+                          const SharedTables& tables, const Slabs& maps) {
         const int n = joint_samples_per_axis(k.settings.joint);
         char text[96];
         std::snprintf(text, sizeof text, "; joint integral (%d x %d points) where 2+ slabs are partial", n, n);
@@ -324,9 +346,15 @@ class Layered final : public SunKernelMethod {
             throw InputError("layered: sun map " + std::to_string(ls.width) + "x" + std::to_string(ls.height) +
                              " is wider than the 65535 texels its work lists can address");
         const int radius = std::max(core_.table_radius(), 1);
-        const gpu::JointPush push{
-            pack(ls), core_.tan_alpha(), float(radius), radius, K, n, kShapeCells, k.frame.view_tiles.valid() ? 1 : 0,
-            0};
+        const gpu::JointPush push{pack(ls),
+                                  core_.tan_alpha(),
+                                  float(radius),
+                                  radius,
+                                  K,
+                                  n,
+                                  kShapeCells,
+                                  k.frame.view_tiles.valid() ? 1 : 0,
+                                  int(SunKernelPass::shared_stride(ls) / sizeof(uint32_t))};
 
         // Two lists of records (one a texel at most, each list as long as the map) after the
         // dispatches; kernel.layered_lists zeroes the dispatches.
@@ -349,11 +377,7 @@ class Layered final : public SunKernelMethod {
         JointData lists = k.graph.add_pass<JointData>(
             "kernel.layered_classify", graph::PassKind::Compute,
             [&](graph::PassBuilder& b, JointData& d) {
-                for (int i = 0; i < K; ++i) {
-                    d.sats[i] = b.read_storage(builds[i].sat);
-                    d.maps[i] = b.read_storage(maps[i]);
-                    d.row_t[i] = b.read_storage(builds[i].row_t);
-                }
+                read_slabs(b, d, K, builds, tables, maps);
                 if (k.frame.view_tiles.valid()) d.view_tiles = b.read_storage(k.frame.view_tiles);
                 d.visibility = b.write_storage(k.create_visibility(b));
                 d.lists = b.write_storage(empty);
@@ -370,13 +394,7 @@ class Layered final : public SunKernelMethod {
                     .add_pass<JointData>(
                         joint ? "kernel.layered_joint" : "kernel.layered_partial", graph::PassKind::Compute,
                         [&](graph::PassBuilder& b, JointData& d) {
-                            d = lists;
-                            d.view_tiles = {}; // classify stopped at unseen tiles: none is listed
-                            for (int i = 0; i < K; ++i) {
-                                d.sats[i] = b.read_storage(builds[i].sat);
-                                d.maps[i] = b.read_storage(maps[i]);
-                                d.row_t[i] = b.read_storage(builds[i].row_t);
-                            }
+                            read_slabs(b, d, K, builds, tables, maps); // unseen tiles: none is listed
                             d.lists = b.read_storage(lists.lists);
                             b.indirect(lists.lists);
                             d.visibility = b.write_storage(visibility);

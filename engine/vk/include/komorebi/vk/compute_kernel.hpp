@@ -47,6 +47,9 @@ Bound sampled_image(VkImageView view, VkSampler sampler,
                     VkImageLayout layout = VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL);
 /// The whole of a storage buffer.
 Bound storage_buffer(VkBuffer buffer);
+/// `range` bytes of a storage buffer from `offset` (a multiple of the device's
+/// minStorageBufferOffsetAlignment).
+Bound storage_buffer(VkBuffer buffer, VkDeviceSize offset, VkDeviceSize range);
 
 /// Work groups covering `width` x `height` invocations in groups of `group` x `group`.
 struct Groups {
