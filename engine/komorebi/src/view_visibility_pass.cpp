@@ -144,16 +144,19 @@ ViewVisibilityPass::Written ViewVisibilityPass::add(graph::RenderGraph& graph, s
                 })
             .list;
 
-    // Both passes bind the same list of resources (bindings()).
-    auto declare_reads = [&](PassBuilder& b, ViewData& d) {
+    // Both passes bind the same list of resources (bindings()); each declares what it reads
+    // (the ground pass the levels' V, the off-ground pass their sun maps and nearest depths
+    // and level 0's slabs) and the rest is bound to the placeholder.
+    auto declare_reads = [&](PassBuilder& b, ViewData& d, bool off_ground) {
         d.depth = b.sample(depth, Shader::Compute);
         for (size_t k = 0; k < levels.size(); ++k)
-            if (levels[k].active) {
+            if (levels[k].active && !off_ground) {
                 d.levels[k].visibility = b.sample(levels[k].visibility, Shader::Compute);
+            } else if (levels[k].active) {
                 d.levels[k].sun_map = b.sample(levels[k].sun_map, Shader::Compute);
                 d.levels[k].nearest = b.sample(levels[k].nearest, Shader::Compute);
             }
-        if (!gpu_levels.empty() && gpu_levels.front().slabs.z > 0.0f)
+        if (off_ground && !gpu_levels.empty() && gpu_levels.front().slabs.z > 0.0f)
             for (size_t i = 0; i < levels.front().slab_maps.size(); ++i)
                 d.slabs[i] = b.sample(levels.front().slab_maps[i], Shader::Compute);
     };
@@ -182,7 +185,7 @@ ViewVisibilityPass::Written ViewVisibilityPass::add(graph::RenderGraph& graph, s
     const ViewData& written = graph.add_pass<ViewData>(
         "view_visibility", PassKind::Compute,
         [&](PassBuilder& b, ViewData& d) {
-            declare_reads(b, d);
+            declare_reads(b, d, false);
             d.mask = b.write_storage(mask);
             if (positions.valid()) d.positions = b.write_storage(positions);
             d.off_ground = b.write_storage(empty_list);
@@ -197,7 +200,7 @@ ViewVisibilityPass::Written ViewVisibilityPass::add(graph::RenderGraph& graph, s
     const ViewData& off_ground = graph.add_pass<ViewData>(
         "view_visibility.off_ground", PassKind::Compute,
         [&](PassBuilder& b, ViewData& d) {
-            declare_reads(b, d);
+            declare_reads(b, d, true);
             d.off_ground = b.read_storage(written.off_ground);
             b.indirect(written.off_ground);
             d.mask = b.write_storage(written.mask);
