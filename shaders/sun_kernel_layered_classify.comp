@@ -69,7 +69,7 @@ void main() {
             uint base = l == 0 ? kPartialWork : kJointWork;
             group_base[l] = group_count[l] > 0u ? atomicAdd(work[base + 3u], group_count[l]) : 0u;
             // The list's dispatch covers every record reserved so far.
-            if (group_count[l] > 0u) atomicMax(work[base], (group_base[l] + group_count[l] + kListGroup - 1u) / kListGroup);
+            if (group_count[l] > 0u) atomicMax(work[base], list_groups(group_base[l] + group_count[l]));
         }
     }
     barrier();

@@ -30,9 +30,8 @@ vec2 jitter(ivec2 p, int cell) {
     return vec2(v.xy >> 8u) / 16777216.0;
 }
 
-void main() {
-    uint index = gl_GlobalInvocationID.x;
-    if (index >= work[kJointWork + 3u]) return;
+// V at the texel of record `index`.
+void evaluate(uint index) {
     uvec4 record = records[record_index(kJointWork, index)];
     ivec2 p = unpack_texel(record.x);
     float factor = uintBitsToFloat(record.y);
@@ -84,4 +83,10 @@ void main() {
         }
     }
     imageStore(visibility, p, vec4(den > 0.0 ? factor * num / den : 0.0));
+}
+
+void main() {
+    uint stride = gl_NumWorkGroups.x * kListGroup;
+    for (uint i = gl_GlobalInvocationID.x; i < work[kJointWork + 3u]; i += stride)
+        evaluate(i);
 }

@@ -20,12 +20,17 @@ uint spans_box_sum(int x0, int y0, int x1, int y1) { return slab_t_box_sum(spans
 #define KOMOREBI_SPANS_BINDING 10
 #include "sun_spans.glsl"
 
-void main() {
-    uint i = gl_GlobalInvocationID.x;
-    if (i >= work[kPartialWork + 3u]) return;
+// V at the texel of record i.
+void evaluate(uint i) {
     uvec4 record = records[record_index(kPartialWork, i)];
     ivec2 p = unpack_texel(record.x);
     spans_slab = int(record.y);
     float v = uintBitsToFloat(record.w) * blended_spans_visibility(p, uintBitsToFloat(record.z));
     imageStore(visibility, p, vec4(v));
+}
+
+void main() {
+    uint stride = gl_NumWorkGroups.x * kListGroup;
+    for (uint i = gl_GlobalInvocationID.x; i < work[kPartialWork + 3u]; i += stride)
+        evaluate(i);
 }

@@ -49,7 +49,7 @@ void main() {
     barrier();
     if (gl_LocalInvocationIndex == 0u && group_count > 0u) {
         group_base = atomicAdd(off_ground_work[3], group_count);
-        atomicMax(off_ground_work[0], (group_base + group_count + kOffGroundGroup - 1u) / kOffGroundGroup);
+        atomicMax(off_ground_work[0], off_ground_groups(group_base + group_count));
     }
     barrier();
     if (listed) off_ground_pixels[group_base + slot] = uint(pixel.x) | uint(pixel.y) << 16;

@@ -27,9 +27,8 @@ vec3 normal_at(ivec2 pixel, ivec2 size, vec3 p) {
     return len > 0.0 ? n / len : vec3(0.0);
 }
 
-void main() {
-    uint i = gl_GlobalInvocationID.x;
-    if (i >= off_ground_work[3]) return;
+// V at the pixel of list entry i.
+void shade(uint i) {
     uint packed = off_ground_pixels[i];
     ivec2 pixel = ivec2(packed & 0xffffu, packed >> 16);
     ivec2 size = imageSize(mask);
@@ -45,4 +44,10 @@ void main() {
                   ? 0.0
                   : komorebi_cascade_off_ground_visibility(p, n, pc.levels, pc.tan_alpha, vec2(pixel));
     imageStore(mask, pixel, vec4(v));
+}
+
+void main() {
+    uint stride = gl_NumWorkGroups.x * kOffGroundGroup;
+    for (uint i = gl_GlobalInvocationID.x; i < off_ground_work[3]; i += stride)
+        shade(i);
 }

@@ -61,6 +61,10 @@ layout(set = 0, binding = 24, rgba32f) uniform readonly image2D map7;
 
 const int kMaxSlabs = 8;
 const uint kListGroup = 64u; // the list passes' local size
+// A list's dispatch is capped at the work-group count every device allows (65535 along x);
+// each invocation then takes every kListGroup * groups-th record from its own.
+const uint kMaxListGroups = 65535u;
+uint list_groups(uint records) { return min((records + kListGroup - 1u) / kListGroup, kMaxListGroups); }
 
 uvec4 slab_sat(int k, ivec2 p) {
     if (p.x < 0 || p.y < 0) return uvec4(0);

@@ -30,6 +30,9 @@ layout(set = 0, binding = 24, std430) KOMOREBI_VIEW_LIST_ACCESS buffer OffGround
     uint off_ground_pixels[];
 };
 const uint kOffGroundGroup = 64u; // view_visibility_off_ground.comp's local size
+// Its dispatch is capped at the work-group count every device allows (65535 along x); each
+// invocation then takes every kOffGroundGroup * groups-th pixel from its own.
+uint off_ground_groups(uint pixels) { return min((pixels + kOffGroundGroup - 1u) / kOffGroundGroup, 65535u); }
 
 layout(push_constant) uniform PushBlock { ViewVisibilityPush pc; };
 
