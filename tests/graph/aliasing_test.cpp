@@ -138,6 +138,70 @@ TEST(GraphAliasing, FirstUseOfReusedMemoryWaitsForThePreviousUser) {
     EXPECT_EQ(it->src_access, VK_ACCESS_2_NONE); // t1 was last read, not written
 }
 
+TEST(GraphAliasing, FirstUseWaitsForEveryEarlierUserItOverlaps) {
+    // big (last copied from, in a transfer pass), then small, then big again in one block:
+    // every member is bound at offset 0, so the second big image also overlaps the first
+    // one's bytes that the small one never covered, and must wait for that copy too.
+    RenderGraph g;
+    const ImageDesc small{16, 16, kColor.format};
+    ImageHandle first, second, third;
+    BufferHandle out;
+    g.add_pass(
+        "write_first", PassKind::Compute,
+        [&](PassBuilder& b) {
+            first = b.write_storage(b.create_image("first", kColor));
+            out = b.write_storage(b.create_buffer("out", {4096}));
+        },
+        no_op);
+    g.add_pass(
+        "copy_first", PassKind::Transfer,
+        [&](PassBuilder& b) {
+            b.transfer_src(first);
+            out = b.transfer_dst(out);
+        },
+        no_op);
+    g.add_pass(
+        "write_second", PassKind::Compute,
+        [&](PassBuilder& b) {
+            second = b.write_storage(b.create_image("second", small));
+            out = b.write_storage(out);
+        },
+        no_op);
+    g.add_pass(
+        "read_second", PassKind::Compute,
+        [&](PassBuilder& b) {
+            b.sample(second, Shader::Compute);
+            out = b.write_storage(out);
+        },
+        no_op);
+    g.add_pass(
+        "write_third", PassKind::Compute,
+        [&](PassBuilder& b) {
+            third = b.write_storage(b.create_image("third", kColor));
+            out = b.write_storage(out);
+        },
+        no_op);
+    g.add_pass(
+        "read_third", PassKind::Compute,
+        [&](PassBuilder& b) {
+            b.sample(third, Shader::Compute);
+            out = b.write_storage(out);
+        },
+        no_op);
+    g.mark_output(out);
+    const CompiledGraph c = g.compile(mock_options());
+    const uint32_t t1 = c.find_resource("first"), t2 = c.find_resource("second"), t3 = c.find_resource("third");
+    ASSERT_EQ(c.resources[t1].block, c.resources[t2].block) << to_text(c);
+    ASSERT_EQ(c.resources[t1].block, c.resources[t3].block) << to_text(c);
+    const Barriers& before = c.passes[c.find_pass("write_third")].barriers;
+    auto it = std::find_if(before.images.begin(), before.images.end(),
+                           [&](const ImageBarrier& b) { return b.resource == t3; });
+    ASSERT_NE(it, before.images.end());
+    EXPECT_NE(it->src_stages & access_info(Access::TransferSrc).stages, 0u) << to_string(c, *it);
+    EXPECT_NE(it->src_stages & VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, 0u) << to_string(c, *it);
+    check_aliasing(c);
+}
+
 TEST(GraphAliasing, DisabledAliasingGivesOneBlockPerTransient) {
     CompileOptions options = mock_options();
     options.alias = false;

@@ -10,9 +10,10 @@
 //   - a read after a write, not yet visible to this stage and access: a memory dependency;
 //   - a read after reads in the same layout: nothing.
 // A transient starts UNDEFINED. Its first use waits for whatever used its memory before:
-// the previous member of its aliasing block, or for the block's first member the block's
-// last member in the previous frame (cached transients are reused frame after frame, and
-// submissions on one queue may overlap). Imported resources start in their declared
+// every earlier member of its aliasing block (all are bound at offset 0, so a member larger
+// than the one before it also overlaps the ones before that), or for the block's first
+// member every member in the previous frame (cached transients are reused frame after
+// frame, and submissions on one queue may overlap). Imported resources start in their declared
 // initial state and end with a barrier to their declared final state.
 
 #include "steps.hpp"
@@ -91,12 +92,15 @@ std::optional<Sync> apply(Track& t, const Use& u, bool image) {
     return sync;
 }
 
-// The state a transient starts in when `previous` used its memory before it.
-Track after_alias(const Track& previous) {
+// The state a transient starts in when the `previous` resources used its memory before it:
+// their writes and reads, all treated as writes it must wait for.
+Track after_alias(const std::vector<const Track*>& previous) {
     Track t;
-    t.has_write = previous.touched;
-    t.write_stages = previous.write_stages | previous.read_stages;
-    t.write_access = previous.has_write ? previous.write_access : 0;
+    for (const Track* p : previous) {
+        t.has_write = t.has_write || p->touched;
+        t.write_stages |= p->write_stages | p->read_stages;
+        if (p->has_write) t.write_access |= p->write_access;
+    }
     return t;
 }
 
@@ -135,11 +139,11 @@ std::vector<Track> sweep(CompiledGraph& graph, const std::vector<std::optional<T
     for (size_t r = 0; r < n; ++r)
         tracks[r] = initial_track(graph.resources[r].decl);
 
-    // The member of the same block used just before each transient.
-    std::vector<int64_t> alias_previous(n, -1);
+    // The members of the same block used before each transient (in lifetime order).
+    std::vector<std::vector<uint32_t>> alias_previous(n);
     for (const MemoryBlock& block : graph.blocks)
         for (size_t i = 1; i < block.resources.size(); ++i)
-            alias_previous[block.resources[i]] = block.resources[i - 1];
+            alias_previous[block.resources[i]].assign(block.resources.begin(), block.resources.begin() + i);
 
     for (uint32_t p : graph.order) {
         CompiledPass& pass = graph.passes[p];
@@ -162,9 +166,12 @@ std::vector<Track> sweep(CompiledGraph& graph, const std::vector<std::optional<T
             const CompiledResource& r = graph.resources[index];
             Track& t = tracks[index];
             if (!t.touched && !r.decl.imported) {
-                if (alias_previous[index] >= 0)
-                    t = after_alias(tracks[size_t(alias_previous[index])]);
-                else if (previous_frame[index])
+                if (!alias_previous[index].empty()) {
+                    std::vector<const Track*> previous;
+                    for (uint32_t other : alias_previous[index])
+                        previous.push_back(&tracks[other]);
+                    t = after_alias(previous);
+                } else if (previous_frame[index])
                     t = *previous_frame[index];
             }
             if (auto sync = apply(t, uses[index], r.decl.type == ResourceType::Image))
@@ -202,8 +209,12 @@ void serialize(Barriers& barriers) {
 void barriers(CompiledGraph& graph, const CompileOptions& options) {
     std::vector<std::optional<Track>> previous_frame(graph.resources.size());
     std::vector<Track> end = sweep(graph, previous_frame);
-    for (const MemoryBlock& block : graph.blocks)
-        previous_frame[block.resources.front()] = after_alias(end[block.resources.back()]);
+    for (const MemoryBlock& block : graph.blocks) {
+        std::vector<const Track*> members;
+        for (uint32_t r : block.resources)
+            members.push_back(&end[r]);
+        previous_frame[block.resources.front()] = after_alias(members);
+    }
     sweep(graph, previous_frame);
 
     graph.serialized = options.serialize_everything;
