@@ -48,16 +48,9 @@ layout(set = 0, binding = 16, std430) KOMOREBI_LISTS_ACCESS buffer Lists {
     uint work[8];
     uvec4 records[];
 };
-// The slab maps (sun.layers), for the joint integral's transmittance in .w: fp32, and an
-// image load through a branch costs lavapipe less than the two buffer reads of a row sum.
-layout(set = 0, binding = 17, rgba32f) uniform readonly image2D map0;
-layout(set = 0, binding = 18, rgba32f) uniform readonly image2D map1;
-layout(set = 0, binding = 19, rgba32f) uniform readonly image2D map2;
-layout(set = 0, binding = 20, rgba32f) uniform readonly image2D map3;
-layout(set = 0, binding = 21, rgba32f) uniform readonly image2D map4;
-layout(set = 0, binding = 22, rgba32f) uniform readonly image2D map5;
-layout(set = 0, binding = 23, rgba32f) uniform readonly image2D map6;
-layout(set = 0, binding = 24, rgba32f) uniform readonly image2D map7;
+// Every slab's T at a texel, 16-bit fixed point, two slabs a word (kernel.layered_pack):
+// the joint integral's transmittance, one load for any slab.
+layout(set = 0, binding = 17, rgba32ui) uniform readonly uimage2D slab_t_packed;
 
 const int kMaxSlabs = 8;
 const uint kListGroup = 64u; // the list passes' local size
@@ -81,17 +74,9 @@ uvec4 slab_sat(int k, ivec2 p) {
     }
 }
 
+// Slab k's T at texel p (kernel.layered_pack's image).
 float slab_transmittance(int k, ivec2 p) {
-    switch (k) {
-    case 0: return imageLoad(map0, p).w;
-    case 1: return imageLoad(map1, p).w;
-    case 2: return imageLoad(map2, p).w;
-    case 3: return imageLoad(map3, p).w;
-    case 4: return imageLoad(map4, p).w;
-    case 5: return imageLoad(map5, p).w;
-    case 6: return imageLoad(map6, p).w;
-    default: return imageLoad(map7, p).w;
-    }
+    return unpackUnorm2x16(imageLoad(slab_t_packed, p)[k >> 1])[k & 1];
 }
 
 // box_sum of sun_kernel.glsl on slab k's SAT (T, w, w h), for the blocker search.

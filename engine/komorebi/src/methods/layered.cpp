@@ -11,7 +11,8 @@
 //                                                      slab's t_k and box test); the other
 //                                                      texels listed by how many are
 //   kernel.layered_partial   list, T row sums, SAT  -> V: one partial slab's span kernel
-//   kernel.layered_joint     list, slab maps        -> V: the joint integral of 2+ slabs
+//   kernel.layered_pack      slab maps              -> every slab's T in one texel (16-bit)
+//   kernel.layered_joint     list, packed T         -> V: the joint integral of 2+ slabs
 //   (the joint passes' T row sums and T SATs: every slab's in one buffer each)
 //   or, without the joint (JointOptions::enabled = false):
 //   kernel.tiles, kernel.layered_spans.k  SAT + row sums -> V_k (the sat method's kernel)
@@ -68,7 +69,7 @@ using Slabs = std::array<ImageHandle, kMaxSlabs>;
 
 /// Binding lists of the combine (slab V_k, then V) and the joint passes, all three the same
 /// (slab SATs, the shape table, V, the span tables, the view's tile marks, every slab's T row
-/// sums and T SAT, the two work lists and their dispatches, the slab maps:
+/// sums and T SAT, the two work lists and their dispatches, every slab's T packed:
 /// common/layered_slabs.glsl).
 /// Slabs past the plan's count repeat slab 0 and are not read.
 std::vector<vk::Binding> combine_bindings() {
@@ -86,7 +87,14 @@ std::vector<vk::Binding> joint_bindings() {
     b.push_back({"view_tiles", Slot::StorageImage});
     for (const char* name : {"slab_row_t", "slab_sat_t", "lists"})
         b.push_back({name, Slot::StorageBuffer});
-    b.insert(b.end(), kMaxSlabs, {"slab_map", Slot::StorageImage});
+    b.push_back({"slab_t_packed", Slot::StorageImage});
+    return b;
+}
+
+/// Binding list of kernel.layered_pack: the slab maps, then the packed T.
+std::vector<vk::Binding> pack_bindings() {
+    std::vector<vk::Binding> b(kMaxSlabs, {"slab_map", Slot::StorageImage});
+    b.push_back({"packed_t", Slot::StorageImage});
     return b;
 }
 
@@ -101,6 +109,7 @@ class Layered final : public SunKernelMethod {
     explicit Layered(const MethodSetup& s)
         : ctx_(s.ctx), scene_(s.scene), core_(s.core),
           combine_(s.ctx, "sun_kernel_layered_combine.comp", combine_bindings(), sizeof(gpu::CombinePush)),
+          pack_(s.ctx, "sun_kernel_layered_pack.comp", pack_bindings(), 0),
           classify_(s.ctx, "sun_kernel_layered_classify.comp", joint_bindings(), sizeof(gpu::JointPush)),
           partial_(s.ctx, "sun_kernel_layered_partial.comp", joint_bindings(), sizeof(gpu::JointPush)),
           joint_(s.ctx, "sun_kernel_layered_joint.comp", joint_bindings(), sizeof(gpu::JointPush)) {
@@ -298,18 +307,18 @@ class Layered final : public SunKernelMethod {
 
     /// The joint passes' resources, in their shared binding order (joint_bindings).
     struct JointData {
-        Slabs sats, maps;
+        Slabs sats;
+        ImageHandle packed_t;
         ImageHandle view_tiles, visibility;
         BufferHandle row_t, sat_t, lists;
     };
 
     /// Declares the reads the three joint passes share: the slab SATs and T tables.
     static void read_slabs(graph::PassBuilder& b, JointData& d, int K, const std::array<SatBuild, kMaxSlabs>& builds,
-                           const SharedTables& tables, const Slabs& maps) {
-        for (int i = 0; i < K; ++i) {
+                           const SharedTables& tables, ImageHandle packed_t) {
+        for (int i = 0; i < K; ++i)
             d.sats[i] = b.read_storage(builds[i].sat);
-            d.maps[i] = b.read_storage(maps[i]);
-        }
+        d.packed_t = b.read_storage(packed_t);
         d.row_t = b.read_storage(tables.row_t);
         d.sat_t = b.read_storage(tables.sat_t);
     }
@@ -326,8 +335,7 @@ class Layered final : public SunKernelMethod {
             vk::storage_image(core_.tiles_or_none(d.view_tiles.valid() ? c.view(d.view_tiles) : VK_NULL_HANDLE)));
         for (BufferHandle b : {d.row_t, d.sat_t, d.lists})
             bound.push_back(vk::storage_buffer(c.buffer(b)));
-        for (int i = 0; i < kMaxSlabs; ++i)
-            bound.push_back(vk::storage_image(c.view(d.maps[i < K ? i : 0])));
+        bound.push_back(vk::storage_image(c.view(d.packed_t)));
         return bound;
     }
 
@@ -374,10 +382,34 @@ class Layered final : public SunKernelMethod {
                     })
                 .lists;
 
+        // Every slab's T in one texel for the joint integral (16-bit, as the SATs hold it).
+        struct PackData {
+            Slabs maps;
+            ImageHandle packed_t;
+        };
+        const ImageHandle packed_t =
+            k.graph
+                .add_pass<PackData>(
+                    "kernel.layered_pack", graph::PassKind::Compute,
+                    [&](graph::PassBuilder& b, PackData& d) {
+                        for (int i = 0; i < K; ++i)
+                            d.maps[i] = b.read_storage(maps[i]);
+                        d.packed_t = b.write_storage(
+                            b.create_image("slab_t_packed", {ls.width, ls.height, VK_FORMAT_R32G32B32A32_UINT}));
+                    },
+                    [this, ls, K](const PackData& d, graph::PassContext& c) {
+                        auto map = [&](int i) { return vk::storage_image(c.view(d.maps[i < K ? i : 0])); };
+                        pack_.dispatch(c.cmd(),
+                                       {map(0), map(1), map(2), map(3), map(4), map(5), map(6), map(7),
+                                        vk::storage_image(c.view(d.packed_t))},
+                                       kernel_groups(ls));
+                    })
+                .packed_t;
+
         JointData lists = k.graph.add_pass<JointData>(
             "kernel.layered_classify", graph::PassKind::Compute,
             [&](graph::PassBuilder& b, JointData& d) {
-                read_slabs(b, d, K, builds, tables, maps);
+                read_slabs(b, d, K, builds, tables, packed_t);
                 if (k.frame.view_tiles.valid()) d.view_tiles = b.read_storage(k.frame.view_tiles);
                 d.visibility = b.write_storage(k.create_visibility(b));
                 d.lists = b.write_storage(empty);
@@ -394,7 +426,7 @@ class Layered final : public SunKernelMethod {
                     .add_pass<JointData>(
                         joint ? "kernel.layered_joint" : "kernel.layered_partial", graph::PassKind::Compute,
                         [&](graph::PassBuilder& b, JointData& d) {
-                            read_slabs(b, d, K, builds, tables, maps); // unseen tiles: none is listed
+                            read_slabs(b, d, K, builds, tables, packed_t); // unseen tiles: none is listed
                             d.lists = b.read_storage(lists.lists);
                             b.indirect(lists.lists);
                             d.visibility = b.write_storage(visibility);
@@ -413,7 +445,7 @@ class Layered final : public SunKernelMethod {
     const GpuScene& scene_;
     const SunKernelPass& core_;
     std::array<vk::Pipeline, kMaxSlabs + 1> raster_; ///< by slab count
-    vk::ComputeKernel combine_, classify_, partial_, joint_;
+    vk::ComputeKernel combine_, pack_, classify_, partial_, joint_;
     vk::Buffer shape_cells_; ///< the shape over its 2 alpha square, kShapeCells^2 floats
 };
 
