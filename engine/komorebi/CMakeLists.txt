@@ -11,6 +11,7 @@ add_library(komorebi_core
   src/level_reuse.cpp
   src/frame_submitter.cpp
   src/copy_pass.cpp
+  src/work_list.cpp
   src/wind.cpp
   src/gpu_scene.cpp
   src/sun_map_pass.cpp

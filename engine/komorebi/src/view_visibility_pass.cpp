@@ -6,6 +6,7 @@
 #include "komorebi/vk/check.hpp"
 #include "komorebi/vk/context.hpp"
 #include "komorebi/vk/transfer.hpp"
+#include "komorebi/work_list.hpp"
 
 #include <cmath>
 #include <cstring>
@@ -36,10 +37,6 @@ std::vector<vk::Binding> bindings() {
     b.push_back({"off_ground", Slot::StorageBuffer});
     return b;
 }
-
-/// The off-ground list's head as each frame starts: a VkDispatchIndirectCommand of no groups
-/// and a count of 0 (common/view_visibility_passes.glsl).
-constexpr std::array<uint32_t, 4> kEmptyList{0, 1, 1, 0};
 
 } // namespace
 
@@ -125,24 +122,11 @@ ViewVisibilityPass::Written ViewVisibilityPass::add(graph::RenderGraph& graph, s
     push.reversed_z = view.reversed_z ? 1 : 0;
     push.write_positions = positions.valid() ? 1 : 0;
 
-    // The off-ground list: its dispatch and count, then a pixel a word at most.
+    // The off-ground list: its head, then a pixel a word at most.
     const graph::ImageDesc& mask_desc = graph.resources().at(mask.index).image;
-    struct ListData {
-        graph::BufferHandle list;
-    };
     const graph::BufferHandle empty_list =
-        graph
-            .add_pass<ListData>(
-                "view_visibility.lists", PassKind::Transfer,
-                [&](PassBuilder& b, ListData& d) {
-                    const VkDeviceSize bytes =
-                        sizeof kEmptyList + VkDeviceSize(mask_desc.width) * mask_desc.height * sizeof(uint32_t);
-                    d.list = b.transfer_dst(b.create_buffer("view_visibility.off_ground_list", {bytes}));
-                },
-                [](const ListData& d, PassContext& c) {
-                    vkCmdUpdateBuffer(c.cmd(), c.buffer(d.list), 0, sizeof kEmptyList, kEmptyList.data());
-                })
-            .list;
+        add_work_lists(graph, "view_visibility.lists", "view_visibility.off_ground_list",
+                       kWorkListHeadBytes + VkDeviceSize(mask_desc.width) * mask_desc.height * sizeof(uint32_t), 1);
 
     // Both passes bind the same list of resources (bindings()); each declares what it reads
     // (the ground pass the levels' V, the off-ground pass their sun maps and nearest depths

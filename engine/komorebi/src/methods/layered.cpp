@@ -35,6 +35,7 @@
 #include "komorebi/base/error.hpp"
 #include "komorebi/vk/context.hpp"
 #include "komorebi/vk/transfer.hpp"
+#include "komorebi/work_list.hpp"
 #include "method.hpp"
 
 #include <algorithm>
@@ -98,11 +99,9 @@ std::vector<vk::Binding> pack_bindings() {
     return b;
 }
 
-/// The start of the joint passes' lists buffer each frame: two VkDispatchIndirectCommand of
-/// no groups, each followed by its list's count (common/layered_slabs.glsl).
-constexpr std::array<uint32_t, 8> kEmptyWork{0, 1, 1, 0, 0, 1, 1, 0};
-/// Bytes of one list record (a uvec4) and the offsets of the two dispatches in the buffer.
-constexpr VkDeviceSize kRecordBytes = 16, kPartialArgs = 0, kJointArgs = 16;
+/// Bytes of one list record (a uvec4) and the offsets of the two lists' heads in their buffer
+/// (common/layered_slabs.glsl).
+constexpr VkDeviceSize kRecordBytes = 16, kPartialArgs = 0, kJointArgs = kWorkListHeadBytes;
 
 class Layered final : public SunKernelMethod {
   public:
@@ -364,23 +363,11 @@ class Layered final : public SunKernelMethod {
                                   k.frame.view_tiles.valid() ? 1 : 0,
                                   int(SunKernelPass::shared_stride(ls) / sizeof(uint32_t))};
 
-        // Two lists of records (one a texel at most, each list as long as the map) after the
-        // dispatches; kernel.layered_lists zeroes the dispatches.
-        const VkDeviceSize list_bytes = sizeof kEmptyWork + 2 * VkDeviceSize(ls.width) * ls.height * kRecordBytes;
-        struct ListsData {
-            BufferHandle lists;
-        };
+        // Two lists of records (one a texel at most, each list as long as the map) after
+        // their two heads.
         const BufferHandle empty =
-            k.graph
-                .add_pass<ListsData>(
-                    "kernel.layered_lists", graph::PassKind::Transfer,
-                    [&](graph::PassBuilder& b, ListsData& d) {
-                        d.lists = b.transfer_dst(b.create_buffer("layered_lists", {list_bytes}));
-                    },
-                    [](const ListsData& d, graph::PassContext& c) {
-                        vkCmdUpdateBuffer(c.cmd(), c.buffer(d.lists), 0, sizeof kEmptyWork, kEmptyWork.data());
-                    })
-                .lists;
+            add_work_lists(k.graph, "kernel.layered_lists", "layered_lists",
+                           2 * kWorkListHeadBytes + 2 * VkDeviceSize(ls.width) * ls.height * kRecordBytes, 2);
 
         // Every slab's T in one texel for the joint integral (16-bit, as the SATs hold it).
         struct PackData {
