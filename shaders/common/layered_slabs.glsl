@@ -1,4 +1,4 @@
-// layered's slabs and work lists, shared by its three kernel passes (one binding list,
+// layered's slabs and work lists, shared by its three list-making and list passes (one binding list,
 // methods/layered.cpp): kernel.layered_classify tests every slab at each receiver texel,
 // writes V where no slab is partial and appends the other texels to one of two lists;
 // kernel.layered_partial (one partial slab: its span kernel) and kernel.layered_joint (two

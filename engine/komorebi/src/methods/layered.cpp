@@ -6,12 +6,12 @@
 //   sun.layers               casters                -> K slab maps (the sun map's format)
 //   kernel.layered_rows.k    slab map k             -> row prefix sums       } SunKernelPass,
 //   kernel.layered_columns.k row sums               -> SAT                   } as the sat method
-//   kernel.layered_lists     -                      -> the work lists' counts zeroed
+//   kernel.layered_lists     -                      -> the work lists' heads set to no work
+//   kernel.layered_pack      slab maps              -> every slab's T in one texel (16-bit)
 //   kernel.layered_classify  SATs, T SATs           -> V where no slab is partial (each
 //                                                      slab's t_k and box test); the other
 //                                                      texels listed by how many are
 //   kernel.layered_partial   list, T row sums, SAT  -> V: one partial slab's span kernel
-//   kernel.layered_pack      slab maps              -> every slab's T in one texel (16-bit)
 //   kernel.layered_joint     list, packed T         -> V: the joint integral of 2+ slabs
 //   (the joint passes' T row sums and T SATs: every slab's in one buffer each)
 //   or, without the joint (JointOptions::enabled = false):
@@ -312,7 +312,8 @@ class Layered final : public SunKernelMethod {
         BufferHandle row_t, sat_t, lists;
     };
 
-    /// Declares the reads the three joint passes share: the slab SATs and T tables.
+    /// Declares the reads the three joint passes share: the slab SATs, the packed T and the T
+    /// tables (one binding list for all three; each reads part of it).
     static void read_slabs(graph::PassBuilder& b, JointData& d, int K, const std::array<SatBuild, kMaxSlabs>& builds,
                            const SharedTables& tables, ImageHandle packed_t) {
         for (int i = 0; i < K; ++i)
@@ -338,10 +339,11 @@ class Layered final : public SunKernelMethod {
         return bound;
     }
 
-    /// prod V_k where at most one slab is partial, the joint integral elsewhere, in four
-    /// passes: kernel.layered_lists zeroes the lists, kernel.layered_classify writes V where
-    /// no slab is partial and lists the other texels, kernel.layered_partial and
-    /// kernel.layered_joint each run over their list (dispatched indirectly, by its length).
+    /// prod V_k where at most one slab is partial, the joint integral elsewhere, in five
+    /// passes: kernel.layered_lists empties the lists, kernel.layered_pack packs every slab's
+    /// T for the joint integral, kernel.layered_classify writes V where no slab is partial
+    /// and lists the other texels, kernel.layered_partial and kernel.layered_joint each run
+    /// over their list (dispatched indirectly, by its length).
     ImageHandle add_joint(KernelFrame& k, int K, const std::array<SatBuild, kMaxSlabs>& builds,
                           const SharedTables& tables, const Slabs& maps) {
         const int n = joint_samples_per_axis(k.settings.joint);
