@@ -38,6 +38,7 @@ add_subdirectory(engine/scene)
 add_subdirectory(engine/sun)
 add_subdirectory(engine/reference)
 add_subdirectory(engine/komorebi)
+add_subdirectory(engine/harness)
 
 if(KOMOREBI_BUILD_SAMPLES)
   add_subdirectory(samples)

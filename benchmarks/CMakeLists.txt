@@ -18,7 +18,7 @@ add_executable(komorebi-bench
   src/view_passes.cpp
   src/targets.cpp
   src/report.cpp)
-target_link_libraries(komorebi-bench PRIVATE komorebi_samples_common komorebi::core komorebi::graph komorebi::profile komorebi::reference
+target_link_libraries(komorebi-bench PRIVATE komorebi_samples_common komorebi::harness komorebi::graph komorebi::profile komorebi::reference
   komorebi::scene komorebi::sun CLI11::CLI11 nlohmann_json::nlohmann_json)
 # The plots need Debian's python3-matplotlib: prefer the system interpreter to any other
 # python3 on PATH (pyenv shims and the like).

@@ -4,12 +4,13 @@
 # The libraries are static; their private dependencies (Debian packages) are found again
 # by komorebiConfig.cmake (third_party/dependencies.cmake finds them for the build). Every
 # exported target requires cxx_std_20 of its users. The CPU reference (Embree) is a test
-# tool and is not installed.
+# tool and is not installed, nor is the harness (engine/harness: our apps' lit view,
+# headless renderer and image files) or the module's private headers (engine/komorebi/src).
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
 
 set(komorebi_install_targets
-  komorebi_base komorebi_oiio komorebi_shaders komorebi_vk komorebi_graph_core komorebi_graph
+  komorebi_base komorebi_shaders komorebi_vk komorebi_graph_core komorebi_graph
   komorebi_profile komorebi_scene komorebi_sun komorebi_core)
 
 # komorebi::komorebi: everything an engine links.
@@ -46,6 +47,7 @@ endforeach()
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/shaders/include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(FILES ${PROJECT_BINARY_DIR}/generated/include/komorebi/version.hpp DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/komorebi)
 # The GLSL a receiver's shader includes to read dappled sun visibility.
+install(FILES ${PROJECT_SOURCE_DIR}/engine/komorebi/include/komorebi/limits.h DESTINATION ${CMAKE_INSTALL_DATADIR}/komorebi/glsl/komorebi)
 install(FILES ${PROJECT_SOURCE_DIR}/shaders/common/komorebi_visibility.glsl ${PROJECT_SOURCE_DIR}/shaders/common/komorebi_cascades.glsl ${PROJECT_SOURCE_DIR}/shaders/common/light_space.glsl
   DESTINATION ${CMAKE_INSTALL_DATADIR}/komorebi/glsl)
 

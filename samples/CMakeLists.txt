@@ -1,10 +1,10 @@
 add_library(komorebi_samples_common STATIC common/scene_setup.cpp common/option_values.cpp common/window.cpp)
 target_include_directories(komorebi_samples_common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/common)
-target_link_libraries(komorebi_samples_common PUBLIC komorebi::core komorebi::scene glfw)
+target_link_libraries(komorebi_samples_common PUBLIC komorebi::harness komorebi::scene glfw)
 komorebi_warnings(komorebi_samples_common)
 
 add_executable(komorebi-render render/main.cpp render/render_options.cpp)
-target_link_libraries(komorebi-render PRIVATE komorebi_samples_common komorebi::core komorebi::graph
+target_link_libraries(komorebi-render PRIVATE komorebi_samples_common komorebi::harness komorebi::graph
   komorebi::profile komorebi::reference komorebi::scene CLI11::CLI11)
 komorebi_warnings(komorebi-render)
 
@@ -15,7 +15,7 @@ add_library(komorebi_walkthrough STATIC
   walkthrough/readback.cpp walkthrough/contact_sheet.cpp walkthrough/scene_renderer.cpp walkthrough/hud.cpp
   walkthrough/window_app.cpp walkthrough/headless_app.cpp walkthrough/animation.cpp)
 target_include_directories(komorebi_walkthrough PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/walkthrough)
-target_link_libraries(komorebi_walkthrough PUBLIC komorebi_samples_common komorebi_imgui_backends komorebi::core
+target_link_libraries(komorebi_walkthrough PUBLIC komorebi_samples_common komorebi_imgui_backends komorebi::harness
   komorebi::graph komorebi::profile PRIVATE CLI11::CLI11 komorebi::oiio)
 target_compile_definitions(komorebi_walkthrough PRIVATE KOMOREBI_ASSETS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/assets")
 komorebi_warnings(komorebi_walkthrough)

@@ -4,7 +4,8 @@
 file(GLOB stage_sources CONFIGURE_DEPENDS
   ${CMAKE_CURRENT_SOURCE_DIR}/*.comp ${CMAKE_CURRENT_SOURCE_DIR}/*.vert ${CMAKE_CURRENT_SOURCE_DIR}/*.frag)
 komorebi_add_shaders(TARGET komorebi_spirv SOURCES ${stage_sources}
-  INCLUDE_DIRS ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/common)
+  # komorebi/limits.h: the limits C++ and GLSL share
+  INCLUDE_DIRS ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/common ${PROJECT_SOURCE_DIR}/engine/komorebi/include)
 
 set(spv_files)
 foreach(src IN LISTS stage_sources)

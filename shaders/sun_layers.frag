@@ -24,7 +24,8 @@ layout(location = 0) in vec2 in_uv;
 layout(location = 1) in float in_depth;
 layout(location = 2) in float in_height;
 
-const int kMaxSlabs = 8;
+#include "komorebi/limits.h"
+const int kMaxSlabs = KOMOREBI_MAX_SLABS;
 layout(location = 0) out vec4 out_slab[kMaxSlabs];
 
 // As sun_map.frag: casters at or below the receiver plane shadow nothing.

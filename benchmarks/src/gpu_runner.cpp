@@ -1,7 +1,7 @@
 #include "gpu_runner.hpp"
 
 #include "komorebi/base/error.hpp"
-#include "komorebi/frame_submitter.hpp"
+#include "komorebi/harness/frame_submitter.hpp"
 #include "komorebi/graph/executor.hpp"
 #include "komorebi/vk/check.hpp"
 #include "komorebi/vk/transfer.hpp"

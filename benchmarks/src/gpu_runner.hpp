@@ -3,7 +3,7 @@
 // with the executor's timestamps: sun pass, the method's kernel passes (or kernel.pcss),
 // and the ground map the error is measured on. One scene upload serves every method.
 
-#include "komorebi/dappled_light.hpp"
+#include "frame/dappled_light.hpp"
 #include "komorebi/profile/stats.hpp"
 #include "komorebi/vk/context.hpp"
 #include "scenes.hpp"

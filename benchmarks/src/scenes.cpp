@@ -1,4 +1,5 @@
 #include "scenes.hpp"
+#include "komorebi/harness/sun_image_file.hpp"
 
 #include "komorebi/base/error.hpp"
 #include "komorebi/scene/procedural.hpp"
@@ -61,7 +62,7 @@ sun::ShapeDesc shape_desc(SunShape shape, double radius_deg, const std::string& 
         d.moon_dy_deg = 0.30 * radius_deg;
         break;
     case SunShape::Star:
-        d.kind = sun::ShapeKind::Image, d.image_path = source_dir + "/samples/assets/sun_star.png";
+        d.kind = sun::ShapeKind::Image, d.image = kmr::load_sun_image(source_dir + "/samples/assets/sun_star.png");
         break;
     }
     return d;

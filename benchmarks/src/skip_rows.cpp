@@ -1,10 +1,10 @@
 #include "skip_rows.hpp"
 
 #include "komorebi/base/error.hpp"
-#include "komorebi/dappled_light.hpp"
-#include "komorebi/frame_submitter.hpp"
+#include "frame/dappled_light.hpp"
+#include "komorebi/harness/frame_submitter.hpp"
 #include "komorebi/graph/executor.hpp"
-#include "komorebi/headless_renderer.hpp"
+#include "komorebi/harness/headless_renderer.hpp"
 #include "komorebi/komorebi.hpp"
 #include "komorebi/scene/procedural.hpp"
 #include "scenes.hpp"

@@ -4,7 +4,7 @@
 // The whole product is ~10^4 runs of seconds each on a CPU device, so the sweep is a set
 // of slices, each varying one or two axes around a fixed setting (see slices()).
 
-#include "komorebi/dappled_light.hpp"
+#include "frame/dappled_light.hpp"
 #include "komorebi/sun/shape.hpp"
 
 #include <cstdint>

@@ -1,6 +1,6 @@
 #include "view_passes.hpp"
 
-#include "komorebi/headless_renderer.hpp"
+#include "komorebi/harness/headless_renderer.hpp"
 #include "komorebi/profile/stats.hpp"
 #include "komorebi/scene/procedural.hpp"
 #include "komorebi/sun/frame.hpp"

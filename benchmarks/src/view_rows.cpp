@@ -1,6 +1,6 @@
 #include "view_rows.hpp"
 
-#include "komorebi/headless_renderer.hpp"
+#include "komorebi/harness/headless_renderer.hpp"
 #include "komorebi/reference/reference.hpp"
 #include "komorebi/scene/procedural.hpp"
 #include "komorebi/sun/frame.hpp"

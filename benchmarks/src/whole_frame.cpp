@@ -1,6 +1,6 @@
 #include "whole_frame.hpp"
 
-#include "komorebi/headless_renderer.hpp"
+#include "komorebi/harness/headless_renderer.hpp"
 #include "komorebi/scene/procedural.hpp"
 #include "scenes.hpp"
 

@@ -1,33 +1,25 @@
-# komorebi_core: the dappled-light passes (sun map, summed-area tables, sun kernel,
-# ground map) and the light-space fit. Depends on vk, sun and scene.
-# Each sun-kernel method is one file of src/methods/ (kernel_method.hpp lists them).
-file(GLOB method_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/methods/*.cpp)
-add_library(komorebi_core
-  ${method_sources}
-  src/light_space.cpp
-  src/camera.cpp
-  src/module.cpp
-  src/frame_reuse.cpp
-  src/level_reuse.cpp
-  src/frame_submitter.cpp
-  src/copy_pass.cpp
-  src/work_list.cpp
-  src/wind.cpp
-  src/gpu_scene.cpp
-  src/sun_map_pass.cpp
-  src/sun_kernel_pass.cpp
-  src/choose_method.cpp
-  src/ground_map_pass.cpp
-  src/cascades.cpp
-  src/view_tiles_pass.cpp
-  src/view_visibility_pass.cpp
-  src/dappled_light.cpp
-  src/lighting_pass.cpp
-  src/image_io.cpp
-  src/headless_renderer.cpp)
+# komorebi_core: the dappled-light module. include/komorebi/ is its public API (what a host
+# includes, and all that is installed); src/ holds the stages of a frame, in the order it
+# runs (src/README.md): module/ (kmr::Module, what it keeps between frames), plan/ (the
+# CPU-side plan: light spaces, cascades, methods, slabs), frame/ (the passes one frame
+# declares), passes/ (each pass's pipelines and recording) and methods/ (one file per
+# sun-kernel method, listed by KMR_KERNEL_METHODS in settings.hpp).
+file(GLOB_RECURSE core_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
+add_library(komorebi_core ${core_sources})
 add_library(komorebi::core ALIAS komorebi_core)
-target_include_directories(komorebi_core PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+target_include_directories(komorebi_core
+  PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src
   # kernel_push.h: the compute shaders' push constants, shared with GLSL
-  PRIVATE ${PROJECT_SOURCE_DIR}/shaders/common)
-target_link_libraries(komorebi_core PUBLIC komorebi::vk komorebi::graph komorebi::profile komorebi::sun komorebi::scene glm::glm PRIVATE komorebi::oiio)
+  ${PROJECT_SOURCE_DIR}/shaders/common)
+target_link_libraries(komorebi_core
+  PUBLIC komorebi::graph komorebi::vk komorebi::sun komorebi::scene glm::glm
+  PRIVATE komorebi::profile komorebi::shaders)
 komorebi_warnings(komorebi_core)
+
+# komorebi::core_internal: the private headers of src/, for our harness, tests and
+# benchmark (never installed, never for a host).
+add_library(komorebi_core_internal INTERFACE)
+add_library(komorebi::core_internal ALIAS komorebi_core_internal)
+target_include_directories(komorebi_core_internal INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/src ${PROJECT_SOURCE_DIR}/shaders/common)
+target_link_libraries(komorebi_core_internal INTERFACE komorebi_core komorebi::vk komorebi::profile komorebi::scene komorebi::shaders)

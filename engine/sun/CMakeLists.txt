@@ -3,8 +3,6 @@
 add_library(komorebi_sun
   src/frame.cpp
   src/shape.cpp
-  src/header_checks.cpp
-  src/image_io.cpp
   src/rasterize.cpp
   src/separable.cpp
   src/spans.cpp
@@ -13,7 +11,7 @@ add_library(komorebi::sun ALIAS komorebi_sun)
 target_include_directories(komorebi_sun PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
 target_link_libraries(komorebi_sun
   PUBLIC glm::glm komorebi::base
-  PRIVATE Eigen3::Eigen komorebi::oiio)
+  PRIVATE Eigen3::Eigen)
 # libnova (Debian libnova-dev) for the solar ephemeris, found in third_party/dependencies.cmake.
 target_include_directories(komorebi_sun PRIVATE ${LIBNOVA_INCLUDE_DIR})
 target_link_libraries(komorebi_sun PRIVATE ${LIBNOVA_LIBRARY})

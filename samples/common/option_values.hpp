@@ -2,7 +2,7 @@
 // Values the sample programs' options share: comma-separated numbers and cameras. Each
 // throws kmr::InputError naming the option.
 
-#include "komorebi/camera.hpp"
+#include "plan/view_footprint.hpp"
 
 #include <string>
 #include <vector>

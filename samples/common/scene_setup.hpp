@@ -2,8 +2,8 @@
 // Helpers the sample programs share: loading the scene, fitting the receivers' rectangle
 // to the shadow footprint, and a default camera that frames the canopy and its spots.
 
-#include "komorebi/light_space.hpp"
-#include "komorebi/lighting_pass.hpp"
+#include "plan/light_space.hpp"
+#include "komorebi/harness/lighting_pass.hpp"
 #include "komorebi/scene/scene.hpp"
 #include "komorebi/sun/frame.hpp"
 

@@ -4,8 +4,8 @@
 // failure at run time.
 
 #include "komorebi/base/error.hpp"
-#include "komorebi/headless_renderer.hpp"
-#include "komorebi/kernel_method.hpp"
+#include "komorebi/harness/headless_renderer.hpp"
+#include "komorebi/settings.hpp"
 #include "komorebi/reference/reference.hpp"
 #include "komorebi/scene/gltf.hpp"
 #include "komorebi/vk/context.hpp"

@@ -1,4 +1,5 @@
 #include "render_options.hpp"
+#include "komorebi/harness/sun_image_file.hpp"
 
 #include "komorebi/base/error.hpp"
 #include "option_values.hpp"
@@ -123,7 +124,7 @@ RenderOptions parse_render_options(int argc, const char* const* argv) {
     }
     if (!sun_image.empty()) {
         o.shape.kind = sun::ShapeKind::Image;
-        o.shape.image_path = sun_image;
+        o.shape.image = kmr::load_sun_image(sun_image);
     }
     if (!ground_rect.empty()) {
         std::vector<double> r = samples::parse_numbers("--ground-rect", ground_rect, 4, 4);

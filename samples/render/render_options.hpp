@@ -1,11 +1,11 @@
 #pragma once
-#include "komorebi/cascades.hpp"
+#include "plan/cascades.hpp"
 // komorebi-render's command line, parsed and validated. The contract is fixed (see
 // README.md): other tools call it exactly.
 
-#include "komorebi/camera.hpp"
-#include "komorebi/kernel_method.hpp"
-#include "komorebi/light_space.hpp"
+#include "plan/view_footprint.hpp"
+#include "komorebi/settings.hpp"
+#include "plan/light_space.hpp"
 #include "komorebi/sun/shape.hpp"
 
 #include <cstdint>

@@ -2,7 +2,7 @@
 // WASD + mouse-look: a first-person camera moved by the keyboard in the horizontal plane
 // and turned by the mouse while the right button is held (the left one stays the HUD's).
 
-#include "komorebi/camera.hpp"
+#include "plan/view_footprint.hpp"
 
 struct GLFWwindow;
 

@@ -2,7 +2,7 @@
 // Scripted camera paths for --camera-path and --headless: pure functions of the time, so
 // a run with a fixed time step gives the same frames every time.
 
-#include "komorebi/camera.hpp"
+#include "plan/view_footprint.hpp"
 #include "scene_setup.hpp"
 
 #include <string>

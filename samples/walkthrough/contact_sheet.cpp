@@ -1,6 +1,6 @@
 #include "contact_sheet.hpp"
 
-#include "komorebi/image_io.hpp"
+#include "komorebi/harness/image_io.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -1,6 +1,6 @@
 #include "frame_stats.hpp"
 
-#include "komorebi/headless_renderer.hpp"
+#include "komorebi/harness/headless_renderer.hpp"
 
 #include <algorithm>
 

@@ -5,7 +5,7 @@
 // VkRenderPass that loads the lit picture and draws over it.
 
 #include "frame_stats.hpp"
-#include "komorebi/dappled_light.hpp"
+#include "frame/dappled_light.hpp"
 #include "komorebi/graph/graph.hpp"
 #include "komorebi/vk/unique.hpp"
 #include "walk_settings.hpp"

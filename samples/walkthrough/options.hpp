@@ -2,8 +2,8 @@
 // komorebi-walkthrough's command line, parsed and validated (user errors are
 // kmr::InputError, exit code 2).
 
-#include "komorebi/camera.hpp"
-#include "komorebi/kernel_method.hpp"
+#include "plan/view_footprint.hpp"
+#include "komorebi/settings.hpp"
 #include "komorebi/sun/solar_position.hpp"
 
 #include <cstdint>

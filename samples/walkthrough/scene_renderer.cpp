@@ -4,7 +4,7 @@ namespace kmr::walkthrough {
 
 SceneRenderer::SceneRenderer(const vk::Context& ctx, const scene::Scene& scene, glm::dvec3 origin,
                              VkFormat color_format, const sun::Shape& shape)
-    : module_(ctx, scene, shape.desc(), origin), lighting_(ctx, module_.scene(), color_format) {}
+    : module_(ctx, scene, shape.desc(), origin), lighting_(ctx, module_, color_format) {}
 
 void SceneRenderer::set_shape(const sun::Shape& shape) {
     module_.set_shape(shape.desc());

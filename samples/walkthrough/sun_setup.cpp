@@ -1,4 +1,5 @@
 #include "sun_setup.hpp"
+#include "komorebi/harness/sun_image_file.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -44,7 +45,7 @@ sun::ShapeDesc shape_desc(const SunSettings& s, const std::string& dir) {
     }
     case SunShapeChoice::Star:
         d.kind = sun::ShapeKind::Image;
-        d.image_path = dir + "/sun_star.png";
+        d.image = kmr::load_sun_image(dir + "/sun_star.png");
         break;
     }
     return d;

@@ -3,8 +3,8 @@
 // method. The command line sets it, the HUD edits it, both loops turn it into
 // DappledSettings the same way.
 
-#include "komorebi/dappled_light.hpp"
-#include "komorebi/wind.hpp"
+#include "frame/dappled_light.hpp"
+#include "komorebi/settings.hpp"
 #include "options.hpp"
 #include "sun_setup.hpp"
 

@@ -7,7 +7,7 @@
 #include "hud.hpp"
 #include "komorebi/base/error.hpp"
 #include "komorebi/graph/executor.hpp"
-#include "komorebi/image_io.hpp"
+#include "komorebi/harness/image_io.hpp"
 #include "komorebi/vk/context.hpp"
 #include "komorebi/vk/swapchain.hpp"
 #include "readback.hpp"

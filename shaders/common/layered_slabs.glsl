@@ -52,7 +52,8 @@ layout(set = 0, binding = 16, std430) KOMOREBI_LISTS_ACCESS buffer Lists {
 // the joint integral's transmittance, one load for any slab.
 layout(set = 0, binding = 17, rgba32ui) uniform readonly uimage2D slab_t_packed;
 
-const int kMaxSlabs = 8;
+#include "komorebi/limits.h"
+const int kMaxSlabs = KOMOREBI_MAX_SLABS;
 const uint kListGroup = 64u; // the list passes' local size
 // A list's dispatch is capped at the work-group count every device allows (65535 along x);
 // each invocation then takes every kListGroup * groups-th record from its own.

@@ -1,6 +1,6 @@
 // The one wind displacement every caster-drawing pass applies (sun pass, main view), so
 // the shadows and the leaves move identically. Time arrives wrapped to [0, kWindPeriod)
-// in double on the CPU (engine/komorebi/wind.hpp); every frequency here is a whole number
+// in double on the CPU (kmr::make_wind_gpu, komorebi/settings.hpp); every frequency here is a whole number
 // of cycles per period, so the motion is continuous across the wrap and fp32 keeps its
 // precision after days of run time.
 //
@@ -15,7 +15,9 @@
 #ifndef KOMOREBI_WIND_GLSL
 #define KOMOREBI_WIND_GLSL
 
-const float kWindPeriod = 120.0; // seconds; keep in sync with engine/komorebi/wind.hpp
+#include "komorebi/limits.h"
+
+const float kWindPeriod = KOMOREBI_WIND_PERIOD; // seconds (komorebi/limits.h)
 const float kTau = 6.28318530718;
 
 struct WindGpu {

@@ -4,6 +4,7 @@
 // non-negative kernel weights summing to 1.
 
 #include "fuzz_input_file.hpp"
+#include "komorebi/harness/sun_image_file.hpp"
 #include "komorebi/base/error.hpp"
 #include "komorebi/sun/shape.hpp"
 
@@ -29,8 +30,8 @@ const char* extension_for(const uint8_t* data, size_t size) {
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     kmr::sun::ShapeDesc desc;
     desc.kind = kmr::sun::ShapeKind::Image;
-    desc.image_path = kmr::fuzz::write_input(data, size, extension_for(data, size));
     try {
+        desc.image = kmr::load_sun_image(kmr::fuzz::write_input(data, size, extension_for(data, size)));
         const kmr::sun::Shape shape = kmr::sun::Shape::create(desc);
         const kmr::sun::KernelImage k = shape.rasterize(16, 2);
         double total = 0;

@@ -1,7 +1,7 @@
 // kmr::choose_method without a device: each case `auto` distinguishes, checked against the
 // kernel radius the geometry gives, r = (h / sin e) tan(alpha) / texel.
 #include "komorebi/base/error.hpp"
-#include "komorebi/choose_method.hpp"
+#include "plan/choose_method.hpp"
 
 #include <cmath>
 #include <gtest/gtest.h>

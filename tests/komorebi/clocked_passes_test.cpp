@@ -3,7 +3,7 @@
 // nothing and times each pass the graph ran.
 
 #include "gpu_test.hpp"
-#include "komorebi/headless_renderer.hpp"
+#include "komorebi/harness/headless_renderer.hpp"
 #include "maple_scene.hpp"
 
 #include <gtest/gtest.h>

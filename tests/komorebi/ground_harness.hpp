@@ -1,7 +1,7 @@
 #pragma once
 // Renders a scene's ground visibility map through the real frame graph, for tests.
 
-#include "komorebi/headless_renderer.hpp"
+#include "komorebi/harness/headless_renderer.hpp"
 #include "komorebi/scene/scene.hpp"
 #include "komorebi/sun/shape.hpp"
 #include "komorebi/vk/context.hpp"

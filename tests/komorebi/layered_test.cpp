@@ -6,7 +6,8 @@
 
 #include "gpu_test.hpp"
 #include "komorebi/base/error.hpp"
-#include "komorebi/choose_method.hpp"
+#include "plan/choose_method.hpp"
+#include "plan/slabs.hpp"
 #include "komorebi/reference/reference.hpp"
 #include "method_checks.hpp"
 

@@ -4,8 +4,8 @@
 // new sun or any wind recomputes every level.
 
 #include "gpu_test.hpp"
-#include "komorebi/headless_renderer.hpp"
-#include "komorebi/wind.hpp"
+#include "komorebi/harness/headless_renderer.hpp"
+#include "komorebi/settings.hpp"
 #include "maple_scene.hpp"
 
 #include <algorithm>

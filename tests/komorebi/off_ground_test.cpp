@@ -4,7 +4,7 @@
 // error of the Embree reference. The errors are printed: they measure the approximation.
 
 #include "gpu_test.hpp"
-#include "komorebi/headless_renderer.hpp"
+#include "komorebi/harness/headless_renderer.hpp"
 #include "komorebi/reference/reference.hpp"
 #include "komorebi/scene/procedural.hpp"
 #include "komorebi/sun/frame.hpp"

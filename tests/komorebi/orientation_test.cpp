@@ -5,6 +5,7 @@
 // against that mapping, for suns in the south, north and east at 35 degrees.
 
 #include "gpu_test.hpp"
+#include "komorebi/harness/sun_image_file.hpp"
 #include "ground_harness.hpp"
 #include "komorebi/scene/procedural.hpp"
 #include "komorebi/sun/frame.hpp"
@@ -47,7 +48,7 @@ sun::ShapeDesc eclipse(double dx, double dy) {
 sun::ShapeDesc letter_f() {
     sun::ShapeDesc d;
     d.kind = sun::ShapeKind::Image;
-    d.image_path = std::string(KOMOREBI_TEST_DATA_DIR) + "/sun_F.png";
+    d.image = kmr::load_sun_image(std::string(KOMOREBI_TEST_DATA_DIR) + "/sun_F.png");
     return d;
 }
 

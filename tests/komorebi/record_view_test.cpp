@@ -6,8 +6,8 @@
 
 #include "gpu_test.hpp"
 #include "komorebi/base/error.hpp"
-#include "komorebi/copy_pass.hpp"
-#include "komorebi/frame_submitter.hpp"
+#include "passes/copy_pass.hpp"
+#include "komorebi/harness/frame_submitter.hpp"
 #include "komorebi/komorebi.hpp"
 #include "komorebi/vk/transfer.hpp"
 #include "maple_scene.hpp"

@@ -10,7 +10,7 @@
 #include "gpu_test.hpp"
 #include "komorebi/base/error.hpp"
 #include "komorebi/gpu_types.hpp"
-#include "komorebi/sun_kernel_pass.hpp"
+#include "passes/sun_kernel_pass.hpp"
 #include "komorebi/vk/check.hpp"
 #include "komorebi/vk/context.hpp"
 #include "komorebi/vk/resources.hpp"

@@ -6,7 +6,7 @@
 #include "ground_harness.hpp"
 #include "komorebi/scene/procedural.hpp"
 #include "komorebi/sun/frame.hpp"
-#include "komorebi/sun_kernel_pass.hpp"
+#include "passes/sun_kernel_pass.hpp"
 
 #include <gtest/gtest.h>
 

@@ -5,7 +5,7 @@
 // CascadeOptions::skip_unseen_tiles off, are computed in full.
 
 #include "gpu_test.hpp"
-#include "komorebi/headless_renderer.hpp"
+#include "komorebi/harness/headless_renderer.hpp"
 #include "maple_scene.hpp"
 
 #include <algorithm>

@@ -6,7 +6,7 @@
 // The errors are printed: they measure the method.
 
 #include "gpu_test.hpp"
-#include "komorebi/headless_renderer.hpp"
+#include "komorebi/harness/headless_renderer.hpp"
 #include "komorebi/reference/reference.hpp"
 #include "komorebi/scene/procedural.hpp"
 #include "komorebi/sun/frame.hpp"

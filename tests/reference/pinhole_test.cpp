@@ -2,6 +2,7 @@
 // docs/design.md#spot-on-flat-ground (centre, energy, ellipse moments) and its orientation
 // (the letter F, docs/design.md#orientation).
 #include "komorebi/reference/reference.hpp"
+#include "komorebi/harness/sun_image_file.hpp"
 #include "plates.hpp"
 
 #include <cmath>
@@ -127,7 +128,7 @@ TEST(PinholeOrientation, LetterFLandsAsDesignSays) {
     kmr::sun::ShapeDesc d;
     d.kind = kmr::sun::ShapeKind::Image;
     const char* dir = std::getenv("KOMOREBI_TEST_DATA");
-    d.image_path = std::string(dir ? dir : KOMOREBI_TEST_DATA_DIR) + "/sun_F.png";
+    d.image = kmr::load_sun_image(std::string(dir ? dir : KOMOREBI_TEST_DATA_DIR) + "/sun_F.png");
     const Shape shape = Shape::create(d);
 
     // Sun due south at 60 degrees: the F lands upside down, unmirrored, on a north-up map

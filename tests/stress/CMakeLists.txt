@@ -5,8 +5,8 @@
 # resident memory alone.
 komorebi_add_test(NAME stress_tests
   SOURCES sun_extremes_test.cpp map_sizes_test.cpp geometry_test.cpp
-  LIBS komorebi::core LABELS stress TIMEOUT 900)
-komorebi_add_test(NAME stress_soak_tests SOURCES soak_test.cpp LIBS komorebi::core LABELS stress TIMEOUT 600)
+  LIBS komorebi::harness LABELS stress TIMEOUT 900)
+komorebi_add_test(NAME stress_soak_tests SOURCES soak_test.cpp LIBS komorebi::harness LABELS stress TIMEOUT 600)
 # The same soak without the validation layers, whose own bookkeeping grows: resident memory
 # must stay flat (5000 frames).
 add_test(NAME stress.soak_without_validation

@@ -4,10 +4,10 @@
 // light-space V) besides the ground map, so invariants are checked on each pass's output,
 // not only the last one.
 
-#include "komorebi/frame_submitter.hpp"
+#include "komorebi/harness/frame_submitter.hpp"
 #include "komorebi/graph/executor.hpp"
 #include "komorebi/komorebi.hpp"
-#include "komorebi/lighting_pass.hpp"
+#include "komorebi/harness/lighting_pass.hpp"
 #include "komorebi/vk/context.hpp"
 #include "komorebi/vk/resources.hpp"
 #include "komorebi/vk/transfer.hpp"
@@ -41,7 +41,7 @@ struct FrameOutputs {
 class FrameDriver {
   public:
     FrameDriver(const vk::Context& ctx, const scene::Scene& scene, const sun::Shape& shape, glm::dvec3 origin)
-        : ctx_(ctx), module_(ctx, scene, shape.desc(), origin), lighting_(ctx, module_.scene()), executor_(ctx) {}
+        : ctx_(ctx), module_(ctx, scene, shape.desc(), origin), lighting_(ctx, module_), executor_(ctx) {}
 
     /// Lit view of `view` pixels a side added to every frame from now on (0: none).
     void set_view(uint32_t view) {

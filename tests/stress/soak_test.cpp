@@ -9,7 +9,7 @@
 #include "frame_driver.hpp"
 #include "gpu_test.hpp"
 #include "komorebi/scene/procedural.hpp"
-#include "komorebi/wind.hpp"
+#include "komorebi/settings.hpp"
 
 #include <chrono>
 #include <cstdio>

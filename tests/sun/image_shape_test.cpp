@@ -1,5 +1,6 @@
 // Image-defined suns: orientation (the asymmetric F), linear luminance, and bad files.
 #include "komorebi/base/error.hpp"
+#include "komorebi/harness/sun_image_file.hpp"
 #include "komorebi/sun/shape.hpp"
 
 #include <OpenImageIO/imageio.h>
@@ -41,7 +42,7 @@ std::string write_image(const std::string& name, int w, int h, int nc, const std
 Shape image_shape(const std::string& path) {
     ShapeDesc d;
     d.kind = ShapeKind::Image;
-    d.image_path = path;
+    d.image = kmr::load_sun_image(path);
     return Shape::create(d);
 }
 
@@ -110,7 +111,7 @@ std::string error_of(const std::string& path) {
 
 TEST(ImageShape, RejectsBadImages) {
     const std::string missing = error_of(temp_path("does_not_exist.png"));
-    EXPECT_NE(missing.find("image_path"), std::string::npos) << missing;
+    EXPECT_NE(missing.find("sun image"), std::string::npos) << missing;
     EXPECT_NE(missing.find("cannot be read"), std::string::npos) << missing;
 
     const std::string empty_file = temp_path("empty.png");
@@ -118,11 +119,11 @@ TEST(ImageShape, RejectsBadImages) {
         std::FILE* f = std::fopen(empty_file.c_str(), "wb");
         std::fclose(f);
     }
-    EXPECT_NE(error_of(empty_file).find("image_path"), std::string::npos);
+    EXPECT_NE(error_of(empty_file).find("sun image"), std::string::npos);
 
     const std::string wide = error_of(write_image("wide.png", 8, 4, 1, std::vector<float>(32, 1.0f)));
     EXPECT_NE(wide.find("square"), std::string::npos) << wide;
-    EXPECT_NE(wide.find("image_path"), std::string::npos) << wide;
+    EXPECT_NE(wide.find("sun image"), std::string::npos) << wide;
 
     const std::string black = error_of(write_image("black.png", 4, 4, 3, std::vector<float>(48, 0.0f)));
     EXPECT_NE(black.find("all black"), std::string::npos) << black;

@@ -3,9 +3,9 @@
 // breeze they differ (the light flickers).
 
 #include "gpu_test.hpp"
-#include "komorebi/headless_renderer.hpp"
+#include "komorebi/harness/headless_renderer.hpp"
 #include "komorebi/scene/procedural.hpp"
-#include "komorebi/wind.hpp"
+#include "komorebi/settings.hpp"
 
 #include <cstdio>
 #include <cstring>

@@ -1,7 +1,7 @@
 // WindSettings -> WindGpu and the double-precision time wrap, without a device.
 
 #include "komorebi/base/error.hpp"
-#include "komorebi/wind.hpp"
+#include "komorebi/settings.hpp"
 
 #include <cmath>
 #include <gtest/gtest.h>

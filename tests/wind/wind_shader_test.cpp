@@ -10,7 +10,7 @@
 #include "komorebi/vk/pipeline.hpp"
 #include "komorebi/vk/resources.hpp"
 #include "komorebi/vk/transfer.hpp"
-#include "komorebi/wind.hpp"
+#include "komorebi/settings.hpp"
 
 #include <algorithm>
 #include <cmath>

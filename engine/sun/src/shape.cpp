@@ -1,6 +1,5 @@
 #include "komorebi/sun/shape.hpp"
 
-#include "image_io.hpp"
 #include "komorebi/base/error.hpp"
 
 #include <algorithm>
@@ -59,6 +58,29 @@ double visible_share(double R, double u, double d, double m) {
     return visible / total;
 }
 
+constexpr int kMaxSunImageSize = 4096;
+
+/// The image's side; throws kmr::InputError naming what is wrong with its pixels.
+int require_image(const SunImage& image) {
+    const int n = image.size;
+    if (n <= 0) throw InputError("image: is empty; a square image of at least 1x1 pixels is required");
+    // The kernel is rasterized at 256^2; larger images add nothing.
+    if (n > kMaxSunImageSize)
+        throw InputError("image: is " + std::to_string(n) + "x" + std::to_string(n) + "; sun images up to " +
+                         std::to_string(kMaxSunImageSize) + "x" + std::to_string(kMaxSunImageSize) +
+                         " pixels are supported");
+    if (image.luminance.size() != size_t(n) * size_t(n))
+        throw InputError("image: holds " + std::to_string(image.luminance.size()) + " values, " + std::to_string(n) +
+                         "x" + std::to_string(n) + " wanted");
+    double total = 0.0;
+    for (float y : image.luminance) {
+        if (!std::isfinite(y) || y < 0.0f) throw InputError("image: pixel values must be finite and >= 0 (linear radiance)");
+        total += y;
+    }
+    if (!(total > 0.0)) throw InputError("image: is all black; some pixel must be > 0");
+    return n;
+}
+
 } // namespace
 
 Shape Shape::create(const ShapeDesc& desc) {
@@ -74,7 +96,8 @@ Shape Shape::create(const ShapeDesc& desc) {
     s.desc_ = desc;
     s.half_ = std::tan(desc.radius_deg * kDegToRad);
     if (desc.kind == ShapeKind::Image) {
-        s.image_ = detail::load_sun_image(desc.image_path, s.image_size_);
+        s.image_size_ = require_image(desc.image);
+        s.image_ = desc.image.luminance;
     } else if (desc.kind == ShapeKind::Eclipse) {
         s.moon_x_ = std::tan(desc.moon_dx_deg * kDegToRad);
         s.moon_y_ = std::tan(desc.moon_dy_deg * kDegToRad);

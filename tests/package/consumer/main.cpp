@@ -2,7 +2,7 @@
 // where the package says. Exit 0 on success. Includes the whole integration API
 // (komorebi/komorebi.hpp), so every public header compiles in a consumer's build.
 #include "komorebi/komorebi.hpp"
-#include "komorebi/light_space.hpp"
+#include "plan/light_space.hpp"
 #include "komorebi/sun/frame.hpp"
 
 #include <cstdio>

@@ -6,9 +6,9 @@
 // declares its factory make_kernel_method<KernelMethod::Name> for the file to define.
 
 #include "kernel_push.h"
-#include "komorebi/dappled_light.hpp"
-#include "komorebi/kernel_method.hpp"
-#include "komorebi/sun_kernel_pass.hpp"
+#include "frame/dappled_light.hpp"
+#include "komorebi/settings.hpp"
+#include "passes/sun_kernel_pass.hpp"
 
 #include <memory>
 #include <optional>

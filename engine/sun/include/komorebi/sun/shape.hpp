@@ -21,6 +21,13 @@ enum class ShapeKind {
     Image,        ///< a square image covering the 2 alpha square
 };
 
+/// A sun image's pixels: a square of linear luminance over the 2 alpha square, row 0 = top
+/// (zenith side), row-major. The host decodes its file (our apps: komorebi/harness/sun_image_file.hpp).
+struct SunImage {
+    int size = 0;                 ///< pixels per side
+    std::vector<float> luminance; ///< size * size values, finite and >= 0, not all 0
+};
+
 /// User-facing description of the sun's shape; Shape::create validates it.
 struct ShapeDesc {
     ShapeKind kind = ShapeKind::Disk;
@@ -29,7 +36,7 @@ struct ShapeDesc {
     double moon_dx_deg = 0.0;              ///< moon centre offset toward the observer's right
     double moon_dy_deg = 0.0;              ///< moon centre offset toward the zenith side
     std::optional<double> moon_radius_deg; ///< (0, 10] degrees; default = radius_deg
-    std::string image_path;                ///< Image: linear radiance, RGB counts by luminance
+    SunImage image;                        ///< Image: its pixels
 };
 
 /// A rasterized, normalised kernel: an n x n grid over a square centred on the sun.
@@ -56,7 +63,7 @@ class Shape {
   public:
     /// Validates `desc` and builds the shape. Throws kmr::InputError naming the parameter
     /// and its allowed range for NaN/Inf, radius_deg or moon_radius_deg outside (0, 10],
-    /// limb_u outside [0, 1], and an image that cannot be read, is empty, not square, larger than
+    /// limb_u outside [0, 1], and an image that is empty, not size x size, larger than
     /// 4096 x 4096, holds negative or non-finite values, or is all black.
     static Shape create(const ShapeDesc& desc);
 

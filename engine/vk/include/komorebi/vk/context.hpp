@@ -4,6 +4,7 @@
 // warning, so GPU tests can assert that validation stayed silent.
 
 #include "komorebi/vk/device_select.hpp"
+#include "komorebi/vk/host_vulkan.hpp"
 #include "komorebi/vk/unique.hpp"
 
 #include <atomic>
@@ -34,16 +35,6 @@ struct ContextOptions {
     /// Creates the window surface once the instance exists; the Context then owns it and
     /// requires a queue that can present to it and VK_KHR_swapchain.
     std::function<VkSurfaceKHR(VkInstance)> create_surface;
-};
-
-/// Vulkan objects a host engine created itself. A Context made from them borrows them:
-/// it destroys none of them, and validation is whatever the host enabled.
-struct HostVulkan {
-    VkInstance instance = VK_NULL_HANDLE;
-    VkPhysicalDevice physical_device = VK_NULL_HANDLE;
-    VkDevice device = VK_NULL_HANDLE;
-    VkQueue queue = VK_NULL_HANDLE; ///< graphics + compute, with timestamps
-    uint32_t queue_family = 0;
 };
 
 /// Errors and warnings the validation messenger has seen since creation or the last reset.

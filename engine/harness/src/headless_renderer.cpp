@@ -1,0 +1,234 @@
+#include "komorebi/harness/headless_renderer.hpp"
+
+#include "passes/copy_pass.hpp"
+#include "komorebi/harness/frame_submitter.hpp"
+#include "komorebi/graph/dump.hpp"
+#include "komorebi/graph/executor.hpp"
+#include "komorebi/vk/check.hpp"
+#include "komorebi/vk/context.hpp"
+#include "komorebi/vk/transfer.hpp"
+
+#include <chrono>
+#include <cstring>
+#include <map>
+
+namespace kmr {
+
+using graph::ImageHandle;
+using graph::PassBuilder;
+using graph::PassContext;
+using graph::PassKind;
+using graph::Shader;
+
+namespace {
+
+// How the graph leaves the read-back targets, and how the read-back finds them.
+const graph::ResourceState kReadyToCopy{VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_READ_BIT,
+                                        VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL};
+const vk::ImageState kCopySource{VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_NONE};
+
+graph::ImportedImage import(const vk::Image& image) {
+    graph::ImportedImage imp;
+    imp.image = image.handle();
+    imp.view = image.view();
+    imp.desc = {image.desc().width, image.desc().height, image.desc().format, 1, image.desc().usage};
+    imp.initial = {VK_PIPELINE_STAGE_2_NONE, VK_ACCESS_2_NONE, VK_IMAGE_LAYOUT_UNDEFINED};
+    imp.final = kReadyToCopy;
+    return imp;
+}
+
+} // namespace
+
+std::string profile_category(const std::string& pass) {
+    return pass.substr(0, pass.find('.'));
+}
+
+struct HeadlessRenderer::Impl {
+    const vk::Context& ctx;
+    Module module; ///< the frame driver, as a host uses it
+    LightingPass lighting;
+    graph::Executor executor;
+    FrameSubmitter frames;
+
+    Impl(const vk::Context& c, const scene::Scene& scene, const sun::Shape& shape, glm::dvec3 origin)
+        : ctx(c), module(c, scene, shape.desc(), origin), lighting(c, module), executor(c), frames(c) {}
+
+    ~Impl() { vkDeviceWaitIdle(ctx.device()); }
+
+    std::unique_ptr<vk::Image> tiles_image; ///< read-back target of readback.tiles, made on demand
+
+    /// Copies the frame's tile classes into tiles_image (resized to the tile grid).
+    void add_tiles_readback(graph::RenderGraph& g, const DappledFrame& frame) {
+        const VkExtent2D grid = SunKernelPass::tile_grid(frame.ls);
+        if (!tiles_image || tiles_image->desc().width != grid.width || tiles_image->desc().height != grid.height)
+            tiles_image = std::make_unique<vk::Image>(
+                ctx, vk::ImageDesc{grid.width, grid.height, SunKernelPass::kTileFormat,
+                                   VK_IMAGE_USAGE_STORAGE_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT |
+                                       VK_IMAGE_USAGE_TRANSFER_DST_BIT,
+                                   1, "tiles_readback"});
+        g.mark_output(add_copy_pass(g, "readback.tiles", frame.tiles,
+                                    g.import_image("tiles_readback", import(*tiles_image)), grid));
+    }
+
+    TileCounts count_tiles() const {
+        TileCounts n;
+        const std::vector<uint8_t> bytes = vk::download_image(ctx, *tiles_image, kCopySource);
+        for (size_t i = 0; i + sizeof(uint32_t) <= bytes.size(); i += sizeof(uint32_t)) {
+            uint32_t c;
+            std::memcpy(&c, bytes.data() + i, sizeof c);
+            (c == SunKernelPass::kTileOpen     ? n.open
+             : c == SunKernelPass::kTileOpaque ? n.opaque
+             : c == SunKernelPass::kTileUnseen ? n.unseen
+                                               : n.mixed) += 1;
+        }
+        return n;
+    }
+
+    /// Read-back targets of the view's mask and positions.
+    struct ViewImages {
+        vk::Image mask, positions;
+    };
+
+    /// Declares one frame. Returns the ground map's frame description, or the view's finest
+    /// level when there is no ground map.
+    DappledFrame declare(graph::RenderGraph& g, const HeadlessRequest& r, uint64_t frame_index,
+                         const vk::Image* ground_image, const vk::Image* color_image, const ViewImages* view_images,
+                         bool read_tiles, ViewFrame& view_out) {
+        DappledFrame frame;
+        bool any_output = false;
+        if (ground_image) {
+            const Module::GraphFrame f = module.add_to_graph(g, r.settings);
+            frame = f.passes;
+            if (read_tiles && frame.tiles.valid()) add_tiles_readback(g, frame);
+            ImageHandle ground = g.import_image("ground_visibility", import(*ground_image));
+            g.mark_output(module.add_ground_map(g, f, r.settings.receivers, ground));
+            any_output = true;
+        }
+        if (r.view_width) {
+            const VkExtent2D extent{r.view_width, r.view_height};
+            const ImageHandle color = color_image ? g.import_image("view", import(*color_image)) : ImageHandle{};
+            CascadeOptions cascades = r.cascades;
+            // Frames that are all computed anyway keep nothing, and compute only what they read.
+            cascades.keep_still_levels = cascades.keep_still_levels && r.reuse_unchanged;
+            const LitView lit =
+                add_lit_view(g, module, lighting, {r.settings, r.camera, r.curve, cascades, view_images != nullptr},
+                             color, extent, frame_index);
+            view_out = lit.view;
+            if (!ground_image && !view_out.levels.empty()) frame = view_out.levels.front();
+            if (read_tiles && !ground_image && frame.tiles.valid()) add_tiles_readback(g, frame);
+            if (lit.color.valid()) g.mark_output(lit.color);
+            if (view_images) {
+                g.mark_output(add_copy_pass(g, "readback.view_visibility", view_out.mask,
+                                            g.import_image("view_visibility", import(view_images->mask)), extent));
+                g.mark_output(add_copy_pass(g, "readback.view_positions", view_out.positions,
+                                            g.import_image("view_positions", import(view_images->positions)), extent));
+            }
+            any_output = true;
+        }
+        if (!any_output) { // the light-space map alone (kernel.export keeps it)
+            frame = module.add_to_graph(g, r.settings).passes;
+            if (read_tiles && frame.tiles.valid()) add_tiles_readback(g, frame);
+        }
+        return frame;
+    }
+};
+
+HeadlessRenderer::HeadlessRenderer(const vk::Context& ctx, const scene::Scene& scene, const sun::Shape& shape,
+                                   glm::dvec3 origin)
+    : impl_(std::make_unique<Impl>(ctx, scene, shape, origin)) {}
+
+HeadlessRenderer::~HeadlessRenderer() = default;
+
+HeadlessResult HeadlessRenderer::run(const HeadlessRequest& r) {
+    Impl& m = *impl_;
+    HeadlessResult result;
+    std::unique_ptr<vk::Image> ground_image, color_image;
+    if (r.ground_width)
+        ground_image = std::make_unique<vk::Image>(
+            m.ctx, vk::ImageDesc{r.ground_width, r.ground_height, GroundMapPass::kFormat,
+                                 VK_IMAGE_USAGE_STORAGE_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT |
+                                     VK_IMAGE_USAGE_TRANSFER_DST_BIT,
+                                 1, "ground_visibility"});
+    if (r.view_width && r.view_picture)
+        color_image = std::make_unique<vk::Image>(
+            m.ctx, vk::ImageDesc{r.view_width, r.view_height, LightingPass::kColorFormat,
+                                 VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT, 1, "view"});
+    std::unique_ptr<Impl::ViewImages> view_images;
+    if (r.view_width && r.view_visibility) {
+        const VkImageUsageFlags usage =
+            VK_IMAGE_USAGE_STORAGE_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT;
+        view_images = std::make_unique<Impl::ViewImages>(
+            Impl::ViewImages{vk::Image(m.ctx, {r.view_width, r.view_height, ViewVisibilityPass::kMaskFormat, usage, 1,
+                                               "view_visibility_readback"}),
+                             vk::Image(m.ctx, {r.view_width, r.view_height, ViewVisibilityPass::kPositionFormat, usage,
+                                               1, "view_positions_readback"})});
+    }
+
+    for (uint32_t f = 0; f < r.frames; ++f) {
+        const auto start = std::chrono::steady_clock::now();
+        graph::RenderGraph g;
+        if (!r.reuse_unchanged) m.module.invalidate();
+        const bool read_tiles = r.count_tiles && f + 1 == r.frames;
+        result.last_frame =
+            m.declare(g, r, f, ground_image.get(), color_image.get(), view_images.get(), read_tiles, result.view);
+        if (read_tiles && !result.last_frame.tiles.valid()) m.tiles_image.reset();
+        graph::CompiledGraph compiled = m.executor.compile(g);
+        VkCommandBuffer cmd = m.frames.begin();
+        if (r.clock_passes)
+            m.executor.execute_clocked(compiled, cmd, [&m](VkCommandBuffer& c) {
+                const double ms = m.frames.submit_and_wait();
+                c = m.frames.begin();
+                return ms;
+            });
+        else
+            m.executor.execute(compiled, cmd);
+        m.frames.submit_and_wait();
+        const double cpu_ms =
+            std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+        // The frame has finished, so its timestamps are ready; group them by category.
+        const graph::FrameTimings& timings = m.executor.timings();
+        std::vector<std::pair<std::string, double>> passes;
+        if (r.clock_passes) {
+            result.clocked_frames.push_back(m.executor.clock_timings());
+            for (const graph::PassTiming& t : m.executor.clock_timings())
+                passes.emplace_back(t.name, t.gpu_ms);
+        } else if (timings.frame == m.executor.frame())
+            for (const graph::PassTiming& t : timings.passes)
+                passes.emplace_back(t.name, t.gpu_ms);
+        result.profile.add_frame_passes(passes, cpu_ms);
+        if (f + 1 == r.frames) {
+            result.graph_dot = graph::to_dot(compiled);
+            result.graph_text = graph::to_text(compiled);
+            result.traffic = graph::pass_traffic(compiled);
+            result.transient_bytes = compiled.memory.aliased_bytes;
+            result.transient_bytes_unaliased = compiled.memory.unaliased_bytes;
+        }
+    }
+
+    if (r.count_tiles && m.tiles_image) result.tiles = m.count_tiles();
+    if (ground_image) {
+        std::vector<uint8_t> bytes = vk::download_image(m.ctx, *ground_image, kCopySource);
+        result.ground.width = r.ground_width;
+        result.ground.height = r.ground_height;
+        result.ground.values.resize(size_t(r.ground_width) * r.ground_height);
+        std::memcpy(result.ground.values.data(), bytes.data(), bytes.size());
+    }
+    if (color_image) result.rgba = vk::download_image(m.ctx, *color_image, kCopySource);
+    if (view_images) {
+        const std::vector<uint8_t> mask = vk::download_image(m.ctx, view_images->mask, kCopySource);
+        const std::vector<uint8_t> positions = vk::download_image(m.ctx, view_images->positions, kCopySource);
+        result.view_visibility.width = r.view_width;
+        result.view_visibility.height = r.view_height;
+        result.view_visibility.values.resize(mask.size() / sizeof(uint16_t));
+        for (size_t i = 0; i < result.view_visibility.values.size(); ++i) {
+            uint16_t v;
+            std::memcpy(&v, mask.data() + i * sizeof v, sizeof v);
+            result.view_visibility.values[i] = float(v) / 65535.0f; // R16_UNORM
+        }
+        result.view_positions.resize(positions.size() / sizeof(float));
+        std::memcpy(result.view_positions.data(), positions.data(), positions.size());
+    }
+    return result;
+}
+
+} // namespace kmr

@@ -1,0 +1,99 @@
+#pragma once
+// What a frame gives back: each cascade level's light space and images, and the view's
+// per-pixel mask. Handles are valid in the graph the frame was declared into.
+
+#include "komorebi/gpu_types.hpp"
+#include "komorebi/graph/handles.hpp"
+#include "komorebi/settings.hpp"
+
+#include <cstdint>
+#include <glm/glm.hpp>
+#include <string>
+#include <vector>
+
+namespace kmr {
+
+/// The sun map's orthographic frame: a grid of rays along L, one per texel. Lateral
+/// coordinates (a, b) are metres along R and U from a local origin, depth d metres along L
+/// (toward the sun). Texel (i, j) has its centre at a = a0 + (i + 1/2) s, b = b0 - (j + 1/2) s;
+/// a0 and b0 are whole multiples of s from the origin (texel snapping: no swimming).
+struct LightSpace {
+    glm::dvec3 origin{0.0}; ///< local origin (world)
+    glm::dvec3 R{1, 0, 0}, U{0, 0, -1}, L{0, 1, 0};
+    double texel = 0.01;                 ///< s, metres per texel (square texels)
+    double a0 = 0, b0 = 0;               ///< lateral position of the map's top-left corner
+    uint32_t width = 1, height = 1;      ///< texels
+    double d_min = 0, d_max = 1;         ///< depth range along L covering receivers and casters
+    double max_kernel_radius_texels = 0; ///< t_max tan(alpha) / s over the receivers
+    bool capped = false;                 ///< the wanted texel density exceeded max_map_size
+    bool kernel_capped = false;          ///< the texel was coarsened to keep kernels <= max_kernel_radius
+    uint32_t edge_texels = 0;            ///< texels added beyond the kernels' margin (a level's blend band)
+
+    /// Light coordinates (a, b, d) of a world point.
+    glm::dvec3 to_light(const glm::dvec3& world) const;
+    /// Continuous texel coordinates (column, row) of lateral (a, b); texel centres at +1/2.
+    glm::dvec2 to_texel(double a, double b) const;
+    /// World point at lateral (a, b) and depth d.
+    glm::dvec3 to_world(double a, double b, double d) const;
+    /// Depth along L of the ground point (y = 0) on the ray through lateral (a, b).
+    double ground_depth(double a, double b) const;
+};
+
+/// layered: how the casters are sliced: slab k holds heights [lowest + k / per_metre, + 1 / per_metre).
+struct SlabPlan {
+    int count = 1;
+    float lowest = 0.0f;    ///< metres above the ground
+    float per_metre = 0.0f; ///< slabs per metre of height (0: one slab takes everything)
+};
+
+/// One cascade level of a view: the receivers it serves and the ground texel it is fitted with.
+struct CascadeLevel {
+    GroundRect receivers;
+    double ground_texel = 0.01; ///< metres per ground sample
+    double distance = 0.0;      ///< metres from the eye it covers
+};
+
+/// What one sun map's passes produced (a ground map's frame, or one level of a view).
+struct DappledFrame {
+    bool active = false;             ///< false: no passes, V = uniform_visibility everywhere
+    bool sun_up = false;             ///< above the horizon and not fully eclipsed
+    float uniform_visibility = 0.0f; ///< V everywhere when !active (0: sun down, 1: no caster)
+    std::string skipped;             ///< which skip rule applied, empty when none
+    uint32_t casters_drawn = 0;      ///< meshes the sun pass draws
+    uint32_t casters_culled = 0;     ///< casting meshes outside the light volume
+    LightSpace ls;
+    KernelMethod method = KernelMethod::Auto; ///< the method that ran (auto resolved)
+    std::string method_reason;                ///< why auto chose it, plus the rank or slab count
+    float sun_scale = 0.0f;                   ///< eclipse dimming: visible share of the sun's light
+    graph::ImageHandle sun_map;               ///< RGBA32F (sums, T)
+    graph::ImageHandle nearest;               ///< RG32F nearest and farthest caster depth
+    graph::ImageHandle visibility;            ///< R32F V in light space
+    /// R32UI tile classes of sat and brute frames with skip_unneeded; invalid otherwise.
+    graph::ImageHandle tiles;
+    /// A view level's marks of the tiles its pixels read: the kernels write V there only.
+    /// Invalid: V is written everywhere (the ground map, a level kept for later frames).
+    graph::ImageHandle view_tiles;
+    /// layered with 2+ slabs: each height slab's map (the sun map's format) and their plan.
+    /// Off-ground receivers read them: each slab above the receiver's height gets its own
+    /// distance. Empty for the other methods.
+    std::vector<graph::ImageHandle> slab_maps;
+    SlabPlan slab_plan;
+};
+
+/// A per-pixel frame: the cascade levels' passes and the screen-space mask.
+struct ViewFrame {
+    bool sun_up = false;
+    float sun_scale = 0.0f; ///< eclipse dimming: multiply the sun's irradiance by it
+    glm::dvec3 sun_direction{0, 1, 0};
+    std::vector<CascadeLevel> plan;   ///< what each level was fitted to
+    std::vector<DappledFrame> levels; ///< each level's passes (finest first)
+    uint32_t levels_reused = 0;       ///< levels whose kept images stood in for their passes
+    graph::ImageHandle mask;          ///< R16_UNORM (kViewMaskFormat), V per pixel before n.L
+    graph::ImageHandle positions;     ///< RGBA32F world x, y, z and 1 (surface) or 0 (sky), with write_positions
+    /// For a forward shader's komorebi_cascades.glsl: its storage buffer's contents (one per
+    /// level of `levels`, whose visibility, sun_map and nearest images it samples) and tan_alpha.
+    std::vector<CascadeLevelGpu> shader_levels;
+    float tan_alpha = 0.0f;
+};
+
+} // namespace kmr

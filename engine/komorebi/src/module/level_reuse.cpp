@@ -1,0 +1,90 @@
+#include "module/level_reuse.hpp"
+
+#include "passes/copy_pass.hpp"
+
+#include <string>
+
+namespace kmr {
+
+namespace {
+
+// view_visibility samples the kept images; a later frame's copy overwrites them after
+// those reads.
+const graph::ResourceState kSampled{VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_SAMPLED_READ_BIT,
+                                    VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
+const graph::ResourceState kOverwritten{VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_NONE,
+                                        VK_IMAGE_LAYOUT_UNDEFINED};
+
+graph::ImageHandle import(graph::RenderGraph& graph, const vk::Image& image, const graph::ResourceState& initial) {
+    graph::ImportedImage i;
+    i.image = image.handle();
+    i.view = image.view();
+    i.desc = {image.desc().width, image.desc().height, image.desc().format, 1, image.desc().usage};
+    i.initial = initial;
+    i.final = kSampled;
+    return graph.import_image(image.desc().name, i);
+}
+
+/// `image`, reallocated when it does not have `format` and the light space's size.
+void fit(const vk::Context& ctx, vk::Image& image, const LightSpace& ls, VkFormat format, const char* name) {
+    if (image.handle() && image.desc().width == ls.width && image.desc().height == ls.height) return;
+    image = vk::Image(
+        ctx, {ls.width, ls.height, format, VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT, 1, name});
+}
+
+} // namespace
+
+std::optional<DappledFrame> LevelReuse::reuse(graph::RenderGraph& graph, size_t k, const DappledSettings& s) const {
+    if (k >= levels_.size() || !levels_[k].reuse.reusable(s)) return std::nullopt;
+    const Level& level = levels_[k];
+    DappledFrame f = level.frame;
+    f.visibility = import(graph, level.visibility, kSampled);
+    f.sun_map = import(graph, level.sun_map, kSampled);
+    f.nearest = import(graph, level.nearest, kSampled);
+    for (size_t i = 0; i < f.slab_maps.size(); ++i)
+        f.slab_maps[i] = import(graph, level.slab_maps[i], kSampled);
+    f.tiles = {};
+    f.casters_drawn = 0;
+    f.skipped = "its window did not move and nothing changed: the kept map and visibility are reused";
+    return f;
+}
+
+void LevelReuse::keep(graph::RenderGraph& graph, size_t k, const DappledSettings& s, const DappledFrame& frame) {
+    if (k >= levels_.size()) return;
+    Level& level = levels_[k];
+    // A level computed for one view's tiles (DappledFrame::view_tiles) lacks V elsewhere.
+    if (!frame.active || !s.skip_unneeded || s.wind.dir_strength.z != 0.0f || frame.view_tiles.valid()) {
+        level.reuse.forget();
+        return;
+    }
+    fit(ctx_, level.visibility, frame.ls, SunKernelPass::kVisibilityFormat, "komorebi.kept_visibility");
+    fit(ctx_, level.sun_map, frame.ls, SunMapPass::kSumsFormat, "komorebi.kept_sun_map");
+    fit(ctx_, level.nearest, frame.ls, SunMapPass::kNearestFormat, "komorebi.kept_nearest");
+    const VkExtent2D extent{frame.ls.width, frame.ls.height};
+    graph.mark_output(add_copy_pass(graph, "keep.visibility", frame.visibility,
+                                    import(graph, level.visibility, kOverwritten), extent));
+    graph.mark_output(
+        add_copy_pass(graph, "keep.sun_map", frame.sun_map, import(graph, level.sun_map, kOverwritten), extent));
+    graph.mark_output(
+        add_copy_pass(graph, "keep.nearest", frame.nearest, import(graph, level.nearest, kOverwritten), extent));
+    level.slab_maps.resize(frame.slab_maps.size());
+    for (size_t i = 0; i < frame.slab_maps.size(); ++i) {
+        const std::string tag = "slab_map." + std::to_string(i);
+        fit(ctx_, level.slab_maps[i], frame.ls, SunMapPass::kSumsFormat, ("komorebi.kept_" + tag).c_str());
+        graph.mark_output(add_copy_pass(graph, "keep." + tag, frame.slab_maps[i],
+                                        import(graph, level.slab_maps[i], kOverwritten), extent));
+    }
+    level.frame = frame;
+    level.reuse.kept(s);
+}
+
+void LevelReuse::forget() {
+    for (Level& level : levels_)
+        level.reuse.forget();
+}
+
+void LevelReuse::forget(size_t k) {
+    if (k < levels_.size()) levels_[k].reuse.forget();
+}
+
+} // namespace kmr

@@ -1,0 +1,349 @@
+#include "komorebi/komorebi.hpp"
+
+#include "frame/dappled_light.hpp"
+#include "frame/gpu_scene.hpp"
+#include "komorebi/base/error.hpp"
+#include "komorebi/graph/executor.hpp"
+#include "komorebi/vk/context.hpp"
+#include "komorebi/vk/resources.hpp"
+#include "module/frame_reuse.hpp"
+#include "module/level_reuse.hpp"
+#include "module/module_access.hpp"
+#include "passes/copy_pass.hpp"
+#include "plan/light_space.hpp"
+
+#include <array>
+
+namespace kmr {
+
+namespace {
+
+// Where receivers read the output images: the state kernel.export leaves them in, and in
+// which a kept image waits for the frames that reuse it.
+constexpr VkPipelineStageFlags2 kReaderStages =
+    VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT | VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT;
+const graph::ResourceState kReadable{kReaderStages, VK_ACCESS_2_SHADER_SAMPLED_READ_BIT,
+                                     VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
+
+} // namespace
+
+/// The module's state: its device, the uploaded casters, the passes, and what it keeps
+/// between frames (output images in turn, the last frame for reuse, still levels).
+struct Module::Impl {
+    Impl(const vk::Context& context, std::unique_ptr<vk::Context> own, const sun::ShapeDesc& shape_desc,
+         glm::dvec3 local_origin)
+        : owned(std::move(own)), ctx(context), shape(sun::Shape::create(shape_desc)),
+          origin(local_origin.x, 0.0, local_origin.z), executor(ctx, {kFramesInFlight}),
+          view_executor(ctx, {kFramesInFlight}), level_reuse(ctx) {}
+
+    /// What the last computed frame left for reuse: which path made it, its lighting and
+    /// frame description, and the output image holding its V.
+    enum class Path { Graph, Record };
+    struct Kept {
+        Path path = Path::Graph;
+        Lighting lighting;
+        DappledFrame frame;
+        uint32_t output = 0; ///< index into outputs
+    };
+
+    Lighting lighting_of(const DappledFrame& frame) const;
+    /// The kept frame when `settings` may reuse it on `path`, else null.
+    const Kept* reusable(Path path, const DappledSettings& settings) const;
+    /// Imports the next output image and adds kernel.export, which copies the frame's V into
+    /// it (or clears it to the uniform V of a skipped frame); returns the written version.
+    graph::ImageHandle add_export(graph::RenderGraph& graph, const DappledFrame& frame, uint32_t output);
+    /// Imports a kept output image as the last frame left it (no pass touches it).
+    graph::ImageHandle import_kept(graph::RenderGraph& graph, uint32_t output) const;
+    /// Remembers the frame just declared for reuse (or forgets, for a skipped frame).
+    void keep(Path path, const DappledSettings& settings, const Lighting& lighting, const DappledFrame& frame,
+              uint32_t output);
+    void forget() {
+        reuse.forget();
+        level_reuse.forget();
+    }
+
+    std::unique_ptr<vk::Context> owned; ///< made from the host's HostVulkan (borrows its objects)
+    const vk::Context& ctx;
+    sun::Shape shape;
+    glm::dvec3 origin;
+    std::unique_ptr<GpuScene> scene;
+    std::unique_ptr<DappledLight> dappled;
+    graph::Executor executor;      ///< record()'s graphs
+    graph::Executor view_executor; ///< record_view()'s (each executor runs once a frame)
+    /// V of the last frames, used in turn: a frame's image is rewritten kFramesInFlight
+    /// computed frames later (reused frames do not advance the turn).
+    std::array<vk::Image, kFramesInFlight> outputs;
+    std::array<vk::Image, kFramesInFlight> view_masks; ///< record_view()'s masks, in turn
+    uint64_t frame_count = 0;
+    uint64_t view_frame_count = 0; ///< per-frame slots of add_view_to_graph
+    FrameReuse reuse;
+    Kept kept;
+    LevelReuse level_reuse; ///< add_view_to_graph's still levels
+};
+
+const char* version_string() {
+    return KOMOREBI_VERSION_STRING;
+}
+
+Module::Module(const vk::HostVulkan& host, const scene::Scene& casters, const sun::ShapeDesc& shape,
+               glm::dvec3 local_origin) {
+    auto ctx = std::make_unique<vk::Context>(host);
+    const vk::Context& ref = *ctx;
+    impl_ = std::make_unique<Impl>(ref, std::move(ctx), shape, local_origin);
+    set_casters(casters);
+}
+
+Module::Module(const vk::Context& ctx, const scene::Scene& casters, const sun::ShapeDesc& shape,
+               glm::dvec3 local_origin)
+    : impl_(std::make_unique<Impl>(ctx, nullptr, shape, local_origin)) {
+    set_casters(casters);
+}
+
+Module::~Module() {
+    vkDeviceWaitIdle(impl_->ctx.device());
+}
+
+std::vector<const char*> Module::required_device_extensions() {
+    return vk::Context::required_device_extensions();
+}
+
+void Module::enable_required_features(VkPhysicalDeviceFeatures& f10, VkPhysicalDeviceVulkan12Features& f12,
+                                      VkPhysicalDeviceVulkan13Features& f13) {
+    vk::Context::enable_required_features(f10, f12, f13);
+}
+
+void Module::set_casters(const scene::Scene& casters) {
+    Impl& m = *impl_;
+    if (m.scene) vkQueueWaitIdle(m.ctx.queue());
+    m.dappled.reset(); // it refers to the scene
+    m.scene = std::make_unique<GpuScene>(m.ctx, casters, m.origin);
+    m.dappled = std::make_unique<DappledLight>(m.ctx, *m.scene, m.shape);
+    invalidate();
+}
+
+void Module::invalidate() {
+    impl_->forget();
+}
+
+const graph::FrameTimings& Module::timings() {
+    return impl_->executor.timings();
+}
+
+const sun::Shape& Module::shape() const {
+    return impl_->shape;
+}
+
+const GpuScene& ModuleAccess::scene(const Module& module) {
+    return *module.impl_->scene;
+}
+
+Module::Lighting Module::Impl::lighting_of(const DappledFrame& frame) const {
+    Lighting l;
+    l.sun_up = frame.sun_up;
+    l.mapped = frame.active;
+    l.uniform_visibility = frame.uniform_visibility;
+    l.sun_scale = frame.sun_up ? frame.sun_scale : 0.0f;
+    if (frame.sun_up) l.sun_direction = frame.ls.L; // fitted also when no caster is in the way
+    if (!frame.active) return l;
+    const LightSpace& ls = frame.ls;
+    l.light_space = ls;
+    l.shader_constants = pack(ls);
+    // Rows of (u, v, depth): u = (a - a0) / width_m, v = (b0 - b) / height_m with
+    // a = (p - o).R, b = (p - o).U, depth = (p - o).L - d_min.
+    const double w = ls.width * ls.texel, h = ls.height * ls.texel;
+    glm::dmat4 m(0.0);
+    const glm::dvec3 rows[3] = {ls.R / w, -ls.U / h, ls.L};
+    const double offsets[3] = {-glm::dot(ls.origin, ls.R) / w - ls.a0 / w, glm::dot(ls.origin, ls.U) / h + ls.b0 / h,
+                               -glm::dot(ls.origin, ls.L) - ls.d_min};
+    for (int r = 0; r < 3; ++r) {
+        for (int c = 0; c < 3; ++c)
+            m[c][r] = rows[r][c]; // glm is column-major
+        m[3][r] = offsets[r];
+    }
+    m[3][3] = 1.0;
+    l.world_to_light = m;
+    return l;
+}
+
+const Module::Impl::Kept* Module::Impl::reusable(Path path, const DappledSettings& settings) const {
+    return kept.path == path && reuse.reusable(settings) ? &kept : nullptr;
+}
+
+void Module::Impl::keep(Path path, const DappledSettings& settings, const Lighting& lighting, const DappledFrame& frame,
+                  uint32_t output) {
+    if (!frame.active) { // nothing worth keeping: a skipped frame costs nothing anyway
+        reuse.forget();
+        return;
+    }
+    kept = {path, lighting, frame, output};
+    reuse.kept(settings);
+}
+
+graph::ImageHandle Module::Impl::import_kept(graph::RenderGraph& graph, uint32_t output) const {
+    const vk::Image& image = outputs[output];
+    graph::ImportedImage import;
+    import.image = image.handle();
+    import.view = image.view();
+    import.desc = {image.desc().width, image.desc().height, SunKernelPass::kVisibilityFormat, 1, image.desc().usage};
+    import.initial = kReadable;
+    import.final = kReadable;
+    return graph.import_image("komorebi.visibility", import);
+}
+
+graph::ImageHandle Module::Impl::add_export(graph::RenderGraph& graph, const DappledFrame& frame, uint32_t output) {
+    const uint32_t w = frame.active ? frame.ls.width : 1, h = frame.active ? frame.ls.height : 1;
+    vk::Image& target = outputs[output];
+    if (target.desc().width != w || target.desc().height != h)
+        target = vk::Image(
+            ctx, {w, h, SunKernelPass::kVisibilityFormat,
+                   VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT, 1,
+                   "komorebi.visibility"});
+    graph::ImportedImage import;
+    import.image = target.handle();
+    import.view = target.view();
+    import.desc = {w, h, SunKernelPass::kVisibilityFormat, 1, target.desc().usage};
+    // Overwritten whole, after the reads of the frame that used it kFramesInFlight frames ago.
+    import.initial = {kReaderStages, VK_ACCESS_2_NONE, VK_IMAGE_LAYOUT_UNDEFINED};
+    import.final = kReadable;
+    graph::ImageHandle exported = graph.import_image("komorebi.visibility", import);
+
+    struct ExportData {
+        graph::ImageHandle from, to;
+    };
+    const ExportData& e = graph.add_pass<ExportData>(
+        "kernel.export", graph::PassKind::Transfer,
+        [&](graph::PassBuilder& b, ExportData& d) {
+            if (frame.active) {
+                d.from = b.transfer_src(frame.visibility);
+            }
+            d.to = b.transfer_dst(exported);
+        },
+        [active = frame.active, v = frame.uniform_visibility, w, h](const ExportData& d, graph::PassContext& c) {
+            if (!active) { // a skipped frame: V = 0 (sun down) or 1 (no caster)
+                VkClearColorValue zero{{v, v, v, v}};
+                VkImageSubresourceRange range{VK_IMAGE_ASPECT_COLOR_BIT, 0, 1, 0, 1};
+                vkCmdClearColorImage(c.cmd(), c.image(d.to), c.layout(d.to), &zero, 1, &range);
+                return;
+            }
+            copy_image(c, d.from, d.to, {w, h});
+        });
+    // Kept for later frames even if this frame's host passes do not read it.
+    graph.mark_output(e.to);
+    return e.to;
+}
+
+Module::GraphFrame Module::add_to_graph(graph::RenderGraph& graph, const DappledSettings& settings) {
+    GraphFrame f;
+    if (const Impl::Kept* kept = impl_->reusable(Impl::Path::Graph, settings)) {
+        static_cast<Lighting&>(f) = kept->lighting;
+        f.reused = true;
+        f.passes = kept->frame; // its description; the handles belonged to that frame's graph
+        f.passes.sun_map = f.passes.nearest = f.passes.tiles = {};
+        f.passes.skipped = "nothing changed since the last frame: its visibility is reused";
+        f.visibility = f.passes.visibility = impl_->import_kept(graph, kept->output);
+        return f;
+    }
+    f.passes = impl_->dappled->add_passes(graph, settings);
+    static_cast<Lighting&>(f) = impl_->lighting_of(f.passes);
+    if (f.passes.active) {
+        const uint32_t output = uint32_t(impl_->frame_count++ % kFramesInFlight);
+        f.visibility = impl_->add_export(graph, f.passes, output);
+        impl_->keep(Impl::Path::Graph, settings, f, f.passes, output);
+    } else {
+        impl_->keep(Impl::Path::Graph, settings, f, f.passes, 0);
+    }
+    return f;
+}
+
+ViewFrame Module::add_view_to_graph(graph::RenderGraph& graph, const DappledSettings& settings, const ViewRequest& view,
+                                    VkExtent2D extent) {
+    return impl_->dappled->add_view(graph, settings, view, extent, impl_->view_frame_count++, &impl_->level_reuse);
+}
+
+graph::ImageHandle Module::add_ground_map(graph::RenderGraph& graph, const GraphFrame& frame, const GroundRect& rect,
+                                          graph::ImageHandle ground) {
+    DappledFrame f = frame.passes;
+    f.active = frame.mapped;
+    f.visibility = frame.visibility; // the exported (or kept) image: it outlives the frame
+    return impl_->dappled->add_ground_map(graph, f, rect, ground);
+}
+
+void Module::set_shape(const sun::ShapeDesc& shape) {
+    sun::Shape created = sun::Shape::create(shape);
+    vkQueueWaitIdle(impl_->ctx.queue());
+    impl_->shape = std::move(created);
+    impl_->dappled = std::make_unique<DappledLight>(impl_->ctx, *impl_->scene, impl_->shape);
+    invalidate();
+}
+
+Module::RecordedView Module::record_view(VkCommandBuffer cmd, const DappledSettings& settings, const HostView& view) {
+    const HostDepth& d = view.depth;
+    if (!d.image || !d.view || !d.extent.width || !d.extent.height)
+        throw InputError("record_view: the depth buffer needs an image, a view and a non-zero extent");
+    graph::RenderGraph graph;
+    graph::ImportedImage depth;
+    depth.image = d.image;
+    depth.view = d.view;
+    depth.desc = {d.extent.width, d.extent.height, d.format, 1, d.usage};
+    depth.initial = depth.final = d.state;
+    ViewRequest request;
+    request.camera = view.camera;
+    request.transform = view.transform;
+    request.cascades = view.cascades;
+    request.depth = graph.import_image("host_depth", depth);
+    const ViewFrame frame = add_view_to_graph(graph, settings, request, d.extent);
+
+    vk::Image& mask = impl_->view_masks[impl_->view_frame_count % kFramesInFlight];
+    if (mask.desc().width != d.extent.width || mask.desc().height != d.extent.height)
+        mask = vk::Image(
+            impl_->ctx, {d.extent.width, d.extent.height, ViewVisibilityPass::kMaskFormat,
+                   VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT, 1,
+                   "komorebi.view_mask"});
+    graph::ImportedImage out;
+    out.image = mask.handle();
+    out.view = mask.view();
+    out.desc = {d.extent.width, d.extent.height, ViewVisibilityPass::kMaskFormat, 1, mask.desc().usage};
+    // Overwritten whole, after the reads of the frame that used it kFramesInFlight frames ago.
+    out.initial = {kReaderStages, VK_ACCESS_2_NONE, VK_IMAGE_LAYOUT_UNDEFINED};
+    out.final = kReadable;
+    graph.mark_output(add_copy_pass(graph, "view_visibility.export", frame.mask,
+                                    graph.import_image("komorebi.view_mask", out), d.extent));
+    impl_->view_executor.execute(impl_->view_executor.compile(graph), cmd);
+
+    RecordedView r;
+    r.sun_up = frame.sun_up;
+    r.sun_scale = frame.sun_scale;
+    r.sun_direction = frame.sun_direction;
+    r.levels = uint32_t(frame.levels.size());
+    r.levels_reused = frame.levels_reused;
+    r.image = mask.handle();
+    r.view = mask.view();
+    r.extent = d.extent;
+    return r;
+}
+
+Module::RecordedFrame Module::record(VkCommandBuffer cmd, const DappledSettings& settings) {
+    RecordedFrame out;
+    uint32_t output = 0;
+    if (const Impl::Kept* kept = impl_->reusable(Impl::Path::Record, settings)) {
+        // Nothing to record: the kept image already holds this frame's V, readable.
+        static_cast<Lighting&>(out) = kept->lighting;
+        out.reused = true;
+        output = kept->output;
+    } else {
+        graph::RenderGraph graph;
+        DappledFrame frame = impl_->dappled->add_passes(graph, settings);
+        static_cast<Lighting&>(out) = impl_->lighting_of(frame);
+        output = uint32_t(impl_->frame_count++ % kFramesInFlight);
+        impl_->add_export(graph, frame, output);
+        impl_->executor.execute(impl_->executor.compile(graph), cmd);
+        impl_->keep(Impl::Path::Record, settings, out, frame, output);
+    }
+    const vk::Image& target = impl_->outputs[output];
+    out.image = target.handle();
+    out.view = target.view();
+    out.extent = {target.desc().width, target.desc().height};
+    return out;
+}
+
+} // namespace kmr
