@@ -41,10 +41,11 @@ install(TARGETS ${komorebi_install_targets} EXPORT komorebiTargets
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
   RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+# The libraries' headers; the embedded SPIR-V's registry (komorebi/shaders.hpp) is read only
+# inside komorebi_vk and is not installed.
 foreach(module base vk graph profile scene sun komorebi)
   install(DIRECTORY ${PROJECT_SOURCE_DIR}/engine/${module}/include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 endforeach()
-install(DIRECTORY ${PROJECT_SOURCE_DIR}/shaders/include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(FILES ${PROJECT_BINARY_DIR}/generated/include/komorebi/version.hpp DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/komorebi)
 # The GLSL a receiver's shader includes to read dappled sun visibility.
 install(FILES ${PROJECT_SOURCE_DIR}/engine/komorebi/include/komorebi/limits.h DESTINATION ${CMAKE_INSTALL_DATADIR}/komorebi/glsl/komorebi)

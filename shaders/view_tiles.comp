@@ -1,5 +1,5 @@
 #version 460
-// kernel.view_tiles: which 8 x 8 tiles of each cascade level's V the view will read. A
+// view_tiles: which 8 x 8 tiles of each cascade level's V the view will read. A
 // level's map covers the light footprint of the view's slice between the casters' heights,
 // but only ground pixels read V, and each only from the levels the finer ones leave it to
 // (the weights komorebi_cascade_visibility sums): the rest of the map needs no kernel.

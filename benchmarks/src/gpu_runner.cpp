@@ -1,8 +1,9 @@
 #include "gpu_runner.hpp"
 
 #include "komorebi/base/error.hpp"
-#include "komorebi/harness/frame_submitter.hpp"
 #include "komorebi/graph/executor.hpp"
+#include "komorebi/harness/frame_submitter.hpp"
+#include "komorebi/harness/headless_renderer.hpp"
 #include "komorebi/vk/check.hpp"
 #include "komorebi/vk/transfer.hpp"
 
@@ -19,12 +20,6 @@ const graph::ResourceState kReadyToCopy{VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_
 const vk::ImageState kCopySource{VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_NONE};
 
 } // namespace
-
-std::string pass_category(const std::string& pass) {
-    if (pass.rfind("kernel", 0) == 0) return "kernel";
-    if (pass.rfind("sun", 0) == 0) return "sun";
-    return pass;
-}
 
 struct GpuRunner::Impl {
     const vk::Context& ctx;
@@ -103,10 +98,10 @@ double GpuRunner::baseline_wall_ms() const {
     return impl_->baseline_wall_ms;
 }
 
-Measurement GpuRunner::run(const MethodVariant& method, const FramePlan& plan) {
+Measurement GpuRunner::run(const MethodVariant& method, const FrameCounts& plan) {
     if (impl_->baseline_wall_ms == 0 && method.family != "none") {
         MethodVariant none{"none", "none", "", KernelMethod::Sat};
-        FramePlan p = plan;
+        FrameCounts p = plan;
         p.frames = std::max(plan.frames, 10);
         impl_->baseline_wall_ms = std::max(run(none, p).wall.median, 1e-6);
     }
@@ -114,7 +109,7 @@ Measurement GpuRunner::run(const MethodVariant& method, const FramePlan& plan) {
     auto kernel_ms = [](const std::map<std::string, double>& t) {
         double sum = 0;
         for (const auto& [name, ms] : t)
-            sum += pass_category(name) == "kernel" ? ms : 0.0;
+            sum += profile_category(name) == "kernel" ? ms : 0.0;
         return sum;
     };
     // The first warm-up frame decides how many frames a slow method gets: its kernel time by
@@ -137,7 +132,7 @@ Measurement GpuRunner::run(const MethodVariant& method, const FramePlan& plan) {
         double k = 0, s = 0, all = 0;
         for (const auto& [name, ms] : t) {
             by_pass[name].push_back(ms);
-            const std::string c = pass_category(name);
+            const std::string c = profile_category(name);
             k += c == "kernel" ? ms : 0.0;
             s += c == "sun" ? ms : 0.0;
             all += ms;

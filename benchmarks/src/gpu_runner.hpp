@@ -35,9 +35,6 @@ struct Measurement {
     LightSpace ls;
 };
 
-/// Splits pass names into "sun", "kernel" and the rest.
-std::string pass_category(const std::string& pass);
-
 class GpuRunner {
   public:
     /// Uploads the stage's scene and builds the passes for its shape. `ground_px` is the
@@ -45,9 +42,9 @@ class GpuRunner {
     GpuRunner(const vk::Context& ctx, const Stage& stage, const Setting& setting, uint32_t ground_px);
     ~GpuRunner();
 
-    /// Warm-up frames, then the timed frames (fewer when one frame is slow, see FramePlan).
+    /// Warm-up frames, then the timed frames (fewer when one frame is slow, see FrameCounts).
     /// The first call also times the kernel-less frame that kernel_wall_ms subtracts.
-    Measurement run(const MethodVariant& method, const FramePlan& plan);
+    Measurement run(const MethodVariant& method, const FrameCounts& plan);
 
     /// Median wall time of the kernel-less frame (0 before the first run).
     double baseline_wall_ms() const;

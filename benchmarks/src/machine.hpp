@@ -3,8 +3,8 @@
 // with the executor's timestamps), and the bytes each pass must move at the least, which
 // together give each pass's lower-bound time.
 
-#include "plan/light_space.hpp"
 #include "komorebi/profile/stats.hpp"
+#include "plan/light_space.hpp"
 
 #include <cstdint>
 #include <string>

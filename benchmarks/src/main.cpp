@@ -145,7 +145,7 @@ int run(int argc, char** argv) {
     if (ctx.validation() != vk::Validation::Off)
         std::printf("note: validation is on; the timings measure the validation layer too\n");
 
-    FramePlan plan;
+    FrameCounts plan;
     if (o.quick) plan = {1, 4, 5000, 2};
     const int samples = o.reference_samples ? o.reference_samples : o.quick ? 64 : 1024;
     const int ground_px = o.quick ? 64 : 128;
@@ -157,7 +157,7 @@ int run(int argc, char** argv) {
                 static_cast<unsigned long long>(rep.bandwidth.bytes >> 20), rep.bandwidth.fill_gbps);
 
     if (wanted("frame")) {
-        rep.frame = run_whole_frame(ctx, frame_setting(o.quick), o.quick ? FramePlan{1, 4} : FramePlan{3, 20});
+        rep.frame = run_whole_frame(ctx, frame_setting(o.quick), o.quick ? FrameCounts{1, 4} : FrameCounts{3, 20});
         std::printf("whole frame %ux%u, sun map %ux%u (%s): median %.1f ms, p95 %.1f ms (CPU clock)\n",
                     rep.frame.setting.view_width, rep.frame.setting.view_height, rep.frame.map_w, rep.frame.map_h,
                     rep.frame.method.c_str(), rep.frame.wall.median, rep.frame.wall.p95);

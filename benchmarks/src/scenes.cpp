@@ -1,7 +1,7 @@
 #include "scenes.hpp"
-#include "komorebi/harness/sun_image_file.hpp"
 
 #include "komorebi/base/error.hpp"
+#include "komorebi/harness/sun_image_file.hpp"
 #include "komorebi/scene/procedural.hpp"
 
 #include <algorithm>

@@ -5,9 +5,9 @@
 // (alpha = 0.2666 deg) and move the plate to the height that gives the wanted r; the tree
 // keeps its height and scales the sun's angular radius instead.
 
-#include "plan/light_space.hpp"
 #include "komorebi/scene/scene.hpp"
 #include "komorebi/sun/shape.hpp"
+#include "plan/light_space.hpp"
 #include "sweep.hpp"
 
 #include <string>

@@ -1,9 +1,9 @@
 #include "skip_rows.hpp"
 
-#include "komorebi/base/error.hpp"
 #include "frame/dappled_light.hpp"
-#include "komorebi/harness/frame_submitter.hpp"
+#include "komorebi/base/error.hpp"
 #include "komorebi/graph/executor.hpp"
+#include "komorebi/harness/frame_submitter.hpp"
 #include "komorebi/harness/headless_renderer.hpp"
 #include "komorebi/komorebi.hpp"
 #include "komorebi/scene/procedural.hpp"
@@ -218,7 +218,7 @@ SkipRow reuse_row(const vk::Context& ctx, const scene::Scene& garden, const Dapp
     row.on = profile::summarize(on_ms);
     row.off = profile::summarize(off_ms);
     row.on_passes = reused_on == frames ? "none" : "some";
-    row.off_passes = "sun, kernel.sat_rows, kernel.sat_columns, kernel.sat, kernel.export";
+    row.off_passes = "sun, kernel.sat_rows, kernel.sat_columns, kernel.sat, visibility.export";
     row.note = "kmr::Module::record(), still wind: " + std::to_string(reused_on) + " of " + std::to_string(frames) +
                " frames reused with the rules on, " + std::to_string(reused_off) +
                " off; V equal bit for bit (reuse_test.cpp)";

@@ -27,7 +27,7 @@ struct MethodVariant {
     void apply(DappledSettings& settings) const;
 };
 
-/// The variants a slice runs: auto and every registered method (kernel_method.hpp) but
+/// The variants a slice runs: auto and every registered method (settings.hpp) but
 /// hard, the ones with a knob once per value (separable ranks, layered slab counts, PCSS
 /// tap counts; all of them where the slice is about them).
 std::vector<MethodVariant> method_variants(bool quick, const std::string& slice);
@@ -55,7 +55,7 @@ struct Setting {
 };
 
 /// How many frames to time.
-struct FramePlan {
+struct FrameCounts {
     int warmup = 3;
     int frames = 20;
     /// A run whose first frame's kernel takes longer than budget_ms / frames keeps only

@@ -9,7 +9,7 @@
 
 namespace kmr::bench {
 
-FrameResult run_whole_frame(const vk::Context& ctx, const FrameSetting& fs, const FramePlan& plan) {
+FrameResult run_whole_frame(const vk::Context& ctx, const FrameSetting& fs, const FrameCounts& plan) {
     const scene::Scene garden = scene::sample_garden();
     const sun::SunFrame sun = sun::make_sun_frame(fs.elevation_deg, fs.azimuth_deg);
     // Receivers: the shadow of everything above the ground (the ground casts nothing).

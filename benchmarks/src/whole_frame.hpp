@@ -9,6 +9,6 @@
 namespace kmr::bench {
 
 /// Renders plan.warmup frames, then plan.frames timed ones.
-FrameResult run_whole_frame(const vk::Context& ctx, const FrameSetting& setting, const FramePlan& plan);
+FrameResult run_whole_frame(const vk::Context& ctx, const FrameSetting& setting, const FrameCounts& plan);
 
 } // namespace kmr::bench

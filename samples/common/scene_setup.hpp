@@ -2,10 +2,10 @@
 // Helpers the sample programs share: loading the scene, fitting the receivers' rectangle
 // to the shadow footprint, and a default camera that frames the canopy and its spots.
 
-#include "plan/light_space.hpp"
 #include "komorebi/harness/lighting_pass.hpp"
 #include "komorebi/scene/scene.hpp"
 #include "komorebi/sun/frame.hpp"
+#include "plan/light_space.hpp"
 
 #include <string>
 

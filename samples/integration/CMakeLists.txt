@@ -1,9 +1,10 @@
 # Engine-integration samples: (a) inside the project's render graph, (b) a host that owns
-# its device and records its own command buffers. The host's ground shader includes the
-# public komorebi_visibility.glsl.
+# its device and records its own command buffers. Both create their device, images and
+# read-backs with plain Vulkan (host_vulkan_device.cpp, PNG through stb_image_write) and
+# use only the public API; the host's ground shader includes komorebi_visibility.glsl.
 komorebi_add_shaders(TARGET komorebi_integration_shaders SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/host_ground.comp
   INCLUDE_DIRS ${PROJECT_SOURCE_DIR}/shaders/common)
-add_library(komorebi_integration_common STATIC host_ground.cpp)
+add_library(komorebi_integration_common STATIC host_ground.cpp host_vulkan_device.cpp)
 target_link_libraries(komorebi_integration_common PUBLIC komorebi::core)
 komorebi_warnings(komorebi_integration_common)
 foreach(kind graph host)

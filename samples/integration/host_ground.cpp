@@ -1,7 +1,7 @@
 #include "host_ground.hpp"
 
+#include "host_vulkan_device.hpp"
 #include "komorebi/base/error.hpp"
-#include "komorebi/vk/check.hpp"
 
 #include <fstream>
 #include <vector>
@@ -34,32 +34,32 @@ HostGroundShader::HostGroundShader(VkDevice device, const std::string& spirv_pat
     VkDescriptorSetLayoutCreateInfo set_info{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO};
     set_info.bindingCount = 2;
     set_info.pBindings = bindings;
-    KMR_VK_CHECK(vkCreateDescriptorSetLayout(device, &set_info, nullptr, &set_layout_));
+    SAMPLE_VK_CHECK(vkCreateDescriptorSetLayout(device, &set_info, nullptr, &set_layout_));
     VkDescriptorPoolSize sizes[2] = {{VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1},
                                      {VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, 1}};
     VkDescriptorPoolCreateInfo pool_info{VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO};
     pool_info.maxSets = 1;
     pool_info.poolSizeCount = 2;
     pool_info.pPoolSizes = sizes;
-    KMR_VK_CHECK(vkCreateDescriptorPool(device, &pool_info, nullptr, &pool_));
+    SAMPLE_VK_CHECK(vkCreateDescriptorPool(device, &pool_info, nullptr, &pool_));
     VkDescriptorSetAllocateInfo alloc{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_ALLOCATE_INFO};
     alloc.descriptorPool = pool_;
     alloc.descriptorSetCount = 1;
     alloc.pSetLayouts = &set_layout_;
-    KMR_VK_CHECK(vkAllocateDescriptorSets(device, &alloc, &set_));
+    SAMPLE_VK_CHECK(vkAllocateDescriptorSets(device, &alloc, &set_));
     VkPushConstantRange range{VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(Push)};
     VkPipelineLayoutCreateInfo layout_info{VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO};
     layout_info.setLayoutCount = 1;
     layout_info.pSetLayouts = &set_layout_;
     layout_info.pushConstantRangeCount = 1;
     layout_info.pPushConstantRanges = &range;
-    KMR_VK_CHECK(vkCreatePipelineLayout(device, &layout_info, nullptr, &layout_));
+    SAMPLE_VK_CHECK(vkCreatePipelineLayout(device, &layout_info, nullptr, &layout_));
     const std::vector<uint32_t> code = read_spirv(spirv_path);
     VkShaderModuleCreateInfo module_info{VK_STRUCTURE_TYPE_SHADER_MODULE_CREATE_INFO};
     module_info.codeSize = code.size() * 4;
     module_info.pCode = code.data();
     VkShaderModule module = VK_NULL_HANDLE;
-    KMR_VK_CHECK(vkCreateShaderModule(device, &module_info, nullptr, &module));
+    SAMPLE_VK_CHECK(vkCreateShaderModule(device, &module_info, nullptr, &module));
     VkComputePipelineCreateInfo info{VK_STRUCTURE_TYPE_COMPUTE_PIPELINE_CREATE_INFO};
     info.stage = {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO,
                   nullptr,
@@ -71,11 +71,11 @@ HostGroundShader::HostGroundShader(VkDevice device, const std::string& spirv_pat
     info.layout = layout_;
     VkResult r = vkCreateComputePipelines(device, VK_NULL_HANDLE, 1, &info, nullptr, &pipeline_);
     vkDestroyShaderModule(device, module, nullptr);
-    KMR_VK_CHECK(r);
+    SAMPLE_VK_CHECK(r);
     VkSamplerCreateInfo sampler{VK_STRUCTURE_TYPE_SAMPLER_CREATE_INFO};
     sampler.magFilter = sampler.minFilter = VK_FILTER_LINEAR;
     sampler.addressModeU = sampler.addressModeV = sampler.addressModeW = VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE;
-    KMR_VK_CHECK(vkCreateSampler(device, &sampler, nullptr, &sampler_));
+    SAMPLE_VK_CHECK(vkCreateSampler(device, &sampler, nullptr, &sampler_));
 }
 
 HostGroundShader::~HostGroundShader() {

@@ -1,19 +1,20 @@
-// Integration sample (a): Komorebi inside the project's render graph. The host declares
-// its own pass that samples the module's visibility through komorebi_visibility.glsl and
-// shades a ground raster, then writes it as PNG.
+// Integration sample (a): Komorebi inside the project's render graph, on a device the host
+// created. The host declares its own pass that samples the module's visibility through
+// komorebi_visibility.glsl and shades a ground raster, then writes it as PNG.
 //   komorebi-integration-graph [--out FILE.png] [--frames N]    exit 0, 2 bad arguments, 1 run time
 
 #include "host_ground.hpp"
+#include "host_vulkan_device.hpp"
 #include "komorebi/base/error.hpp"
-#include "komorebi/image_io.hpp"
+#include "komorebi/graph/executor.hpp"
+#include "komorebi/graph/graph.hpp"
 #include "komorebi/komorebi.hpp"
 #include "komorebi/scene/procedural.hpp"
-#include "komorebi/vk/check.hpp"
-#include "komorebi/vk/transfer.hpp"
+#include "komorebi/vk/context.hpp" // only to hand graph::Executor the host's device
 
 #include <cstdio>
-#include <cstring>
 #include <string>
+#include <vector>
 
 namespace {
 
@@ -31,71 +32,76 @@ int run(int argc, char** argv) {
         else
             throw InputError("unknown argument '" + a + "' (use --out FILE.png, --frames N)");
     }
-    vk::Context ctx(vk::ContextOptions{"komorebi-integration-graph"});
-    const GroundRect rect{-4.5, -7, -1.5, -4}; // under the maple of the sample garden
-    const glm::dvec3 origin(-3, 0, -5.5);
-    Module komorebi(ctx, scene::sample_garden(), sun::ShapeDesc{}, origin);
-    samples::HostGroundShader host(ctx.device(), KOMOREBI_SAMPLE_SPIRV_DIR "/host_ground.comp.spv");
-    vk::Image target(ctx, {512, 512, VK_FORMAT_R8G8B8A8_UNORM,
-                           VK_IMAGE_USAGE_STORAGE_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT, 1, "host.ground"});
-    graph::Executor executor(ctx);
-    VkCommandPool pool = VK_NULL_HANDLE;
-    VkCommandPoolCreateInfo pool_info{VK_STRUCTURE_TYPE_COMMAND_POOL_CREATE_INFO};
-    pool_info.queueFamilyIndex = ctx.queue_family();
-    KMR_VK_CHECK(vkCreateCommandPool(ctx.device(), &pool_info, nullptr, &pool));
+    samples::HostDevice host("validation"); // the host's instance, messenger and device
+    {
+        const GroundRect rect{-4.5, -7, -1.5, -4}; // under the maple of the sample garden
+        const glm::dvec3 origin(-3, 0, -5.5);
+        Module komorebi(host.host_vulkan(), scene::sample_garden(), sun::ShapeDesc{}, origin);
+        samples::HostGroundShader shader(host.device(), KOMOREBI_SAMPLE_SPIRV_DIR "/host_ground.comp.spv");
+        const VkImageUsageFlags usage = VK_IMAGE_USAGE_STORAGE_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT;
+        samples::HostImage target(host, 512, 512, VK_FORMAT_R8G8B8A8_UNORM, usage);
+        // graph::Executor runs on a vk::Context; this one borrows the host's objects.
+        const vk::Context ctx(host.host_vulkan());
+        graph::Executor executor(ctx);
+        VkCommandPool pool = VK_NULL_HANDLE;
+        VkCommandPoolCreateInfo pool_info{VK_STRUCTURE_TYPE_COMMAND_POOL_CREATE_INFO};
+        pool_info.queueFamilyIndex = host.queue_family();
+        SAMPLE_VK_CHECK(vkCreateCommandPool(host.device(), &pool_info, nullptr, &pool));
 
-    for (uint32_t f = 0; f < frames; ++f) {
-        DappledSettings s;
-        s.sun_elevation_deg = 60;
-        s.sun_azimuth_deg = 180;
-        s.receivers = rect;
-        s.ground_texel = rect.width() / 512;
-        graph::RenderGraph g;
-        const Module::GraphFrame frame = komorebi.add_to_graph(g, s);
-        graph::ImportedImage imp{
-            target.handle(),
-            target.view(),
-            {512, 512, VK_FORMAT_R8G8B8A8_UNORM, 1, target.desc().usage},
-            {},
-            {VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_READ_BIT, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL}};
-        graph::ImageHandle ground = g.import_image("host.ground", imp);
-        // The host's own pass, declared like any other: it samples the module's output.
-        struct HostData {
-            graph::ImageHandle visibility, ground;
-        };
-        const HostData& h = g.add_pass<HostData>(
-            "host_ground", graph::PassKind::Compute,
-            [&](graph::PassBuilder& b, HostData& d) {
-                d.visibility = b.sample(frame.visibility, graph::Shader::Compute);
-                d.ground = b.write_storage(ground);
-            },
-            [&, lighting = static_cast<Module::Lighting>(frame)](const HostData& d, graph::PassContext& c) {
-                host.dispatch(c.cmd(), lighting, komorebi.scene().origin(), rect, c.view(d.visibility),
-                              c.view(d.ground), {512, 512});
-            });
-        g.mark_output(h.ground);
-        VkCommandBuffer cmd = VK_NULL_HANDLE;
-        VkCommandBufferAllocateInfo alloc{VK_STRUCTURE_TYPE_COMMAND_BUFFER_ALLOCATE_INFO, nullptr, pool,
-                                          VK_COMMAND_BUFFER_LEVEL_PRIMARY, 1};
-        KMR_VK_CHECK(vkAllocateCommandBuffers(ctx.device(), &alloc, &cmd));
-        VkCommandBufferBeginInfo begin{VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO};
-        KMR_VK_CHECK(vkBeginCommandBuffer(cmd, &begin));
-        executor.execute(executor.compile(g), cmd);
-        KMR_VK_CHECK(vkEndCommandBuffer(cmd));
-        VkSubmitInfo submit{VK_STRUCTURE_TYPE_SUBMIT_INFO};
-        submit.commandBufferCount = 1;
-        submit.pCommandBuffers = &cmd;
-        KMR_VK_CHECK(vkQueueSubmit(ctx.queue(), 1, &submit, VK_NULL_HANDLE));
-        KMR_VK_CHECK(vkQueueWaitIdle(ctx.queue()));
-        vkFreeCommandBuffers(ctx.device(), pool, 1, &cmd);
+        for (uint32_t f = 0; f < frames; ++f) {
+            DappledSettings s;
+            s.sun_elevation_deg = 60;
+            s.sun_azimuth_deg = 180;
+            s.receivers = rect;
+            s.ground_texel = rect.width() / 512;
+            graph::RenderGraph g;
+            const Module::GraphFrame frame = komorebi.add_to_graph(g, s);
+            graph::ImportedImage imp{
+                target.image(),
+                target.view(),
+                {512, 512, VK_FORMAT_R8G8B8A8_UNORM, 1, usage},
+                {},
+                {VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_READ_BIT, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL}};
+            graph::ImageHandle ground = g.import_image("host.ground", imp);
+            // The host's own pass, declared like any other: it samples the module's output.
+            struct HostData {
+                graph::ImageHandle visibility, ground;
+            };
+            const HostData& h = g.add_pass<HostData>(
+                "host_ground", graph::PassKind::Compute,
+                [&](graph::PassBuilder& b, HostData& d) {
+                    d.visibility = b.sample(frame.visibility, graph::Shader::Compute);
+                    d.ground = b.write_storage(ground);
+                },
+                [&, lighting = static_cast<Module::Lighting>(frame)](const HostData& d, graph::PassContext& c) {
+                    shader.dispatch(c.cmd(), lighting, origin, rect, c.view(d.visibility), c.view(d.ground),
+                                    {512, 512});
+                });
+            g.mark_output(h.ground);
+            VkCommandBuffer cmd = VK_NULL_HANDLE;
+            VkCommandBufferAllocateInfo alloc{VK_STRUCTURE_TYPE_COMMAND_BUFFER_ALLOCATE_INFO, nullptr, pool,
+                                              VK_COMMAND_BUFFER_LEVEL_PRIMARY, 1};
+            SAMPLE_VK_CHECK(vkAllocateCommandBuffers(host.device(), &alloc, &cmd));
+            VkCommandBufferBeginInfo begin{VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO};
+            SAMPLE_VK_CHECK(vkBeginCommandBuffer(cmd, &begin));
+            executor.execute(executor.compile(g), cmd);
+            SAMPLE_VK_CHECK(vkEndCommandBuffer(cmd));
+            VkSubmitInfo submit{VK_STRUCTURE_TYPE_SUBMIT_INFO};
+            submit.commandBufferCount = 1;
+            submit.pCommandBuffers = &cmd;
+            SAMPLE_VK_CHECK(vkQueueSubmit(host.queue(), 1, &submit, VK_NULL_HANDLE));
+            SAMPLE_VK_CHECK(vkQueueWaitIdle(host.queue()));
+            vkFreeCommandBuffers(host.device(), pool, 1, &cmd);
+        }
+        vkDestroyCommandPool(host.device(), pool, nullptr);
+        const std::vector<uint8_t> rgba =
+            samples::download_rgba8(host, target.image(), 512, 512, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
+                                    VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_NONE);
+        samples::write_png(out, 512, 512, rgba.data());
     }
-    const std::vector<uint8_t> rgba = vk::download_image(
-        ctx, target, {VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_NONE});
-    write_png(out, 512, 512, rgba.data());
-    vkDestroyCommandPool(ctx.device(), pool, nullptr);
     std::printf("komorebi %s inside the render graph: wrote %s, validation messages %u\n", version_string(),
-                out.c_str(), ctx.messages().total());
-    return ctx.messages().total() == 0 ? 0 : 1;
+                out.c_str(), host.messages());
+    return host.messages() == 0 ? 0 : 1;
 }
 
 } // namespace

@@ -5,9 +5,9 @@
 
 #include "komorebi/base/error.hpp"
 #include "komorebi/harness/headless_renderer.hpp"
-#include "komorebi/settings.hpp"
 #include "komorebi/reference/reference.hpp"
 #include "komorebi/scene/gltf.hpp"
+#include "komorebi/settings.hpp"
 #include "komorebi/vk/context.hpp"
 #include "render_options.hpp"
 #include "scene_setup.hpp"

@@ -1,7 +1,7 @@
 #include "render_options.hpp"
-#include "komorebi/harness/sun_image_file.hpp"
 
 #include "komorebi/base/error.hpp"
+#include "komorebi/harness/sun_image_file.hpp"
 #include "option_values.hpp"
 
 #include <CLI/CLI.hpp>

@@ -3,10 +3,10 @@
 // komorebi-render's command line, parsed and validated. The contract is fixed (see
 // README.md): other tools call it exactly.
 
-#include "plan/view_footprint.hpp"
 #include "komorebi/settings.hpp"
-#include "plan/light_space.hpp"
 #include "komorebi/sun/shape.hpp"
+#include "plan/light_space.hpp"
+#include "plan/view_footprint.hpp"
 
 #include <cstdint>
 #include <optional>

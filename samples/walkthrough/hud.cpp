@@ -59,7 +59,7 @@ UniqueRenderPass make_render_pass(VkDevice device, VkFormat format) {
     return UniqueRenderPass(device, pass);
 }
 
-/// auto, then every registered method (kernel_method.hpp).
+/// auto, then every registered method (settings.hpp).
 std::vector<KernelMethod> method_choices() {
     std::vector<KernelMethod> methods{KernelMethod::Auto};
     for (const KernelMethodInfo& m : kernel_methods())

@@ -4,8 +4,8 @@
 // dynamic rendering, so the HUD draws in its own graph pass ("hud") through a small
 // VkRenderPass that loads the lit picture and draws over it.
 
-#include "frame_stats.hpp"
 #include "frame/dappled_light.hpp"
+#include "frame_stats.hpp"
 #include "komorebi/graph/graph.hpp"
 #include "komorebi/vk/unique.hpp"
 #include "walk_settings.hpp"

@@ -2,9 +2,9 @@
 // komorebi-walkthrough's command line, parsed and validated (user errors are
 // kmr::InputError, exit code 2).
 
-#include "plan/view_footprint.hpp"
 #include "komorebi/settings.hpp"
 #include "komorebi/sun/solar_position.hpp"
+#include "plan/view_footprint.hpp"
 
 #include <cstdint>
 #include <optional>

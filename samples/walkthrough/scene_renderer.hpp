@@ -4,11 +4,11 @@
 // caller's colour target (kmr::add_lit_view), as a host drives the module.
 // Shared by the window and --headless, so both draw the same pictures.
 
-#include "plan/view_footprint.hpp"
-#include "komorebi/komorebi.hpp"
 #include "komorebi/harness/lighting_pass.hpp"
+#include "komorebi/komorebi.hpp"
 #include "komorebi/scene/scene.hpp"
 #include "komorebi/sun/shape.hpp"
+#include "plan/view_footprint.hpp"
 
 #include <memory>
 

@@ -1,4 +1,5 @@
 #include "sun_setup.hpp"
+
 #include "komorebi/harness/sun_image_file.hpp"
 
 #include <algorithm>

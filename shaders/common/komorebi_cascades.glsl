@@ -25,6 +25,7 @@
 #ifndef KOMOREBI_CASCADES_GLSL
 #define KOMOREBI_CASCADES_GLSL
 
+#include "komorebi/limits.h"
 #include "light_space.glsl"
 
 #ifndef KOMOREBI_CASCADE_SET
@@ -129,7 +130,7 @@ float komorebi_off_ground_visibility(LightSpaceGpu ls, sampler2D sun_map, sample
     float texel = ls.L_texel.w;
     float bias = 1.5 * texel + 0.01; // metres along L: the receiver's own surface
     vec2 gradient = komorebi_plane_gradient(ls, normal);
-    float search = clamp((ls.map.w - d) * tan_alpha / texel, 1.0, 127.0);
+    float search = clamp((ls.map.w - d) * tan_alpha / texel, 1.0, float(KOMOREBI_MAX_KERNEL_RADIUS));
 
     float blockers = 0.0, depth_sum = 0.0;
     for (int i = 0; i < kKomorebiSearchTaps; ++i) {
@@ -221,7 +222,7 @@ float komorebi_slab_visibility(LightSpaceGpu ls, vec4 slabs, vec3 l, float heigh
     float texel = ls.L_texel.w;
     float bias = 1.5 * texel + 0.01; // as komorebi_off_ground_visibility
     vec2 gradient = komorebi_plane_gradient(ls, normal);
-    float search = clamp((ls.map.w - d) * tan_alpha / texel, 1.0, 127.0);
+    float search = clamp((ls.map.w - d) * tan_alpha / texel, 1.0, float(KOMOREBI_MAX_KERNEL_RADIUS));
     int count = int(slabs.z);
     int own = clamp(int(floor((height - slabs.x) * slabs.y)), 0, count - 1);
 

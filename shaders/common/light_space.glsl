@@ -1,4 +1,4 @@
-// The sun-map frame (engine/komorebi/light_space.hpp) as the shaders see it. Positions
+// The sun-map frame (kmr::LightSpace, komorebi/results.hpp; fitted in engine/komorebi/src/plan/light_space.hpp) as the shaders see it. Positions
 // are relative to the local origin. Columns grow along +R, rows along -U.
 #ifndef KOMOREBI_LIGHT_SPACE_GLSL
 #define KOMOREBI_LIGHT_SPACE_GLSL

@@ -8,11 +8,12 @@
 #ifndef KOMOREBI_SUN_KERNEL_GLSL
 #define KOMOREBI_SUN_KERNEL_GLSL
 
+#include "komorebi/limits.h"
 #include "light_space.glsl"
 #include "sat_layout.glsl"
 
 const float kFixedOne = 65535.0;
-const int kMaxRadius = 127;
+const int kMaxRadius = KOMOREBI_MAX_KERNEL_RADIUS;
 
 layout(set = 0, binding = 0, rgba32ui) uniform readonly uimage2D sat; // transposed: sat_texel()
 

@@ -106,12 +106,12 @@ def main():
     # The glade frame pass by pass: the sun rasters, a kernel and the per-pixel pass, each
     # timed by the clock, and the bytes they write.
     passes = {r["pass"]: r for r in j.get("view_passes", [])}
-    for name in ("sun", "kernel.view_tiles", "view_visibility"):
+    for name in ("sun", "view_tiles", "view_visibility"):
         if name not in passes:
             fail(f"bench.json view_passes lacks '{name}': has {sorted(passes)}")
         if not passes[name]["clock_ms_median"] > 0 or not passes[name]["mib_written"] > 0:
             fail(f"view pass '{name}' has no clock time or writes nothing: {passes[name]}")
-    if not any(p.startswith("kernel.") and p != "kernel.view_tiles" for p in passes):
+    if not any(p.startswith("kernel.") for p in passes):
         fail(f"bench.json view_passes has no kernel: {sorted(passes)}")
 
     section = open(os.path.join(out, "BENCHMARKS.section.md")).read()

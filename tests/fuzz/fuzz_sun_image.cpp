@@ -4,8 +4,8 @@
 // non-negative kernel weights summing to 1.
 
 #include "fuzz_input_file.hpp"
-#include "komorebi/harness/sun_image_file.hpp"
 #include "komorebi/base/error.hpp"
+#include "komorebi/harness/sun_image_file.hpp"
 #include "komorebi/sun/shape.hpp"
 
 #include <cmath>

@@ -1,4 +1,4 @@
-komorebi_add_test(NAME komorebi_unit_tests SOURCES light_space_test.cpp choose_method_test.cpp
+komorebi_add_test(NAME komorebi_unit_tests SOURCES light_space_test.cpp choose_method_test.cpp frame_plan_test.cpp
   LIBS komorebi::harness LABELS unit)
 komorebi_add_test(NAME komorebi_physics_tests SOURCES open_sky_test.cpp pinhole_test.cpp orientation_test.cpp
   methods_test.cpp separable_test.cpp layered_test.cpp LIBS komorebi::harness komorebi::reference LABELS vk)
@@ -8,7 +8,7 @@ komorebi_add_test(NAME komorebi_physics_tests SOURCES open_sky_test.cpp pinhole_
 # forward_cascades.frag builds the public cascade include as a host's forward shader would.
 komorebi_add_shaders(TARGET komorebi_accuracy_test_shaders SOURCES shaders/sat_gather_boxes.comp
   shaders/forward_cascades.frag
-  INCLUDE_DIRS ${PROJECT_SOURCE_DIR}/shaders ${PROJECT_SOURCE_DIR}/shaders/common)
+  INCLUDE_DIRS ${PROJECT_SOURCE_DIR}/shaders ${PROJECT_SOURCE_DIR}/shaders/common ${PROJECT_SOURCE_DIR}/engine/komorebi/include)
 komorebi_add_test(NAME komorebi_accuracy_tests
   SOURCES accuracy_test.cpp sat_precision_test.cpp materials_test.cpp
   LIBS komorebi::harness komorebi::reference LABELS vk)

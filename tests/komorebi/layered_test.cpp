@@ -6,10 +6,10 @@
 
 #include "gpu_test.hpp"
 #include "komorebi/base/error.hpp"
-#include "plan/choose_method.hpp"
-#include "plan/slabs.hpp"
 #include "komorebi/reference/reference.hpp"
 #include "method_checks.hpp"
+#include "plan/choose_method.hpp"
+#include "plan/slabs.hpp"
 
 #include <chrono>
 #include <cmath>

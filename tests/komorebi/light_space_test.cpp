@@ -1,6 +1,6 @@
 #include "komorebi/base/error.hpp"
-#include "plan/view_footprint.hpp"
 #include "plan/light_space.hpp"
+#include "plan/view_footprint.hpp"
 
 #include <cmath>
 #include <gtest/gtest.h>

@@ -2,9 +2,9 @@
 // The scene and view the receiver tests share: the sample maple on a 20 m ground plane,
 // seen at eye level from south-east of its trunk.
 
-#include "plan/view_footprint.hpp"
 #include "komorebi/harness/headless_renderer.hpp"
 #include "komorebi/scene/procedural.hpp"
+#include "plan/view_footprint.hpp"
 
 namespace kmr::test {
 

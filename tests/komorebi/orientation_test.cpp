@@ -5,8 +5,8 @@
 // against that mapping, for suns in the south, north and east at 35 degrees.
 
 #include "gpu_test.hpp"
-#include "komorebi/harness/sun_image_file.hpp"
 #include "ground_harness.hpp"
+#include "komorebi/harness/sun_image_file.hpp"
 #include "komorebi/scene/procedural.hpp"
 #include "komorebi/sun/frame.hpp"
 

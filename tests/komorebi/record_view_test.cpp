@@ -6,11 +6,11 @@
 
 #include "gpu_test.hpp"
 #include "komorebi/base/error.hpp"
-#include "passes/copy_pass.hpp"
 #include "komorebi/harness/frame_submitter.hpp"
 #include "komorebi/komorebi.hpp"
 #include "komorebi/vk/transfer.hpp"
 #include "maple_scene.hpp"
+#include "passes/copy_pass.hpp"
 
 #include <cstring>
 #include <gtest/gtest.h>

@@ -5,13 +5,13 @@
 
 #include "gpu_test.hpp"
 #include "komorebi/graph/executor.hpp"
-#include "passes/copy_pass.hpp"
-#include "passes/sun_kernel_pass.hpp"
-#include "komorebi/vk/resources.hpp"
 #include "komorebi/harness/frame_submitter.hpp"
 #include "komorebi/komorebi.hpp"
 #include "komorebi/scene/procedural.hpp"
+#include "komorebi/vk/resources.hpp"
 #include "komorebi/vk/transfer.hpp"
+#include "passes/copy_pass.hpp"
+#include "passes/sun_kernel_pass.hpp"
 
 #include <algorithm>
 #include <cstring>

@@ -10,11 +10,11 @@
 #include "gpu_test.hpp"
 #include "komorebi/base/error.hpp"
 #include "komorebi/gpu_types.hpp"
-#include "passes/sun_kernel_pass.hpp"
 #include "komorebi/vk/check.hpp"
 #include "komorebi/vk/context.hpp"
 #include "komorebi/vk/resources.hpp"
 #include "komorebi/vk/transfer.hpp"
+#include "passes/sun_kernel_pass.hpp"
 
 #include <cmath>
 #include <cstdio>

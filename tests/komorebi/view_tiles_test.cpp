@@ -48,13 +48,13 @@ TEST_F(GpuTest, TilesTheViewDoesNotReadAreSkippedAndChangeNothing) {
         HeadlessRequest r = eye_level_request(method);
         r.reuse_unchanged = true;
         const HeadlessResult whole = renderer.run(r);
-        EXPECT_FALSE(has_pass(whole, "kernel.view_tiles")) << whole.graph_text;
+        EXPECT_FALSE(has_pass(whole, "view_tiles")) << whole.graph_text;
         EXPECT_EQ(whole.tiles.unseen, 0u);
 
         // Computed for this frame alone: only the tiles the view reads.
         r.reuse_unchanged = false;
         const HeadlessResult seen = renderer.run(r);
-        ASSERT_TRUE(has_pass(seen, "kernel.view_tiles")) << seen.graph_text;
+        ASSERT_TRUE(has_pass(seen, "view_tiles")) << seen.graph_text;
         EXPECT_EQ(seen.view.levels_reused, 0u);
         EXPECT_EQ(largest_difference(whole, seen), 0.0f) << "the view reads no tile it skipped";
         std::printf("%s: level 0 tiles unseen %.0f %%\n", kernel_method_name(method),
@@ -63,7 +63,7 @@ TEST_F(GpuTest, TilesTheViewDoesNotReadAreSkippedAndChangeNothing) {
         HeadlessRequest every = r;
         every.cascades.skip_unseen_tiles = false;
         const HeadlessResult all = renderer.run(every);
-        EXPECT_FALSE(has_pass(all, "kernel.view_tiles")) << all.graph_text;
+        EXPECT_FALSE(has_pass(all, "view_tiles")) << all.graph_text;
         EXPECT_EQ(all.tiles.unseen, 0u);
         EXPECT_EQ(largest_difference(whole, all), 0.0f);
         if (method == KernelMethod::Sat) { // level 0's classes: sat keeps them in DappledFrame::tiles

@@ -1,8 +1,8 @@
 // A plate with a small square hole: the spot on the ground against the flat-ground geometry of
 // docs/design.md#spot-on-flat-ground (centre, energy, ellipse moments) and its orientation
 // (the letter F, docs/design.md#orientation).
-#include "komorebi/reference/reference.hpp"
 #include "komorebi/harness/sun_image_file.hpp"
+#include "komorebi/reference/reference.hpp"
 #include "plates.hpp"
 
 #include <cmath>

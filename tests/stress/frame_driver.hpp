@@ -4,10 +4,10 @@
 // light-space V) besides the ground map, so invariants are checked on each pass's output,
 // not only the last one.
 
-#include "komorebi/harness/frame_submitter.hpp"
 #include "komorebi/graph/executor.hpp"
-#include "komorebi/komorebi.hpp"
+#include "komorebi/harness/frame_submitter.hpp"
 #include "komorebi/harness/lighting_pass.hpp"
+#include "komorebi/komorebi.hpp"
 #include "komorebi/vk/context.hpp"
 #include "komorebi/vk/resources.hpp"
 #include "komorebi/vk/transfer.hpp"

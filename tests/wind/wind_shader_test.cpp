@@ -6,11 +6,11 @@
 #include "gpu_test.hpp"
 #include "komorebi/base/error.hpp"
 #include "komorebi/scene/procedural.hpp"
+#include "komorebi/settings.hpp"
 #include "komorebi/vk/check.hpp"
 #include "komorebi/vk/pipeline.hpp"
 #include "komorebi/vk/resources.hpp"
 #include "komorebi/vk/transfer.hpp"
-#include "komorebi/settings.hpp"
 
 #include <algorithm>
 #include <cmath>

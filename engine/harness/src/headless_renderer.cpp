@@ -1,12 +1,12 @@
 #include "komorebi/harness/headless_renderer.hpp"
 
-#include "passes/copy_pass.hpp"
-#include "komorebi/harness/frame_submitter.hpp"
 #include "komorebi/graph/dump.hpp"
 #include "komorebi/graph/executor.hpp"
+#include "komorebi/harness/frame_submitter.hpp"
 #include "komorebi/vk/check.hpp"
 #include "komorebi/vk/context.hpp"
 #include "komorebi/vk/transfer.hpp"
+#include "passes/copy_pass.hpp"
 
 #include <chrono>
 #include <cstring>
@@ -125,7 +125,7 @@ struct HeadlessRenderer::Impl {
             }
             any_output = true;
         }
-        if (!any_output) { // the light-space map alone (kernel.export keeps it)
+        if (!any_output) { // the light-space map alone (visibility.export keeps it)
             frame = module.add_to_graph(g, r.settings).passes;
             if (read_tiles && frame.tiles.valid()) add_tiles_readback(g, frame);
         }

@@ -1,10 +1,10 @@
 #include "komorebi/harness/lighting_pass.hpp"
 
-#include "module/module_access.hpp"
-
 #include "komorebi/vk/check.hpp"
 #include "komorebi/vk/context.hpp"
 #include "komorebi/vk/transfer.hpp"
+#include "module/module_access.hpp"
+#include "passes/caster_draws.hpp"
 
 #include <cstring>
 
@@ -90,20 +90,13 @@ void LightingPass::draw(VkCommandBuffer cmd, const vk::Pipeline& pipeline, uint6
     const FrameUniforms u{in.wind, glm::vec4(mask ? 1.0f : 0.0f, 0, 0, 0)};
     std::memcpy(ubo.mapped(), &u, sizeof u);
 
-    VkViewport viewport{0, 0, float(extent.width), float(extent.height), 0, 1};
-    VkRect2D scissor{{0, 0}, extent};
-    vkCmdSetViewport(cmd, 0, 1, &viewport);
-    vkCmdSetScissor(cmd, 0, 1, &scissor);
-    VkDeviceSize offset = 0;
-    VkBuffer vb = scene.vertices().handle();
-    vkCmdBindVertexBuffers(cmd, 0, 1, &vb, &offset);
-    vkCmdBindIndexBuffer(cmd, scene.indices().handle(), 0, VK_INDEX_TYPE_UINT32);
+    set_full_viewport(cmd, extent);
 
     // Positions on the GPU are relative to the scene's local origin; the two pipelines must
     // get the very same matrix (depth EQUAL).
     LightingPush push{};
-    push.view_proj = glm::mat4(
-        view_projection(in.camera, double(extent.width) / double(extent.height), kReversedZ, scene.origin()));
+    push.view_proj =
+        glm::mat4(view_projection(in.camera, double(extent.width) / double(extent.height), kReversedZ, scene.origin()));
     push.sun_dir_scale = glm::vec4(glm::vec3(in.sun_direction), in.sun_active ? in.sun_scale : 0.0f);
 
     VkDescriptorImageInfo v{nearest_.get(), mask ? mask : dummy_.view(), VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
@@ -113,20 +106,14 @@ void LightingPass::draw(VkCommandBuffer cmd, const vk::Pipeline& pipeline, uint6
     frame_write.descriptorCount = 1;
     frame_write.descriptorType = VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER;
     frame_write.pBufferInfo = &frame;
-    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline.pipeline.get());
-    for (const GpuDraw& draw : scene.draws()) {
-        VkDescriptorImageInfo tex{scene.sampler(), scene.texture_view(draw.texture),
-                                  VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
-        ctx_.push_descriptors(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline.layout.get(), 0,
-                              {image_write(0, &tex), image_write(1, &v), frame_write});
-        push.material = {draw.material.alpha_mode, draw.material.alpha_cutoff, draw.material.base_alpha,
-                         draw.material.has_texture};
+    const VkWriteDescriptorSet writes[] = {image_write(1, &v), frame_write};
+    draw_casters(ctx_, cmd, scene, pipeline, scene.all_draws(), writes, [&](const GpuDraw& draw) {
+        push.material = material_constants(draw.material);
         push.base_color =
             glm::vec4(glm::vec3(draw.material.base_color), in.curve == DisplayCurve::ThesisGamma ? 1.0f : 0.0f);
         vkCmdPushConstants(cmd, pipeline.layout.get(), VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, 0,
                            sizeof push, &push);
-        vkCmdDrawIndexed(cmd, draw.index_count, 1, draw.first_index, draw.vertex_offset, 0);
-    }
+    });
 }
 
 graph::ImageHandle LightingPass::add_depth(graph::RenderGraph& graph, VkExtent2D extent, const LightingInputs& inputs,

@@ -74,7 +74,8 @@ int require_image(const SunImage& image) {
                          "x" + std::to_string(n) + " wanted");
     double total = 0.0;
     for (float y : image.luminance) {
-        if (!std::isfinite(y) || y < 0.0f) throw InputError("image: pixel values must be finite and >= 0 (linear radiance)");
+        if (!std::isfinite(y) || y < 0.0f)
+            throw InputError("image: pixel values must be finite and >= 0 (linear radiance)");
         total += y;
     }
     if (!(total > 0.0)) throw InputError("image: is all black; some pixel must be > 0");

@@ -1,20 +1,25 @@
-// Fits the module's light space for a noon sun and checks the installed GLSL include is
-// where the package says. Exit 0 on success. Includes the whole integration API
-// (komorebi/komorebi.hpp), so every public header compiles in a consumer's build.
+// A host's first build against the installed package: it includes only the integration API
+// (komorebi/komorebi.hpp) and links komorebi::komorebi, so every public header compiles and
+// the static libraries link in a consumer's build with nothing else found. Runs the API's
+// CPU-side parts (no device needed) and checks the installed GLSL includes are where the
+// package says. Exit 0 on success.
 #include "komorebi/komorebi.hpp"
-#include "plan/light_space.hpp"
-#include "komorebi/sun/frame.hpp"
 
 #include <cstdio>
 #include <filesystem>
 
 int main() {
-    kmr::LightSpaceRequest q;
-    q.sun = kmr::sun::make_sun_frame(60.0, 180.0);
-    q.receivers = {-2, -2, 2, 2};
-    q.ground_texel = 0.01;
-    const kmr::LightSpace ls = kmr::fit_light_space(q);
-    const bool glsl = std::filesystem::exists(std::filesystem::path(KOMOREBI_GLSL_DIR) / "komorebi_visibility.glsl");
-    std::printf("consumer: sun map %ux%u, glsl include %s\n", ls.width, ls.height, glsl ? "found" : "missing");
-    return ls.width > 0 && glsl ? 0 : 1;
+    const kmr::WindGpu wind = kmr::make_wind_gpu(kmr::WindSettings{}, 1.0);
+    kmr::DappledSettings a, b;
+    a.wind = wind;
+    b.wind = kmr::make_wind_gpu(kmr::WindSettings{}, 2.0);
+    const bool wind_moves = !kmr::same_visibility_inputs(a, b);
+    const bool method = kmr::parse_kernel_method("layered") == kmr::KernelMethod::Layered;
+    const std::filesystem::path glsl(KOMOREBI_GLSL_DIR);
+    const bool includes = std::filesystem::exists(glsl / "komorebi_cascades.glsl") &&
+                          std::filesystem::exists(glsl / "komorebi_visibility.glsl") &&
+                          std::filesystem::exists(glsl / "komorebi" / "limits.h");
+    std::printf("consumer: komorebi %s, wind %s, method %s, glsl includes %s\n", kmr::version_string(),
+                wind_moves ? "moves" : "still", method ? "parsed" : "wrong", includes ? "found" : "missing");
+    return wind_moves && method && includes ? 0 : 1;
 }

@@ -9,10 +9,11 @@
 
 namespace kmr {
 
-inline constexpr int kMaxLevels = KOMOREBI_MAX_LEVELS;               ///< cascade levels of a view
-inline constexpr int kMaxSlabs = KOMOREBI_MAX_SLABS;                 ///< layered's height slabs
+inline constexpr int kMaxLevels = KOMOREBI_MAX_LEVELS;                 ///< cascade levels of a view
+inline constexpr int kMaxSlabs = KOMOREBI_MAX_SLABS;                   ///< layered's height slabs
+inline constexpr int kMaxKernelRadius = KOMOREBI_MAX_KERNEL_RADIUS;    ///< texels of the widest sun kernel
 inline constexpr uint32_t kFramesInFlight = KOMOREBI_FRAMES_IN_FLIGHT; ///< frames a host may have in flight
-inline constexpr double kWindPeriod = KOMOREBI_WIND_PERIOD;          ///< seconds after which the wind repeats
+inline constexpr double kWindPeriod = KOMOREBI_WIND_PERIOD;            ///< seconds after which the wind repeats
 
 /// shaders/common/light_space.glsl: LightSpaceGpu (64 bytes).
 struct LightSpaceGpu {

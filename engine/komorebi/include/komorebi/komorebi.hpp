@@ -104,7 +104,7 @@ class Module {
     };
 
     /// The passes added to the caller's graph; `visibility` is R32F in light space, an
-    /// image the module owns and keeps (kernel.export copies V into it) and leaves in
+    /// image the module owns and keeps (visibility.export copies V into it) and leaves in
     /// SHADER_READ_ONLY_OPTIMAL: declare b.sample(frame.visibility, ...) to read it. A reused
     /// frame adds no pass and `visibility` is the kept image as the last frame left it.
     struct GraphFrame : Lighting {
@@ -193,7 +193,7 @@ class Module {
     const sun::Shape& shape() const;
 
   private:
-    struct Impl;              // src/module/module.cpp
+    struct Impl;                // src/module/module.cpp
     friend struct ModuleAccess; // src/module/module_access.hpp: what our own lit view reads (the casters)
     std::unique_ptr<Impl> impl_;
 };

@@ -83,6 +83,7 @@ GpuScene::GpuScene(const vk::Context& ctx, const scene::Scene& scene, glm::dvec3
                 throw InputError("mesh '" + mesh.name + "': index " + std::to_string(idx) + " out of range");
             indices.push_back(idx);
         }
+        all_draws_.push_back(uint32_t(draws_.size()));
         draws_.push_back(draw);
     }
     if (!vertices.empty()) {
@@ -100,6 +101,10 @@ GpuScene::GpuScene(const vk::Context& ctx, const scene::Scene& scene, glm::dvec3
             throw InputError("texture '" + t.name + "' has inconsistent size");
         textures_.push_back(upload_texture(ctx, t.width, t.height, t.rgba.data(), "texture." + t.name));
     }
+    summary_.origin = origin_;
+    summary_.casters = caster_bounds_;
+    for (const GpuDraw& d : draws_)
+        summary_.meshes.push_back({d.bounds, d.casts, d.moves});
     const uint8_t white[4] = {255, 255, 255, 255};
     white_ = upload_texture(ctx, 1, 1, white, "texture.white");
 

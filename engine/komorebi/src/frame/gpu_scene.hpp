@@ -5,6 +5,7 @@
 
 #include "komorebi/scene/scene.hpp"
 #include "komorebi/vk/resources.hpp"
+#include "plan/scene_summary.hpp"
 
 #include <cstdint>
 #include <glm/glm.hpp>
@@ -48,9 +49,6 @@ struct GpuDraw {
     bool moves = false;   ///< has wind data: may leave `bounds` by up to kWindReach
 };
 
-/// How far wind may move a vertex from its rest position, metres (culling margin).
-constexpr double kWindReach = 0.5;
-
 class GpuScene {
   public:
     /// Uploads `scene`. `origin` becomes the local origin (use the receivers' centre).
@@ -60,12 +58,16 @@ class GpuScene {
     const vk::Buffer& vertices() const { return vertices_; }
     const vk::Buffer& indices() const { return indices_; }
     const std::vector<GpuDraw>& draws() const { return draws_; }
+    /// 0 .. draws().size() - 1: every draw, for passes that draw them all (draw_casters).
+    const std::vector<uint32_t>& all_draws() const { return all_draws_; }
     /// Texture views; white_texture() stands in for untextured draws.
     VkImageView texture_view(int32_t index) const;
     VkSampler sampler() const { return sampler_.get(); }
     /// Bounds of the casters in world space.
     const scene::Bounds& caster_bounds() const { return caster_bounds_; }
     bool empty() const { return draws_.empty(); }
+    /// What a frame's plan reads of the casters (plan/scene_summary.hpp).
+    const SceneSummary& summary() const { return summary_; }
 
   private:
     glm::dvec3 origin_;
@@ -75,7 +77,9 @@ class GpuScene {
     vk::Image white_;
     vk::UniqueSampler sampler_;
     std::vector<GpuDraw> draws_;
+    std::vector<uint32_t> all_draws_;
     scene::Bounds caster_bounds_;
+    SceneSummary summary_;
 };
 
 } // namespace kmr

@@ -35,9 +35,10 @@
 #include "komorebi/base/error.hpp"
 #include "komorebi/vk/context.hpp"
 #include "komorebi/vk/transfer.hpp"
+#include "method.hpp"
+#include "passes/caster_draws.hpp"
 #include "passes/work_list.hpp"
 #include "plan/slabs.hpp"
-#include "method.hpp"
 
 #include <algorithm>
 #include <array>
@@ -250,34 +251,13 @@ class Layered final : public SunKernelMethod {
         info.colorAttachmentCount = uint32_t(plan.count);
         info.pColorAttachments = targets.data();
         vkCmdBeginRendering(cmd, &info);
-        if (!draws.empty()) {
-            VkViewport viewport{0, 0, float(ls.width), float(ls.height), 0, 1};
-            VkRect2D scissor{{0, 0}, {ls.width, ls.height}};
-            vkCmdSetViewport(cmd, 0, 1, &viewport);
-            vkCmdSetScissor(cmd, 0, 1, &scissor);
-            vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline.pipeline.get());
-            VkDeviceSize offset = 0;
-            VkBuffer vb = scene_.vertices().handle();
-            vkCmdBindVertexBuffers(cmd, 0, 1, &vb, &offset);
-            vkCmdBindIndexBuffer(cmd, scene_.indices().handle(), 0, VK_INDEX_TYPE_UINT32);
-            LayersPush push{pack(ls), wind, {}, {plan.lowest, plan.per_metre, float(plan.count), 0.0f}};
-            for (uint32_t index : draws) {
-                const GpuDraw& draw = scene_.draws()[index];
-                VkDescriptorImageInfo image{scene_.sampler(), scene_.texture_view(draw.texture),
-                                            VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
-                VkWriteDescriptorSet write{VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
-                write.dstBinding = 0;
-                write.descriptorCount = 1;
-                write.descriptorType = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
-                write.pImageInfo = &image;
-                ctx_.push_descriptors(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline.layout.get(), 0, {write});
-                push.material = {draw.material.alpha_mode, draw.material.alpha_cutoff, draw.material.base_alpha,
-                                 draw.material.has_texture};
-                vkCmdPushConstants(cmd, pipeline.layout.get(),
-                                   VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, 0, sizeof push, &push);
-                vkCmdDrawIndexed(cmd, draw.index_count, 1, draw.first_index, draw.vertex_offset, 0);
-            }
-        }
+        set_full_viewport(cmd, {ls.width, ls.height});
+        LayersPush push{pack(ls), wind, {}, {plan.lowest, plan.per_metre, float(plan.count), 0.0f}};
+        draw_casters(ctx_, cmd, scene_, pipeline, draws, {}, [&](const GpuDraw& draw) {
+            push.material = material_constants(draw.material);
+            vkCmdPushConstants(cmd, pipeline.layout.get(), VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, 0,
+                               sizeof push, &push);
+        });
         vkCmdEndRendering(cmd);
     }
 

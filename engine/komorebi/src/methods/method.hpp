@@ -2,11 +2,11 @@
 // What a sun-kernel method is to DappledLight: an object built on the method's first
 // frame (pipelines, tables) whose add() declares the method's passes for one frame and
 // returns V. A method lives in one file of this folder with its shader(s) in shaders/,
-// and is registered by its line in KMR_KERNEL_METHODS (kernel_method.hpp), which also
+// and is registered by its line in KMR_KERNEL_METHODS (settings.hpp), which also
 // declares its factory make_kernel_method<KernelMethod::Name> for the file to define.
 
-#include "kernel_push.h"
 #include "frame/dappled_light.hpp"
+#include "kernel_push.h"
 #include "komorebi/settings.hpp"
 #include "passes/sun_kernel_pass.hpp"
 

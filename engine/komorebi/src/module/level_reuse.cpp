@@ -34,9 +34,8 @@ void fit(const vk::Context& ctx, vk::Image& image, const LightSpace& ls, VkForma
 
 } // namespace
 
-std::optional<DappledFrame> LevelReuse::reuse(graph::RenderGraph& graph, size_t k, const DappledSettings& s) const {
-    if (k >= levels_.size() || !levels_[k].reuse.reusable(s)) return std::nullopt;
-    const Level& level = levels_[k];
+DappledFrame LevelReuse::import_kept(graph::RenderGraph& graph, size_t k) const {
+    const Level& level = levels_.at(k);
     DappledFrame f = level.frame;
     f.visibility = import(graph, level.visibility, kSampled);
     f.sun_map = import(graph, level.sun_map, kSampled);
@@ -49,14 +48,8 @@ std::optional<DappledFrame> LevelReuse::reuse(graph::RenderGraph& graph, size_t 
     return f;
 }
 
-void LevelReuse::keep(graph::RenderGraph& graph, size_t k, const DappledSettings& s, const DappledFrame& frame) {
-    if (k >= levels_.size()) return;
-    Level& level = levels_[k];
-    // A level computed for one view's tiles (DappledFrame::view_tiles) lacks V elsewhere.
-    if (!frame.active || !s.skip_unneeded || s.wind.dir_strength.z != 0.0f || frame.view_tiles.valid()) {
-        level.reuse.forget();
-        return;
-    }
+void LevelReuse::keep(graph::RenderGraph& graph, size_t k, const DappledFrame& frame) {
+    Level& level = levels_.at(k);
     fit(ctx_, level.visibility, frame.ls, SunKernelPass::kVisibilityFormat, "komorebi.kept_visibility");
     fit(ctx_, level.sun_map, frame.ls, SunMapPass::kSumsFormat, "komorebi.kept_sun_map");
     fit(ctx_, level.nearest, frame.ls, SunMapPass::kNearestFormat, "komorebi.kept_nearest");
@@ -75,16 +68,6 @@ void LevelReuse::keep(graph::RenderGraph& graph, size_t k, const DappledSettings
                                         import(graph, level.slab_maps[i], kOverwritten), extent));
     }
     level.frame = frame;
-    level.reuse.kept(s);
-}
-
-void LevelReuse::forget() {
-    for (Level& level : levels_)
-        level.reuse.forget();
-}
-
-void LevelReuse::forget(size_t k) {
-    if (k < levels_.size()) levels_[k].reuse.forget();
 }
 
 } // namespace kmr

@@ -3,7 +3,7 @@
 // (its receivers and texel) did not move would draw the same sun map and compute the same V
 // bit for bit, so kmr::Module keeps a copy of each level's images and a later frame samples
 // those instead of running the level's passes again: a still frame costs view_visibility
-// alone. The windows snap to a grid of whole texels (cascades.hpp), so a camera walking a
+// alone. The windows snap to a grid of whole texels (plan/cascades.hpp), so a camera walking a
 // few centimetres keeps them; a level it walks out of is computed again.
 //
 // Kept only for still frames: with wind every frame's leaves move, and the copy would be
@@ -11,42 +11,34 @@
 // and 16 more per height slab where layered gives off-ground receivers its slabs.
 
 #include "frame/dappled_light.hpp"
-#include "module/frame_reuse.hpp"
 #include "komorebi/vk/resources.hpp"
 
 #include <array>
-#include <optional>
 #include <vector>
 
 namespace kmr {
 
+/// The images of the levels a view's plan keeps (LevelPlan::keep), for the later frames that
+/// reuse them (LevelPlan::reused). What is kept and when it may be reused is the plan's to
+/// decide (plan_view, FramePlan::kept); this holds the images.
 class LevelReuse {
   public:
     explicit LevelReuse(const vk::Context& ctx) : ctx_(ctx) {}
-
-    /// Level `k` as it was kept, when `settings` (that level's own) may reuse it: its
-    /// description, with the kept images imported into `graph` in place of its passes'.
-    std::optional<DappledFrame> reuse(graph::RenderGraph& graph, size_t k, const DappledSettings& settings) const;
-
-    /// Remembers level `k`, computed by `frame`'s passes from `settings`: adds a pass that
-    /// copies its images into the kept ones when the frame is worth keeping (active, still
-    /// wind, skip rules on), and forgets the level otherwise.
-    void keep(graph::RenderGraph& graph, size_t k, const DappledSettings& settings, const DappledFrame& frame);
-
-    /// Nothing is kept (casters or sun shape replaced, Module::invalidate()).
-    void forget();
-    /// Level `k` is not kept (computed anew this frame and not to be kept: its copy is stale).
-    void forget(size_t k);
+    /// Level `k` as it was kept: its description, with the kept images imported into `graph`
+    /// in place of its passes'.
+    DappledFrame import_kept(graph::RenderGraph& graph, size_t k) const;
+    /// Keeps level `k`, computed by `frame`'s passes (active, over its whole map): adds the
+    /// passes that copy its images into the kept ones.
+    void keep(graph::RenderGraph& graph, size_t k, const DappledFrame& frame);
 
   private:
     struct Level {
-        FrameReuse reuse;
         DappledFrame frame; ///< its description (handles of the graph that made it)
         vk::Image visibility, sun_map, nearest;
         std::vector<vk::Image> slab_maps; ///< as many as the kept frame's slab_maps
     };
     const vk::Context& ctx_;
-    std::array<Level, CascadeOptions::kMaxLevels> levels_;
+    std::array<Level, kMaxLevels> levels_;
 };
 
 } // namespace kmr

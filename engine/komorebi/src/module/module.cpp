@@ -1,24 +1,25 @@
-#include "komorebi/komorebi.hpp"
-
 #include "frame/dappled_light.hpp"
 #include "frame/gpu_scene.hpp"
 #include "komorebi/base/error.hpp"
 #include "komorebi/graph/executor.hpp"
+#include "komorebi/komorebi.hpp"
 #include "komorebi/vk/context.hpp"
 #include "komorebi/vk/resources.hpp"
 #include "module/frame_reuse.hpp"
 #include "module/level_reuse.hpp"
 #include "module/module_access.hpp"
 #include "passes/copy_pass.hpp"
+#include "plan/frame_plan.hpp"
 #include "plan/light_space.hpp"
 
 #include <array>
+#include <optional>
 
 namespace kmr {
 
 namespace {
 
-// Where receivers read the output images: the state kernel.export leaves them in, and in
+// Where receivers read the output images: the state visibility.export leaves them in, and in
 // which a kept image waits for the frames that reuse it.
 constexpr VkPipelineStageFlags2 kReaderStages =
     VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT | VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT;
@@ -49,7 +50,7 @@ struct Module::Impl {
     Lighting lighting_of(const DappledFrame& frame) const;
     /// The kept frame when `settings` may reuse it on `path`, else null.
     const Kept* reusable(Path path, const DappledSettings& settings) const;
-    /// Imports the next output image and adds kernel.export, which copies the frame's V into
+    /// Imports the next output image and adds visibility.export, which copies the frame's V into
     /// it (or clears it to the uniform V of a skipped frame); returns the written version.
     graph::ImageHandle add_export(graph::RenderGraph& graph, const DappledFrame& frame, uint32_t output);
     /// Imports a kept output image as the last frame left it (no pass touches it).
@@ -59,7 +60,7 @@ struct Module::Impl {
               uint32_t output);
     void forget() {
         reuse.forget();
-        level_reuse.forget();
+        last_view_plan.reset();
     }
 
     std::unique_ptr<vk::Context> owned; ///< made from the host's HostVulkan (borrows its objects)
@@ -78,7 +79,9 @@ struct Module::Impl {
     uint64_t view_frame_count = 0; ///< per-frame slots of add_view_to_graph
     FrameReuse reuse;
     Kept kept;
-    LevelReuse level_reuse; ///< add_view_to_graph's still levels
+    LevelReuse level_reuse; ///< the images of the levels a view's plan keeps
+    /// The last view's plan: which levels it kept, for the next plan to reuse.
+    std::optional<FramePlan> last_view_plan;
 };
 
 const char* version_string() {
@@ -170,7 +173,7 @@ const Module::Impl::Kept* Module::Impl::reusable(Path path, const DappledSetting
 }
 
 void Module::Impl::keep(Path path, const DappledSettings& settings, const Lighting& lighting, const DappledFrame& frame,
-                  uint32_t output) {
+                        uint32_t output) {
     if (!frame.active) { // nothing worth keeping: a skipped frame costs nothing anyway
         reuse.forget();
         return;
@@ -196,8 +199,8 @@ graph::ImageHandle Module::Impl::add_export(graph::RenderGraph& graph, const Dap
     if (target.desc().width != w || target.desc().height != h)
         target = vk::Image(
             ctx, {w, h, SunKernelPass::kVisibilityFormat,
-                   VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT, 1,
-                   "komorebi.visibility"});
+                  VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT, 1,
+                  "komorebi.visibility"});
     graph::ImportedImage import;
     import.image = target.handle();
     import.view = target.view();
@@ -211,7 +214,7 @@ graph::ImageHandle Module::Impl::add_export(graph::RenderGraph& graph, const Dap
         graph::ImageHandle from, to;
     };
     const ExportData& e = graph.add_pass<ExportData>(
-        "kernel.export", graph::PassKind::Transfer,
+        "visibility.export", graph::PassKind::Transfer,
         [&](graph::PassBuilder& b, ExportData& d) {
             if (frame.active) {
                 d.from = b.transfer_src(frame.visibility);
@@ -257,7 +260,13 @@ Module::GraphFrame Module::add_to_graph(graph::RenderGraph& graph, const Dappled
 
 ViewFrame Module::add_view_to_graph(graph::RenderGraph& graph, const DappledSettings& settings, const ViewRequest& view,
                                     VkExtent2D extent) {
-    return impl_->dappled->add_view(graph, settings, view, extent, impl_->view_frame_count++, &impl_->level_reuse);
+    Impl& m = *impl_;
+    const ViewPlanInput input{view.camera, extent.width, extent.height, view.cascades, true};
+    FramePlan plan =
+        plan_view(settings, input, m.shape, m.scene->summary(), m.last_view_plan ? &*m.last_view_plan : nullptr);
+    ViewFrame frame = m.dappled->declare_view(graph, plan, view, extent, m.view_frame_count++, &m.level_reuse);
+    m.last_view_plan = std::move(plan);
+    return frame;
 }
 
 graph::ImageHandle Module::add_ground_map(graph::RenderGraph& graph, const GraphFrame& frame, const GroundRect& rect,
@@ -297,8 +306,8 @@ Module::RecordedView Module::record_view(VkCommandBuffer cmd, const DappledSetti
     if (mask.desc().width != d.extent.width || mask.desc().height != d.extent.height)
         mask = vk::Image(
             impl_->ctx, {d.extent.width, d.extent.height, ViewVisibilityPass::kMaskFormat,
-                   VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT, 1,
-                   "komorebi.view_mask"});
+                         VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT,
+                         1, "komorebi.view_mask"});
     graph::ImportedImage out;
     out.image = mask.handle();
     out.view = mask.view();

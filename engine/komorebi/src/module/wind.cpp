@@ -1,6 +1,5 @@
-#include "komorebi/settings.hpp"
-
 #include "komorebi/base/error.hpp"
+#include "komorebi/settings.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -3,8 +3,8 @@
 // row 0 = north edge), the map `komorebi-render --visibility-out` writes.
 
 #include "komorebi/gpu_types.hpp"
-#include "plan/light_space.hpp"
 #include "komorebi/vk/compute_kernel.hpp"
+#include "plan/light_space.hpp"
 
 #include <vulkan/vulkan.h>
 

@@ -1,6 +1,6 @@
 #pragma once
 // What the sun-kernel methods share (the methods themselves are engine/komorebi/src/methods/,
-// listed in kernel_method.hpp): the uint32 summed-area table of a sun map (two dispatches),
+// listed in settings.hpp): the uint32 summed-area table of a sun map (two dispatches),
 // which gives each receiver its mean occluder depth and the sat method its O(1) box sums,
 // exactly at any map size; the tile classes of the uniform-footprint skip; and the span
 // tables with the span kernel that sat and layered both run.
@@ -16,10 +16,10 @@
 //   tiles      R32UI, one class per 8 x 8 tile (kernel.tiles): uniform tiles skip the kernel
 
 #include "komorebi/graph/graph.hpp"
-#include "plan/light_space.hpp"
 #include "komorebi/sun/shape.hpp"
 #include "komorebi/vk/compute_kernel.hpp"
 #include "komorebi/vk/resources.hpp"
+#include "plan/light_space.hpp"
 
 #include <algorithm>
 #include <array>
@@ -47,7 +47,7 @@ class SunKernelPass {
     static constexpr VkFormat kSatFormat = VK_FORMAT_R32G32B32A32_UINT;
     static constexpr VkFormat kVisibilityFormat = VK_FORMAT_R32_SFLOAT;
     /// Largest kernel radius in texels: a (2r + 1)^2 box of 16-bit values fits in uint32.
-    static constexpr int kMaxRadius = 127;
+    static constexpr int kMaxRadius = kMaxKernelRadius;
     /// Tiles of the kernels' early-out: kTile x kTile texels, one class each (kernel_tiles.glsl).
     static constexpr uint32_t kTile = 8;
     static constexpr VkFormat kTileFormat = VK_FORMAT_R32_UINT;

@@ -1,6 +1,7 @@
 #include "passes/sun_map_pass.hpp"
 
 #include "komorebi/vk/context.hpp"
+#include "passes/caster_draws.hpp"
 
 namespace kmr {
 
@@ -28,15 +29,6 @@ SunMapPass::SunMapPass(const vk::Context& ctx) : ctx_(ctx) {
     pipeline_ = vk::create_graphics_pipeline(ctx, desc);
 }
 
-std::vector<uint32_t> SunMapPass::visible_casters(const GpuScene& scene, const LightSpace& ls) {
-    std::vector<uint32_t> out;
-    for (uint32_t i = 0; i < scene.draws().size(); ++i) {
-        const GpuDraw& d = scene.draws()[i];
-        if (d.casts && light_space_sees(ls, d.bounds, d.moves ? kWindReach : 0.0)) out.push_back(i);
-    }
-    return out;
-}
-
 void SunMapPass::record(VkCommandBuffer cmd, const GpuScene& scene, const std::vector<uint32_t>& draws,
                         const LightSpace& ls, const WindGpu& wind, VkImageView sums, VkImageView nearest) const {
     VkRenderingAttachmentInfo targets[2] = {{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO},
@@ -56,34 +48,13 @@ void SunMapPass::record(VkCommandBuffer cmd, const GpuScene& scene, const std::v
     info.colorAttachmentCount = 2;
     info.pColorAttachments = targets;
     vkCmdBeginRendering(cmd, &info);
-    if (!draws.empty()) {
-        VkViewport viewport{0, 0, float(ls.width), float(ls.height), 0, 1};
-        VkRect2D scissor{{0, 0}, {ls.width, ls.height}};
-        vkCmdSetViewport(cmd, 0, 1, &viewport);
-        vkCmdSetScissor(cmd, 0, 1, &scissor);
-        vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline_.pipeline.get());
-        VkDeviceSize offset = 0;
-        VkBuffer vb = scene.vertices().handle();
-        vkCmdBindVertexBuffers(cmd, 0, 1, &vb, &offset);
-        vkCmdBindIndexBuffer(cmd, scene.indices().handle(), 0, VK_INDEX_TYPE_UINT32);
-        SunMapPush push{pack(ls), wind, {}};
-        for (uint32_t index : draws) {
-            const GpuDraw& draw = scene.draws()[index];
-            VkDescriptorImageInfo image{scene.sampler(), scene.texture_view(draw.texture),
-                                        VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
-            VkWriteDescriptorSet write{VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
-            write.dstBinding = 0;
-            write.descriptorCount = 1;
-            write.descriptorType = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
-            write.pImageInfo = &image;
-            ctx_.push_descriptors(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline_.layout.get(), 0, {write});
-            push.material = {draw.material.alpha_mode, draw.material.alpha_cutoff, draw.material.base_alpha,
-                             draw.material.has_texture};
-            vkCmdPushConstants(cmd, pipeline_.layout.get(), VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT,
-                               0, sizeof push, &push);
-            vkCmdDrawIndexed(cmd, draw.index_count, 1, draw.first_index, draw.vertex_offset, 0);
-        }
-    }
+    set_full_viewport(cmd, {ls.width, ls.height});
+    SunMapPush push{pack(ls), wind, {}};
+    draw_casters(ctx_, cmd, scene, pipeline_, draws, {}, [&](const GpuDraw& draw) {
+        push.material = material_constants(draw.material);
+        vkCmdPushConstants(cmd, pipeline_.layout.get(), VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, 0,
+                           sizeof push, &push);
+    });
     vkCmdEndRendering(cmd);
 }
 

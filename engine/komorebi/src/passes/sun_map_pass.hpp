@@ -11,8 +11,8 @@
 
 #include "frame/gpu_scene.hpp"
 #include "komorebi/gpu_types.hpp"
-#include "plan/light_space.hpp"
 #include "komorebi/vk/pipeline.hpp"
+#include "plan/light_space.hpp"
 
 #include <vector>
 #include <vulkan/vulkan.h>
@@ -25,10 +25,6 @@ class SunMapPass {
     static constexpr VkFormat kNearestFormat = VK_FORMAT_R32G32_SFLOAT;
 
     explicit SunMapPass(const vk::Context& ctx);
-
-    /// The casting draws of `scene` the light space sees (CPU culling against the fitted
-    /// light volume, with a margin for wind).
-    static std::vector<uint32_t> visible_casters(const GpuScene& scene, const LightSpace& ls);
 
     /// Records the pass for `draws` (indices into scene.draws()). Both targets must be in
     /// COLOR_ATTACHMENT_OPTIMAL; they are cleared (T = 1, nearest = -1) and drawn into.

@@ -1,10 +1,10 @@
 #include "passes/view_tiles_pass.hpp"
 
-#include "kernel_push.h"
 #include "frame/dappled_light.hpp"
-#include "passes/sun_kernel_pass.hpp"
+#include "kernel_push.h"
 #include "komorebi/vk/context.hpp"
 #include "komorebi/vk/transfer.hpp"
+#include "passes/sun_kernel_pass.hpp"
 
 #include <algorithm>
 #include <cstring>
@@ -73,7 +73,7 @@ ViewTilesPass::Marks ViewTilesPass::add(graph::RenderGraph& graph, const View& v
     };
     return graph
         .add_pass<Data>(
-            "kernel.view_tiles", PassKind::Compute,
+            "view_tiles", PassKind::Compute,
             [&](PassBuilder& b, Data& d) {
                 d.depth = b.sample(view.depth, Shader::Compute);
                 for (size_t k = 0; k < levels.size(); ++k)

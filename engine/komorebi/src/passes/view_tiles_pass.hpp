@@ -1,5 +1,5 @@
 #pragma once
-// kernel.view_tiles: which 8 x 8 tiles of each view level's V the view's pixels will read.
+// view_tiles: which 8 x 8 tiles of each view level's V the view's pixels will read.
 // A level's map covers the light footprint of the view's slice between the casters'
 // heights (plus the kernels' reach and the blend band), but only ground pixels read V,
 // and only where the finer levels leave them to that level: at eye level about half of
@@ -7,19 +7,19 @@
 // every level (SunKernelPass::kTileMixed where read, kTileUnseen elsewhere); kernel.tiles
 // and the kernels then leave the unseen tiles' V unwritten (shaders/view_tiles.comp).
 
-#include "plan/cascades.hpp"
 #include "komorebi/graph/graph.hpp"
 #include "komorebi/settings.hpp"
-#include "passes/view_visibility_pass.hpp"
 #include "komorebi/vk/compute_kernel.hpp"
 #include "komorebi/vk/resources.hpp"
+#include "passes/view_visibility_pass.hpp"
+#include "plan/cascades.hpp"
 
 #include <array>
 #include <span>
 
 namespace kmr {
 
-struct DappledFrame; // dappled_light.hpp
+struct DappledFrame; // komorebi/results.hpp
 
 class ViewTilesPass {
   public:
@@ -40,7 +40,7 @@ class ViewTilesPass {
         glm::dvec3 origin{0.0};
         uint64_t frame_index = 0;
     };
-    /// Adds kernel.view_tiles over `levels` (this frame's, finest first, light spaces fitted;
+    /// Adds view_tiles over `levels` (this frame's, finest first, light spaces fitted;
     /// `gpu_levels`: ViewVisibilityPass::shader_levels(levels)) when any level is `marked`;
     /// returns each marked level's R32UI marks over SunKernelPass::tile_grid(its ls), invalid
     /// handles for the others.

@@ -1,8 +1,8 @@
 #include "passes/view_visibility_pass.hpp"
 
+#include "frame/dappled_light.hpp"
 #include "kernel_push.h"
 #include "komorebi/base/error.hpp"
-#include "frame/dappled_light.hpp"
 #include "komorebi/vk/check.hpp"
 #include "komorebi/vk/context.hpp"
 #include "komorebi/vk/transfer.hpp"

@@ -24,7 +24,6 @@
 
 namespace kmr {
 
-
 /// Clip (x, y, depth, 1) to positions relative to `origin` (homogeneous): what the passes
 /// that read the host's depth buffer take it back to positions with.
 glm::mat4 clip_to_local(const ViewTransform& view, glm::dvec3 origin);

@@ -2,15 +2,15 @@
 // The lighting pass: the camera's view of the scene, lit by sun irradiance x V x
 // max(0, n.L) plus a sky term in linear HDR, tonemapped into an sRGB colour target.
 
-#include "komorebi/harness/view_projection.hpp"
 #include "frame/dappled_light.hpp"
 #include "frame/gpu_scene.hpp"
 #include "komorebi/gpu_types.hpp"
 #include "komorebi/graph/graph.hpp"
+#include "komorebi/harness/view_projection.hpp"
 #include "komorebi/komorebi.hpp"
-#include "plan/light_space.hpp"
 #include "komorebi/vk/pipeline.hpp"
 #include "komorebi/vk/resources.hpp"
+#include "plan/light_space.hpp"
 
 #include <array>
 #include <glm/glm.hpp>

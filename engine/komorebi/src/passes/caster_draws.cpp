@@ -1,0 +1,45 @@
+#include "passes/caster_draws.hpp"
+
+#include "komorebi/vk/context.hpp"
+
+namespace kmr {
+
+glm::vec4 material_constants(const GpuMaterial& m) {
+    return {m.alpha_mode, m.alpha_cutoff, m.base_alpha, m.has_texture};
+}
+
+void set_full_viewport(VkCommandBuffer cmd, VkExtent2D extent) {
+    VkViewport viewport{0, 0, float(extent.width), float(extent.height), 0, 1};
+    VkRect2D scissor{{0, 0}, extent};
+    vkCmdSetViewport(cmd, 0, 1, &viewport);
+    vkCmdSetScissor(cmd, 0, 1, &scissor);
+}
+
+void draw_casters(const vk::Context& ctx, VkCommandBuffer cmd, const GpuScene& scene, const vk::Pipeline& pipeline,
+                  std::span<const uint32_t> draws, std::span<const VkWriteDescriptorSet> extra_writes,
+                  const std::function<void(const GpuDraw&)>& push) {
+    if (draws.empty()) return;
+    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline.pipeline.get());
+    VkDeviceSize offset = 0;
+    VkBuffer vb = scene.vertices().handle();
+    vkCmdBindVertexBuffers(cmd, 0, 1, &vb, &offset);
+    vkCmdBindIndexBuffer(cmd, scene.indices().handle(), 0, VK_INDEX_TYPE_UINT32);
+    std::vector<VkWriteDescriptorSet> writes(1 + extra_writes.size());
+    std::copy(extra_writes.begin(), extra_writes.end(), writes.begin() + 1);
+    for (uint32_t index : draws) {
+        const GpuDraw& draw = scene.draws()[index];
+        VkDescriptorImageInfo image{scene.sampler(), scene.texture_view(draw.texture),
+                                    VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
+        VkWriteDescriptorSet& w = writes[0];
+        w = {VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
+        w.dstBinding = 0;
+        w.descriptorCount = 1;
+        w.descriptorType = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
+        w.pImageInfo = &image;
+        ctx.push_descriptors(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline.layout.get(), 0, writes);
+        push(draw);
+        vkCmdDrawIndexed(cmd, draw.index_count, 1, draw.first_index, draw.vertex_offset, 0);
+    }
+}
+
+} // namespace kmr

@@ -1,0 +1,37 @@
+#pragma once
+// The one loop that draws casters: the sun map, layered's slab raster and our lit view all
+// bind the scene's buffers once, then per mesh push its alpha texture (binding 0) and its
+// material, and draw it. Culling, instancing and level of detail belong here.
+
+#include "frame/gpu_scene.hpp"
+#include "komorebi/vk/pipeline.hpp"
+
+#include <cstdint>
+#include <functional>
+#include <glm/glm.hpp>
+#include <span>
+#include <vector>
+#include <vulkan/vulkan.h>
+
+namespace kmr {
+
+namespace vk {
+class Context;
+}
+
+/// A draw's material as the shaders' `material` vec4 reads it: alpha mode, cutoff, base alpha,
+/// has texture.
+glm::vec4 material_constants(const GpuMaterial& material);
+
+/// Draws `draws` (indices into scene.draws()) with `pipeline`, which is bound here, inside a
+/// rendering the caller began, viewport and scissor set. Each draw pushes its texture at
+/// binding 0 plus `extra_writes` (the pass's other bindings), then `push(draw)` records its
+/// push constants.
+void draw_casters(const vk::Context& ctx, VkCommandBuffer cmd, const GpuScene& scene, const vk::Pipeline& pipeline,
+                  std::span<const uint32_t> draws, std::span<const VkWriteDescriptorSet> extra_writes,
+                  const std::function<void(const GpuDraw&)>& push);
+
+/// Sets viewport and scissor to the whole of `extent`.
+void set_full_viewport(VkCommandBuffer cmd, VkExtent2D extent);
+
+} // namespace kmr

@@ -1,0 +1,78 @@
+#pragma once
+// One frame's plan, on the CPU: for each sun map (a ground map's one, or each cascade level
+// of a view) its light space, method, casters and what is skipped or reused, decided before
+// any pass is declared. frame/dappled_light.hpp then declares the passes the plan asks for.
+// Pure functions of the settings, the view, the sun's shape, the scene's summary and the
+// previous frame's plan: tests/komorebi/frame_plan_test.cpp runs them without a device.
+
+#include "komorebi/results.hpp"
+#include "komorebi/settings.hpp"
+#include "komorebi/sun/shape.hpp"
+#include "komorebi/view.hpp"
+#include "plan/scene_summary.hpp"
+
+#include <array>
+#include <cstdint>
+#include <optional>
+#include <vector>
+
+namespace kmr {
+
+/// What a view's cascade level changes in a map's plan.
+struct LevelLimits {
+    bool allow_layered = true; ///< off on a view's coarser levels (choose_method)
+    /// The widest kernel in texels the kernel pass evaluates; CascadeOptions::kMaxKernelTexels
+    /// on a view's levels.
+    double max_kernel_texels = kMaxKernelRadius - 1; // the fractional blend reads r0 + 1
+    uint32_t edge_texels = 0;                        ///< a view level's blend band (LightSpaceRequest::edge_texels)
+};
+
+/// One sun map of the frame.
+struct LevelPlan {
+    DappledSettings settings;              ///< this map's own (a view level's receivers and texel)
+    DappledFrame frame;                    ///< without handles; active: its passes are declared
+    std::vector<uint32_t> draws;           ///< the casters the sun pass draws (indices into the meshes)
+    KernelMethod run = KernelMethod::Auto; ///< the kernel that runs (hard where every kernel is tiny)
+    bool reused = false; ///< kept by an earlier frame and nothing changed: its kept images stand in, no pass
+    bool keep = false;   ///< computed over its whole map and kept for later frames
+    bool marked = false; ///< its kernel computes only the tiles view_tiles marks as read
+};
+
+/// The whole frame.
+struct FramePlan {
+    glm::dvec3 sun_direction{0, 1, 0};
+    bool sun_up = false;                ///< above the horizon and not fully eclipsed
+    float sun_scale = 0.0f;             ///< eclipse dimming
+    std::vector<CascadeLevel> cascades; ///< a view's levels, what each is fitted to (empty for a ground map)
+    std::vector<LevelPlan> levels;      ///< finest first
+    bool mark_tiles = false;            ///< a view: view_tiles runs (some level reads its marks)
+    /// A view: the settings each level kept for later frames was computed from (what a later
+    /// plan may reuse), carried from plan to plan.
+    std::array<std::optional<DappledSettings>, kMaxLevels> kept;
+    uint32_t levels_reused() const;
+};
+
+/// The casting meshes of `scene` a light space sees (culled against the fitted light volume,
+/// with kWindReach for the ones the wind moves).
+std::vector<uint32_t> visible_casters(const SceneSummary& scene, const LightSpace& ls);
+
+/// One sun map fitted to `settings.receivers` (a ground map, Module::add_to_graph). Throws
+/// kmr::InputError for settings out of range.
+LevelPlan plan_sun_map(const DappledSettings& settings, const sun::Shape& shape, const SceneSummary& scene,
+                       const LevelLimits& limits = {});
+
+/// What a view's plan needs of the view.
+struct ViewPlanInput {
+    Camera camera;
+    uint32_t width = 1, height = 1; ///< the depth buffer's pixels
+    CascadeOptions cascades;
+    bool can_keep = true; ///< the caller keeps levels for later frames (Module does)
+};
+
+/// The cascades fitted to the view and each level's map. With `previous` (the last view
+/// plan of the same module), a level it kept whose settings give the same visibility is
+/// reused instead of computed (still wind, the window did not move).
+FramePlan plan_view(const DappledSettings& settings, const ViewPlanInput& view, const sun::Shape& shape,
+                    const SceneSummary& scene, const FramePlan* previous = nullptr);
+
+} // namespace kmr

@@ -1,0 +1,84 @@
+#pragma once
+// What the integration samples' host engine owns, in plain Vulkan: its instance with
+// validation and a messenger of its own, a device created with Komorebi's requirements,
+// images with their memory, a read-back, and PNG output (stb_image_write).
+
+#include "komorebi/komorebi.hpp"
+
+#include <atomic>
+#include <cstdint>
+#include <string>
+#include <vector>
+#include <vulkan/vulkan.h>
+
+namespace kmr::samples {
+
+/// Throws kmr::RuntimeError naming `call` and `result` unless `result` is VK_SUCCESS.
+void check(VkResult result, const char* call);
+#define SAMPLE_VK_CHECK(call) ::kmr::samples::check((call), #call)
+
+/// The host's instance (validation with synchronization checks), its messenger counting
+/// every warning and error, and a device with one graphics + compute queue.
+class HostDevice {
+  public:
+    /// Messages print to stderr as "[`label`] ...".
+    explicit HostDevice(std::string label);
+    ~HostDevice();
+    HostDevice(const HostDevice&) = delete;
+    HostDevice& operator=(const HostDevice&) = delete;
+
+    /// What the host hands Komorebi (it keeps ownership).
+    vk::HostVulkan host_vulkan() const { return {instance_, physical_, device_, queue_, family_}; }
+    VkDevice device() const { return device_; }
+    VkQueue queue() const { return queue_; }
+    uint32_t queue_family() const { return family_; }
+    /// Validation warnings and errors seen so far.
+    uint32_t messages() const { return messages_.load(); }
+    /// A memory type with `flags` among `type_bits`; throws if none exists.
+    uint32_t memory_type(uint32_t type_bits, VkMemoryPropertyFlags flags) const;
+
+  private:
+    void destroy();
+    static VKAPI_ATTR VkBool32 VKAPI_CALL on_message(VkDebugUtilsMessageSeverityFlagBitsEXT,
+                                                     VkDebugUtilsMessageTypeFlagsEXT,
+                                                     const VkDebugUtilsMessengerCallbackDataEXT* data, void* user);
+
+    std::string label_;
+    std::atomic<uint32_t> messages_{0};
+    VkInstance instance_ = VK_NULL_HANDLE;
+    VkDebugUtilsMessengerEXT messenger_ = VK_NULL_HANDLE;
+    VkPhysicalDevice physical_ = VK_NULL_HANDLE;
+    VkDevice device_ = VK_NULL_HANDLE;
+    VkQueue queue_ = VK_NULL_HANDLE;
+    uint32_t family_ = 0;
+};
+
+/// A 2D image (one mip, optimal tiling) in device-local memory, with a view of it.
+class HostImage {
+  public:
+    HostImage(const HostDevice& host, uint32_t width, uint32_t height, VkFormat format, VkImageUsageFlags usage);
+    ~HostImage();
+    HostImage(const HostImage&) = delete;
+    HostImage& operator=(const HostImage&) = delete;
+
+    VkImage image() const { return image_; }
+    VkImageView view() const { return view_; }
+
+  private:
+    void destroy();
+
+    VkDevice device_;
+    VkImage image_ = VK_NULL_HANDLE;
+    VkDeviceMemory memory_ = VK_NULL_HANDLE;
+    VkImageView view_ = VK_NULL_HANDLE;
+};
+
+/// Copies an RGBA8 `image` of `width` x `height` back to the CPU: it is in `layout`, last
+/// used at `stages` with `access`. Waits for the queue.
+std::vector<uint8_t> download_rgba8(const HostDevice& host, VkImage image, uint32_t width, uint32_t height,
+                                    VkImageLayout layout, VkPipelineStageFlags2 stages, VkAccessFlags2 access);
+
+/// Writes RGBA8 pixels (row 0 at the top) as PNG; throws kmr::RuntimeError on failure.
+void write_png(const std::string& path, uint32_t width, uint32_t height, const uint8_t* rgba);
+
+} // namespace kmr::samples

@@ -1,0 +1,143 @@
+// The frame plan without a device: what a view's frame computes, skips and reuses is decided
+// on the CPU from the settings, the camera, the sun's shape and the casters' bounds.
+#include "plan/frame_plan.hpp"
+
+#include <gtest/gtest.h>
+
+namespace {
+
+using namespace kmr;
+
+/// A crown of 1 m boxes, 3-9 m up over 20 m x 20 m around the origin, one mesh each; the wind
+/// moves them.
+SceneSummary grove() {
+    SceneSummary s;
+    for (int i = -2; i <= 2; ++i)
+        for (int j = -2; j <= 2; ++j) {
+            SceneSummary::Mesh m;
+            m.bounds.extend(glm::vec3(4.0f * i - 0.5f, 3.0f, 4.0f * j - 0.5f));
+            m.bounds.extend(glm::vec3(4.0f * i + 0.5f, 9.0f, 4.0f * j + 0.5f));
+            m.moves = true;
+            s.casters.extend(m.bounds.min);
+            s.casters.extend(m.bounds.max);
+            s.meshes.push_back(m);
+        }
+    return s;
+}
+
+ViewPlanInput eye_level() {
+    ViewPlanInput v;
+    v.camera = {{0.0, 1.6, 6.0}, {0.0, 1.0, 0.0}, 50.0};
+    v.width = 1280;
+    v.height = 720;
+    return v;
+}
+
+DappledSettings still() {
+    DappledSettings s;
+    s.wind = make_wind_gpu(WindSettings{0.0}, 0.0);
+    return s;
+}
+
+const sun::Shape kSun = sun::Shape::disk();
+
+TEST(FramePlan, SunBelowTheHorizonPlansNoLevel) {
+    DappledSettings s = still();
+    s.sun_elevation_deg = -5.0;
+    const FramePlan plan = plan_view(s, eye_level(), kSun, grove());
+    EXPECT_FALSE(plan.sun_up);
+    EXPECT_TRUE(plan.levels.empty());
+    const LevelPlan map = plan_sun_map(s, kSun, grove());
+    EXPECT_FALSE(map.frame.active);
+    EXPECT_NE(map.frame.skipped.find("horizon"), std::string::npos) << map.frame.skipped;
+}
+
+TEST(FramePlan, LevelsGrowCoarserOutwardAndOnlyTheFinestRunsLayered) {
+    const FramePlan plan = plan_view(still(), eye_level(), kSun, grove());
+    ASSERT_EQ(plan.levels.size(), 4u);
+    ASSERT_EQ(plan.cascades.size(), 4u);
+    EXPECT_TRUE(plan.sun_up);
+    for (size_t k = 0; k < plan.levels.size(); ++k) {
+        const LevelPlan& l = plan.levels[k];
+        SCOPED_TRACE(k);
+        EXPECT_TRUE(l.frame.active);
+        EXPECT_FALSE(l.reused);
+        EXPECT_TRUE(l.keep); // still wind: every computed level is kept for later frames
+        EXPECT_EQ(l.settings.receivers, plan.cascades[k].receivers);
+        if (k > 0) {
+            EXPECT_GT(l.frame.ls.texel, plan.levels[k - 1].frame.ls.texel);
+            EXPECT_NE(l.frame.method, KernelMethod::Layered);
+        }
+        EXPECT_FALSE(l.draws.empty());
+    }
+    EXPECT_EQ(plan.levels[0].frame.method, KernelMethod::Layered);
+    EXPECT_FALSE(plan.mark_tiles); // kept levels compute their whole map
+}
+
+TEST(FramePlan, AStillViewReusesEveryLevelAndWindReusesNone) {
+    const FramePlan first = plan_view(still(), eye_level(), kSun, grove());
+    const FramePlan second = plan_view(still(), eye_level(), kSun, grove(), &first);
+    EXPECT_EQ(second.levels_reused(), 4u);
+    // and the third still frame too: a reused level stays kept
+    EXPECT_EQ(plan_view(still(), eye_level(), kSun, grove(), &second).levels_reused(), 4u);
+
+    DappledSettings windy = still();
+    windy.wind = make_wind_gpu(WindSettings{}, 1.0);
+    const FramePlan moving = plan_view(windy, eye_level(), kSun, grove(), &first);
+    EXPECT_EQ(moving.levels_reused(), 0u);
+    for (const LevelPlan& l : moving.levels)
+        EXPECT_FALSE(l.keep);
+    EXPECT_TRUE(moving.mark_tiles);       // levels not kept compute the tiles the view reads
+    EXPECT_TRUE(moving.levels[0].marked); // layered reads the marks
+    // Wind stopped again: nothing was kept while it blew.
+    EXPECT_EQ(plan_view(still(), eye_level(), kSun, grove(), &moving).levels_reused(), 0u);
+}
+
+TEST(FramePlan, LevelsTheCameraWalksOutOfAreComputedAgain) {
+    const FramePlan first = plan_view(still(), eye_level(), kSun, grove());
+    ViewPlanInput step = eye_level();
+    step.camera.position.x += 0.01; // windows snap to 32 texels: a centimetre keeps them
+    step.camera.target.x += 0.01;
+    EXPECT_EQ(plan_view(still(), step, kSun, grove(), &first).levels_reused(), 4u);
+    ViewPlanInput walk = eye_level();
+    walk.camera.position.x += 30.0;
+    walk.camera.target.x += 30.0;
+    const FramePlan walked = plan_view(still(), walk, kSun, grove(), &first);
+    EXPECT_LT(walked.levels_reused(), 4u);
+    EXPECT_FALSE(walked.levels[0].reused);
+}
+
+TEST(FramePlan, ASunThatMovedOrSettingsThatChangedReuseNothing) {
+    const FramePlan first = plan_view(still(), eye_level(), kSun, grove());
+    DappledSettings later = still();
+    later.sun_elevation_deg += 0.01;
+    EXPECT_EQ(plan_view(later, eye_level(), kSun, grove(), &first).levels_reused(), 0u);
+    DappledSettings sat = still();
+    sat.method = KernelMethod::Sat;
+    EXPECT_EQ(plan_view(sat, eye_level(), kSun, grove(), &first).levels_reused(), 0u);
+    ViewPlanInput no_store = eye_level();
+    no_store.can_keep = false; // a caller that keeps no images reuses none
+    const FramePlan plain = plan_view(still(), no_store, kSun, grove(), &first);
+    EXPECT_EQ(plain.levels_reused(), 0u);
+    for (const LevelPlan& l : plain.levels)
+        EXPECT_FALSE(l.keep);
+}
+
+TEST(FramePlan, CastersOutsideTheLightVolumeAreCulled) {
+    DappledSettings s = still();
+    s.receivers = {40.0, 40.0, 43.0, 43.0}; // 30 m south-east of the grove: a 60 degree sun's rays miss it
+    const LevelPlan far = plan_sun_map(s, kSun, grove());
+    EXPECT_TRUE(far.frame.sun_up);
+    EXPECT_FALSE(far.frame.active);
+    EXPECT_EQ(far.frame.uniform_visibility, 1.0f);
+    EXPECT_EQ(far.frame.casters_culled, 25u);
+    s.receivers = {-1.0, 1.0, 1.0, 5.0}; // under the crown, north of its centre
+    const LevelPlan near = plan_sun_map(s, kSun, grove());
+    EXPECT_TRUE(near.frame.active);
+    EXPECT_EQ(near.frame.casters_drawn + near.frame.casters_culled, 25u);
+    EXPECT_GT(near.frame.casters_culled, 0u);
+    s.skip_unneeded = false; // every caster, culled or not
+    EXPECT_EQ(plan_sun_map(s, kSun, grove()).draws.size(), 25u);
+}
+
+} // namespace
