@@ -49,7 +49,10 @@ endforeach()
 install(FILES ${PROJECT_BINARY_DIR}/generated/include/komorebi/version.hpp DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/komorebi)
 # The GLSL a receiver's shader includes to read dappled sun visibility.
 install(FILES ${PROJECT_SOURCE_DIR}/engine/komorebi/include/komorebi/limits.h DESTINATION ${CMAKE_INSTALL_DATADIR}/komorebi/glsl/komorebi)
-install(FILES ${PROJECT_SOURCE_DIR}/shaders/common/komorebi_visibility.glsl ${PROJECT_SOURCE_DIR}/shaders/common/komorebi_cascades.glsl ${PROJECT_SOURCE_DIR}/shaders/common/light_space.glsl
+set(komorebi_glsl komorebi_visibility.glsl komorebi_cascades.glsl cascade_bindings.glsl cascade_blend.glsl
+  off_ground_visibility.glsl slab_visibility.glsl light_space.glsl)
+list(TRANSFORM komorebi_glsl PREPEND ${PROJECT_SOURCE_DIR}/shaders/common/)
+install(FILES ${komorebi_glsl}
   DESTINATION ${CMAKE_INSTALL_DATADIR}/komorebi/glsl)
 
 install(EXPORT komorebiTargets NAMESPACE komorebi:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/komorebi)

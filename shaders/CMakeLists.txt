@@ -1,8 +1,13 @@
-# Every stage file directly in shaders/ is compiled at build time and embedded into the
-# komorebi_shaders library, so programs and installed consumers never look for .spv files
-# on disk. Shared code lives in shaders/common/ and is pulled in with #include.
-file(GLOB stage_sources CONFIGURE_DEPENDS
-  ${CMAKE_CURRENT_SOURCE_DIR}/*.comp ${CMAKE_CURRENT_SOURCE_DIR}/*.vert ${CMAKE_CURRENT_SOURCE_DIR}/*.frag)
+# Every stage file in shaders/passes, shaders/methods (mirroring engine/komorebi/src), shaders/harness
+# (our lit view) and shaders/vk (the device self-test) is compiled at build time and embedded into
+# the komorebi_shaders library by its file name, so programs and installed consumers never look for
+# .spv files on disk. Shared code lives in shaders/common/ and is pulled in with #include.
+set(stage_sources)
+foreach(dir passes methods harness vk)
+  file(GLOB dir_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/*.comp
+    ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/*.vert ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/*.frag)
+  list(APPEND stage_sources ${dir_sources})
+endforeach()
 komorebi_add_shaders(TARGET komorebi_spirv SOURCES ${stage_sources}
   # komorebi/limits.h: the limits C++ and GLSL share
   INCLUDE_DIRS ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/common ${PROJECT_SOURCE_DIR}/engine/komorebi/include)

@@ -18,7 +18,7 @@ namespace kmr::bench {
 namespace {
 
 constexpr double kElevation = 60, kLowElevation = 15, kAzimuth = 180;
-// view_visibility's taps (shaders/view_visibility.comp): a ground pixel reads its level's V
+// view_visibility's taps (shaders/passes/view_visibility.comp): a ground pixel reads its level's V
 // bilinearly (4 texels); any other pixel runs a 16-tap blocker search (sums and nearest
 // depths: 2 reads a tap) and 64 kernel taps of two 4-texel gathers, or, in a level 0 with
 // height slabs, per slab above it 16 search reads and 64 taps of up to 5 reads (counted for

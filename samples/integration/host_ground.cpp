@@ -108,7 +108,7 @@ void HostGroundShader::dispatch(VkCommandBuffer cmd, const Module::Lighting& lig
         lighting.shader_constants,
         glm::vec4(float(rect.x0 - origin.x), float(rect.z0 - origin.z), float(rect.x1 - origin.x),
                   float(rect.z1 - origin.z)),
-        glm::vec4(lighting.sun_up ? lighting.sun_scale : 0.0f, float(std::max(0.0, lighting.sun_direction.y)), 0, 0)};
+        glm::vec4(lighting.sun.up ? lighting.sun.scale : 0.0f, float(std::max(0.0, lighting.sun.direction.y)), 0, 0)};
     vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipeline_);
     vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, layout_, 0, 1, &set_, 0, nullptr);
     vkCmdPushConstants(cmd, layout_, VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof push, &push);

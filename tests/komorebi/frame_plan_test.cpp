@@ -45,7 +45,7 @@ TEST(FramePlan, SunBelowTheHorizonPlansNoLevel) {
     DappledSettings s = still();
     s.sun_elevation_deg = -5.0;
     const FramePlan plan = plan_view(s, eye_level(), kSun, grove());
-    EXPECT_FALSE(plan.sun_up);
+    EXPECT_FALSE(plan.sun.up);
     EXPECT_TRUE(plan.levels.empty());
     const LevelPlan map = plan_sun_map(s, kSun, grove());
     EXPECT_FALSE(map.frame.active);
@@ -56,7 +56,7 @@ TEST(FramePlan, LevelsGrowCoarserOutwardAndOnlyTheFinestRunsLayered) {
     const FramePlan plan = plan_view(still(), eye_level(), kSun, grove());
     ASSERT_EQ(plan.levels.size(), 4u);
     ASSERT_EQ(plan.cascades.size(), 4u);
-    EXPECT_TRUE(plan.sun_up);
+    EXPECT_TRUE(plan.sun.up);
     for (size_t k = 0; k < plan.levels.size(); ++k) {
         const LevelPlan& l = plan.levels[k];
         SCOPED_TRACE(k);
@@ -127,7 +127,7 @@ TEST(FramePlan, CastersOutsideTheLightVolumeAreCulled) {
     DappledSettings s = still();
     s.receivers = {40.0, 40.0, 43.0, 43.0}; // 30 m south-east of the grove: a 60 degree sun's rays miss it
     const LevelPlan far = plan_sun_map(s, kSun, grove());
-    EXPECT_TRUE(far.frame.sun_up);
+    EXPECT_TRUE(far.frame.sun.up);
     EXPECT_FALSE(far.frame.active);
     EXPECT_EQ(far.frame.uniform_visibility, 1.0f);
     EXPECT_EQ(far.frame.casters_culled, 25u);

@@ -70,7 +70,7 @@ class DepthHost {
         depth.view = depth_.view();
         depth.desc = {kExtent.width, kExtent.height, VK_FORMAT_D32_SFLOAT, 1, depth_.desc().usage};
         depth.initial = depth.final = kCleared;
-        ViewRequest request{view.camera, view.transform, g.import_image("host.depth", depth), view.cascades};
+        ViewRequest request{view, g.import_image("host.depth", depth)};
         add_readback(g, module.add_view_to_graph(g, s, request, kExtent).mask);
         return finish(cmd, g);
     }
@@ -151,7 +151,7 @@ TEST_F(GpuTest, RecordViewGivesTheGraphPathsMask) {
     Module::RecordedView recorded;
     const std::vector<uint16_t> through_record = host.record_frame(module, s, view, &recorded);
     ASSERT_EQ(through_record.size(), size_t(kExtent.width) * kExtent.height);
-    EXPECT_TRUE(recorded.sun_up);
+    EXPECT_TRUE(recorded.sun.up);
     EXPECT_GE(recorded.levels, 1u);
     EXPECT_EQ(recorded.levels_reused, 0u);
     EXPECT_EQ(through_record, through_graph);

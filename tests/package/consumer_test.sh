@@ -32,6 +32,11 @@ internal=$(grep -h '^#include "' "$src"/samples/integration/*.cpp "$src"/samples
   grep -v -E '"komorebi/(komorebi\.hpp|scene/|base/|graph/|vk/context\.hpp)' | grep '"komorebi/\|"\(plan\|frame\|passes\|module\|methods\)/' || true)
 [ -z "$internal" ] || fail "samples/integration includes headers a host cannot: $internal"
 
+# A host's forward shader compiles against the installed GLSL alone (its includes and limits.h).
+glslangValidator --target-env vulkan1.3 -I"$prefix/share/komorebi/glsl" -o "$work/forward.spv" \
+  "$src/tests/komorebi/shaders/forward_cascades.frag" >/dev/null ||
+  fail "tests/komorebi/shaders/forward_cascades.frag does not compile against the installed GLSL"
+
 # The consumer's configure and build output shows (ctest --output-on-failure) when it fails.
 cmake -S "$src/tests/package/consumer" -B "$work/build" -G Ninja -DCMAKE_BUILD_TYPE=Release \
   -DCMAKE_PREFIX_PATH="$prefix"

@@ -97,7 +97,7 @@ void LightingPass::draw(VkCommandBuffer cmd, const vk::Pipeline& pipeline, uint6
     LightingPush push{};
     push.view_proj =
         glm::mat4(view_projection(in.camera, double(extent.width) / double(extent.height), kReversedZ, scene.origin()));
-    push.sun_dir_scale = glm::vec4(glm::vec3(in.sun_direction), in.sun_active ? in.sun_scale : 0.0f);
+    push.sun_dir_scale = glm::vec4(glm::vec3(in.sun.direction), in.sun.up ? in.sun.scale : 0.0f);
 
     VkDescriptorImageInfo v{nearest_.get(), mask ? mask : dummy_.view(), VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
     VkDescriptorBufferInfo frame{ubo.handle(), 0, sizeof(FrameUniforms)};
@@ -200,9 +200,7 @@ LitView add_lit_view(graph::RenderGraph& graph, Module& module, LightingPass& li
     view.write_positions = r.write_positions;
     LitView out;
     out.view = module.add_view_to_graph(graph, r.settings, view, extent);
-    in.sun_active = out.view.sun_up;
-    in.sun_direction = out.view.sun_direction;
-    in.sun_scale = out.view.sun_scale;
+    in.sun = out.view.sun;
     if (color.valid()) out.color = lighting.add_to_graph(graph, color, view.depth, out.view.mask, in, frame_index);
     return out;
 }

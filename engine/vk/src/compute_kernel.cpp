@@ -70,8 +70,11 @@ ComputeKernel::ComputeKernel(const Context& ctx, std::string shader, std::vector
                              const std::vector<SpecConstant>& spec)
     : ctx_(&ctx), shader_(std::move(shader)), bindings_(std::move(bindings)), push_bytes_(push_bytes) {
     std::vector<VkDescriptorSetLayoutBinding> layout;
-    for (uint32_t i = 0; i < bindings_.size(); ++i)
+    for (uint32_t i = 0; i < bindings_.size(); ++i) {
         layout.push_back(binding(i, descriptor_type(bindings_[i].slot), VK_SHADER_STAGE_COMPUTE_BIT));
+        layout.back().descriptorCount = bindings_[i].count;
+        resource_count_ += bindings_[i].count;
+    }
     pipeline_ = create_compute_pipeline(ctx, shader_, layout, push_bytes_, spec);
 }
 
@@ -84,29 +87,37 @@ void ComputeKernel::record(VkCommandBuffer cmd, std::span<const Bound> resources
 void ComputeKernel::bind(VkCommandBuffer cmd, std::span<const Bound> resources, const void* push,
                          uint32_t push_bytes) const {
     if (!ctx_) throw RuntimeError("ComputeKernel::dispatch on a kernel that was never created");
-    if (resources.size() != bindings_.size())
+    if (resources.size() != resource_count_)
         throw RuntimeError(shader_ + ": " + std::to_string(resources.size()) + " resources for " +
-                           std::to_string(bindings_.size()) + " bindings");
+                           std::to_string(resource_count_) + " binding slots");
     if (push_bytes != push_bytes_)
         throw RuntimeError(shader_ + ": push constants of " + std::to_string(push_bytes) + " bytes, the layout has " +
                            std::to_string(push_bytes_));
-    std::vector<VkWriteDescriptorSet> writes;
-    writes.reserve(resources.size());
-    uint32_t i = 0;
-    for (const Bound& r : resources) {
-        if (r.slot != bindings_[i].slot)
-            throw RuntimeError(shader_ + ": binding " + std::to_string(i) + " ('" + bindings_[i].name + "') is a " +
-                               slot_name(bindings_[i].slot) + ", given a " + slot_name(r.slot));
-        VkWriteDescriptorSet w{VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
+    // One write per binding: an array's elements are consecutive infos (copied, since a Bound
+    // holds both kinds).
+    std::vector<VkWriteDescriptorSet> writes(bindings_.size(), {VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET});
+    std::vector<VkDescriptorImageInfo> images(resources.size());
+    std::vector<VkDescriptorBufferInfo> buffers(resources.size());
+    size_t first = 0;
+    for (uint32_t i = 0; i < bindings_.size(); ++i) {
+        const Binding& binding = bindings_[i];
+        for (uint32_t element = 0; element < binding.count; ++element) {
+            const Bound& r = resources[first + element];
+            if (r.slot != binding.slot)
+                throw RuntimeError(shader_ + ": binding " + std::to_string(i) + " ('" + binding.name + "') is a " +
+                                   slot_name(binding.slot) + ", given a " + slot_name(r.slot));
+            images[first + element] = r.image;
+            buffers[first + element] = r.buffer;
+        }
+        VkWriteDescriptorSet& w = writes[i];
         w.dstBinding = i;
-        w.descriptorCount = 1;
-        w.descriptorType = descriptor_type(r.slot);
-        if (r.slot == Slot::StorageBuffer)
-            w.pBufferInfo = &r.buffer;
+        w.descriptorCount = binding.count;
+        w.descriptorType = descriptor_type(binding.slot);
+        if (binding.slot == Slot::StorageBuffer)
+            w.pBufferInfo = &buffers[first];
         else
-            w.pImageInfo = &r.image;
-        writes.push_back(w);
-        ++i;
+            w.pImageInfo = &images[first];
+        first += binding.count;
     }
     vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipeline_.pipeline.get());
     ctx_->push_descriptors(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipeline_.layout.get(), 0, writes);

@@ -6,9 +6,9 @@
 //   each frame:
 //     kmr::DappledSettings s;  s.sun_elevation_deg = ...;  s.wind = kmr::make_wind_gpu(...);
 //     // a) per pixel, for the host's camera and depth buffer (deferred lighting's mask):
-//     kmr::ViewFrame v = komorebi.add_view_to_graph(graph, s, {camera, transform, depth}, extent);
+//     kmr::ViewFrame v = komorebi.add_view_to_graph(graph, s, {{camera, transform}, depth}, extent);
 //     // b) or per pixel into the host's own command buffer:
-//     kmr::Module::RecordedView m = komorebi.record_view(cmd, s, {camera, transform, {}, depth});
+//     kmr::Module::RecordedView m = komorebi.record_view(cmd, s, {{camera, transform}, depth});
 //     // c) one sun map fitted to a ground rectangle, in the graph or the host's command buffer:
 //     kmr::Module::GraphFrame f = komorebi.add_to_graph(graph, s);    // sample f.visibility
 //     kmr::Module::RecordedFrame r = komorebi.record(cmd, s);         // sample r.view
@@ -80,13 +80,13 @@ class Module {
     static std::vector<const char*> required_device_extensions();
     /// Sets the features the module needs in a host's feature chain before vkCreateDevice:
     /// dynamicRendering, synchronization2, maintenance4 (1.3), hostQueryReset (1.2),
-    /// independentBlend (1.0).
+    /// independentBlend, shaderStorageImageExtendedFormats (1.0).
     static void enable_required_features(VkPhysicalDeviceFeatures& f10, VkPhysicalDeviceVulkan12Features& f12,
                                          VkPhysicalDeviceVulkan13Features& f13);
 
     /// What a frame gives a receiver's shader.
     struct Lighting {
-        bool sun_up = false; ///< false: V = 0 everywhere (sun down or fully eclipsed)
+        SunState sun; ///< !sun.up: V = 0 everywhere (sun down or fully eclipsed)
         /// True when V lives in the visibility image; false when the frame was skipped and
         /// V = uniform_visibility everywhere (0 sun down, 1 no caster in the way).
         bool mapped = false;
@@ -94,8 +94,6 @@ class Module {
         /// bit for bit, and the module recorded no pass (no GPU work).
         bool reused = false;
         float uniform_visibility = 0.0f;
-        float sun_scale = 0.0f; ///< multiply the sun's irradiance by this (eclipse dimming)
-        glm::dvec3 sun_direction{0, 1, 0};
         LightSpace light_space;           ///< the sun map's frame (CPU, double)
         LightSpaceGpu shader_constants{}; ///< what komorebi_visibility.glsl's functions take
         /// World position -> (u, v, depth, 1): u, v in [0, 1] over the visibility image,
@@ -130,7 +128,7 @@ class Module {
     /// view.depth (the host's depth buffer of `extent` pixels, reversed Z or not as
     /// view.transform says). Sample the returned mask (kViewMaskFormat, V before n.L; 1
     /// where the depth is the far plane) and multiply the sun's irradiance by it and by
-    /// sun_scale. settings.receivers is not used: the view decides what receives. With
+    /// sun.scale. settings.receivers is not used: the view decides what receives. With
     /// still wind, a level whose window did not move since the frame that computed it runs
     /// no pass: its kept map and V are sampled (ViewFrame::levels_reused).
     ViewFrame add_view_to_graph(graph::RenderGraph& graph, const DappledSettings& settings, const ViewRequest& view,
@@ -148,20 +146,15 @@ class Module {
         /// layout, visible to the stages and accesses named here.
         graph::ResourceState state;
     };
-    /// What record_view() needs of the host's view.
-    struct HostView {
-        Camera camera;
-        ViewTransform transform; ///< how `depth` maps back to world positions
-        CascadeOptions cascades;
+    /// What record_view() needs of the host's view: the view and its depth buffer.
+    struct HostView : View {
         HostDepth depth;
     };
     /// The mask record_view() leaves: kViewMaskFormat of the depth's extent, an image the
     /// module owns (one of kFramesInFlight), in SHADER_READ_ONLY_OPTIMAL and visible to
     /// fragment and compute shaders after the commands.
     struct RecordedView {
-        bool sun_up = false;
-        float sun_scale = 0.0f;
-        glm::dvec3 sun_direction{0, 1, 0};
+        SunState sun;
         uint32_t levels = 0, levels_reused = 0; ///< cascade levels, and those whose kept maps served
         VkImage image = VK_NULL_HANDLE;
         VkImageView view = VK_NULL_HANDLE;

@@ -39,6 +39,13 @@ struct LightSpace {
     double ground_depth(double a, double b) const;
 };
 
+/// The sun as a frame sees it: the one sun state every result carries.
+struct SunState {
+    bool up = false;               ///< above the horizon and not fully eclipsed (else V = 0 everywhere)
+    float scale = 0.0f;            ///< eclipse dimming: multiply the sun's irradiance by it (0 when down)
+    glm::dvec3 direction{0, 1, 0}; ///< toward the sun, world space
+};
+
 /// layered: how the casters are sliced: slab k holds heights [lowest + k / per_metre, + 1 / per_metre).
 struct SlabPlan {
     int count = 1;
@@ -56,7 +63,7 @@ struct CascadeLevel {
 /// What one sun map's passes produced (a ground map's frame, or one level of a view).
 struct DappledFrame {
     bool active = false;             ///< false: no passes, V = uniform_visibility everywhere
-    bool sun_up = false;             ///< above the horizon and not fully eclipsed
+    SunState sun;                    ///< the sun this map was made for
     float uniform_visibility = 0.0f; ///< V everywhere when !active (0: sun down, 1: no caster)
     std::string skipped;             ///< which skip rule applied, empty when none
     uint32_t casters_drawn = 0;      ///< meshes the sun pass draws
@@ -64,7 +71,6 @@ struct DappledFrame {
     LightSpace ls;
     KernelMethod method = KernelMethod::Auto; ///< the method that ran (auto resolved)
     std::string method_reason;                ///< why auto chose it, plus the rank or slab count
-    float sun_scale = 0.0f;                   ///< eclipse dimming: visible share of the sun's light
     graph::ImageHandle sun_map;               ///< RGBA32F (sums, T)
     graph::ImageHandle nearest;               ///< RG32F nearest and farthest caster depth
     graph::ImageHandle visibility;            ///< R32F V in light space
@@ -82,9 +88,7 @@ struct DappledFrame {
 
 /// A per-pixel frame: the cascade levels' passes and the screen-space mask.
 struct ViewFrame {
-    bool sun_up = false;
-    float sun_scale = 0.0f; ///< eclipse dimming: multiply the sun's irradiance by it
-    glm::dvec3 sun_direction{0, 1, 0};
+    SunState sun;
     std::vector<CascadeLevel> plan;   ///< what each level was fitted to
     std::vector<DappledFrame> levels; ///< each level's passes (finest first)
     uint32_t levels_reused = 0;       ///< levels whose kept images stood in for their passes

@@ -22,12 +22,17 @@ struct ViewTransform {
     bool reversed_z = false;   ///< depth 1 at the near plane, 0 at the far plane (sky)
 };
 
-/// A view to light per pixel, in the host's render graph: its camera and depth buffer.
-struct ViewRequest {
+/// The host's view, whichever way its depth buffer reaches the module: the camera, how the
+/// depth buffer maps back to world positions, and the cascades to fit around the camera.
+struct View {
     Camera camera;
-    ViewTransform transform;      ///< how the depth buffer maps back to world positions
+    ViewTransform transform; ///< how the depth buffer maps back to world positions
+    CascadeOptions cascades; ///< how many levels, how far
+};
+
+/// A view to light per pixel in the host's render graph (Module::add_view_to_graph).
+struct ViewRequest : View {
     graph::ImageHandle depth;     ///< the host's depth buffer, sampled by view_visibility
-    CascadeOptions cascades;      ///< how many levels, how far
     bool write_positions = false; ///< also write each pixel's world position (ViewFrame::positions)
 };
 

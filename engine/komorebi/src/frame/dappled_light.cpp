@@ -88,7 +88,6 @@ graph::ImageHandle DappledLight::add_ground_map(graph::RenderGraph& graph, Dappl
 ViewFrame DappledLight::declare_view(graph::RenderGraph& graph, const FramePlan& plan, const ViewRequest& view,
                                      VkExtent2D extent, uint64_t frame_index, LevelReuse* store) {
     ViewFrame out;
-    out.sun_direction = plan.sun_direction;
     out.plan = plan.cascades;
     out.levels_reused = plan.levels_reused();
     for (size_t k = 0; k < plan.levels.size(); ++k)
@@ -112,20 +111,19 @@ ViewFrame DappledLight::declare_view(graph::RenderGraph& graph, const FramePlan&
     }
     if (!out.levels.empty()) // level 0's slab maps exist now that its passes are declared
         out.shader_levels.front().slabs = ViewVisibilityPass::slab_constants(out.levels.front());
-    out.sun_up = plan.sun_up;
-    out.sun_scale = plan.sun_scale;
+    out.sun = plan.sun;
     out.mask =
         graph.create_image("view_visibility_mask", {extent.width, extent.height, ViewVisibilityPass::kMaskFormat});
     if (view.write_positions)
         out.positions =
             graph.create_image("view_positions", {extent.width, extent.height, ViewVisibilityPass::kPositionFormat});
-    if (!out.sun_up) { // V = 0 where a surface is seen; the sky keeps V = 1 (no position, A = 0)
+    if (!out.sun.up) { // V = 0 where a surface is seen; the sky keeps V = 1 (no position, A = 0)
         out.levels.clear();
         out.shader_levels.clear();
     }
     const ViewVisibilityPass::Written written =
         view_pass_.add(graph, out.levels, out.shader_levels, view.depth, view.transform, scene_.origin(), out.mask,
-                       out.positions, frame_index, out.sun_up ? -1.0f : 0.0f);
+                       out.positions, frame_index, out.sun.up ? -1.0f : 0.0f);
     out.mask = written.mask;
     out.positions = written.positions;
     out.tan_alpha = view_pass_.tan_alpha();

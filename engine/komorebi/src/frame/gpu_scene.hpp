@@ -13,7 +13,7 @@
 
 namespace kmr {
 
-/// One interleaved vertex (shaders/sun_map.vert and lighting.vert locations 0-4).
+/// One interleaved vertex (shaders/passes/sun_map.vert and lighting.vert locations 0-4).
 struct GpuVertex {
     glm::vec3 position; ///< relative to GpuScene::origin
     glm::vec3 normal;

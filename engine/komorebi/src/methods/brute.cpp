@@ -1,5 +1,5 @@
 // brute: gathers the rasterized sun shape at each receiver's own radius, O(r^2) taps a
-// texel, any shape: the yardstick of the fast methods (shaders/sun_kernel_brute.comp).
+// texel, any shape: the yardstick of the fast methods (shaders/methods/sun_kernel_brute.comp).
 #include "komorebi/vk/check.hpp"
 #include "komorebi/vk/context.hpp"
 #include "komorebi/vk/transfer.hpp"

@@ -1,6 +1,6 @@
 // hard: V = T, the hard shadow, no convolution. Exact enough when every kernel is under
 // half a texel, which is when the skip rules run it in place of the chosen method
-// (shaders/sun_kernel_hard.comp).
+// (shaders/methods/sun_kernel_hard.comp).
 #include "method.hpp"
 
 namespace kmr {

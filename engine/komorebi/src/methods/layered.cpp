@@ -59,7 +59,7 @@ constexpr VkFormat kSlabFormat = VK_FORMAT_R32G32B32A32_SFLOAT; ///< = SunMapPas
 /// Resolution of the shape table the joint quadrature weights its points with.
 constexpr int kShapeCells = 128;
 
-/// Mirrors the push block of shaders/sun_layers.frag (sun_map.vert reads its first 112 bytes).
+/// Mirrors the push block of shaders/methods/sun_layers.frag (sun_map.vert reads its first 112 bytes).
 struct LayersPush {
     LightSpaceGpu ls;
     WindGpu wind;
@@ -163,10 +163,6 @@ class Layered final : public SunKernelMethod {
   private:
     /// kernel.layered_spans.k: slab by slab, the sat method exactly as the single-layer frame runs it.
     Slabs add_slab_spans(KernelFrame& k, int K, const std::array<SatBuild, kMaxSlabs>& builds) {
-        struct SpansData {
-            ImageHandle sat, tiles, visibility;
-            BufferHandle row_t, sat_t;
-        };
         const LightSpace ls = k.ls();
         Slabs slab_v;
         for (int i = 0; i < K; ++i) {
@@ -175,23 +171,8 @@ class Layered final : public SunKernelMethod {
             // A slab's uniform tiles: V_k is exactly 0 or 1 there (and unseen ones are skipped).
             const ImageHandle slab_tiles =
                 k.settings.skip_unneeded ? core_.add_tiles(k.graph, ls, slab.sat, k.frame.view_tiles) : ImageHandle{};
-            slab_v[i] = k.graph
-                            .add_pass<SpansData>(
-                                "kernel.layered_spans" + tag, graph::PassKind::Compute,
-                                [&](graph::PassBuilder& b, SpansData& d) {
-                                    d.sat = b.read_storage(slab.sat);
-                                    d.row_t = b.read_storage(slab.row_t);
-                                    d.sat_t = b.read_storage(slab.sat_t);
-                                    if (slab_tiles.valid()) d.tiles = b.read_storage(slab_tiles);
-                                    d.visibility = b.write_storage(k.create_visibility(b, "slab_visibility" + tag));
-                                },
-                                [this, ls](const SpansData& d, graph::PassContext& c) {
-                                    const VkImageView tiles = d.tiles.valid() ? c.view(d.tiles) : VK_NULL_HANDLE;
-                                    core_.record_spans(c.cmd(), ls,
-                                                       {c.view(d.sat), c.buffer(d.row_t), c.buffer(d.sat_t), tiles},
-                                                       c.view(d.visibility));
-                                })
-                            .visibility;
+            slab_v[i] =
+                core_.add_spans(k.graph, "kernel.layered_spans" + tag, ls, slab, slab_tiles, "slab_visibility" + tag);
         }
         return slab_v;
     }

@@ -1,7 +1,7 @@
 // pcss: the soft-shadow baseline engines ship today, PCSS (percentage-closer soft
 // shadows): a Poisson-disk blocker search over the sun pass's nearest-caster depth, then
 // a Poisson-disk PCF of 16, 32 or 64 taps at the physically sized radius r = t tan(alpha)
-// (shaders/sun_kernel_pcss.comp). It is a yardstick for the benchmark, not one of the
+// (shaders/methods/sun_kernel_pcss.comp). It is a yardstick for the benchmark, not one of the
 // module's methods: it assumes a disk, ignores partial opacity and samples instead of
 // integrating, so `auto` never picks it.
 #include "komorebi/base/error.hpp"

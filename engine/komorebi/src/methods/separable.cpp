@@ -1,6 +1,6 @@
 // separable: the rasterized sun shape as its best rank-k separable approximation
 // K ~ sum_j row_j[y] col_j[x] (SVD), convolved in two 1D passes at each receiver's own
-// kernel radius r = t tan(alpha) / texel (shaders/sun_kernel_separable_h.comp, _v.comp).
+// kernel radius r = t tan(alpha) / texel (shaders/methods/sun_kernel_separable_h.comp, _v.comp).
 //
 //   kernel.separable_h  sun map T           -> k row sums H_j (RGBA32F, 4 terms an image)
 //   kernel.separable_v  H_j along the column -> V (R32F)

@@ -142,11 +142,10 @@ const GpuScene& ModuleAccess::scene(const Module& module) {
 
 Module::Lighting Module::Impl::lighting_of(const DappledFrame& frame) const {
     Lighting l;
-    l.sun_up = frame.sun_up;
+    l.sun = frame.sun;
+    if (!frame.sun.up) l.sun.scale = 0.0f;
     l.mapped = frame.active;
     l.uniform_visibility = frame.uniform_visibility;
-    l.sun_scale = frame.sun_up ? frame.sun_scale : 0.0f;
-    if (frame.sun_up) l.sun_direction = frame.ls.L; // fitted also when no caster is in the way
     if (!frame.active) return l;
     const LightSpace& ls = frame.ls;
     l.light_space = ls;
@@ -296,9 +295,7 @@ Module::RecordedView Module::record_view(VkCommandBuffer cmd, const DappledSetti
     depth.desc = {d.extent.width, d.extent.height, d.format, 1, d.usage};
     depth.initial = depth.final = d.state;
     ViewRequest request;
-    request.camera = view.camera;
-    request.transform = view.transform;
-    request.cascades = view.cascades;
+    static_cast<View&>(request) = view;
     request.depth = graph.import_image("host_depth", depth);
     const ViewFrame frame = add_view_to_graph(graph, settings, request, d.extent);
 
@@ -320,9 +317,7 @@ Module::RecordedView Module::record_view(VkCommandBuffer cmd, const DappledSetti
     impl_->view_executor.execute(impl_->view_executor.compile(graph), cmd);
 
     RecordedView r;
-    r.sun_up = frame.sun_up;
-    r.sun_scale = frame.sun_scale;
-    r.sun_direction = frame.sun_direction;
+    r.sun = frame.sun;
     r.levels = uint32_t(frame.levels.size());
     r.levels_reused = frame.levels_reused;
     r.image = mask.handle();

@@ -158,6 +158,31 @@ ImageHandle SunKernelPass::add_tiles(graph::RenderGraph& graph, const LightSpace
         .tiles;
 }
 
+graph::ImageHandle SunKernelPass::add_spans(graph::RenderGraph& graph, const std::string& name, const LightSpace& ls,
+                                            const SatBuild& sat, graph::ImageHandle tiles,
+                                            const std::string& target) const {
+    struct Data {
+        graph::ImageHandle sat, tiles, visibility;
+        graph::BufferHandle row_t, sat_t;
+    };
+    return graph
+        .add_pass<Data>(
+            name, graph::PassKind::Compute,
+            [&](graph::PassBuilder& b, Data& d) {
+                d.sat = b.read_storage(sat.sat);
+                d.row_t = b.read_storage(sat.row_t);
+                d.sat_t = b.read_storage(sat.sat_t);
+                if (tiles.valid()) d.tiles = b.read_storage(tiles);
+                d.visibility = b.write_storage(b.create_image(target, {ls.width, ls.height, kVisibilityFormat}));
+            },
+            [this, ls](const Data& d, graph::PassContext& c) {
+                const VkImageView t = d.tiles.valid() ? c.view(d.tiles) : VK_NULL_HANDLE;
+                record_spans(c.cmd(), ls, {c.view(d.sat), c.buffer(d.row_t), c.buffer(d.sat_t), t},
+                             c.view(d.visibility));
+            })
+        .visibility;
+}
+
 void SunKernelPass::record_spans(VkCommandBuffer cmd, const LightSpace& ls, const SpanInputs& in,
                                  VkImageView visibility) const {
     if (table_radius_ < 1) throw RuntimeError("SunKernelPass::record_spans before prepare()");

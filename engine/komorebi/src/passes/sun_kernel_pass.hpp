@@ -103,6 +103,11 @@ class SunKernelPass {
         VkImageView tiles = VK_NULL_HANDLE; ///< optional
     };
     void record_spans(VkCommandBuffer cmd, const LightSpace& ls, const SpanInputs& in, VkImageView visibility) const;
+    /// Declares the span kernel as the pass `name` over `sat` (and `tiles`, when valid) into a
+    /// new R32F image `target` of the map's size: the one span pass, sat's and each of
+    /// layered's slabs'. Returns the written V.
+    graph::ImageHandle add_spans(graph::RenderGraph& graph, const std::string& name, const LightSpace& ls,
+                                 const SatBuild& sat, graph::ImageHandle tiles, const std::string& target) const;
 
     /// The span tables as sun_spans.glsl binds them: offsets, spans, weights (after prepare()).
     std::array<vk::Bound, 3> span_tables() const {

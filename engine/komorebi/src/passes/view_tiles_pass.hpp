@@ -5,7 +5,7 @@
 // and only where the finer levels leave them to that level: at eye level about half of
 // level 0's map, less of the coarser ones'. One pass over the host's depth buffer marks
 // every level (SunKernelPass::kTileMixed where read, kTileUnseen elsewhere); kernel.tiles
-// and the kernels then leave the unseen tiles' V unwritten (shaders/view_tiles.comp).
+// and the kernels then leave the unseen tiles' V unwritten (shaders/passes/view_tiles.comp).
 
 #include "komorebi/graph/graph.hpp"
 #include "komorebi/settings.hpp"

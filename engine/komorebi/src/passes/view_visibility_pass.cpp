@@ -28,9 +28,8 @@ namespace {
 /// Binding list of view_visibility.comp, in binding order.
 std::vector<vk::Binding> bindings() {
     std::vector<vk::Binding> b = {{"view_depth", Slot::SampledImage}, {"levels", Slot::StorageBuffer}};
-    for (const char* name : {"visibility", "sun_map", "nearest"})
-        for (uint32_t k = 0; k < kMaxLevels; ++k)
-            b.push_back({name, Slot::SampledImage});
+    for (const char* name : {"visibility", "sun_map", "nearest"}) // komorebi_cascades.glsl's arrays
+        b.push_back({name, Slot::SampledImage, kMaxLevels});
     b.push_back({"mask", Slot::StorageImage});
     b.push_back({"positions", Slot::StorageImage});
     b.insert(b.end(), kMaxSlabs, {"slab_map", Slot::SampledImage}); // level 0's

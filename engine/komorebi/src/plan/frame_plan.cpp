@@ -42,8 +42,7 @@ LevelPlan plan_sun_map(const DappledSettings& s, const sun::Shape& shape, const 
         frame.skipped = sun.above_horizon() ? "the sun is fully eclipsed" : "the sun is at or below the horizon";
         return plan;
     }
-    frame.sun_up = true;
-    frame.sun_scale = static_cast<float>(shape.visible_fraction());
+    frame.sun = {true, static_cast<float>(shape.visible_fraction()), sun.L};
 
     MethodQuery query;
     query.requested = s.method;
@@ -97,7 +96,7 @@ FramePlan plan_view(const DappledSettings& settings, const ViewPlanInput& view, 
     FramePlan out;
     if (previous) out.kept = previous->kept;
     const sun::SunFrame sun = sun::make_sun_frame(settings.sun_elevation_deg, settings.sun_azimuth_deg);
-    out.sun_direction = sun.L;
+    out.sun.direction = sun.L;
     if (sun.above_horizon()) {
         const double aspect = double(view.width) / double(view.height);
         CascadeScene shading{sun.L, 0.0, 0.0};
@@ -131,19 +130,19 @@ FramePlan plan_view(const DappledSettings& settings, const ViewPlanInput& view, 
             out.kept[k] = s;
         else
             out.kept[k].reset();       // computed anew and not kept: any copy is stale
-        if (!plan.frame.sun_up) break; // fully eclipsed: one level says V = 0
+        if (!plan.frame.sun.up) break; // fully eclipsed: one level says V = 0
     }
     out.mark_tiles = !keep_for_later && settings.skip_unneeded && view.cascades.skip_unseen_tiles;
     if (out.mark_tiles)
         for (LevelPlan& plan : out.levels)
             plan.marked = !plan.reused && plan.frame.active && kernel_reads_view_marks(plan.run);
     // No level: the sun is down (V = 0), or nothing the camera sees lies between the
-    // casters' heights (V = 1, sun_up with no level).
+    // casters' heights (V = 1, sun.up with no level).
     if (out.levels.empty())
-        out.sun_up = sun.above_horizon() && !shape.fully_eclipsed();
+        out.sun.up = sun.above_horizon() && !shape.fully_eclipsed();
     else
-        out.sun_up = out.levels.front().reused || out.levels.front().frame.sun_up;
-    out.sun_scale = out.sun_up ? float(shape.visible_fraction()) : 0.0f;
+        out.sun.up = out.levels.front().reused || out.levels.front().frame.sun.up;
+    out.sun.scale = out.sun.up ? float(shape.visible_fraction()) : 0.0f;
     return out;
 }
 

@@ -40,9 +40,7 @@ struct LevelPlan {
 
 /// The whole frame.
 struct FramePlan {
-    glm::dvec3 sun_direction{0, 1, 0};
-    bool sun_up = false;                ///< above the horizon and not fully eclipsed
-    float sun_scale = 0.0f;             ///< eclipse dimming
+    SunState sun;
     std::vector<CascadeLevel> cascades; ///< a view's levels, what each is fitted to (empty for a ground map)
     std::vector<LevelPlan> levels;      ///< finest first
     bool mark_tiles = false;            ///< a view: view_tiles runs (some level reads its marks)

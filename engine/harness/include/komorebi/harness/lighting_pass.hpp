@@ -23,9 +23,7 @@ enum class DisplayCurve { Srgb, ThesisGamma }; ///< sRGB, or the thesis's y = x^
 
 /// Inputs of one lighting frame.
 struct LightingInputs {
-    bool sun_active = false; ///< the sun is up (n.L lighting applies)
-    glm::dvec3 sun_direction{0, 1, 0};
-    float sun_scale = 0.0f; ///< eclipse dimming
+    SunState sun; ///< up: n.L lighting applies, dimmed by its scale
     WindGpu wind;
     Camera camera;
     DisplayCurve curve = DisplayCurve::Srgb;

@@ -28,10 +28,12 @@ enum class Slot {
     StorageBuffer, ///< buffer block
 };
 
-/// One entry of a binding list: the name is for messages and debugging only.
+/// One entry of a binding list: the name is for messages and debugging only. `count` > 1
+/// makes it an array (`sampler2D maps[count]`), handed `count` resources in a row.
 struct Binding {
     const char* name;
     Slot slot;
+    uint32_t count = 1;
 };
 
 /// A resource handed to one binding of a dispatch.
@@ -66,7 +68,7 @@ class ComputeKernel {
     ComputeKernel(const Context& ctx, std::string shader, std::vector<Binding> bindings, uint32_t push_bytes,
                   const std::vector<SpecConstant>& spec = {});
 
-    /// Binds the pipeline, pushes `resources` (one per binding, in binding order) and
+    /// Binds the pipeline, pushes `resources` (one per binding and array element, in binding order) and
     /// `push`, and dispatches `groups`. Throws kmr::RuntimeError naming the shader and the
     /// binding when a resource's kind or the count or the push size does not match.
     template <typename Push>
@@ -103,6 +105,7 @@ class ComputeKernel {
     const Context* ctx_ = nullptr;
     std::string shader_;
     std::vector<Binding> bindings_;
+    uint32_t resource_count_ = 0; ///< resources a dispatch hands: the bindings' counts summed
     uint32_t push_bytes_ = 0;
     Pipeline pipeline_;
 };

@@ -56,7 +56,7 @@ class Context {
     static std::vector<const char*> required_device_extensions();
     /// Sets the features the module needs in a host's feature chain before vkCreateDevice:
     /// dynamicRendering, synchronization2, maintenance4 (1.3), hostQueryReset (1.2),
-    /// independentBlend (1.0).
+    /// independentBlend, shaderStorageImageExtendedFormats (1.0).
     static void enable_required_features(VkPhysicalDeviceFeatures& f10, VkPhysicalDeviceVulkan12Features& f12,
                                          VkPhysicalDeviceVulkan13Features& f13);
     ~Context();
