@@ -2,7 +2,7 @@
 
 #include "komorebi/base/error.hpp"
 #include "komorebi/graph/executor.hpp"
-#include "komorebi/harness/frame_submitter.hpp"
+#include "komorebi/harness/frame_loop.hpp"
 #include "komorebi/harness/headless_renderer.hpp"
 #include "komorebi/vk/check.hpp"
 #include "komorebi/vk/transfer.hpp"
@@ -28,18 +28,17 @@ struct GpuRunner::Impl {
     uint32_t ground_px;
     GpuScene gpu_scene;
     DappledLight dappled;
-    graph::Executor executor;
     vk::Image ground;
-    FrameSubmitter frames;
+    FrameLoop loop;
     double last_wall_ms = 0;
     double baseline_wall_ms = 0;
 
     Impl(const vk::Context& c, const Stage& st, const Setting& setting, uint32_t px)
         : ctx(c), stage(st), ground_px(px), gpu_scene(c, st.scene, st.origin),
-          dappled(c, gpu_scene, sun::Shape::create(st.shape)), executor(c),
+          dappled(c, gpu_scene, sun::Shape::create(st.shape)),
           ground(c, {px, px, GroundMapPass::kFormat, VK_IMAGE_USAGE_STORAGE_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT, 1,
                      "bench.ground"}),
-          frames(c) {
+          loop(c) {
         settings.sun_elevation_deg = setting.elevation_deg;
         settings.sun_azimuth_deg = setting.azimuth_deg;
         settings.receivers = st.receivers;
@@ -57,33 +56,29 @@ struct GpuRunner::Impl {
     std::map<std::string, double> frame(const MethodVariant& method, Measurement& m) {
         DappledSettings s = settings;
         method.apply(s);
-        graph::RenderGraph g;
-        DappledFrame frame = dappled.add_passes(g, s);
-        if (method.family == "none") {
-            // The baseline: no kernel pass at all; the ground map samples the sun map itself.
-            frame.visibility = frame.sun_map;
-            m.resolved = "none";
-        } else {
-            m.resolved = kernel_method_name(frame.method);
-        }
-        m.ls = frame.ls;
-        graph::ImportedImage imp;
-        imp.image = ground.handle();
-        imp.view = ground.view();
-        imp.desc = {ground_px, ground_px, GroundMapPass::kFormat, 1, ground.desc().usage};
-        imp.initial = {VK_PIPELINE_STAGE_2_NONE, VK_ACCESS_2_NONE, VK_IMAGE_LAYOUT_UNDEFINED};
-        imp.final = kReadyToCopy;
-        g.mark_output(dappled.add_ground_map(g, frame, stage.error_rect, g.import_image("ground", imp)));
-
-        graph::CompiledGraph compiled = executor.compile(g);
-        executor.execute(compiled, frames.begin());
-        last_wall_ms = frames.submit_and_wait();
+        const FrameLoop::Frame& f = loop.run([&](graph::RenderGraph& g) {
+            DappledFrame frame = dappled.add_passes(g, s);
+            if (method.family == "none") {
+                // The baseline: no kernel pass at all; the ground map samples the sun map itself.
+                frame.visibility = frame.sun_map;
+                m.resolved = "none";
+            } else {
+                m.resolved = kernel_method_name(frame.method);
+            }
+            m.ls = frame.ls;
+            graph::ImportedImage imp;
+            imp.image = ground.handle();
+            imp.view = ground.view();
+            imp.desc = {ground_px, ground_px, GroundMapPass::kFormat, 1, ground.desc().usage};
+            imp.initial = {VK_PIPELINE_STAGE_2_NONE, VK_ACCESS_2_NONE, VK_IMAGE_LAYOUT_UNDEFINED};
+            imp.final = kReadyToCopy;
+            g.mark_output(dappled.add_ground_map(g, frame, stage.error_rect, g.import_image("ground", imp)));
+        });
+        last_wall_ms = f.submit_ms;
 
         std::map<std::string, double> times;
-        const graph::FrameTimings& t = executor.timings();
-        if (t.frame != executor.frame())
-            throw RuntimeError("komorebi-bench: the finished frame's timestamps are missing");
-        for (const graph::PassTiming& p : t.passes)
+        if (f.passes.empty()) throw RuntimeError("komorebi-bench: the finished frame's timestamps are missing");
+        for (const graph::PassTiming& p : f.passes)
             times[p.name] += p.gpu_ms;
         return times;
     }

@@ -3,7 +3,7 @@
 #include "frame/dappled_light.hpp"
 #include "komorebi/base/error.hpp"
 #include "komorebi/graph/executor.hpp"
-#include "komorebi/harness/frame_submitter.hpp"
+#include "komorebi/harness/frame_loop.hpp"
 #include "komorebi/harness/headless_renderer.hpp"
 #include "komorebi/komorebi.hpp"
 #include "komorebi/scene/procedural.hpp"
@@ -113,25 +113,26 @@ KernelCost kernel_cost(const vk::Context& ctx, const Case& c, int frames) {
     DappledLight dappled(ctx, scene, sun::Shape::disk());
     vk::Image ground(ctx,
                      {c.ground_px, c.ground_px, GroundMapPass::kFormat, VK_IMAGE_USAGE_STORAGE_BIT, 1, "skip.ground"});
-    FrameSubmitter submitter(ctx);
-    std::array<std::unique_ptr<graph::Executor>, 3> executors; // one per graph shape: warm caches
+    std::array<std::unique_ptr<FrameLoop>, 3> loops; // one per graph shape: warm caches
     std::array<std::vector<double>, 3> ms;
     auto frame = [&](int variant) { // 0: rules on, 1: off, 2: on without the kernel passes
         DappledSettings s = c.settings;
         s.skip_unneeded = variant != 1;
-        graph::RenderGraph g;
-        DappledFrame f = dappled.add_passes(g, s);
-        if (variant == 2) f.visibility = f.sun_map;
-        graph::ImportedImage imp{
-            ground.handle(),
-            ground.view(),
-            {c.ground_px, c.ground_px, GroundMapPass::kFormat, 1, ground.desc().usage},
-            {VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_NONE, VK_IMAGE_LAYOUT_UNDEFINED},
-            {VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT, VK_IMAGE_LAYOUT_GENERAL}};
-        g.mark_output(dappled.add_ground_map(g, f, r, g.import_image("ground", imp)));
-        if (!executors[variant]) executors[variant] = std::make_unique<graph::Executor>(ctx);
-        executors[variant]->execute(executors[variant]->compile(g), submitter.begin());
-        return submitter.submit_and_wait();
+        if (!loops[variant]) loops[variant] = std::make_unique<FrameLoop>(ctx);
+        return loops[variant]
+            ->run([&](graph::RenderGraph& g) {
+                DappledFrame f = dappled.add_passes(g, s);
+                if (variant == 2) f.visibility = f.sun_map;
+                graph::ImportedImage imp{
+                    ground.handle(),
+                    ground.view(),
+                    {c.ground_px, c.ground_px, GroundMapPass::kFormat, 1, ground.desc().usage},
+                    {VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_NONE, VK_IMAGE_LAYOUT_UNDEFINED},
+                    {VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT,
+                     VK_IMAGE_LAYOUT_GENERAL}};
+                g.mark_output(dappled.add_ground_map(g, f, r, g.import_image("ground", imp)));
+            })
+            .submit_ms;
     };
     for (int v = 0; v < 3; ++v)
         frame(v); // warm-up
@@ -193,14 +194,11 @@ SkipRow reuse_row(const vk::Context& ctx, const scene::Scene& garden, const Dapp
     const GroundRect& rect = settings.receivers;
     const glm::dvec3 origin(0.5 * (rect.x0 + rect.x1), 0, 0.5 * (rect.z0 + rect.z1));
     Module on_module(ctx, garden, sun::ShapeDesc{}, origin), off_module(ctx, garden, sun::ShapeDesc{}, origin);
-    FrameSubmitter frames_loop(ctx);
+    FrameLoop frames_loop(ctx);
     // One frame, as the headless rows time it: record the module's commands (none when
     // reused), submit, wait.
     auto frame = [&](Module& module, const DappledSettings& s, int* reused) {
-        const auto start = std::chrono::steady_clock::now();
-        *reused += module.record(frames_loop.begin(), s).reused ? 1 : 0;
-        frames_loop.submit_and_wait();
-        return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+        return frames_loop.run_commands([&](VkCommandBuffer cmd) { *reused += module.record(cmd, s).reused ? 1 : 0; });
     };
     DappledSettings on_settings = settings, off_settings = settings;
     off_settings.skip_unneeded = false;

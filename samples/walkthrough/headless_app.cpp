@@ -7,7 +7,7 @@
 #include "contact_sheet.hpp"
 #include "komorebi/base/error.hpp"
 #include "komorebi/graph/executor.hpp"
-#include "komorebi/harness/frame_submitter.hpp"
+#include "komorebi/harness/frame_loop.hpp"
 #include "komorebi/harness/headless_renderer.hpp"
 #include "komorebi/harness/image_io.hpp"
 #include "komorebi/profile/frame_profile.hpp"
@@ -48,45 +48,31 @@ int run_headless(const Options& o) {
     const VkFormat format = LightingPass::kColorFormat;
     SceneRenderer renderer(ctx, stage.scene(), stage.origin(), format,
                            sun::Shape::create(shape_desc(settings.sun, assets_dir())));
-    graph::Executor executor(ctx);
-    FrameSubmitter submitter(ctx);
+    FrameLoop loop(ctx);
     ImageReadback readback(ctx);
     const VkExtent2D extent{o.width, o.height};
     vk::Image color_image(ctx, {o.width, o.height, format,
                                 VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT, 1, "view"});
     ContactSheet sheet(o.width, o.height, o.frames);
     Animation animation(o.width, o.height, o.animation_fps);
-    profile::FrameProfile profile;
 
     for (uint32_t f = 0; f < o.frames; ++f) {
-        const auto start = std::chrono::steady_clock::now();
         const double seconds = f * o.time_step; // fixed step: the same frames every run
         // --camera with the fixed path holds the view still; the other paths fly as scripted.
         const Camera camera = o.camera && o.camera_path == "fixed" ? *o.camera : path(stage.canopy(), seconds);
         const DappledSettings dappled = dappled_settings(settings, seconds);
-
-        graph::RenderGraph g;
-        graph::ImportedImage imported;
-        imported.image = color_image.handle();
-        imported.view = color_image.view();
-        imported.desc = {o.width, o.height, format, 1, color_image.desc().usage};
-        imported.initial = {VK_PIPELINE_STAGE_2_NONE, VK_ACCESS_2_NONE, VK_IMAGE_LAYOUT_UNDEFINED};
-        imported.final = {VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_READ_BIT,
-                          VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL};
-        graph::ImageHandle color = g.import_image("view", imported);
-        color = renderer.add(g, color, extent, dappled, camera, f);
-        readback.add_copy(g, color, extent, format);
-        executor.execute(executor.compile(g), submitter.begin());
-        submitter.submit_and_wait();
-        const double cpu_ms =
-            std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
-
-        std::vector<std::pair<std::string, double>> passes; // the frame has finished: its timings are in
-        const graph::FrameTimings& timings = executor.timings();
-        if (timings.frame == executor.frame())
-            for (const graph::PassTiming& t : timings.passes)
-                passes.emplace_back(t.name, t.gpu_ms);
-        profile.add_frame_passes(passes, cpu_ms);
+        loop.run([&](graph::RenderGraph& g) {
+            graph::ImportedImage imported;
+            imported.image = color_image.handle();
+            imported.view = color_image.view();
+            imported.desc = {o.width, o.height, format, 1, color_image.desc().usage};
+            imported.initial = {VK_PIPELINE_STAGE_2_NONE, VK_ACCESS_2_NONE, VK_IMAGE_LAYOUT_UNDEFINED};
+            imported.final = {VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_READ_BIT,
+                              VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL};
+            graph::ImageHandle color = g.import_image("view", imported);
+            color = renderer.add(g, color, extent, dappled, camera, f);
+            readback.add_copy(g, color, extent, format);
+        });
 
         const std::vector<uint8_t> rgba = readback.rgba();
         write_png(frame_path(out, f), o.width, o.height, rgba.data());
@@ -100,6 +86,7 @@ int run_headless(const Options& o) {
     }
     sheet.write((out / "contact_sheet.png").string());
     const DappledFrame& last = renderer.last_frame();
+    const profile::FrameProfile& profile = loop.profile();
     profile.write_json((out / "profile.json").string(), ctx.device_info().name,
                        last.active ? kernel_method_name(last.method) : "none");
     profile.write_chrome_trace((out / "trace.json").string(), ctx.device_info().name);

@@ -5,7 +5,7 @@
 // not only the last one.
 
 #include "komorebi/graph/executor.hpp"
-#include "komorebi/harness/frame_submitter.hpp"
+#include "komorebi/harness/frame_loop.hpp"
 #include "komorebi/harness/lighting_pass.hpp"
 #include "komorebi/komorebi.hpp"
 #include "komorebi/vk/context.hpp"
@@ -41,7 +41,7 @@ struct FrameOutputs {
 class FrameDriver {
   public:
     FrameDriver(const vk::Context& ctx, const scene::Scene& scene, const sun::Shape& shape, glm::dvec3 origin)
-        : ctx_(ctx), module_(ctx, scene, shape.desc(), origin), lighting_(ctx, module_), executor_(ctx) {}
+        : ctx_(ctx), module_(ctx, scene, shape.desc(), origin), lighting_(ctx, module_) {}
 
     /// Lit view of `view` pixels a side added to every frame from now on (0: none).
     void set_view(uint32_t view) {
@@ -64,68 +64,72 @@ class FrameDriver {
                                                                       1, "stress.ground"});
         }
         FrameOutputs out;
-        graph::RenderGraph g;
         module_.invalidate(); // every frame computed: the suite stresses the passes
-        const Module::GraphFrame frame = module_.add_to_graph(g, settings);
-        out.frame = frame.passes;
-        graph::ImportedImage imp;
-        imp.image = ground_->handle();
-        imp.view = ground_->view();
-        imp.desc = {width, height, GroundMapPass::kFormat, 1, ground_->desc().usage};
-        imp.initial = {VK_PIPELINE_STAGE_2_NONE, VK_ACCESS_2_NONE, VK_IMAGE_LAYOUT_UNDEFINED};
-        imp.final = {VK_PIPELINE_STAGE_2_NONE, VK_ACCESS_2_NONE, VK_IMAGE_LAYOUT_GENERAL};
-        graph::ImageHandle ground = g.import_image("ground", imp);
-        ground = module_.add_ground_map(g, frame, settings.receivers, ground);
-        if (view_) {
-            graph::ImportedImage v = imp;
-            v.image = view_->handle();
-            v.view = view_->view();
-            v.desc = {view_->desc().width, view_->desc().height, LightingPass::kColorFormat, 1, view_->desc().usage};
-            LitViewRequest view;
-            view.settings = settings;
-            g.mark_output(add_lit_view(g, module_, lighting_, view, g.import_image("view", v),
-                                       {v.desc.width, v.desc.height}, frame_index_)
-                              .color);
-        }
-        ++frame_index_;
-
         std::vector<std::unique_ptr<vk::Buffer>> buffers;
         std::vector<PassImage> images;
-        auto read_back = [&](graph::ImageHandle h, std::string name, uint32_t w, uint32_t hh, uint32_t channels) {
-            const VkDeviceSize bytes = VkDeviceSize(w) * hh * channels * 4;
-            // The ground's read-back buffer is kept from frame to frame, so a soak's allocation
-            // counts are the module's own.
-            if (name == "ground" && ground_readback_ && ground_readback_->size() == bytes) {
-                buffers.push_back(std::move(ground_readback_));
-            } else {
-                buffers.push_back(std::make_unique<vk::Buffer>(
-                    ctx_, vk::BufferDesc{bytes, VK_BUFFER_USAGE_TRANSFER_DST_BIT, true, "stress.readback." + name}));
+        // Recorded and submitted into the one command buffer, as an engine's frame loop does
+        // (Context::submit_and_wait allocates a fresh one, which the synchronization validation
+        // layer remembers: ~6 kB a frame).
+        loop_.run([&](graph::RenderGraph& g) {
+            const Module::GraphFrame frame = module_.add_to_graph(g, settings);
+            out.frame = frame.passes;
+            graph::ImportedImage imp;
+            imp.image = ground_->handle();
+            imp.view = ground_->view();
+            imp.desc = {width, height, GroundMapPass::kFormat, 1, ground_->desc().usage};
+            imp.initial = {VK_PIPELINE_STAGE_2_NONE, VK_ACCESS_2_NONE, VK_IMAGE_LAYOUT_UNDEFINED};
+            imp.final = {VK_PIPELINE_STAGE_2_NONE, VK_ACCESS_2_NONE, VK_IMAGE_LAYOUT_GENERAL};
+            graph::ImageHandle ground = g.import_image("ground", imp);
+            ground = module_.add_ground_map(g, frame, settings.receivers, ground);
+            if (view_) {
+                graph::ImportedImage v = imp;
+                v.image = view_->handle();
+                v.view = view_->view();
+                v.desc = {view_->desc().width, view_->desc().height, LightingPass::kColorFormat, 1,
+                          view_->desc().usage};
+                LitViewRequest view;
+                view.settings = settings;
+                g.mark_output(add_lit_view(g, module_, lighting_, view, g.import_image("view", v),
+                                           {v.desc.width, v.desc.height}, frame_index_)
+                                  .color);
             }
-            images.push_back({std::move(name), w, hh, channels, {}});
-            g.add_pass(
-                "readback." + images.back().name, graph::PassKind::Transfer,
-                [&](graph::PassBuilder& b) {
-                    b.transfer_src(h);
-                    b.side_effect();
-                },
-                [h, buffer = buffers.back()->handle(), w, hh](graph::PassContext& c) {
-                    VkBufferImageCopy region{};
-                    region.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
-                    region.imageExtent = {w, hh, 1};
-                    vkCmdCopyImageToBuffer(c.cmd(), c.image(h), c.layout(h), buffer, 1, &region);
-                    vk::memory_barrier(c.cmd(), VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT,
-                                       VK_PIPELINE_STAGE_2_HOST_BIT, VK_ACCESS_2_HOST_READ_BIT);
-                });
-        };
-        read_back(ground, "ground", width, height, 1);
-        if (read_passes && out.frame.active) {
-            const uint32_t w = out.frame.ls.width, h = out.frame.ls.height;
-            read_back(out.frame.sun_map, "sun_map", w, h, 4);
-            read_back(out.frame.nearest, "nearest", w, h, 2);
-            read_back(out.frame.visibility, "visibility", w, h, 1);
-        }
-        graph::CompiledGraph compiled = executor_.compile(g);
-        submit(compiled);
+            ++frame_index_;
+
+            auto read_back = [&](graph::ImageHandle h, std::string name, uint32_t w, uint32_t hh, uint32_t channels) {
+                const VkDeviceSize bytes = VkDeviceSize(w) * hh * channels * 4;
+                // The ground's read-back buffer is kept from frame to frame, so a soak's allocation
+                // counts are the module's own.
+                if (name == "ground" && ground_readback_ && ground_readback_->size() == bytes) {
+                    buffers.push_back(std::move(ground_readback_));
+                } else {
+                    buffers.push_back(
+                        std::make_unique<vk::Buffer>(ctx_, vk::BufferDesc{bytes, VK_BUFFER_USAGE_TRANSFER_DST_BIT, true,
+                                                                          "stress.readback." + name}));
+                }
+                images.push_back({std::move(name), w, hh, channels, {}});
+                g.add_pass(
+                    "readback." + images.back().name, graph::PassKind::Transfer,
+                    [&](graph::PassBuilder& b) {
+                        b.transfer_src(h);
+                        b.side_effect();
+                    },
+                    [h, buffer = buffers.back()->handle(), w, hh](graph::PassContext& c) {
+                        VkBufferImageCopy region{};
+                        region.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
+                        region.imageExtent = {w, hh, 1};
+                        vkCmdCopyImageToBuffer(c.cmd(), c.image(h), c.layout(h), buffer, 1, &region);
+                        vk::memory_barrier(c.cmd(), VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT,
+                                           VK_PIPELINE_STAGE_2_HOST_BIT, VK_ACCESS_2_HOST_READ_BIT);
+                    });
+            };
+            read_back(ground, "ground", width, height, 1);
+            if (read_passes && out.frame.active) {
+                const uint32_t w = out.frame.ls.width, h = out.frame.ls.height;
+                read_back(out.frame.sun_map, "sun_map", w, h, 4);
+                read_back(out.frame.nearest, "nearest", w, h, 2);
+                read_back(out.frame.visibility, "visibility", w, h, 1);
+            }
+        });
         for (size_t i = 0; i < images.size(); ++i) {
             images[i].values.resize(size_t(images[i].width) * images[i].height * images[i].channels);
             std::memcpy(images[i].values.data(), buffers[i]->mapped(), images[i].values.size() * 4);
@@ -137,21 +141,12 @@ class FrameDriver {
     }
 
   private:
-    /// Records and submits the frame into the one command buffer, as an engine's frame loop
-    /// does (Context::submit_and_wait allocates a fresh one, which the synchronization
-    /// validation layer remembers: ~6 kB a frame).
-    void submit(const graph::CompiledGraph& compiled) {
-        executor_.execute(compiled, frames_.begin());
-        frames_.submit_and_wait();
-    }
-
     const vk::Context& ctx_;
     Module module_;
     LightingPass lighting_;
-    graph::Executor executor_;
+    FrameLoop loop_{ctx_, false, false};
     std::unique_ptr<vk::Image> ground_, view_;
     std::unique_ptr<vk::Buffer> ground_readback_;
-    FrameSubmitter frames_{ctx_};
     uint64_t frame_index_ = 0;
 };
 

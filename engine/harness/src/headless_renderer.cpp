@@ -2,6 +2,7 @@
 
 #include "komorebi/graph/dump.hpp"
 #include "komorebi/graph/executor.hpp"
+#include "komorebi/harness/frame_loop.hpp"
 #include "komorebi/harness/frame_submitter.hpp"
 #include "komorebi/vk/check.hpp"
 #include "komorebi/vk/context.hpp"
@@ -47,11 +48,10 @@ struct HeadlessRenderer::Impl {
     const vk::Context& ctx;
     Module module; ///< the frame driver, as a host uses it
     LightingPass lighting;
-    graph::Executor executor;
-    FrameSubmitter frames;
+    FrameLoop loop;
 
     Impl(const vk::Context& c, const scene::Scene& scene, const sun::Shape& shape, glm::dvec3 origin)
-        : ctx(c), module(c, scene, shape.desc(), origin), lighting(c, module), executor(c), frames(c) {}
+        : ctx(c), module(c, scene, shape.desc(), origin), lighting(c, module), loop(c) {}
 
     ~Impl() { vkDeviceWaitIdle(ctx.device()); }
 
@@ -164,46 +164,26 @@ HeadlessResult HeadlessRenderer::run(const HeadlessRequest& r) {
                                                1, "view_positions_readback"})});
     }
 
+    m.loop.set_clock_passes(r.clock_passes);
+    m.loop.clear_profile();
     for (uint32_t f = 0; f < r.frames; ++f) {
-        const auto start = std::chrono::steady_clock::now();
-        graph::RenderGraph g;
         if (!r.reuse_unchanged) m.module.invalidate();
         const bool read_tiles = r.count_tiles && f + 1 == r.frames;
-        result.last_frame =
-            m.declare(g, r, f, ground_image.get(), color_image.get(), view_images.get(), read_tiles, result.view);
+        const FrameLoop::Frame& frame = m.loop.run([&](graph::RenderGraph& g) {
+            result.last_frame =
+                m.declare(g, r, f, ground_image.get(), color_image.get(), view_images.get(), read_tiles, result.view);
+        });
         if (read_tiles && !result.last_frame.tiles.valid()) m.tiles_image.reset();
-        graph::CompiledGraph compiled = m.executor.compile(g);
-        VkCommandBuffer cmd = m.frames.begin();
-        if (r.clock_passes)
-            m.executor.execute_clocked(compiled, cmd, [&m](VkCommandBuffer& c) {
-                const double ms = m.frames.submit_and_wait();
-                c = m.frames.begin();
-                return ms;
-            });
-        else
-            m.executor.execute(compiled, cmd);
-        m.frames.submit_and_wait();
-        const double cpu_ms =
-            std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
-        // The frame has finished, so its timestamps are ready; group them by category.
-        const graph::FrameTimings& timings = m.executor.timings();
-        std::vector<std::pair<std::string, double>> passes;
-        if (r.clock_passes) {
-            result.clocked_frames.push_back(m.executor.clock_timings());
-            for (const graph::PassTiming& t : m.executor.clock_timings())
-                passes.emplace_back(t.name, t.gpu_ms);
-        } else if (timings.frame == m.executor.frame())
-            for (const graph::PassTiming& t : timings.passes)
-                passes.emplace_back(t.name, t.gpu_ms);
-        result.profile.add_frame_passes(passes, cpu_ms);
+        if (r.clock_passes) result.clocked_frames.push_back(frame.passes);
         if (f + 1 == r.frames) {
-            result.graph_dot = graph::to_dot(compiled);
-            result.graph_text = graph::to_text(compiled);
-            result.traffic = graph::pass_traffic(compiled);
-            result.transient_bytes = compiled.memory.aliased_bytes;
-            result.transient_bytes_unaliased = compiled.memory.unaliased_bytes;
+            result.graph_dot = graph::to_dot(frame.compiled);
+            result.graph_text = graph::to_text(frame.compiled);
+            result.traffic = graph::pass_traffic(frame.compiled);
+            result.transient_bytes = frame.compiled.memory.aliased_bytes;
+            result.transient_bytes_unaliased = frame.compiled.memory.unaliased_bytes;
         }
     }
+    result.profile = m.loop.profile();
 
     if (r.count_tiles && m.tiles_image) result.tiles = m.count_tiles();
     if (ground_image) {

@@ -49,7 +49,12 @@ DappledFrame DappledLight::declare_map(graph::RenderGraph& graph, const LevelPla
     std::unique_ptr<SunKernelMethod>& method = methods_.at(size_t(plan.run));
     if (!method) method = create_kernel_method(plan.run, {ctx_, scene_, kernel_});
     KernelFrame k(graph, frame, plan.settings, plan.draws, kernel_);
-    frame.visibility = method->add(k);
+    const KernelOutputs out = method->add(k);
+    frame.visibility = out.visibility;
+    frame.tiles = out.tiles;
+    frame.slab_maps = out.slab_maps;
+    frame.slab_plan = out.slab_plan;
+    frame.method_reason += out.reason;
     return frame;
 }
 

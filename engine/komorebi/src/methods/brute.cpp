@@ -66,33 +66,36 @@ class Brute final : public SunKernelMethod {
         sampler_ = vk::UniqueSampler(s.ctx.device(), sampler);
     }
 
-    ImageHandle add(KernelFrame& k) override {
+    KernelOutputs add(KernelFrame& k) override {
         const SatBuild& sat = k.sun_sat();
-        if (k.settings.skip_unneeded) k.frame.tiles = core_.add_tiles(k.graph, k.ls(), sat.sat, k.frame.view_tiles);
+        KernelOutputs out;
+        if (k.settings.skip_unneeded) out.tiles = core_.add_tiles(k.graph, k.ls(), sat.sat, k.frame.view_tiles);
         struct Data {
             ImageHandle sat, map, tiles, visibility;
         };
-        return k.graph
-            .add_pass<Data>(
-                "kernel.brute", graph::PassKind::Compute,
-                [&](graph::PassBuilder& b, Data& d) {
-                    d.sat = b.read_storage(sat.sat);
-                    d.map = b.read_storage(k.frame.sun_map);
-                    if (k.frame.tiles.valid()) d.tiles = b.read_storage(k.frame.tiles);
-                    d.visibility = b.write_storage(k.create_visibility(b));
-                },
-                [this, ls = k.ls()](const Data& d, graph::PassContext& c) {
-                    const VkImageView tiles = d.tiles.valid() ? c.view(d.tiles) : VK_NULL_HANDLE;
-                    const gpu::ReceiverKernelPush push{pack(ls), core_.tan_alpha(), core_.max_radius(),
-                                                       int(core_.max_radius()), tiles ? 1 : 0};
-                    kernel_.dispatch(c.cmd(),
-                                     {vk::storage_image(c.view(d.sat)), vk::storage_image(c.view(d.map)),
-                                      vk::sampled_image(shape_.view(), sampler_.get()),
-                                      vk::storage_image(c.view(d.visibility)),
-                                      vk::storage_image(core_.tiles_or_none(tiles))},
-                                     push, kernel_groups(ls));
-                })
-            .visibility;
+        out.visibility =
+            k.graph
+                .add_pass<Data>(
+                    "kernel.brute", graph::PassKind::Compute,
+                    [&](graph::PassBuilder& b, Data& d) {
+                        d.sat = b.read_storage(sat.sat);
+                        d.map = b.read_storage(k.frame.sun_map);
+                        if (out.tiles.valid()) d.tiles = b.read_storage(out.tiles);
+                        d.visibility = b.write_storage(k.create_visibility(b));
+                    },
+                    [this, ls = k.ls()](const Data& d, graph::PassContext& c) {
+                        const VkImageView tiles = d.tiles.valid() ? c.view(d.tiles) : VK_NULL_HANDLE;
+                        const gpu::ReceiverKernelPush push{pack(ls), core_.tan_alpha(), core_.max_radius(),
+                                                           int(core_.max_radius()), tiles ? 1 : 0};
+                        kernel_.dispatch(c.cmd(),
+                                         {vk::storage_image(c.view(d.sat)), vk::storage_image(c.view(d.map)),
+                                          vk::sampled_image(shape_.view(), sampler_.get()),
+                                          vk::storage_image(c.view(d.visibility)),
+                                          vk::storage_image(core_.tiles_or_none(tiles))},
+                                         push, kernel_groups(ls));
+                    })
+                .visibility;
+        return out;
     }
 
   private:

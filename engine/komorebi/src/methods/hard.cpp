@@ -16,23 +16,23 @@ class Hard final : public SunKernelMethod {
         : kernel_(s.ctx, "sun_kernel_hard.comp", {{"sun_map", Slot::StorageImage}, {"visibility", Slot::StorageImage}},
                   0) {}
 
-    ImageHandle add(KernelFrame& k) override {
+    KernelOutputs add(KernelFrame& k) override {
         struct Data {
             ImageHandle map, visibility;
         };
-        return k.graph
-            .add_pass<Data>(
-                "kernel.hard", graph::PassKind::Compute,
-                [&](graph::PassBuilder& b, Data& d) {
-                    d.map = b.read_storage(k.frame.sun_map);
-                    d.visibility = b.write_storage(k.create_visibility(b));
-                },
-                [this, ls = k.ls()](const Data& d, graph::PassContext& c) {
-                    kernel_.dispatch(c.cmd(),
-                                     {vk::storage_image(c.view(d.map)), vk::storage_image(c.view(d.visibility))},
-                                     kernel_groups(ls));
-                })
-            .visibility;
+        return {k.graph
+                    .add_pass<Data>(
+                        "kernel.hard", graph::PassKind::Compute,
+                        [&](graph::PassBuilder& b, Data& d) {
+                            d.map = b.read_storage(k.frame.sun_map);
+                            d.visibility = b.write_storage(k.create_visibility(b));
+                        },
+                        [this, ls = k.ls()](const Data& d, graph::PassContext& c) {
+                            kernel_.dispatch(
+                                c.cmd(), {vk::storage_image(c.view(d.map)), vk::storage_image(c.view(d.visibility))},
+                                kernel_groups(ls));
+                        })
+                    .visibility};
     }
 
   private:

@@ -123,21 +123,22 @@ class Layered final : public SunKernelMethod {
         vk::upload_buffer(s.ctx, shape_cells_, cells.data(), bytes);
     }
 
-    ImageHandle add(KernelFrame& k) override {
+    KernelOutputs add(KernelFrame& k) override {
         const DappledSettings& s = k.settings;
         const SlabPlan plan = plan_slabs(scene_.caster_bounds(), s.layers);
         prepare_raster(plan);
         char text[120];
         std::snprintf(text, sizeof text, "; %d height slabs of %.2f m from %.2f m", plan.count,
                       plan.per_metre > 0 ? 1.0 / plan.per_metre : 0.0, double(plan.lowest));
-        k.frame.method_reason += text;
+        KernelOutputs out;
+        out.reason = text;
 
         const LightSpace ls = k.ls();
         const int K = plan.count;
         const Slabs maps = add_slab_raster(k, plan);
         if (K > 1) { // off-ground receivers read the slabs (K = 1 is the sun map itself)
-            k.frame.slab_maps.assign(maps.begin(), maps.begin() + K);
-            k.frame.slab_plan = plan;
+            out.slab_maps.assign(maps.begin(), maps.begin() + K);
+            out.slab_plan = plan;
         }
 
         // The joint passes index every slab's T row sums and T SAT in two buffers.
@@ -156,8 +157,9 @@ class Layered final : public SunKernelMethod {
                                             "kernel.layered_columns" + tag, "slab_sat", tag, joint ? &shared : nullptr);
             if (joint) shared = {builds[i].row_t, builds[i].sat_t, 0};
         }
-        if (joint) return add_joint(k, K, builds, shared, maps);
-        return add_combine(k, K, add_slab_spans(k, K, builds));
+        out.visibility =
+            joint ? add_joint(k, K, builds, shared, maps, out.reason) : add_combine(k, K, add_slab_spans(k, K, builds));
+        return out;
     }
 
   private:
@@ -307,11 +309,11 @@ class Layered final : public SunKernelMethod {
     /// and lists the other texels, kernel.layered_partial and kernel.layered_joint each run
     /// over their list (dispatched indirectly, by its length).
     ImageHandle add_joint(KernelFrame& k, int K, const std::array<SatBuild, kMaxSlabs>& builds,
-                          const SharedTables& tables, const Slabs& maps) {
+                          const SharedTables& tables, const Slabs& maps, std::string& reason) {
         const int n = joint_samples_per_axis(k.settings.joint);
         char text[96];
         std::snprintf(text, sizeof text, "; joint integral (%d x %d points) where 2+ slabs are partial", n, n);
-        k.frame.method_reason += text;
+        reason += text;
         const LightSpace ls = k.ls();
         if (ls.width > 0xffff || ls.height > 0xffff) // list records pack x | y << 16
             throw InputError("layered: sun map " + std::to_string(ls.width) + "x" + std::to_string(ls.height) +

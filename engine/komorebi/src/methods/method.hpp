@@ -24,15 +24,24 @@ struct MethodSetup {
     const SunKernelPass& core; ///< SAT build, tiles, span tables, shared by the methods
 };
 
-/// One frame, as a method's add() sees it.
+/// What a method's passes give back for the frame (DappledLight puts them into DappledFrame).
+struct KernelOutputs {
+    graph::ImageHandle visibility;             ///< V, R32F in light space
+    graph::ImageHandle tiles;                  ///< the tile classes, where the method classified them
+    std::vector<graph::ImageHandle> slab_maps; ///< layered with 2+ slabs: each height slab's map
+    SlabPlan slab_plan;                        ///< and how the casters were sliced
+    std::string reason;                        ///< added to the method's reason (its rank, its slabs)
+};
+
+/// One frame, as a method's add() sees it: what it reads.
 class KernelFrame {
   public:
-    KernelFrame(graph::RenderGraph& g, DappledFrame& f, const DappledSettings& s, const std::vector<uint32_t>& d,
+    KernelFrame(graph::RenderGraph& g, const DappledFrame& f, const DappledSettings& s, const std::vector<uint32_t>& d,
                 const SunKernelPass& core)
         : graph(g), frame(f), settings(s), draws(d), core_(core) {}
 
     graph::RenderGraph& graph;
-    DappledFrame& frame; ///< ls, sun_map, nearest; a method may add to method_reason and set tiles
+    const DappledFrame& frame; ///< ls, sun_map, nearest, view_tiles
     const DappledSettings& settings;
     const std::vector<uint32_t>& draws; ///< the casters the sun pass draws (indices into scene.draws())
 
@@ -57,8 +66,8 @@ class KernelFrame {
 class SunKernelMethod {
   public:
     virtual ~SunKernelMethod() = default;
-    /// Declares this frame's passes (named "kernel.<name>..."); returns V (R32F, light space).
-    virtual graph::ImageHandle add(KernelFrame& k) = 0;
+    /// Declares this frame's passes (named "kernel.<name>..."); returns what they produce.
+    virtual KernelOutputs add(KernelFrame& k) = 0;
 };
 
 /// The factory each method file defines, one per line of KMR_KERNEL_METHODS.

@@ -88,7 +88,7 @@ class Pcss final : public SunKernelMethod {
         vk::upload_buffer(s.ctx, taps_, all.data(), bytes);
     }
 
-    ImageHandle add(KernelFrame& k) override {
+    KernelOutputs add(KernelFrame& k) override {
         const PcssOptions& o = k.settings.pcss;
         for (int n : {o.blocker_taps, o.pcf_taps})
             if (n < 1 || n > kMaxTaps)
@@ -102,21 +102,22 @@ class Pcss final : public SunKernelMethod {
         struct Data {
             ImageHandle nearest, visibility, sun_map;
         };
-        return k.graph
-            .add_pass<Data>(
-                "kernel.pcss", graph::PassKind::Compute,
-                [&](graph::PassBuilder& b, Data& d) {
-                    d.nearest = b.read_storage(k.frame.nearest);
-                    d.sun_map = b.read_storage(k.frame.sun_map);
-                    d.visibility = b.write_storage(k.create_visibility(b));
-                },
-                [this, push, ls = k.ls()](const Data& d, graph::PassContext& c) {
-                    kernel_.dispatch(c.cmd(),
-                                     {vk::storage_image(c.view(d.nearest)), vk::storage_buffer(taps_.handle()),
-                                      vk::storage_image(c.view(d.visibility)), vk::storage_image(c.view(d.sun_map))},
-                                     push, kernel_groups(ls));
-                })
-            .visibility;
+        return {k.graph
+                    .add_pass<Data>(
+                        "kernel.pcss", graph::PassKind::Compute,
+                        [&](graph::PassBuilder& b, Data& d) {
+                            d.nearest = b.read_storage(k.frame.nearest);
+                            d.sun_map = b.read_storage(k.frame.sun_map);
+                            d.visibility = b.write_storage(k.create_visibility(b));
+                        },
+                        [this, push, ls = k.ls()](const Data& d, graph::PassContext& c) {
+                            kernel_.dispatch(c.cmd(),
+                                             {vk::storage_image(c.view(d.nearest)), vk::storage_buffer(taps_.handle()),
+                                              vk::storage_image(c.view(d.visibility)),
+                                              vk::storage_image(c.view(d.sun_map))},
+                                             push, kernel_groups(ls));
+                        })
+                    .visibility};
     }
 
   private:

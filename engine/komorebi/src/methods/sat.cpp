@@ -14,10 +14,12 @@ class Sat final : public SunKernelMethod {
   public:
     explicit Sat(const MethodSetup& s) : core_(s.core) {}
 
-    ImageHandle add(KernelFrame& k) override {
+    KernelOutputs add(KernelFrame& k) override {
         const SatBuild& sat = k.sun_sat();
-        if (k.settings.skip_unneeded) k.frame.tiles = core_.add_tiles(k.graph, k.ls(), sat.sat, k.frame.view_tiles);
-        return core_.add_spans(k.graph, "kernel.sat", k.ls(), sat, k.frame.tiles, "visibility");
+        KernelOutputs out;
+        if (k.settings.skip_unneeded) out.tiles = core_.add_tiles(k.graph, k.ls(), sat.sat, k.frame.view_tiles);
+        out.visibility = core_.add_spans(k.graph, "kernel.sat", k.ls(), sat, out.tiles, "visibility");
+        return out;
     }
 
   private:

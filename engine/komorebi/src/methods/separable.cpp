@@ -99,7 +99,7 @@ class Separable final : public SunKernelMethod {
   public:
     explicit Separable(const MethodSetup& s) : ctx_(s.ctx), core_(s.core) {}
 
-    ImageHandle add(KernelFrame& k) override {
+    KernelOutputs add(KernelFrame& k) override {
         const SeparableOptions& o = k.settings.separable;
         if (!d_ || d_->options.rank != o.rank || d_->options.error_budget != o.error_budget)
             d_ = std::make_shared<Decomposition>(ctx_, core_.shape(), o); // one SVD, ~30 ms
@@ -111,7 +111,8 @@ class Separable final : public SunKernelMethod {
         char text[120];
         std::snprintf(text, sizeof text, "; rank %d: kernel error %.3f, negative lobe %.0f %% of the peak", kernel.rank,
                       kernel.relative_error, peak > 0 ? 100.0 * kernel.min_value / peak : 0.0);
-        k.frame.method_reason += text;
+        KernelOutputs out;
+        out.reason = text;
 
         const SatBuild& sat = k.sun_sat();
         const LightSpace ls = k.ls();
@@ -145,25 +146,27 @@ class Separable final : public SunKernelMethod {
         struct ColumnsData {
             ImageHandle sat, map, lo, hi, visibility;
         };
-        return k.graph
-            .add_pass<ColumnsData>(
-                "kernel.separable_v", graph::PassKind::Compute,
-                [&](graph::PassBuilder& b, ColumnsData& d) {
-                    d.sat = b.read_storage(sat.sat);
-                    d.map = b.read_storage(k.frame.sun_map);
-                    d.lo = b.read_storage(rows.lo);
-                    if (images > 1) d.hi = b.read_storage(rows.hi);
-                    d.visibility = b.write_storage(k.create_visibility(b));
-                },
-                [dec, push, ls, images](const ColumnsData& d, graph::PassContext& c) {
-                    dec->vertical.dispatch(c.cmd(),
-                                           {vk::storage_image(c.view(d.sat)), vk::storage_image(c.view(d.map)),
-                                            vk::storage_buffer(dec->factors.handle()), vk::storage_image(c.view(d.lo)),
-                                            vk::storage_image(c.view(images > 1 ? d.hi : d.lo)),
-                                            vk::storage_image(c.view(d.visibility))},
-                                           push, kernel_groups(ls));
-                })
-            .visibility;
+        out.visibility = k.graph
+                             .add_pass<ColumnsData>(
+                                 "kernel.separable_v", graph::PassKind::Compute,
+                                 [&](graph::PassBuilder& b, ColumnsData& d) {
+                                     d.sat = b.read_storage(sat.sat);
+                                     d.map = b.read_storage(k.frame.sun_map);
+                                     d.lo = b.read_storage(rows.lo);
+                                     if (images > 1) d.hi = b.read_storage(rows.hi);
+                                     d.visibility = b.write_storage(k.create_visibility(b));
+                                 },
+                                 [dec, push, ls, images](const ColumnsData& d, graph::PassContext& c) {
+                                     dec->vertical.dispatch(
+                                         c.cmd(),
+                                         {vk::storage_image(c.view(d.sat)), vk::storage_image(c.view(d.map)),
+                                          vk::storage_buffer(dec->factors.handle()), vk::storage_image(c.view(d.lo)),
+                                          vk::storage_image(c.view(images > 1 ? d.hi : d.lo)),
+                                          vk::storage_image(c.view(d.visibility))},
+                                         push, kernel_groups(ls));
+                                 })
+                             .visibility;
+        return out;
     }
 
   private:

@@ -27,9 +27,8 @@ struct MethodQuery {
     KernelMethod requested = KernelMethod::Auto;
     LightSpaceRequest light; ///< the frame's light-space fit, at the receivers' density
     /// False on a view's cascade levels beyond the first: their pixels span 2-15 cm of
-    /// ground, and the kernels that layers would tell apart differ by 1-3 texels there
-    /// (measured at the garden's eye level: layered costs ~1.5 s a level on lavapipe, sat
-    /// 0.3 s). Rule 3 then gives sat.
+    /// ground, and the kernels that layers would tell apart differ by 1-3 texels there, for
+    /// several times sat's cost (docs/design.md, "layered"). Rule 3 then gives sat.
     bool allow_layered = true;
 };
 
