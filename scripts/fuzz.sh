@@ -15,7 +15,10 @@ seconds="${1:-60}"
 shift || true
 targets=("$@")
 [ ${#targets[@]} -gt 0 ] || targets=(gltf_load sun_image)
-export ASAN_OPTIONS="detect_leaks=1:abort_on_error=1"
+# fast_unwind_on_malloc=0: the full stack of each allocation, so LSan can match a suppression
+# by the third-party frame that leaked (libstdc++ has no frame pointers: the fast unwinder
+# stops there, before OpenImageIO's frame that scripts/lsan.supp names).
+export ASAN_OPTIONS="detect_leaks=1:abort_on_error=1:fast_unwind_on_malloc=0"
 export UBSAN_OPTIONS="halt_on_error=1:print_stacktrace=1"
 export LSAN_OPTIONS="suppressions=$root/scripts/lsan.supp:print_suppressions=0"
 seed=()

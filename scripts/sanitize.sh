@@ -58,8 +58,10 @@ printf '%s\n' "${gpu[@]}" | ASAN_OPTIONS="$ASAN_OPTIONS:detect_leaks=0" \
   xargs -P "$(nproc)" -I{} bash -c 'run_one {} "$build/bin/{}" --gtest_brief=1' || status=1
 ASAN_OPTIONS="$ASAN_OPTIONS:detect_leaks=0" run_one komorebi_physics_tests \
   "$build/bin/komorebi_physics_tests" --gtest_brief=1 --gtest_filter="$physics_filter" || status=1
-run_one fuzz_gltf_load.corpus "$build/bin/fuzz_gltf_load" -runs=0 "$root/tests/fuzz/corpus/gltf_load" "$root/tests/data" || status=1
-run_one fuzz_sun_image.corpus "$build/bin/fuzz_sun_image" -runs=0 "$root/tests/fuzz/corpus/sun_image" \
+# The fuzz targets with full allocation stacks, as scripts/fuzz.sh runs them (lsan.supp names
+# a third-party frame beyond libstdc++, which the fast unwinder cannot pass).
+ASAN_OPTIONS="$ASAN_OPTIONS:fast_unwind_on_malloc=0" run_one fuzz_gltf_load.corpus "$build/bin/fuzz_gltf_load" -runs=0 "$root/tests/fuzz/corpus/gltf_load" "$root/tests/data" || status=1
+ASAN_OPTIONS="$ASAN_OPTIONS:fast_unwind_on_malloc=0" run_one fuzz_sun_image.corpus "$build/bin/fuzz_sun_image" -runs=0 "$root/tests/fuzz/corpus/sun_image" \
   "$root/tests/data" "$root/samples/assets" || status=1
 if [ "$fuzz_seconds" -gt 0 ]; then
   KOMOREBI_FUZZ_SEED="${KOMOREBI_FUZZ_SEED:-1}" bash "$root/scripts/fuzz.sh" "$fuzz_seconds" || status=1

@@ -105,7 +105,10 @@ ViewFrame DappledLight::declare_view(graph::RenderGraph& graph, const FramePlan&
         std::array<bool, kMaxLevels> wanted{};
         for (size_t k = 0; k < plan.levels.size(); ++k)
             wanted[k] = plan.levels[k].marked;
-        marks = view_tiles_.add(graph, {view.depth, view.transform, scene_.origin(), frame_index}, out.levels,
+        std::vector<LightSpace> spaces;
+        for (const DappledFrame& level : out.levels)
+            spaces.push_back(level.ls);
+        marks = view_tiles_.add(graph, {view.depth, view.transform, scene_.origin(), frame_index}, spaces,
                                 out.shader_levels, wanted);
     }
     for (size_t k = 0; k < plan.levels.size(); ++k) {
@@ -127,8 +130,8 @@ ViewFrame DappledLight::declare_view(graph::RenderGraph& graph, const FramePlan&
         out.shader_levels.clear();
     }
     const ViewVisibilityPass::Written written =
-        view_pass_.add(graph, out.levels, out.shader_levels, view.depth, view.transform, scene_.origin(), out.mask,
-                       out.positions, frame_index, out.sun.up ? -1.0f : 0.0f);
+        view_pass_.add(graph, ViewVisibilityPass::inputs_of(out.levels), out.shader_levels, view.depth, view.transform,
+                       scene_.origin(), out.mask, out.positions, frame_index, out.sun.up ? -1.0f : 0.0f);
     out.mask = written.mask;
     out.positions = written.positions;
     out.tan_alpha = view_pass_.tan_alpha();

@@ -50,8 +50,7 @@ bool ViewTilesPass::kernel_reads_marks(KernelMethod run) {
     return run == KernelMethod::Sat || run == KernelMethod::Brute || run == KernelMethod::Layered;
 }
 
-ViewTilesPass::Marks ViewTilesPass::add(graph::RenderGraph& graph, const View& view,
-                                        std::span<const DappledFrame> levels,
+ViewTilesPass::Marks ViewTilesPass::add(graph::RenderGraph& graph, const View& view, std::span<const LightSpace> levels,
                                         std::span<const CascadeLevelGpu> shader_levels,
                                         const std::array<bool, kLevels>& marked) const {
     gpu::ViewTilesPush push{};
@@ -59,7 +58,7 @@ ViewTilesPass::Marks ViewTilesPass::add(graph::RenderGraph& graph, const View& v
     for (size_t k = 0; k < levels.size() && k < kLevels; ++k)
         if (marked[k]) {
             push.marked_levels |= 1 << k;
-            const VkExtent2D g = SunKernelPass::tile_grid(levels[k].ls);
+            const VkExtent2D g = SunKernelPass::tile_grid(levels[k]);
             largest = {std::max(largest.width, g.width), std::max(largest.height, g.height)};
         }
     if (!push.marked_levels) return {};
@@ -78,7 +77,7 @@ ViewTilesPass::Marks ViewTilesPass::add(graph::RenderGraph& graph, const View& v
                 d.depth = b.sample(view.depth, Shader::Compute);
                 for (size_t k = 0; k < levels.size(); ++k)
                     if (marked[k]) {
-                        const VkExtent2D g = SunKernelPass::tile_grid(levels[k].ls);
+                        const VkExtent2D g = SunKernelPass::tile_grid(levels[k]);
                         d.marks[k] = b.write_storage(b.create_image("view_tiles." + std::to_string(k),
                                                                     {g.width, g.height, SunKernelPass::kTileFormat}));
                     }

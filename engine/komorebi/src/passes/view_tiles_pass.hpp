@@ -40,11 +40,11 @@ class ViewTilesPass {
         glm::dvec3 origin{0.0};
         uint64_t frame_index = 0;
     };
-    /// Adds view_tiles over `levels` (this frame's, finest first, light spaces fitted;
-    /// `gpu_levels`: ViewVisibilityPass::shader_levels(levels)) when any level is `marked`;
+    /// Adds view_tiles over the levels whose light spaces are `levels` (this frame's, finest
+    /// first; `gpu_levels`: the same as ViewVisibilityPass::shader_levels) when any is `marked`;
     /// returns each marked level's R32UI marks over SunKernelPass::tile_grid(its ls), invalid
     /// handles for the others.
-    Marks add(graph::RenderGraph& graph, const View& view, std::span<const DappledFrame> levels,
+    Marks add(graph::RenderGraph& graph, const View& view, std::span<const LightSpace> levels,
               std::span<const CascadeLevelGpu> gpu_levels, const std::array<bool, kLevels>& marked) const;
 
   private:

@@ -92,11 +92,20 @@ std::vector<CascadeLevelGpu> ViewVisibilityPass::shader_levels(std::span<const D
     return out;
 }
 
-ViewVisibilityPass::Written ViewVisibilityPass::add(graph::RenderGraph& graph, std::span<const DappledFrame> levels,
+ViewVisibilityPass::Inputs ViewVisibilityPass::inputs_of(std::span<const DappledFrame> levels) {
+    Inputs in;
+    for (const DappledFrame& f : levels)
+        in.levels.push_back(f.active ? LevelMaps{f.visibility, f.sun_map, f.nearest} : LevelMaps{});
+    if (!levels.empty()) in.slab_maps = levels.front().slab_maps;
+    return in;
+}
+
+ViewVisibilityPass::Written ViewVisibilityPass::add(graph::RenderGraph& graph, const Inputs& maps,
                                                     std::span<const CascadeLevelGpu> shader_levels, ImageHandle depth,
                                                     const ViewTransform& view, glm::dvec3 origin, ImageHandle mask,
                                                     ImageHandle positions, uint64_t frame_index,
                                                     float surface_visibility) {
+    const std::vector<LevelMaps>& levels = maps.levels;
     if (levels.size() > kMaxLevels)
         throw InputError("view_visibility: at most " + std::to_string(kMaxLevels) + " cascade levels, got " +
                          std::to_string(levels.size()));
@@ -133,15 +142,15 @@ ViewVisibilityPass::Written ViewVisibilityPass::add(graph::RenderGraph& graph, s
     auto declare_reads = [&](PassBuilder& b, ViewData& d, bool off_ground) {
         d.depth = b.sample(depth, Shader::Compute);
         for (size_t k = 0; k < levels.size(); ++k)
-            if (levels[k].active && !off_ground) {
+            if (levels[k].visibility.valid() && !off_ground) {
                 d.levels[k].visibility = b.sample(levels[k].visibility, Shader::Compute);
-            } else if (levels[k].active) {
+            } else if (levels[k].visibility.valid()) {
                 d.levels[k].sun_map = b.sample(levels[k].sun_map, Shader::Compute);
                 d.levels[k].nearest = b.sample(levels[k].nearest, Shader::Compute);
             }
         if (off_ground && !gpu_levels.empty() && gpu_levels.front().slabs.z > 0.0f)
-            for (size_t i = 0; i < levels.front().slab_maps.size(); ++i)
-                d.slabs[i] = b.sample(levels.front().slab_maps[i], Shader::Compute);
+            for (size_t i = 0; i < maps.slab_maps.size(); ++i)
+                d.slabs[i] = b.sample(maps.slab_maps[i], Shader::Compute);
     };
     auto resources = [this, frame_index](const ViewData& d, PassContext& c) {
         const vk::Buffer& buffer = levels_[frame_index % kFramesInFlight];

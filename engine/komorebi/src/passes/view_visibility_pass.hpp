@@ -45,8 +45,19 @@ class ViewVisibilityPass {
     /// tan of the sun's angular radius, the evaluator's tan_alpha.
     float tan_alpha() const { return tan_alpha_; }
 
+    /// What the passes read of one level: its V, sun map and nearest depths (invalid for a
+    /// level skipped with a uniform V), and level 0's height slab maps.
+    struct LevelMaps {
+        graph::ImageHandle visibility, sun_map, nearest;
+    };
+    struct Inputs {
+        std::vector<LevelMaps> levels;             ///< finest first, at most kMaxLevels
+        std::vector<graph::ImageHandle> slab_maps; ///< level 0's (read where gpu_levels[0].slabs.z > 0)
+    };
+    static Inputs inputs_of(std::span<const DappledFrame> levels);
+
     /// Adds "view_visibility": samples `depth` (any depth format, sampled usage) and each
-    /// active level's V, sun map and nearest depths (`gpu_levels`: shader_levels(levels));
+    /// level's maps (`gpu_levels`: shader_levels of the same levels);
     /// writes `mask` (kMaskFormat) and, when
     /// valid, `positions` (kPositionFormat). `origin` is the levels' local origin (world);
     /// `frame_index` picks the slot of the levels' buffer; `surface_visibility` >= 0 gives
@@ -54,10 +65,9 @@ class ViewVisibilityPass {
     struct Written {
         graph::ImageHandle mask, positions;
     };
-    Written add(graph::RenderGraph& graph, std::span<const DappledFrame> levels,
-                std::span<const CascadeLevelGpu> gpu_levels, graph::ImageHandle depth, const ViewTransform& view,
-                glm::dvec3 origin, graph::ImageHandle mask, graph::ImageHandle positions, uint64_t frame_index,
-                float surface_visibility = -1.0f);
+    Written add(graph::RenderGraph& graph, const Inputs& maps, std::span<const CascadeLevelGpu> gpu_levels,
+                graph::ImageHandle depth, const ViewTransform& view, glm::dvec3 origin, graph::ImageHandle mask,
+                graph::ImageHandle positions, uint64_t frame_index, float surface_visibility = -1.0f);
 
   private:
     vk::ComputeKernel ground_, off_ground_; ///< view_visibility, view_visibility.off_ground
