@@ -5,7 +5,6 @@
 #include <cstdio>
 #include <cstring>
 
-#define STB_IMAGE_WRITE_IMPLEMENTATION
 #include <stb/stb_image_write.h>
 
 namespace kmr::samples {
