@@ -4,7 +4,6 @@
 
 #include <cstdio>
 #include <cstring>
-
 #include <stb/stb_image_write.h>
 
 namespace kmr::samples {
