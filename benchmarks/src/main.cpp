@@ -23,6 +23,7 @@
 #include <ctime>
 #include <filesystem>
 #include <fstream>
+#include <new>
 #include <thread>
 
 namespace {
@@ -277,6 +278,9 @@ int main(int argc, char** argv) {
     } catch (const kmr::InputError& e) {
         std::fprintf(stderr, "komorebi-bench: %s\n", e.what());
         return 2;
+    } catch (const std::bad_alloc&) { // the loaders and the upload name what they allocate; this is the rest
+        std::fprintf(stderr, "komorebi-bench: error: out of host memory (std::bad_alloc)\n");
+        return 1;
     } catch (const std::exception& e) {
         std::fprintf(stderr, "komorebi-bench: error: %s\n", e.what());
         return 1;

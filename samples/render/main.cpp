@@ -15,6 +15,7 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <new>
 
 namespace {
 
@@ -186,6 +187,9 @@ int main(int argc, char** argv) {
     } catch (const kmr::InputError& e) {
         std::fprintf(stderr, "komorebi-render: %s\n", e.what());
         return 2;
+    } catch (const std::bad_alloc&) { // the loaders and the upload name what they allocate; this is the rest
+        std::fprintf(stderr, "komorebi-render: error: out of host memory (std::bad_alloc)\n");
+        return 1;
     } catch (const std::exception& e) {
         std::fprintf(stderr, "komorebi-render: error: %s\n", e.what());
         return 1;

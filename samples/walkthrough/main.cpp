@@ -7,6 +7,7 @@
 #include "komorebi/base/error.hpp"
 
 #include <cstdio>
+#include <new>
 
 int main(int argc, char** argv) {
     using namespace kmr::walkthrough;
@@ -20,6 +21,9 @@ int main(int argc, char** argv) {
     } catch (const kmr::InputError& e) {
         std::fprintf(stderr, "komorebi-walkthrough: %s\n", e.what());
         return 2;
+    } catch (const std::bad_alloc&) { // the loaders and the upload name what they allocate; this is the rest
+        std::fprintf(stderr, "komorebi-walkthrough: error: out of host memory (std::bad_alloc)\n");
+        return 1;
     } catch (const std::exception& e) {
         std::fprintf(stderr, "komorebi-walkthrough: error: %s\n", e.what());
         return 1;

@@ -7,12 +7,14 @@
 #include "komorebi/scene/gltf.hpp"
 
 #include <algorithm>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <glm/gtc/matrix_transform.hpp>
 #include <glm/gtc/quaternion.hpp>
 #include <glm/gtc/type_ptr.hpp>
 #include <map>
+#include <new>
 #include <sstream>
 
 namespace kmr::scene {
@@ -67,6 +69,29 @@ struct Loader {
     size_t skipped_primitives = 0;
 
     [[noreturn]] void fail(const std::string& what) const { throw InputError(file + ": " + what); }
+
+    /// The host ran out of memory copying a node's mesh into world space: says which, and
+    /// how much the copies already made hold (kmr::RuntimeError, never a bare bad_alloc).
+    [[noreturn]] void out_of_memory(int node_index, int mesh_index, size_t prim_index) const {
+        size_t held = 0;
+        for (const Mesh& m : scene.meshes)
+            held += m.positions.size() * sizeof(glm::vec3) + m.normals.size() * sizeof(glm::vec3) +
+                    m.uvs.size() * sizeof(glm::vec2) + m.wind.size() * sizeof(WindVertex) +
+                    m.indices.size() * sizeof(uint32_t);
+        const tinygltf::Mesh& src = model.meshes[mesh_index];
+        const auto position = src.primitives[prim_index].attributes.find("POSITION");
+        const size_t vertices = position == src.primitives[prim_index].attributes.end() || position->second < 0 ||
+                                        size_t(position->second) >= model.accessors.size()
+                                    ? 0
+                                    : model.accessors[position->second].count;
+        char text[320];
+        std::snprintf(text, sizeof text,
+                      ": out of host memory copying mesh '%s' (%zu vertices) into world space for node %d; the %zu "
+                      "mesh copies made so far hold %.1f MiB (every node that places a mesh gets its own copy)",
+                      src.name.empty() ? ("mesh " + std::to_string(mesh_index)).c_str() : src.name.c_str(), vertices,
+                      node_index, scene.meshes.size(), double(held) / (1024.0 * 1024.0));
+        throw RuntimeError(file + text);
+    }
     void warn(const std::string& what) const {
         if (warnings) warnings->push_back(file + ": " + what);
     }
@@ -339,8 +364,13 @@ struct Loader {
         if (node.mesh >= 0) {
             if (static_cast<size_t>(node.mesh) >= model.meshes.size())
                 fail("node " + std::to_string(node_index) + ": mesh " + std::to_string(node.mesh) + " out of range");
-            for (size_t p = 0; p < model.meshes[node.mesh].primitives.size(); ++p)
-                convert_primitive(world, node.mesh, p);
+            for (size_t p = 0; p < model.meshes[node.mesh].primitives.size(); ++p) {
+                try {
+                    convert_primitive(world, node.mesh, p);
+                } catch (const std::bad_alloc&) {
+                    out_of_memory(node_index, node.mesh, p);
+                }
+            }
         }
         path.push_back(node_index);
         for (int child : node.children)

@@ -5,6 +5,8 @@
 #include "komorebi/vk/context.hpp"
 
 #include <atomic>
+#include <cstdio>
+#include <string>
 
 namespace kmr::vk {
 
@@ -34,7 +36,13 @@ MemoryAllocationCounts memory_allocation_counts() {
 
 UniqueMemory allocate_memory(const Context& ctx, const VkMemoryAllocateInfo& info, const std::string& name) {
     VkDeviceMemory memory = VK_NULL_HANDLE;
-    KMR_VK_CHECK(vkAllocateMemory(ctx.device(), &info, nullptr, &memory));
+    if (const VkResult r = vkAllocateMemory(ctx.device(), &info, nullptr, &memory); r != VK_SUCCESS) {
+        char text[96];
+        std::snprintf(text, sizeof text, "%.1f MiB", double(info.allocationSize) / (1024.0 * 1024.0));
+        throw RuntimeError(std::string("cannot allocate ") + text + " of device memory for '" + name +
+                           "': vkAllocateMemory returned " + result_name(r) + " with " +
+                           std::to_string(g_live_allocations.load()) + " allocations live");
+    }
     ++g_live_allocations;
     ++g_total_allocations;
     ctx.set_name(VK_OBJECT_TYPE_DEVICE_MEMORY, (uint64_t)memory, name);

@@ -5,6 +5,8 @@
 #include "komorebi/vk/context.hpp"
 #include "komorebi/vk/transfer.hpp"
 
+#include <new>
+
 namespace kmr {
 
 namespace {
@@ -43,6 +45,19 @@ GpuScene::GpuScene(const vk::Context& ctx, const scene::Scene& scene, glm::dvec3
     : origin_(origin), caster_bounds_(scene.caster_bounds()) {
     std::vector<GpuVertex> vertices;
     std::vector<uint32_t> indices;
+    // The whole vertex and index data at once: an out-of-memory names what and how much.
+    size_t vertex_count = 0, index_count = 0;
+    for (const scene::Mesh& mesh : scene.meshes)
+        vertex_count += mesh.indices.empty() ? 0 : mesh.positions.size(), index_count += mesh.indices.size();
+    try {
+        vertices.reserve(vertex_count);
+        indices.reserve(index_count);
+    } catch (const std::bad_alloc&) {
+        throw RuntimeError("uploading the casters: out of host memory staging " + std::to_string(vertex_count) +
+                           " vertices and " + std::to_string(index_count) + " indices (" +
+                           std::to_string((vertex_count * sizeof(GpuVertex) + index_count * sizeof(uint32_t)) >> 20) +
+                           " MiB) of " + std::to_string(scene.meshes.size()) + " meshes");
+    }
     for (const scene::Mesh& mesh : scene.meshes) {
         if (mesh.indices.empty()) continue;
         if (mesh.material >= scene.materials.size())

@@ -23,7 +23,7 @@ struct MemoryAllocationCounts {
 MemoryAllocationCounts memory_allocation_counts();
 
 /// vkAllocateMemory, counted, with `name` as its debug name. Throws kmr::RuntimeError naming
-/// the call and its VkResult when it fails.
+/// what was being allocated, how much, and the call's VkResult when it fails.
 UniqueMemory allocate_memory(const Context& ctx, const VkMemoryAllocateInfo& info, const std::string& name);
 
 /// How to create a Buffer.
