@@ -225,20 +225,8 @@ std::vector<uint8_t> download_rgba8(const HostDevice& host, VkImage image, uint3
     begin.flags = VK_COMMAND_BUFFER_USAGE_ONE_TIME_SUBMIT_BIT;
     SAMPLE_VK_CHECK(vkBeginCommandBuffer(cmd, &begin));
     // Wait for the image's last use and take it to TRANSFER_SRC_OPTIMAL for the copy.
-    VkImageMemoryBarrier2 to_copy{VK_STRUCTURE_TYPE_IMAGE_MEMORY_BARRIER_2};
-    to_copy.srcStageMask = stages;
-    to_copy.srcAccessMask = access;
-    to_copy.dstStageMask = VK_PIPELINE_STAGE_2_COPY_BIT;
-    to_copy.dstAccessMask = VK_ACCESS_2_TRANSFER_READ_BIT;
-    to_copy.oldLayout = layout;
-    to_copy.newLayout = VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL;
-    to_copy.srcQueueFamilyIndex = to_copy.dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
-    to_copy.image = image;
-    to_copy.subresourceRange = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 1, 0, 1};
-    VkDependencyInfo dep{VK_STRUCTURE_TYPE_DEPENDENCY_INFO};
-    dep.imageMemoryBarrierCount = 1;
-    dep.pImageMemoryBarriers = &to_copy;
-    vkCmdPipelineBarrier2(cmd, &dep);
+    image_barrier(cmd, image, stages, access, layout, VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_READ_BIT,
+                  VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL);
     VkBufferImageCopy region{};
     region.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
     region.imageExtent = {width, height, 1};
@@ -266,6 +254,25 @@ std::vector<uint8_t> download_rgba8(const HostDevice& host, VkImage image, uint3
     std::memcpy(pixels.data(), mapped, size);
     vkUnmapMemory(device, s.memory);
     return pixels;
+}
+
+void image_barrier(VkCommandBuffer cmd, VkImage image, VkPipelineStageFlags2 src_stage, VkAccessFlags2 src_access,
+                   VkImageLayout old_layout, VkPipelineStageFlags2 dst_stage, VkAccessFlags2 dst_access,
+                   VkImageLayout new_layout) {
+    VkImageMemoryBarrier2 b{VK_STRUCTURE_TYPE_IMAGE_MEMORY_BARRIER_2};
+    b.srcStageMask = src_stage;
+    b.srcAccessMask = src_access;
+    b.dstStageMask = dst_stage;
+    b.dstAccessMask = dst_access;
+    b.oldLayout = old_layout;
+    b.newLayout = new_layout;
+    b.srcQueueFamilyIndex = b.dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
+    b.image = image;
+    b.subresourceRange = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 1, 0, 1};
+    VkDependencyInfo dep{VK_STRUCTURE_TYPE_DEPENDENCY_INFO};
+    dep.imageMemoryBarrierCount = 1;
+    dep.pImageMemoryBarriers = &b;
+    vkCmdPipelineBarrier2(cmd, &dep);
 }
 
 void write_png(const std::string& path, uint32_t width, uint32_t height, const uint8_t* rgba) {

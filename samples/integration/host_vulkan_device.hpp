@@ -79,6 +79,12 @@ std::vector<uint8_t> download_rgba8(const HostDevice& host, VkImage image, uint3
                                     VkImageLayout layout, VkPipelineStageFlags2 stages, VkAccessFlags2 access);
 
 /// Writes RGBA8 pixels (row 0 at the top) as PNG; throws kmr::RuntimeError on failure.
+/// One color image's layout transition: waits for (src_stage, src_access), makes the image
+/// available to (dst_stage, dst_access) in new_layout.
+void image_barrier(VkCommandBuffer cmd, VkImage image, VkPipelineStageFlags2 src_stage, VkAccessFlags2 src_access,
+                   VkImageLayout old_layout, VkPipelineStageFlags2 dst_stage, VkAccessFlags2 dst_access,
+                   VkImageLayout new_layout);
+
 void write_png(const std::string& path, uint32_t width, uint32_t height, const uint8_t* rgba);
 
 } // namespace kmr::samples

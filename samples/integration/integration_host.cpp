@@ -58,19 +58,9 @@ int run(int argc, char** argv) {
             SAMPLE_VK_CHECK(vkBeginCommandBuffer(cmd, &begin));
             const Module::RecordedFrame frame = komorebi.record(cmd, s); // the module's passes
             // The host's own work in the same command buffer.
-            VkImageMemoryBarrier2 to_storage{VK_STRUCTURE_TYPE_IMAGE_MEMORY_BARRIER_2};
-            to_storage.srcStageMask = VK_PIPELINE_STAGE_2_COPY_BIT;
-            to_storage.dstStageMask = VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT;
-            to_storage.dstAccessMask = VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT;
-            to_storage.oldLayout = VK_IMAGE_LAYOUT_UNDEFINED;
-            to_storage.newLayout = VK_IMAGE_LAYOUT_GENERAL;
-            to_storage.srcQueueFamilyIndex = to_storage.dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
-            to_storage.image = target.image();
-            to_storage.subresourceRange = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 1, 0, 1};
-            VkDependencyInfo dep{VK_STRUCTURE_TYPE_DEPENDENCY_INFO};
-            dep.imageMemoryBarrierCount = 1;
-            dep.pImageMemoryBarriers = &to_storage;
-            vkCmdPipelineBarrier2(cmd, &dep);
+            samples::image_barrier(cmd, target.image(), VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_NONE,
+                                   VK_IMAGE_LAYOUT_UNDEFINED, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
+                                   VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT, VK_IMAGE_LAYOUT_GENERAL);
             shader.dispatch(cmd, frame, origin, rect, frame.view, target.view(), {512, 512});
             SAMPLE_VK_CHECK(vkEndCommandBuffer(cmd));
             VkSubmitInfo submit{VK_STRUCTURE_TYPE_SUBMIT_INFO};

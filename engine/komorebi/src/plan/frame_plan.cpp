@@ -1,6 +1,5 @@
 #include "plan/frame_plan.hpp"
 
-#include "module/frame_reuse.hpp"
 #include "plan/cascades.hpp"
 #include "plan/choose_method.hpp"
 #include "plan/light_space.hpp"
