@@ -72,7 +72,7 @@ struct Loader {
 
     /// The host ran out of memory copying a node's mesh into world space: says which, and
     /// how much the copies already made hold (kmr::RuntimeError, never a bare bad_alloc).
-    [[noreturn]] void out_of_memory(int node_index, int mesh_index, size_t prim_index) const {
+    [[noreturn]] void out_of_memory(int node_index, int mesh_index, size_t prim_index) {
         size_t held = 0;
         for (const Mesh& m : scene.meshes)
             held += m.positions.size() * sizeof(glm::vec3) + m.normals.size() * sizeof(glm::vec3) +
@@ -84,12 +84,16 @@ struct Loader {
                                         size_t(position->second) >= model.accessors.size()
                                     ? 0
                                     : model.accessors[position->second].count;
+        // The load has failed: free the copies first, so that the message itself can be
+        // allocated (at the address-space limit even a few bytes may not be).
+        const size_t copies = scene.meshes.size();
+        std::vector<Mesh>().swap(scene.meshes);
         char text[320];
         std::snprintf(text, sizeof text,
                       ": out of host memory copying mesh '%s' (%zu vertices) into world space for node %d; the %zu "
                       "mesh copies made so far hold %.1f MiB (every node that places a mesh gets its own copy)",
                       src.name.empty() ? ("mesh " + std::to_string(mesh_index)).c_str() : src.name.c_str(), vertices,
-                      node_index, scene.meshes.size(), double(held) / (1024.0 * 1024.0));
+                      node_index, copies, double(held) / (1024.0 * 1024.0));
         throw RuntimeError(file + text);
     }
     void warn(const std::string& what) const {
