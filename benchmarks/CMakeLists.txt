@@ -3,8 +3,9 @@
 # file: sweep.* (what is measured), scenes.* (the fixed scenes and the radius knob),
 # gpu_runner.* (frames and per-pass timings), errors.* (reference and error statistics),
 # machine.* (bandwidth and byte bounds), whole_frame.*, skip_rows.* (the skip rules on and
-# off), view_rows.* (the per-pixel view through kmr::Module), targets.cpp, report.* (CSV, JSON,
-# Markdown); plots.py draws the charts.
+# off), view_rows.* (the per-pixel view through kmr::Module), forest_rows.* (instanced forests
+# through komorebi-render, a process each), targets.cpp, report.* (CSV, JSON, Markdown); plots.py
+# draws the charts.
 add_executable(komorebi-bench
   src/main.cpp
   src/sweep.cpp
@@ -16,6 +17,7 @@ add_executable(komorebi-bench
   src/skip_rows.cpp
   src/view_rows.cpp
   src/view_passes.cpp
+  src/forest_rows.cpp
   src/targets.cpp
   src/report.cpp)
 target_link_libraries(komorebi-bench PRIVATE komorebi_samples_common komorebi::harness komorebi::graph komorebi::profile komorebi::reference

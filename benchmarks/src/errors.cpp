@@ -66,13 +66,20 @@ const ReferenceMap& ReferenceCache::get(const std::string& key, const Stage& st,
     // The key names the setting; the cache file also depends on what makes the map.
     // The geometry's fingerprint too, so a changed scene never reads a stale map.
     uint64_t geometry = 1469598103934665603ull;
-    for (const scene::Mesh& m : st.scene.meshes)
+    const auto fold = [&](float c) {
+        uint32_t bits;
+        std::memcpy(&bits, &c, sizeof bits);
+        geometry = (geometry ^ bits) * 1099511628211ull;
+    };
+    for (const scene::Mesh& m : st.scene.meshes) {
         for (const glm::vec3& p : m.positions)
-            for (float c : {p.x, p.y, p.z}) {
-                uint32_t bits;
-                std::memcpy(&bits, &c, sizeof bits);
-                geometry = (geometry ^ bits) * 1099511628211ull;
-            }
+            for (float c : {p.x, p.y, p.z})
+                fold(c);
+        for (const scene::Instance& at : m.instances)
+            for (const glm::vec4& row : at.rows)
+                for (int k = 0; k < 4; ++k)
+                    fold(row[k]);
+    }
     char full[512];
     std::snprintf(full, sizeof full, "%s|px%d|n%d|a%.9g|h%.9g|rect%.9g,%.9g,%.9g,%.9g|g%016llx", key.c_str(), px,
                   samples_, st.shape.radius_deg, st.key_height, st.error_rect.x0, st.error_rect.z0, st.error_rect.x1,

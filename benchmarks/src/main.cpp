@@ -80,7 +80,7 @@ int run(int argc, char** argv) {
     app.add_flag("--quick", o.quick, "small sweep for the smoke test (under 3 minutes on 2 cores)");
     app.add_option("--out", o.out, "output folder (created)");
     app.add_option("--device", o.device, "Vulkan device index or name substring");
-    app.add_option("--only", o.only, "slices to run: radius, size, thesis, shape, stacked, frame, skip, view")
+    app.add_option("--only", o.only, "slices to run: radius, size, thesis, shape, stacked, frame, skip, view, forest")
         ->delimiter(',');
     app.add_option("--methods", o.methods,
                    "method variants to run, by name (sat, brute, auto, separable.k4, layered.K2, pcss32, ...)")
@@ -183,6 +183,18 @@ int run(int argc, char** argv) {
                         r.mib_read, r.mib_written);
     }
 
+    if (wanted("forest")) {
+        // komorebi-render beside this binary, one process per forest.
+        const std::string render = (std::filesystem::canonical("/proc/self/exe").parent_path() / "komorebi-render");
+        rep.forest = run_forest_rows(render, o.out, o.quick, o.quick ? 2 : 4);
+        const double garden = rep.forest.front().frame_ms;
+        for (const ForestRow& r : rep.forest)
+            std::printf("  %-22s frame %8.1f ms (%.2fx the garden's), start-up %5.1f s, peak RSS %7.1f MiB, device "
+                        "%7.1f MiB; view %.0f instances / %.2f M triangles, levels %.0f / %.2f M\n",
+                        r.scene.c_str(), r.frame_ms, r.frame_ms / garden, r.startup_s, r.peak_rss_mib, r.device_mib,
+                        r.view_instances, r.view_triangles / 1e6, r.level_instances, r.level_triangles / 1e6);
+    }
+
     // Everything is written after each setting, so an interrupted full run keeps what it measured.
     auto write_outputs = [&] {
         rep.load_after = load_average();
@@ -193,6 +205,7 @@ int run(int argc, char** argv) {
         if (!rep.skip.empty()) write_skip_csv(o.out + "/skip.csv", rep.skip);
         if (!rep.view.empty()) write_view_csv(o.out + "/view.csv", rep.view);
         if (!rep.view_passes.empty()) write_view_passes_csv(o.out + "/view_passes.csv", rep.view_passes);
+        if (!rep.forest.empty()) write_forest_csv(o.out + "/forest.csv", rep.forest);
         write_json(o.out + "/bench.json", rep);
         write_markdown(o.out + "/BENCHMARKS.section.md", rep, "");
     };

@@ -146,6 +146,7 @@ void write_json(const std::string& path, const Report& rep) {
     j["skip_rules"] = skip_json(rep.skip);
     j["view_rows"] = view_json(rep.view);
     j["view_passes"] = view_passes_json(rep.view_passes);
+    j["forest_rows"] = forest_json(rep.forest);
     j["pareto_counts"] = pareto_counts(rep.rows);
     nlohmann::json rows = nlohmann::json::array();
     const std::vector<bool> front = on_pareto_front(rep.rows);

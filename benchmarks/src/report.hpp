@@ -4,6 +4,7 @@
 // BENCHMARKS.section.md (the tables for BENCHMARKS.md). Plots come from plots.py.
 
 #include "errors.hpp"
+#include "forest_rows.hpp"
 #include "gpu_runner.hpp"
 #include "machine.hpp"
 #include "skip_rows.hpp"
@@ -65,6 +66,7 @@ struct Report {
     std::vector<SkipRow> skip;            ///< the skip slice, one row per rule
     std::vector<ViewRow> view;            ///< the view slice
     std::vector<ViewPassRow> view_passes; ///< the view slice's glade frame, pass by pass
+    std::vector<ForestRow> forest;        ///< the forest slice, the garden first
     std::vector<std::string> notes;       ///< skipped settings and other caveats
     double seconds = 0;
 };

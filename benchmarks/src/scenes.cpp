@@ -36,6 +36,12 @@ glm::dvec3 shift(const sun::SunFrame& f, double h) {
 void translate(scene::Scene& s, const glm::dvec3& d) {
     const glm::vec3 v(d);
     for (scene::Mesh& m : s.meshes) {
+        if (!m.instances.empty()) { // the placements move, the mesh's own space does not
+            for (scene::Instance& at : m.instances)
+                for (int r = 0; r < 3; ++r)
+                    at.rows[r].w += v[r];
+            continue;
+        }
         for (glm::vec3& p : m.positions)
             p += v;
         for (scene::WindVertex& w : m.wind)
@@ -112,15 +118,6 @@ GroundRect shadow_footprint(const scene::Bounds& b, const sun::SunFrame& f) {
     }
     const double margin = 0.05 * std::max(x1 - x0, z1 - z0);
     return {x0 - margin, z0 - margin, x1 + margin, z1 + margin};
-}
-
-scene::Bounds raised_bounds(const scene::Scene& scene) {
-    scene::Bounds raised;
-    for (const scene::Mesh& m : scene.meshes)
-        if (m.casts)
-            for (const glm::vec3& p : m.positions)
-                if (p.y > 1e-3f) raised.extend(p);
-    return raised;
 }
 
 Stage build_stage(const Setting& s, const std::string& source_dir) {

@@ -38,7 +38,4 @@ Stage build_stage(const Setting& setting, const std::string& source_dir);
 /// The ground rectangle that holds the shadow of `bounds` for the sun `frame`, plus 5 %.
 GroundRect shadow_footprint(const scene::Bounds& bounds, const sun::SunFrame& frame);
 
-/// Bounds of the casting vertices above the ground (y > 1 mm): the ground casts nothing.
-scene::Bounds raised_bounds(const scene::Scene& scene);
-
 } // namespace kmr::bench

@@ -7,6 +7,7 @@
 #include "komorebi/harness/headless_renderer.hpp"
 #include "komorebi/komorebi.hpp"
 #include "komorebi/scene/procedural.hpp"
+#include "scene_setup.hpp"
 #include "scenes.hpp"
 
 #include <array>
@@ -237,7 +238,7 @@ DappledSettings sample_settings(const scene::Scene& s, double elevation, uint32_
     d.method = KernelMethod::Sat;
     d.sun_elevation_deg = elevation;
     d.sun_azimuth_deg = 180;
-    d.receivers = shadow_footprint(raised_bounds(s), sun::make_sun_frame(60, 180));
+    d.receivers = shadow_footprint(samples::raised_caster_bounds(s), sun::make_sun_frame(60, 180));
     d.ground_texel = std::min(d.receivers.width(), d.receivers.depth()) / ground_px;
     return d;
 }

@@ -2,6 +2,7 @@
 
 #include "komorebi/harness/headless_renderer.hpp"
 #include "komorebi/scene/procedural.hpp"
+#include "scene_setup.hpp"
 #include "scenes.hpp"
 
 #include <algorithm>
@@ -13,7 +14,7 @@ FrameResult run_whole_frame(const vk::Context& ctx, const FrameSetting& fs, cons
     const scene::Scene garden = scene::sample_garden();
     const sun::SunFrame sun = sun::make_sun_frame(fs.elevation_deg, fs.azimuth_deg);
     // Receivers: the shadow of everything above the ground (the ground casts nothing).
-    const scene::Bounds raised = raised_bounds(garden);
+    const scene::Bounds raised = samples::raised_caster_bounds(garden);
     const GroundRect rect = shadow_footprint(raised, sun);
     const glm::dvec3 origin(std::round(0.5 * (rect.x0 + rect.x1)), 0.0, std::round(0.5 * (rect.z0 + rect.z1)));
     HeadlessRenderer renderer(ctx, garden, sun::Shape::disk(), origin);

@@ -29,10 +29,15 @@ bool apply_ground_plane(scene::Scene& scene, const std::string& mode) {
 
 scene::Bounds raised_caster_bounds(const scene::Scene& scene) {
     scene::Bounds b;
-    for (const scene::Mesh& m : scene.meshes)
-        if (m.casts)
-            for (const glm::vec3& p : m.positions)
-                if (p.y > 1e-3f) b.extend(p);
+    for (const scene::Mesh& m : scene.meshes) {
+        if (!m.casts) continue;
+        if (!m.instances.empty()) { // each copy's box: instanced meshes are objects, not the ground
+            b.extend(m.world_bounds());
+            continue;
+        }
+        for (const glm::vec3& p : m.positions)
+            if (p.y > 1e-3f) b.extend(p);
+    }
     return b;
 }
 
@@ -73,11 +78,19 @@ CanopyView canopy_view(const scene::Scene& scene, const sun::SunFrame& sun) {
         if (m.casts && leaves && (!best || m.indices.size() > best->indices.size())) best = &m;
     }
     scene::Bounds b;
-    if (best)
-        for (const glm::vec3& p : best->positions)
-            b.extend(p);
-    else
+    if (best && !best->instances.empty()) { // a forest of copies: the one standing nearest the centre
+        const scene::Bounds local = best->local_bounds();
+        double nearest = 1e300;
+        for (const scene::Instance& at : best->instances) {
+            const scene::Bounds copy = at.apply(local);
+            const double d = glm::length(glm::dvec2(copy.min.x + copy.max.x, copy.min.z + copy.max.z));
+            if (d < nearest) nearest = d, b = copy;
+        }
+    } else if (best) {
+        b = best->world_bounds();
+    } else {
         b = raised_caster_bounds(scene);
+    }
     CanopyView v;
     if (b.empty()) return v;
     v.tree = glm::dvec3(0.5 * (b.min.x + b.max.x), 0.0, 0.5 * (b.min.z + b.max.z));

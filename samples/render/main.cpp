@@ -9,13 +9,16 @@
 #include "komorebi/scene/gltf.hpp"
 #include "komorebi/settings.hpp"
 #include "komorebi/vk/context.hpp"
+#include "komorebi/vk/resources.hpp"
 #include "render_options.hpp"
 #include "scene_setup.hpp"
 
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <new>
+#include <sys/resource.h>
 
 namespace {
 
@@ -62,6 +65,7 @@ FloatImage reference_ground_map(const scene::Scene& scene, const sun::Shape& sha
 }
 
 int run(int argc, char** argv) {
+    const auto started = std::chrono::steady_clock::now();
     const render::RenderOptions o = render::parse_render_options(argc, argv);
     if (o.help) {
         std::printf("%s", o.help_text.c_str());
@@ -95,6 +99,8 @@ int run(int argc, char** argv) {
     // The local origin: the receivers' centre, snapped to whole metres.
     const glm::dvec3 origin(std::round(0.5 * (rect.x0 + rect.x1)), 0.0, std::round(0.5 * (rect.z0 + rect.z1)));
     HeadlessRenderer renderer(ctx, scene, shape, origin);
+    // Start-up: options, scene load and the module's set-up (uploads, pipelines), before the first frame.
+    const double startup_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
 
     const bool reference = o.method == "reference";
     HeadlessRequest request;
@@ -153,6 +159,18 @@ int run(int argc, char** argv) {
     }
     std::fprintf(stderr, "transient memory %.1f MiB with aliasing (%.1f MiB without)\n",
                  double(result.transient_bytes) / (1 << 20), double(result.transient_bytes_unaliased) / (1 << 20));
+    const double device_mib = double(vk::memory_allocation_counts().peak_bytes) / (1 << 20);
+    rusage usage{};
+    getrusage(RUSAGE_SELF, &usage);
+    const double rss_mib = double(usage.ru_maxrss) / 1024.0; // Linux: KiB
+    std::fprintf(stderr, "start-up %.2f s; device memory %.1f MiB at most; peak RSS %.1f MiB\n", startup_s, device_mib,
+                 rss_mib);
+    if (request.view_width)
+        std::fprintf(stderr, "view: %llu instances, %llu triangles drawn (frustum culled)\n",
+                     (unsigned long long)result.view_instances_drawn, (unsigned long long)result.view_triangles_drawn);
+    result.profile.set_fact("startup_s", startup_s);
+    result.profile.set_fact("device_mib_peak", device_mib);
+    result.profile.set_fact("peak_rss_mib", rss_mib);
     if (!o.visibility_out.empty()) {
         write_exr(o.visibility_out, reference ? reference_ground_map(scene, shape, sun, rect, o) : result.ground);
         std::fprintf(stderr, "wrote %s (ground %ux%u over x %.3f..%.3f, z %.3f..%.3f)\n", o.visibility_out.c_str(),

@@ -31,15 +31,16 @@ float periodic(float cycles_per_period, float t, float phase) {
 }
 
 // pivot: the point the vertex's branch bends around; w = (branch weight, flutter
-// weight, per-leaf phase in [0, 1)).
-vec3 wind_displace(vec3 p, vec3 pivot, vec3 w, WindGpu wind) {
+// weight, per-leaf phase in [0, 1)); instance_phase in [0, 1) shifts the whole tree's
+// motion (caster_instance.glsl: 0 for a mesh placed once).
+vec3 wind_displace(vec3 p, vec3 pivot, vec3 w, WindGpu wind, float instance_phase) {
     float strength = wind.dir_strength.z;
     if (strength == 0.0) return p;
     float t = wind.time_gust.x;
     vec3 dir = vec3(wind.dir_strength.x, 0.0, wind.dir_strength.y);
     vec3 across = vec3(-dir.z, 0.0, dir.x);
     // Gusts roll downwind: the phase falls by one cycle every 12 m along the wind.
-    float along = dot(p.xz, dir.xz) / 12.0;
+    float along = dot(p.xz, dir.xz) / 12.0 + instance_phase;
     float g = max(wind.time_gust.y, 1.0);
     float gust = 0.55 + 0.45 * (0.5 + 0.5 * periodic(g, t, -along)) * (0.6 + 0.4 * periodic(2.0 * g + 1.0, t, 0.31 - along));
     float weight = w.x * strength;
@@ -50,16 +51,21 @@ vec3 wind_displace(vec3 p, vec3 pivot, vec3 w, WindGpu wind) {
     float sway_across = 0.04 * periodic(37.0, t, 0.25 - 1.3 * along); // ~0.31 Hz
     vec3 move = weight * gust * ((lean + sway_along) * dir + sway_across * across);
     // Outer branches bend faster and on their own phase (from where their pivot sits).
-    float bend_phase = fract(dot(pivot, vec3(0.37, 0.11, 0.53)));
+    float bend_phase = fract(dot(pivot, vec3(0.37, 0.11, 0.53))) + instance_phase;
     move += w.x * weight * gust * 0.05 * periodic(132.0, t, bend_phase) * (dir + vec3(0.0, 0.4, 0.0)); // 1.1 Hz
     // Branches swing on arcs: what leans out drops a little.
     move.y -= 0.5 * dot(move.xz, move.xz) / max(length(p - pivot), 0.5);
 
     // Leaf flutter: the tip flaps up and down, plus a little twist across the wind.
     float flutter = w.y * wind.dir_strength.w * strength * gust;
-    float flap = periodic(420.0, t, w.z) + 0.5 * periodic(557.0, t, 3.0 * w.z + 0.2); // 3.5 and 4.6 Hz
+    float leaf_phase = w.z + instance_phase;
+    float flap = periodic(420.0, t, leaf_phase) + 0.5 * periodic(557.0, t, 3.0 * leaf_phase + 0.2); // 3.5 and 4.6 Hz
     move += flutter * 0.012 * flap * (vec3(0.0, 1.0, 0.0) + 0.4 * across);
     return p + move;
+}
+
+vec3 wind_displace(vec3 p, vec3 pivot, vec3 w, WindGpu wind) {
+    return wind_displace(p, pivot, w, wind, 0.0);
 }
 
 #endif

@@ -2,6 +2,7 @@
 // Sun pass: casters rendered orthographically along L into the sun map.
 #extension GL_GOOGLE_include_directive : require
 #include "light_space.glsl"
+#include "caster_instance.glsl"
 #include "wind.glsl"
 
 layout(location = 0) in vec3 in_position;
@@ -20,7 +21,7 @@ layout(location = 1) out float out_depth;  // metres along L above d_min
 layout(location = 2) out float out_height; // world height above the ground plane
 
 void main() {
-    vec3 p = wind_displace(in_position, in_pivot, in_wind, pc.wind);
+    vec3 p = wind_displace(instance_point(in_position), instance_point(in_pivot), in_wind, pc.wind, instance_wind_phase());
     vec3 l = to_light(pc.ls, p);
     vec2 texel = light_to_texel(pc.ls, l.xy);
     gl_Position = vec4(texel / pc.ls.map.xy * 2.0 - 1.0, 0.5, 1.0);

@@ -184,38 +184,51 @@ if [ -x "$bench_bin" ]; then
   expect 2 "--settings: 'r999' is in no key" --only radius --settings r999 --out "$work/bench"
 fi
 
-# Out of host memory: a glTF whose 20 000 nodes each place one 20 000-vertex mesh (every node
-# gets its own world-space copy: ~19 GB) loaded under a 2 GiB address-space limit stops with
-# a message naming the mesh, the node and what the copies already hold (exit 1), never a bare
-# std::bad_alloc.
-python3 - "$work/instanced.gltf" <<'PY'
+# A forest as files ship it: 20 000 nodes placing one 20 000-vertex mesh load as one mesh and
+# 20 000 instances (never flattened: that was ~19 GB) under a 2 GiB address-space limit, and a
+# small ground map under them draws only the instances its light volume touches.
+# The same placements through 20 000 distinct meshes that share one accessor cannot be
+# instanced: flattening them runs out of memory and stops with a message naming the mesh,
+# the node and what the copies already hold (exit 1), never a bare std::bad_alloc.
+python3 - "$work/instanced.gltf" "$work/distinct.gltf" <<'PY'
 import base64, json, struct, sys
 n = 141  # grid vertices a side
 pos = b"".join(struct.pack("<3f", i * 0.01, 1.0, j * 0.01) for j in range(n) for i in range(n))
 idx = b"".join(struct.pack("<6I", a, a + 1, a + n, a + 1, a + n + 1, a + n)
                for a in (j * n + i for j in range(n - 1) for i in range(n - 1)))
 data = pos + idx
-gltf = {
-    "asset": {"version": "2.0"},
-    "buffers": [{"byteLength": len(data),
-                 "uri": "data:application/octet-stream;base64," + base64.b64encode(data).decode()}],
-    "bufferViews": [{"buffer": 0, "byteOffset": 0, "byteLength": len(pos)},
-                    {"buffer": 0, "byteOffset": len(pos), "byteLength": len(idx)}],
-    "accessors": [{"bufferView": 0, "componentType": 5126, "count": n * n, "type": "VEC3",
-                   "min": [0, 1, 0], "max": [(n - 1) * 0.01, 1, (n - 1) * 0.01]},
-                  {"bufferView": 1, "componentType": 5125, "count": len(idx) // 4, "type": "SCALAR"}],
-    "meshes": [{"name": "grid", "primitives": [{"attributes": {"POSITION": 0}, "indices": 1}]}],
-    "nodes": [{"mesh": 0, "translation": [2.0 * (k % 141), 0, 2.0 * (k // 141)]} for k in range(20000)],
-    "scenes": [{"nodes": list(range(20000))}],
-    "scene": 0,
-}
-json.dump(gltf, open(sys.argv[1], "w"))
+for path, meshes in ((sys.argv[1], 1), (sys.argv[2], 20000)):
+    gltf = {
+        "asset": {"version": "2.0"},
+        "buffers": [{"byteLength": len(data),
+                     "uri": "data:application/octet-stream;base64," + base64.b64encode(data).decode()}],
+        "bufferViews": [{"buffer": 0, "byteOffset": 0, "byteLength": len(pos)},
+                        {"buffer": 0, "byteOffset": len(pos), "byteLength": len(idx)}],
+        "accessors": [{"bufferView": 0, "componentType": 5126, "count": n * n, "type": "VEC3",
+                       "min": [0, 1, 0], "max": [(n - 1) * 0.01, 1, (n - 1) * 0.01]},
+                      {"bufferView": 1, "componentType": 5125, "count": len(idx) // 4, "type": "SCALAR"}],
+        "meshes": [{"name": "grid", "primitives": [{"attributes": {"POSITION": 0}, "indices": 1}]}] * meshes,
+        "nodes": [{"mesh": k % meshes, "translation": [2.0 * (k % 141), 0, 2.0 * (k // 141)]} for k in range(20000)],
+        "scenes": [{"nodes": list(range(20000))}],
+        "scene": 0,
+    }
+    json.dump(gltf, open(path, "w"))
 PY
-out=$(prlimit --as=2147483648 "$1/komorebi-render" --scene "$work/instanced.gltf" 2>&1)
+out=$(prlimit --as=2147483648 "$1/komorebi-render" --scene "$work/instanced.gltf" --sun-elevation 90 \
+  --ground-rect 0.2,0.2,1.2,1.2 --size 32 --visibility-out "$work/instanced.exr" 2>&1)
+rc=$?
+if [ "$rc" -ne 0 ] || ! grep -q "wrote $work/instanced.exr" <<<"$out"; then
+  echo "FAIL: 20 000 instances under a 2 GiB limit -> exit $rc (want 0), output:"
+  echo "$out" | tail -3
+  failures=$((failures + 1))
+else
+  passed=$((passed + 1))
+fi
+out=$(prlimit --as=2147483648 "$1/komorebi-render" --scene "$work/distinct.gltf" 2>&1)
 rc=$?
 if [ "$rc" -ne 1 ] || ! grep -qE "out of host memory copying mesh 'grid' \(19881 vertices\).*node [0-9]+.*MiB" <<<"$out" ||
   grep -q "bad_alloc" <<<"$out"; then
-  echo "FAIL: 20 000 instances under a 2 GiB limit -> exit $rc (want 1), output:"
+  echo "FAIL: 20 000 distinct meshes under a 2 GiB limit -> exit $rc (want 1), output:"
   echo "$out" | head -3
   failures=$((failures + 1))
 else

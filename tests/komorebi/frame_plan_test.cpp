@@ -137,7 +137,7 @@ TEST(FramePlan, CastersOutsideTheLightVolumeAreCulled) {
     EXPECT_EQ(near.frame.casters_drawn + near.frame.casters_culled, 25u);
     EXPECT_GT(near.frame.casters_culled, 0u);
     s.skip_unneeded = false; // every caster, culled or not
-    EXPECT_EQ(plan_sun_map(s, kSun, grove()).draws.size(), 25u);
+    EXPECT_EQ(plan_sun_map(s, kSun, grove()).draws.instances, 25u);
 }
 
 } // namespace

@@ -3,3 +3,9 @@ komorebi_add_test(NAME komorebi_scene_tests
           ground_test.cpp
   LIBS komorebi::scene
   LABELS unit)
+
+# Sprig-card trees; their zenith gap fraction is measured with the Embree reference.
+komorebi_add_test(NAME komorebi_card_tree_tests
+  SOURCES card_tree_test.cpp
+  LIBS komorebi::scene komorebi::reference
+  LABELS unit)

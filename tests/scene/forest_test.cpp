@@ -7,7 +7,6 @@
 #include "scene_test_util.hpp"
 
 #include <algorithm>
-#include <chrono>
 #include <cstring>
 #include <gtest/gtest.h>
 #include <string>
@@ -235,8 +234,68 @@ TEST(BuiltinScene, KnowsGardenForestAndGlade) {
         builtin_scene("jungle");
         FAIL() << "no error";
     } catch (const InputError& e) {
-        EXPECT_STREQ(e.what(), "built-in scene 'jungle' unknown (garden, forest, glade)");
+        EXPECT_STREQ(e.what(), "built-in scene 'jungle' unknown (garden, forest, forest:TREES,SIDE, glade)");
     }
+    for (const char* bad : {"forest:", "forest:100", "forest:100,0", "forest:-1,50", "forest:10,50m"})
+        try {
+            builtin_scene(bad);
+            FAIL() << bad << ": no error";
+        } catch (const InputError& e) {
+            EXPECT_NE(std::string(e.what()).find("want forest:TREES,SIDE"), std::string::npos) << e.what();
+        }
+}
+
+TEST(InstancedForest, StoresEachSpeciesOnceAndATransformPerTree) {
+    ForestParams p = sized_forest(2000, 450.0f);
+    p.leaves_scale = 0.05f; // light trees: the test is about placement
+    const Scene s = procedural_forest(p, 3u);
+    // The ground, then wood and leaves of each of the four species.
+    ASSERT_EQ(s.meshes.size(), 1u + 2u * 4u);
+    EXPECT_TRUE(s.meshes[0].instances.empty());
+    size_t trees = 0;
+    for (size_t m = 1; m < s.meshes.size(); m += 2) {
+        const Mesh& wood = s.meshes[m];
+        const Mesh& leaves = s.meshes[m + 1];
+        ASSERT_FALSE(wood.instances.empty()) << wood.name;
+        EXPECT_EQ(wood.instances.size(), leaves.instances.size());
+        EXPECT_NE(wood.name.find("_species"), std::string::npos) << wood.name;
+        trees += wood.instances.size();
+    }
+    EXPECT_EQ(trees, 2000u);
+    // No two trunks closer than the spacing; every trunk on the ground, upright, scaled 0.85-1.15.
+    std::vector<glm::vec3> trunks;
+    for (size_t m = 1; m < s.meshes.size(); m += 2)
+        for (const Instance& at : s.meshes[m].instances) {
+            trunks.push_back(at.translation());
+            const glm::mat3 linear(at.matrix());
+            const float scale = glm::length(linear[1]);
+            EXPECT_GE(scale, 0.85f - 1e-4f);
+            EXPECT_LE(scale, 1.15f + 1e-4f);
+            EXPECT_NEAR(glm::dot(linear[1] / scale, glm::vec3(0, 1, 0)), 1.0f, 1e-5f);
+            EXPECT_NEAR(at.translation().y, 0.0f, 1e-6f);
+        }
+    float closest = 1e30f;
+    for (size_t i = 0; i < trunks.size(); ++i)
+        for (size_t j = i + 1; j < trunks.size(); ++j)
+            closest = std::min(closest, glm::distance(trunks[i], trunks[j]));
+    EXPECT_GE(closest, p.min_spacing);
+    // Memory grows with the species, not the trees: the stored triangles are four trees'.
+    size_t stored = 0;
+    for (const Mesh& m : s.meshes)
+        stored += m.indices.size() / 3;
+    EXPECT_LT(stored * 100, s.triangle_count());
+}
+
+TEST(InstancedForest, TenThousandTreesOverAKilometre) {
+    ForestParams p = sized_forest(10000, 1000.0f);
+    p.leaves_scale = 0.05f;
+    const Scene s = procedural_forest(p, 1u);
+    size_t trees = 0;
+    for (const Mesh& m : s.meshes)
+        if (m.name.size() > 5 && m.name.compare(m.name.size() - 5, 5, "/wood") == 0) trees += m.instances.size();
+    EXPECT_EQ(trees, 10000u);
+    const Bounds b = s.caster_bounds();
+    EXPECT_GT(b.max.x - b.min.x, 950.0f);
 }
 
 } // namespace

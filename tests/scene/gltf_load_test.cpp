@@ -36,13 +36,19 @@ glm::vec3 child_xf(glm::vec3 p) {
 
 TEST(GltfLoad, NestedNodesComposeTranslationRotationScale) {
     std::vector<std::string> warnings;
-    const Scene s = load_gltf(data_path("scene_nested_nodes.gltf"), &warnings);
+    const Scene placed = load_gltf(data_path("scene_nested_nodes.gltf"), &warnings);
     EXPECT_TRUE(warnings.empty());
-    ASSERT_EQ(s.meshes.size(), 2u); // the same mesh under the parent and under the child
+    // The same mesh under the parent and under the child: stored once, two instances.
+    ASSERT_EQ(placed.meshes.size(), 1u);
+    ASSERT_EQ(placed.meshes[0].instances.size(), 2u);
+    EXPECT_EQ(placed.meshes[0].positions[1], glm::vec3(1, 0, 0)); // its own space
+    const Scene s = placed.flattened();
+    ASSERT_EQ(s.meshes.size(), 2u);
     const glm::vec3 local[3] = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}};
     for (int i = 0; i < 3; ++i) {
         expect_near(s.meshes[0].positions[i], parent_xf(local[i]));
         expect_near(s.meshes[1].positions[i], parent_xf(child_xf(local[i])));
+        expect_near(placed.meshes[0].instances[1].apply(local[i]), parent_xf(child_xf(local[i])));
     }
     expect_near(s.meshes[1].positions[2], {3, 4, 3}); // worked by hand
     // Normals follow the inverse transpose: the child's z-scale of 3 must not tilt them.
@@ -51,6 +57,54 @@ TEST(GltfLoad, NestedNodesComposeTranslationRotationScale) {
     EXPECT_EQ(s.meshes[0].indices, (std::vector<uint32_t>{0, 1, 2}));
     EXPECT_EQ(s.materials.size(), 1u); // a default material for primitives without one
     EXPECT_EQ(s.triangle_count(), 2u);
+    EXPECT_EQ(placed.triangle_count(), 2u); // counted per copy
+    const Bounds world = placed.bounds(), flat = s.bounds();
+    expect_near(world.min, flat.min);
+    expect_near(world.max, flat.max);
+}
+
+TEST(GltfLoad, MeshGpuInstancingKeepsOneMeshAndItsTransforms) {
+    std::vector<std::string> warnings;
+    const Scene s = load_gltf(data_path("scene_gpu_instancing.gltf"), &warnings);
+    EXPECT_TRUE(warnings.empty());
+    ASSERT_EQ(s.meshes.size(), 2u);
+    const Mesh& tri = s.meshes[0];
+    EXPECT_EQ(tri.name, "tri");
+    ASSERT_EQ(tri.instances.size(), 3u);
+    EXPECT_EQ(tri.positions.size(), 3u); // once, however many copies
+    // node translation (0, 0, 5) times each instance's T * R * S
+    expect_near(tri.instances[0].apply({1, 0, 0}), {1, 0, 5});
+    expect_near(tri.instances[1].apply({1, 0, 0}), glm::vec3(10, 0, 5) + rot_y90({1, 0, 0}));
+    expect_near(tri.instances[2].apply({0, 1, 0}), {0, 2, -15});
+    // A mesh one node places is stored in world space, as before instancing.
+    const Mesh& lone = s.meshes[1];
+    EXPECT_TRUE(lone.instances.empty());
+    expect_near(lone.positions[1], {101, 0, 0});
+    EXPECT_EQ(s.triangle_count(), 4u);
+    // Flattened copies carry the placement's rotation into their normals.
+    const Scene flat = s.flattened();
+    ASSERT_EQ(flat.meshes.size(), 4u);
+    expect_near(flat.meshes[1].normals[0], rot_y90({0, 0, 1}));
+}
+
+TEST(GltfLoadErrors, MeshGpuInstancingWithMismatchedCounts) {
+    // ROTATION with 2 instances beside TRANSLATION with 3.
+    std::ifstream in(data_path("scene_gpu_instancing.gltf"));
+    std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    const std::string from = "\"count\": 3,\n   \"type\": \"VEC4\"", to = "\"count\": 2,\n   \"type\": \"VEC4\"";
+    const size_t at = text.find(from);
+    ASSERT_NE(at, std::string::npos);
+    text.replace(at, from.size(), to);
+    const std::string path = ::testing::TempDir() + "mismatched_instances.gltf";
+    std::ofstream(path) << text;
+    try {
+        load_gltf(path);
+        FAIL() << "expected InputError";
+    } catch (const InputError& e) {
+        EXPECT_NE(std::string(e.what()).find("EXT_mesh_gpu_instancing: ROTATION has 2 instances, the others 3"),
+                  std::string::npos)
+            << e.what();
+    }
 }
 
 TEST(GltfLoad, KhrTextureTransformAppliedToUvs) {

@@ -84,6 +84,8 @@ struct HeadlessRenderer::Impl {
         return n;
     }
 
+    uint64_t view_instances = 0, view_triangles = 0; ///< the last declared view's draws
+
     /// Read-back targets of the view's mask and positions.
     struct ViewImages {
         vk::Image mask, positions;
@@ -114,6 +116,7 @@ struct HeadlessRenderer::Impl {
                 add_lit_view(g, module, lighting, {r.settings, r.camera, r.curve, cascades, view_images != nullptr},
                              color, extent, frame_index);
             view_out = lit.view;
+            view_instances = lit.instances_drawn, view_triangles = lit.triangles_drawn;
             if (!ground_image && !view_out.levels.empty()) frame = view_out.levels.front();
             if (read_tiles && !ground_image && frame.tiles.valid()) add_tiles_readback(g, frame);
             if (lit.color.valid()) g.mark_output(lit.color);
@@ -184,6 +187,13 @@ HeadlessResult HeadlessRenderer::run(const HeadlessRequest& r) {
         }
     }
     result.profile = m.loop.profile();
+    result.view_instances_drawn = m.view_instances, result.view_triangles_drawn = m.view_triangles;
+    if (r.ground_width)
+        result.profile.set_draws("ground_map", result.last_frame.casters_drawn, result.last_frame.triangles_drawn);
+    for (size_t k = 0; k < result.view.levels.size(); ++k)
+        result.profile.set_draws("level" + std::to_string(k), result.view.levels[k].casters_drawn,
+                                 result.view.levels[k].triangles_drawn);
+    if (r.view_width) result.profile.set_draws("view", m.view_instances, m.view_triangles);
 
     if (r.count_tiles && m.tiles_image) result.tiles = m.count_tiles();
     if (ground_image) {

@@ -6,6 +6,7 @@
 #include "module/module_access.hpp"
 #include "passes/caster_draws.hpp"
 
+#include <cmath>
 #include <cstring>
 
 namespace kmr {
@@ -47,12 +48,8 @@ LightingPass::LightingPass(const vk::Context& ctx, const Module& module, VkForma
                      vk::binding(1, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, fs),
                      vk::binding(3, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, VK_SHADER_STAGE_VERTEX_BIT | fs)};
     desc.push_constant_bytes = sizeof(LightingPush);
-    desc.vertex_bindings = {{0, sizeof(GpuVertex), VK_VERTEX_INPUT_RATE_VERTEX}};
-    desc.vertex_attributes = {{0, 0, VK_FORMAT_R32G32B32_SFLOAT, offsetof(GpuVertex, position)},
-                              {1, 0, VK_FORMAT_R32G32B32_SFLOAT, offsetof(GpuVertex, normal)},
-                              {2, 0, VK_FORMAT_R32G32_SFLOAT, offsetof(GpuVertex, uv)},
-                              {3, 0, VK_FORMAT_R32G32B32_SFLOAT, offsetof(GpuVertex, pivot)},
-                              {4, 0, VK_FORMAT_R32G32B32_SFLOAT, offsetof(GpuVertex, wind)}};
+    desc.vertex_bindings = caster_vertex_bindings();
+    desc.vertex_attributes = caster_vertex_attributes(true);
     desc.color_targets = {{color_format, vk::Blend::None}};
     desc.depth_format = kDepthFormat;
     desc.depth_test = true;
@@ -107,7 +104,7 @@ void LightingPass::draw(VkCommandBuffer cmd, const vk::Pipeline& pipeline, uint6
     frame_write.descriptorType = VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER;
     frame_write.pBufferInfo = &frame;
     const VkWriteDescriptorSet writes[] = {image_write(1, &v), frame_write};
-    draw_casters(ctx_, cmd, scene, pipeline, scene.all_draws(), writes, [&](const GpuDraw& draw) {
+    draw_casters(ctx_, cmd, scene, pipeline, in.draws.runs, writes, [&](const GpuDraw& draw) {
         push.material = material_constants(draw.material);
         push.base_color =
             glm::vec4(glm::vec3(draw.material.base_color), in.curve == DisplayCurve::ThesisGamma ? 1.0f : 0.0f);
@@ -192,6 +189,10 @@ LitView add_lit_view(graph::RenderGraph& graph, Module& module, LightingPass& li
     in.wind = r.settings.wind;
     in.camera = r.camera;
     in.curve = r.curve;
+    const ViewDetail detail{r.camera.position,
+                            2.0 * std::tan(glm::radians(r.camera.vertical_fov_deg) / 2.0) / double(extent.height)};
+    in.draws =
+        visible_in_view(ModuleAccess::scene(module).summary(), LightingPass::view_proj(r.camera, extent), detail);
     ViewRequest view;
     view.camera = r.camera;
     view.transform = {LightingPass::view_proj(r.camera, extent), LightingPass::kReversedZ};
@@ -199,6 +200,7 @@ LitView add_lit_view(graph::RenderGraph& graph, Module& module, LightingPass& li
     view.cascades = r.cascades;
     view.write_positions = r.write_positions;
     LitView out;
+    out.instances_drawn = in.draws.instances, out.triangles_drawn = in.draws.triangles;
     out.view = module.add_view_to_graph(graph, r.settings, view, extent);
     in.sun = out.view.sun;
     if (color.valid()) out.color = lighting.add_to_graph(graph, color, view.depth, out.view.mask, in, frame_index);

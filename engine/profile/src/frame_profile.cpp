@@ -102,6 +102,14 @@ std::string FrameProfile::to_json(const std::string& device, const std::string& 
     const Stats c = cpu();
     j["cpu_ms_median"] = c.median;
     j["cpu_ms_p95"] = c.p95;
+    nlohmann::ordered_json draws = nlohmann::ordered_json::object();
+    for (const auto& [consumer, counts] : draws_)
+        draws[consumer] = {{"instances", counts.first}, {"triangles", counts.second}};
+    j["draws"] = draws;
+    nlohmann::ordered_json facts = nlohmann::ordered_json::object();
+    for (const auto& [key, value] : facts_)
+        facts[key] = value;
+    j["facts"] = facts;
     return j.dump(2) + "\n";
 }
 

@@ -21,7 +21,7 @@ struct RayContext {
     // BLEND hits seen so far. A ray through an edge or vertex shared by several triangles
     // of one mesh hits each of them at the same distance; that is one surface crossing.
     struct Seen {
-        unsigned geom;
+        unsigned geom, instance; // instance: RTC_INVALID_GEOMETRY_ID for a mesh placed once
         float t;
     };
     std::array<Seen, 32> seen;
@@ -29,16 +29,16 @@ struct RayContext {
     std::vector<Seen> more; // rays through very deep translucent stacks
 
     // Records a hit; false when it repeats a crossing already counted.
-    bool first_crossing(unsigned geom, float t) {
+    bool first_crossing(unsigned geom, unsigned instance, float t) {
         const auto same = [&](const Seen& s) {
-            return s.geom == geom && std::abs(s.t - t) <= 1e-6f * std::max(1.0f, t);
+            return s.geom == geom && s.instance == instance && std::abs(s.t - t) <= 1e-6f * std::max(1.0f, t);
         };
         if (std::any_of(seen.begin(), seen.begin() + seen_count, same) || std::any_of(more.begin(), more.end(), same))
             return false;
         if (seen_count < seen.size())
-            seen[seen_count++] = {geom, t};
+            seen[seen_count++] = {geom, instance, t};
         else
-            more.push_back({geom, t});
+            more.push_back({geom, instance, t});
         return true;
     }
 };
@@ -57,7 +57,7 @@ void occlusion_filter(const RTCFilterFunctionNArguments* args) {
             if (a < geom->cutoff) args->valid[i] = 0; // cut out: the ray passes
         } else {
             const float t = RTCRayN_tfar(args->ray, args->N, i);
-            if (rc->first_crossing(RTCHitN_geomID(args->hit, args->N, i), t))
+            if (rc->first_crossing(RTCHitN_geomID(args->hit, args->N, i), RTCHitN_instID(args->hit, args->N, i, 0), t))
                 rc->transmittance *= 1.0f - std::clamp(a, 0.0f, 1.0f);
             if (rc->transmittance > 0.0f) args->valid[i] = 0;
         }
@@ -103,6 +103,8 @@ float GeometryInfo::alpha(unsigned prim, float u, float v) const {
 
 ReferenceScene::Impl::~Impl() {
     if (scene) rtcReleaseScene(scene);
+    for (RTCScene s : instanced)
+        rtcReleaseScene(s);
     if (device) rtcReleaseDevice(device);
 }
 
@@ -158,9 +160,28 @@ ReferenceScene::ReferenceScene(const scene::Scene& src) : impl_(std::make_unique
             s.geometries.push_back(std::move(info));
         }
         rtcCommitGeometry(g);
-        rtcAttachGeometry(s.scene, g);
-        rtcReleaseGeometry(g);
         check_device(s.device, "rtcCommitGeometry");
+        if (mesh.instances.empty()) {
+            rtcAttachGeometry(s.scene, g);
+            rtcReleaseGeometry(g);
+            continue;
+        }
+        // Instanced: the mesh once in a scene of its own, placed by one Embree instance per copy.
+        RTCScene child = rtcNewScene(s.device);
+        s.instanced.push_back(child);
+        rtcSetSceneFlags(child, RTC_SCENE_FLAG_ROBUST);
+        rtcAttachGeometry(child, g);
+        rtcReleaseGeometry(g);
+        rtcCommitScene(child);
+        for (const scene::Instance& at : mesh.instances) {
+            RTCGeometry inst = rtcNewGeometry(s.device, RTC_GEOMETRY_TYPE_INSTANCE);
+            rtcSetGeometryInstancedScene(inst, child);
+            rtcSetGeometryTransform(inst, 0, RTC_FORMAT_FLOAT3X4_ROW_MAJOR, &at.rows[0].x);
+            rtcCommitGeometry(inst);
+            rtcAttachGeometry(s.scene, inst);
+            rtcReleaseGeometry(inst);
+        }
+        check_device(s.device, "rtcCommitGeometry (instances)");
     }
     // Default build quality: no spatial splits, so each triangle is reported once per ray.
     rtcCommitScene(s.scene);

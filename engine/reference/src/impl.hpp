@@ -28,6 +28,7 @@ struct GeometryInfo {
 struct ReferenceScene::Impl {
     RTCDevice device = nullptr;
     RTCScene scene = nullptr;
+    std::vector<RTCScene> instanced;                       // one per instanced mesh, placed by instance geometries
     std::vector<std::unique_ptr<GeometryInfo>> geometries; // stable addresses for Embree
     std::vector<scene::Texture> textures;                  // owned copies the infos point at
 

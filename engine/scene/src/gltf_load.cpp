@@ -1,5 +1,7 @@
 // load_gltf: tinygltf parses the file; this file validates what Komorebi uses and
-// flattens the node hierarchy into world-space triangle meshes.
+// resolves the node hierarchy: a mesh that one node places becomes a world-space triangle
+// mesh, a mesh placed by several nodes or by EXT_mesh_gpu_instancing is kept once with an
+// instance per placement.
 
 #include "gltf_accessor.hpp"
 #include "gltf_guards.hpp"
@@ -88,10 +90,11 @@ struct Loader {
         // allocated (at the address-space limit even a few bytes may not be).
         const size_t copies = scene.meshes.size();
         std::vector<Mesh>().swap(scene.meshes);
-        char text[320];
+        char text[400];
         std::snprintf(text, sizeof text,
                       ": out of host memory copying mesh '%s' (%zu vertices) into world space for node %d; the %zu "
-                      "mesh copies made so far hold %.1f MiB (every node that places a mesh gets its own copy)",
+                      "mesh copies made so far hold %.1f MiB (a mesh placed by one node is copied; nodes sharing one "
+                      "mesh, or EXT_mesh_gpu_instancing, keep one)",
                       src.name.empty() ? ("mesh " + std::to_string(mesh_index)).c_str() : src.name.c_str(), vertices,
                       node_index, copies, double(held) / (1024.0 * 1024.0));
         throw RuntimeError(file + text);
@@ -358,6 +361,53 @@ struct Loader {
         return m;
     }
 
+    /// One placement of a mesh: a node's world matrix (times one EXT_mesh_gpu_instancing
+    /// transform).
+    struct Placement {
+        int node;
+        int mesh;
+        glm::mat4 world;
+    };
+    std::vector<Placement> placements; ///< in traversal order
+
+    /// EXT_mesh_gpu_instancing on `node`: its TRANSLATION / ROTATION / SCALE accessors as
+    /// local matrices (empty without the extension).
+    std::vector<glm::mat4> gpu_instances(const tinygltf::Node& node, int node_index) const {
+        const auto ext = node.extensions.find("EXT_mesh_gpu_instancing");
+        if (ext == node.extensions.end()) return {};
+        const std::string where = "node " + std::to_string(node_index) + " EXT_mesh_gpu_instancing";
+        const tinygltf::Value& attributes = ext->second.Get("attributes");
+        if (!attributes.IsObject()) fail(where + ": no attributes");
+        std::vector<float> trs[3];
+        size_t count = 0;
+        bool any = false;
+        const char* names[3] = {"TRANSLATION", "ROTATION", "SCALE"};
+        for (int k = 0; k < 3; ++k) {
+            const tinygltf::Value& a = attributes.Get(names[k]);
+            if (!a.IsInt()) continue;
+            const int comps = k == 1 ? 4 : 3;
+            trs[k] = read_float_accessor(model, a.GetNumberAsInt(), comps, file, where + " " + names[k]);
+            const size_t n = trs[k].size() / size_t(comps);
+            if (any && n != count)
+                fail(where + ": " + names[k] + " has " + std::to_string(n) + " instances, the others " +
+                     std::to_string(count));
+            count = n, any = true;
+        }
+        if (!any) fail(where + ": none of TRANSLATION, ROTATION, SCALE");
+        std::vector<glm::mat4> out(count, glm::mat4(1.0f));
+        for (size_t i = 0; i < count; ++i) {
+            glm::mat4& m = out[i];
+            if (!trs[0].empty()) m = glm::translate(m, glm::make_vec3(&trs[0][3 * i]));
+            if (!trs[1].empty()) {
+                const glm::quat q(trs[1][4 * i + 3], trs[1][4 * i], trs[1][4 * i + 1], trs[1][4 * i + 2]);
+                if (!(glm::length(q) > 0.0f)) fail(where + " ROTATION: instance " + std::to_string(i) + " is zero");
+                m *= glm::mat4_cast(glm::normalize(q));
+            }
+            if (!trs[2].empty()) m = glm::scale(m, glm::make_vec3(&trs[2][3 * i]));
+        }
+        return out;
+    }
+
     void visit(int node_index, const glm::mat4& parent, std::vector<int>& path) {
         if (node_index < 0 || static_cast<size_t>(node_index) >= model.nodes.size())
             fail("node " + std::to_string(node_index) + " out of range");
@@ -368,18 +418,51 @@ struct Loader {
         if (node.mesh >= 0) {
             if (static_cast<size_t>(node.mesh) >= model.meshes.size())
                 fail("node " + std::to_string(node_index) + ": mesh " + std::to_string(node.mesh) + " out of range");
-            for (size_t p = 0; p < model.meshes[node.mesh].primitives.size(); ++p) {
-                try {
-                    convert_primitive(world, node.mesh, p);
-                } catch (const std::bad_alloc&) {
-                    out_of_memory(node_index, node.mesh, p);
-                }
-            }
+            const std::vector<glm::mat4> instances = gpu_instances(node, node_index);
+            if (instances.empty() && node.extensions.count("EXT_mesh_gpu_instancing") == 0)
+                placements.push_back({node_index, node.mesh, world});
+            for (const glm::mat4& local : instances)
+                placements.push_back({node_index, node.mesh, world * local});
         }
         path.push_back(node_index);
         for (int child : node.children)
             visit(child, world, path);
         path.pop_back();
+    }
+
+    /// Turns the placements into meshes: one placed once into world space (as before
+    /// instancing existed, so such files load as they did), one placed more often once in
+    /// its own space with an Instance per placement.
+    void convert_placements() {
+        std::map<int, size_t> count;
+        for (const Placement& p : placements)
+            ++count[p.mesh];
+        std::map<int, std::vector<size_t>> instanced; // mesh -> its scene meshes (one per primitive)
+        for (const Placement& p : placements) {
+            const size_t primitives = model.meshes[p.mesh].primitives.size();
+            if (count[p.mesh] == 1) {
+                for (size_t k = 0; k < primitives; ++k) {
+                    try {
+                        convert_primitive(p.world, p.mesh, k);
+                    } catch (const std::bad_alloc&) {
+                        out_of_memory(p.node, p.mesh, k);
+                    }
+                }
+                continue;
+            }
+            auto [it, first] = instanced.try_emplace(p.mesh);
+            if (first)
+                for (size_t k = 0; k < primitives; ++k) {
+                    const size_t before = scene.meshes.size();
+                    convert_primitive(glm::mat4(1.0f), p.mesh, k);
+                    if (scene.meshes.size() > before) {
+                        it->second.push_back(before);
+                        scene.meshes.back().instances.reserve(count[p.mesh]);
+                    }
+                }
+            for (size_t m : it->second)
+                scene.meshes[m].instances.push_back(Instance::from_matrix(p.world));
+        }
     }
 
     std::vector<int> root_nodes() const {
@@ -440,6 +523,7 @@ Scene load_gltf(const std::string& path, std::vector<std::string>* warnings, con
     std::vector<int> path_stack;
     for (int root : loader.root_nodes())
         loader.visit(root, glm::mat4(1.0f), path_stack);
+    loader.convert_placements();
     if (loader.scene.meshes.empty())
         loader.fail(model.meshes.empty()        ? "no meshes"
                     : loader.skipped_primitives ? "no triangle meshes (only points or lines)"

@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cctype>
 #include <filesystem>
+#include <glm/gtc/type_ptr.hpp>
 #include <stb/stb_image_write.h>
 #include <tiny_gltf.h>
 
@@ -167,11 +168,19 @@ void save_gltf(const Scene& scene, const std::string& path) {
         mesh.extras = tinygltf::Value(tinygltf::Value::Object{{"komorebi_casts", tinygltf::Value(src.casts)},
                                                               {"komorebi_receives", tinygltf::Value(src.receives)}});
         m.meshes.push_back(mesh);
-        tinygltf::Node node;
-        node.name = src.name;
-        node.mesh = static_cast<int>(m.meshes.size() - 1);
-        m.nodes.push_back(node);
-        gscene.nodes.push_back(node.mesh);
+        // An instanced mesh: one node per instance with its matrix (node instancing, exact
+        // for any affine placement and read by every glTF loader).
+        for (size_t k = 0; k < src.copies(); ++k) {
+            tinygltf::Node node;
+            node.name = src.instances.empty() ? src.name : src.name + "#" + std::to_string(k);
+            node.mesh = static_cast<int>(m.meshes.size() - 1);
+            if (!src.instances.empty()) {
+                const glm::mat4 at = src.instances[k].matrix();
+                node.matrix.assign(glm::value_ptr(at), glm::value_ptr(at) + 16);
+            }
+            gscene.nodes.push_back(static_cast<int>(m.nodes.size()));
+            m.nodes.push_back(node);
+        }
     }
     m.scenes.push_back(gscene);
     m.defaultScene = 0;

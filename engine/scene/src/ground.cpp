@@ -28,36 +28,56 @@ struct LowestSurface {
 LowestSurface lowest_surface(const Scene& scene, glm::vec2 origin, glm::vec2 step) {
     const size_t n = size_t(kSamples) * kSamples;
     LowestSurface low{std::vector<float>(n, std::numeric_limits<float>::infinity()), std::vector<bool>(n, false)};
-    for (const Mesh& mesh : scene.meshes)
-        for (size_t t = 0; t + 2 < mesh.indices.size(); t += 3) {
-            const glm::vec3 a = mesh.positions[mesh.indices[t]], b = mesh.positions[mesh.indices[t + 1]],
-                            c = mesh.positions[mesh.indices[t + 2]];
-            const float det = (b.z - c.z) * (a.x - c.x) + (c.x - b.x) * (a.z - c.z);
-            if (std::abs(det) < 1e-12f) continue; // edge-on from above: covers no point
-            const glm::vec3 cross = glm::cross(b - a, c - a);
-            const bool ground_like = mesh.receives && std::abs(cross.y) > kMinUpNormal * glm::length(cross);
-            // Sample points whose centres (origin + (i + 1/2) step) fall in the triangle's box.
-            auto first = [&](float lo, int axis) {
-                return std::max(0, int(std::ceil((lo - origin[axis]) / step[axis] - 0.5f)));
-            };
-            auto last = [&](float hi, int axis) {
-                return std::min(kSamples - 1, int(std::floor((hi - origin[axis]) / step[axis] - 0.5f)));
-            };
-            const int i0 = first(std::min({a.x, b.x, c.x}), 0), i1 = last(std::max({a.x, b.x, c.x}), 0);
-            const int j0 = first(std::min({a.z, b.z, c.z}), 1), j1 = last(std::max({a.z, b.z, c.z}), 1);
-            for (int j = j0; j <= j1; ++j)
-                for (int i = i0; i <= i1; ++i) {
-                    const float x = origin.x + (float(i) + 0.5f) * step.x, z = origin.y + (float(j) + 0.5f) * step.y;
-                    const float wa = ((b.z - c.z) * (x - c.x) + (c.x - b.x) * (z - c.z)) / det;
-                    const float wb = ((c.z - a.z) * (x - c.x) + (a.x - c.x) * (z - c.z)) / det;
-                    const float wc = 1.0f - wa - wb;
-                    constexpr float kEdge = -1e-5f; // points on a shared edge belong to both
-                    if (wa < kEdge || wb < kEdge || wc < kEdge) continue;
-                    const float y = wa * a.y + wb * b.y + wc * c.y;
-                    const size_t s = size_t(j) * kSamples + size_t(i);
-                    if (y < low.height[s]) low.height[s] = y, low.ground_like[s] = ground_like;
-                }
+    const Instance identity;
+    // Whether a box holds a sample point's centre (origin + (i + 1/2) step): a forest's
+    // many small copies mostly hold none, and their triangles are not visited.
+    const auto holds_a_sample = [&](const Bounds& b) {
+        for (int axis = 0; axis < 2; ++axis) {
+            const float lo = axis == 0 ? b.min.x : b.min.z, hi = axis == 0 ? b.max.x : b.max.z;
+            if (std::floor((hi - origin[axis]) / step[axis] - 0.5f) <
+                std::ceil((lo - origin[axis]) / step[axis] - 0.5f))
+                return false;
         }
+        return true;
+    };
+    for (const Mesh& mesh : scene.meshes) {
+        const Bounds local = mesh.local_bounds();
+        for (size_t copy = 0; copy < mesh.copies(); ++copy) {
+            const Instance& at = mesh.instances.empty() ? identity : mesh.instances[copy];
+            if (!mesh.instances.empty() && !holds_a_sample(at.apply(local))) continue;
+            for (size_t t = 0; t + 2 < mesh.indices.size(); t += 3) {
+                const glm::vec3 a = at.apply(mesh.positions[mesh.indices[t]]),
+                                b = at.apply(mesh.positions[mesh.indices[t + 1]]),
+                                c = at.apply(mesh.positions[mesh.indices[t + 2]]);
+                const float det = (b.z - c.z) * (a.x - c.x) + (c.x - b.x) * (a.z - c.z);
+                if (std::abs(det) < 1e-12f) continue; // edge-on from above: covers no point
+                const glm::vec3 cross = glm::cross(b - a, c - a);
+                const bool ground_like = mesh.receives && std::abs(cross.y) > kMinUpNormal * glm::length(cross);
+                // Sample points whose centres (origin + (i + 1/2) step) fall in the triangle's box.
+                auto first = [&](float lo, int axis) {
+                    return std::max(0, int(std::ceil((lo - origin[axis]) / step[axis] - 0.5f)));
+                };
+                auto last = [&](float hi, int axis) {
+                    return std::min(kSamples - 1, int(std::floor((hi - origin[axis]) / step[axis] - 0.5f)));
+                };
+                const int i0 = first(std::min({a.x, b.x, c.x}), 0), i1 = last(std::max({a.x, b.x, c.x}), 0);
+                const int j0 = first(std::min({a.z, b.z, c.z}), 1), j1 = last(std::max({a.z, b.z, c.z}), 1);
+                for (int j = j0; j <= j1; ++j)
+                    for (int i = i0; i <= i1; ++i) {
+                        const float x = origin.x + (float(i) + 0.5f) * step.x,
+                                    z = origin.y + (float(j) + 0.5f) * step.y;
+                        const float wa = ((b.z - c.z) * (x - c.x) + (c.x - b.x) * (z - c.z)) / det;
+                        const float wb = ((c.z - a.z) * (x - c.x) + (a.x - c.x) * (z - c.z)) / det;
+                        const float wc = 1.0f - wa - wb;
+                        constexpr float kEdge = -1e-5f; // points on a shared edge belong to both
+                        if (wa < kEdge || wb < kEdge || wc < kEdge) continue;
+                        const float y = wa * a.y + wb * b.y + wc * c.y;
+                        const size_t s = size_t(j) * kSamples + size_t(i);
+                        if (y < low.height[s]) low.height[s] = y, low.ground_like[s] = ground_like;
+                    }
+            }
+        }
+    }
     return low;
 }
 

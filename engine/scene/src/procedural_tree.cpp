@@ -1,5 +1,6 @@
 // procedural_tree: a tapered trunk, recursively spawned branches that stay inside a
-// crown envelope, and leaf cards scattered around the outermost twigs.
+// crown envelope, and leaf cards (or crossed pairs of sprig cards) scattered around the
+// outermost twigs.
 
 #include "komorebi/base/error.hpp"
 #include "komorebi/scene/procedural.hpp"
@@ -178,54 +179,72 @@ float closest_t(glm::vec3 a, glm::vec3 b, glm::vec3 q) {
     return std::clamp(glm::dot(q - a, ab) / std::max(glm::dot(ab, ab), 1e-12f), 0.0f, 1.0f);
 }
 
-/// Leaves fill the crown volume where there is wood to hang on, in shoots of params.clump
-/// leaves: a shoot's point drawn uniformly in the envelope is kept when a twig lies within
-/// leaf_spread, and its leaves hang within clump_radius of it. Shoots fill the outer `shell`
-/// of the envelope (a real crown's interior is shaded and bare): the columns at the crown's
-/// edge get nearly the leaf area of the central ones, and the wood inside is hidden. The
-/// shoots clump the foliage (a real crown's clumping index is ~0.7), opening gaps between them.
-void add_leaves(Mesh& mesh, const TreeParams& p, const Envelope& env, const std::vector<Branch>& branches,
-                glm::vec3 base, Rng& rng) {
-    std::vector<const Branch*> twigs; // the two outermost levels carry leaves
+/// The twigs foliage hangs on: the two outermost branch levels.
+std::vector<const Branch*> outer_twigs(const TreeParams& p, const std::vector<Branch>& branches) {
+    std::vector<const Branch*> twigs;
     for (const Branch& br : branches)
         if (br.level >= std::max(1, p.depth - 1)) twigs.push_back(&br);
     if (twigs.empty()) throw InputError("procedural_tree '" + p.name + "': crown too small for any branch");
+    return twigs;
+}
+
+/// Where foliage grows: `point` near `twig`, whose closest point to it is at parameter t.
+struct Shoot {
+    glm::vec3 point;
+    const Branch* twig;
+    float t;
+};
+
+/// Foliage fills the crown volume where there is wood to hang on: a shoot's point drawn
+/// uniformly in the envelope is kept when a twig lies within leaf_spread (after 64 draws
+/// the last one is kept). Shoots fill the outer `shell` of the envelope (a real crown's
+/// interior is shaded and bare): the columns at the crown's edge get nearly the leaf area
+/// of the central ones, and the wood inside is hidden.
+Shoot draw_shoot(const TreeParams& p, const Envelope& env, const std::vector<const Branch*>& twigs, Rng& rng) {
     const float bottom = env.bottom();
-    const int clump = std::max(1, p.clump);
-    glm::vec3 shoot(0.0f);
-    const Branch* tw = nullptr;
-    float t = 0.0f;
-    for (int k = 0; k < p.leaves; ++k) {
-        if (k % clump == 0) {
-            for (int attempt = 0; attempt < 64; ++attempt) {
-                glm::vec3 q;
-                do
-                    q = glm::vec3(rng.uniform(-p.crown_radius, p.crown_radius), rng.uniform(bottom, p.height),
-                                  rng.uniform(-p.crown_radius, p.crown_radius));
-                while (!env.inside(q) || env.depth(q) < 1.0f - p.shell);
-                float best = 1e30f;
-                for (const Branch* b : twigs) {
-                    const float bt = closest_t(b->a, b->b, q);
-                    const float d = glm::length(q - glm::mix(b->a, b->b, bt));
-                    if (d < best) best = d, tw = b, t = bt;
-                }
-                shoot = q;
-                if (best <= p.leaf_spread) break;
-            }
+    Shoot shoot{glm::vec3(0.0f), nullptr, 0.0f};
+    for (int attempt = 0; attempt < 64; ++attempt) {
+        glm::vec3 q;
+        do
+            q = glm::vec3(rng.uniform(-p.crown_radius, p.crown_radius), rng.uniform(bottom, p.height),
+                          rng.uniform(-p.crown_radius, p.crown_radius));
+        while (!env.inside(q) || env.depth(q) < 1.0f - p.shell);
+        float best = 1e30f;
+        for (const Branch* b : twigs) {
+            const float bt = closest_t(b->a, b->b, q);
+            const float d = glm::length(q - glm::mix(b->a, b->b, bt));
+            if (d < best) best = d, shoot.twig = b, shoot.t = bt;
         }
+        shoot.point = q;
+        if (best <= p.leaf_spread) break;
+    }
+    return shoot;
+}
+
+/// Leaves hang in shoots of params.clump leaves within clump_radius of the shoot's point.
+/// The shoots clump the foliage (a real crown's clumping index is ~0.7), opening gaps
+/// between them.
+void add_leaves(Mesh& mesh, const TreeParams& p, const Envelope& env, const std::vector<Branch>& branches,
+                glm::vec3 base, Rng& rng) {
+    const std::vector<const Branch*> twigs = outer_twigs(p, branches);
+    const int clump = std::max(1, p.clump);
+    Shoot shoot{};
+    for (int k = 0; k < p.leaves; ++k) {
+        if (k % clump == 0) shoot = draw_shoot(p, env, twigs, rng);
         // A leaf of the shoot: within clump_radius of its point (a uniform ball), kept
         // inside the envelope.
-        glm::vec3 petiole = shoot;
+        glm::vec3 petiole = shoot.point;
         if (clump > 1)
             for (int attempt = 0; attempt < 8; ++attempt) {
                 const glm::vec3 d(rng.uniform(-1.0f, 1.0f), rng.uniform(-1.0f, 1.0f), rng.uniform(-1.0f, 1.0f));
-                const glm::vec3 q = shoot + p.clump_radius * d;
+                const glm::vec3 q = shoot.point + p.clump_radius * d;
                 if (glm::dot(d, d) <= 1.0f && env.inside(q)) {
                     petiole = q;
                     break;
                 }
             }
-        const Branch& twig = *tw;
+        const Branch& twig = *shoot.twig;
+        const float t = shoot.t;
         const glm::vec3 offset = petiole - glm::mix(twig.a, twig.b, t);
         // Leaf blades face mostly up (toward the light) with a random tilt; the axis
         // points away from the twig.
@@ -246,6 +265,53 @@ void add_leaves(Mesh& mesh, const TreeParams& p, const Envelope& env, const std:
                                            {pivot, weight, 0.0f, phase},
                                            {pivot, weight, 1.0f, phase},
                                            {pivot, weight, 1.0f, phase}});
+    }
+}
+
+/// Appends a square sprig card of side `size` hanging from the middle of its attachment
+/// edge at `attach` along unit `axis`, spanning unit `side` (perpendicular to axis). Its
+/// normal is turned to face up; the material is double-sided.
+void add_card(Mesh& mesh, glm::vec3 attach, glm::vec3 axis, glm::vec3 side, float size) {
+    glm::vec3 n = glm::cross(side, axis); // side x axis = n: counter-clockwise from n
+    if (n.y < 0.0f) side = -side, n = -n;
+    const glm::vec3 half = 0.5f * size * side, far = attach + size * axis;
+    add_quad(mesh, attach - half, attach + half, far + half, far - half, n);
+}
+
+/// params.sprigs crossed pairs of sprig cards, one pair per shoot, as game trees are
+/// built: the two cards share the axis from the shoot's point outward, at right angles
+/// about it, so the sprig looks full from every side.
+void add_sprigs(Mesh& mesh, const TreeParams& p, const Envelope& env, const std::vector<Branch>& branches,
+                glm::vec3 base, Rng& rng) {
+    const std::vector<const Branch*> twigs = outer_twigs(p, branches);
+    for (int k = 0; k < p.sprigs; ++k) {
+        const Shoot shoot = draw_shoot(p, env, twigs, rng);
+        const Branch& twig = *shoot.twig;
+        // Away from the twig and on along it, yawed and tilted at random (braces: the draws
+        // happen in order); flattened, since a sprig standing upright would show the sun
+        // only the edges of its cards.
+        const glm::vec3 off_twig = shoot.point - glm::mix(twig.a, twig.b, shoot.t);
+        glm::vec3 axis = (glm::length(off_twig) > 1e-4f ? glm::normalize(off_twig) : glm::vec3(0.0f)) +
+                         0.5f * glm::normalize(twig.b - twig.a) +
+                         glm::vec3{rng.uniform(-0.6f, 0.6f), rng.uniform(-0.6f, 0.6f), rng.uniform(-0.6f, 0.6f)};
+        axis.y *= 0.5f;
+        axis = glm::length(axis) > 1e-4f ? glm::normalize(axis) : glm::vec3(1, 0, 0);
+        const float size = rng.uniform(p.sprig_min, p.sprig_max);
+        // Turned back into the crown where it would stick out, to keep the crown's outline.
+        if (!env.inside(shoot.point + size * axis)) axis = -axis;
+        const glm::vec3 e1 = perpendicular(axis), e2 = glm::cross(axis, e1);
+        const float roll = rng.uniform(0.0f, glm::two_pi<float>());
+        const glm::vec3 side = std::cos(roll) * e1 + std::sin(roll) * e2;
+        const float weight = glm::mix(twig.wa, twig.wb, shoot.t);
+        const glm::vec3 pivot = base + twig.pivot;
+        for (const glm::vec3& card_side : {side, glm::cross(axis, side)}) {
+            add_card(mesh, base + shoot.point, axis, card_side, size);
+            const float phase = rng.unit();
+            mesh.wind.insert(mesh.wind.end(), {{pivot, weight, 0.0f, phase},
+                                               {pivot, weight, 0.0f, phase},
+                                               {pivot, weight, 1.0f, phase},
+                                               {pivot, weight, 1.0f, phase}});
+        }
     }
 }
 
@@ -310,19 +376,41 @@ TreeParams tree_preset(const std::string& name) {
         p.bark_color = {0.35f, 0.22f, 0.15f};
         return p;
     }
-    throw InputError("tree preset '" + name + "' unknown (maple, birch, pine)");
+    if (name == "oak_cards") {
+        // An 18 m open-grown oak as a game asset: sprig cards instead of single leaves.
+        p.height = 18.0f;
+        p.crown_base = 5.0f;
+        p.crown_radius = 6.5f;
+        p.trunk_radius = 0.4f;
+        p.primary_branches = 22;
+        p.branch_angle = 50.0f;
+        p.sprigs = 2600;
+        p.sprig_min = 0.5f;
+        p.sprig_max = 1.0f;
+        p.sprig_texture_size = 512; // 1.5 mm texels on a 0.75 m card; 1024 takes 4x as long to draw
+        p.sprig_texture_leaves = 48;
+        p.leaf_spread = 0.35f;
+        p.shell = 0.5f;
+        p.leaf_color = {0.20f, 0.38f, 0.10f};
+        p.bark_color = {0.28f, 0.24f, 0.20f};
+        return p;
+    }
+    throw InputError("tree preset '" + name + "' unknown (maple, birch, pine, oak_cards)");
 }
 
 Scene procedural_tree(const TreeParams& params, uint32_t seed, glm::vec3 base) {
     if (!(params.height > params.crown_base && params.crown_base >= 0.0f && params.crown_radius > 0.0f &&
           params.depth >= 1 && params.leaves >= 0 && params.leaf_min > 0.0f && params.leaf_max >= params.leaf_min &&
-          params.shell > 0.0f && params.shell <= 1.0f && params.clump_radius >= 0.0f))
+          params.shell > 0.0f && params.shell <= 1.0f && params.clump_radius >= 0.0f && params.sprigs >= 0 &&
+          params.sprig_min > 0.0f && params.sprig_max >= params.sprig_min))
         throw InputError("procedural_tree '" + params.name + "': inconsistent TreeParams");
     TreeBuilder builder(params, seed);
     const std::vector<Branch> branches = builder.grow();
 
     Scene scene;
-    scene.textures.push_back(leaf_texture(params.leaf_shape));
+    scene.textures.push_back(params.sprigs > 0 ? sprig_texture(params.leaf_shape, params.sprig_texture_size,
+                                                               params.sprig_texture_leaves, seed)
+                                               : leaf_texture(params.leaf_shape));
     Material leaf;
     leaf.name = params.name + "/leaf";
     leaf.alpha_mode = AlphaMode::Mask;
@@ -336,7 +424,10 @@ Scene procedural_tree(const TreeParams& params, uint32_t seed, glm::vec3 base) {
     Mesh& wood = add_mesh(scene, params.name + "/wood", bark);
     add_wood(wood, branches, base);
     Mesh& leaves = add_mesh(scene, params.name + "/leaves", leaf_mat);
-    add_leaves(leaves, params, Envelope{params}, branches, base, builder.rng());
+    if (params.sprigs > 0)
+        add_sprigs(leaves, params, Envelope{params}, branches, base, builder.rng());
+    else
+        add_leaves(leaves, params, Envelope{params}, branches, base, builder.rng());
     return scene;
 }
 

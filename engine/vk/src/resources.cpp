@@ -4,9 +4,12 @@
 #include "komorebi/vk/check.hpp"
 #include "komorebi/vk/context.hpp"
 
+#include <algorithm>
 #include <atomic>
 #include <cstdio>
+#include <mutex>
 #include <string>
+#include <unordered_map>
 
 namespace kmr::vk {
 
@@ -14,6 +17,17 @@ namespace {
 
 std::atomic<int64_t> g_live_allocations{0};
 std::atomic<int64_t> g_total_allocations{0};
+
+/// Each live allocation's size, for the byte counts (a few hundred entries at most).
+struct LiveBytes {
+    std::mutex mutex;
+    std::unordered_map<VkDeviceMemory, VkDeviceSize> size_of;
+    uint64_t live = 0, peak = 0;
+};
+LiveBytes& live_bytes() {
+    static LiveBytes bytes;
+    return bytes;
+}
 
 UniqueMemory allocate(const Context& ctx, const VkMemoryRequirements& req, VkMemoryPropertyFlags flags,
                       const std::string& name) {
@@ -27,11 +41,20 @@ UniqueMemory allocate(const Context& ctx, const VkMemoryRequirements& req, VkMem
 
 void free_memory(VkDevice device, VkDeviceMemory memory, const VkAllocationCallbacks* allocator) {
     vkFreeMemory(device, memory, allocator);
-    if (memory != VK_NULL_HANDLE) --g_live_allocations;
+    if (memory == VK_NULL_HANDLE) return;
+    --g_live_allocations;
+    LiveBytes& bytes = live_bytes();
+    const std::lock_guard lock(bytes.mutex);
+    if (const auto it = bytes.size_of.find(memory); it != bytes.size_of.end()) {
+        bytes.live -= it->second;
+        bytes.size_of.erase(it);
+    }
 }
 
 MemoryAllocationCounts memory_allocation_counts() {
-    return {g_live_allocations.load(), g_total_allocations.load()};
+    LiveBytes& bytes = live_bytes();
+    const std::lock_guard lock(bytes.mutex);
+    return {g_live_allocations.load(), g_total_allocations.load(), bytes.live, bytes.peak};
 }
 
 UniqueMemory allocate_memory(const Context& ctx, const VkMemoryAllocateInfo& info, const std::string& name) {
@@ -45,6 +68,13 @@ UniqueMemory allocate_memory(const Context& ctx, const VkMemoryAllocateInfo& inf
     }
     ++g_live_allocations;
     ++g_total_allocations;
+    {
+        LiveBytes& bytes = live_bytes();
+        const std::lock_guard lock(bytes.mutex);
+        bytes.size_of[memory] = info.allocationSize;
+        bytes.live += info.allocationSize;
+        bytes.peak = std::max(bytes.peak, bytes.live);
+    }
     ctx.set_name(VK_OBJECT_TYPE_DEVICE_MEMORY, (uint64_t)memory, name);
     return UniqueMemory(ctx.device(), memory);
 }

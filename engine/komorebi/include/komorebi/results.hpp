@@ -66,8 +66,9 @@ struct DappledFrame {
     SunState sun;                    ///< the sun this map was made for
     float uniform_visibility = 0.0f; ///< V everywhere when !active (0: sun down, 1: no caster)
     std::string skipped;             ///< which skip rule applied, empty when none
-    uint32_t casters_drawn = 0;      ///< meshes the sun pass draws
-    uint32_t casters_culled = 0;     ///< casting meshes outside the light volume
+    uint32_t casters_drawn = 0;      ///< caster copies (instances) the sun pass draws
+    uint32_t casters_culled = 0;     ///< casting copies outside the light volume
+    uint64_t triangles_drawn = 0;    ///< triangles of the copies drawn
     LightSpace ls;
     KernelMethod method = KernelMethod::Auto; ///< the method that ran (auto resolved)
     std::string method_reason;                ///< why auto chose it, plus the rank or slab count

@@ -39,7 +39,7 @@ DappledFrame DappledLight::declare_map(graph::RenderGraph& graph, const LevelPla
             d.map = b.color_output(b.create_image("sun_map", {w, h, SunMapPass::kSumsFormat}));
             d.nearest = b.color_output(b.create_image("sun_nearest", {w, h, SunMapPass::kNearestFormat}));
         },
-        [this, ls, wind = plan.settings.wind, draws = plan.draws](const SunData& d, PassContext& c) {
+        [this, ls, wind = plan.settings.wind, draws = plan.draws.runs](const SunData& d, PassContext& c) {
             sun_pass_.record(c.cmd(), scene_, draws, ls, wind, c.view(d.map), c.view(d.nearest));
         });
     frame.sun_map = sun_data.map;
@@ -48,7 +48,7 @@ DappledFrame DappledLight::declare_map(graph::RenderGraph& graph, const LevelPla
 
     std::unique_ptr<SunKernelMethod>& method = methods_.at(size_t(plan.run));
     if (!method) method = create_kernel_method(plan.run, {ctx_, scene_, kernel_});
-    KernelFrame k(graph, frame, plan.settings, plan.draws, kernel_);
+    KernelFrame k(graph, frame, plan.settings, plan.draws.runs, kernel_);
     const KernelOutputs out = method->add(k);
     frame.visibility = out.visibility;
     frame.tiles = out.tiles;

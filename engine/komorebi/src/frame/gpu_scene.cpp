@@ -5,7 +5,10 @@
 #include "komorebi/vk/context.hpp"
 #include "komorebi/vk/transfer.hpp"
 
+#include <algorithm>
+#include <cmath>
 #include <new>
+#include <utility>
 
 namespace kmr {
 
@@ -34,39 +37,122 @@ GpuMaterial material_of(const scene::Material& m) {
 
 } // namespace
 
-std::vector<VkVertexInputAttributeDescription> caster_vertex_attributes() {
-    return {{0, 0, VK_FORMAT_R32G32B32_SFLOAT, offsetof(GpuVertex, position)},
-            {2, 0, VK_FORMAT_R32G32_SFLOAT, offsetof(GpuVertex, uv)},
-            {3, 0, VK_FORMAT_R32G32B32_SFLOAT, offsetof(GpuVertex, pivot)},
-            {4, 0, VK_FORMAT_R32G32B32_SFLOAT, offsetof(GpuVertex, wind)}};
+std::vector<VkVertexInputBindingDescription> caster_vertex_bindings() {
+    return {{0, sizeof(GpuVertex), VK_VERTEX_INPUT_RATE_VERTEX},
+            {1, sizeof(GpuInstance), VK_VERTEX_INPUT_RATE_INSTANCE}};
 }
+
+std::vector<VkVertexInputAttributeDescription> caster_vertex_attributes(bool with_normal) {
+    std::vector<VkVertexInputAttributeDescription> a = {
+        {0, 0, VK_FORMAT_R32G32B32_SFLOAT, offsetof(GpuVertex, position)},
+        {2, 0, VK_FORMAT_R32G32_SFLOAT, offsetof(GpuVertex, uv)},
+        {3, 0, VK_FORMAT_R32G32B32_SFLOAT, offsetof(GpuVertex, pivot)},
+        {4, 0, VK_FORMAT_R32G32B32_SFLOAT, offsetof(GpuVertex, wind)}};
+    if (with_normal) a.push_back({1, 0, VK_FORMAT_R32G32B32_SFLOAT, offsetof(GpuVertex, normal)});
+    for (uint32_t row = 0; row < 3; ++row)
+        a.push_back({5 + row, 1, VK_FORMAT_R32G32B32A32_SFLOAT, uint32_t(row * sizeof(glm::vec4))});
+    a.push_back({8, 1, VK_FORMAT_R32_SFLOAT, offsetof(GpuInstance, wind_phase)});
+    return a;
+}
+
+float instance_wind_phase(glm::dvec3 t) {
+    const double mix = t.x * 0.7548776662466927 + t.z * 0.5698402909980532;
+    return float(mix - std::floor(mix));
+}
+
+namespace {
+
+/// Interleaves the low 16 bits of x and z (a Morton code): instances sorted by it lie
+/// near each other in the buffer when they stand near each other, so a level's or a
+/// view's culling leaves few, long runs.
+uint32_t morton(uint32_t x, uint32_t z) {
+    auto spread = [](uint32_t v) {
+        v &= 0xffff;
+        v = (v | (v << 8)) & 0x00ff00ff;
+        v = (v | (v << 4)) & 0x0f0f0f0f;
+        v = (v | (v << 2)) & 0x33333333;
+        return (v | (v << 1)) & 0x55555555;
+    };
+    return spread(x) | (spread(z) << 1);
+}
+
+/// `mesh`'s instances in Morton order of their bounds' centres over `area`.
+std::vector<uint32_t> spatial_order(const scene::Mesh& mesh, const scene::Bounds& local, const scene::Bounds& area) {
+    std::vector<std::pair<uint32_t, uint32_t>> keyed(mesh.instances.size());
+    const glm::vec2 lo(area.min.x, area.min.z), size = glm::max(glm::vec2(area.max.x, area.max.z) - lo, 1e-6f);
+    for (uint32_t i = 0; i < mesh.instances.size(); ++i) {
+        const scene::Bounds b = mesh.instances[i].apply(local);
+        const glm::vec2 c = (glm::vec2(b.min.x + b.max.x, b.min.z + b.max.z) * 0.5f - lo) / size;
+        const glm::uvec2 cell(glm::clamp(c, 0.0f, 1.0f) * 65535.0f);
+        keyed[i] = {morton(cell.x, cell.y), i};
+    }
+    std::sort(keyed.begin(), keyed.end());
+    std::vector<uint32_t> order(keyed.size());
+    for (size_t i = 0; i < keyed.size(); ++i)
+        order[i] = keyed[i].second;
+    return order;
+}
+
+/// Appends `mesh`'s vertices, positions and pivots relative to `origin`.
+void append_vertices(std::vector<GpuVertex>& out, const scene::Mesh& mesh, glm::dvec3 origin) {
+    for (size_t i = 0; i < mesh.positions.size(); ++i) {
+        GpuVertex v{};
+        v.position = glm::vec3(glm::dvec3(mesh.positions[i]) - origin);
+        v.normal = i < mesh.normals.size() ? mesh.normals[i] : glm::vec3(0, 1, 0);
+        v.uv = i < mesh.uvs.size() ? mesh.uvs[i] : glm::vec2(0);
+        if (i < mesh.wind.size()) {
+            const scene::WindVertex& w = mesh.wind[i];
+            v.pivot = glm::vec3(glm::dvec3(w.pivot) - origin);
+            v.wind = {w.branch_weight, w.flutter_weight, w.phase};
+        } else {
+            v.pivot = v.position;
+        }
+        out.push_back(v);
+    }
+}
+
+GpuInstance gpu_instance(const scene::Instance& at, glm::dvec3 origin) {
+    GpuInstance g{{at.rows[0], at.rows[1], at.rows[2]}, instance_wind_phase(glm::dvec3(at.translation()))};
+    for (int r = 0; r < 3; ++r)
+        g.rows[r].w = float(double(at.rows[r].w) - origin[r]);
+    return g;
+}
+
+} // namespace
 
 GpuScene::GpuScene(const vk::Context& ctx, const scene::Scene& scene, glm::dvec3 origin)
     : origin_(origin), caster_bounds_(scene.caster_bounds()) {
     std::vector<GpuVertex> vertices;
     std::vector<uint32_t> indices;
-    // The whole vertex and index data at once: an out-of-memory names what and how much.
-    size_t vertex_count = 0, index_count = 0;
+    std::vector<GpuInstance> instances;
+    // The whole vertex, index and instance data at once: an out-of-memory names what and how much.
+    size_t vertex_count = 0, index_count = 0, instance_count = 0;
     for (const scene::Mesh& mesh : scene.meshes)
-        vertex_count += mesh.indices.empty() ? 0 : mesh.positions.size(), index_count += mesh.indices.size();
+        if (!mesh.indices.empty())
+            vertex_count += mesh.positions.size(), index_count += mesh.indices.size(), instance_count += mesh.copies();
     try {
         vertices.reserve(vertex_count);
         indices.reserve(index_count);
+        instances.reserve(instance_count);
+        summary_.meshes.reserve(scene.meshes.size());
     } catch (const std::bad_alloc&) {
         throw RuntimeError("uploading the casters: out of host memory staging " + std::to_string(vertex_count) +
-                           " vertices and " + std::to_string(index_count) + " indices (" +
-                           std::to_string((vertex_count * sizeof(GpuVertex) + index_count * sizeof(uint32_t)) >> 20) +
+                           " vertices, " + std::to_string(index_count) + " indices and " +
+                           std::to_string(instance_count) + " instances (" +
+                           std::to_string((vertex_count * sizeof(GpuVertex) + index_count * sizeof(uint32_t) +
+                                           instance_count * sizeof(GpuInstance)) >>
+                                          20) +
                            " MiB) of " + std::to_string(scene.meshes.size()) + " meshes");
     }
+    const scene::Bounds area = scene.bounds();
     for (const scene::Mesh& mesh : scene.meshes) {
         if (mesh.indices.empty()) continue;
         if (mesh.material >= scene.materials.size())
             throw InputError("mesh '" + mesh.name + "' refers to material " + std::to_string(mesh.material) + " of " +
                              std::to_string(scene.materials.size()));
         GpuDraw draw;
-        draw.first_index = static_cast<uint32_t>(indices.size());
-        draw.index_count = static_cast<uint32_t>(mesh.indices.size());
-        draw.vertex_offset = static_cast<int32_t>(vertices.size());
+        draw.first_instance = static_cast<uint32_t>(instances.size());
+        draw.instance_count = static_cast<uint32_t>(mesh.copies());
         const scene::Material& m = scene.materials[mesh.material];
         draw.material = material_of(m);
         draw.texture = m.base_color_texture;
@@ -76,30 +162,47 @@ GpuScene::GpuScene(const vk::Context& ctx, const scene::Scene& scene, glm::dvec3
         }
         draw.casts = mesh.casts;
         draw.receives = mesh.receives;
-        for (const glm::vec3& p : mesh.positions)
-            draw.bounds.extend(p);
         draw.moves = !mesh.wind.empty();
-        for (size_t i = 0; i < mesh.positions.size(); ++i) {
-            GpuVertex v{};
-            v.position = glm::vec3(glm::dvec3(mesh.positions[i]) - origin);
-            v.normal = i < mesh.normals.size() ? mesh.normals[i] : glm::vec3(0, 1, 0);
-            v.uv = i < mesh.uvs.size() ? mesh.uvs[i] : glm::vec2(0);
-            if (i < mesh.wind.size()) {
-                const scene::WindVertex& w = mesh.wind[i];
-                v.pivot = glm::vec3(glm::dvec3(w.pivot) - origin);
-                v.wind = {w.branch_weight, w.flutter_weight, w.phase};
-            } else {
-                v.pivot = v.position;
+        SceneSummary::Mesh summary;
+        summary.casts = mesh.casts;
+        summary.moves = draw.moves;
+        summary.first_instance = draw.first_instance;
+        const scene::Bounds local = mesh.local_bounds();
+        // Placed once: world-space vertices relative to the origin, the identity instance.
+        // Instanced: the mesh's own vertices, the translations relative to the origin.
+        const glm::dvec3 vertex_origin = mesh.instances.empty() ? origin : glm::dvec3(0.0);
+        if (mesh.instances.empty()) {
+            instances.push_back({{glm::vec4(1, 0, 0, 0), glm::vec4(0, 1, 0, 0), glm::vec4(0, 0, 1, 0)}, 0.0f});
+            draw.bounds = local;
+        } else {
+            summary.instances.reserve(mesh.instances.size());
+            for (uint32_t i : spatial_order(mesh, local, area)) {
+                instances.push_back(gpu_instance(mesh.instances[i], origin));
+                summary.instances.push_back(mesh.instances[i].apply(local));
+                draw.bounds.extend(summary.instances.back());
             }
-            vertices.push_back(v);
         }
-        for (uint32_t idx : mesh.indices) {
-            if (idx >= mesh.positions.size())
-                throw InputError("mesh '" + mesh.name + "': index " + std::to_string(idx) + " out of range");
-            indices.push_back(idx);
+        summary.bounds = draw.bounds;
+        // The mesh, then (a crown of cards) its thinned levels: each its own vertices and indices.
+        const std::optional<float> side = card_side(mesh, m);
+        draw.lod_count = side ? kCardLods : 1;
+        summary.card_side = side.value_or(0.0f);
+        for (uint32_t level = 0; level < draw.lod_count; ++level) {
+            const scene::Mesh thinned = level == 0 ? scene::Mesh{} : thinned_cards(mesh, level);
+            const scene::Mesh& lod = level == 0 ? mesh : thinned;
+            draw.lods[level] = {static_cast<uint32_t>(indices.size()), static_cast<uint32_t>(lod.indices.size()),
+                                static_cast<int32_t>(vertices.size())};
+            summary.lod_triangles[level] = uint32_t(lod.indices.size() / 3);
+            append_vertices(vertices, lod, vertex_origin);
+            for (uint32_t idx : lod.indices) {
+                if (idx >= lod.positions.size())
+                    throw InputError("mesh '" + mesh.name + "': index " + std::to_string(idx) + " out of range");
+                indices.push_back(idx);
+            }
         }
-        all_draws_.push_back(uint32_t(draws_.size()));
+        all_draws_.push_back({uint32_t(draws_.size()), draw.first_instance, draw.instance_count});
         draws_.push_back(draw);
+        summary_.meshes.push_back(std::move(summary));
     }
     if (!vertices.empty()) {
         const VkDeviceSize vbytes = vertices.size() * sizeof(GpuVertex);
@@ -108,18 +211,22 @@ GpuScene::GpuScene(const vk::Context& ctx, const scene::Scene& scene, glm::dvec3
                                      false, "scene.vertices"});
         indices_ = vk::Buffer(
             ctx, {ibytes, VK_BUFFER_USAGE_INDEX_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT, false, "scene.indices"});
+        const VkDeviceSize nbytes = instances.size() * sizeof(GpuInstance);
+        instances_ = vk::Buffer(ctx, {nbytes, VK_BUFFER_USAGE_VERTEX_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT,
+                                      false, "scene.instances"});
         vk::upload_buffer(ctx, vertices_, vertices.data(), vbytes);
         vk::upload_buffer(ctx, indices_, indices.data(), ibytes);
+        vk::upload_buffer(ctx, instances_, instances.data(), nbytes);
+        device_bytes_ += vbytes + ibytes + nbytes;
     }
     for (const scene::Texture& t : scene.textures) {
         if (t.width == 0 || t.height == 0 || t.rgba.size() != size_t(t.width) * t.height * 4)
             throw InputError("texture '" + t.name + "' has inconsistent size");
         textures_.push_back(upload_texture(ctx, t.width, t.height, t.rgba.data(), "texture." + t.name));
+        device_bytes_ += t.rgba.size();
     }
     summary_.origin = origin_;
     summary_.casters = caster_bounds_;
-    for (const GpuDraw& d : draws_)
-        summary_.meshes.push_back({d.bounds, d.casts, d.moves});
     const uint8_t white[4] = {255, 255, 255, 255};
     white_ = upload_texture(ctx, 1, 1, white, "texture.white");
 

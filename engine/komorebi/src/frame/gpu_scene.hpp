@@ -1,12 +1,16 @@
 #pragma once
-// A scene::Scene uploaded for drawing: one vertex buffer, one index buffer, the base
-// colour textures and a draw per mesh. Positions are stored relative to a local origin
-// so that scenes far from the world origin keep fp32 precision.
+// A scene::Scene uploaded for drawing: one vertex buffer, one index buffer, one instance
+// buffer, the base colour textures and a draw per mesh. A mesh placed once is stored in
+// world space relative to a local origin (so that scenes far from the world origin keep
+// fp32 precision) with one identity instance; an instanced mesh is stored once in its own
+// space, its instances' translations relative to the origin.
 
+#include "frame/card_lods.hpp"
 #include "komorebi/scene/scene.hpp"
 #include "komorebi/vk/resources.hpp"
 #include "plan/scene_summary.hpp"
 
+#include <array>
 #include <cstdint>
 #include <glm/glm.hpp>
 #include <vector>
@@ -23,9 +27,28 @@ struct GpuVertex {
 };
 static_assert(sizeof(GpuVertex) == 56);
 
-/// Vertex inputs of the passes that draw casters (sun_map.vert and sun_layers): every
-/// GpuVertex attribute but the normal (location 1), which only lighting needs.
-std::vector<VkVertexInputAttributeDescription> caster_vertex_attributes();
+/// One placement as shaders/common/caster_instance.glsl reads it (vertex binding 1, per
+/// instance, locations 5-8): the rows of world = M * local, translation relative to
+/// GpuScene::origin, and the copy's wind phase.
+struct GpuInstance {
+    glm::vec4 rows[3];
+    float wind_phase = 0.0f; ///< instance_wind_phase(); 0 for a mesh placed once
+};
+static_assert(sizeof(GpuInstance) == 52);
+
+/// A copy's wind phase in [0, 1) from its world translation, so that copies standing
+/// anywhere in a forest do not sway in step (a Weyl mix of x and z, in double: the same
+/// for a copy whatever the local origin).
+float instance_wind_phase(glm::dvec3 world_translation);
+
+/// Vertex bindings of every caster-drawing pipeline: 0 per vertex (GpuVertex), 1 per
+/// instance (GpuInstance).
+std::vector<VkVertexInputBindingDescription> caster_vertex_bindings();
+
+/// Vertex inputs of the passes that draw casters: every GpuVertex attribute (the normal,
+/// location 1, only `with_normal`: lighting needs it, the sun passes do not) and the
+/// instance's rows.
+std::vector<VkVertexInputAttributeDescription> caster_vertex_attributes(bool with_normal = false);
 
 /// Material values a draw pushes (matches the `material` vec4 of the shaders).
 struct GpuMaterial {
@@ -36,16 +59,24 @@ struct GpuMaterial {
     glm::vec4 base_color{1.0f};
 };
 
-/// One mesh's indices and material.
-struct GpuDraw {
+/// One level of detail of a draw: its indices and where its vertices start.
+struct GpuLod {
     uint32_t first_index = 0;
     uint32_t index_count = 0;
     int32_t vertex_offset = 0;
+};
+
+/// One mesh's indices (per level of detail), instances and material.
+struct GpuDraw {
+    std::array<GpuLod, kCardLods> lods; ///< [0] the mesh itself; a card mesh's thinned levels after it
+    uint32_t lod_count = 1;
+    uint32_t first_instance = 0; ///< in GpuScene::instances()
+    uint32_t instance_count = 1;
     int32_t texture = -1; ///< index into GpuScene::textures, -1 = none
     GpuMaterial material;
     bool casts = true;
     bool receives = true;
-    scene::Bounds bounds; ///< world bounds of the mesh at rest
+    scene::Bounds bounds; ///< world bounds of every copy at rest
     bool moves = false;   ///< has wind data: may leave `bounds` by up to kWindReach
 };
 
@@ -57,9 +88,12 @@ class GpuScene {
     glm::dvec3 origin() const { return origin_; }
     const vk::Buffer& vertices() const { return vertices_; }
     const vk::Buffer& indices() const { return indices_; }
+    const vk::Buffer& instances() const { return instances_; }
     const std::vector<GpuDraw>& draws() const { return draws_; }
-    /// 0 .. draws().size() - 1: every draw, for passes that draw them all (draw_casters).
-    const std::vector<uint32_t>& all_draws() const { return all_draws_; }
+    /// Every copy of every draw, for passes that draw them all (draw_casters).
+    const std::vector<DrawRun>& all_draws() const { return all_draws_; }
+    /// Bytes of device memory its buffers and textures hold.
+    VkDeviceSize device_bytes() const { return device_bytes_; }
     /// Texture views; white_texture() stands in for untextured draws.
     VkImageView texture_view(int32_t index) const;
     VkSampler sampler() const { return sampler_.get(); }
@@ -73,11 +107,13 @@ class GpuScene {
     glm::dvec3 origin_;
     vk::Buffer vertices_;
     vk::Buffer indices_;
+    vk::Buffer instances_;
     std::vector<vk::Image> textures_;
     vk::Image white_;
     vk::UniqueSampler sampler_;
     std::vector<GpuDraw> draws_;
-    std::vector<uint32_t> all_draws_;
+    std::vector<DrawRun> all_draws_;
+    VkDeviceSize device_bytes_ = 0;
     scene::Bounds caster_bounds_;
     SceneSummary summary_;
 };

@@ -188,7 +188,7 @@ class Layered final : public SunKernelMethod {
         desc.fragment_shader = "sun_layers.frag";
         desc.bindings = {vk::binding(0, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_FRAGMENT_BIT)};
         desc.push_constant_bytes = sizeof(LayersPush);
-        desc.vertex_bindings = {{0, sizeof(GpuVertex), VK_VERTEX_INPUT_RATE_VERTEX}};
+        desc.vertex_bindings = caster_vertex_bindings();
         desc.vertex_attributes = caster_vertex_attributes();
         desc.color_targets.assign(size_t(plan.count), {kSlabFormat, vk::Blend::AddRgbMultiplyA});
         desc.cull_mode = VK_CULL_MODE_NONE; // both faces of every triangle cast
@@ -217,7 +217,7 @@ class Layered final : public SunKernelMethod {
 
     /// Draws `draws` (the sun pass's culled casters) into the slabs.
     void record_slabs(VkCommandBuffer cmd, const LightSpace& ls, const WindGpu& wind, const SlabPlan& plan,
-                      const std::vector<uint32_t>& draws, const Slabs& maps, graph::PassContext& c) const {
+                      const std::vector<DrawRun>& draws, const Slabs& maps, graph::PassContext& c) const {
         const vk::Pipeline& pipeline = raster_.at(size_t(plan.count));
         std::vector<VkRenderingAttachmentInfo> targets(size_t(plan.count),
                                                        {VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO});

@@ -36,14 +36,14 @@ struct KernelOutputs {
 /// One frame, as a method's add() sees it: what it reads.
 class KernelFrame {
   public:
-    KernelFrame(graph::RenderGraph& g, const DappledFrame& f, const DappledSettings& s, const std::vector<uint32_t>& d,
+    KernelFrame(graph::RenderGraph& g, const DappledFrame& f, const DappledSettings& s, const std::vector<DrawRun>& d,
                 const SunKernelPass& core)
         : graph(g), frame(f), settings(s), draws(d), core_(core) {}
 
     graph::RenderGraph& graph;
     const DappledFrame& frame; ///< ls, sun_map, nearest, view_tiles
     const DappledSettings& settings;
-    const std::vector<uint32_t>& draws; ///< the casters the sun pass draws (indices into scene.draws())
+    const std::vector<DrawRun>& draws; ///< the caster instances the sun pass draws
 
     const LightSpace& ls() const { return frame.ls; }
     /// The SAT build of the sun map (kernel.sat_rows, kernel.sat_columns), added on first call.

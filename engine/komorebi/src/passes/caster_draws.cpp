@@ -16,18 +16,18 @@ void set_full_viewport(VkCommandBuffer cmd, VkExtent2D extent) {
 }
 
 void draw_casters(const vk::Context& ctx, VkCommandBuffer cmd, const GpuScene& scene, const vk::Pipeline& pipeline,
-                  std::span<const uint32_t> draws, std::span<const VkWriteDescriptorSet> extra_writes,
+                  std::span<const DrawRun> runs, std::span<const VkWriteDescriptorSet> extra_writes,
                   const std::function<void(const GpuDraw&)>& push) {
-    if (draws.empty()) return;
+    if (runs.empty()) return;
     vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline.pipeline.get());
-    VkDeviceSize offset = 0;
-    VkBuffer vb = scene.vertices().handle();
-    vkCmdBindVertexBuffers(cmd, 0, 1, &vb, &offset);
+    const VkDeviceSize offsets[2] = {0, 0};
+    const VkBuffer buffers[2] = {scene.vertices().handle(), scene.instances().handle()};
+    vkCmdBindVertexBuffers(cmd, 0, 2, buffers, offsets);
     vkCmdBindIndexBuffer(cmd, scene.indices().handle(), 0, VK_INDEX_TYPE_UINT32);
     std::vector<VkWriteDescriptorSet> writes(1 + extra_writes.size());
     std::copy(extra_writes.begin(), extra_writes.end(), writes.begin() + 1);
-    for (uint32_t index : draws) {
-        const GpuDraw& draw = scene.draws()[index];
+    for (size_t r = 0; r < runs.size(); ++r) {
+        const GpuDraw& draw = scene.draws()[runs[r].draw];
         VkDescriptorImageInfo image{scene.sampler(), scene.texture_view(draw.texture),
                                     VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
         VkWriteDescriptorSet& w = writes[0];
@@ -38,7 +38,12 @@ void draw_casters(const vk::Context& ctx, VkCommandBuffer cmd, const GpuScene& s
         w.pImageInfo = &image;
         ctx.push_descriptors(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline.layout.get(), 0, writes);
         push(draw);
-        vkCmdDrawIndexed(cmd, draw.index_count, 1, draw.first_index, draw.vertex_offset, 0);
+        for (const uint32_t mesh = runs[r].draw;; ++r) {
+            const GpuLod& lod = draw.lods[runs[r].lod];
+            vkCmdDrawIndexed(cmd, lod.index_count, runs[r].instance_count, lod.first_index, lod.vertex_offset,
+                             runs[r].first_instance);
+            if (r + 1 == runs.size() || runs[r + 1].draw != mesh) break;
+        }
     }
 }
 

@@ -1,7 +1,8 @@
 #pragma once
 // The one loop that draws casters: the sun map, layered's slab raster and our lit view all
-// bind the scene's buffers once, then per mesh push its alpha texture (binding 0) and its
-// material, and draw it. Culling, instancing and level of detail belong here.
+// bind the scene's vertex, index and instance buffers once, then per mesh push its alpha
+// texture (binding 0) and its material, and draw its runs of instances (what culling left:
+// visible_casters and visible_in_view in plan/frame_plan.hpp).
 
 #include "frame/gpu_scene.hpp"
 #include "komorebi/vk/pipeline.hpp"
@@ -23,12 +24,13 @@ class Context;
 /// has texture.
 glm::vec4 material_constants(const GpuMaterial& material);
 
-/// Draws `draws` (indices into scene.draws()) with `pipeline`, which is bound here, inside a
-/// rendering the caller began, viewport and scissor set. Each draw pushes its texture at
-/// binding 0 plus `extra_writes` (the pass's other bindings), then `push(draw)` records its
-/// push constants.
+/// Draws `runs` (instances of scene.draws()) with `pipeline`, which is bound here, inside a
+/// rendering the caller began, viewport and scissor set; `pipeline` takes
+/// caster_vertex_bindings(). Each mesh pushes its texture at binding 0 plus `extra_writes`
+/// (the pass's other bindings), then `push(draw)` records its push constants, once for
+/// the consecutive runs of that mesh.
 void draw_casters(const vk::Context& ctx, VkCommandBuffer cmd, const GpuScene& scene, const vk::Pipeline& pipeline,
-                  std::span<const uint32_t> draws, std::span<const VkWriteDescriptorSet> extra_writes,
+                  std::span<const DrawRun> runs, std::span<const VkWriteDescriptorSet> extra_writes,
                   const std::function<void(const GpuDraw&)>& push);
 
 /// Sets viewport and scissor to the whole of `extent`.

@@ -22,14 +22,14 @@ SunMapPass::SunMapPass(const vk::Context& ctx) : ctx_(ctx) {
     desc.fragment_shader = "sun_map.frag";
     desc.bindings = {vk::binding(0, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_FRAGMENT_BIT)};
     desc.push_constant_bytes = sizeof(SunMapPush);
-    desc.vertex_bindings = {{0, sizeof(GpuVertex), VK_VERTEX_INPUT_RATE_VERTEX}};
+    desc.vertex_bindings = caster_vertex_bindings();
     desc.vertex_attributes = caster_vertex_attributes();
     desc.color_targets = {{kSumsFormat, vk::Blend::AddRgbMultiplyA}, {kNearestFormat, vk::Blend::Max}};
     desc.cull_mode = VK_CULL_MODE_NONE; // both faces of every triangle cast
     pipeline_ = vk::create_graphics_pipeline(ctx, desc);
 }
 
-void SunMapPass::record(VkCommandBuffer cmd, const GpuScene& scene, const std::vector<uint32_t>& draws,
+void SunMapPass::record(VkCommandBuffer cmd, const GpuScene& scene, const std::vector<DrawRun>& draws,
                         const LightSpace& ls, const WindGpu& wind, VkImageView sums, VkImageView nearest) const {
     VkRenderingAttachmentInfo targets[2] = {{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO},
                                             {VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO}};

@@ -26,9 +26,9 @@ class SunMapPass {
 
     explicit SunMapPass(const vk::Context& ctx);
 
-    /// Records the pass for `draws` (indices into scene.draws()). Both targets must be in
+    /// Records the pass for `draws` (runs of scene.draws()' instances). Both targets must be in
     /// COLOR_ATTACHMENT_OPTIMAL; they are cleared (T = 1, nearest = -1) and drawn into.
-    void record(VkCommandBuffer cmd, const GpuScene& scene, const std::vector<uint32_t>& draws, const LightSpace& ls,
+    void record(VkCommandBuffer cmd, const GpuScene& scene, const std::vector<DrawRun>& draws, const LightSpace& ls,
                 const WindGpu& wind, VkImageView sums, VkImageView nearest) const;
 
   private:

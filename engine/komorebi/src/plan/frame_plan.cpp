@@ -5,6 +5,7 @@
 #include "plan/light_space.hpp"
 
 #include <algorithm>
+#include <functional>
 
 namespace kmr {
 
@@ -22,13 +23,88 @@ uint32_t FramePlan::levels_reused() const {
     return uint32_t(std::count_if(levels.begin(), levels.end(), [](const LevelPlan& l) { return l.reused; }));
 }
 
-std::vector<uint32_t> visible_casters(const SceneSummary& scene, const LightSpace& ls) {
-    std::vector<uint32_t> out;
+namespace {
+
+/// The level of detail a copy is drawn at, from its mesh and its world bounds.
+using LodRule = std::function<uint32_t(const SceneSummary::Mesh&, const scene::Bounds&)>;
+
+uint32_t full_detail(const SceneSummary::Mesh&, const scene::Bounds&) {
+    return 0;
+}
+
+/// The runs of `scene`'s instances of the meshes `wanted` that `sees` keeps (the mesh's
+/// whole bounds first, then each instance's), each at the level of detail `lod` gives.
+DrawList cull_instances(const SceneSummary& scene, const std::function<bool(const SceneSummary::Mesh&)>& wanted,
+                        const std::function<bool(const scene::Bounds&, double margin)>& sees,
+                        const LodRule& lod = full_detail) {
+    DrawList out;
+    const auto add = [&](uint32_t draw, uint32_t instance, const SceneSummary::Mesh& m, const scene::Bounds& b) {
+        const uint32_t level = m.card_side > 0.0f ? lod(m, b) : 0;
+        DrawRun* last = out.runs.empty() ? nullptr : &out.runs.back();
+        if (last && last->draw == draw && last->lod == level && last->first_instance + last->instance_count == instance)
+            ++last->instance_count;
+        else
+            out.runs.push_back({draw, instance, 1, level});
+        ++out.instances;
+        out.triangles += m.lod_triangles[level];
+    };
     for (uint32_t i = 0; i < scene.meshes.size(); ++i) {
         const SceneSummary::Mesh& m = scene.meshes[i];
-        if (m.casts && light_space_sees(ls, m.bounds, m.moves ? kWindReach : 0.0)) out.push_back(i);
+        const double margin = m.moves ? kWindReach : 0.0;
+        if (!wanted(m) || !sees(m.bounds, margin)) continue;
+        if (m.instances.empty()) {
+            add(i, m.first_instance, m, m.bounds);
+            continue;
+        }
+        for (uint32_t k = 0; k < m.instances.size(); ++k)
+            if (sees(m.instances[k], margin)) add(i, m.first_instance + k, m, m.instances[k]);
     }
     return out;
+}
+
+} // namespace
+
+DrawList every_caster(const SceneSummary& scene) {
+    return cull_instances(
+        scene, [](const SceneSummary::Mesh& m) { return m.casts; }, [](const scene::Bounds&, double) { return true; });
+}
+
+DrawList visible_casters(const SceneSummary& scene, const LightSpace& ls, bool thin_cards) {
+    return cull_instances(
+        scene, [](const SceneSummary::Mesh& m) { return m.casts; },
+        [&](const scene::Bounds& b, double margin) { return light_space_sees(ls, b, margin); },
+        [&](const SceneSummary::Mesh& m, const scene::Bounds&) {
+            return thin_cards ? card_lod_for(m.card_side, ls.texel) : 0u;
+        });
+}
+
+DrawList visible_in_view(const SceneSummary& scene, const glm::dmat4& world_to_clip, const ViewDetail& detail) {
+    // A box is outside when all eight corners lie beyond one clip plane (Gribb-Hartmann,
+    // conservative: a box across a frustum corner may be kept).
+    return cull_instances(
+        scene, [](const SceneSummary::Mesh&) { return true; },
+        [&](const scene::Bounds& b, double margin) {
+            if (b.empty()) return false;
+            glm::dvec4 clip[8];
+            for (int c = 0; c < 8; ++c)
+                clip[c] = world_to_clip * glm::dvec4(c & 1 ? b.max.x + margin : b.min.x - margin,
+                                                     c & 2 ? b.max.y + margin : b.min.y - margin,
+                                                     c & 4 ? b.max.z + margin : b.min.z - margin, 1.0);
+            for (int axis = 0; axis < 3; ++axis)
+                for (double side : {-1.0, 1.0}) {
+                    // x, y in [-w, w]; z in [0, w] (Vulkan); side -1 on z tests z < 0.
+                    bool all_out = true;
+                    for (const glm::dvec4& p : clip)
+                        all_out = all_out && (axis == 2 ? (side < 0 ? p.z < 0.0 : p.z > p.w) : side * p[axis] > p.w);
+                    if (all_out) return false;
+                }
+            return true;
+        },
+        [&](const SceneSummary::Mesh& m, const scene::Bounds& b) {
+            // A pixel's footprint at the copy's nearest point.
+            const glm::dvec3 nearest = glm::clamp(detail.eye, glm::dvec3(b.min), glm::dvec3(b.max));
+            return card_lod_for(m.card_side, glm::distance(detail.eye, nearest) * detail.radians_per_pixel);
+        });
 }
 
 LevelPlan plan_sun_map(const DappledSettings& s, const sun::Shape& shape, const SceneSummary& scene,
@@ -60,15 +136,12 @@ LevelPlan plan_sun_map(const DappledSettings& s, const sun::Shape& shape, const 
     const MethodChoice choice = choose_method(query);
     frame.ls = choice.ls;
 
-    plan.draws = visible_casters(scene, frame.ls);
-    if (!s.skip_unneeded) { // every casting mesh, culled or not
-        plan.draws.clear();
-        for (uint32_t i = 0; i < scene.meshes.size(); ++i)
-            if (scene.meshes[i].casts) plan.draws.push_back(i);
-    }
-    frame.casters_drawn = static_cast<uint32_t>(plan.draws.size());
+    // Without skip_unneeded, every casting copy, culled or not.
+    plan.draws = s.skip_unneeded ? visible_casters(scene, frame.ls, limits.thin_cards) : every_caster(scene);
+    frame.casters_drawn = static_cast<uint32_t>(plan.draws.instances);
+    frame.triangles_drawn = plan.draws.triangles;
     for (const SceneSummary::Mesh& m : scene.meshes)
-        frame.casters_culled += m.casts ? 1 : 0;
+        frame.casters_culled += m.casts ? m.copies() : 0;
     frame.casters_culled -= frame.casters_drawn;
     if (plan.draws.empty() && s.skip_unneeded) { // nothing can shadow the receivers: V = 1, nothing to run
         frame.uniform_visibility = 1.0f;
@@ -121,8 +194,10 @@ FramePlan plan_view(const DappledSettings& settings, const ViewPlanInput& view, 
             out.levels.push_back(reused); // its description comes with the kept images
             continue;
         }
+        // Level 0 keeps every card at full detail: the sun images come from it.
         out.levels.push_back(plan_sun_map(
-            s, shape, scene, LevelLimits{k == 0, CascadeOptions::kMaxKernelTexels, CascadeOptions::kBlendTexels + 2}));
+            s, shape, scene,
+            LevelLimits{k == 0, CascadeOptions::kMaxKernelTexels, CascadeOptions::kBlendTexels + 2, k > 0}));
         LevelPlan& plan = out.levels.back();
         plan.keep = keep_for_later && plan.frame.active;
         if (plan.keep)

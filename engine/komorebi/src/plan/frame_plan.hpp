@@ -25,13 +25,16 @@ struct LevelLimits {
     /// on a view's levels.
     double max_kernel_texels = kMaxKernelRadius - 1; // the fractional blend reads r0 + 1
     uint32_t edge_texels = 0;                        ///< a view level's blend band (LightSpaceRequest::edge_texels)
+    /// Crowns of cards drawn thinned where the texel is coarser than their cards
+    /// (frame/card_lods.hpp); off on a view's finest level, whose sun images need every card.
+    bool thin_cards = true;
 };
 
 /// One sun map of the frame.
 struct LevelPlan {
     DappledSettings settings;              ///< this map's own (a view level's receivers and texel)
     DappledFrame frame;                    ///< without handles; active: its passes are declared
-    std::vector<uint32_t> draws;           ///< the casters the sun pass draws (indices into the meshes)
+    DrawList draws;                        ///< the caster instances the sun pass draws
     KernelMethod run = KernelMethod::Auto; ///< the kernel that runs (hard where every kernel is tiny)
     bool reused = false; ///< kept by an earlier frame and nothing changed: its kept images stand in, no pass
     bool keep = false;   ///< computed over its whole map and kept for later frames
@@ -50,9 +53,25 @@ struct FramePlan {
     uint32_t levels_reused() const;
 };
 
-/// The casting meshes of `scene` a light space sees (culled against the fitted light volume,
-/// with kWindReach for the ones the wind moves).
-std::vector<uint32_t> visible_casters(const SceneSummary& scene, const LightSpace& ls);
+/// The casting instances of `scene` a light space sees (each copy's bounds, plus kWindReach
+/// where the wind moves it, culled against the fitted light volume), as runs; with
+/// `thin_cards`, crowns of cards at the level of detail the light space's texel asks for.
+DrawList visible_casters(const SceneSummary& scene, const LightSpace& ls, bool thin_cards = true);
+
+/// Every casting instance of `scene`.
+DrawList every_caster(const SceneSummary& scene);
+
+/// Where a view looks from, for its levels of detail: a copy whose cards are much smaller
+/// than a pixel at its distance is drawn thinned.
+struct ViewDetail {
+    glm::dvec3 eye{0.0};
+    double radians_per_pixel = 0.0; ///< 2 tan(fov / 2) / height; 0: full detail everywhere
+};
+
+/// The instances of `scene` (casting or not) whose bounds touch the view frustum of
+/// `world_to_clip` (Vulkan clip space, z in [0, w], reversed or not; positions in world
+/// units), crowns of cards at the level of detail `detail` gives them.
+DrawList visible_in_view(const SceneSummary& scene, const glm::dmat4& world_to_clip, const ViewDetail& detail = {});
 
 /// One sun map fitted to `settings.receivers` (a ground map, Module::add_to_graph). Throws
 /// kmr::InputError for settings out of range.

@@ -69,6 +69,7 @@ struct HeadlessResult {
     uint64_t transient_bytes = 0;            ///< the last frame's transient memory, aliased
     uint64_t transient_bytes_unaliased = 0;  ///< what it would take without aliasing
     DappledFrame last_frame;
+    uint64_t view_instances_drawn = 0, view_triangles_drawn = 0; ///< by each view pass (frustum culled)
     TileCounts tiles; ///< with HeadlessRequest::count_tiles, when the frame had kernel.tiles
 };
 

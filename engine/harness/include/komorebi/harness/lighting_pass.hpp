@@ -10,6 +10,7 @@
 #include "komorebi/komorebi.hpp"
 #include "komorebi/vk/pipeline.hpp"
 #include "komorebi/vk/resources.hpp"
+#include "plan/frame_plan.hpp"
 #include "plan/light_space.hpp"
 
 #include <array>
@@ -27,6 +28,9 @@ struct LightingInputs {
     WindGpu wind;
     Camera camera;
     DisplayCurve curve = DisplayCurve::Srgb;
+    /// What the camera's frustum holds (visible_in_view; add_lit_view fills it): the depth
+    /// pre-pass and the shading draw these runs and no others.
+    DrawList draws;
 };
 
 /// The camera's view in two passes around the module's per-pixel visibility: `view_depth`
@@ -57,7 +61,7 @@ class LightingPass {
                                     graph::ImageHandle mask, const LightingInputs& inputs, uint64_t frame_index);
 
   private:
-    /// Draws every mesh with `pipeline`; `mask` is bound for the shading draws.
+    /// Draws in.draws with `pipeline`; `mask` is bound for the shading draws.
     void draw(VkCommandBuffer cmd, const vk::Pipeline& pipeline, uint64_t frame_index, const LightingInputs& in,
               VkImageView mask, VkExtent2D extent) const;
 
@@ -75,6 +79,7 @@ class LightingPass {
 struct LitView {
     ViewFrame view;           ///< the levels, the mask and (with write_positions) the positions
     graph::ImageHandle color; ///< the written colour, invalid without a target
+    uint64_t instances_drawn = 0, triangles_drawn = 0; ///< by each of the view's passes (frustum culled)
 };
 struct LitViewRequest {
     DappledSettings settings;

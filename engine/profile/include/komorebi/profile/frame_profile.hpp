@@ -2,7 +2,8 @@
 // Per-pass GPU times and per-frame CPU/GPU times collected over a run, written as the
 // profile JSON that komorebi-render's --profile-out promises:
 // {"device": "...", "frames": N, "method": "...",
-//  "passes": {"NAME": {"gpu_ms_median": X, "gpu_ms_min": Y, ...}}, "total_gpu_ms_median": Z}
+//  "passes": {"NAME": {"gpu_ms_median": X, "gpu_ms_min": Y, ...}}, "total_gpu_ms_median": Z,
+//  "draws": {"CONSUMER": {"instances": I, "triangles": T}}, "facts": {"KEY": V}}
 
 #include "komorebi/profile/stats.hpp"
 
@@ -31,6 +32,14 @@ class FrameProfile {
     Stats total_gpu() const { return summarize(total_gpu_ms_); }
     Stats cpu() const { return summarize(cpu_ms_); }
 
+    /// What a consumer of the casters (a cascade level's sun pass, the view's passes) drew
+    /// in the last frame, after culling.
+    void set_draws(const std::string& consumer, uint64_t instances, uint64_t triangles) {
+        draws_[consumer] = {instances, triangles};
+    }
+    /// A number about the run written beside the times (start-up seconds, device memory).
+    void set_fact(const std::string& key, double value) { facts_[key] = value; }
+
     /// The profile as JSON text (keys above plus min/p95/max per pass and CPU stats).
     std::string to_json(const std::string& device, const std::string& method) const;
     /// Writes to_json() to `path`; throws kmr::InputError if the file cannot be written.
@@ -48,6 +57,8 @@ class FrameProfile {
     std::map<std::string, std::vector<double>> pass_ms_;
     std::vector<double> total_gpu_ms_;
     std::vector<double> cpu_ms_;
+    std::map<std::string, std::pair<uint64_t, uint64_t>> draws_;
+    std::map<std::string, double> facts_;
     struct TracedFrame {
         std::vector<std::pair<std::string, double>> passes;
         double cpu_ms = 0;

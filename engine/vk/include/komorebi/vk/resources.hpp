@@ -17,8 +17,10 @@ class Context;
 /// Device-memory allocations the module has made (through allocate_memory) and freed, over
 /// the whole process: soak tests assert that `live` does not grow from frame to frame.
 struct MemoryAllocationCounts {
-    int64_t live = 0;  ///< allocated and not yet freed
-    int64_t total = 0; ///< every allocation so far
+    int64_t live = 0;        ///< allocated and not yet freed
+    int64_t total = 0;       ///< every allocation so far
+    uint64_t live_bytes = 0; ///< the live allocations' sizes
+    uint64_t peak_bytes = 0; ///< the most live_bytes has been
 };
 MemoryAllocationCounts memory_allocation_counts();
 
