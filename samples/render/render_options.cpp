@@ -58,8 +58,9 @@ RenderOptions parse_render_options(int argc, const char* const* argv) {
     std::string ground_rect, size, eclipse, view_size, camera;
     double radius = o.shape.radius_deg, limb = 0.0;
     std::string sun_image;
-    app.add_option("--scene", o.scene,
-                   ".glb or .gltf scene, or builtin:garden|forest|glade (default: the built-in sample garden)");
+    app.add_option(
+        "--scene", o.scene,
+        ".glb or .gltf scene, or builtin:garden|forest|forest:TREES,SIDE|glade (default: the built-in sample garden)");
     app.add_option("--save-scene", o.save_scene, "write the scene as .glb/.gltf (with any ground plane added)");
     app.add_option("--sun-elevation", o.sun_elevation, "degrees above the horizon, [-90, 90] (default 60)");
     app.add_option("--sun-azimuth", o.sun_azimuth, "degrees clockwise from north (default 180)");

@@ -78,7 +78,8 @@ Options parse_options(int argc, char** argv) {
     app.add_option("--camera-path", o.camera_path, "fixed|orbit|walk: scripted camera (default fixed)");
     std::string camera;
     app.add_option("--camera", camera, "X,Y,Z,TX,TY,TZ[,FOV]: start here, eye and target in metres (fixed: stay)");
-    app.add_option("--scene", o.scene, ".glb or .gltf scene, or builtin:garden|forest|glade (default: the garden)");
+    app.add_option("--scene", o.scene,
+                   ".glb or .gltf scene, or builtin:garden|forest|forest:TREES,SIDE|glade (default: the garden)");
     app.add_option(
         "--ground-plane", o.ground_plane,
         "on|off: draw the ground plane y = 0 as a receiver (default: on unless the scene has its own ground)");

@@ -10,7 +10,7 @@ komorebi_add_shaders(TARGET komorebi_accuracy_test_shaders SOURCES shaders/sat_g
   shaders/forward_cascades.frag
   INCLUDE_DIRS ${PROJECT_SOURCE_DIR}/shaders ${PROJECT_SOURCE_DIR}/shaders/common ${PROJECT_SOURCE_DIR}/engine/komorebi/include)
 komorebi_add_test(NAME komorebi_accuracy_tests
-  SOURCES accuracy_test.cpp sat_precision_test.cpp materials_test.cpp instancing_test.cpp
+  SOURCES accuracy_test.cpp sat_precision_test.cpp materials_test.cpp instancing_test.cpp card_lod_test.cpp
   LIBS komorebi::harness komorebi::reference LABELS vk)
 add_dependencies(komorebi_accuracy_tests komorebi_accuracy_test_shaders)
 komorebi_add_test(NAME komorebi_receiver_tests SOURCES off_ground_test.cpp view_visibility_test.cpp level_reuse_test.cpp record_view_test.cpp skip_test.cpp reuse_test.cpp

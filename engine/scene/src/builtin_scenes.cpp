@@ -13,6 +13,8 @@ ForestParams sized_forest(int trees, float side) {
     ForestParams p;
     p.trees = trees;
     p.side = side;
+    // Four oaks built the way game assets are (sprig cards), each placed many times.
+    p.presets = {"oak_cards"};
     p.species = 4;
     // Trunks at least 60 % of the mean spacing apart (dart throwing jams near 75 %), at
     // most the small forest's 8 m; ground cells of side / 128 (16 k cells whatever the size).

@@ -98,6 +98,7 @@ void plant_instanced(Scene& scene, const Terrain& terrain, const ForestParams& p
         TreeParams p = tree_preset(preset);
         p.name = preset + "_species" + std::to_string(s);
         p.leaves = int(std::lround(double(p.leaves) * params.leaves_scale));
+        p.sprigs = int(std::lround(double(p.sprigs) * params.leaves_scale));
         const size_t first = scene.meshes.size();
         scene.append(procedural_tree(p, rng.next()));
         for (size_t m = first; m < scene.meshes.size(); ++m)

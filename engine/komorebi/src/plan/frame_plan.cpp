@@ -74,7 +74,7 @@ DrawList visible_casters(const SceneSummary& scene, const LightSpace& ls, bool t
         scene, [](const SceneSummary::Mesh& m) { return m.casts; },
         [&](const scene::Bounds& b, double margin) { return light_space_sees(ls, b, margin); },
         [&](const SceneSummary::Mesh& m, const scene::Bounds&) {
-            return thin_cards ? card_lod_for(m.card_side, ls.texel) : 0u;
+            return thin_cards ? card_lod_for(m.card_side, ls.texel, LevelLimits::kTexelsPerCard) : 0u;
         });
 }
 
@@ -103,7 +103,8 @@ DrawList visible_in_view(const SceneSummary& scene, const glm::dmat4& world_to_c
         [&](const SceneSummary::Mesh& m, const scene::Bounds& b) {
             // A pixel's footprint at the copy's nearest point.
             const glm::dvec3 nearest = glm::clamp(detail.eye, glm::dvec3(b.min), glm::dvec3(b.max));
-            return card_lod_for(m.card_side, glm::distance(detail.eye, nearest) * detail.radians_per_pixel);
+            return card_lod_for(m.card_side, glm::distance(detail.eye, nearest) * detail.radians_per_pixel,
+                                ViewDetail::kPixelsPerCard);
         });
 }
 
@@ -137,7 +138,8 @@ LevelPlan plan_sun_map(const DappledSettings& s, const sun::Shape& shape, const 
     frame.ls = choice.ls;
 
     // Without skip_unneeded, every casting copy, culled or not.
-    plan.draws = s.skip_unneeded ? visible_casters(scene, frame.ls, limits.thin_cards) : every_caster(scene);
+    plan.draws = s.skip_unneeded ? visible_casters(scene, frame.ls, limits.thin_cards && s.thin_card_crowns)
+                                 : every_caster(scene);
     frame.casters_drawn = static_cast<uint32_t>(plan.draws.instances);
     frame.triangles_drawn = plan.draws.triangles;
     for (const SceneSummary::Mesh& m : scene.meshes)

@@ -28,6 +28,8 @@ struct LevelLimits {
     /// Crowns of cards drawn thinned where the texel is coarser than their cards
     /// (frame/card_lods.hpp); off on a view's finest level, whose sun images need every card.
     bool thin_cards = true;
+    /// A sun map thins a crown once its thinned cards stay within this many texels.
+    static constexpr double kTexelsPerCard = 2.0;
 };
 
 /// One sun map of the frame.
@@ -64,6 +66,10 @@ DrawList every_caster(const SceneSummary& scene);
 /// Where a view looks from, for its levels of detail: a copy whose cards are much smaller
 /// than a pixel at its distance is drawn thinned.
 struct ViewDetail {
+    /// A view thins a crown once its cards would still be this many pixels wide: the eye
+    /// sees a crown's coverage, not its cards, long before a sun map's kernel does (the sun
+    /// maps thin at 2 texels, LevelLimits::thin_cards).
+    static constexpr double kPixelsPerCard = 8.0;
     glm::dvec3 eye{0.0};
     double radians_per_pixel = 0.0; ///< 2 tan(fov / 2) / height; 0: full detail everywhere
 };

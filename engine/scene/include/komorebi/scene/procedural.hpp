@@ -164,7 +164,8 @@ Scene procedural_glade(uint32_t seed);
 Scene builtin_scene(const std::string& name);
 
 /// The parameters of an instanced forest of `trees` trees over a `side` metres square, as
-/// "forest:TREES,SIDE" names it: four species, spacing and ground cells scaled to the size.
+/// "forest:TREES,SIDE" names it: four card-built oaks (oak_cards, four seeds) as instances,
+/// spacing and ground cells scaled to the size.
 ForestParams sized_forest(int trees, float side);
 
 } // namespace kmr::scene
