@@ -9,7 +9,7 @@ packages=(
   glslang-tools glslang-dev spirv-tools
   libglfw3-dev libglm-dev libtinygltf-dev nlohmann-json3-dev libstb-dev
   libopenimageio-dev openimageio-tools python3-imath
-  libembree-dev libeigen3-dev libcli11-dev libimgui-dev libnova-dev
+  libembree-dev libeigen3-dev libcli11-dev libimgui-dev libnova-dev libmeshoptimizer-dev
   libgtest-dev libbenchmark-dev
   xvfb xauth python3-matplotlib
   clang libclang-rt-14-dev  # scripts/sanitize.sh, scripts/fuzz.sh: ASan, UBSan, libFuzzer

@@ -14,7 +14,7 @@ target_include_directories(komorebi_core
   ${PROJECT_SOURCE_DIR}/shaders/common)
 target_link_libraries(komorebi_core
   PUBLIC komorebi::graph komorebi::vk komorebi::sun komorebi::scene glm::glm
-  PRIVATE komorebi::profile komorebi::shaders)
+  PRIVATE komorebi::profile komorebi::shaders meshoptimizer::meshoptimizer)
 komorebi_warnings(komorebi_core)
 
 # komorebi::core_internal: the private headers of src/, for our harness, tests and

@@ -1,4 +1,4 @@
-komorebi_add_test(NAME komorebi_unit_tests SOURCES light_space_test.cpp choose_method_test.cpp frame_plan_test.cpp
+komorebi_add_test(NAME komorebi_unit_tests SOURCES light_space_test.cpp choose_method_test.cpp frame_plan_test.cpp lods_test.cpp
   LIBS komorebi::harness LABELS unit)
 komorebi_add_test(NAME komorebi_physics_tests SOURCES open_sky_test.cpp pinhole_test.cpp orientation_test.cpp
   methods_test.cpp separable_test.cpp layered_test.cpp LIBS komorebi::harness komorebi::reference LABELS vk)

@@ -75,6 +75,29 @@ TEST_P(GltfRoundTrip, GardenWithSeveralTextures) {
     expect_same_scene(garden, load_gltf(path));
 }
 
+TEST_P(GltfRoundTrip, InstancedForestKeepsItsPlacements) {
+    ForestParams p = sized_forest(300, 200.0f);
+    p.leaves_scale = 0.02f;
+    Scene forest = procedural_forest(p, 5u);
+    // One sheared placement: that mesh falls back to node instancing (a matrix per node).
+    forest.meshes[1].instances[0].rows[0].y += 0.25f;
+    const std::string path = (test::temp_dir() / (std::string("forest") + GetParam())).string();
+    save_gltf(forest, path);
+    const Scene loaded = load_gltf(path);
+    ASSERT_EQ(loaded.meshes.size(), forest.meshes.size());
+    for (size_t m = 0; m < forest.meshes.size(); ++m) {
+        const Mesh &a = forest.meshes[m], &b = loaded.meshes[m];
+        ASSERT_EQ(a.instances.size(), b.instances.size()) << a.name;
+        for (size_t k = 0; k < a.instances.size(); ++k)
+            for (int r = 0; r < 3; ++r)
+                for (int c = 0; c < 4; ++c)
+                    ASSERT_NEAR(a.instances[k].rows[r][c], b.instances[k].rows[r][c],
+                                2e-5f * (1.0f + std::abs(a.instances[k].rows[r][c])))
+                        << a.name << " instance " << k;
+    }
+    EXPECT_EQ(forest.triangle_count(), loaded.triangle_count());
+}
+
 INSTANTIATE_TEST_SUITE_P(Formats, GltfRoundTrip, ::testing::Values(".glb", ".gltf"),
                          [](const auto& param_info) { return std::string(param_info.param + 1); });
 

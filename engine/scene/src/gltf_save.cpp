@@ -7,7 +7,10 @@
 #include <algorithm>
 #include <cctype>
 #include <filesystem>
+#include <glm/gtc/matrix_transform.hpp>
+#include <glm/gtc/quaternion.hpp>
 #include <glm/gtc/type_ptr.hpp>
+#include <optional>
 #include <stb/stb_image_write.h>
 #include <tiny_gltf.h>
 
@@ -64,6 +67,33 @@ struct ModelBuilder {
         return static_cast<int>(model.accessors.size() - 1);
     }
 };
+
+/// Each instance as translation, rotation (x, y, z, w) and scale, when every one of them is
+/// exactly that (no shear: the TRS matrix rebuilds it to 1e-5); nothing otherwise.
+struct Trs {
+    std::vector<glm::vec3> translation, scale;
+    std::vector<glm::vec4> rotation;
+};
+std::optional<Trs> as_trs(const std::vector<Instance>& instances) {
+    Trs out;
+    for (const Instance& at : instances) {
+        const glm::mat4 m = at.matrix();
+        glm::vec3 scale(glm::length(glm::vec3(m[0])), glm::length(glm::vec3(m[1])), glm::length(glm::vec3(m[2])));
+        if (glm::determinant(glm::mat3(m)) < 0.0f) scale.x = -scale.x;
+        if (!(scale.x != 0.0f && scale.y != 0.0f && scale.z != 0.0f)) return std::nullopt;
+        const glm::mat3 rotation(glm::vec3(m[0]) / scale.x, glm::vec3(m[1]) / scale.y, glm::vec3(m[2]) / scale.z);
+        const glm::quat q = glm::normalize(glm::quat_cast(rotation));
+        const glm::mat4 rebuilt =
+            glm::scale(glm::translate(glm::mat4(1.0f), glm::vec3(m[3])) * glm::mat4_cast(q), scale);
+        for (int c = 0; c < 4; ++c)
+            if (glm::any(glm::greaterThan(glm::abs(rebuilt[c] - m[c]), glm::vec4(1e-5f * (1.0f + glm::length(m[c]))))))
+                return std::nullopt;
+        out.translation.push_back(glm::vec3(m[3]));
+        out.rotation.emplace_back(q.x, q.y, q.z, q.w);
+        out.scale.push_back(scale);
+    }
+    return out;
+}
 
 void append_bytes(void* context, void* data, int size) {
     auto* out = static_cast<std::vector<unsigned char>*>(context);
@@ -145,6 +175,7 @@ void save_gltf(const Scene& scene, const std::string& path) {
     }
 
     tinygltf::Scene gscene;
+    bool uses_gpu_instancing = false;
     for (const Mesh& src : scene.meshes) {
         tinygltf::Primitive prim;
         prim.mode = TINYGLTF_MODE_TRIANGLES;
@@ -168,8 +199,24 @@ void save_gltf(const Scene& scene, const std::string& path) {
         mesh.extras = tinygltf::Value(tinygltf::Value::Object{{"komorebi_casts", tinygltf::Value(src.casts)},
                                                               {"komorebi_receives", tinygltf::Value(src.receives)}});
         m.meshes.push_back(mesh);
-        // An instanced mesh: one node per instance with its matrix (node instancing, exact
-        // for any affine placement and read by every glTF loader).
+        // An instanced mesh of translations, rotations and scales: one node with
+        // EXT_mesh_gpu_instancing (40 bytes a copy); one with any other placement: a node per
+        // instance with its matrix (node instancing, exact for any affine placement).
+        if (const std::optional<Trs> trs = src.instances.empty() ? std::nullopt : as_trs(src.instances)) {
+            tinygltf::Node node;
+            node.name = src.name;
+            node.mesh = static_cast<int>(m.meshes.size() - 1);
+            tinygltf::Value::Object attributes{
+                {"TRANSLATION", tinygltf::Value(b.add_floats(trs->translation, TINYGLTF_TYPE_VEC3))},
+                {"ROTATION", tinygltf::Value(b.add_floats(trs->rotation, TINYGLTF_TYPE_VEC4))},
+                {"SCALE", tinygltf::Value(b.add_floats(trs->scale, TINYGLTF_TYPE_VEC3))}};
+            node.extensions["EXT_mesh_gpu_instancing"] =
+                tinygltf::Value(tinygltf::Value::Object{{"attributes", tinygltf::Value(attributes)}});
+            gscene.nodes.push_back(static_cast<int>(m.nodes.size()));
+            m.nodes.push_back(node);
+            uses_gpu_instancing = true;
+            continue;
+        }
         for (size_t k = 0; k < src.copies(); ++k) {
             tinygltf::Node node;
             node.name = src.instances.empty() ? src.name : src.name + "#" + std::to_string(k);
@@ -184,6 +231,7 @@ void save_gltf(const Scene& scene, const std::string& path) {
     }
     m.scenes.push_back(gscene);
     m.defaultScene = 0;
+    if (uses_gpu_instancing) m.extensionsUsed.push_back("EXT_mesh_gpu_instancing");
 
     tinygltf::TinyGLTF gltf;
     if (!gltf.WriteGltfSceneToFile(&m, path, /*embedImages=*/true, /*embedBuffers=*/true,

@@ -1,5 +1,6 @@
 #include "frame/gpu_scene.hpp"
 
+#include "frame/surface_lods.hpp"
 #include "komorebi/base/error.hpp"
 #include "komorebi/vk/check.hpp"
 #include "komorebi/vk/context.hpp"
@@ -183,11 +184,27 @@ GpuScene::GpuScene(const vk::Context& ctx, const scene::Scene& scene, glm::dvec3
             }
         }
         summary.bounds = draw.bounds;
-        // The mesh, then (a crown of cards) its thinned levels: each its own vertices and indices.
+        // The mesh, then a crown of cards' thinned levels (each its own vertices and indices)
+        // or a surface's simplified ones (indices into the mesh's vertices).
         const std::optional<float> side = card_side(mesh, m);
-        draw.lod_count = side ? kCardLods : 1;
+        const std::vector<SurfaceLod> surface = side ? std::vector<SurfaceLod>{} : simplified_levels(mesh, m);
+        draw.lod_count = side ? kCardLods : uint32_t(1 + surface.size());
         summary.card_side = side.value_or(0.0f);
-        for (uint32_t level = 0; level < draw.lod_count; ++level) {
+        summary.lods = draw.lod_count;
+        for (uint32_t level = 0; level < draw.lod_count && !side; ++level) {
+            const std::vector<uint32_t>& lod = level == 0 ? mesh.indices : surface[level - 1].indices;
+            draw.lods[level] = {static_cast<uint32_t>(indices.size()), static_cast<uint32_t>(lod.size()),
+                                static_cast<int32_t>(vertices.size())};
+            summary.lod_triangles[level] = uint32_t(lod.size() / 3);
+            summary.surface_error[level] = level == 0 ? 0.0f : surface[level - 1].error;
+            for (uint32_t idx : lod) {
+                if (idx >= mesh.positions.size())
+                    throw InputError("mesh '" + mesh.name + "': index " + std::to_string(idx) + " out of range");
+                indices.push_back(idx);
+            }
+        }
+        if (!side) append_vertices(vertices, mesh, vertex_origin);
+        for (uint32_t level = 0; level < draw.lod_count && side; ++level) {
             const scene::Mesh thinned = level == 0 ? scene::Mesh{} : thinned_cards(mesh, level);
             const scene::Mesh& lod = level == 0 ? mesh : thinned;
             draw.lods[level] = {static_cast<uint32_t>(indices.size()), static_cast<uint32_t>(lod.indices.size()),

@@ -39,7 +39,7 @@ DrawList cull_instances(const SceneSummary& scene, const std::function<bool(cons
                         const LodRule& lod = full_detail) {
     DrawList out;
     const auto add = [&](uint32_t draw, uint32_t instance, const SceneSummary::Mesh& m, const scene::Bounds& b) {
-        const uint32_t level = m.card_side > 0.0f ? lod(m, b) : 0;
+        const uint32_t level = m.lods > 1 ? std::min(lod(m, b), m.lods - 1) : 0;
         DrawRun* last = out.runs.empty() ? nullptr : &out.runs.back();
         if (last && last->draw == draw && last->lod == level && last->first_instance + last->instance_count == instance)
             ++last->instance_count;
@@ -74,7 +74,9 @@ DrawList visible_casters(const SceneSummary& scene, const LightSpace& ls, bool t
         scene, [](const SceneSummary::Mesh& m) { return m.casts; },
         [&](const scene::Bounds& b, double margin) { return light_space_sees(ls, b, margin); },
         [&](const SceneSummary::Mesh& m, const scene::Bounds&) {
-            return thin_cards ? card_lod_for(m.card_side, ls.texel, LevelLimits::kTexelsPerCard) : 0u;
+            // Surfaces keep full detail in the sun maps: their shadows' edges are the sun images' edges.
+            return thin_cards && m.card_side > 0.0f ? card_lod_for(m.card_side, ls.texel, LevelLimits::kTexelsPerCard)
+                                                    : 0u;
         });
 }
 
@@ -103,8 +105,12 @@ DrawList visible_in_view(const SceneSummary& scene, const glm::dmat4& world_to_c
         [&](const SceneSummary::Mesh& m, const scene::Bounds& b) {
             // A pixel's footprint at the copy's nearest point.
             const glm::dvec3 nearest = glm::clamp(detail.eye, glm::dvec3(b.min), glm::dvec3(b.max));
-            return card_lod_for(m.card_side, glm::distance(detail.eye, nearest) * detail.radians_per_pixel,
-                                ViewDetail::kPixelsPerCard);
+            const double pixel = glm::distance(detail.eye, nearest) * detail.radians_per_pixel;
+            if (m.card_side > 0.0f) return card_lod_for(m.card_side, pixel, ViewDetail::kPixelsPerCard);
+            uint32_t level = 0; // the coarsest surface level whose error stays under a pixel
+            while (level + 1 < m.lods && m.surface_error[level + 1] <= pixel)
+                ++level;
+            return level;
         });
 }
 

@@ -41,6 +41,9 @@ struct SceneSummary {
         uint32_t first_instance = 0;
         float card_side = 0.0f; ///< a crown of cards: their mean side, metres (0: no thinned levels)
         std::array<uint32_t, kCardLods> lod_triangles{}; ///< of one copy at each level of detail
+        /// A simplified surface: each level's error, metres (levels past the last one empty).
+        std::array<float, kCardLods> surface_error{};
+        uint32_t lods = 1; ///< levels of detail it has
         /// World bounds at rest of each instance, in instance-buffer order from
         /// first_instance; empty for a mesh placed once (`bounds` is its one copy).
         std::vector<scene::Bounds> instances;
