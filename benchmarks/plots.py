@@ -5,9 +5,11 @@ time_vs_rmse.png   kernel time against RMSE per method, one panel per setting of
                    radius and shape slices, the Pareto front of each panel drawn as a line
 time_vs_pixels.png kernel time against sun-map texels (size slice), slope-1 guide
 time_vs_radius.png kernel time against kernel radius (radius slice)
+forest.png         frame time, peak RSS and device memory against the tree count (forest slice)
 """
 import csv
 import math
+import os
 import sys
 from collections import OrderedDict
 
@@ -110,8 +112,44 @@ def line_chart(by_method, out, name, xlabel, guide_slope):
     plt.close(fig)
 
 
+def forest_chart(out):
+    """Frame time and memory of the forest slice against the tree count, the garden as a guide."""
+    path = f"{out}/forest.csv"
+    if not os.path.exists(path):
+        return
+    with open(path, newline="") as f:
+        rows = list(csv.DictReader(f))
+    garden = [r for r in rows if r["scene"] == "garden"]
+    forests = [r for r in rows if r["scene"] != "garden"]
+    if not forests:
+        return
+    trees = [int(r["trees"]) for r in forests]
+    fig, ax = plt.subplots(figsize=(6, 3.6))
+    ax.plot(trees, [float(r["frame_ms_median"]) for r in forests], "o-", color="tab:green", label="frame ms")
+    if garden:
+        ax.axhline(float(garden[0]["frame_ms_median"]) * 1.5, color="tab:green", ls=":", lw=1,
+                   label="1.5x the garden's frame")
+    ax.set_xscale("log")
+    ax.set_xlabel("instanced card-built trees (one per 100 m², eye level, 1280x720)")
+    ax.set_ylabel("frame ms (CPU clock, median)")
+    mem = ax.twinx()
+    mem.plot(trees, [float(r["peak_rss_mib"]) for r in forests], "s--", color="tab:blue", label="peak RSS MiB")
+    mem.plot(trees, [float(r["device_mib"]) for r in forests], "^--", color="tab:purple", label="device MiB")
+    mem.set_ylabel("MiB")
+    mem.set_ylim(bottom=0)
+    ax.set_ylim(bottom=0)
+    lines = ax.get_legend_handles_labels()[0] + mem.get_legend_handles_labels()[0]
+    ax.legend(lines, [l.get_label() for l in lines], fontsize=7, loc="upper left")
+    fig.tight_layout()
+    fig.savefig(f"{out}/forest.png", dpi=90)
+    plt.close(fig)
+
+
 def main():
     out = sys.argv[1]
+    forest_chart(out)
+    if not os.path.exists(f"{out}/bench.csv"):
+        return
     with open(f"{out}/bench.csv", newline="") as f:
         rows = list(csv.DictReader(f))
     time_vs_rmse(rows, out)
