@@ -78,7 +78,9 @@ struct Comparison {
     size_t pixels = 0;
 };
 Comparison compare_with_reference(const scene::Scene& s, const ViewPixels& view, const ViewSetup& setup,
-                                  const std::function<bool(const glm::dvec3&)>& select) {
+                                  const std::function<bool(const glm::dvec3&)>& select, double near = 0.0,
+                                  double far = 0.0 /* 0: level 0's reach */) {
+    if (far <= 0.0) far = setup.cascades.first_distance;
     const sun::SunFrame sun = sun::make_sun_frame(setup.elevation, setup.azimuth);
     reference::ReferenceScene ref(s);
     reference::Options first, second;
@@ -90,7 +92,8 @@ Comparison compare_with_reference(const scene::Scene& s, const ViewPixels& view,
     for (size_t i = 0; i < view.v.size(); ++i) {
         if ((i % view.width) % kStride != 0 || (i / view.width) % kStride != 0 || !view.surface(i)) continue;
         const glm::dvec3 p = view.position(i);
-        if (glm::length(p - setup.camera.position) > setup.cascades.first_distance || !select(p)) continue;
+        const double distance = glm::length(p - setup.camera.position);
+        if (distance < near || distance > far || !select(p)) continue;
         const glm::dvec3 from = p + 2e-3 * sun.L;
         const double a = ref.visibility(from, sun::Shape::disk(), sun, first, i);
         const double b = ref.visibility(from, sun::Shape::disk(), sun, second, i);
@@ -116,7 +119,7 @@ Comparison compare_with_reference(const scene::Scene& s, const ViewPixels& view,
 
 void print(const char* what, const Comparison& c) {
     std::printf("[ measured ] %s: rmse %.4f (%.4f before taking out the reference's noise of %.4f) over %zu pixels "
-                "within level 0, mean V %.3f vs reference %.3f\n",
+                "in the band, mean V %.3f vs reference %.3f\n",
                 what, c.rmse, c.raw_rmse, c.noise, c.pixels, c.mean, c.mean_ref);
 }
 
@@ -158,6 +161,29 @@ TEST_F(GpuTest, GroundUnderATreeInTheForestMatchesTheReference) {
     const Comparison c = compare_with_reference(s, view, setup, on_ground);
     print("ground in the 150 m forest, eye level", c);
     expect_shaded_ground_matches(c);
+}
+
+TEST_F(GpuTest, GroundInAnInstancedForestOfCardBuiltOaksMatchesTheReference) {
+    // 100 oaks built as game assets (2 600 crossed sprig cards each, one alpha texture) placed
+    // as instances of four meshes over 100 m, at eye level in the shade of the oak nearest the
+    // centre; the reference traces the same instances (Embree instancing) through the cards'
+    // alpha texture.
+    const scene::Scene s = scene::builtin_scene("forest:100,100");
+    ViewSetup setup;
+    setup.camera =
+        samples::close_up_camera(samples::canopy_view(s, sun::make_sun_frame(setup.elevation, setup.azimuth)));
+    const ViewPixels view = render_view(*ctx, s, setup);
+    const Comparison near = compare_with_reference(s, view, setup, on_ground, 2.0, 14.0);
+    print("ground among 100 instanced card-built oaks, 2-14 m from the eye", near);
+    // A closed canopy: the ground seen is deep shade (V 0.05) with a few bright spots.
+    ASSERT_GT(near.pixels, 2000u);
+    EXPECT_GT(near.mean_ref, 0.02) << "some sun must come through";
+    EXPECT_LT(near.rmse, 0.02);
+    EXPECT_NEAR(near.mean, near.mean_ref, 0.005) << "bias";
+    const Comparison far = compare_with_reference(s, view, setup, on_ground, 14.0, 40.0);
+    print("the same, 14-40 m", far);
+    ASSERT_GT(far.pixels, 500u);
+    EXPECT_LT(far.rmse, 0.03);
 }
 
 // A 15 degree sun from the south throws a crown's shade 11-40 m north: the gaps are 12-35 m
