@@ -123,6 +123,15 @@ void print(const char* what, const Comparison& c) {
                 what, c.rmse, c.raw_rmse, c.noise, c.pixels, c.mean, c.mean_ref);
 }
 
+/// The default setup with the samples' eye-level camera in a crown's shade (the densest
+/// crown's, or the copy nearest the centre for an instanced forest).
+ViewSetup in_the_shade_of(const scene::Scene& s) {
+    ViewSetup setup;
+    setup.camera =
+        samples::close_up_camera(samples::canopy_view(s, sun::make_sun_frame(setup.elevation, setup.azimuth)));
+    return setup;
+}
+
 bool on_ground(const glm::dvec3& p) {
     return std::abs(p.y) < 2e-3;
 }
@@ -154,9 +163,7 @@ TEST_F(GpuTest, GroundUnderATreeInTheForestMatchesTheReference) {
     // densest crown as the samples frame it: one sun map fitted to the whole forest gave
     // 141 mm texels there and no sun image; level 0 resolves them. Measured 0.0156.
     const scene::Scene s = scene::builtin_scene("forest");
-    ViewSetup setup;
-    setup.camera =
-        samples::close_up_camera(samples::canopy_view(s, sun::make_sun_frame(setup.elevation, setup.azimuth)));
+    const ViewSetup setup = in_the_shade_of(s);
     const ViewPixels view = render_view(*ctx, s, setup);
     const Comparison c = compare_with_reference(s, view, setup, on_ground);
     print("ground in the 150 m forest, eye level", c);
@@ -169,9 +176,7 @@ TEST_F(GpuTest, GroundInAnInstancedForestOfCardBuiltOaksMatchesTheReference) {
     // centre; the reference traces the same instances (Embree instancing) through the cards'
     // alpha texture.
     const scene::Scene s = scene::builtin_scene("forest:100,100");
-    ViewSetup setup;
-    setup.camera =
-        samples::close_up_camera(samples::canopy_view(s, sun::make_sun_frame(setup.elevation, setup.azimuth)));
+    const ViewSetup setup = in_the_shade_of(s);
     const ViewPixels view = render_view(*ctx, s, setup);
     const Comparison near = compare_with_reference(s, view, setup, on_ground, 2.0, 14.0);
     print("ground among 100 instanced card-built oaks, 2-14 m from the eye", near);
