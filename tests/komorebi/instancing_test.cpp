@@ -4,6 +4,7 @@
 
 #include "gpu_test.hpp"
 #include "ground_harness.hpp"
+#include "komorebi/base/error.hpp"
 #include "komorebi/reference/reference.hpp"
 #include "komorebi/scene/procedural.hpp"
 
@@ -30,6 +31,17 @@ scene::Scene three_plates() {
     return placed(scene::random_mask_plate(2.0f, 1.0f, 0.3f, 0.1f, 7),
                   {id, glm::rotate(glm::translate(id, {3.0f, 0.0f, 0.0f}), glm::radians(30.0f), {0.0f, 1.0f, 0.0f}),
                    glm::scale(glm::translate(id, {-3.0f, -1.0f, 0.5f}), glm::vec3(1.5f))});
+}
+
+/// The ground under three_plates' copies, a 60 degree sun from the south-south-west.
+test::GroundRequest under_the_plates(uint32_t width, uint32_t height) {
+    test::GroundRequest q;
+    q.elevation = 60;
+    q.azimuth = 200;
+    q.rect = {-6.0, -3.0, 6.0, 3.0};
+    q.width = width;
+    q.height = height;
+    return q;
 }
 
 struct Difference {
@@ -85,12 +97,7 @@ TEST(Instancing, EmbreeInstancesOccludeAsTheFlattenedCopies) {
 
 TEST_F(GpuTest, InstancedCopiesCastAsTheirFlattenedCopies) {
     const scene::Scene s = three_plates();
-    test::GroundRequest q;
-    q.elevation = 60;
-    q.azimuth = 200;
-    q.rect = {-6.0, -3.0, 6.0, 3.0};
-    q.width = 384;
-    q.height = 192;
+    const test::GroundRequest q = under_the_plates(384, 192);
     DappledFrame frame;
     const FloatImage instanced = test::render_ground(*ctx, s, q, &frame);
     const FloatImage flat = test::render_ground(*ctx, s.flattened(), q);
@@ -149,4 +156,40 @@ TEST_F(GpuTest, EachCopySwaysOnItsOwnPhase) {
     EXPECT_LT(still.rmse, 1e-3) << "the copies are the same plate";
     const Difference windy = difference(ground_under(0.0, 1.0), ground_under(100.0, 1.0));
     EXPECT_GT(windy.rmse, 10 * std::max(still.rmse, 1e-4)) << "max " << windy.max;
+}
+
+TEST_F(GpuTest, SetInstancesMovesTheCopiesAsANewSceneWould) {
+    const scene::Scene before = three_plates();
+    scene::Scene after = before;
+    std::vector<scene::Instance> moved = after.meshes[0].instances;
+    std::swap(moved[0], moved[2]); // the host's own order: the module sorts them again
+    moved[1].rows[2].w += 0.75f;   // the turned copy 75 cm south
+    after.meshes[0].instances = moved;
+    const test::GroundRequest q = under_the_plates(192, 96);
+    const FloatImage fresh = test::render_ground(*ctx, after, q);
+
+    const glm::dvec3 origin(0.0);
+    HeadlessRenderer renderer(*ctx, before, sun::Shape::create(q.shape), origin);
+    HeadlessRequest r;
+    r.settings.sun_elevation_deg = q.elevation;
+    r.settings.sun_azimuth_deg = q.azimuth;
+    r.settings.receivers = q.rect;
+    r.settings.ground_texel = q.rect.width() / q.width;
+    r.ground_width = q.width, r.ground_height = q.height;
+    const FloatImage old = renderer.run(r).ground;
+    renderer.module().set_instances(0, moved);
+    const FloatImage updated = renderer.run(r).ground;
+    EXPECT_EQ(updated.values, fresh.values) << "the same copies, sorted the same way, give the same bits";
+    EXPECT_GT(difference(updated, old).max, 0.5) << "the copy did move";
+
+    const auto fails_with = [&](size_t mesh, std::span<const scene::Instance> placements, const char* want) {
+        try {
+            renderer.module().set_instances(mesh, placements);
+            ADD_FAILURE() << "no error for " << want;
+        } catch (const InputError& e) {
+            EXPECT_NE(std::string(e.what()).find(want), std::string::npos) << e.what();
+        }
+    };
+    fails_with(0, std::span(moved).first(2), "has 3 copies, not 2");
+    fails_with(7, moved, "out of range");
 }

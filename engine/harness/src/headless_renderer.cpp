@@ -142,6 +142,10 @@ HeadlessRenderer::HeadlessRenderer(const vk::Context& ctx, const scene::Scene& s
 
 HeadlessRenderer::~HeadlessRenderer() = default;
 
+Module& HeadlessRenderer::module() {
+    return impl_->module;
+}
+
 HeadlessResult HeadlessRenderer::run(const HeadlessRequest& r) {
     Impl& m = *impl_;
     HeadlessResult result;

@@ -31,6 +31,7 @@
 
 #include <glm/glm.hpp>
 #include <memory>
+#include <span>
 #include <vector>
 #include <vulkan/vulkan.h>
 
@@ -45,7 +46,8 @@ struct FrameTimings;
 } // namespace graph
 namespace scene {
 struct Scene;
-}
+struct Instance;
+} // namespace scene
 
 /// "0.1.0": the version this library was built as (KOMOREBI_VERSION_STRING).
 const char* version_string();
@@ -177,6 +179,12 @@ class Module {
     /// Replaces the casters (the next frame recomputes V). Waits for the queue first: frames
     /// in flight may still draw the old ones.
     void set_casters(const scene::Scene& casters);
+    /// Moves the copies of the casters' mesh `mesh` (its index in the scene::Scene handed to
+    /// the module) to `placements`, as many as it has, without uploading the mesh again (a
+    /// forest's trees replanted, an engine's own instance list). Waits for the queue first and
+    /// recomputes V. Throws kmr::InputError for a mesh out of range, one placed once (stored
+    /// in world space) or another count of copies.
+    void set_instances(size_t mesh, std::span<const scene::Instance> placements);
     /// Forgets the kept visibility, so the next frame recomputes it even if nothing changed.
     void invalidate();
 

@@ -77,12 +77,13 @@ uint32_t morton(uint32_t x, uint32_t z) {
     return spread(x) | (spread(z) << 1);
 }
 
-/// `mesh`'s instances in Morton order of their bounds' centres over `area`.
-std::vector<uint32_t> spatial_order(const scene::Mesh& mesh, const scene::Bounds& local, const scene::Bounds& area) {
-    std::vector<std::pair<uint32_t, uint32_t>> keyed(mesh.instances.size());
+/// `placements` in Morton order of their bounds' centres over `area`.
+std::vector<uint32_t> spatial_order(std::span<const scene::Instance> placements, const scene::Bounds& local,
+                                    const scene::Bounds& area) {
+    std::vector<std::pair<uint32_t, uint32_t>> keyed(placements.size());
     const glm::vec2 lo(area.min.x, area.min.z), size = glm::max(glm::vec2(area.max.x, area.max.z) - lo, 1e-6f);
-    for (uint32_t i = 0; i < mesh.instances.size(); ++i) {
-        const scene::Bounds b = mesh.instances[i].apply(local);
+    for (uint32_t i = 0; i < placements.size(); ++i) {
+        const scene::Bounds b = placements[i].apply(local);
         const glm::vec2 c = (glm::vec2(b.min.x + b.max.x, b.min.z + b.max.z) * 0.5f - lo) / size;
         const glm::uvec2 cell(glm::clamp(c, 0.0f, 1.0f) * 65535.0f);
         keyed[i] = {morton(cell.x, cell.y), i};
@@ -122,7 +123,7 @@ GpuInstance gpu_instance(const scene::Instance& at, glm::dvec3 origin) {
 } // namespace
 
 GpuScene::GpuScene(const vk::Context& ctx, const scene::Scene& scene, glm::dvec3 origin)
-    : origin_(origin), caster_bounds_(scene.caster_bounds()) {
+    : ctx_(ctx), origin_(origin), area_(scene.bounds()), caster_bounds_(scene.caster_bounds()) {
     std::vector<GpuVertex> vertices;
     std::vector<uint32_t> indices;
     std::vector<GpuInstance> instances;
@@ -145,8 +146,8 @@ GpuScene::GpuScene(const vk::Context& ctx, const scene::Scene& scene, glm::dvec3
                                           20) +
                            " MiB) of " + std::to_string(scene.meshes.size()) + " meshes");
     }
-    const scene::Bounds area = scene.bounds();
     for (const scene::Mesh& mesh : scene.meshes) {
+        draw_of_mesh_.push_back(mesh.indices.empty() ? -1 : int32_t(draws_.size()));
         if (mesh.indices.empty()) continue;
         if (mesh.material >= scene.materials.size())
             throw InputError("mesh '" + mesh.name + "' refers to material " + std::to_string(mesh.material) + " of " +
@@ -177,7 +178,7 @@ GpuScene::GpuScene(const vk::Context& ctx, const scene::Scene& scene, glm::dvec3
             draw.bounds = local;
         } else {
             summary.instances.reserve(mesh.instances.size());
-            for (uint32_t i : spatial_order(mesh, local, area)) {
+            for (uint32_t i : spatial_order(mesh.instances, local, area_)) {
                 instances.push_back(gpu_instance(mesh.instances[i], origin));
                 summary.instances.push_back(mesh.instances[i].apply(local));
                 draw.bounds.extend(summary.instances.back());
@@ -217,6 +218,7 @@ GpuScene::GpuScene(const vk::Context& ctx, const scene::Scene& scene, glm::dvec3
                 indices.push_back(idx);
             }
         }
+        local_.push_back(local);
         all_draws_.push_back({uint32_t(draws_.size()), draw.first_instance, draw.instance_count});
         draws_.push_back(draw);
         summary_.meshes.push_back(std::move(summary));
@@ -255,6 +257,37 @@ GpuScene::GpuScene(const vk::Context& ctx, const scene::Scene& scene, glm::dvec3
     VkSampler sampler = VK_NULL_HANDLE;
     KMR_VK_CHECK(vkCreateSampler(ctx.device(), &info, nullptr, &sampler));
     sampler_ = vk::UniqueSampler(ctx.device(), sampler);
+}
+
+void GpuScene::set_instances(size_t mesh, std::span<const scene::Instance> placements) {
+    const std::string what = "set_instances: mesh " + std::to_string(mesh);
+    if (mesh >= draw_of_mesh_.size())
+        throw InputError(what + " is out of range (the scene has " + std::to_string(draw_of_mesh_.size()) + " meshes)");
+    if (draw_of_mesh_[mesh] < 0) throw InputError(what + " has no triangles");
+    const auto d = size_t(draw_of_mesh_[mesh]);
+    GpuDraw& draw = draws_[d];
+    SceneSummary::Mesh& summary = summary_.meshes[d];
+    if (summary.instances.empty())
+        throw InputError(what + " is placed once (stored in world space): give it instances in set_casters");
+    if (placements.size() != draw.instance_count)
+        throw InputError(what + " has " + std::to_string(draw.instance_count) + " copies, not " +
+                         std::to_string(placements.size()));
+    std::vector<GpuInstance> rows;
+    rows.reserve(placements.size());
+    draw.bounds = {};
+    summary.instances.clear();
+    for (uint32_t i : spatial_order(placements, local_[d], area_)) {
+        rows.push_back(gpu_instance(placements[i], origin_));
+        summary.instances.push_back(placements[i].apply(local_[d]));
+        draw.bounds.extend(summary.instances.back());
+    }
+    summary.bounds = draw.bounds;
+    vk::upload_buffer(ctx_, instances_, rows.data(), rows.size() * sizeof(GpuInstance),
+                      draw.first_instance * sizeof(GpuInstance));
+    caster_bounds_ = {};
+    for (const GpuDraw& g : draws_)
+        if (g.casts) caster_bounds_.extend(g.bounds);
+    summary_.casters = caster_bounds_;
 }
 
 VkImageView GpuScene::texture_view(int32_t index) const {

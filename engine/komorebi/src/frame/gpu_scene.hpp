@@ -13,6 +13,7 @@
 #include <array>
 #include <cstdint>
 #include <glm/glm.hpp>
+#include <span>
 #include <vector>
 
 namespace kmr {
@@ -92,6 +93,12 @@ class GpuScene {
     const std::vector<GpuDraw>& draws() const { return draws_; }
     /// Every copy of every draw, for passes that draw them all (draw_casters).
     const std::vector<DrawRun>& all_draws() const { return all_draws_; }
+    /// Replaces the copies of mesh `mesh` (its index in the uploaded scene::Scene) by
+    /// `placements`, as many as it has: their part of the instance buffer is rewritten (in
+    /// Morton order again) and the bounds the plan culls by follow. The caller waits for the
+    /// frames that still draw the old ones. Throws kmr::InputError for a mesh out of range,
+    /// one placed once (stored in world space) or another count.
+    void set_instances(size_t mesh, std::span<const scene::Instance> placements);
     /// Bytes of device memory its buffers and textures hold.
     VkDeviceSize device_bytes() const { return device_bytes_; }
     /// Texture views; white_texture() stands in for untextured draws.
@@ -104,7 +111,11 @@ class GpuScene {
     const SceneSummary& summary() const { return summary_; }
 
   private:
+    const vk::Context& ctx_;
     glm::dvec3 origin_;
+    scene::Bounds area_;                ///< the scene's bounds at upload (the Morton grid)
+    std::vector<int32_t> draw_of_mesh_; ///< per scene mesh: its draw, -1 when it has no triangles
+    std::vector<scene::Bounds> local_;  ///< per draw: the mesh's own bounds
     vk::Buffer vertices_;
     vk::Buffer indices_;
     vk::Buffer instances_;

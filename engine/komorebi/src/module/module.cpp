@@ -124,6 +124,13 @@ void Module::set_casters(const scene::Scene& casters) {
     invalidate();
 }
 
+void Module::set_instances(size_t mesh, std::span<const scene::Instance> placements) {
+    Impl& m = *impl_;
+    vkQueueWaitIdle(m.ctx.queue()); // frames in flight may still draw the old placements
+    m.scene->set_instances(mesh, placements);
+    invalidate();
+}
+
 void Module::invalidate() {
     impl_->forget();
 }

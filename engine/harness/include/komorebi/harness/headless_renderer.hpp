@@ -79,6 +79,8 @@ class HeadlessRenderer {
     ~HeadlessRenderer();
 
     HeadlessResult run(const HeadlessRequest& request);
+    /// The module it drives, as a host holds it (set_instances, set_casters between runs).
+    Module& module();
 
   private:
     struct Impl;
