@@ -189,13 +189,13 @@ LitView add_lit_view(graph::RenderGraph& graph, Module& module, LightingPass& li
     in.wind = r.settings.wind;
     in.camera = r.camera;
     in.curve = r.curve;
+    const glm::dmat4 world_to_clip = LightingPass::view_proj(r.camera, extent);
     const ViewDetail detail{r.camera.position,
                             2.0 * std::tan(glm::radians(r.camera.vertical_fov_deg) / 2.0) / double(extent.height)};
-    in.draws =
-        visible_in_view(ModuleAccess::scene(module).summary(), LightingPass::view_proj(r.camera, extent), detail);
+    in.draws = visible_in_view(ModuleAccess::scene(module).summary(), world_to_clip, detail);
     ViewRequest view;
     view.camera = r.camera;
-    view.transform = {LightingPass::view_proj(r.camera, extent), LightingPass::kReversedZ};
+    view.transform = {world_to_clip, LightingPass::kReversedZ};
     view.depth = lighting.add_depth(graph, extent, in, frame_index);
     view.cascades = r.cascades;
     view.write_positions = r.write_positions;

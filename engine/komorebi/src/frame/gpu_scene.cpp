@@ -36,33 +36,6 @@ GpuMaterial material_of(const scene::Material& m) {
     return g;
 }
 
-} // namespace
-
-std::vector<VkVertexInputBindingDescription> caster_vertex_bindings() {
-    return {{0, sizeof(GpuVertex), VK_VERTEX_INPUT_RATE_VERTEX},
-            {1, sizeof(GpuInstance), VK_VERTEX_INPUT_RATE_INSTANCE}};
-}
-
-std::vector<VkVertexInputAttributeDescription> caster_vertex_attributes(bool with_normal) {
-    std::vector<VkVertexInputAttributeDescription> a = {
-        {0, 0, VK_FORMAT_R32G32B32_SFLOAT, offsetof(GpuVertex, position)},
-        {2, 0, VK_FORMAT_R32G32_SFLOAT, offsetof(GpuVertex, uv)},
-        {3, 0, VK_FORMAT_R32G32B32_SFLOAT, offsetof(GpuVertex, pivot)},
-        {4, 0, VK_FORMAT_R32G32B32_SFLOAT, offsetof(GpuVertex, wind)}};
-    if (with_normal) a.push_back({1, 0, VK_FORMAT_R32G32B32_SFLOAT, offsetof(GpuVertex, normal)});
-    for (uint32_t row = 0; row < 3; ++row)
-        a.push_back({5 + row, 1, VK_FORMAT_R32G32B32A32_SFLOAT, uint32_t(row * sizeof(glm::vec4))});
-    a.push_back({8, 1, VK_FORMAT_R32_SFLOAT, offsetof(GpuInstance, wind_phase)});
-    return a;
-}
-
-float instance_wind_phase(glm::dvec3 t) {
-    const double mix = t.x * 0.7548776662466927 + t.z * 0.5698402909980532;
-    return float(mix - std::floor(mix));
-}
-
-namespace {
-
 /// Interleaves the low 16 bits of x and z (a Morton code): instances sorted by it lie
 /// near each other in the buffer when they stand near each other, so a level's or a
 /// view's culling leaves few, long runs.
@@ -122,16 +95,41 @@ GpuInstance gpu_instance(const scene::Instance& at, glm::dvec3 origin) {
 
 } // namespace
 
+std::vector<VkVertexInputBindingDescription> caster_vertex_bindings() {
+    return {{0, sizeof(GpuVertex), VK_VERTEX_INPUT_RATE_VERTEX},
+            {1, sizeof(GpuInstance), VK_VERTEX_INPUT_RATE_INSTANCE}};
+}
+
+std::vector<VkVertexInputAttributeDescription> caster_vertex_attributes(bool with_normal) {
+    std::vector<VkVertexInputAttributeDescription> a = {
+        {0, 0, VK_FORMAT_R32G32B32_SFLOAT, offsetof(GpuVertex, position)},
+        {2, 0, VK_FORMAT_R32G32_SFLOAT, offsetof(GpuVertex, uv)},
+        {3, 0, VK_FORMAT_R32G32B32_SFLOAT, offsetof(GpuVertex, pivot)},
+        {4, 0, VK_FORMAT_R32G32B32_SFLOAT, offsetof(GpuVertex, wind)}};
+    if (with_normal) a.push_back({1, 0, VK_FORMAT_R32G32B32_SFLOAT, offsetof(GpuVertex, normal)});
+    for (uint32_t row = 0; row < 3; ++row)
+        a.push_back({5 + row, 1, VK_FORMAT_R32G32B32A32_SFLOAT, uint32_t(row * sizeof(glm::vec4))});
+    a.push_back({8, 1, VK_FORMAT_R32_SFLOAT, offsetof(GpuInstance, wind_phase)});
+    return a;
+}
+
+float instance_wind_phase(glm::dvec3 t) {
+    const double mix = t.x * 0.7548776662466927 + t.z * 0.5698402909980532;
+    return float(mix - std::floor(mix));
+}
+
 GpuScene::GpuScene(const vk::Context& ctx, const scene::Scene& scene, glm::dvec3 origin)
     : ctx_(ctx), origin_(origin), area_(scene.bounds()), caster_bounds_(scene.caster_bounds()) {
     std::vector<GpuVertex> vertices;
     std::vector<uint32_t> indices;
     std::vector<GpuInstance> instances;
     // The whole vertex, index and instance data at once: an out-of-memory names what and how much.
+    // The levels of detail add at most 1/4 + 1/16 + 1/64 of a mesh's vertices and indices.
     size_t vertex_count = 0, index_count = 0, instance_count = 0;
     for (const scene::Mesh& mesh : scene.meshes)
         if (!mesh.indices.empty())
             vertex_count += mesh.positions.size(), index_count += mesh.indices.size(), instance_count += mesh.copies();
+    vertex_count += vertex_count / 3, index_count += index_count / 3;
     try {
         vertices.reserve(vertex_count);
         indices.reserve(index_count);
