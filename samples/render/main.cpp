@@ -117,6 +117,7 @@ int run(int argc, char** argv) {
     request.frames = o.frames;
     request.clock_passes = o.clock_passes;
     request.cascades.levels = o.cascades;
+    request.cascades.far_field_distance = o.far_field;
     if (!o.visibility_out.empty() && !reference) request.ground_width = o.width, request.ground_height = o.height;
     if (!o.image_out.empty() || !o.view_visibility_out.empty())
         request.view_width = o.view_width, request.view_height = o.view_height;
@@ -157,6 +158,11 @@ int run(int argc, char** argv) {
         std::snprintf(what, sizeof what, "view level %zu (to %.0f m)", k, result.view.plan[k].distance);
         describe(what, result.view.levels[k]);
     }
+    if (const DappledFrame& far = result.view.far; far.active)
+        std::fprintf(stderr, "far field (to %.0f m): sun map %ux%u, texel %.0f mm; %s\n", o.far_field, far.ls.width,
+                     far.ls.height, far.ls.texel * 1e3,
+                     far.skipped.empty() ? (std::to_string(far.casters_drawn) + " instances drawn").c_str()
+                                         : far.skipped.c_str());
     std::fprintf(stderr, "transient memory %.1f MiB with aliasing (%.1f MiB without)\n",
                  double(result.transient_bytes) / (1 << 20), double(result.transient_bytes_unaliased) / (1 << 20));
     const double device_mib = double(vk::memory_allocation_counts().peak_bytes) / (1 << 20);

@@ -1,5 +1,6 @@
 // The cascades' bindings as komorebi_cascades.glsl reads them: the levels' storage buffer
-// (kmr::CascadeLevelGpu each), then each level's V, sun map and nearest depths, and level 0's
+// (kmr::CascadeLevelGpu each, the far field's entry last), then each level's V, sun map and
+// nearest depths, the far field, and level 0's
 // height slab maps when KOMOREBI_CASCADE_SLAB_BINDING is defined. Included by
 // komorebi_cascades.glsl and view_tiles.comp, after KOMOREBI_CASCADE_BINDING is defined.
 #ifndef KOMOREBI_CASCADE_BINDINGS_GLSL
@@ -13,7 +14,7 @@
 #define KOMOREBI_CASCADE_SET 0
 #endif
 #ifndef KOMOREBI_CASCADE_BINDING
-#error "define KOMOREBI_CASCADE_BINDING, the first of the cascades' 4 bindings"
+#error "define KOMOREBI_CASCADE_BINDING, the first of the cascades' 5 bindings"
 #endif
 
 // One cascade level (kmr::CascadeLevelGpu, 96 bytes).
@@ -35,6 +36,9 @@ layout(std430, set = KOMOREBI_CASCADE_SET, binding = KOMOREBI_CASCADE_BINDING) r
 layout(set = KOMOREBI_CASCADE_SET, binding = KOMOREBI_CASCADE_BINDING + 1) uniform sampler2D komorebi_visibility[KOMOREBI_MAX_LEVELS];
 layout(set = KOMOREBI_CASCADE_SET, binding = KOMOREBI_CASCADE_BINDING + 2) uniform sampler2D komorebi_sun_map[KOMOREBI_MAX_LEVELS];
 layout(set = KOMOREBI_CASCADE_SET, binding = KOMOREBI_CASCADE_BINDING + 3) uniform sampler2D komorebi_nearest[KOMOREBI_MAX_LEVELS];
+// The far field past the last level (bilinear, clamped to edge): the canopy's mean
+// transmittance for ground receivers, through the levels buffer's entry after the levels.
+layout(set = KOMOREBI_CASCADE_SET, binding = KOMOREBI_CASCADE_BINDING + 4) uniform sampler2D komorebi_far_field;
 
 #ifdef KOMOREBI_CASCADE_SLAB_BINDING
 // Level 0's slab maps as bindings of their own: a receiver reads the slabs above its own height,

@@ -11,6 +11,10 @@
 #ifndef KOMOREBI_CASTER_OPACITY_GLSL
 #define KOMOREBI_CASTER_OPACITY_GLSL
 
+// Casters at or below the receiver plane (world height <= this, metres) shadow nothing: the
+// ground itself. Every sun raster discards them.
+const float kMinCasterHeight = 1e-3;
+
 // Vulkan's standard 4-sample positions, about the texel's centre (8 points measured only
 // 0.0004-0.0006 more accurate and cost the raster about twice as much).
 const vec2 kCoverageOffsets[4] =

@@ -1,15 +1,18 @@
 // Per-position sun visibility from the view's cascade levels, for any shader: the function
 // shaders/passes/view_visibility.comp runs at every pixel of the host's depth buffer, and a forward
 // shader can run at a fragment's position. #include "komorebi_cascades.glsl" (installed with
-// light_space.glsl and komorebi/limits.h) after defining where its 4 bindings start:
+// light_space.glsl and komorebi/limits.h) after defining where its 5 bindings start:
 //
 //   #define KOMOREBI_CASCADE_SET 0      // descriptor set
 //   #define KOMOREBI_CASCADE_BINDING 1  // first binding:
-//     +0       readonly storage buffer of CascadeLevelGpu (ViewFrame::shader_levels, finest first)
+//     +0       readonly storage buffer of CascadeLevelGpu (ViewFrame::levels_buffer(): the
+//              levels finest first, then the far field's entry)
 //     +1  sampler2D[KOMOREBI_MAX_LEVELS]: each level's V (ViewFrame::levels[k].visibility), bilinear
 //     +2  sampler2D[KOMOREBI_MAX_LEVELS]: each level's sun map (levels[k].sun_map), nearest
 //     +3  sampler2D[KOMOREBI_MAX_LEVELS]: each level's nearest depths (levels[k].nearest), nearest
-//   all clamped to edge. Bind any image for levels that are not there (they are not read).
+//     +4  sampler2D: the far field (ViewFrame::far.visibility), bilinear
+//   all clamped to edge. Bind any image for levels that are not there and for an inactive far
+//   field (they are not read).
 //   Optionally #define KOMOREBI_CASCADE_SLAB_BINDING too, where 8 more bindings start: level
 //   0's height slab maps (ViewFrame::levels[0].slab_maps, nearest, clamp to edge; any image
 //   past their count). Off-ground receivers in level 0 then give each slab above them its
@@ -50,10 +53,22 @@ float komorebi_level_visibility(CascadeLevelGpu lv, sampler2D sun_map, sampler2D
 // its level's V is the answer.
 bool komorebi_on_ground(vec3 p) { return abs(p.y) <= kKomorebiGroundTolerance; }
 
+// Past the last of `levels` levels: the far field's mean canopy transmittance at p, fading
+// to 1 (no caster known) over its blend band at its window's edge; 1 where there is none.
+float komorebi_far_visibility(vec3 p, int levels) {
+    CascadeLevelGpu lv = komorebi_level[levels];
+    if (lv.uniform_visibility >= 0.0) return lv.uniform_visibility;
+    vec3 l = to_light(lv.ls, p);
+    float w = komorebi_level_weight(lv, l);
+    if (w <= 0.0) return 1.0;
+    vec2 uv = light_to_texel(lv.ls, l.xy) / lv.ls.map.xy;
+    return mix(1.0, textureLod(komorebi_far_field, uv, 0.0).r, w);
+}
+
 // V at a ground position p from the first `levels` levels: each level's V, bilinear, the
-// finest first, each taking its weight of what the finer ones left; beyond the last level
-// the module knows of no caster (V = 1). Every method, the joint integral and the
-// reference included, has already evaluated there.
+// finest first, each taking its weight of what the finer ones left; past the last level the
+// far field's mean transmittance. Every method, the joint integral and the reference
+// included, has already evaluated there.
 float komorebi_cascade_ground_visibility(vec3 p, int levels) {
     float v = 0.0, left = 1.0;
     for (int k = 0; k < levels && left > 0.0; ++k) {
@@ -69,7 +84,7 @@ float komorebi_cascade_ground_visibility(vec3 p, int levels) {
                                                 : textureLod(komorebi_visibility[3], uv, 0.0).r;
         v += w * vk;
     }
-    return v + left;
+    return left > 0.0 ? v + left * komorebi_far_visibility(p, levels) : v;
 }
 
 // V at an off-ground position p on a surface of unit normal n (either side; the geometric
@@ -104,7 +119,9 @@ float komorebi_cascade_off_ground_visibility(vec3 p, vec3 n, int levels, float t
                             : komorebi_level_visibility(lv, komorebi_sun_map[3], komorebi_nearest[3], n, l, tan_alpha, rotation);
         v += w * vk;
     }
-    return v + left;
+    // Past the levels, the far field's ground statistic: far receivers off the ground (a
+    // trunk 200 m away) are lit as the ground below them.
+    return left > 0.0 ? v + left * komorebi_far_visibility(p, levels) : v;
 }
 
 // V at `p` (relative to the module's local origin) on a surface of unit normal `n` (either

@@ -9,15 +9,15 @@
 #include "kernel_push.h"
 #define KOMOREBI_CASCADE_SET 0
 #define KOMOREBI_CASCADE_BINDING 1
-#define KOMOREBI_CASCADE_SLAB_BINDING 7
+#define KOMOREBI_CASCADE_SLAB_BINDING 8
 #include "komorebi_cascades.glsl"
 #include "view_depth.glsl"
 
 layout(set = 0, binding = 0) uniform sampler2D view_depth; // nearest
-// Bindings 1-4: the cascades (komorebi_cascades.glsl).
-layout(set = 0, binding = 5, r16) uniform writeonly image2D mask;
-layout(set = 0, binding = 6, rgba32f) uniform writeonly image2D positions;
-// Bindings 7-14: level 0's height slabs (komorebi_cascades.glsl).
+// Bindings 1-5: the cascades (komorebi_cascades.glsl).
+layout(set = 0, binding = 6, r16) uniform writeonly image2D mask;
+layout(set = 0, binding = 7, rgba32f) uniform writeonly image2D positions;
+// Bindings 8-15: level 0's height slabs (komorebi_cascades.glsl).
 // The off-ground pixels: (groups, 1, 1, count), a VkDispatchIndirectCommand and the list's
 // length (zeroed each frame), then the pixels, x | y << 16.
 #ifdef KOMOREBI_VIEW_LIST_WRITE
@@ -25,7 +25,7 @@ layout(set = 0, binding = 6, rgba32f) uniform writeonly image2D positions;
 #else
 #define KOMOREBI_VIEW_LIST_ACCESS readonly
 #endif
-layout(set = 0, binding = 15, std430) KOMOREBI_VIEW_LIST_ACCESS buffer OffGround {
+layout(set = 0, binding = 16, std430) KOMOREBI_VIEW_LIST_ACCESS buffer OffGround {
     uint off_ground_work[4];
     uint off_ground_pixels[];
 };

@@ -28,9 +28,6 @@ layout(location = 2) in float in_height;
 const int kMaxSlabs = KOMOREBI_MAX_SLABS;
 layout(location = 0) out vec4 out_slab[kMaxSlabs];
 
-// As sun_map.frag: casters at or below the receiver plane shadow nothing.
-const float kMinCasterHeight = 1e-3;
-
 void main() {
     vec2 du = dFdx(in_uv), dv = dFdy(in_uv);
     if (in_height <= kMinCasterHeight) discard;

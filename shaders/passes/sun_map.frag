@@ -24,9 +24,6 @@ layout(location = 2) in float in_height;
 layout(location = 0) out vec4 out_sums;
 layout(location = 1) out vec2 out_extremes;
 
-// Casters at or below the receiver plane shadow nothing (t <= 0): the ground itself.
-const float kMinCasterHeight = 1e-3;
-
 void main() {
     vec2 du = dFdx(in_uv), dv = dFdy(in_uv);
     if (in_height <= kMinCasterHeight) discard;

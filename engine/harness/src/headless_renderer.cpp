@@ -194,6 +194,8 @@ HeadlessResult HeadlessRenderer::run(const HeadlessRequest& r) {
     result.view_instances_drawn = m.view_instances, result.view_triangles_drawn = m.view_triangles;
     if (r.ground_width)
         result.profile.set_draws("ground_map", result.last_frame.casters_drawn, result.last_frame.triangles_drawn);
+    if (result.view.far.active)
+        result.profile.set_draws("far_field", result.view.far.casters_drawn, result.view.far.triangles_drawn);
     for (size_t k = 0; k < result.view.levels.size(); ++k)
         result.profile.set_draws("level" + std::to_string(k), result.view.levels[k].casters_drawn,
                                  result.view.levels[k].triangles_drawn);

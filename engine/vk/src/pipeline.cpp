@@ -48,6 +48,11 @@ VkPipelineColorBlendAttachmentState blend_state(Blend mode) {
     case Blend::Max:
         b.colorBlendOp = b.alphaBlendOp = VK_BLEND_OP_MAX;
         break;
+    case Blend::Multiply:
+        b.srcColorBlendFactor = b.srcAlphaBlendFactor = VK_BLEND_FACTOR_ZERO;
+        b.dstColorBlendFactor = VK_BLEND_FACTOR_SRC_COLOR;
+        b.dstAlphaBlendFactor = VK_BLEND_FACTOR_SRC_ALPHA;
+        break;
     case Blend::AddRgbMultiplyA:
         b.srcAlphaBlendFactor = VK_BLEND_FACTOR_ZERO;
         b.dstAlphaBlendFactor = VK_BLEND_FACTOR_SRC_ALPHA;

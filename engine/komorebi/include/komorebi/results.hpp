@@ -98,7 +98,19 @@ struct ViewFrame {
     /// For a forward shader's komorebi_cascades.glsl: its storage buffer's contents (one per
     /// level of `levels`, whose visibility, sun_map and nearest images it samples) and tan_alpha.
     std::vector<CascadeLevelGpu> shader_levels;
+    /// Past the last level: the far field (FarFieldPlan), the canopy's mean transmittance
+    /// for ground receivers; far.visibility is its R32F map (bilinear, clamped to edge).
+    /// Inactive where no caster's shadow falls past the last level: V = 1 there.
+    DappledFrame far;
+    /// far's entry of the storage buffer, after the levels' (uniform_visibility 1 when inactive).
+    CascadeLevelGpu far_level{};
     float tan_alpha = 0.0f;
+    /// What komorebi_cascades.glsl's storage buffer holds: shader_levels, then far_level.
+    std::vector<CascadeLevelGpu> levels_buffer() const {
+        std::vector<CascadeLevelGpu> out = shader_levels;
+        out.push_back(far_level);
+        return out;
+    }
 };
 
 } // namespace kmr

@@ -127,7 +127,12 @@ struct CascadeOptions {
     /// the distance at half the pixel footprint, and the last reaches max_distance.
     int levels = 4;
     double first_distance = 6.0; ///< metres from the eye that level 0 covers
-    double max_distance = 100.0; ///< metres the last level covers; beyond it V = 1
+    double max_distance = 100.0; ///< metres the last level covers; the far field beyond it
+    /// Metres from the eye the far field reaches: ground past the last level takes the
+    /// canopy's mean transmittance along the sun ray (one coarse map of the crowns at their
+    /// coarsest detail, kept until the sun, the casters or the camera's neighbourhood
+    /// change) instead of open sky. 0 (or no further than max_distance): V = 1 past the last level.
+    double far_field_distance = 400.0;
     /// With still wind, keep each level's images for later frames, so a still view reruns
     /// only the per-pixel pass. A kept level computes V over its whole map (a later view may
     /// read any of it); a level not kept computes only the tiles this view reads. Off for

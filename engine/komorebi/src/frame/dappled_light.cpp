@@ -15,7 +15,7 @@ using graph::PassKind;
 using graph::Shader;
 
 DappledLight::DappledLight(const vk::Context& ctx, const GpuScene& scene, const sun::Shape& shape)
-    : ctx_(ctx), scene_(scene), sun_pass_(ctx), kernel_(ctx, shape), ground_pass_(ctx),
+    : ctx_(ctx), scene_(scene), sun_pass_(ctx), kernel_(ctx, shape), ground_pass_(ctx), far_pass_(ctx),
       view_pass_(ctx, shape.desc().radius_deg), view_tiles_(ctx), methods_(kernel_methods().size()) {}
 
 DappledLight::~DappledLight() = default;
@@ -90,6 +90,44 @@ graph::ImageHandle DappledLight::add_ground_map(graph::RenderGraph& graph, Dappl
         .ground;
 }
 
+DappledFrame DappledLight::declare_far_field(graph::RenderGraph& graph, const FarFieldPlan& plan, LevelReuse* store) {
+    if (plan.reused) return store->import_far_field(graph);
+    DappledFrame frame = plan.map.frame;
+    const LightSpace ls = frame.ls;
+    constexpr uint32_t reduce = FarFieldPlan::kReduce;
+    const uint32_t w = (ls.width + reduce - 1) / reduce, h = (ls.height + reduce - 1) / reduce;
+    struct MapData {
+        ImageHandle transmittance;
+    };
+    const MapData& map = graph.add_pass<MapData>(
+        "far_field", PassKind::Graphics,
+        [&](PassBuilder& b, MapData& d) {
+            d.transmittance =
+                b.color_output(b.create_image("far_transmittance", {ls.width, ls.height, FarFieldPass::kTransmittanceFormat}));
+        },
+        [this, ls, draws = plan.map.draws.runs](const MapData& d, PassContext& c) {
+            far_pass_.record_map(c.cmd(), scene_, draws, ls, c.view(d.transmittance));
+        });
+    const ImageHandle target = store ? store->write_far_field(graph, w, h, frame)
+                                     : graph.create_image("far_field", {w, h, FarFieldPass::kFormat});
+    struct MeanData {
+        ImageHandle transmittance, far_field;
+    };
+    frame.visibility = graph
+                           .add_pass<MeanData>(
+                               "far_field.mean", PassKind::Compute,
+                               [&](PassBuilder& b, MeanData& d) {
+                                   d.transmittance = b.sample(map.transmittance, Shader::Compute);
+                                   d.far_field = b.write_storage(target);
+                               },
+                               [this, w, h](const MeanData& d, PassContext& c) {
+                                   far_pass_.record_mean(c.cmd(), c.view(d.transmittance), c.view(d.far_field), w, h,
+                                                         reduce);
+                               })
+                           .far_field;
+    return frame;
+}
+
 ViewFrame DappledLight::declare_view(graph::RenderGraph& graph, const FramePlan& plan, const ViewRequest& view,
                                      VkExtent2D extent, uint64_t frame_index, LevelReuse* store) {
     ViewFrame out;
@@ -125,13 +163,15 @@ ViewFrame DappledLight::declare_view(graph::RenderGraph& graph, const FramePlan&
     if (view.write_positions)
         out.positions =
             graph.create_image("view_positions", {extent.width, extent.height, ViewVisibilityPass::kPositionFormat});
+    if (plan.far.needed && out.sun.up) out.far = declare_far_field(graph, plan.far, store);
+    out.far_level = ViewVisibilityPass::far_level(out.far);
     if (!out.sun.up) { // V = 0 where a surface is seen; the sky keeps V = 1 (no position, A = 0)
         out.levels.clear();
         out.shader_levels.clear();
     }
-    const ViewVisibilityPass::Written written =
-        view_pass_.add(graph, ViewVisibilityPass::inputs_of(out.levels), out.shader_levels, view.depth, view.transform,
-                       scene_.origin(), out.mask, out.positions, frame_index, out.sun.up ? -1.0f : 0.0f);
+    const ViewVisibilityPass::Written written = view_pass_.add(
+        graph, ViewVisibilityPass::inputs_of(out.levels, out.far), out.levels_buffer(), view.depth, view.transform,
+        scene_.origin(), out.mask, out.positions, frame_index, out.sun.up ? -1.0f : 0.0f);
     out.mask = written.mask;
     out.positions = written.positions;
     out.tan_alpha = view_pass_.tan_alpha();

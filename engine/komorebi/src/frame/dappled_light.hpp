@@ -17,7 +17,11 @@
 //   every kernel under half a texel:                 sun + kernel.hard (V = T), no SAT;
 //   sat and brute tiles whose footprint is all open or all opaque: kernel.tiles classifies
 //     the 8 x 8 tiles through the SAT, the kernel writes V = 1 or 0 there and stops;
-//   casters outside the fitted light volume are not drawn (CPU culling per mesh).
+//   casters outside the fitted light volume are not drawn (CPU culling per instance).
+//
+// A view adds, past its last level, the far field (FarFieldPlan): far_field (graphics, T of
+// every caster at its coarsest detail) and far_field.mean (compute, T averaged over blocks),
+// run once and kept until the sun, the casters or the camera's neighbourhood change.
 
 #include "frame/gpu_scene.hpp"
 #include "komorebi/graph/graph.hpp"
@@ -26,6 +30,7 @@
 #include "komorebi/sun/frame.hpp"
 #include "komorebi/sun/shape.hpp"
 #include "komorebi/view.hpp"
+#include "passes/far_field_pass.hpp"
 #include "passes/ground_map_pass.hpp"
 #include "passes/sun_kernel_pass.hpp"
 #include "passes/sun_map_pass.hpp"
@@ -73,11 +78,16 @@ class DappledLight {
     const GpuScene& scene() const { return scene_; }
 
   private:
+    /// The far field of a view's plan (plan.far.needed): its passes into the image `store`
+    /// keeps, or the kept image where the plan reuses it.
+    DappledFrame declare_far_field(graph::RenderGraph& graph, const FarFieldPlan& plan, LevelReuse* store);
+
     const vk::Context& ctx_;
     const GpuScene& scene_;
     SunMapPass sun_pass_;
     SunKernelPass kernel_; ///< what the methods share: SAT build, tiles, span tables
     GroundMapPass ground_pass_;
+    FarFieldPass far_pass_;
     ViewVisibilityPass view_pass_;
     ViewTilesPass view_tiles_;
     /// The methods, by KernelMethod, each built on its first frame.

@@ -1,6 +1,7 @@
 #include "module/level_reuse.hpp"
 
 #include "passes/copy_pass.hpp"
+#include "passes/far_field_pass.hpp"
 
 #include <string>
 
@@ -33,6 +34,24 @@ void fit(const vk::Context& ctx, vk::Image& image, const LightSpace& ls, VkForma
 }
 
 } // namespace
+
+graph::ImageHandle LevelReuse::write_far_field(graph::RenderGraph& graph, uint32_t width, uint32_t height,
+                                               const DappledFrame& frame) {
+    if (!(far_field_.handle() && far_field_.desc().width == width && far_field_.desc().height == height))
+        far_field_ = vk::Image(ctx_, {width, height, FarFieldPass::kFormat,
+                                      VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_STORAGE_BIT, 1, "komorebi.far_field"});
+    far_frame_ = frame;
+    return import(graph, far_field_, kOverwritten);
+}
+
+DappledFrame LevelReuse::import_far_field(graph::RenderGraph& graph) const {
+    DappledFrame f = far_frame_;
+    f.visibility = import(graph, far_field_, kSampled);
+    f.casters_drawn = 0;
+    f.triangles_drawn = 0;
+    f.skipped = "the sun, the casters and the window did not change: the kept far field is reused";
+    return f;
+}
 
 DappledFrame LevelReuse::import_kept(graph::RenderGraph& graph, size_t k) const {
     const Level& level = levels_.at(k);

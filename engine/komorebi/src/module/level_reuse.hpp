@@ -30,6 +30,12 @@ class LevelReuse {
     /// Keeps level `k`, computed by `frame`'s passes (active, over its whole map): adds the
     /// passes that copy its images into the kept ones.
     void keep(graph::RenderGraph& graph, size_t k, const DappledFrame& frame);
+    /// The far field's kept image (FarFieldPlan), `width` x `height`, imported into `graph`
+    /// for this frame to write; `frame` describes it to the later frames that reuse it.
+    graph::ImageHandle write_far_field(graph::RenderGraph& graph, uint32_t width, uint32_t height,
+                                       const DappledFrame& frame);
+    /// The far field as the frame that wrote it left it, imported into `graph` (visibility).
+    DappledFrame import_far_field(graph::RenderGraph& graph) const;
 
   private:
     struct Level {
@@ -39,6 +45,8 @@ class LevelReuse {
     };
     const vk::Context& ctx_;
     std::array<Level, kMaxLevels> levels_;
+    vk::Image far_field_;
+    DappledFrame far_frame_;
 };
 
 } // namespace kmr

@@ -30,6 +30,7 @@ std::vector<vk::Binding> bindings() {
     std::vector<vk::Binding> b = {{"view_depth", Slot::SampledImage}, {"levels", Slot::StorageBuffer}};
     for (const char* name : {"visibility", "sun_map", "nearest"}) // komorebi_cascades.glsl's arrays
         b.push_back({name, Slot::SampledImage, kMaxLevels});
+    b.push_back({"far_field", Slot::SampledImage});
     b.push_back({"mask", Slot::StorageImage});
     b.push_back({"positions", Slot::StorageImage});
     b.insert(b.end(), kMaxSlabs, {"slab_map", Slot::SampledImage}); // level 0's
@@ -65,7 +66,7 @@ ViewVisibilityPass::ViewVisibilityPass(const vk::Context& ctx, double sun_radius
         ctx, no_positions_, one,
         {VK_IMAGE_LAYOUT_GENERAL, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT});
     for (uint32_t i = 0; i < kFramesInFlight; ++i)
-        levels_[i] = vk::Buffer(ctx, {kMaxLevels * sizeof(CascadeLevelGpu), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, true,
+        levels_[i] = vk::Buffer(ctx, {(kMaxLevels + 1) * sizeof(CascadeLevelGpu), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, true,
                                       "view_visibility.levels" + std::to_string(i)});
 }
 
@@ -92,8 +93,20 @@ std::vector<CascadeLevelGpu> ViewVisibilityPass::shader_levels(std::span<const D
     return out;
 }
 
-ViewVisibilityPass::Inputs ViewVisibilityPass::inputs_of(std::span<const DappledFrame> levels) {
+CascadeLevelGpu ViewVisibilityPass::far_level(const DappledFrame& far) {
+    CascadeLevelGpu lv{};
+    lv.uniform_visibility = 1.0f;
+    if (!far.active) return lv;
+    lv.ls = pack(far.ls);
+    lv.blend = kFarFieldBlendTexels;
+    lv.uniform_visibility = -1.0f;
+    return lv;
+}
+
+ViewVisibilityPass::Inputs ViewVisibilityPass::inputs_of(std::span<const DappledFrame> levels,
+                                                         const DappledFrame& far) {
     Inputs in;
+    if (far.active) in.far_field = far.visibility;
     for (const DappledFrame& f : levels)
         in.levels.push_back(f.active ? LevelMaps{f.visibility, f.sun_map, f.nearest} : LevelMaps{});
     if (!levels.empty()) in.slab_maps = levels.front().slab_maps;
@@ -115,12 +128,13 @@ ViewVisibilityPass::Written ViewVisibilityPass::add(graph::RenderGraph& graph, c
     struct ViewData {
         ImageHandle depth, mask, positions;
         std::array<Maps, kMaxLevels> levels;
+        ImageHandle far_field;
         std::array<ImageHandle, kMaxSlabs> slabs; ///< level 0's, when it has them
         graph::BufferHandle off_ground;           ///< the list of off-ground pixels
     };
-    if (shader_levels.size() != levels.size())
+    if (shader_levels.size() != levels.size() + 1)
         throw RuntimeError("view_visibility: " + std::to_string(shader_levels.size()) + " shader levels for " +
-                           std::to_string(levels.size()) + " levels");
+                           std::to_string(levels.size()) + " levels and the far field");
     const std::vector<CascadeLevelGpu> gpu_levels(shader_levels.begin(), shader_levels.end());
     gpu::ViewVisibilityPush push{};
     push.inverse_view_proj = clip_to_local(view, origin);
@@ -148,7 +162,8 @@ ViewVisibilityPass::Written ViewVisibilityPass::add(graph::RenderGraph& graph, c
                 d.levels[k].sun_map = b.sample(levels[k].sun_map, Shader::Compute);
                 d.levels[k].nearest = b.sample(levels[k].nearest, Shader::Compute);
             }
-        if (off_ground && !gpu_levels.empty() && gpu_levels.front().slabs.z > 0.0f)
+        if (maps.far_field.valid()) d.far_field = b.sample(maps.far_field, Shader::Compute);
+        if (off_ground && levels.size() > 0 && gpu_levels.front().slabs.z > 0.0f)
             for (size_t i = 0; i < maps.slab_maps.size(); ++i)
                 d.slabs[i] = b.sample(maps.slab_maps[i], Shader::Compute);
     };
@@ -166,6 +181,7 @@ ViewVisibilityPass::Written ViewVisibilityPass::add(graph::RenderGraph& graph, c
         level_image(&Maps::visibility, linear_.get());
         level_image(&Maps::sun_map, nearest_.get());
         level_image(&Maps::nearest, nearest_.get());
+        r.push_back(d.far_field.valid() ? vk::sampled_image(c.view(d.far_field), linear_.get()) : none);
         r.push_back(vk::storage_image(c.view(d.mask)));
         r.push_back(vk::storage_image(d.positions.valid() ? c.view(d.positions) : no_positions_.view()));
         for (const ImageHandle& h : d.slabs)

@@ -42,6 +42,11 @@ class ViewVisibilityPass {
     /// receivers nearest the camera, where a spot's size shows); zero without slab maps,
     /// which exist once the level's passes are declared.
     static glm::vec4 slab_constants(const DappledFrame& finest);
+    /// The far field's entry of the storage buffer, after the levels': its light space, and
+    /// uniform_visibility 1 where `far` is inactive (no far field: V = 1 past the levels).
+    static CascadeLevelGpu far_level(const DappledFrame& far);
+    /// Texels over which the far field fades to V = 1 at its window's edge.
+    static constexpr float kFarFieldBlendTexels = 8.0f;
     /// tan of the sun's angular radius, the evaluator's tan_alpha.
     float tan_alpha() const { return tan_alpha_; }
 
@@ -53,11 +58,13 @@ class ViewVisibilityPass {
     struct Inputs {
         std::vector<LevelMaps> levels;             ///< finest first, at most kMaxLevels
         std::vector<graph::ImageHandle> slab_maps; ///< level 0's (read where gpu_levels[0].slabs.z > 0)
+        graph::ImageHandle far_field;              ///< the far field's map; invalid without one
     };
-    static Inputs inputs_of(std::span<const DappledFrame> levels);
+    static Inputs inputs_of(std::span<const DappledFrame> levels, const DappledFrame& far);
 
     /// Adds "view_visibility": samples `depth` (any depth format, sampled usage) and each
-    /// level's maps (`gpu_levels`: shader_levels of the same levels);
+    /// level's maps (`gpu_levels`: ViewFrame::levels_buffer of the same levels, the far
+    /// field's entry last);
     /// writes `mask` (kMaskFormat) and, when
     /// valid, `positions` (kPositionFormat). `origin` is the levels' local origin (world);
     /// `frame_index` picks the slot of the levels' buffer; `surface_visibility` >= 0 gives

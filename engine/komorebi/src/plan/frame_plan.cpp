@@ -5,6 +5,7 @@
 #include "plan/light_space.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <functional>
 
 namespace kmr {
@@ -80,6 +81,19 @@ DrawList visible_casters(const SceneSummary& scene, const LightSpace& ls, bool t
         });
 }
 
+DrawList far_casters(const SceneSummary& scene, const LightSpace& ls) {
+    return cull_instances(
+        scene, [](const SceneSummary::Mesh& m) { return m.casts; },
+        [&](const scene::Bounds& b, double margin) { return light_space_sees(ls, b, margin); },
+        [&](const SceneSummary::Mesh& m, const scene::Bounds&) {
+            if (m.card_side > 0.0f) return m.lods - 1;
+            uint32_t level = 0;
+            while (level + 1 < m.lods && m.surface_error[level + 1] <= ls.texel)
+                ++level;
+            return level;
+        });
+}
+
 DrawList visible_in_view(const SceneSummary& scene, const glm::dmat4& world_to_clip, const ViewDetail& detail) {
     // A box is outside when all eight corners lie beyond one clip plane (Gribb-Hartmann,
     // conservative: a box across a frustum corner may be kept).
@@ -144,8 +158,9 @@ LevelPlan plan_sun_map(const DappledSettings& s, const sun::Shape& shape, const 
     frame.ls = choice.ls;
 
     // Without skip_unneeded, every casting copy, culled or not.
-    plan.draws = s.skip_unneeded ? visible_casters(scene, frame.ls, limits.thin_cards && s.thin_card_crowns)
-                                 : every_caster(scene);
+    plan.draws = limits.coarsest_detail ? far_casters(scene, frame.ls)
+                 : s.skip_unneeded          ? visible_casters(scene, frame.ls, limits.thin_cards && s.thin_card_crowns)
+                                            : every_caster(scene);
     frame.casters_drawn = static_cast<uint32_t>(plan.draws.instances);
     frame.triangles_drawn = plan.draws.triangles;
     for (const SceneSummary::Mesh& m : scene.meshes)
@@ -171,10 +186,95 @@ LevelPlan plan_sun_map(const DappledSettings& s, const sun::Shape& shape, const 
     return plan;
 }
 
+namespace {
+
+/// The ground rectangle a caster's shadow may fall on: its base and its top's shadow along
+/// the sun (toward_sun.y > 0), widened by the wind's reach.
+GroundRect shadow_rect(const scene::Bounds& b, const glm::dvec3& toward_sun, double margin) {
+    const double run = std::max(0.0, double(b.max.y)) / toward_sun.y; // metres along the ground per metre up
+    const double dx = -toward_sun.x * run, dz = -toward_sun.z * run;
+    return {std::min(double(b.min.x), b.min.x + dx) - margin, std::min(double(b.min.z), b.min.z + dz) - margin,
+            std::max(double(b.max.x), b.max.x + dx) + margin, std::max(double(b.max.z), b.max.z + dz) + margin};
+}
+
+bool contains(const GroundRect& outer, const GroundRect& inner) {
+    return inner.x0 >= outer.x0 && inner.z0 >= outer.z0 && inner.x1 <= outer.x1 && inner.z1 <= outer.z1;
+}
+
+/// Whether a caster's shadow `rect` may shade ground the far field serves: ground the view
+/// sees past the last level (whose receivers `last` hold all it sees nearer than
+/// `near` metres from the eye), within `reach`.
+bool shades_far_ground(const GroundRect& rect, const GroundRect& last, const glm::dvec2& eye, double near,
+                       double reach) {
+    if (contains(last, rect)) return false;
+    const double dx = std::max({rect.x0 - eye.x, 0.0, eye.x - rect.x1});
+    const double dz = std::max({rect.z0 - eye.y, 0.0, eye.y - rect.z1});
+    const double fx = std::max(std::abs(rect.x0 - eye.x), std::abs(rect.x1 - eye.x));
+    const double fz = std::max(std::abs(rect.z0 - eye.y), std::abs(rect.z1 - eye.y));
+    return std::hypot(fx, fz) > near && std::hypot(dx, dz) < reach;
+}
+
+/// Whether some caster's shadow shades ground the far field serves (shades_far_ground). A
+/// caster no higher than the sun rasters' kMinCasterHeight (a ground plane) shades nothing.
+bool shadows_past(const SceneSummary& scene, const GroundRect& last, const glm::dvec2& eye, double near, double reach,
+                  const glm::dvec3& toward_sun) {
+    constexpr double kMinCasterHeight = 1e-3; // shaders/common/caster_opacity.glsl
+    for (const SceneSummary::Mesh& m : scene.meshes) {
+        if (!m.casts || m.bounds.max.y <= kMinCasterHeight) continue;
+        const double margin = m.moves ? kWindReach : 0.0;
+        if (!shades_far_ground(shadow_rect(m.bounds, toward_sun, margin), last, eye, near, reach)) continue;
+        if (m.instances.empty()) return true;
+        for (const scene::Bounds& b : m.instances)
+            if (shades_far_ground(shadow_rect(b, toward_sun, margin), last, eye, near, reach)) return true;
+    }
+    return false;
+}
+
+/// The far field's plan: its window centred on the camera (snapped), reused when the one
+/// kept was made from the same settings.
+void plan_far_field(FramePlan& out, const DappledSettings& settings, const ViewPlanInput& view,
+                    const sun::Shape& shape, const SceneSummary& scene, const glm::dvec3& toward_sun) {
+    const double reach = view.cascades.far_field_distance;
+    // The last level holds what the view sees to max_distance, fading out over its blend band.
+    const double near = 0.9 * view.cascades.max_distance;
+    const glm::dvec2 eye(view.camera.position.x, view.camera.position.z);
+    if (out.cascades.empty() || out.levels.empty() || reach <= view.cascades.max_distance || !out.sun.up ||
+        !shadows_past(scene, out.cascades.back().receivers, eye, near, reach, toward_sun)) {
+        out.kept_far.reset(); // not drawn: the next frame that needs it computes it anew
+        return;
+    }
+    const double step = reach * FarFieldPlan::kRecentreFraction, half = reach + step;
+    const double cx = std::round(view.camera.position.x / step) * step;
+    const double cz = std::round(view.camera.position.z / step) * step;
+    DappledSettings s = settings;
+    s.receivers = {cx - half, cz - half, cx + half, cz + half};
+    s.method = KernelMethod::Hard; // V = T, averaged afterwards: the statistic, not the sun images
+    s.sun_map_size = FarFieldPlan::kMapSize;
+    s.ground_texel = 2.0 * half / FarFieldPlan::kMapSize;
+    s.wind = {}; // drawn at rest (the wind moves leaves centimetres; its texels are metres)
+    out.far.needed = true;
+    if (out.kept_far && *out.kept_far == s) {
+        out.far.reused = true;
+        out.far.map.settings = s;
+        return;
+    }
+    LevelLimits limits;
+    limits.allow_layered = false;
+    limits.coarsest_detail = true;
+    out.far.map = plan_sun_map(s, shape, scene, limits);
+    out.far.needed = out.far.map.frame.active;
+    if (out.far.needed)
+        out.kept_far = s;
+    else
+        out.kept_far.reset();
+}
+
+} // namespace
+
 FramePlan plan_view(const DappledSettings& settings, const ViewPlanInput& view, const sun::Shape& shape,
                     const SceneSummary& scene, const FramePlan* previous) {
     FramePlan out;
-    if (previous) out.kept = previous->kept;
+    if (previous) out.kept = previous->kept, out.kept_far = previous->kept_far;
     const sun::SunFrame sun = sun::make_sun_frame(settings.sun_elevation_deg, settings.sun_azimuth_deg);
     out.sun.direction = sun.L;
     if (sun.above_horizon()) {
@@ -225,6 +325,7 @@ FramePlan plan_view(const DappledSettings& settings, const ViewPlanInput& view, 
     else
         out.sun.up = out.levels.front().reused || out.levels.front().frame.sun.up;
     out.sun.scale = out.sun.up ? float(shape.visible_fraction()) : 0.0f;
+    plan_far_field(out, settings, view, shape, scene, sun.L);
     return out;
 }
 

@@ -28,6 +28,8 @@ struct LevelLimits {
     /// Crowns of cards drawn thinned where the texel is coarser than their cards
     /// (frame/card_lods.hpp); off on a view's finest level, whose sun images need every card.
     bool thin_cards = true;
+    /// The far field's map: every caster at its coarsest level of detail (far_casters).
+    bool coarsest_detail = false;
     /// A sun map thins a crown once its thinned cards stay within this many texels.
     static constexpr double kTexelsPerCard = 2.0;
 };
@@ -43,6 +45,22 @@ struct LevelPlan {
     bool marked = false; ///< its kernel computes only the tiles view_tiles marks as read
 };
 
+/// The far field of a view: past its last level, ground receivers take the canopy's mean
+/// transmittance along the sun ray, from one coarse sun map of the casters at their coarsest
+/// detail (hard: V = T) averaged over blocks of kReduce x kReduce texels. It depends on the
+/// sun, the casters and the camera's neighbourhood only (the wind moves leaves centimetres,
+/// its texels are metres), so it is computed once and kept until one of them changes.
+struct FarFieldPlan {
+    static constexpr uint32_t kMapSize = 2048; ///< the far sun map's texels a side
+    static constexpr uint32_t kReduce = 4;     ///< its texels a side averaged into one of the far field's
+    /// The window is centred on the camera snapped to a grid of this fraction of the reach,
+    /// so walking keeps it; it reaches that much further, so the eye stays covered to the reach.
+    static constexpr double kRecentreFraction = 0.25;
+    bool needed = false; ///< some caster's shadow falls past the last level, within reach
+    bool reused = false; ///< kept by an earlier frame and nothing it depends on changed
+    LevelPlan map;       ///< the far sun map (map.frame.ls is the field's light space)
+};
+
 /// The whole frame.
 struct FramePlan {
     SunState sun;
@@ -52,6 +70,9 @@ struct FramePlan {
     /// A view: the settings each level kept for later frames was computed from (what a later
     /// plan may reuse), carried from plan to plan.
     std::array<std::optional<DappledSettings>, kMaxLevels> kept;
+    FarFieldPlan far;
+    /// The settings the kept far field was computed from, carried from plan to plan.
+    std::optional<DappledSettings> kept_far;
     uint32_t levels_reused() const;
 };
 
@@ -59,6 +80,10 @@ struct FramePlan {
 /// where the wind moves it, culled against the fitted light volume), as runs; with
 /// `thin_cards`, crowns of cards at the level of detail the light space's texel asks for.
 DrawList visible_casters(const SceneSummary& scene, const LightSpace& ls, bool thin_cards = true);
+
+/// The casting instances of `scene` the far field's light space sees, each at its coarsest
+/// level of detail (a surface at the coarsest whose error stays within a texel).
+DrawList far_casters(const SceneSummary& scene, const LightSpace& ls);
 
 /// Every casting instance of `scene`.
 DrawList every_caster(const SceneSummary& scene);

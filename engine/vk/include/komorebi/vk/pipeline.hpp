@@ -43,6 +43,7 @@ enum class Blend {
     None,            ///< overwrite
     Add,             ///< dst += src (all channels)
     Max,             ///< dst = max(dst, src)
+    Multiply,        ///< dst *= src (all channels: a transmittance product)
     AddRgbMultiplyA, ///< rgb: dst += src; alpha: dst *= src (sums plus a transmittance product)
     Alpha,           ///< classic over: src * a + dst * (1 - a)
 };
