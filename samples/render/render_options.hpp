@@ -24,9 +24,9 @@ struct RenderOptions {
     uint32_t width = 1024, height = 1024;  ///< ground map
     uint32_t sun_map_size = 0;             ///< 0: automatic
     std::string method = "auto";
-    int separable_rank = 0;                 ///< 0: from the error budget
-    int layers = 4;                         ///< height slabs for --method layered
-    int cascades = CascadeOptions{}.levels; ///< sun-map levels of the view, [1, 4]
+    int separable_rank = 0;                                 ///< 0: from the error budget
+    int layers = 4;                                         ///< height slabs for --method layered
+    int cascades = CascadeOptions{}.levels;                 ///< sun-map levels of the view, [1, 4]
     double far_field = CascadeOptions{}.far_field_distance; ///< metres the far field reaches (0: none)
     std::string visibility_out;
     std::string ground_plane = "auto"; ///< on, off, or auto: on unless the scene has its own ground

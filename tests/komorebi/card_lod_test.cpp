@@ -1,6 +1,7 @@
 // Thinned crowns of cards, judged by their outcome at the texel of a view's coarsest level:
-// what thinning a clumped crown's cards (frame/card_lods.hpp) does to the ground's
-// transmittance over footprints of a few texels, and that the default draws every card.
+// what thinning a clumped crown's cards (frame/card_lods.hpp, each level's growth calibrated
+// to hide the sky full detail hides) does to the ground's transmittance over footprints of a
+// few texels, and that the default draws every card.
 
 #include "gpu_test.hpp"
 #include "ground_harness.hpp"
@@ -37,7 +38,7 @@ FootprintError footprint_error(const FloatImage& thinned, const FloatImage& full
 
 } // namespace
 
-TEST_F(GpuTest, ThinningAClumpedCrownDarkensItsShade) {
+TEST_F(GpuTest, ThinningAClumpedCrownKeepsItsMeanShadeNotItsGrain) {
     const scene::Scene maple = scene::procedural_tree(scene::tree_preset("maple"), 1u);
     test::GroundRequest q;
     q.elevation = 60;
@@ -62,10 +63,12 @@ TEST_F(GpuTest, ThinningAClumpedCrownDarkensItsShade) {
     EXPECT_LT(4 * thinned.last_frame.triangles_drawn, full_frame.triangles_drawn + 4 * 2000u);
     const FootprintError e = footprint_error(thinned.ground, full, 4);
     std::printf("thinned - full over 4x4 texels: bias %+.4f, RMSE %.4f, max %.4f\n", e.bias, e.rmse, e.max);
-    // Same total card area, but spread out of the crown's clumps: fewer overlaps, more
-    // shade (measured -0.017), and coarser grain (0.06 RMS). Both beyond the 0.01 a level
-    // may change, so the thinning is off by default; these bounds catch it getting worse.
-    EXPECT_LT(e.bias, 0.0);
-    EXPECT_GT(e.bias, -0.03);
+    // Grown to keep the total card area, the kept cards spread out of the crown's clumps and
+    // overlapped less: more shade (measured -0.017). Calibrated, the mean shade holds
+    // (+0.0025), but the grain is coarser (RMS 0.069 over 4 x 4 texels: 16 times fewer, 4
+    // times bigger leaves), beyond the 0.01 a level may change: so the sun maps draw every
+    // card by default, and only the far field's mean (FarFieldPlan) takes the coarsest level.
+    EXPECT_NEAR(e.bias, 0.0, 0.005);
+    EXPECT_GT(e.rmse, 0.01) << "if thinning no longer coarsens the grain, turn thin_card_crowns on by default";
     EXPECT_LT(e.rmse, 0.09);
 }

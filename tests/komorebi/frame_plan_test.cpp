@@ -1,5 +1,6 @@
 // The frame plan without a device: what a view's frame computes, skips and reuses is decided
 // on the CPU from the settings, the camera, the sun's shape and the casters' bounds.
+#include "komorebi/base/error.hpp"
 #include "plan/frame_plan.hpp"
 
 #include <gtest/gtest.h>
@@ -141,3 +142,71 @@ TEST(FramePlan, CastersOutsideTheLightVolumeAreCulled) {
 }
 
 } // namespace
+
+/// `grove` and, 150-250 m ahead of the eye (north: the camera looks toward -z), a wood of
+/// 10 m crowns 20 m apart: ground past the last level (100 m) in its shade.
+SceneSummary grove_and_far_wood() {
+    SceneSummary s = grove();
+    SceneSummary::Mesh wood;
+    wood.casts = true;
+    for (int i = -5; i <= 5; ++i)
+        for (int j = 0; j <= 5; ++j) {
+            scene::Bounds b;
+            b.extend(glm::vec3(20.0f * i - 5.0f, 4.0f, -150.0f - 20.0f * j - 5.0f));
+            b.extend(glm::vec3(20.0f * i + 5.0f, 14.0f, -150.0f - 20.0f * j + 5.0f));
+            wood.instances.push_back(b);
+            wood.bounds.extend(b);
+        }
+    wood.first_instance = uint32_t(s.meshes.size());
+    s.casters.extend(wood.bounds);
+    s.meshes.push_back(wood);
+    return s;
+}
+
+TEST(FramePlan, TheFarFieldShadesGroundPastTheLastLevelAndIsKept) {
+    // The grove alone shades nothing past the last level: no far field.
+    const FramePlan near_only = plan_view(still(), eye_level(), kSun, grove());
+    EXPECT_FALSE(near_only.far.needed);
+
+    // A wood 150 m ahead: the far field's map, hard (V = T), every crown at its coarsest
+    // detail, its window around the eye to the reach.
+    const SceneSummary scene = grove_and_far_wood();
+    DappledSettings wind = still();
+    wind.wind = make_wind_gpu(WindSettings{1.0}, 0.0);
+    const FramePlan first = plan_view(wind, eye_level(), kSun, scene);
+    ASSERT_TRUE(first.far.needed);
+    EXPECT_FALSE(first.far.reused);
+    EXPECT_TRUE(first.far.map.frame.active);
+    EXPECT_EQ(first.far.map.run, KernelMethod::Hard);
+    EXPECT_EQ(first.far.map.draws.instances, 25u + 66u);
+    const GroundRect window = first.far.map.settings.receivers;
+    const double reach = CascadeOptions{}.far_field_distance;
+    EXPECT_LE(window.x0, -reach);
+    EXPECT_LE(window.z0, 6.0 - reach);
+    EXPECT_GE(window.x1, reach);
+    EXPECT_GE(window.z1, 6.0 + reach);
+
+    // The next frame, the wind moved on and the camera walked 20 m: the kept far field stands.
+    wind.wind = make_wind_gpu(WindSettings{1.0}, 0.5);
+    ViewPlanInput walked = eye_level();
+    walked.camera.position.z -= 20.0, walked.camera.target.z -= 20.0;
+    const FramePlan second = plan_view(wind, walked, kSun, scene, &first);
+    ASSERT_TRUE(second.far.needed);
+    EXPECT_TRUE(second.far.reused);
+
+    // The sun moved, or the camera walked past its snapping step: computed again.
+    DappledSettings moved = wind;
+    moved.sun_azimuth_deg += 1.0;
+    EXPECT_FALSE(plan_view(moved, walked, kSun, scene, &second).far.reused);
+    walked.camera.position.z -= 80.0, walked.camera.target.z -= 80.0;
+    const FramePlan away = plan_view(wind, walked, kSun, scene, &second);
+    EXPECT_TRUE(away.far.needed);
+    EXPECT_FALSE(away.far.reused);
+
+    // Turned off: no far field (V = 1 past the last level).
+    ViewPlanInput off = eye_level();
+    off.cascades.far_field_distance = 0.0;
+    EXPECT_FALSE(plan_view(wind, off, kSun, scene).far.needed);
+    off.cascades.far_field_distance = -1.0;
+    EXPECT_THROW(plan_view(wind, off, kSun, scene), InputError);
+}

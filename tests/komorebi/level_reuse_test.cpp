@@ -5,6 +5,7 @@
 
 #include "gpu_test.hpp"
 #include "komorebi/harness/headless_renderer.hpp"
+#include "komorebi/scene/procedural.hpp"
 #include "komorebi/settings.hpp"
 #include "maple_scene.hpp"
 
@@ -90,4 +91,29 @@ TEST_F(GpuTest, NewSunOrAnyWindRecomputesEveryLevel) {
     r.settings.wind = {};
     EXPECT_EQ(renderer.run(r).view.levels_reused, 0u);
     EXPECT_GT(renderer.run(r).view.levels_reused, 0u);
+}
+
+TEST_F(GpuTest, TheFarFieldIsKeptWhileTheWindMovesTheLevels) {
+    // 900 instanced card-built oaks over 300 m, looking level from eye height near the
+    // centre: ground 100-150 m away lies past the last level, in the far field.
+    const scene::Scene s = scene::builtin_scene("forest:900,300");
+    HeadlessRenderer renderer(*ctx, s, sun::Shape::disk(), glm::dvec3(0.0));
+    HeadlessRequest r = eye_level_request();
+    r.camera = {{1.0, 1.6, 1.0}, {1.0, 1.2, -20.0}, 50.0};
+    r.settings.wind = make_wind_gpu(WindSettings{}, 0.0);
+    const HeadlessResult first = renderer.run(r);
+    ASSERT_TRUE(first.view.far.active);
+    EXPECT_NE(first.graph_text.find("] far_field "), std::string::npos) << first.graph_text;
+    EXPECT_GT(first.view.far.casters_drawn, 0u);
+
+    // The wind moves on: every level is computed again, the far field is not (its texels
+    // are metres; the wind moves leaves centimetres) and gives what a fresh one gives.
+    r.settings.wind = make_wind_gpu(WindSettings{}, 0.5);
+    const HeadlessResult next = renderer.run(r);
+    ASSERT_TRUE(next.view.far.active);
+    EXPECT_EQ(next.graph_text.find("] far_field "), std::string::npos) << next.graph_text;
+    EXPECT_TRUE(ran_level_passes(next));
+    HeadlessRequest fresh = r;
+    fresh.reuse_unchanged = false;
+    EXPECT_EQ(largest_difference(next, renderer.run(fresh)), 0.0f);
 }

@@ -6,6 +6,7 @@
 #include "frame/surface_lods.hpp"
 #include "komorebi/scene/procedural.hpp"
 
+#include <cmath>
 #include <gtest/gtest.h>
 #include <set>
 
@@ -39,7 +40,7 @@ TEST(CardLods, ThinnedLevelsKeepTheCrownsAreaAndNest) {
     const double full = card_area(leaves);
     std::set<std::pair<float, float>> finer = card_uv_centres(leaves);
     for (uint32_t level = 1; level < kCardLods; ++level) {
-        const scene::Mesh thinned = thinned_cards(leaves, level);
+        const scene::Mesh thinned = thinned_cards(leaves, level, float(1u << level));
         const double kept = double(thinned.positions.size() / 4) / double(leaves.positions.size() / 4);
         EXPECT_NEAR(kept, 1.0 / double(1u << (2 * level)), 0.1 / double(1u << (2 * level))) << level;
         EXPECT_NEAR(card_area(thinned) / full, 1.0, 0.1) << "same total area at level " << level;
@@ -47,6 +48,44 @@ TEST(CardLods, ThinnedLevelsKeepTheCrownsAreaAndNest) {
         for (const auto& c : coarser)
             ASSERT_TRUE(finer.count(c)) << "level " << level << " keeps a card level " << level - 1 << " dropped";
         finer = coarser;
+    }
+}
+
+TEST(CardLods, CalibratedGrowthHidesWhatFullDetailHides) {
+    // Separate opaque cards (a 32 x 32 grid of 0.1 m squares 0.8 m apart, facing up): nothing
+    // overlaps at any level, so the growth that keeps the hidden area is the one that keeps
+    // the total area, 2^level (up to the share of cards a level keeps).
+    scene::Mesh grid;
+    for (int i = 0; i < 32 * 32; ++i) {
+        const glm::vec3 c(0.8f * float(i % 32), 2.0f, 0.8f * float(i / 32));
+        const uint32_t base = uint32_t(grid.positions.size());
+        for (glm::vec2 corner : {glm::vec2(-1, -1), glm::vec2(1, -1), glm::vec2(1, 1), glm::vec2(-1, 1)})
+            grid.positions.push_back(c + 0.05f * glm::vec3(corner.x, 0.0f, corner.y));
+        for (uint32_t k : {0u, 1u, 2u, 0u, 2u, 3u})
+            grid.indices.push_back(base + k);
+    }
+    scene::Material card;
+    card.alpha_mode = scene::AlphaMode::Mask;
+    EXPECT_NEAR(covered_area(grid, card, nullptr, 0, 1.0f), 32 * 32 * 0.01, 0.02 * 32 * 32 * 0.01);
+    for (uint32_t level = 1; level < kCardLods; ++level) {
+        const double kept = double(thinned_cards(grid, level, 1.0f).positions.size()) / double(grid.positions.size());
+        EXPECT_NEAR(calibrated_growth(grid, card, nullptr, level), 1.0 / std::sqrt(kept), 0.03 / std::sqrt(kept))
+            << level;
+    }
+
+    // A card-built oak's sprigs overlap their neighbours: thinned and grown 2^level times, the
+    // crown would hide more sky than it does; calibrated, the same (to 2 %).
+    const scene::Scene oak = scene::procedural_tree(scene::tree_preset("oak_cards"), 1u);
+    const scene::Mesh& sprigs = oak.meshes[1];
+    const scene::Material& m = oak.materials[sprigs.material];
+    ASSERT_TRUE(card_side(sprigs, m).has_value());
+    const scene::Texture* alpha = &oak.textures.at(size_t(m.base_color_texture));
+    const double full = covered_area(sprigs, m, alpha, 0, 1.0f);
+    for (uint32_t level = 1; level < kCardLods; ++level) {
+        const float grow = calibrated_growth(sprigs, m, alpha, level);
+        EXPECT_LT(grow, float(1u << level)) << "clumped sprigs: less than the area-keeping growth";
+        EXPECT_GT(covered_area(sprigs, m, alpha, level, float(1u << level)), 1.05 * full) << level;
+        EXPECT_NEAR(covered_area(sprigs, m, alpha, level, grow), full, 0.02 * full) << level;
     }
 }
 

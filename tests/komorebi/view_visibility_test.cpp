@@ -79,7 +79,7 @@ struct Comparison {
 };
 Comparison compare_with_reference(const scene::Scene& s, const ViewPixels& view, const ViewSetup& setup,
                                   const std::function<bool(const glm::dvec3&)>& select, double near = 0.0,
-                                  double far = 0.0 /* 0: level 0's reach */) {
+                                  double far = 0.0 /* 0: level 0's reach */, uint32_t stride = 5) {
     if (far <= 0.0) far = setup.cascades.first_distance;
     const sun::SunFrame sun = sun::make_sun_frame(setup.elevation, setup.azimuth);
     reference::ReferenceScene ref(s);
@@ -88,9 +88,8 @@ Comparison compare_with_reference(const scene::Scene& s, const ViewPixels& view,
     second.seed = 2;
     Comparison c;
     double err2 = 0, split2 = 0;
-    constexpr uint32_t kStride = 5; // every 5th pixel of every 5th row
-    for (size_t i = 0; i < view.v.size(); ++i) {
-        if ((i % view.width) % kStride != 0 || (i / view.width) % kStride != 0 || !view.surface(i)) continue;
+    for (size_t i = 0; i < view.v.size(); ++i) { // every stride-th pixel of every stride-th row
+        if ((i % view.width) % stride != 0 || (i / view.width) % stride != 0 || !view.surface(i)) continue;
         const glm::dvec3 p = view.position(i);
         const double distance = glm::length(p - setup.camera.position);
         if (distance < near || distance > far || !select(p)) continue;
@@ -189,6 +188,36 @@ TEST_F(GpuTest, GroundInAnInstancedForestOfCardBuiltOaksMatchesTheReference) {
     print("the same, 14-40 m", far);
     ASSERT_GT(far.pixels, 500u);
     EXPECT_LT(far.rmse, 0.03);
+}
+
+TEST_F(GpuTest, FarForestFloorIsAsDarkAsTheReferenceOnAverage) {
+    // 4 900 instanced card-built oaks over 700 m, looking level from eye height near the
+    // centre: the ground 100-300 m away lies past the last level (100 m), where the far field
+    // gives the canopy's mean transmittance along the sun ray. The reference traces every
+    // instance through the cards' alpha.
+    const scene::Scene s = scene::builtin_scene("forest:4900,700");
+    ViewSetup setup = in_the_shade_of(s);
+    const glm::dvec3 eye = setup.camera.position;
+    const glm::dvec3 ahead =
+        glm::normalize(glm::dvec3(setup.camera.target.x - eye.x, 0.0, setup.camera.target.z - eye.z));
+    setup.camera.target = eye + 20.0 * ahead - glm::dvec3(0.0, 0.5, 0.0);
+    const ViewPixels view = render_view(*ctx, s, setup);
+    const Comparison mid = compare_with_reference(s, view, setup, on_ground, 40.0, 100.0);
+    print("forest floor 40-100 m from the eye (the last levels)", mid);
+    // A few rows of pixels above the horizon, between the trunks: every pixel of them.
+    const Comparison far = compare_with_reference(s, view, setup, on_ground, 100.0, 300.0, 1);
+    print("forest floor 100-300 m from the eye (the far field)", far);
+    ASSERT_GT(mid.pixels, 300u);
+    ASSERT_GT(far.pixels, 1000u);
+    EXPECT_LT(far.mean_ref, 0.6) << "the far floor must be in the canopy's shade";
+    EXPECT_NEAR(mid.mean, mid.mean_ref, 0.02) << "bias";
+    EXPECT_NEAR(far.mean, far.mean_ref, 0.02) << "bias";
+
+    // Without the far field that floor is lit as open sky.
+    setup.cascades.far_field_distance = 0.0;
+    const Comparison open = compare_with_reference(s, render_view(*ctx, s, setup), setup, on_ground, 100.0, 300.0, 1);
+    print("the same without the far field", open);
+    EXPECT_GT(open.mean - open.mean_ref, 0.2);
 }
 
 // A 15 degree sun from the south throws a crown's shade 11-40 m north: the gaps are 12-35 m

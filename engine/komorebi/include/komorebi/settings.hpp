@@ -164,9 +164,9 @@ struct DappledSettings {
     /// an unchanged frame. Off only to measure what they save and that they change nothing.
     bool skip_unneeded = true;
     /// Draw crowns of alpha-tested cards thinned where a sun map's texel is coarser than
-    /// their cards (one card in 4^L, 2^L times as big: the same total area; a view's finest
-    /// level always draws every card). Off by default: on a clumped crown it darkens the
-    /// ground by 0.017 and moves 4x4-texel footprints by 0.06 RMS (tests/komorebi/
+    /// their cards (one card in 4^L, grown to hide the sky the crown hides; a view's finest
+    /// level always draws every card). Off by default: on a clumped crown the mean shade
+    /// holds (+0.0025) but 4x4-texel footprints move by 0.07 RMS (tests/komorebi/
     /// card_lod_test.cpp), beyond the 0.01 a level may change.
     bool thin_card_crowns = false;
     bool operator==(const DappledSettings&) const = default;

@@ -102,8 +102,8 @@ DappledFrame DappledLight::declare_far_field(graph::RenderGraph& graph, const Fa
     const MapData& map = graph.add_pass<MapData>(
         "far_field", PassKind::Graphics,
         [&](PassBuilder& b, MapData& d) {
-            d.transmittance =
-                b.color_output(b.create_image("far_transmittance", {ls.width, ls.height, FarFieldPass::kTransmittanceFormat}));
+            d.transmittance = b.color_output(
+                b.create_image("far_transmittance", {ls.width, ls.height, FarFieldPass::kTransmittanceFormat}));
         },
         [this, ls, draws = plan.map.draws.runs](const MapData& d, PassContext& c) {
             far_pass_.record_map(c.cmd(), scene_, draws, ls, c.view(d.transmittance));
@@ -113,18 +113,18 @@ DappledFrame DappledLight::declare_far_field(graph::RenderGraph& graph, const Fa
     struct MeanData {
         ImageHandle transmittance, far_field;
     };
-    frame.visibility = graph
-                           .add_pass<MeanData>(
-                               "far_field.mean", PassKind::Compute,
-                               [&](PassBuilder& b, MeanData& d) {
-                                   d.transmittance = b.sample(map.transmittance, Shader::Compute);
-                                   d.far_field = b.write_storage(target);
-                               },
-                               [this, w, h](const MeanData& d, PassContext& c) {
-                                   far_pass_.record_mean(c.cmd(), c.view(d.transmittance), c.view(d.far_field), w, h,
-                                                         reduce);
-                               })
-                           .far_field;
+    frame.visibility =
+        graph
+            .add_pass<MeanData>(
+                "far_field.mean", PassKind::Compute,
+                [&](PassBuilder& b, MeanData& d) {
+                    d.transmittance = b.sample(map.transmittance, Shader::Compute);
+                    d.far_field = b.write_storage(target);
+                },
+                [this, w, h](const MeanData& d, PassContext& c) {
+                    far_pass_.record_mean(c.cmd(), c.view(d.transmittance), c.view(d.far_field), w, h, reduce);
+                })
+            .far_field;
     return frame;
 }
 

@@ -204,7 +204,9 @@ GpuScene::GpuScene(const vk::Context& ctx, const scene::Scene& scene, glm::dvec3
         }
         if (!side) append_vertices(vertices, mesh, vertex_origin);
         for (uint32_t level = 0; level < draw.lod_count && side; ++level) {
-            const scene::Mesh thinned = level == 0 ? scene::Mesh{} : thinned_cards(mesh, level);
+            const scene::Texture* texture = draw.texture >= 0 ? &scene.textures[size_t(draw.texture)] : nullptr;
+            const scene::Mesh thinned =
+                level == 0 ? scene::Mesh{} : thinned_cards(mesh, level, calibrated_growth(mesh, m, texture, level));
             const scene::Mesh& lod = level == 0 ? mesh : thinned;
             draw.lods[level] = {static_cast<uint32_t>(indices.size()), static_cast<uint32_t>(lod.indices.size()),
                                 static_cast<int32_t>(vertices.size())};

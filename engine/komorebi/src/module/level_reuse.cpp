@@ -38,8 +38,9 @@ void fit(const vk::Context& ctx, vk::Image& image, const LightSpace& ls, VkForma
 graph::ImageHandle LevelReuse::write_far_field(graph::RenderGraph& graph, uint32_t width, uint32_t height,
                                                const DappledFrame& frame) {
     if (!(far_field_.handle() && far_field_.desc().width == width && far_field_.desc().height == height))
-        far_field_ = vk::Image(ctx_, {width, height, FarFieldPass::kFormat,
-                                      VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_STORAGE_BIT, 1, "komorebi.far_field"});
+        far_field_ =
+            vk::Image(ctx_, {width, height, FarFieldPass::kFormat,
+                             VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_STORAGE_BIT, 1, "komorebi.far_field"});
     far_frame_ = frame;
     return import(graph, far_field_, kOverwritten);
 }

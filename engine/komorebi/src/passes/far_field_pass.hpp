@@ -24,8 +24,8 @@ class FarFieldPass {
 
     /// Draws `draws` at rest along ls's L into `transmittance` (COLOR_ATTACHMENT_OPTIMAL, the
     /// light space's size), cleared to T = 1.
-    void record_map(VkCommandBuffer cmd, const GpuScene& scene, const std::vector<DrawRun>& draws,
-                    const LightSpace& ls, VkImageView transmittance) const;
+    void record_map(VkCommandBuffer cmd, const GpuScene& scene, const std::vector<DrawRun>& draws, const LightSpace& ls,
+                    VkImageView transmittance) const;
 
     /// `transmittance` in SHADER_READ_ONLY_OPTIMAL, `far_field` (width x height) in GENERAL:
     /// each texel the mean T of its `reduce` x `reduce` block.

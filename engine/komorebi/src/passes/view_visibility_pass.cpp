@@ -66,8 +66,8 @@ ViewVisibilityPass::ViewVisibilityPass(const vk::Context& ctx, double sun_radius
         ctx, no_positions_, one,
         {VK_IMAGE_LAYOUT_GENERAL, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT});
     for (uint32_t i = 0; i < kFramesInFlight; ++i)
-        levels_[i] = vk::Buffer(ctx, {(kMaxLevels + 1) * sizeof(CascadeLevelGpu), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, true,
-                                      "view_visibility.levels" + std::to_string(i)});
+        levels_[i] = vk::Buffer(ctx, {(kMaxLevels + 1) * sizeof(CascadeLevelGpu), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT,
+                                      true, "view_visibility.levels" + std::to_string(i)});
 }
 
 glm::vec4 ViewVisibilityPass::slab_constants(const DappledFrame& f) {

@@ -159,8 +159,8 @@ LevelPlan plan_sun_map(const DappledSettings& s, const sun::Shape& shape, const 
 
     // Without skip_unneeded, every casting copy, culled or not.
     plan.draws = limits.coarsest_detail ? far_casters(scene, frame.ls)
-                 : s.skip_unneeded          ? visible_casters(scene, frame.ls, limits.thin_cards && s.thin_card_crowns)
-                                            : every_caster(scene);
+                 : s.skip_unneeded      ? visible_casters(scene, frame.ls, limits.thin_cards && s.thin_card_crowns)
+                                        : every_caster(scene);
     frame.casters_drawn = static_cast<uint32_t>(plan.draws.instances);
     frame.triangles_drawn = plan.draws.triangles;
     for (const SceneSummary::Mesh& m : scene.meshes)
@@ -232,8 +232,8 @@ bool shadows_past(const SceneSummary& scene, const GroundRect& last, const glm::
 
 /// The far field's plan: its window centred on the camera (snapped), reused when the one
 /// kept was made from the same settings.
-void plan_far_field(FramePlan& out, const DappledSettings& settings, const ViewPlanInput& view,
-                    const sun::Shape& shape, const SceneSummary& scene, const glm::dvec3& toward_sun) {
+void plan_far_field(FramePlan& out, const DappledSettings& settings, const ViewPlanInput& view, const sun::Shape& shape,
+                    const SceneSummary& scene, const glm::dvec3& toward_sun) {
     const double reach = view.cascades.far_field_distance;
     // The last level holds what the view sees to max_distance, fading out over its blend band.
     const double near = 0.9 * view.cascades.max_distance;
