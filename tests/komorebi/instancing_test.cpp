@@ -5,8 +5,11 @@
 #include "gpu_test.hpp"
 #include "ground_harness.hpp"
 #include "komorebi/base/error.hpp"
+#include "komorebi/komorebi.hpp"
 #include "komorebi/reference/reference.hpp"
 #include "komorebi/scene/procedural.hpp"
+#include "komorebi/vk/resources.hpp"
+#include "komorebi/vk/transfer.hpp"
 
 #include <glm/gtc/matrix_transform.hpp>
 #include <gtest/gtest.h>
@@ -42,6 +45,17 @@ test::GroundRequest under_the_plates(uint32_t width, uint32_t height) {
     q.width = width;
     q.height = height;
     return q;
+}
+
+/// The renderer's request for `q`'s ground map.
+HeadlessRequest ground_request(const test::GroundRequest& q) {
+    HeadlessRequest r;
+    r.settings.sun_elevation_deg = q.elevation;
+    r.settings.sun_azimuth_deg = q.azimuth;
+    r.settings.receivers = q.rect;
+    r.settings.ground_texel = q.rect.width() / q.width;
+    r.ground_width = q.width, r.ground_height = q.height;
+    return r;
 }
 
 struct Difference {
@@ -170,12 +184,7 @@ TEST_F(GpuTest, SetInstancesMovesTheCopiesAsANewSceneWould) {
 
     const glm::dvec3 origin(0.0);
     HeadlessRenderer renderer(*ctx, before, sun::Shape::create(q.shape), origin);
-    HeadlessRequest r;
-    r.settings.sun_elevation_deg = q.elevation;
-    r.settings.sun_azimuth_deg = q.azimuth;
-    r.settings.receivers = q.rect;
-    r.settings.ground_texel = q.rect.width() / q.width;
-    r.ground_width = q.width, r.ground_height = q.height;
+    const HeadlessRequest r = ground_request(q);
     const FloatImage old = renderer.run(r).ground;
     renderer.module().set_instances(0, moved);
     const FloatImage updated = renderer.run(r).ground;
@@ -192,4 +201,49 @@ TEST_F(GpuTest, SetInstancesMovesTheCopiesAsANewSceneWould) {
     };
     fails_with(0, std::span(moved).first(2), "has 3 copies, not 2");
     fails_with(7, moved, "out of range");
+}
+
+TEST_F(GpuTest, HostInstanceBufferDrawsTheCopiesAsTheModulesOwnWould) {
+    // The host keeps its copies in a buffer of its own (two records of something else first):
+    // the module draws them from there, culls by the bounds it is handed, and the ground is
+    // the one a new scene with those copies gives.
+    const scene::Scene before = three_plates();
+    scene::Scene after = before;
+    std::vector<scene::Instance> moved = after.meshes[0].instances;
+    moved[1].rows[2].w += 0.75f;
+    after.meshes[0].instances = moved;
+    const test::GroundRequest q = under_the_plates(192, 96);
+    const FloatImage fresh = test::render_ground(*ctx, after, q);
+
+    HeadlessRenderer renderer(*ctx, before, sun::Shape::create(q.shape), glm::dvec3(0.0));
+    Module& module = renderer.module();
+    std::vector<InstanceGpu> records(2); // the host's other data
+    std::vector<scene::Bounds> bounds;
+    for (const scene::Instance& at : moved) {
+        records.push_back(module.instance_record(at));
+        bounds.push_back(at.apply(before.meshes[0].local_bounds()));
+    }
+    const VkDeviceSize bytes = records.size() * sizeof(InstanceGpu);
+    vk::Buffer host(
+        *ctx, {bytes, VK_BUFFER_USAGE_VERTEX_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT, false, "host.instances"});
+    vk::upload_buffer(*ctx, host, records.data(), bytes);
+    module.use_host_instances(0, {host.handle(), 2 * sizeof(InstanceGpu), bounds});
+
+    const HeadlessRequest r = ground_request(q);
+    const HeadlessResult drawn = renderer.run(r);
+    EXPECT_EQ(drawn.last_frame.casters_drawn, 3u);
+    // The host's order, not the module's Morton order: the sums add in another order.
+    EXPECT_LT(difference(drawn.ground, fresh).max, 1e-4);
+
+    const auto fails_with = [&](auto call, const char* want) {
+        try {
+            call();
+            ADD_FAILURE() << "no error for " << want;
+        } catch (const InputError& e) {
+            EXPECT_NE(std::string(e.what()).find(want), std::string::npos) << e.what();
+        }
+    };
+    fails_with([&] { module.use_host_instances(0, {VK_NULL_HANDLE, 0, bounds}); }, "null");
+    fails_with([&] { module.use_host_instances(7, {host.handle(), 0, bounds}); }, "out of range");
+    fails_with([&] { module.set_instances(0, moved); }, "host's instance buffer");
 }

@@ -52,12 +52,12 @@ TEST(CardLods, ThinnedLevelsKeepTheCrownsAreaAndNest) {
 }
 
 TEST(CardLods, CalibratedGrowthHidesWhatFullDetailHides) {
-    // Separate opaque cards (a 32 x 32 grid of 0.1 m squares 0.8 m apart, facing up): nothing
+    // Separate opaque cards (a 16 x 16 grid of 0.1 m squares 0.8 m apart, facing up): nothing
     // overlaps at any level, so the growth that keeps the hidden area is the one that keeps
     // the total area, 2^level (up to the share of cards a level keeps).
     scene::Mesh grid;
-    for (int i = 0; i < 32 * 32; ++i) {
-        const glm::vec3 c(0.8f * float(i % 32), 2.0f, 0.8f * float(i / 32));
+    for (int i = 0; i < 16 * 16; ++i) {
+        const glm::vec3 c(0.8f * float(i % 16), 2.0f, 0.8f * float(i / 16));
         const uint32_t base = uint32_t(grid.positions.size());
         for (glm::vec2 corner : {glm::vec2(-1, -1), glm::vec2(1, -1), glm::vec2(1, 1), glm::vec2(-1, 1)})
             grid.positions.push_back(c + 0.05f * glm::vec3(corner.x, 0.0f, corner.y));
@@ -66,10 +66,11 @@ TEST(CardLods, CalibratedGrowthHidesWhatFullDetailHides) {
     }
     scene::Material card;
     card.alpha_mode = scene::AlphaMode::Mask;
-    EXPECT_NEAR(covered_area(grid, card, nullptr, 0, 1.0f), 32 * 32 * 0.01, 0.02 * 32 * 32 * 0.01);
+    EXPECT_NEAR(covered_area(grid, card, nullptr, 0, 1.0f), 16 * 16 * 0.01, 0.02 * 16 * 16 * 0.01);
     for (uint32_t level = 1; level < kCardLods; ++level) {
         const double kept = double(thinned_cards(grid, level, 1.0f).positions.size()) / double(grid.positions.size());
-        EXPECT_NEAR(calibrated_growth(grid, card, nullptr, level), 1.0 / std::sqrt(kept), 0.03 / std::sqrt(kept))
+        const double full = covered_area(grid, card, nullptr, 0, 1.0f);
+        EXPECT_NEAR(calibrated_growth(grid, card, nullptr, level, full), 1.0 / std::sqrt(kept), 0.03 / std::sqrt(kept))
             << level;
     }
 
@@ -82,7 +83,7 @@ TEST(CardLods, CalibratedGrowthHidesWhatFullDetailHides) {
     const scene::Texture* alpha = &oak.textures.at(size_t(m.base_color_texture));
     const double full = covered_area(sprigs, m, alpha, 0, 1.0f);
     for (uint32_t level = 1; level < kCardLods; ++level) {
-        const float grow = calibrated_growth(sprigs, m, alpha, level);
+        const float grow = calibrated_growth(sprigs, m, alpha, level, full);
         EXPECT_LT(grow, float(1u << level)) << "clumped sprigs: less than the area-keeping growth";
         EXPECT_GT(covered_area(sprigs, m, alpha, level, float(1u << level)), 1.05 * full) << level;
         EXPECT_NEAR(covered_area(sprigs, m, alpha, level, grow), full, 0.02 * full) << level;

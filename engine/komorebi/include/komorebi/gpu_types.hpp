@@ -24,6 +24,17 @@ struct LightSpaceGpu {
 };
 static_assert(sizeof(LightSpaceGpu) == 64);
 
+/// shaders/common/caster_instance.glsl: one copy of an instanced caster mesh (vertex binding
+/// 1, per instance; 52 bytes, tightly packed): the rows of its transform (world = M * local),
+/// the translation (w) relative to the module's local origin, and its wind phase in [0, 1).
+/// The layout of a host's own instance buffer (Module::use_host_instances,
+/// Module::instance_record).
+struct InstanceGpu {
+    glm::vec4 rows[3];
+    float wind_phase = 0.0f;
+};
+static_assert(sizeof(InstanceGpu) == 52);
+
 /// shaders/common/cascade_levels.glsl: CascadeLevelGpu (96 bytes), one cascade level as the
 /// per-position evaluator reads it (ViewFrame::shader_levels).
 struct CascadeLevelGpu {

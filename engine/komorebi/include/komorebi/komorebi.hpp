@@ -47,6 +47,7 @@ struct FrameTimings;
 namespace scene {
 struct Scene;
 struct Instance;
+struct Bounds;
 } // namespace scene
 
 /// "0.1.0": the version this library was built as (KOMOREBI_VERSION_STRING).
@@ -185,6 +186,24 @@ class Module {
     /// recomputes V. Throws kmr::InputError for a mesh out of range, one placed once (stored
     /// in world space) or another count of copies.
     void set_instances(size_t mesh, std::span<const scene::Instance> placements);
+    /// A host's own instance buffer for the casters' instanced mesh `mesh` (an engine keeps
+    /// one): the module draws its copies from `buffer` (VERTEX_BUFFER usage; InstanceGpu
+    /// records from `offset`, instance_record makes one) instead of its own. `bounds` are the
+    /// copies' world bounds at rest, in the buffer's order, which the module culls by.
+    struct HostInstances {
+        VkBuffer buffer = VK_NULL_HANDLE;
+        VkDeviceSize offset = 0;
+        std::span<const scene::Bounds> bounds;
+    };
+    /// Draws mesh `mesh`'s copies from `instances` from the next frame on. The host keeps the
+    /// buffer alive while frames draw it, makes its writes visible to vertex input before it
+    /// submits one, and calls again when the copies move (their bounds) or their count
+    /// changes. Waits for the queue first and recomputes V. Throws kmr::InputError for a mesh
+    /// out of range or placed once (stored in world space), a null buffer or no bounds.
+    void use_host_instances(size_t mesh, const HostInstances& instances);
+    /// `placement` as a host's instance buffer holds it: its rows relative to the module's
+    /// local origin and the wind phase the module would give it.
+    InstanceGpu instance_record(const scene::Instance& placement) const;
     /// Forgets the kept visibility, so the next frame recomputes it even if nothing changed.
     void invalidate();
 

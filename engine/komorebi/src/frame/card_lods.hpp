@@ -14,6 +14,7 @@
 
 #include "komorebi/scene/scene.hpp"
 
+#include <array>
 #include <cstdint>
 #include <optional>
 
@@ -37,10 +38,16 @@ scene::Mesh thinned_cards(const scene::Mesh& mesh, uint32_t level, float grow);
 double covered_area(const scene::Mesh& mesh, const scene::Material& material, const scene::Texture* texture,
                     uint32_t level, float grow);
 
-/// The growth of the cards kept at `level` that hides the area full detail hides
-/// (covered_area, by bisection; 2^level for a crown without clumping).
+/// The growth of the cards kept at `level` that hides `full_area`, the area full detail
+/// hides (covered_area at level 0), to 0.5 %; 2^level for a crown without clumping.
 float calibrated_growth(const scene::Mesh& mesh, const scene::Material& material, const scene::Texture* texture,
-                        uint32_t level);
+                        uint32_t level, double full_area);
+
+/// Every level's calibrated growth of `mesh`'s cards ([0] = 1). Remembered for the process
+/// by the crown's content (its cards, material and texture), so uploading the same trees
+/// again (set_casters, another module, a test's next scene) does not measure them again.
+std::array<float, kCardLods> calibrated_growths(const scene::Mesh& mesh, const scene::Material& material,
+                                                const scene::Texture* texture);
 
 /// The coarsest level whose cards stay at most `texels_per_card` footprints wide when a
 /// footprint (a texel, a pixel) is `footprint` metres and a full-detail card `side` metres.

@@ -86,14 +86,14 @@ void append_vertices(std::vector<GpuVertex>& out, const scene::Mesh& mesh, glm::
     }
 }
 
+} // namespace
+
 GpuInstance gpu_instance(const scene::Instance& at, glm::dvec3 origin) {
     GpuInstance g{{at.rows[0], at.rows[1], at.rows[2]}, instance_wind_phase(glm::dvec3(at.translation()))};
     for (int r = 0; r < 3; ++r)
         g.rows[r].w = float(double(at.rows[r].w) - origin[r]);
     return g;
 }
-
-} // namespace
 
 std::vector<VkVertexInputBindingDescription> caster_vertex_bindings() {
     return {{0, sizeof(GpuVertex), VK_VERTEX_INPUT_RATE_VERTEX},
@@ -203,10 +203,11 @@ GpuScene::GpuScene(const vk::Context& ctx, const scene::Scene& scene, glm::dvec3
             }
         }
         if (!side) append_vertices(vertices, mesh, vertex_origin);
+        std::array<float, kCardLods> growths{}; // the thinned levels' calibrated growths
         for (uint32_t level = 0; level < draw.lod_count && side; ++level) {
             const scene::Texture* texture = draw.texture >= 0 ? &scene.textures[size_t(draw.texture)] : nullptr;
-            const scene::Mesh thinned =
-                level == 0 ? scene::Mesh{} : thinned_cards(mesh, level, calibrated_growth(mesh, m, texture, level));
+            if (level == 1) growths = calibrated_growths(mesh, m, texture);
+            const scene::Mesh thinned = level == 0 ? scene::Mesh{} : thinned_cards(mesh, level, growths[level]);
             const scene::Mesh& lod = level == 0 ? mesh : thinned;
             draw.lods[level] = {static_cast<uint32_t>(indices.size()), static_cast<uint32_t>(lod.indices.size()),
                                 static_cast<int32_t>(vertices.size())};
@@ -259,16 +260,52 @@ GpuScene::GpuScene(const vk::Context& ctx, const scene::Scene& scene, glm::dvec3
     sampler_ = vk::UniqueSampler(ctx.device(), sampler);
 }
 
-void GpuScene::set_instances(size_t mesh, std::span<const scene::Instance> placements) {
-    const std::string what = "set_instances: mesh " + std::to_string(mesh);
+size_t GpuScene::instanced_draw(size_t mesh, const std::string& what) const {
     if (mesh >= draw_of_mesh_.size())
         throw InputError(what + " is out of range (the scene has " + std::to_string(draw_of_mesh_.size()) + " meshes)");
     if (draw_of_mesh_[mesh] < 0) throw InputError(what + " has no triangles");
     const auto d = size_t(draw_of_mesh_[mesh]);
+    if (summary_.meshes[d].instances.empty())
+        throw InputError(what + " is placed once (stored in world space): give it instances in set_casters");
+    return d;
+}
+
+void GpuScene::update_caster_bounds() {
+    caster_bounds_ = {};
+    for (const GpuDraw& g : draws_)
+        if (g.casts) caster_bounds_.extend(g.bounds);
+    summary_.casters = caster_bounds_;
+}
+
+void GpuScene::use_host_instances(size_t mesh, VkBuffer buffer, VkDeviceSize offset,
+                                  std::span<const scene::Bounds> bounds) {
+    const std::string what = "use_host_instances: mesh " + std::to_string(mesh);
+    const size_t d = instanced_draw(mesh, what);
+    if (buffer == VK_NULL_HANDLE) throw InputError(what + ": the instance buffer is null");
+    if (bounds.empty())
+        throw InputError(what + ": no copies (a mesh drawn nowhere: give it no instances in set_casters)");
     GpuDraw& draw = draws_[d];
     SceneSummary::Mesh& summary = summary_.meshes[d];
-    if (summary.instances.empty())
-        throw InputError(what + " is placed once (stored in world space): give it instances in set_casters");
+    draw.host_instances = buffer;
+    draw.host_offset = offset;
+    draw.first_instance = summary.first_instance = 0;
+    draw.instance_count = uint32_t(bounds.size());
+    summary.instances.assign(bounds.begin(), bounds.end());
+    draw.bounds = {};
+    for (const scene::Bounds& b : bounds)
+        draw.bounds.extend(b);
+    summary.bounds = draw.bounds;
+    all_draws_[d] = {uint32_t(d), 0, draw.instance_count};
+    update_caster_bounds();
+}
+
+void GpuScene::set_instances(size_t mesh, std::span<const scene::Instance> placements) {
+    const std::string what = "set_instances: mesh " + std::to_string(mesh);
+    const size_t d = instanced_draw(mesh, what);
+    GpuDraw& draw = draws_[d];
+    SceneSummary::Mesh& summary = summary_.meshes[d];
+    if (draw.host_instances != VK_NULL_HANDLE)
+        throw InputError(what + " draws from the host's instance buffer: update that, then use_host_instances");
     if (placements.size() != draw.instance_count)
         throw InputError(what + " has " + std::to_string(draw.instance_count) + " copies, not " +
                          std::to_string(placements.size()));
@@ -284,10 +321,7 @@ void GpuScene::set_instances(size_t mesh, std::span<const scene::Instance> place
     summary.bounds = draw.bounds;
     vk::upload_buffer(ctx_, instances_, rows.data(), rows.size() * sizeof(GpuInstance),
                       draw.first_instance * sizeof(GpuInstance));
-    caster_bounds_ = {};
-    for (const GpuDraw& g : draws_)
-        if (g.casts) caster_bounds_.extend(g.bounds);
-    summary_.casters = caster_bounds_;
+    update_caster_bounds();
 }
 
 VkImageView GpuScene::texture_view(int32_t index) const {

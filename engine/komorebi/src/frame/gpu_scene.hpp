@@ -6,6 +6,7 @@
 // space, its instances' translations relative to the origin.
 
 #include "frame/card_lods.hpp"
+#include "komorebi/gpu_types.hpp"
 #include "komorebi/scene/scene.hpp"
 #include "komorebi/vk/resources.hpp"
 #include "plan/scene_summary.hpp"
@@ -29,13 +30,11 @@ struct GpuVertex {
 static_assert(sizeof(GpuVertex) == 56);
 
 /// One placement as shaders/common/caster_instance.glsl reads it (vertex binding 1, per
-/// instance, locations 5-8): the rows of world = M * local, translation relative to
-/// GpuScene::origin, and the copy's wind phase.
-struct GpuInstance {
-    glm::vec4 rows[3];
-    float wind_phase = 0.0f; ///< instance_wind_phase(); 0 for a mesh placed once
-};
-static_assert(sizeof(GpuInstance) == 52);
+/// instance, locations 5-8); wind_phase is instance_wind_phase(), 0 for a mesh placed once.
+using GpuInstance = InstanceGpu;
+
+/// `at` as the instance buffer holds it, its translation relative to `origin`.
+GpuInstance gpu_instance(const scene::Instance& at, glm::dvec3 origin);
 
 /// A copy's wind phase in [0, 1) from its world translation, so that copies standing
 /// anywhere in a forest do not sway in step (a Weyl mix of x and z, in double: the same
@@ -71,8 +70,12 @@ struct GpuLod {
 struct GpuDraw {
     std::array<GpuLod, kCardLods> lods; ///< [0] the mesh itself; a card mesh's thinned levels after it
     uint32_t lod_count = 1;
-    uint32_t first_instance = 0; ///< in GpuScene::instances()
+    uint32_t first_instance = 0; ///< in GpuScene::instances(), or in host_instances
     uint32_t instance_count = 1;
+    /// A host's own instance buffer this draw's copies come from (use_host_instances), bound
+    /// at host_offset; VK_NULL_HANDLE: GpuScene::instances().
+    VkBuffer host_instances = VK_NULL_HANDLE;
+    VkDeviceSize host_offset = 0;
     int32_t texture = -1; ///< index into GpuScene::textures, -1 = none
     GpuMaterial material;
     bool casts = true;
@@ -99,6 +102,10 @@ class GpuScene {
     /// frames that still draw the old ones. Throws kmr::InputError for a mesh out of range,
     /// one placed once (stored in world space) or another count.
     void set_instances(size_t mesh, std::span<const scene::Instance> placements);
+    /// Draws mesh `mesh`'s copies from the host's `buffer` (GpuInstance records from `offset`,
+    /// as many as `bounds`, each copy's world bounds at rest, which culling reads). Throws
+    /// kmr::InputError for a mesh out of range or placed once, or a null buffer.
+    void use_host_instances(size_t mesh, VkBuffer buffer, VkDeviceSize offset, std::span<const scene::Bounds> bounds);
     /// Bytes of device memory its buffers and textures hold.
     VkDeviceSize device_bytes() const { return device_bytes_; }
     /// Texture views; white_texture() stands in for untextured draws.
@@ -111,6 +118,11 @@ class GpuScene {
     const SceneSummary& summary() const { return summary_; }
 
   private:
+    /// The draw of scene mesh `mesh` for `what`, instanced (throws kmr::InputError otherwise).
+    size_t instanced_draw(size_t mesh, const std::string& what) const;
+    /// The casters' bounds and the summary's, after a draw's copies changed.
+    void update_caster_bounds();
+
     const vk::Context& ctx_;
     glm::dvec3 origin_;
     scene::Bounds area_;                ///< the scene's bounds at upload (the Morton grid)

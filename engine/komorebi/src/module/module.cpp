@@ -131,6 +131,17 @@ void Module::set_instances(size_t mesh, std::span<const scene::Instance> placeme
     invalidate();
 }
 
+void Module::use_host_instances(size_t mesh, const HostInstances& instances) {
+    Impl& m = *impl_;
+    vkQueueWaitIdle(m.ctx.queue()); // frames in flight may still draw the old copies
+    m.scene->use_host_instances(mesh, instances.buffer, instances.offset, instances.bounds);
+    invalidate();
+}
+
+InstanceGpu Module::instance_record(const scene::Instance& placement) const {
+    return gpu_instance(placement, impl_->origin);
+}
+
 void Module::invalidate() {
     impl_->forget();
 }

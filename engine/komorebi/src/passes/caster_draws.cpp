@@ -23,6 +23,8 @@ void draw_casters(const vk::Context& ctx, VkCommandBuffer cmd, const GpuScene& s
     const VkDeviceSize offsets[2] = {0, 0};
     const VkBuffer buffers[2] = {scene.vertices().handle(), scene.instances().handle()};
     vkCmdBindVertexBuffers(cmd, 0, 2, buffers, offsets);
+    VkBuffer bound = buffers[1]; // binding 1: the scene's instances, or a host's for its meshes
+    VkDeviceSize bound_offset = 0;
     vkCmdBindIndexBuffer(cmd, scene.indices().handle(), 0, VK_INDEX_TYPE_UINT32);
     std::vector<VkWriteDescriptorSet> writes(1 + extra_writes.size());
     std::copy(extra_writes.begin(), extra_writes.end(), writes.begin() + 1);
@@ -38,6 +40,12 @@ void draw_casters(const vk::Context& ctx, VkCommandBuffer cmd, const GpuScene& s
         w.pImageInfo = &image;
         ctx.push_descriptors(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline.layout.get(), 0, writes);
         push(draw);
+        const VkBuffer instances = draw.host_instances ? draw.host_instances : buffers[1];
+        const VkDeviceSize offset = draw.host_instances ? draw.host_offset : 0;
+        if (instances != bound || offset != bound_offset) {
+            vkCmdBindVertexBuffers(cmd, 1, 1, &instances, &offset);
+            bound = instances, bound_offset = offset;
+        }
         for (const uint32_t mesh = runs[r].draw;; ++r) {
             const GpuLod& lod = draw.lods[runs[r].lod];
             vkCmdDrawIndexed(cmd, lod.index_count, runs[r].instance_count, lod.first_index, lod.vertex_offset,
