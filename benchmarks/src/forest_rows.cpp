@@ -36,6 +36,8 @@ ForestRow run_one(const std::string& render, const std::string& out, const std::
         const double instances = counts["instances"].get<double>(), triangles = counts["triangles"].get<double>();
         if (consumer == "view")
             r.view_instances = instances, r.view_triangles = triangles;
+        else if (consumer == "far_field")
+            r.far_instances = instances;
         else
             r.level_instances += instances, r.level_triangles += triangles;
     }
@@ -60,11 +62,11 @@ std::vector<ForestRow> run_forest_rows(const std::string& render, const std::str
 void write_forest_csv(const std::string& path, const std::vector<ForestRow>& rows) {
     std::ofstream out(path);
     out << "scene,trees,side_m,frame_ms_median,startup_s,peak_rss_mib,device_mib,view_instances,view_triangles,"
-           "level_instances,level_triangles\n";
+           "level_instances,level_triangles,far_instances\n";
     for (const ForestRow& r : rows)
         out << "\"" << r.scene << "\"," << r.trees << "," << r.side_m << "," << r.frame_ms << "," << r.startup_s << ","
             << r.peak_rss_mib << "," << r.device_mib << "," << r.view_instances << "," << r.view_triangles << ","
-            << r.level_instances << "," << r.level_triangles << "\n";
+            << r.level_instances << "," << r.level_triangles << "," << r.far_instances << "\n";
 }
 
 nlohmann::json forest_json(const std::vector<ForestRow>& rows) {
@@ -80,7 +82,8 @@ nlohmann::json forest_json(const std::vector<ForestRow>& rows) {
                      {"view_instances", r.view_instances},
                      {"view_triangles", r.view_triangles},
                      {"level_instances", r.level_instances},
-                     {"level_triangles", r.level_triangles}});
+                     {"level_triangles", r.level_triangles},
+                     {"far_instances", r.far_instances}});
     return a;
 }
 

@@ -19,6 +19,7 @@ struct ForestRow {
     double device_mib = 0;                          ///< the allocator's own peak count
     double view_triangles = 0, level_triangles = 0; ///< drawn after culling: by each view pass, by all levels
     double view_instances = 0, level_instances = 0;
+    double far_instances = 0; ///< drawn into the far field (0: none, or the kept one)
 };
 
 /// Runs the garden and each forest size (quick: 1 and 100 trees) with `render`
