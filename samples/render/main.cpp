@@ -163,8 +163,10 @@ int run(int argc, char** argv) {
                      far.ls.height, far.ls.texel * 1e3,
                      far.skipped.empty() ? (std::to_string(far.casters_drawn) + " instances drawn").c_str()
                                          : far.skipped.c_str());
-    std::fprintf(stderr, "transient memory %.1f MiB with aliasing (%.1f MiB without)\n",
-                 double(result.transient_bytes) / (1 << 20), double(result.transient_bytes_unaliased) / (1 << 20));
+    std::fprintf(stderr,
+                 "transient memory %.1f MiB with aliasing (%.1f MiB without, %.1f MiB live at the busiest pass)\n",
+                 double(result.transient_bytes) / (1 << 20), double(result.transient_bytes_unaliased) / (1 << 20),
+                 double(result.transient_bytes_live) / (1 << 20));
     const double device_mib = double(vk::memory_allocation_counts().peak_bytes) / (1 << 20);
     rusage usage{};
     getrusage(RUSAGE_SELF, &usage);

@@ -318,3 +318,41 @@ TEST(GraphAliasing, RandomGraphsNeverAliasLiveResources) {
         if (HasFailure()) return;
     }
 }
+
+TEST(GraphAliasing, ALargerTransientGrowsAFreeBlockInsteadOfTakingANewOne) {
+    // small (64 x 64) then, after it ends, big (128 x 128): one block grown to big's size, not
+    // two; the busiest pass holds big alone, so that is also the floor.
+    RenderGraph g;
+    ImageHandle small, big, out;
+    g.add_pass(
+        "a", PassKind::Compute, [&](PassBuilder& b) { small = b.write_storage(b.create_image("small", kColor)); },
+        no_op);
+    g.add_pass(
+        "b", PassKind::Compute,
+        [&](PassBuilder& b) {
+            b.sample(small, Shader::Compute);
+            out = b.write_storage(b.create_image("out", kMask));
+        },
+        no_op);
+    g.add_pass(
+        "c", PassKind::Compute,
+        [&](PassBuilder& b) {
+            big = b.write_storage(b.create_image("big", {128, 128, kColor.format}));
+        },
+        no_op);
+    g.add_pass(
+        "d", PassKind::Compute,
+        [&](PassBuilder& b) {
+            b.sample(big, Shader::Compute);
+            out = b.write_storage(out);
+        },
+        no_op);
+    g.mark_output(out);
+    const CompiledGraph c = g.compile(mock_options());
+    const VkDeviceSize small_bytes = 64 * 64 * 8, big_bytes = 128 * 128 * 8, out_bytes = 64 * 64 * 1;
+    EXPECT_EQ(c.resources[c.find_resource("small")].block, c.resources[c.find_resource("big")].block);
+    EXPECT_EQ(c.memory.unaliased_bytes, small_bytes + big_bytes + out_bytes);
+    EXPECT_EQ(c.memory.aliased_bytes, big_bytes + out_bytes);
+    EXPECT_EQ(c.memory.peak_live_bytes, big_bytes + out_bytes);
+    check_aliasing(c);
+}

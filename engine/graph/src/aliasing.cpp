@@ -1,7 +1,9 @@
 // The allocate step: memory requirements of every transient that runs, and memory blocks
-// shared by transients whose lifetimes [first, last] do not overlap. Placement prefers a
-// free block of exactly the right size, then the first free block that is large enough;
-// every member is bound at offset 0, so no offset alignment arises.
+// shared by transients whose lifetimes [first, last] do not overlap. Placement takes the
+// free block that adds the fewest bytes: one large enough (the smallest such), else the
+// largest smaller one grown to fit, else a new block; every member is bound at offset 0,
+// so no offset alignment arises. The bytes live at the busiest pass bound what any
+// placement can reach (MemoryStats::peak_live_bytes).
 
 #include "steps.hpp"
 
@@ -63,15 +65,21 @@ void allocate(CompiledGraph& graph, const CompileOptions& options) {
         CompiledResource& r = graph.resources[index];
         int32_t chosen = -1;
         if (options.alias) {
-            for (int pass = 0; pass < 2 && chosen < 0; ++pass) {
-                for (size_t b = 0; b < graph.blocks.size(); ++b) {
-                    const MemoryBlock& block = graph.blocks[b];
-                    bool size_ok = pass == 0 ? block.size == r.requirements.size : block.size >= r.requirements.size;
-                    if (size_ok && fits(graph, block, r)) {
-                        chosen = int32_t(b);
-                        break;
-                    }
-                }
+            // The free block that adds the fewest bytes (0 for one large enough; the smallest
+            // such wastes least), ties to the earliest.
+            VkDeviceSize best_added = r.requirements.size, best_size = 0;
+            for (size_t b = 0; b < graph.blocks.size(); ++b) {
+                const MemoryBlock& block = graph.blocks[b];
+                if (!fits(graph, block, r)) continue;
+                const VkDeviceSize added = block.size >= r.requirements.size ? 0 : r.requirements.size - block.size;
+                const bool better =
+                    chosen < 0 ? added < best_added
+                               : added < best_added || (added == 0 && best_added == 0 && block.size < best_size);
+                if (better) chosen = int32_t(b), best_added = added, best_size = block.size;
+            }
+            if (chosen >= 0) {
+                MemoryBlock& grown = graph.blocks[size_t(chosen)];
+                grown.size = std::max(grown.size, r.requirements.size);
             }
         }
         if (chosen < 0) {
@@ -89,6 +97,17 @@ void allocate(CompiledGraph& graph, const CompileOptions& options) {
     }
     graph.memory.aliased_bytes = std::accumulate(graph.blocks.begin(), graph.blocks.end(), VkDeviceSize(0),
                                                  [](VkDeviceSize sum, const MemoryBlock& b) { return sum + b.size; });
+    // Bytes live at each pass: +size where a transient starts, -size after it ends.
+    std::vector<std::pair<int32_t, int64_t>> events;
+    for (uint32_t index : transients) {
+        const CompiledResource& r = graph.resources[index];
+        events.push_back({r.first, int64_t(r.requirements.size)});
+        events.push_back({r.last + 1, -int64_t(r.requirements.size)});
+    }
+    std::sort(events.begin(), events.end()); // at one position the ends (negative) come first
+    int64_t live = 0;
+    for (const auto& [position, delta] : events)
+        graph.memory.peak_live_bytes = std::max(graph.memory.peak_live_bytes, VkDeviceSize(live += delta));
 }
 
 } // namespace kmr::graph::steps

@@ -114,7 +114,8 @@ std::string to_text(const CompiledGraph& graph) {
         out << "\n";
     }
     out << "memory: " << graph.blocks.size() << " blocks, " << graph.memory.aliased_bytes << " bytes aliased, "
-        << graph.memory.unaliased_bytes << " without (saved " << graph.memory.saved_bytes() << ")\n";
+        << graph.memory.unaliased_bytes << " without (saved " << graph.memory.saved_bytes() << "), "
+        << graph.memory.peak_live_bytes << " live at the busiest pass\n";
     for (size_t b = 0; b < graph.blocks.size(); ++b) {
         out << "  block " << b << ": " << graph.blocks[b].size << " bytes:";
         for (uint32_t r : graph.blocks[b].resources)

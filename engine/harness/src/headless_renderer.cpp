@@ -188,6 +188,7 @@ HeadlessResult HeadlessRenderer::run(const HeadlessRequest& r) {
             result.traffic = graph::pass_traffic(frame.compiled);
             result.transient_bytes = frame.compiled.memory.aliased_bytes;
             result.transient_bytes_unaliased = frame.compiled.memory.unaliased_bytes;
+            result.transient_bytes_live = frame.compiled.memory.peak_live_bytes;
         }
     }
     result.profile = m.loop.profile();

@@ -102,6 +102,7 @@ struct MemoryBlock {
 struct MemoryStats {
     VkDeviceSize unaliased_bytes = 0; ///< one block per transient
     VkDeviceSize aliased_bytes = 0;   ///< sum of the block sizes
+    VkDeviceSize peak_live_bytes = 0; ///< live at the busiest pass: what no placement can go under
     VkDeviceSize saved_bytes() const { return unaliased_bytes - aliased_bytes; }
 };
 

@@ -68,6 +68,7 @@ struct HeadlessResult {
     std::vector<graph::PassTraffic> traffic; ///< the last frame's bytes per pass (graph::pass_traffic)
     uint64_t transient_bytes = 0;            ///< the last frame's transient memory, aliased
     uint64_t transient_bytes_unaliased = 0;  ///< what it would take without aliasing
+    uint64_t transient_bytes_live = 0;       ///< live at the busiest pass (what aliasing cannot go under)
     DappledFrame last_frame;
     uint64_t view_instances_drawn = 0, view_triangles_drawn = 0; ///< by each view pass (frustum culled)
     TileCounts tiles; ///< with HeadlessRequest::count_tiles, when the frame had kernel.tiles
