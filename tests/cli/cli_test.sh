@@ -63,6 +63,8 @@ expect 2 "camera.*6 or 7" --camera 0,1,0
 expect 2 "view-size" --view-size 0x0
 expect 2 "ground-plane.*on or off" --ground-plane maybe
 expect 2 "cascades.*\[1, 4\]" --cascades 5
+expect 2 "far-field.*>= 0 metres" --far-field -1
+expect 2 "far-field" --far-field nan
 expect 2 "built-in scene 'jungle'.*garden" --scene builtin:jungle
 # Devices.
 expect 0 "llvmpipe" --list-devices
