@@ -68,7 +68,7 @@ TEST_F(GpuTest, ThinningAClumpedCrownKeepsItsMeanShadeNotItsGrain) {
     std::printf("thinned - full over 4x4 texels: bias %+.4f, RMSE %.4f, max %.4f\n", e.bias, e.rmse, e.max);
     // Grown to keep the total card area, the kept cards spread out of the crown's clumps and
     // overlapped less: more shade (measured -0.017). Calibrated, the mean shade holds
-    // (+0.0025), but the grain is coarser (RMS 0.069 over 4 x 4 texels: 16 times fewer, 4
+    // (-0.0025), but the grain is coarser (RMS 0.065 over 4 x 4 texels: 16 times fewer, 4
     // times bigger leaves), beyond the 0.01 a level may change: so the sun maps draw every
     // card by default, and only the far field's mean (FarFieldPlan) takes the coarsest level.
     EXPECT_NEAR(e.bias, 0.0, 0.005);
@@ -106,7 +106,7 @@ TEST_F(GpuTest, AViewsCrownChangingLevelOfDetailChangesItAboutAsMuchAsTheWindDoe
     // threshold for one card in 4 (ViewDetail::kPixelsPerCard): stepping 2 % back thins it.
     // Stepping 2 % moves the foliage's pixels anyway; what the switch adds to that must stay
     // near what the wind's flicker changes between two frames 1/30 s apart, and the crown
-    // must keep its brightness. Measured: the step 0.147 RMS, with the switch 0.163 (0.070
+    // must keep its brightness. Measured: the step 0.147 RMS, with the switch 0.163 (0.069
     // more, in quadrature), the wind 0.054, the mean +0.004. A dithered cross-fade would
     // hide the rest; the switch happens once, the flicker every frame.
     scene::Scene oak = scene::procedural_tree(scene::tree_preset("oak_cards"), 1u);

@@ -166,7 +166,7 @@ struct DappledSettings {
     /// Draw crowns of alpha-tested cards thinned where a sun map's texel is coarser than
     /// their cards (one card in 4^L, grown to hide the sky the crown hides; a view's finest
     /// level always draws every card). Off by default: on a clumped crown the mean shade
-    /// holds (+0.0025) but 4x4-texel footprints move by 0.07 RMS (tests/komorebi/
+    /// holds (-0.0025) but 4x4-texel footprints move by 0.065 RMS (tests/komorebi/
     /// card_lod_test.cpp), beyond the 0.01 a level may change.
     bool thin_card_crowns = false;
     bool operator==(const DappledSettings&) const = default;
