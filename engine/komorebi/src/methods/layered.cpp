@@ -183,15 +183,8 @@ class Layered final : public SunKernelMethod {
     void prepare_raster(const SlabPlan& plan) {
         vk::Pipeline& p = raster_.at(size_t(plan.count));
         if (p.pipeline) return;
-        vk::GraphicsPipelineDesc desc;
-        desc.vertex_shader = "sun_map.vert";
-        desc.fragment_shader = "sun_layers.frag";
-        desc.bindings = {vk::binding(0, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_FRAGMENT_BIT)};
-        desc.push_constant_bytes = sizeof(LayersPush);
-        desc.vertex_bindings = caster_vertex_bindings();
-        desc.vertex_attributes = caster_vertex_attributes();
+        vk::GraphicsPipelineDesc desc = sun_raster_desc("sun_layers.frag", sizeof(LayersPush));
         desc.color_targets.assign(size_t(plan.count), {kSlabFormat, vk::Blend::AddRgbMultiplyA});
-        desc.cull_mode = VK_CULL_MODE_NONE; // both faces of every triangle cast
         p = vk::create_graphics_pipeline(ctx_, desc);
     }
 

@@ -8,6 +8,18 @@ glm::vec4 material_constants(const GpuMaterial& m) {
     return {m.alpha_mode, m.alpha_cutoff, m.base_alpha, m.has_texture};
 }
 
+vk::GraphicsPipelineDesc sun_raster_desc(const char* fragment_shader, uint32_t push_bytes) {
+    vk::GraphicsPipelineDesc desc;
+    desc.vertex_shader = "sun_map.vert";
+    desc.fragment_shader = fragment_shader;
+    desc.bindings = {vk::binding(0, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_FRAGMENT_BIT)};
+    desc.push_constant_bytes = push_bytes;
+    desc.vertex_bindings = caster_vertex_bindings();
+    desc.vertex_attributes = caster_vertex_attributes();
+    desc.cull_mode = VK_CULL_MODE_NONE; // both faces of every triangle cast
+    return desc;
+}
+
 void set_full_viewport(VkCommandBuffer cmd, VkExtent2D extent) {
     VkViewport viewport{0, 0, float(extent.width), float(extent.height), 0, 1};
     VkRect2D scissor{{0, 0}, extent};

@@ -33,6 +33,11 @@ void draw_casters(const vk::Context& ctx, VkCommandBuffer cmd, const GpuScene& s
                   std::span<const DrawRun> runs, std::span<const VkWriteDescriptorSet> extra_writes,
                   const std::function<void(const GpuDraw&)>& push);
 
+/// The pipeline of a sun raster: casters drawn along L by sun_map.vert (both faces cast),
+/// `fragment_shader` with the material's texture at binding 0 and `push_bytes` of push
+/// constants (sun_map.vert's block: light space, wind, material). The caller adds its targets.
+vk::GraphicsPipelineDesc sun_raster_desc(const char* fragment_shader, uint32_t push_bytes);
+
 /// Sets viewport and scissor to the whole of `extent`.
 void set_full_viewport(VkCommandBuffer cmd, VkExtent2D extent);
 

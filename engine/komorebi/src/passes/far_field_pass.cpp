@@ -24,15 +24,8 @@ FarFieldPass::FarFieldPass(const vk::Context& ctx)
       mean_(ctx, "far_field_mean.comp",
             {{"transmittance", vk::Slot::SampledImage}, {"far_field", vk::Slot::StorageImage}}, sizeof(FarMeanPush)),
       sampler_(vk::create_clamped_sampler(ctx, VK_FILTER_NEAREST)) {
-    vk::GraphicsPipelineDesc desc;
-    desc.vertex_shader = "sun_map.vert";
-    desc.fragment_shader = "far_field.frag";
-    desc.bindings = {vk::binding(0, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_FRAGMENT_BIT)};
-    desc.push_constant_bytes = sizeof(FarMapPush);
-    desc.vertex_bindings = caster_vertex_bindings();
-    desc.vertex_attributes = caster_vertex_attributes();
+    vk::GraphicsPipelineDesc desc = sun_raster_desc("far_field.frag", sizeof(FarMapPush));
     desc.color_targets = {{kTransmittanceFormat, vk::Blend::Multiply}};
-    desc.cull_mode = VK_CULL_MODE_NONE; // both faces of every triangle cast
     raster_ = vk::create_graphics_pipeline(ctx, desc);
 }
 

@@ -17,15 +17,8 @@ static_assert(sizeof(SunMapPush) <= 128);
 } // namespace
 
 SunMapPass::SunMapPass(const vk::Context& ctx) : ctx_(ctx) {
-    vk::GraphicsPipelineDesc desc;
-    desc.vertex_shader = "sun_map.vert";
-    desc.fragment_shader = "sun_map.frag";
-    desc.bindings = {vk::binding(0, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_FRAGMENT_BIT)};
-    desc.push_constant_bytes = sizeof(SunMapPush);
-    desc.vertex_bindings = caster_vertex_bindings();
-    desc.vertex_attributes = caster_vertex_attributes();
+    vk::GraphicsPipelineDesc desc = sun_raster_desc("sun_map.frag", sizeof(SunMapPush));
     desc.color_targets = {{kSumsFormat, vk::Blend::AddRgbMultiplyA}, {kNearestFormat, vk::Blend::Max}};
-    desc.cull_mode = VK_CULL_MODE_NONE; // both faces of every triangle cast
     pipeline_ = vk::create_graphics_pipeline(ctx, desc);
 }
 
