@@ -144,6 +144,8 @@ int run(int argc, char** argv) {
         std::fprintf(stderr, "%s: sun map %ux%u, texel %.2f mm, kernel radius up to %.1f texels, method %s (%s)\n",
                      what, f.ls.width, f.ls.height, f.ls.texel * 1e3, f.ls.max_kernel_radius_texels,
                      kernel_method_name(f.method), f.method_reason.c_str());
+        if (!f.off_ground.name.empty())
+            std::fprintf(stderr, "%s: receivers off the ground: %s\n", what, f.off_ground.name.c_str());
         if (f.ls.kernel_capped)
             std::fprintf(stderr,
                          "note: texel coarsened so that no kernel exceeds %.0f texels (low sun: large, soft spots)\n",

@@ -86,7 +86,8 @@ int run_headless(const Options& o) {
     }
     sheet.write((out / "contact_sheet.png").string());
     const DappledFrame& last = renderer.last_frame();
-    const profile::FrameProfile& profile = loop.profile();
+    profile::FrameProfile profile = loop.profile();
+    if (last.active) profile.set_note("level0.off_ground", last.off_ground.name);
     profile.write_json((out / "profile.json").string(), ctx.device_info().name,
                        last.active ? kernel_method_name(last.method) : "none");
     profile.write_chrome_trace((out / "trace.json").string(), ctx.device_info().name);
@@ -95,6 +96,7 @@ int run_headless(const Options& o) {
         std::fprintf(stderr, "last frame: sun %.1f / %.1f deg, sun map %ux%u, texel %.1f mm, method %s (%s)\n",
                      settings.sun.elevation_deg, settings.sun.azimuth_deg, last.ls.width, last.ls.height,
                      last.ls.texel * 1e3, kernel_method_name(last.method), last.method_reason.c_str());
+    if (last.active) std::fprintf(stderr, "last frame: off the ground: %s\n", last.off_ground.name.c_str());
     std::fprintf(stderr, "wrote %u frames, contact_sheet.png, profile.json and trace.json (Perfetto) to %s\n", o.frames,
                  o.out.c_str());
     for (const std::string& name : profile.pass_names())

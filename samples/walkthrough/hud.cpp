@@ -142,6 +142,8 @@ void kernel_panel(WalkSettings& s, const DappledFrame* frame) {
         ImGui::TextWrapped("ran %s (%s); sun map %ux%u, texel %.1f mm, radius <= %.1f texels",
                            kernel_method_name(frame->method), frame->method_reason.c_str(), frame->ls.width,
                            frame->ls.height, frame->ls.texel * 1e3, frame->ls.max_kernel_radius_texels);
+    if (frame && frame->active && !frame->off_ground.name.empty())
+        ImGui::TextWrapped("off the ground: %s", frame->off_ground.name.c_str());
 }
 
 void profiler_panel(const FrameStats& stats) {

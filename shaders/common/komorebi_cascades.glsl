@@ -21,8 +21,9 @@
 // Then komorebi_cascade_visibility(local_position, normal, levels, tan_alpha, pixel) gives V in
 // [0, 1] before n.L (multiply the sun's irradiance by V * sun_scale * max(0, dot(n, L))).
 // Ground receivers (y = 0) read their level's V; any other receiver finds its own distance
-// to the casters above it (a blocker search, then a disk of taps of radius t tan(alpha)), so
-// no receiver shades itself; with the slab bindings, one distance per height slab above it.
+// to the casters above it (a blocker search, then a disk of taps of radius t tan(alpha), the
+// level's taps: CascadeLevelGpu::off_ground; hard: no search, no disk), so no receiver
+// shades itself; with the slab bindings, one distance per height slab above it.
 // A surface facing away from the sun is the caller's to darken (n.L <= 0: the surface itself
 // is in the way; view_visibility.comp writes V = 0 there). docs/design.md#per-pixel-visibility.
 #ifndef KOMOREBI_CASCADES_GLSL
@@ -46,7 +47,8 @@ const float kKomorebiGroundTolerance = 2e-3;
 float komorebi_level_visibility(CascadeLevelGpu lv, sampler2D sun_map, sampler2D nearest, vec3 n, vec3 l,
                                 float tan_alpha, float rotation) {
     if (lv.uniform_visibility >= 0.0) return lv.uniform_visibility;
-    return komorebi_off_ground_visibility(lv.ls, sun_map, nearest, l, n, tan_alpha, rotation);
+    return komorebi_off_ground_visibility(lv.ls, sun_map, nearest, l, n, tan_alpha, rotation, int(lv.off_ground.x),
+                                          int(lv.off_ground.y));
 }
 
 // Whether the position `p` (relative to the local origin) lies on the ground plane, where

@@ -1,13 +1,15 @@
 // V of a receiver off the ground from one sun map: a blocker search for its distance t to the
 // casters above its own plane, then a disk of taps of radius t tan(alpha) (a Vogel spiral)
-// over the transmittance above that plane. komorebi_cascades.glsl runs it per level; slab
-// maps (slab_visibility.glsl) refine it per height slab.
+// over the transmittance above that plane; with no filter taps, the hard shadow at its own
+// height. komorebi_cascades.glsl runs it per level with the level's taps
+// (CascadeLevelGpu::off_ground); slab maps (slab_visibility.glsl) refine it per height slab.
 #ifndef KOMOREBI_OFF_GROUND_VISIBILITY_GLSL
 #define KOMOREBI_OFF_GROUND_VISIBILITY_GLSL
 
 #include "komorebi/limits.h"
 #include "light_space.glsl"
 
+// The slabs' taps (slab_visibility.glsl) and a level's by default (kmr::OffGroundKernel).
 const int kKomorebiSearchTaps = 16;
 const int kKomorebiKernelTaps = 64;
 
@@ -55,20 +57,22 @@ float komorebi_transmittance_above(sampler2D sun_map, sampler2D nearest, vec2 t,
 }
 
 // V of a receiver off the ground at light coordinates l (lateral a, b and depth d) with
-// unit normal n (either side).
+// unit normal n (either side): `search_taps` taps find its distance, `kernel_taps` filter
+// (0: the hard shadow at its own position, no search).
 float komorebi_off_ground_visibility(LightSpaceGpu ls, sampler2D sun_map, sampler2D nearest, vec3 l, vec3 normal,
-                                     float tan_alpha, float rotation) {
+                                     float tan_alpha, float rotation, int search_taps, int kernel_taps) {
     vec2 centre = light_to_texel(ls, l.xy);
     vec2 size = ls.map.xy;
     float d = l.z - ls.map.z;
     float texel = ls.L_texel.w;
     float bias = 1.5 * texel + 0.01; // metres along L: the receiver's own surface
     vec2 gradient = komorebi_plane_gradient(ls, normal);
+    if (kernel_taps == 0) return komorebi_transmittance_above(sun_map, nearest, centre, size, centre, d + bias, gradient);
     float search = clamp((ls.map.w - d) * tan_alpha / texel, 1.0, float(KOMOREBI_MAX_KERNEL_RADIUS));
 
     float blockers = 0.0, depth_sum = 0.0;
-    for (int i = 0; i < kKomorebiSearchTaps; ++i) {
-        ivec2 tap = komorebi_texel_at(centre + komorebi_vogel(i, kKomorebiSearchTaps, rotation) * search, size);
+    for (int i = 0; i < search_taps; ++i) {
+        ivec2 tap = komorebi_texel_at(centre + komorebi_vogel(i, search_taps, rotation) * search, size);
         float d_tap = d + dot(gradient, vec2(tap) + 0.5 - centre); // the receiver's plane there
         vec2 extremes = texelFetch(nearest, tap, 0).rg;
         if (extremes.x <= d_tap + bias) continue; // nothing above the receiver on this ray
@@ -92,11 +96,11 @@ float komorebi_off_ground_visibility(LightSpaceGpu ls, sampler2D sun_map, sample
     float radius = t * tan_alpha / texel;
     if (radius < 0.5) return komorebi_transmittance_above(sun_map, nearest, centre, size, centre, d + bias, gradient);
     float sum = 0.0;
-    for (int i = 0; i < kKomorebiKernelTaps; ++i)
+    for (int i = 0; i < kernel_taps; ++i)
         sum += komorebi_transmittance_above(sun_map, nearest,
-                                            centre + komorebi_vogel(i, kKomorebiKernelTaps, rotation) * radius, size,
-                                            centre, d + bias, gradient);
-    return sum / float(kKomorebiKernelTaps);
+                                            centre + komorebi_vogel(i, kernel_taps, rotation) * radius, size, centre,
+                                            d + bias, gradient);
+    return sum / float(kernel_taps);
 }
 
 #endif

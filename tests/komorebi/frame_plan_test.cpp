@@ -75,6 +75,44 @@ TEST(FramePlan, LevelsGrowCoarserOutwardAndOnlyTheFinestRunsLayered) {
     EXPECT_FALSE(plan.mark_tiles); // kept levels compute their whole map
 }
 
+TEST(FramePlan, EachLevelNamesHowItsReceiversOffTheGroundAreEvaluated) {
+    // Casters 3-9 m up: their ground kernels differ by many texels, so level 0 needs layers.
+    for (KernelMethod m : {KernelMethod::Sat, KernelMethod::Separable, KernelMethod::Brute, KernelMethod::Auto}) {
+        DappledSettings s = still();
+        s.method = m;
+        const FramePlan plan = plan_view(s, eye_level(), kSun, grove());
+        ASSERT_EQ(plan.levels.size(), 4u);
+        const OffGroundKernel& finest = plan.levels[0].frame.off_ground;
+        EXPECT_TRUE(finest.height_slabs) << kernel_method_name(m) << ": " << finest.name;
+        EXPECT_EQ(finest.name, "height slabs (4)");
+        for (size_t k = 1; k < plan.levels.size(); ++k) { // only level 0's slabs are bound
+            const OffGroundKernel& coarse = plan.levels[k].frame.off_ground;
+            EXPECT_FALSE(coarse.height_slabs) << kernel_method_name(m) << " level " << k;
+            EXPECT_EQ(coarse.name.rfind("blocker search, 16 + 64 taps", 0), 0u) << coarse.name;
+            EXPECT_EQ(coarse.search_taps, 16);
+            EXPECT_EQ(coarse.kernel_taps, 64);
+        }
+    }
+    DappledSettings s = still();
+    s.method = KernelMethod::Hard;
+    for (const LevelPlan& level : plan_view(s, eye_level(), kSun, grove()).levels) {
+        EXPECT_EQ(level.frame.off_ground.kernel_taps, 0);
+        EXPECT_FALSE(level.frame.off_ground.height_slabs);
+        EXPECT_EQ(level.frame.off_ground.name, "hard at its own height");
+    }
+    s.method = KernelMethod::Pcss;
+    s.pcss.blocker_taps = 8;
+    s.pcss.pcf_taps = 48;
+    for (const LevelPlan& level : plan_view(s, eye_level(), kSun, grove()).levels) {
+        EXPECT_EQ(level.frame.off_ground.search_taps, 8);
+        EXPECT_EQ(level.frame.off_ground.kernel_taps, 48);
+        EXPECT_EQ(level.frame.off_ground.name, "pcss at its own height, 8 + 48 taps");
+    }
+    // A ground map has no receivers off the ground: it never draws slabs for them.
+    s.method = KernelMethod::Sat;
+    EXPECT_FALSE(plan_sun_map(s, kSun, grove()).frame.off_ground.height_slabs);
+}
+
 TEST(FramePlan, AStillViewReusesEveryLevelAndWindReusesNone) {
     const FramePlan first = plan_view(still(), eye_level(), kSun, grove());
     const FramePlan second = plan_view(still(), eye_level(), kSun, grove(), &first);

@@ -197,9 +197,14 @@ HeadlessResult HeadlessRenderer::run(const HeadlessRequest& r) {
         result.profile.set_draws("ground_map", result.last_frame.casters_drawn, result.last_frame.triangles_drawn);
     if (result.view.far.active)
         result.profile.set_draws("far_field", result.view.far.casters_drawn, result.view.far.triangles_drawn);
-    for (size_t k = 0; k < result.view.levels.size(); ++k)
-        result.profile.set_draws("level" + std::to_string(k), result.view.levels[k].casters_drawn,
-                                 result.view.levels[k].triangles_drawn);
+    for (size_t k = 0; k < result.view.levels.size(); ++k) {
+        const DappledFrame& level = result.view.levels[k];
+        const std::string name = "level" + std::to_string(k);
+        result.profile.set_draws(name, level.casters_drawn, level.triangles_drawn);
+        if (!level.active) continue;
+        result.profile.set_note(name + ".method", kernel_method_name(level.method));
+        result.profile.set_note(name + ".off_ground", level.off_ground.name);
+    }
     if (r.view_width) result.profile.set_draws("view", m.view_instances, m.view_triangles);
 
     if (r.count_tiles && m.tiles_image) result.tiles = m.count_tiles();

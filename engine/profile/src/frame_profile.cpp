@@ -110,6 +110,10 @@ std::string FrameProfile::to_json(const std::string& device, const std::string& 
     for (const auto& [key, value] : facts_)
         facts[key] = value;
     j["facts"] = facts;
+    nlohmann::ordered_json notes = nlohmann::ordered_json::object();
+    for (const auto& [key, text] : notes_)
+        notes[key] = text;
+    j["notes"] = notes;
     return j.dump(2) + "\n";
 }
 

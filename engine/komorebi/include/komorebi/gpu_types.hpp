@@ -35,7 +35,7 @@ struct InstanceGpu {
 };
 static_assert(sizeof(InstanceGpu) == 52);
 
-/// shaders/common/cascade_levels.glsl: CascadeLevelGpu (96 bytes), one cascade level as the
+/// shaders/common/cascade_bindings.glsl: CascadeLevelGpu (112 bytes), one cascade level as the
 /// per-position evaluator reads it (ViewFrame::shader_levels).
 struct CascadeLevelGpu {
     LightSpaceGpu ls;
@@ -46,8 +46,11 @@ struct CascadeLevelGpu {
     /// layered's height slabs (LevelFrame::slab_maps), level 0 only: lowest caster height,
     /// slabs per metre, slab count (0: none; off-ground receivers read the sun map), 0.
     glm::vec4 slabs{0.0f};
+    /// Receivers off the ground (OffGroundKernel): blocker-search taps, filter taps (0: hard,
+    /// the transmittance above the receiver at its own position), 0, 0.
+    glm::vec4 off_ground{16.0f, 64.0f, 0.0f, 0.0f};
 };
-static_assert(sizeof(CascadeLevelGpu) == 96);
+static_assert(sizeof(CascadeLevelGpu) == 112);
 
 /// shaders/common/wind.glsl: WindGpu (32 bytes). make_wind_gpu (settings.hpp) fills it.
 struct WindGpu {

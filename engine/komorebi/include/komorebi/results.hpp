@@ -53,6 +53,17 @@ struct SlabPlan {
     float per_metre = 0.0f; ///< slabs per metre of height (0: one slab takes everything)
 };
 
+/// How a view level's receivers off the ground (a table top, a trunk) find V at their own
+/// height: the chosen method's own evaluation, or the fall-back it names.
+struct OffGroundKernel {
+    int search_taps = 16; ///< blocker-search taps (pcss: PcssOptions::blocker_taps)
+    int kernel_taps = 64; ///< filter taps (pcss: pcf_taps); 0: hard, T above the receiver at its own position
+    /// Level 0's height slab maps (layered's): each slab above the receiver gets its own
+    /// distance. The answer of sat, separable, brute and layered there.
+    bool height_slabs = false;
+    std::string name; ///< what the profile and the HUD show
+};
+
 /// One cascade level of a view: the receivers it serves and the ground texel it is fitted with.
 struct CascadeLevel {
     GroundRect receivers;
@@ -72,6 +83,7 @@ struct DappledFrame {
     LightSpace ls;
     KernelMethod method = KernelMethod::Auto; ///< the method that ran (auto resolved)
     std::string method_reason;                ///< why auto chose it, plus the rank or slab count
+    OffGroundKernel off_ground;               ///< how receivers off the ground are evaluated
     graph::ImageHandle sun_map;               ///< RGBA32F (sums, T)
     graph::ImageHandle nearest;               ///< RG32F nearest and farthest caster depth
     graph::ImageHandle visibility;            ///< R32F V in light space

@@ -2,6 +2,7 @@
 
 #include "methods/method.hpp"
 #include "module/level_reuse.hpp"
+#include "plan/slabs.hpp"
 
 #include <array>
 #include <optional>
@@ -15,8 +16,8 @@ using graph::PassKind;
 using graph::Shader;
 
 DappledLight::DappledLight(const vk::Context& ctx, const GpuScene& scene, const sun::Shape& shape)
-    : ctx_(ctx), scene_(scene), sun_pass_(ctx), kernel_(ctx, shape), ground_pass_(ctx), far_pass_(ctx),
-      view_pass_(ctx, shape.desc().radius_deg), view_tiles_(ctx), methods_(kernel_methods().size()) {}
+    : ctx_(ctx), scene_(scene), sun_pass_(ctx), slab_raster_(ctx, scene), kernel_(ctx, shape), ground_pass_(ctx),
+      far_pass_(ctx), view_pass_(ctx, shape.desc().radius_deg), view_tiles_(ctx), methods_(kernel_methods().size()) {}
 
 DappledLight::~DappledLight() = default;
 
@@ -55,6 +56,13 @@ DappledFrame DappledLight::declare_map(graph::RenderGraph& graph, const LevelPla
     frame.slab_maps = out.slab_maps;
     frame.slab_plan = out.slab_plan;
     frame.method_reason += out.reason;
+    if (frame.off_ground.height_slabs && frame.slab_maps.empty()) {
+        // sat, separable or brute on a view's level 0: the slabs for its receivers off the ground.
+        const SlabPlan slabs = plan_slabs(scene_.caster_bounds(), plan.settings.layers);
+        const SlabMaps maps = slab_raster_.add(graph, ls, plan.settings.wind, slabs, plan.draws.runs);
+        frame.slab_maps.assign(maps.begin(), maps.begin() + slabs.count);
+        frame.slab_plan = slabs;
+    }
     return frame;
 }
 

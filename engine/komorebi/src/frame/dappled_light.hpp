@@ -19,6 +19,10 @@
 //     the 8 x 8 tiles through the SAT, the kernel writes V = 1 or 0 there and stops;
 //   casters outside the fitted light volume are not drawn (CPU culling per instance).
 //
+// On a view's level 0, receivers off the ground read height slab maps (sun.layers) wherever
+// the casters' heights need them: layered draws its own; sat, separable and brute get the
+// same raster for them alone (DappledFrame::off_ground names what each level evaluates).
+//
 // A view adds, past its last level, the far field (FarFieldPlan): far_field (graphics, T of
 // every caster at its coarsest detail) and far_field.mean (compute, T averaged over blocks),
 // run once and kept until the sun, the casters or the camera's neighbourhood change.
@@ -32,6 +36,7 @@
 #include "komorebi/view.hpp"
 #include "passes/far_field_pass.hpp"
 #include "passes/ground_map_pass.hpp"
+#include "passes/slab_raster_pass.hpp"
 #include "passes/sun_kernel_pass.hpp"
 #include "passes/sun_map_pass.hpp"
 #include "passes/view_tiles_pass.hpp"
@@ -85,7 +90,8 @@ class DappledLight {
     const vk::Context& ctx_;
     const GpuScene& scene_;
     SunMapPass sun_pass_;
-    SunKernelPass kernel_; ///< what the methods share: SAT build, tiles, span tables
+    SlabRasterPass slab_raster_; ///< level 0's height slabs where its method draws none
+    SunKernelPass kernel_;       ///< what the methods share: SAT build, tiles, span tables
     GroundMapPass ground_pass_;
     FarFieldPass far_pass_;
     ViewVisibilityPass view_pass_;

@@ -36,7 +36,7 @@
 #include "komorebi/vk/context.hpp"
 #include "komorebi/vk/transfer.hpp"
 #include "method.hpp"
-#include "passes/caster_draws.hpp"
+#include "passes/slab_raster_pass.hpp"
 #include "passes/work_list.hpp"
 #include "plan/slabs.hpp"
 
@@ -55,20 +55,10 @@ using graph::BufferHandle;
 using graph::ImageHandle;
 using vk::Slot;
 
-constexpr VkFormat kSlabFormat = VK_FORMAT_R32G32B32A32_SFLOAT; ///< = SunMapPass::kSumsFormat
 /// Resolution of the shape table the joint quadrature weights its points with.
 constexpr int kShapeCells = 128;
 
-/// Mirrors the push block of shaders/methods/sun_layers.frag (sun_map.vert reads its first 112 bytes).
-struct LayersPush {
-    LightSpaceGpu ls;
-    WindGpu wind;
-    glm::vec4 material;
-    glm::vec4 slabs;
-};
-static_assert(sizeof(LayersPush) <= 128);
-
-using Slabs = std::array<ImageHandle, kMaxSlabs>;
+using Slabs = SlabMaps;
 
 /// Binding lists of the combine (slab V_k, then V) and the joint passes, all three the same
 /// (slab SATs, the shape table, V, the span tables, the view's tile marks, every slab's T row
@@ -108,7 +98,7 @@ constexpr VkDeviceSize kRecordBytes = 16, kPartialArgs = 0, kJointArgs = kWorkLi
 class Layered final : public SunKernelMethod {
   public:
     explicit Layered(const MethodSetup& s)
-        : ctx_(s.ctx), scene_(s.scene), core_(s.core),
+        : ctx_(s.ctx), scene_(s.scene), core_(s.core), raster_(s.ctx, s.scene),
           combine_(s.ctx, "sun_kernel_layered_combine.comp", combine_bindings(), sizeof(gpu::CombinePush)),
           pack_(s.ctx, "sun_kernel_layered_pack.comp", pack_bindings(), 0),
           classify_(s.ctx, "sun_kernel_layered_classify.comp", joint_bindings(), sizeof(gpu::JointPush)),
@@ -126,7 +116,6 @@ class Layered final : public SunKernelMethod {
     KernelOutputs add(KernelFrame& k) override {
         const DappledSettings& s = k.settings;
         const SlabPlan plan = plan_slabs(scene_.caster_bounds(), s.layers);
-        prepare_raster(plan);
         char text[120];
         std::snprintf(text, sizeof text, "; %d height slabs of %.2f m from %.2f m", plan.count,
                       plan.per_metre > 0 ? 1.0 / plan.per_metre : 0.0, double(plan.lowest));
@@ -135,7 +124,7 @@ class Layered final : public SunKernelMethod {
 
         const LightSpace ls = k.ls();
         const int K = plan.count;
-        const Slabs maps = add_slab_raster(k, plan);
+        const Slabs maps = raster_.add(k.graph, ls, s.wind, plan, k.draws);
         if (K > 1) { // off-ground receivers read the slabs (K = 1 is the sun map itself)
             out.slab_maps.assign(maps.begin(), maps.begin() + K);
             out.slab_plan = plan;
@@ -177,64 +166,6 @@ class Layered final : public SunKernelMethod {
                 core_.add_spans(k.graph, "kernel.layered_spans" + tag, ls, slab, slab_tiles, "slab_visibility" + tag);
         }
         return slab_v;
-    }
-
-    /// Creates the raster pipeline for `plan.count` targets if it does not exist yet.
-    void prepare_raster(const SlabPlan& plan) {
-        vk::Pipeline& p = raster_.at(size_t(plan.count));
-        if (p.pipeline) return;
-        vk::GraphicsPipelineDesc desc = sun_raster_desc("sun_layers.frag", sizeof(LayersPush));
-        desc.color_targets.assign(size_t(plan.count), {kSlabFormat, vk::Blend::AddRgbMultiplyA});
-        p = vk::create_graphics_pipeline(ctx_, desc);
-    }
-
-    /// sun.layers: clears the plan.count targets (T = 1) and draws the sun pass's casters into their slabs' targets.
-    Slabs add_slab_raster(KernelFrame& k, const SlabPlan& plan) {
-        struct SlabsData {
-            Slabs maps;
-        };
-        const LightSpace ls = k.ls();
-        return k.graph
-            .add_pass<SlabsData>(
-                "sun.layers", graph::PassKind::Graphics,
-                [&](graph::PassBuilder& b, SlabsData& d) {
-                    for (int i = 0; i < plan.count; ++i)
-                        d.maps[i] = b.color_output(
-                            b.create_image("sun_slab." + std::to_string(i), {ls.width, ls.height, kSlabFormat}));
-                },
-                [this, ls, wind = k.settings.wind, plan, draws = k.draws](const SlabsData& d, graph::PassContext& c) {
-                    record_slabs(c.cmd(), ls, wind, plan, draws, d.maps, c);
-                })
-            .maps;
-    }
-
-    /// Draws `draws` (the sun pass's culled casters) into the slabs.
-    void record_slabs(VkCommandBuffer cmd, const LightSpace& ls, const WindGpu& wind, const SlabPlan& plan,
-                      const std::vector<DrawRun>& draws, const Slabs& maps, graph::PassContext& c) const {
-        const vk::Pipeline& pipeline = raster_.at(size_t(plan.count));
-        std::vector<VkRenderingAttachmentInfo> targets(size_t(plan.count),
-                                                       {VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO});
-        for (int i = 0; i < plan.count; ++i) {
-            targets[i].imageView = c.view(maps[i]);
-            targets[i].imageLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
-            targets[i].loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
-            targets[i].storeOp = VK_ATTACHMENT_STORE_OP_STORE;
-            targets[i].clearValue.color = {{0.0f, 0.0f, 0.0f, 1.0f}};
-        }
-        VkRenderingInfo info{VK_STRUCTURE_TYPE_RENDERING_INFO};
-        info.renderArea = {{0, 0}, {ls.width, ls.height}};
-        info.layerCount = 1;
-        info.colorAttachmentCount = uint32_t(plan.count);
-        info.pColorAttachments = targets.data();
-        vkCmdBeginRendering(cmd, &info);
-        set_full_viewport(cmd, {ls.width, ls.height});
-        LayersPush push{pack(ls), wind, {}, {plan.lowest, plan.per_metre, float(plan.count), 0.0f}};
-        draw_casters(ctx_, cmd, scene_, pipeline, draws, {}, [&](const GpuDraw& draw) {
-            push.material = material_constants(draw.material);
-            vkCmdPushConstants(cmd, pipeline.layout.get(), VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, 0,
-                               sizeof push, &push);
-        });
-        vkCmdEndRendering(cmd);
     }
 
     /// kernel.layered_combine: V = product of the K slab visibilities.
@@ -390,7 +321,7 @@ class Layered final : public SunKernelMethod {
     const vk::Context& ctx_;
     const GpuScene& scene_;
     const SunKernelPass& core_;
-    std::array<vk::Pipeline, kMaxSlabs + 1> raster_; ///< by slab count
+    SlabRasterPass raster_;
     vk::ComputeKernel combine_, pack_, classify_, partial_, joint_;
     vk::Buffer shape_cells_; ///< the shape over its 2 alpha square, kShapeCells^2 floats
 };

@@ -88,6 +88,7 @@ std::vector<CascadeLevelGpu> ViewVisibilityPass::shader_levels(std::span<const D
         lv.blend = f.ls.edge_texels > 2 ? float(f.ls.edge_texels - 2)
                                         : float(std::max(8.0, 0.05 * std::min(f.ls.width, f.ls.height)));
         lv.uniform_visibility = f.active ? -1.0f : f.uniform_visibility;
+        lv.off_ground = {float(f.off_ground.search_taps), float(f.off_ground.kernel_taps), 0.0f, 0.0f};
         out.push_back(lv);
     }
     return out;

@@ -72,4 +72,27 @@ MethodChoice choose_method(const MethodQuery& q) {
     return c;
 }
 
+OffGroundKernel choose_off_ground(KernelMethod requested, KernelMethod resolved, const PcssOptions& pcss, int slabs) {
+    OffGroundKernel k;
+    char text[120];
+    if (requested == KernelMethod::Hard) {
+        k.search_taps = k.kernel_taps = 0;
+        k.name = "hard at its own height";
+    } else if (requested == KernelMethod::Pcss) {
+        k.search_taps = pcss.blocker_taps;
+        k.kernel_taps = pcss.pcf_taps;
+        std::snprintf(text, sizeof text, "pcss at its own height, %d + %d taps", k.search_taps, k.kernel_taps);
+        k.name = text;
+    } else if (slabs > 1) {
+        k.height_slabs = true;
+        std::snprintf(text, sizeof text, "height slabs (%d)", slabs);
+        k.name = text;
+    } else {
+        std::snprintf(text, sizeof text, "blocker search, %d + %d taps (%s has no slabs here)", k.search_taps,
+                      k.kernel_taps, kernel_method_name(resolved));
+        k.name = text;
+    }
+    return k;
+}
+
 } // namespace kmr

@@ -51,6 +51,13 @@ constexpr double kLayeredFromSpreadTexels = 1.0;
 /// for an invalid request, as fit_light_space does.
 MethodChoice choose_method(const MethodQuery& query);
 
+/// How receivers off the ground find V in a map that filters the ground with `resolved`
+/// (auto's choice, or `requested` as it is): hard and pcss by their own evaluation at the
+/// receiver's height (pcss with its taps); sat, separable, brute and layered by height slabs
+/// where `slabs` > 1 (a view's level 0 whose casters' heights need layers: sat per slab is
+/// layered), else by a blocker search of 16 + 64 taps, the fall-back the name says.
+OffGroundKernel choose_off_ground(KernelMethod requested, KernelMethod resolved, const PcssOptions& pcss, int slabs);
+
 /// Rule 3 alone: whether the casters' heights span ground kernels that differ by at least
 /// kLayeredFromSpreadTexels, (h_max - h_min) / sin(e) * tan(alpha) / texel. `reason` gets
 /// the spread and the verdict.

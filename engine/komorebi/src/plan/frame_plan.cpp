@@ -3,6 +3,7 @@
 #include "plan/cascades.hpp"
 #include "plan/choose_method.hpp"
 #include "plan/light_space.hpp"
+#include "plan/slabs.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -183,6 +184,13 @@ LevelPlan plan_sun_map(const DappledSettings& s, const sun::Shape& shape, const 
         frame.skipped = "every kernel is under half a texel: hard visibility, no convolution";
         plan.run = KernelMethod::Hard;
     }
+    // Height slabs for receivers off the ground: layered draws them anyway; the other
+    // filters where the casters' heights need layers.
+    const bool slabs =
+        limits.off_ground_slabs && (frame.method == KernelMethod::Layered ||
+                                    casters_need_layers(scene.casters, frame.ls, shape.desc().radius_deg));
+    frame.off_ground =
+        choose_off_ground(s.method, frame.method, s.pcss, slabs ? plan_slabs(scene.casters, s.layers).count : 1);
     return plan;
 }
 
@@ -303,9 +311,9 @@ FramePlan plan_view(const DappledSettings& settings, const ViewPlanInput& view, 
             continue;
         }
         // Level 0 keeps every card at full detail: the sun images come from it.
-        out.levels.push_back(plan_sun_map(
-            s, shape, scene,
-            LevelLimits{k == 0, CascadeOptions::kMaxKernelTexels, CascadeOptions::kBlendTexels + 2, k > 0}));
+        out.levels.push_back(plan_sun_map(s, shape, scene,
+                                          LevelLimits{k == 0, CascadeOptions::kMaxKernelTexels,
+                                                      CascadeOptions::kBlendTexels + 2, k > 0, false, k == 0}));
         LevelPlan& plan = out.levels.back();
         plan.keep = keep_for_later && plan.frame.active;
         if (plan.keep)

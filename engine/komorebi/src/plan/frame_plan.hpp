@@ -30,6 +30,9 @@ struct LevelLimits {
     bool thin_cards = true;
     /// The far field's map: every caster at its coarsest level of detail (far_casters).
     bool coarsest_detail = false;
+    /// A view's level 0: its receivers off the ground may read height slabs
+    /// (choose_off_ground); the other levels' and a ground map's never do.
+    bool off_ground_slabs = false;
     /// A sun map thins a crown once its thinned cards stay within this many texels.
     static constexpr double kTexelsPerCard = 2.0;
 };

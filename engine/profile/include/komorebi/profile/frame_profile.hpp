@@ -39,6 +39,8 @@ class FrameProfile {
     }
     /// A number about the run written beside the times (start-up seconds, device memory).
     void set_fact(const std::string& key, double value) { facts_[key] = value; }
+    /// A word about the run written beside the times (what a cascade level ran).
+    void set_note(const std::string& key, const std::string& text) { notes_[key] = text; }
 
     /// The profile as JSON text (keys above plus min/p95/max per pass and CPU stats).
     std::string to_json(const std::string& device, const std::string& method) const;
@@ -59,6 +61,7 @@ class FrameProfile {
     std::vector<double> cpu_ms_;
     std::map<std::string, std::pair<uint64_t, uint64_t>> draws_;
     std::map<std::string, double> facts_;
+    std::map<std::string, std::string> notes_;
     struct TracedFrame {
         std::vector<std::pair<std::string, double>> passes;
         double cpu_ms = 0;
