@@ -3,7 +3,8 @@
 # file: sweep.* (what is measured), scenes.* (the fixed scenes and the radius knob),
 # gpu_runner.* (frames and per-pass timings), errors.* (reference and error statistics),
 # machine.* (bandwidth and byte bounds), whole_frame.*, skip_rows.* (the skip rules on and
-# off), view_rows.* (the per-pixel view through kmr::Module), forest_rows.* (instanced forests
+# off), view_rows.* (the per-pixel view through kmr::Module), view_pareto.* (the view's run
+# time against its error, every method on three scenes), forest_rows.* (instanced forests
 # through komorebi-render, a process each), targets.cpp, report.* (CSV, JSON, Markdown); plots.py
 # draws the charts.
 add_executable(komorebi-bench
@@ -17,6 +18,7 @@ add_executable(komorebi-bench
   src/skip_rows.cpp
   src/view_rows.cpp
   src/view_passes.cpp
+  src/view_pareto.cpp
   src/forest_rows.cpp
   src/targets.cpp
   src/report.cpp)

@@ -6,6 +6,8 @@ time_vs_rmse.png   kernel time against RMSE per method, one panel per setting of
 time_vs_pixels.png kernel time against sun-map texels (size slice), slope-1 guide
 time_vs_radius.png kernel time against kernel radius (radius slice)
 forest.png         frame time, peak RSS and device memory against the tree count (forest slice)
+view_pareto.png    the view's frame time against the RMSE of V per setting, one panel per scene
+                   and kind of receiver, the front drawn as a line and auto ringed (pareto slice)
 """
 import csv
 import math
@@ -145,9 +147,49 @@ def forest_chart(out):
     plt.close(fig)
 
 
+def view_pareto_chart(out):
+    """Frame ms against RMSE at the view, one panel per scene and receivers (pareto slice)."""
+    path = f"{out}/view_pareto.csv"
+    if not os.path.exists(path):
+        return
+    with open(path, newline="") as f:
+        rows = list(csv.DictReader(f))
+    panels = OrderedDict()
+    for r in rows:
+        panels.setdefault((r["scene"], r["receivers"]), []).append(r)
+    if not panels:
+        return
+    cols = min(3, len(panels))
+    lines = math.ceil(len(panels) / cols)
+    fig, axes = plt.subplots(lines, cols, figsize=(4.2 * cols, 3.4 * lines), squeeze=False)
+    for ax, ((scene, receivers), group) in zip(axes.flat, panels.items()):
+        for r in group:
+            family = r["method"].split(" ")[0]
+            color, marker = FAMILY_STYLE.get(family, ("black", "P"))
+            x, y = float(r["frame_ms_median"]), float(r["rmse"])
+            ax.scatter([x], [y], color=color, marker=marker, s=28)
+            ax.annotate(r["method"], (x, y), fontsize=6, xytext=(3, 2), textcoords="offset points")
+            if r["method"] == "auto":
+                ax.scatter([x], [y], s=140, facecolors="none", edgecolors="black", linewidths=1)
+        front = sorted((r for r in group if r["on_front"] == "1"), key=lambda r: float(r["frame_ms_median"]))
+        ax.plot([float(r["frame_ms_median"]) for r in front], [float(r["rmse"]) for r in front], "-", color="gray",
+                lw=0.8, zorder=0)
+        ax.set_title(f"{scene}: {receivers}", fontsize=8)
+        ax.set_xlabel("frame ms (CPU clock, median)", fontsize=7)
+        ax.set_ylabel("RMSE of V vs Embree", fontsize=7)
+        ax.set_yscale("log")
+        ax.tick_params(labelsize=6)
+    for ax in list(axes.flat)[len(panels):]:
+        ax.axis("off")
+    fig.tight_layout()
+    fig.savefig(f"{out}/view_pareto.png", dpi=90)
+    plt.close(fig)
+
+
 def main():
     out = sys.argv[1]
     forest_chart(out)
+    view_pareto_chart(out)
     if not os.path.exists(f"{out}/bench.csv"):
         return
     with open(f"{out}/bench.csv", newline="") as f:

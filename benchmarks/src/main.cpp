@@ -10,6 +10,7 @@
 #include "komorebi/base/error.hpp"
 #include "komorebi/vk/context.hpp"
 #include "machine.hpp"
+#include "option_values.hpp"
 #include "report.hpp"
 #include "scenes.hpp"
 #include "sweep.hpp"
@@ -41,6 +42,7 @@ struct Options {
     int reference_samples = 0;         ///< 0: mode default
     bool plots = true;
     bool require_clean_validation = false;
+    bool level_cache = false; ///< the view slices' frames take the levels the module kept
 };
 
 std::string read_first(const char* path, const char* key) {
@@ -80,7 +82,8 @@ int run(int argc, char** argv) {
     app.add_flag("--quick", o.quick, "small sweep for the smoke test (under 3 minutes on 2 cores)");
     app.add_option("--out", o.out, "output folder (created)");
     app.add_option("--device", o.device, "Vulkan device index or name substring");
-    app.add_option("--only", o.only, "slices to run: radius, size, thesis, shape, stacked, frame, skip, view, forest")
+    app.add_option("--only", o.only,
+                   "slices to run: radius, size, thesis, shape, stacked, frame, skip, view, pareto, forest")
         ->delimiter(',');
     app.add_option("--methods", o.methods,
                    "method variants to run, by name (sat, brute, auto, separable.k4, layered.K2, pcss32, ...)")
@@ -92,6 +95,10 @@ int run(int argc, char** argv) {
     app.add_option("--reference-samples", o.reference_samples,
                    "sun directions per reference pixel (quick 64, full 1024)")
         ->check(CLI::Range(1, 1 << 16));
+    std::string level_cache = "off";
+    app.add_option("--level-cache", level_cache,
+                   "on|off: the view and pareto slices' frames take the cascade levels the module kept (default off: "
+                   "every frame computes every level)");
     app.add_flag("!--no-plots", o.plots, "skip the matplotlib plots");
     app.add_flag("--require-clean-validation", o.require_clean_validation,
                  "exit 1 when the validation layer reported anything");
@@ -99,6 +106,12 @@ int run(int argc, char** argv) {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {
         return app.exit(e) == 0 ? 0 : 2;
+    }
+    try {
+        o.level_cache = samples::parse_on_off("--level-cache", level_cache);
+    } catch (const InputError& e) {
+        std::fprintf(stderr, "komorebi-bench: %s\n", e.what());
+        return 2;
     }
     for (const std::string& name : o.methods) {
         bool known = false;
@@ -172,7 +185,7 @@ int run(int argc, char** argv) {
     }
 
     if (wanted("view")) {
-        rep.view = run_view_rows(ctx, o.quick ? 2 : 3, o.quick);
+        rep.view = run_view_rows(ctx, o.quick ? 2 : 3, o.quick, o.level_cache);
         for (const ViewRow& r : rep.view)
             std::printf("  %-7s %-40s %4ux%-4u %s: %8.1f ms (median), %.2f M texels computed\n", r.varies.c_str(),
                         r.scene.c_str(), r.view_w, r.view_h, r.still ? "still" : "     ", r.wall.median,
@@ -181,6 +194,13 @@ int run(int argc, char** argv) {
         for (const ViewPassRow& r : rep.view_passes)
             std::printf("  %-32s x%u %8.1f ms, %7.1f MiB read, %7.1f MiB written\n", r.pass.c_str(), r.runs, r.clock_ms,
                         r.mib_read, r.mib_written);
+    }
+
+    if (wanted("pareto")) {
+        rep.pareto = run_view_pareto(ctx, o.quick ? 1 : 3, o.quick, o.level_cache);
+        for (const ParetoRow& r : rep.pareto)
+            std::printf("  %-24s %-28s %-12s %8.1f ms, RMSE %.4f, bias %+.4f%s\n", r.scene.c_str(), r.receivers.c_str(),
+                        r.method.c_str(), r.wall.median, r.rmse, r.bias, r.on_front ? ", on the front" : "");
     }
 
     if (wanted("forest")) {
@@ -205,6 +225,7 @@ int run(int argc, char** argv) {
         if (!rep.skip.empty()) write_skip_csv(o.out + "/skip.csv", rep.skip);
         if (!rep.view.empty()) write_view_csv(o.out + "/view.csv", rep.view);
         if (!rep.view_passes.empty()) write_view_passes_csv(o.out + "/view_passes.csv", rep.view_passes);
+        if (!rep.pareto.empty()) write_pareto_csv(o.out + "/view_pareto.csv", rep.pareto);
         if (!rep.forest.empty()) write_forest_csv(o.out + "/forest.csv", rep.forest);
         write_json(o.out + "/bench.json", rep);
         write_markdown(o.out + "/BENCHMARKS.section.md", rep, "");

@@ -146,6 +146,7 @@ void write_json(const std::string& path, const Report& rep) {
     j["skip_rules"] = skip_json(rep.skip);
     j["view_rows"] = view_json(rep.view);
     j["view_passes"] = view_passes_json(rep.view_passes);
+    j["view_pareto"] = pareto_json(rep.pareto);
     j["forest_rows"] = forest_json(rep.forest);
     j["pareto_counts"] = pareto_counts(rep.rows);
     nlohmann::json rows = nlohmann::json::array();
@@ -347,6 +348,7 @@ void write_markdown(const std::string& path, const Report& rep, const std::strin
     o << skip_markdown(rep.skip);
     o << view_markdown(rep.view);
     o << view_passes_markdown(rep.view_passes);
+    o << pareto_markdown(rep.pareto);
 
     {
         std::vector<std::vector<std::string>> body;
@@ -358,7 +360,9 @@ void write_markdown(const std::string& path, const Report& rep, const std::strin
 
     o << "#### Plots\n\n"
       << "![time vs RMSE](" << plots << "time_vs_rmse.png) ![time vs pixels](" << plots
-      << "time_vs_pixels.png) ![time vs radius](" << plots << "time_vs_radius.png)\n\n";
+      << "time_vs_pixels.png) ![time vs radius](" << plots << "time_vs_radius.png)";
+    if (!rep.pareto.empty()) o << " ![the view's time vs RMSE](" << plots << "view_pareto.png)";
+    o << "\n\n";
     if (!rep.notes.empty()) {
         o << "#### Notes\n\n";
         for (const std::string& n : rep.notes)

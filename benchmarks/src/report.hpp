@@ -9,6 +9,7 @@
 #include "machine.hpp"
 #include "skip_rows.hpp"
 #include "sweep.hpp"
+#include "view_pareto.hpp"
 #include "view_passes.hpp"
 #include "view_rows.hpp"
 
@@ -66,6 +67,7 @@ struct Report {
     std::vector<SkipRow> skip;            ///< the skip slice, one row per rule
     std::vector<ViewRow> view;            ///< the view slice
     std::vector<ViewPassRow> view_passes; ///< the view slice's glade frame, pass by pass
+    std::vector<ParetoRow> pareto;        ///< the view's run time against its error
     std::vector<ForestRow> forest;        ///< the forest slice, the garden first
     std::vector<std::string> notes;       ///< skipped settings and other caveats
     double seconds = 0;

@@ -19,17 +19,18 @@ namespace {
 
 constexpr double kElevation = 60, kLowElevation = 15, kAzimuth = 180;
 // view_visibility's taps (shaders/passes/view_visibility.comp): a ground pixel reads its level's V
-// bilinearly (4 texels); any other pixel runs a 16-tap blocker search (sums and nearest
-// depths: 2 reads a tap) and 64 kernel taps of two 4-texel gathers, or, in a level 0 with
-// height slabs, per slab above it 16 search reads and 64 taps of up to 5 reads (counted for
-// every slab: an upper bound, as taps stop at the first opaque slab). Pixels in a blend zone
-// read two levels; the estimate counts one.
-constexpr double kGroundReads = 4, kOneDistanceReads = 16 * 2 + 64 * 8, kReadsPerSlab = 16 + 64 * 5;
+// bilinearly (4 texels); any other pixel runs level 0's blocker search (sums and nearest
+// depths: 2 reads a tap) and filter taps of two 4-texel gathers (OffGroundKernel: 16 and 64
+// unless hard or pcss), or, in a level 0 with height slabs, per slab above it 16 search reads
+// and 64 taps of up to 5 reads (counted for every slab: an upper bound, as taps stop at the
+// first opaque slab). Pixels in a blend zone read two levels; the estimate counts one.
+constexpr double kGroundReads = 4, kReadsPerSlab = 16 + 64 * 5;
 
 /// The off-ground reads of a view whose level 0 is `finest`.
 double off_ground_reads(const DappledFrame& finest) {
-    if (!finest.active || finest.slab_maps.empty()) return kOneDistanceReads;
-    return kReadsPerSlab * double(finest.slab_maps.size());
+    if (finest.active && !finest.slab_maps.empty()) return kReadsPerSlab * double(finest.slab_maps.size());
+    const OffGroundKernel& k = finest.off_ground;
+    return k.kernel_taps == 0 ? 8.0 : 2.0 * k.search_taps + 8.0 * k.kernel_taps;
 }
 constexpr double kLevelBytesPerTexel = 16 + 8 + 4;
 
@@ -81,7 +82,7 @@ std::pair<double, size_t> ground_rmse(const scene::Scene& s, const HeadlessResul
     return {std::sqrt(std::max(0.0, (err2 - split2 / 4.0) / double(n))), n};
 }
 
-ViewRow run_case(const vk::Context& ctx, const ViewCase& c, int frames) {
+ViewRow run_case(const vk::Context& ctx, const ViewCase& c, int frames, bool level_cache) {
     std::printf("view: %s, %s, %ux%u%s\n", c.varies.c_str(), c.scene_name.c_str(), c.width, c.height,
                 c.still ? ", still" : "");
     std::fflush(stdout);
@@ -93,7 +94,7 @@ ViewRow run_case(const vk::Context& ctx, const ViewCase& c, int frames) {
     r.view_height = c.height;
     r.view_visibility = true; // positions: which pixels are off the ground
     r.camera = samples::close_up_camera(samples::canopy_view(c.scene, sun));
-    r.reuse_unchanged = c.still;
+    r.reuse_unchanged = c.still || level_cache;
     HeadlessRenderer renderer(ctx, c.scene, sun::Shape::disk(),
                               {std::round(r.camera.position.x), 0.0, std::round(r.camera.position.z)});
     renderer.run(r); // warm-up; for a still row, the frame whose levels the timed ones keep
@@ -138,29 +139,30 @@ ViewRow run_case(const vk::Context& ctx, const ViewCase& c, int frames) {
 
 } // namespace
 
-std::vector<ViewRow> run_view_rows(const vk::Context& ctx, int frames, bool quick) {
+std::vector<ViewRow> run_view_rows(const vk::Context& ctx, int frames, bool quick, bool level_cache) {
     std::vector<ViewRow> rows;
     const scene::Scene garden = scene::sample_garden();
     if (quick) {
-        rows.push_back(run_case(ctx, {"scene", "sample garden", garden, 3, 320, 180}, frames));
-        rows.push_back(run_case(ctx, {"reuse", "sample garden", garden, 3, 320, 180, true}, frames));
+        rows.push_back(run_case(ctx, {"scene", "sample garden", garden, 3, 320, 180}, frames, level_cache));
+        rows.push_back(run_case(ctx, {"reuse", "sample garden", garden, 3, 320, 180, true}, frames, level_cache));
         return rows;
     }
     const scene::Scene glade = scene::procedural_glade(1);
-    rows.push_back(run_case(ctx, {"scene", "sample garden", garden, 3}, frames));
-    rows.push_back(
-        run_case(ctx, {"scene", "glade (two dense trees, ground mesh)", glade, 2, 1280, 720, false, true}, frames));
-    rows.push_back(run_case(ctx, {"scene", "forest (150 m, ground mesh)", scene::builtin_scene("forest"), 40}, frames));
-    rows.push_back(run_case(ctx, {"reuse", "sample garden", garden, 3, 1280, 720, true}, frames));
-    rows.push_back(
-        run_case(ctx, {"sun", "sample garden, sun 15°", garden, 3, 1280, 720, false, false, kLowElevation}, frames));
+    rows.push_back(run_case(ctx, {"scene", "sample garden", garden, 3}, frames, level_cache));
+    rows.push_back(run_case(ctx, {"scene", "glade (two dense trees, ground mesh)", glade, 2, 1280, 720, false, true},
+                            frames, level_cache));
+    rows.push_back(run_case(ctx, {"scene", "forest (150 m, ground mesh)", scene::builtin_scene("forest"), 40}, frames,
+                            level_cache));
+    rows.push_back(run_case(ctx, {"reuse", "sample garden", garden, 3, 1280, 720, true}, frames, level_cache));
+    rows.push_back(run_case(ctx, {"sun", "sample garden, sun 15°", garden, 3, 1280, 720, false, false, kLowElevation},
+                            frames, level_cache));
     for (const auto& [w, h] : {std::pair{640u, 360u}, {1920u, 1080u}})
-        rows.push_back(run_case(ctx, {"pixels", "sample garden", garden, 3, w, h}, frames));
+        rows.push_back(run_case(ctx, {"pixels", "sample garden", garden, 3, w, h}, frames, level_cache));
     for (uint32_t trees : {1u, 10u, 40u, 160u}) {
         char name[64];
         std::snprintf(name, sizeof name, "forest of %u (%.0f m)", trees,
                       std::max(30.0, 150.0 * std::sqrt(trees / 40.0)));
-        rows.push_back(run_case(ctx, {"trees", name, forest_of(trees), trees}, frames));
+        rows.push_back(run_case(ctx, {"trees", name, forest_of(trees), trees}, frames, level_cache));
     }
     return rows;
 }

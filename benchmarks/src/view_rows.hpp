@@ -39,7 +39,9 @@ struct ViewRow {
 
 /// Every row: `frames` timed frames after one warm-up frame; `quick` renders two small rows
 /// of the garden (computed and still) for the smoke test.
-std::vector<ViewRow> run_view_rows(const vk::Context& ctx, int frames, bool quick);
+/// With `level_cache`, the computed rows' frames take the levels the module kept too (still
+/// wind: every level after the first frame).
+std::vector<ViewRow> run_view_rows(const vk::Context& ctx, int frames, bool quick, bool level_cache);
 
 void write_view_csv(const std::string& path, const std::vector<ViewRow>& rows);
 /// The rows as a JSON array (bench.json "view_rows").

@@ -45,4 +45,10 @@ Camera parse_camera(const std::string& option, const std::string& text) {
     return cam;
 }
 
+bool parse_on_off(const std::string& option, const std::string& text) {
+    if (text == "on") return true;
+    if (text == "off") return false;
+    throw InputError(option + ": '" + text + "' is not on or off");
+}
+
 } // namespace kmr::samples

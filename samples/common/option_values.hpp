@@ -1,5 +1,5 @@
 #pragma once
-// Values the sample programs' options share: comma-separated numbers and cameras. Each
+// Values the sample programs' options share: comma-separated numbers, cameras, on|off. Each
 // throws kmr::InputError naming the option.
 
 #include "plan/view_footprint.hpp"
@@ -16,5 +16,8 @@ std::vector<double> parse_numbers(const std::string& option, const std::string& 
 /// "X,Y,Z,TX,TY,TZ[,FOV]": eye, target (metres) and vertical field of view (degrees). The
 /// eye must differ from the target and the field of view lie in (0, 180).
 Camera parse_camera(const std::string& option, const std::string& text);
+
+/// "on" -> true, "off" -> false.
+bool parse_on_off(const std::string& option, const std::string& text);
 
 } // namespace kmr::samples

@@ -5,6 +5,7 @@
 
 #include "komorebi/base/error.hpp"
 #include "komorebi/harness/headless_renderer.hpp"
+#include "komorebi/harness/level_report.hpp"
 #include "komorebi/reference/reference.hpp"
 #include "komorebi/scene/gltf.hpp"
 #include "komorebi/settings.hpp"
@@ -118,6 +119,7 @@ int run(int argc, char** argv) {
     request.clock_passes = o.clock_passes;
     request.cascades.levels = o.cascades;
     request.cascades.far_field_distance = o.far_field;
+    request.reuse_unchanged = o.level_cache;
     if (!o.visibility_out.empty() && !reference) request.ground_width = o.width, request.ground_height = o.height;
     if (!o.image_out.empty() || !o.view_visibility_out.empty())
         request.view_width = o.view_width, request.view_height = o.view_height;
@@ -146,6 +148,8 @@ int run(int argc, char** argv) {
                      kernel_method_name(f.method), f.method_reason.c_str());
         if (!f.off_ground.name.empty())
             std::fprintf(stderr, "%s: receivers off the ground: %s\n", what, f.off_ground.name.c_str());
+        if (f.texels.rendered || f.texels.kept)
+            std::fprintf(stderr, "%s: texels %s\n", what, describe_texels(f.texels).c_str());
         if (f.ls.kernel_capped)
             std::fprintf(stderr,
                          "note: texel coarsened so that no kernel exceeds %.0f texels (low sun: large, soft spots)\n",

@@ -80,6 +80,10 @@ RenderOptions parse_render_options(int argc, const char* const* argv) {
         "--ground-plane", o.ground_plane,
         "on|off: draw the ground plane y = 0 as a receiver (default: on unless the scene has its own ground)");
     app.add_option("--cascades", o.cascades, "sun-map levels of the view, [1, 4] (4)");
+    std::string level_cache = "off";
+    app.add_option("--level-cache", level_cache,
+                   "on|off: frames after the first take the cascade levels the module kept (default off: each "
+                   "--frames frame computes every level)");
     app.add_option("--far-field", o.far_field,
                    "metres from the eye the far field reaches past the last level (mean canopy shade; 0: none; 400)");
     app.add_option("--visibility-out", o.visibility_out, "ground visibility map, OpenEXR");
@@ -153,6 +157,7 @@ RenderOptions parse_render_options(int argc, const char* const* argv) {
                          std::to_string(o.cascades));
     if (!(o.far_field >= 0.0) || !std::isfinite(o.far_field))
         throw InputError("--far-field: must be >= 0 metres (0: none), got " + std::to_string(o.far_field));
+    o.level_cache = samples::parse_on_off("--level-cache", level_cache);
     if (o.method != "reference") parse_kernel_method(o.method); // validates the name
     if (o.ground_plane != "auto" && o.ground_plane != "on" && o.ground_plane != "off")
         throw InputError("--ground-plane: '" + o.ground_plane + "' is not on or off");

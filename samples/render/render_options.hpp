@@ -28,6 +28,9 @@ struct RenderOptions {
     int layers = 4;                                         ///< height slabs for --method layered
     int cascades = CascadeOptions{}.levels;                 ///< sun-map levels of the view, [1, 4]
     double far_field = CascadeOptions{}.far_field_distance; ///< metres the far field reaches (0: none)
+    /// on: --frames after the first take the levels the module kept (still wind: all of
+    /// them); off: every frame computes every level, as the timings measure.
+    bool level_cache = false;
     std::string visibility_out;
     std::string ground_plane = "auto"; ///< on, off, or auto: on unless the scene has its own ground
     std::string view_visibility_out;

@@ -47,7 +47,7 @@ int run_headless(const Options& o) {
     std::fprintf(stderr, "device: %s\n", ctx.device_info().name.c_str());
     const VkFormat format = LightingPass::kColorFormat;
     SceneRenderer renderer(ctx, stage.scene(), stage.origin(), format,
-                           sun::Shape::create(shape_desc(settings.sun, assets_dir())));
+                           sun::Shape::create(shape_desc(settings.sun, assets_dir())), cascade_options(o));
     FrameLoop loop(ctx);
     ImageReadback readback(ctx);
     const VkExtent2D extent{o.width, o.height};

@@ -1,6 +1,7 @@
 #include "hud.hpp"
 
 #include "komorebi/base/error.hpp"
+#include "komorebi/harness/level_report.hpp"
 #include "komorebi/vk/check.hpp"
 #include "komorebi/vk/context.hpp"
 
@@ -146,6 +147,19 @@ void kernel_panel(WalkSettings& s, const DappledFrame* frame) {
         ImGui::TextWrapped("off the ground: %s", frame->off_ground.name.c_str());
 }
 
+/// Each cascade level: what it ran and its texels rendered, filtered and kept (the level cache).
+void cascades_panel(const std::vector<DappledFrame>& levels) {
+    for (size_t k = 0; k < levels.size(); ++k) {
+        const DappledFrame& f = levels[k];
+        if (!f.active) {
+            ImGui::TextWrapped("level %zu: %s", k, f.skipped.c_str());
+            continue;
+        }
+        ImGui::TextWrapped("level %zu: %s, %.0f mm; %s", k, kernel_method_name(f.method), f.ls.texel * 1e3,
+                           describe_texels(f.texels).c_str());
+    }
+}
+
 void profiler_panel(const FrameStats& stats) {
     ImGui::Text("frame %.1f ms, GPU %.1f ms", stats.cpu_median(), stats.gpu_median());
     ImGui::TextDisabled("medians of the last 60 frames");
@@ -234,6 +248,7 @@ HudActions Hud::build(WalkSettings& settings, const HudInfo& info) {
     if (ImGui::CollapsingHeader("Sun", ImGuiTreeNodeFlags_DefaultOpen)) actions.shape_changed = sun_panel(settings.sun);
     if (ImGui::CollapsingHeader("Wind", ImGuiTreeNodeFlags_DefaultOpen)) wind_panel(settings.wind);
     if (ImGui::CollapsingHeader("Sun kernel", ImGuiTreeNodeFlags_DefaultOpen)) kernel_panel(settings, info.frame);
+    if (info.levels && ImGui::CollapsingHeader("Cascades")) cascades_panel(*info.levels);
     actions.screenshot = ImGui::Button("screenshot");
     ImGui::SameLine();
     actions.reset_camera = ImGui::Button("reset camera");

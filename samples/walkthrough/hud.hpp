@@ -12,6 +12,7 @@
 
 #include <string>
 #include <unordered_map>
+#include <vector>
 #include <vulkan/vulkan.h>
 
 struct GLFWwindow;
@@ -29,6 +30,7 @@ struct HudActions {
 struct HudInfo {
     const FrameStats* stats = nullptr;
     const DappledFrame* frame = nullptr;
+    const std::vector<DappledFrame>* levels = nullptr; ///< every cascade level, finest first
     std::string device;
     std::string last_screenshot;
     glm::dvec3 camera{0.0};

@@ -83,6 +83,9 @@ Options parse_options(int argc, char** argv) {
     app.add_option(
         "--ground-plane", o.ground_plane,
         "on|off: draw the ground plane y = 0 as a receiver (default: on unless the scene has its own ground)");
+    std::string level_cache = "on";
+    app.add_option("--level-cache", level_cache,
+                   "on|off: keep the cascade levels for later frames while nothing they show changed (default on)");
     app.add_flag("--headless", o.headless, "no window: fly the camera path, write PNGs, a contact sheet and a profile");
     app.add_option("--out", o.out, "folder for --headless output (default walkthrough-out)");
     app.add_option("--animation", o.animation, "FILE.gif: --headless frames also as a looping animated GIF");
@@ -147,6 +150,7 @@ Options parse_options(int argc, char** argv) {
     if (!camera.empty()) o.camera = samples::parse_camera("--camera", camera);
     if (o.ground_plane != "auto" && o.ground_plane != "on" && o.ground_plane != "off")
         throw InputError("--ground-plane: '" + o.ground_plane + "' is not on or off");
+    o.level_cache = samples::parse_on_off("--level-cache", level_cache);
     if (!find_camera_path(o.camera_path))
         throw InputError("--camera-path: '" + o.camera_path + "' is not one of " + camera_path_names());
     if (!o.resize_at.empty()) {

@@ -23,6 +23,7 @@ struct Options {
     std::string camera_path = "fixed"; ///< fixed | orbit | walk (see camera_path.hpp)
     std::string scene;                 ///< glTF file or builtin:NAME; empty: the sample garden
     std::string ground_plane = "auto"; ///< on | off | auto (on unless the scene has its own ground)
+    bool level_cache = true;           ///< CascadeOptions::level_cache
     std::optional<Camera> camera;      ///< set: start here (fixed path: stay here)
     bool headless = false;
     std::string out = "walkthrough-out"; ///< headless output folder

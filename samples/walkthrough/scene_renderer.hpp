@@ -11,6 +11,7 @@
 #include "plan/view_footprint.hpp"
 
 #include <memory>
+#include <vector>
 
 namespace kmr::walkthrough {
 
@@ -18,7 +19,7 @@ class SceneRenderer {
   public:
     /// Uploads `scene` relative to `origin`; draws into `color_format` targets.
     SceneRenderer(const vk::Context& ctx, const scene::Scene& scene, glm::dvec3 origin, VkFormat color_format,
-                  const sun::Shape& shape);
+                  const sun::Shape& shape, const CascadeOptions& cascades);
 
     /// Swaps the sun's shape (rebuilds its tables). Waits for the device to go idle.
     void set_shape(const sun::Shape& shape);
@@ -29,11 +30,15 @@ class SceneRenderer {
                            const DappledSettings& settings, const Camera& camera, uint64_t frame_index);
     /// What the last add() fitted at the finest cascade level (light space, method, eclipse dimming).
     const DappledFrame& last_frame() const { return frame_; }
+    /// Every cascade level of the last add(), finest first (what each ran, rendered, kept).
+    const std::vector<DappledFrame>& last_levels() const { return levels_; }
 
   private:
     Module module_;
     LightingPass lighting_;
+    CascadeOptions cascades_;
     DappledFrame frame_;
+    std::vector<DappledFrame> levels_;
 };
 
 } // namespace kmr::walkthrough

@@ -37,4 +37,10 @@ DappledSettings dappled_settings(const WalkSettings& s, double seconds) {
     return d;
 }
 
+CascadeOptions cascade_options(const Options& options) {
+    CascadeOptions c;
+    c.level_cache = options.level_cache;
+    return c;
+}
+
 } // namespace kmr::walkthrough

@@ -28,4 +28,7 @@ WalkSettings settings_from(const Options& options);
 /// The module's settings for `receivers` at simulation time `seconds` (wind time wrapped).
 DappledSettings dappled_settings(const WalkSettings& settings, double seconds);
 
+/// The view's cascades as the options ask (--level-cache).
+CascadeOptions cascade_options(const Options& options);
+
 } // namespace kmr::walkthrough

@@ -72,7 +72,7 @@ int run_window(const Options& o) {
     vk::Swapchain swapchain(ctx, [&] { return window.framebuffer_size(); });
 
     SceneRenderer renderer(ctx, stage.scene(), stage.origin(), swapchain.format(),
-                           sun::Shape::create(shape_desc(settings.sun, assets_dir())));
+                           sun::Shape::create(shape_desc(settings.sun, assets_dir())), cascade_options(o));
     Hud hud(ctx, window.handle(), swapchain.format());
     graph::Executor executor(ctx, {vk::Swapchain::kFramesInFlight + 1});
     ImageReadback readback(ctx);
@@ -105,8 +105,13 @@ int run_window(const Options& o) {
         last = now;
         const double dt = scripted ? o.time_step : real_dt;
 
-        HudInfo info{&stats,          &renderer.last_frame(), ctx.device_info().name,
-                     last_screenshot, fly.camera().position,  sim_seconds};
+        HudInfo info{&stats,
+                     &renderer.last_frame(),
+                     &renderer.last_levels(),
+                     ctx.device_info().name,
+                     last_screenshot,
+                     fly.camera().position,
+                     sim_seconds};
         const HudActions actions = hud.build(settings, info);
         if (actions.shape_changed) {
             try {

@@ -16,6 +16,7 @@
 #define KOMOREBI_WIND_GLSL
 
 #include "komorebi/limits.h"
+#include "wind_model.h"
 
 const float kWindPeriod = KOMOREBI_WIND_PERIOD; // seconds (komorebi/limits.h)
 const float kTau = 6.28318530718;
@@ -42,25 +43,28 @@ vec3 wind_displace(vec3 p, vec3 pivot, vec3 w, WindGpu wind, float instance_phas
     // Gusts roll downwind: the phase falls by one cycle every 12 m along the wind.
     float along = dot(p.xz, dir.xz) / 12.0 + instance_phase;
     float g = max(wind.time_gust.y, 1.0);
-    float gust = 0.55 + 0.45 * (0.5 + 0.5 * periodic(g, t, -along)) * (0.6 + 0.4 * periodic(2.0 * g + 1.0, t, 0.31 - along));
+    float gust = KOMOREBI_WIND_GUST_FLOOR + KOMOREBI_WIND_GUST_SWING * (0.5 + 0.5 * periodic(g, t, -along)) *
+                                                (0.6 + 0.4 * periodic(2.0 * g + 1.0, t, 0.31 - along));
     float weight = w.x * strength;
 
     // Lean and sway of trunk and branches (metres at a twig tip for strength 1).
-    float lean = 0.18 * gust;
-    float sway_along = 0.06 * periodic(48.0, t, -1.7 * along);        // 0.4 Hz
-    float sway_across = 0.04 * periodic(37.0, t, 0.25 - 1.3 * along); // ~0.31 Hz
+    float lean = KOMOREBI_WIND_LEAN * gust;
+    float sway_along = KOMOREBI_WIND_SWAY_ALONG * periodic(KOMOREBI_WIND_SWAY_ALONG_CYCLES, t, -1.7 * along);
+    float sway_across = KOMOREBI_WIND_SWAY_ACROSS * periodic(KOMOREBI_WIND_SWAY_ACROSS_CYCLES, t, 0.25 - 1.3 * along);
     vec3 move = weight * gust * ((lean + sway_along) * dir + sway_across * across);
     // Outer branches bend faster and on their own phase (from where their pivot sits).
     float bend_phase = fract(dot(pivot, vec3(0.37, 0.11, 0.53))) + instance_phase;
-    move += w.x * weight * gust * 0.05 * periodic(132.0, t, bend_phase) * (dir + vec3(0.0, 0.4, 0.0)); // 1.1 Hz
+    move += w.x * weight * gust * KOMOREBI_WIND_BEND * periodic(KOMOREBI_WIND_BEND_CYCLES, t, bend_phase) *
+            (dir + vec3(0.0, KOMOREBI_WIND_BEND_RISE, 0.0));
     // Branches swing on arcs: what leans out drops a little.
     move.y -= 0.5 * dot(move.xz, move.xz) / max(length(p - pivot), 0.5);
 
     // Leaf flutter: the tip flaps up and down, plus a little twist across the wind.
     float flutter = w.y * wind.dir_strength.w * strength * gust;
     float leaf_phase = w.z + instance_phase;
-    float flap = periodic(420.0, t, leaf_phase) + 0.5 * periodic(557.0, t, 3.0 * leaf_phase + 0.2); // 3.5 and 4.6 Hz
-    move += flutter * 0.012 * flap * (vec3(0.0, 1.0, 0.0) + 0.4 * across);
+    float flap = periodic(KOMOREBI_WIND_FLAP_CYCLES, t, leaf_phase) +
+                 KOMOREBI_WIND_FLAP2 * periodic(KOMOREBI_WIND_FLAP2_CYCLES, t, 3.0 * leaf_phase + 0.2);
+    move += flutter * KOMOREBI_WIND_FLUTTER * flap * (vec3(0.0, 1.0, 0.0) + KOMOREBI_WIND_TWIST * across);
     return p + move;
 }
 

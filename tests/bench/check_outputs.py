@@ -114,13 +114,28 @@ def main():
     if not any(p.startswith("kernel.") for p in passes):
         fail(f"bench.json view_passes has no kernel: {sorted(passes)}")
 
+    # The view's run time against its error: every setting has an error at every kind of
+    # receiver of its scene, and some setting of each is on the front.
+    pareto = j.get("view_pareto", [])
+    if not pareto:
+        fail("bench.json has no view_pareto rows")
+    for r in pareto:
+        if not (r["frame_ms_median"] > 0 and math.isfinite(r["rmse"]) and r["rmse"] >= 0 and r["pixels"] > 0):
+            fail(f"view_pareto row not well formed: {r}")
+    for key in {(r["scene"], r["receivers"]) for r in pareto}:
+        if not any(r["on_front"] for r in pareto if (r["scene"], r["receivers"]) == key):
+            fail(f"view_pareto {key}: no setting on the front")
+    if not os.path.exists(os.path.join(out, "view_pareto.csv")):
+        fail("view_pareto.csv is missing")
+
     section = open(os.path.join(out, "BENCHMARKS.section.md")).read()
     for heading in ("#### Targets", "#### Whole frame", "#### Skip rules", "#### The per-pixel view",
-                    "#### Where the glade's eye-level frame goes", "#### Plots"):
+                    "#### Where the glade's eye-level frame goes", "#### The view's run time against its error",
+                    "#### Plots"):
         if heading not in section:
             fail(f"BENCHMARKS.section.md lacks '{heading}'")
     if importlib.util.find_spec("matplotlib"):
-        for png in ("time_vs_rmse.png", "time_vs_pixels.png", "time_vs_radius.png"):
+        for png in ("time_vs_rmse.png", "time_vs_pixels.png", "time_vs_radius.png", "view_pareto.png"):
             p = os.path.join(out, png)
             if not os.path.exists(p) or open(p, "rb").read(8) != b"\x89PNG\r\n\x1a\n":
                 fail(f"{png} missing or not a PNG")

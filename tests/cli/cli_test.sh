@@ -65,6 +65,7 @@ expect 2 "ground-plane.*on or off" --ground-plane maybe
 expect 2 "cascades.*\[1, 4\]" --cascades 5
 expect 2 "far-field.*>= 0 metres" --far-field -1
 expect 2 "far-field" --far-field nan
+expect 2 "level-cache: 'maybe' is not on or off" --level-cache maybe
 expect 2 "built-in scene 'jungle'.*garden" --scene builtin:jungle
 # Devices.
 expect 0 "llvmpipe" --list-devices
@@ -184,6 +185,12 @@ if [ -x "$bench_bin" ]; then
   bin="$bench_bin"
   expect 2 "--methods: no method variant is called 'fast'" --methods sat,fast --out "$work/bench"
   expect 2 "--settings: 'r999' is in no key" --only radius --settings r999 --out "$work/bench"
+  expect 2 "level-cache: 'yes' is not on or off" --level-cache yes --out "$work/bench"
+fi
+walk_bin="$1/komorebi-walkthrough"
+if [ -x "$walk_bin" ]; then
+  bin="$walk_bin"
+  expect 2 "level-cache: '1' is not on or off" --headless --level-cache 1
 fi
 
 # A forest as files ship it: 20 000 nodes placing one 20 000-vertex mesh load as one mesh and

@@ -2,8 +2,11 @@
 // on the CPU from the settings, the camera, the sun's shape and the casters' bounds.
 #include "komorebi/base/error.hpp"
 #include "plan/frame_plan.hpp"
+#include "plan/wind_motion.hpp"
 
+#include <cmath>
 #include <gtest/gtest.h>
+#include <vector>
 
 namespace {
 
@@ -130,6 +133,58 @@ TEST(FramePlan, AStillViewReusesEveryLevelAndWindReusesNone) {
     EXPECT_TRUE(moving.levels[0].marked); // layered reads the marks
     // Wind stopped again: nothing was kept while it blew.
     EXPECT_EQ(plan_view(still(), eye_level(), kSun, grove(), &moving).levels_reused(), 0u);
+}
+
+TEST(FramePlan, WithWindTheCoarseLevelsAreKeptWhileTheirLeavesMoveLessThanTheThreshold) {
+    // Frames 1/60 s apart: the wind moves a twig tip wind_speed_bound / 60 m a frame.
+    DappledSettings windy = still();
+    const WindSettings wind;
+    windy.wind = make_wind_gpu(wind, 10.0);
+    const double per_frame = wind_speed_bound(windy.wind) / 60.0;
+    EXPECT_GT(per_frame, 0.01);
+    EXPECT_LT(per_frame, 0.05);
+    ViewPlanInput view = eye_level();
+    view.cascades.cache_motion_texels = 0.25; // the default, 0, keeps nothing the wind moves
+    const double threshold = view.cascades.cache_motion_texels;
+    FramePlan plan = plan_view(windy, view, kSun, grove());
+    std::vector<FramePlan> plans;
+    for (int f = 1; f <= 8; ++f) {
+        windy.wind = make_wind_gpu(wind, 10.0 + f / 60.0);
+        plan = plan_view(windy, view, kSun, grove(), &plan);
+        plans.push_back(plan);
+    }
+    const size_t last = plan.levels.size() - 1;
+    ASSERT_EQ(last, 3u);
+    const double texel0 = plan.levels[0].frame.ls.texel;
+    const double texel3 = plans[0].levels[last].frame.ls.texel;
+    ASSERT_LT(per_frame, threshold * texel3) << "the coarsest level must be keepable";
+    ASSERT_GT(per_frame, threshold * texel0) << "level 0 must not be";
+    // Level 0 is computed every frame; the coarsest is computed, then taken for as many
+    // frames as its threshold allows, then computed again.
+    const int span = int(std::floor(threshold * texel3 / per_frame)); // frames a kept level lasts
+    int reused3 = 0;
+    for (const FramePlan& p : plans) {
+        EXPECT_FALSE(p.levels[0].reused || p.levels[0].keep);
+        EXPECT_TRUE(p.levels[0].marked);
+        reused3 += p.levels[last].reused ? 1 : 0;
+        if (p.levels[last].keep) EXPECT_FALSE(p.levels[last].marked); // a kept level computes its whole map
+    }
+    EXPECT_GE(reused3, 8 * span / (span + 1) - 1);
+    EXPECT_LE(reused3, 8 * span / (span + 1) + 1);
+    // A wind that changes (stronger) invalidates what was kept.
+    DappledSettings stronger = windy;
+    stronger.wind = make_wind_gpu(WindSettings{2.0}, 10.0 + 9 / 60.0);
+    EXPECT_EQ(plan_view(stronger, view, kSun, grove(), &plan).levels_reused(), 0u);
+    // With the default threshold (0) nothing is kept while the wind blows; a wind whose time
+    // holds (a paused game) moves nothing, and every level is kept and taken.
+    windy.wind = make_wind_gpu(wind, 10.0 + 9 / 60.0);
+    const FramePlan blowing = plan_view(windy, eye_level(), kSun, grove(), &plans[6]);
+    for (const LevelPlan& l : blowing.levels)
+        EXPECT_FALSE(l.keep);
+    const FramePlan held = plan_view(windy, eye_level(), kSun, grove(), &blowing);
+    for (const LevelPlan& l : held.levels)
+        EXPECT_TRUE(l.keep);
+    EXPECT_EQ(plan_view(windy, eye_level(), kSun, grove(), &held).levels_reused(), 4u);
 }
 
 TEST(FramePlan, LevelsTheCameraWalksOutOfAreComputedAgain) {

@@ -1,7 +1,8 @@
 // A still view's cascade levels are kept (LevelReuse): a frame whose levels' windows did
 // not move runs view_visibility alone and gives the mask a fully computed frame gives; a
 // camera walking a centimetre keeps its levels, one that walks 30 m recomputes them, and a
-// new sun or any wind recomputes every level.
+// new sun or a wind that moved on for seconds recomputes every level (level_cache_test: the
+// coarse levels kept while the wind moves their leaves by less than half a texel).
 
 #include "gpu_test.hpp"
 #include "komorebi/harness/headless_renderer.hpp"
@@ -83,7 +84,8 @@ TEST_F(GpuTest, NewSunOrAnyWindRecomputesEveryLevel) {
     const HeadlessResult new_sun = renderer.run(r);
     EXPECT_EQ(new_sun.view.levels_reused, 0u);
 
-    // Wind moves the leaves every frame: nothing is kept, even for two frames at one time.
+    // Wind that blew for 3 s since the still frame moved every leaf: nothing is reused; a
+    // second frame at the same time finds the levels the first kept.
     r.settings.wind = make_wind_gpu(WindSettings{}, 3.0);
     EXPECT_EQ(renderer.run(r).view.levels_reused, 0u);
     EXPECT_EQ(renderer.run(r).view.levels_reused, 0u);

@@ -102,6 +102,8 @@ INSTANTIATE_TEST_SUITE_P(
                       MethodCase{KernelMethod::Sat, "height slabs", 0.2666, 0.025, 0.022, 0.023, 0.01},
                       MethodCase{KernelMethod::Separable, "height slabs", 0.2666, 0.025, 0.022, 0.023, 0.01},
                       MethodCase{KernelMethod::Auto, "height slabs", 0.2666, 0.02, 0.017, 0.018, 0.01}),
-    [](const ::testing::TestParamInfo<MethodCase>& param) { return std::string(kernel_method_name(param.param.method)); });
+    [](const ::testing::TestParamInfo<MethodCase>& param) {
+        return std::string(kernel_method_name(param.param.method));
+    });
 
 } // namespace

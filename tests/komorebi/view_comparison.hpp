@@ -68,9 +68,9 @@ struct Comparison {
     size_t pixels = 0;
 };
 inline Comparison compare_with_reference(const scene::Scene& s, const ViewPixels& view, const ViewSetup& setup,
-                                  const std::function<bool(const glm::dvec3&)>& select, double near = 0.0,
-                                  double far = 0.0 /* 0: level 0's reach */, uint32_t stride = 5,
-                                  const sun::Shape& truth_shape = sun::Shape::disk()) {
+                                         const std::function<bool(const glm::dvec3&)>& select, double near = 0.0,
+                                         double far = 0.0 /* 0: level 0's reach */, uint32_t stride = 5,
+                                         const sun::Shape& truth_shape = sun::Shape::disk()) {
     if (far <= 0.0) far = setup.cascades.first_distance;
     const sun::SunFrame sun = sun::make_sun_frame(setup.elevation, setup.azimuth);
     reference::ReferenceScene ref(s);

@@ -1,7 +1,7 @@
 // A view level computed for one frame only runs its kernel on the tiles the view's ground
 // pixels read (ViewTilesPass): the mask is the one a level computed over its whole map
 // gives, bit for bit, while a large share of the map is left unseen. Levels kept for later
-// frames (still wind, CascadeOptions::keep_still_levels), and any level with
+// frames (still wind, CascadeOptions::level_cache), and any level with
 // CascadeOptions::skip_unseen_tiles off, are computed in full.
 
 #include "gpu_test.hpp"

@@ -4,6 +4,7 @@
 #include "komorebi/graph/executor.hpp"
 #include "komorebi/harness/frame_loop.hpp"
 #include "komorebi/harness/frame_submitter.hpp"
+#include "komorebi/harness/level_report.hpp"
 #include "komorebi/vk/check.hpp"
 #include "komorebi/vk/context.hpp"
 #include "komorebi/vk/transfer.hpp"
@@ -111,7 +112,7 @@ struct HeadlessRenderer::Impl {
             const ImageHandle color = color_image ? g.import_image("view", import(*color_image)) : ImageHandle{};
             CascadeOptions cascades = r.cascades;
             // Frames that are all computed anyway keep nothing, and compute only what they read.
-            cascades.keep_still_levels = cascades.keep_still_levels && r.reuse_unchanged;
+            cascades.level_cache = cascades.level_cache && r.reuse_unchanged;
             const LitView lit =
                 add_lit_view(g, module, lighting, {r.settings, r.camera, r.curve, cascades, view_images != nullptr},
                              color, extent, frame_index);
@@ -201,6 +202,10 @@ HeadlessResult HeadlessRenderer::run(const HeadlessRequest& r) {
         const DappledFrame& level = result.view.levels[k];
         const std::string name = "level" + std::to_string(k);
         result.profile.set_draws(name, level.casters_drawn, level.triangles_drawn);
+        result.profile.set_note(name + ".texels", describe_texels(level.texels));
+        result.profile.set_fact(name + ".texels_rendered", double(level.texels.rendered));
+        result.profile.set_fact(name + ".texels_filtered", double(level.texels.filtered));
+        result.profile.set_fact(name + ".texels_kept", double(level.texels.kept));
         if (!level.active) continue;
         result.profile.set_note(name + ".method", kernel_method_name(level.method));
         result.profile.set_note(name + ".off_ground", level.off_ground.name);

@@ -64,6 +64,15 @@ struct OffGroundKernel {
     std::string name; ///< what the profile and the HUD show
 };
 
+/// A view level's sun-map texels by what its frame did with them (the level cache,
+/// CascadeOptions::level_cache): drawn and filtered this frame, or taken from the cache.
+struct LevelTexels {
+    uint64_t rendered = 0; ///< drawn by its sun pass this frame
+    uint64_t filtered = 0; ///< under its kernel this frame: the map (with `marked`, at most: its read tiles only)
+    bool marked = false;   ///< the kernel ran on the tiles the view's pixels read only
+    uint64_t kept = 0;     ///< taken from the level cache: no pass ran
+};
+
 /// One cascade level of a view: the receivers it serves and the ground texel it is fitted with.
 struct CascadeLevel {
     GroundRect receivers;
@@ -84,6 +93,7 @@ struct DappledFrame {
     KernelMethod method = KernelMethod::Auto; ///< the method that ran (auto resolved)
     std::string method_reason;                ///< why auto chose it, plus the rank or slab count
     OffGroundKernel off_ground;               ///< how receivers off the ground are evaluated
+    LevelTexels texels;                       ///< a view level's: rendered, filtered or kept this frame
     graph::ImageHandle sun_map;               ///< RGBA32F (sums, T)
     graph::ImageHandle nearest;               ///< RG32F nearest and farthest caster depth
     graph::ImageHandle visibility;            ///< R32F V in light space

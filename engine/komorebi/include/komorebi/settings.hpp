@@ -133,11 +133,22 @@ struct CascadeOptions {
     /// coarsest detail, kept until the sun, the casters or the camera's neighbourhood
     /// change) instead of open sky. 0 (or no further than max_distance): V = 1 past the last level.
     double far_field_distance = 400.0;
-    /// With still wind, keep each level's images for later frames, so a still view reruns
-    /// only the per-pixel pass. A kept level computes V over its whole map (a later view may
-    /// read any of it); a level not kept computes only the tiles this view reads. Off for
-    /// hosts whose frames never repeat.
-    bool keep_still_levels = true;
+    /// The level cache: keep each level's images for later frames, which take them instead
+    /// of computing the level again while its window, the sun and the settings stay and the
+    /// wind moves its casters by less than cache_motion_texels of its texels (a still view
+    /// reruns only the per-pixel pass). A
+    /// kept level computes V over its whole map (a later view may read any of it); a level
+    /// not kept computes only the tiles this view reads. Off for hosts whose frames never repeat.
+    bool level_cache = true;
+    /// With the level cache and wind: a kept level stands in for its passes while the wind
+    /// has moved its casters (a bound from the wind model, plan/wind_motion.hpp) by at most
+    /// this many of its texels since it was computed. 0 (the default): only while they did not
+    /// move at all (still wind, or the wind's time held). Measured on a walk through the
+    /// 150 m forest with every level in sight (tests/komorebi/level_cache_test.cpp prints
+    /// each value): 0.25 takes the 145 mm level every other frame and puts the view's V
+    /// 0.0069 RMSE from a fresh frame's in the worst frame, 0.5 0.0097, 1 0.0128: one frame
+    /// of the leaves' flutter shows on every level, beyond the 0.002 a cached frame may differ.
+    double cache_motion_texels = 0.0;
     /// A level not kept computes V only on the tiles whose texels the view's ground pixels
     /// read: the mask is the same. Turn it off when a forward shader reads the cascades
     /// (komorebi_cascades.glsl) at ground positions the depth buffer handed to the module

@@ -159,9 +159,13 @@ ViewFrame DappledLight::declare_view(graph::RenderGraph& graph, const FramePlan&
     }
     for (size_t k = 0; k < plan.levels.size(); ++k) {
         const LevelPlan& level = plan.levels[k];
+        DappledFrame& f = out.levels[k];
+        const uint64_t texels = uint64_t(f.ls.width) * f.ls.height;
+        if (level.reused) f.texels = {0, 0, false, texels};
         if (level.reused || !level.frame.active) continue;
-        out.levels[k] = declare_map(graph, level, marks[k]);
-        if (level.keep) store->keep(graph, k, out.levels[k]);
+        f = declare_map(graph, level, marks[k]);
+        f.texels = {texels, texels, level.marked, 0};
+        if (level.keep) store->keep(graph, k, f);
     }
     if (!out.levels.empty()) // level 0's slab maps exist now that its passes are declared
         out.shader_levels.front().slabs = ViewVisibilityPass::slab_constants(out.levels.front());

@@ -6,9 +6,11 @@
 // alone. The windows snap to a grid of whole texels (plan/cascades.hpp), so a camera walking a
 // few centimetres keeps them; a level it walks out of is computed again.
 //
-// Kept only for still frames: with wind every frame's leaves move, and the copy would be
-// wasted. The kept images cost 28 bytes a texel (V, sums and T, nearest depths) per level,
-// and 16 more per height slab where layered gives off-ground receivers its slabs.
+// With wind the leaves move every frame, by centimetres: a level is kept only where that
+// motion over a frame stays within CascadeOptions::cache_motion_texels of its texels (the
+// coarsest levels), and a later frame takes it until the motion since it was computed exceeds them
+// (plan_view). The kept images cost 28 bytes a texel (V, sums and T, nearest depths) per
+// level, and 16 more per height slab where level 0 gives off-ground receivers its slabs.
 
 #include "frame/dappled_light.hpp"
 #include "komorebi/vk/resources.hpp"

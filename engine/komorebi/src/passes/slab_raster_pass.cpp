@@ -29,8 +29,8 @@ const vk::Pipeline& SlabRasterPass::pipeline(int count) {
     return p;
 }
 
-SlabMaps SlabRasterPass::add(graph::RenderGraph& graph, const LightSpace& ls, const WindGpu& wind,
-                             const SlabPlan& plan, const std::vector<DrawRun>& draws) {
+SlabMaps SlabRasterPass::add(graph::RenderGraph& graph, const LightSpace& ls, const WindGpu& wind, const SlabPlan& plan,
+                             const std::vector<DrawRun>& draws) {
     pipeline(plan.count); // made while the frame is declared, not while it records
     struct SlabsData {
         SlabMaps maps;

@@ -19,6 +19,8 @@ std::vector<CascadeLevel> plan_cascades(const Camera& camera, double aspect, uin
         throw InputError("cascades: need 0 < first_distance <= max_distance (finite)");
     if (!(o.far_field_distance >= 0.0) || !std::isfinite(o.far_field_distance))
         throw InputError("cascades: far_field_distance must be >= 0 metres (0: no far field) and finite");
+    if (!(o.cache_motion_texels >= 0.0) || !std::isfinite(o.cache_motion_texels))
+        throw InputError("cascades: cache_motion_texels must be >= 0 texels and finite");
     if (!(finest_ground_texel > 0.0) || !(aspect > 0.0) || view_height == 0)
         throw InputError("cascades: the ground texel, the aspect and the view height must be positive");
     if (!(scene.sun_direction.y > 0.0) || !(scene.top >= scene.bottom))

@@ -4,6 +4,7 @@
 #include "plan/choose_method.hpp"
 #include "plan/light_space.hpp"
 #include "plan/slabs.hpp"
+#include "plan/wind_motion.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -279,10 +280,21 @@ void plan_far_field(FramePlan& out, const DappledSettings& settings, const ViewP
 
 } // namespace
 
+namespace {
+
+/// True when `a` and `b` give the same visibility for casters at the same positions: the wind
+/// may differ in its time alone (how far that moved the casters is the caller's to bound).
+bool same_inputs_but_wind_time(DappledSettings a, DappledSettings b) {
+    a.wind.time_gust.x = b.wind.time_gust.x = 0.0f;
+    return same_visibility_inputs(a, b);
+}
+
+} // namespace
+
 FramePlan plan_view(const DappledSettings& settings, const ViewPlanInput& view, const sun::Shape& shape,
                     const SceneSummary& scene, const FramePlan* previous) {
     FramePlan out;
-    if (previous) out.kept = previous->kept, out.kept_far = previous->kept_far;
+    if (previous) out.kept = previous->kept, out.kept_texel = previous->kept_texel, out.kept_far = previous->kept_far;
     const sun::SunFrame sun = sun::make_sun_frame(settings.sun_elevation_deg, settings.sun_azimuth_deg);
     out.sun.direction = sun.L;
     if (sun.above_horizon()) {
@@ -293,9 +305,14 @@ FramePlan plan_view(const DappledSettings& settings, const ViewPlanInput& view, 
         out.cascades = plan_cascades(view.camera, aspect, view.height, settings.ground_texel, shading, view.cascades);
     }
     // A level kept for later frames needs V over its whole map (a later view may read any
-    // of it); any other level computes the tiles this view's pixels read only.
-    const bool keep_for_later =
-        view.can_keep && view.cascades.keep_still_levels && settings.skip_unneeded && settings.wind.still();
+    // of it); any other level computes the tiles this view's pixels read only. With wind a
+    // level is kept where the casters' motion over a frame like the last one stays within
+    // view.cascades.cache_motion_texels of its texels, so the next frame can take it.
+    out.wind = settings.wind;
+    const bool may_keep = view.can_keep && view.cascades.level_cache && settings.skip_unneeded;
+    const double frame_motion = settings.wind.still() ? 0.0
+                                : previous            ? wind_motion_bound(previous->wind, settings.wind)
+                                                      : HUGE_VAL;
     for (const CascadeLevel& level : out.cascades) {
         DappledSettings s = settings;
         s.receivers = level.receivers;
@@ -303,7 +320,8 @@ FramePlan plan_view(const DappledSettings& settings, const ViewPlanInput& view, 
         s.sun_map_size = 0; // each level's texel comes from its footprint
         const size_t k = out.levels.size();
         const std::optional<DappledSettings>& kept = out.kept[k];
-        if (view.can_keep && kept && s.skip_unneeded && same_visibility_inputs(*kept, s)) {
+        if (may_keep && kept && same_inputs_but_wind_time(*kept, s) &&
+            wind_motion_bound(kept->wind, s.wind) <= view.cascades.cache_motion_texels * out.kept_texel[k]) {
             LevelPlan reused;
             reused.settings = s;
             reused.reused = true;
@@ -315,17 +333,19 @@ FramePlan plan_view(const DappledSettings& settings, const ViewPlanInput& view, 
                                           LevelLimits{k == 0, CascadeOptions::kMaxKernelTexels,
                                                       CascadeOptions::kBlendTexels + 2, k > 0, false, k == 0}));
         LevelPlan& plan = out.levels.back();
-        plan.keep = keep_for_later && plan.frame.active;
+        plan.keep =
+            may_keep && plan.frame.active && frame_motion <= view.cascades.cache_motion_texels * plan.frame.ls.texel;
         if (plan.keep)
-            out.kept[k] = s;
+            out.kept[k] = s, out.kept_texel[k] = plan.frame.ls.texel;
         else
             out.kept[k].reset();       // computed anew and not kept: any copy is stale
         if (!plan.frame.sun.up) break; // fully eclipsed: one level says V = 0
     }
-    out.mark_tiles = !keep_for_later && settings.skip_unneeded && view.cascades.skip_unseen_tiles;
-    if (out.mark_tiles)
-        for (LevelPlan& plan : out.levels)
-            plan.marked = !plan.reused && plan.frame.active && kernel_reads_view_marks(plan.run);
+    const bool may_mark = settings.skip_unneeded && view.cascades.skip_unseen_tiles;
+    for (LevelPlan& plan : out.levels) {
+        plan.marked = may_mark && !plan.reused && !plan.keep && plan.frame.active && kernel_reads_view_marks(plan.run);
+        out.mark_tiles = out.mark_tiles || plan.marked;
+    }
     // No level: the sun is down (V = 0), or nothing the camera sees lies between the
     // casters' heights (V = 1, sun.up with no level).
     if (out.levels.empty())

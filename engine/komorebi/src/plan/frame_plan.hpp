@@ -73,6 +73,8 @@ struct FramePlan {
     /// A view: the settings each level kept for later frames was computed from (what a later
     /// plan may reuse), carried from plan to plan.
     std::array<std::optional<DappledSettings>, kMaxLevels> kept;
+    std::array<double, kMaxLevels> kept_texel{}; ///< each kept level's sun-map texel, metres
+    WindGpu wind; ///< this frame's wind (the next plan bounds the casters' motion from it)
     FarFieldPlan far;
     /// The settings the kept far field was computed from, carried from plan to plan.
     std::optional<DappledSettings> kept_far;
@@ -121,8 +123,9 @@ struct ViewPlanInput {
 };
 
 /// The cascades fitted to the view and each level's map. With `previous` (the last view
-/// plan of the same module), a level it kept whose settings give the same visibility is
-/// reused instead of computed (still wind, the window did not move).
+/// plan of the same module), a level it kept is reused instead of computed where its window
+/// did not move, nothing but the wind's time changed, and the wind moved its casters by at
+/// most CascadeOptions::cache_motion_texels of its texels since (a still wind: not at all).
 FramePlan plan_view(const DappledSettings& settings, const ViewPlanInput& view, const sun::Shape& shape,
                     const SceneSummary& scene, const FramePlan* previous = nullptr);
 
