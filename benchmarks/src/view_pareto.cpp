@@ -67,14 +67,13 @@ ParetoScene maple_with_table() {
     s.camera.target = {-1.0, 0.0, -2.5};
     s.camera.vertical_fov_deg = 60;
     const glm::dvec3 L = sun::make_sun_frame(kElevation, kAzimuth).L;
-    s.receivers = {
-        ground_ahead(),
-        {"table top", [](const glm::dvec3& p, double) { return std::abs(p.y - 0.76) < 2e-3 && p.x < 0.2; }},
-        // The side facing the sun (n.L > 0.3): at the terminator V flips with the depth buffer's normal.
-        {"trunk's sunny side", [L](const glm::dvec3& p, double) {
-             const glm::dvec3 n = glm::normalize(glm::dvec3(p.x, 0.0, p.z));
-             return std::hypot(p.x, p.z) < 0.22 && p.y > 0.05 && p.y < 2.5 && glm::dot(n, L) > 0.3;
-         }}};
+    s.receivers = {ground_ahead(),
+                   {"table top", [](const glm::dvec3& p, double) { return std::abs(p.y - 0.76) < 2e-3 && p.x < 0.2; }},
+                   // The side facing the sun (n.L > 0.3): at the terminator V flips with the depth buffer's normal.
+                   {"trunk's sunny side", [L](const glm::dvec3& p, double) {
+                        const glm::dvec3 n = glm::normalize(glm::dvec3(p.x, 0.0, p.z));
+                        return std::hypot(p.x, p.z) < 0.22 && p.y > 0.05 && p.y < 2.5 && glm::dot(n, L) > 0.3;
+                    }}};
     return s;
 }
 
@@ -90,7 +89,9 @@ ParetoScene close_up(const std::string& name, scene::Scene scene) {
 
 std::vector<Setting> settings(bool quick) {
     if (quick)
-        return {{"hard", KernelMethod::Hard}, {"pcss 32", KernelMethod::Pcss}, {"sat", KernelMethod::Sat},
+        return {{"hard", KernelMethod::Hard},
+                {"pcss 32", KernelMethod::Pcss},
+                {"sat", KernelMethod::Sat},
                 {"auto", KernelMethod::Auto}};
     std::vector<Setting> out{{"hard", KernelMethod::Hard}};
     for (int taps : {16, 32, 64})
@@ -129,7 +130,8 @@ Truth reference_at(const ParetoScene& s, const HeadlessResult& res) {
             wanted = wanted || r.select(p, distance);
         if (!wanted) continue;
         const glm::dvec3 from = p + 2e-3 * sun.L; // off the receiver's own surface
-        t.at[i] = {ref.visibility(from, sun::Shape::disk(), sun, a, i), ref.visibility(from, sun::Shape::disk(), sun, b, i)};
+        t.at[i] = {ref.visibility(from, sun::Shape::disk(), sun, a, i),
+                   ref.visibility(from, sun::Shape::disk(), sun, b, i)};
     }
     return t;
 }
@@ -176,7 +178,7 @@ std::vector<ParetoRow> run_view_pareto(const vk::Context& ctx, int frames, bool 
             r.view_visibility = true;
             r.camera = s.camera;
             r.reuse_unchanged = level_cache; // off: every frame computes its levels, as a frame with wind does
-            renderer.run(r); // warm-up: pipelines, tables
+            renderer.run(r);                 // warm-up: pipelines, tables
             r.frames = uint32_t(frames);
             const HeadlessResult res = renderer.run(r);
             if (truth.at.empty()) truth = reference_at(s, res); // the depth, and so the pixels, is every method's
@@ -252,7 +254,8 @@ std::string pareto_markdown(const std::vector<ParetoRow>& rows) {
         std::vector<ParetoRow> g;
         for (const ParetoRow& r : rows)
             if (r.scene == scene && r.receivers == receivers) g.push_back(r);
-        std::sort(g.begin(), g.end(), [](const ParetoRow& a, const ParetoRow& b) { return a.wall.median < b.wall.median; });
+        std::sort(g.begin(), g.end(),
+                  [](const ParetoRow& a, const ParetoRow& b) { return a.wall.median < b.wall.median; });
         o << "**" << scene << ", " << receivers << "** (" << g.front().pixels << " pixels)\n\n"
           << "| setting | frame ms | RMSE | bias | on the front | level 0 |\n|---|---:|---:|---:|---|---|\n";
         for (const ParetoRow& r : g) {

@@ -18,10 +18,10 @@ namespace kmr::bench {
 
 struct ParetoRow {
     std::string scene;
-    std::string receivers; ///< which pixels the error is measured at
-    std::string method;    ///< the setting: "pcss 32", "layered 4", "auto", ...
-    std::string level0;    ///< what level 0 ran, and how it evaluated receivers off the ground
-    profile::Stats wall;   ///< frame ms, CPU clock, every level computed
+    std::string receivers;     ///< which pixels the error is measured at
+    std::string method;        ///< the setting: "pcss 32", "layered 4", "auto", ...
+    std::string level0;        ///< what level 0 ran, and how it evaluated receivers off the ground
+    profile::Stats wall;       ///< frame ms, CPU clock, every level computed
     double rmse = 0, bias = 0; ///< of V against Embree, its sampling noise taken out of the RMSE
     size_t pixels = 0;
     bool on_front = false; ///< no setting of the same scene is both faster and more accurate here

@@ -56,15 +56,14 @@ double rmse(const HeadlessResult& a, const HeadlessResult& b) {
     return std::sqrt(sum / double(a.view_visibility.values.size()));
 }
 
-
 /// The cached walk against `fresh` at `threshold`: RMSE over the frames, the worst frame's,
 /// and the levels taken from the cache.
 struct CacheRun {
     double rmse = 0, worst = 0;
     uint32_t reused = 0, levels = 0;
 };
-CacheRun cached_walk(const vk::Context& ctx, const scene::Scene& s, const Walk& walk, bool hold_wind,
-                     double threshold, const std::vector<HeadlessResult>& fresh) {
+CacheRun cached_walk(const vk::Context& ctx, const scene::Scene& s, const Walk& walk, bool hold_wind, double threshold,
+                     const std::vector<HeadlessResult>& fresh) {
     HeadlessRenderer renderer(ctx, s, sun::Shape::disk(), glm::dvec3(0.0));
     CacheRun run;
     for (int f = 0; f < kFrames; ++f) {
@@ -93,10 +92,10 @@ std::vector<HeadlessResult> fresh_walk(const vk::Context& ctx, const scene::Scen
 TEST_F(GpuTest, LevelsKeptWhileTheWindHoldsGiveFreshFramesAsTheCameraWalks) {
     const scene::Scene s = scene::builtin_scene("forest");
     const Walk walk{samples::canopy_view(s, sun::make_sun_frame(60.0, 180.0))};
-    const CacheRun run = cached_walk(*ctx, s, walk, true, CascadeOptions{}.cache_motion_texels,
-                                     fresh_walk(*ctx, s, walk, true));
-    std::printf("[ measured ] wind held: %u of %u levels taken from the cache over %d frames\n", run.reused,
-                run.levels, kFrames);
+    const CacheRun run =
+        cached_walk(*ctx, s, walk, true, CascadeOptions{}.cache_motion_texels, fresh_walk(*ctx, s, walk, true));
+    std::printf("[ measured ] wind held: %u of %u levels taken from the cache over %d frames\n", run.reused, run.levels,
+                kFrames);
     EXPECT_GT(run.reused, run.levels / 2) << "the coarse levels' windows hold over a 23 cm walk";
     EXPECT_EQ(run.worst, 0.0);
 }

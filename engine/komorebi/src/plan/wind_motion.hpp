@@ -2,8 +2,8 @@
 // How far the wind moves the casters between two times, from the motions wind.glsl applies
 // (their amplitudes and frequencies: shaders/common/wind_model.h). A cascade level computed
 // at one wind time is kept while this bound stays within CascadeOptions::cache_motion_texels of its
-// texels (CascadeOptions::cache_motion_texels, plan_view). Branch and flutter weights are taken as at most 1, as the procedural
-// trees give them (kWindReach assumes the same).
+// texels (CascadeOptions::cache_motion_texels, plan_view). Branch and flutter weights are taken as at most 1, as the
+// procedural trees give them (kWindReach assumes the same).
 
 #include "komorebi/gpu_types.hpp"
 
