@@ -82,9 +82,12 @@ int run(int argc, char** argv) {
     app.add_flag("--quick", o.quick, "small sweep for the smoke test (under 3 minutes on 2 cores)");
     app.add_option("--out", o.out, "output folder (created)");
     app.add_option("--device", o.device, "Vulkan device index or name substring");
-    app.add_option("--only", o.only,
-                   "slices to run: radius, size, thesis, shape, stacked, frame, skip, view, pareto, forest")
-        ->delimiter(',');
+    const std::vector<std::string> slice_names{"radius", "size", "thesis", "shape",  "stacked",
+                                               "frame",  "skip", "view",   "pareto", "forest"};
+    std::string slices_help = "slices to run:";
+    for (const std::string& name : slice_names)
+        slices_help += (name == slice_names.front() ? " " : ", ") + name;
+    app.add_option("--only", o.only, slices_help)->delimiter(',')->check(CLI::IsMember(slice_names));
     app.add_option("--methods", o.methods,
                    "method variants to run, by name (sat, brute, auto, separable.k4, layered.K2, pcss32, ...)")
         ->delimiter(',');

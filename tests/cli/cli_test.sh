@@ -186,6 +186,7 @@ if [ -x "$bench_bin" ]; then
   expect 2 "--methods: no method variant is called 'fast'" --methods sat,fast --out "$work/bench"
   expect 2 "--settings: 'r999' is in no key" --only radius --settings r999 --out "$work/bench"
   expect 2 "level-cache: 'yes' is not on or off" --level-cache yes --out "$work/bench"
+  expect 2 "only.*views" --only views --out "$work/bench"
 fi
 walk_bin="$1/komorebi-walkthrough"
 if [ -x "$walk_bin" ]; then
