@@ -145,7 +145,7 @@ struct CascadeOptions {
     /// this many of its texels since it was computed. 0 (the default): only while they did not
     /// move at all (still wind, or the wind's time held). Measured on a walk through the
     /// 150 m forest with every level in sight (tests/komorebi/level_cache_test.cpp prints
-    /// each value): 0.25 takes the 145 mm level every other frame and puts the view's V
+    /// each value): 0.25 takes the coarsest levels every other frame and puts the view's V
     /// 0.0069 RMSE from a fresh frame's in the worst frame, 0.5 0.0097, 1 0.0128: one frame
     /// of the leaves' flutter shows on every level, beyond the 0.002 a cached frame may differ.
     double cache_motion_texels = 0.0;
