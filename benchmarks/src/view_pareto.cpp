@@ -136,6 +136,17 @@ Truth reference_at(const ParetoScene& s, const HeadlessResult& res) {
     return t;
 }
 
+/// `classes` and one more: every pixel any of them takes (the scene's receivers together:
+/// what "auto on the front of a scene" is judged on).
+std::vector<Receivers> with_every_receiver(const std::vector<Receivers>& classes) {
+    std::vector<Receivers> out = classes;
+    out.push_back({"every receiver above", [classes](const glm::dvec3& p, double d) {
+                       return std::any_of(classes.begin(), classes.end(),
+                                          [&](const Receivers& r) { return r.select(p, d); });
+                   }});
+    return out;
+}
+
 void mark_front(std::vector<ParetoRow>& rows) {
     for (ParetoRow& r : rows) {
         r.on_front = true;
@@ -187,7 +198,7 @@ std::vector<ParetoRow> run_view_pareto(const vk::Context& ctx, int frames, bool 
                 const DappledFrame& f = res.view.levels.front();
                 level0 = std::string(kernel_method_name(f.method)) + "; off the ground: " + f.off_ground.name;
             }
-            for (const Receivers& receivers : s.receivers) {
+            for (const Receivers& receivers : with_every_receiver(s.receivers)) {
                 ParetoRow row{s.name, receivers.name, setting.name, level0, res.profile.cpu()};
                 double err2 = 0, split2 = 0, bias = 0;
                 for (const auto& [i, ab] : truth.at) {

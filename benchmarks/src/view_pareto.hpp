@@ -3,7 +3,8 @@
 // pcss with 16, 32 and 64 filter taps; sat; separable of rank 1, 2 and 4; layered with 2, 4
 // and 8 slabs; auto) on three of our scenes of different kinds, at 1280 x 720, eye level in
 // a crown's shade. Per scene and kind of receiver (the ground 2-12 m ahead, a table top
-// under the crown, a trunk's sunny side, any surface off the ground), the frame's CPU-clock
+// under the crown, a trunk's sunny side, any surface off the ground; and all of a scene's
+// together), the frame's CPU-clock
 // median against the RMSE and the bias of V at those pixels against the Embree reference, and
 // which settings are on the Pareto front (no other is both faster and more accurate).
 
