@@ -102,9 +102,9 @@ struct DappledFrame {
     /// A view level's marks of the tiles its pixels read: the kernels write V there only.
     /// Invalid: V is written everywhere (the ground map, a level kept for later frames).
     graph::ImageHandle view_tiles;
-    /// layered with 2+ slabs: each height slab's map (the sun map's format) and their plan.
-    /// Off-ground receivers read them: each slab above the receiver's height gets its own
-    /// distance. Empty for the other methods.
+    /// Height slabs (off_ground.height_slabs, or layered with 2+ slabs): each slab's map (the
+    /// sun map's format) and their plan. Off-ground receivers read them: each slab above the
+    /// receiver's height gets its own distance. Empty otherwise.
     std::vector<graph::ImageHandle> slab_maps;
     SlabPlan slab_plan;
 };

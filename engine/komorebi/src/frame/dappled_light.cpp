@@ -2,7 +2,6 @@
 
 #include "methods/method.hpp"
 #include "module/level_reuse.hpp"
-#include "plan/slabs.hpp"
 
 #include <array>
 #include <optional>
@@ -54,14 +53,13 @@ DappledFrame DappledLight::declare_map(graph::RenderGraph& graph, const LevelPla
     frame.visibility = out.visibility;
     frame.tiles = out.tiles;
     frame.slab_maps = out.slab_maps;
-    frame.slab_plan = out.slab_plan;
+    if (!out.slab_maps.empty()) frame.slab_plan = out.slab_plan; // else the plan's, for the slabs below
     frame.method_reason += out.reason;
     if (frame.off_ground.height_slabs && frame.slab_maps.empty()) {
-        // sat, separable or brute on a view's level 0: the slabs for its receivers off the ground.
-        const SlabPlan slabs = plan_slabs(scene_.caster_bounds(), plan.settings.layers);
-        const SlabMaps maps = slab_raster_.add(graph, ls, plan.settings.wind, slabs, plan.draws.runs);
-        frame.slab_maps.assign(maps.begin(), maps.begin() + slabs.count);
-        frame.slab_plan = slabs;
+        // sat, separable or brute on a view's level 0: the slabs the plan sized, for its
+        // receivers off the ground.
+        const SlabMaps maps = slab_raster_.add(graph, ls, plan.settings.wind, frame.slab_plan, plan.draws.runs);
+        frame.slab_maps.assign(maps.begin(), maps.begin() + frame.slab_plan.count);
     }
     return frame;
 }

@@ -190,8 +190,8 @@ LevelPlan plan_sun_map(const DappledSettings& s, const sun::Shape& shape, const 
     const bool slabs =
         limits.off_ground_slabs && (frame.method == KernelMethod::Layered ||
                                     casters_need_layers(scene.casters, frame.ls, shape.desc().radius_deg));
-    frame.off_ground =
-        choose_off_ground(s.method, frame.method, s.pcss, slabs ? plan_slabs(scene.casters, s.layers).count : 1);
+    if (slabs) frame.slab_plan = plan_slabs(scene.casters, s.layers);
+    frame.off_ground = choose_off_ground(s.method, frame.method, s.pcss, slabs ? frame.slab_plan.count : 1);
     return plan;
 }
 
@@ -277,10 +277,6 @@ void plan_far_field(FramePlan& out, const DappledSettings& settings, const ViewP
     else
         out.kept_far.reset();
 }
-
-} // namespace
-
-namespace {
 
 /// True when `a` and `b` give the same visibility for casters at the same positions: the wind
 /// may differ in its time alone (how far that moved the casters is the caller's to bound).
