@@ -260,6 +260,32 @@ INSTANTIATE_TEST_SUITE_P(Suns, TreeAccuracy, ::testing::Values(Sun{58, 137}, Sun
                                     std::to_string(int(p.param.azimuth));
                          });
 
+// (d) The whole small tree at a coarse ground map, at automatic resolution: 3 m on a side in
+// 128 pixels (2.3 cm), about the widest sun image's radius (2.5 cm from the crown's top). A
+// sun map at the ground's texel (2 cm) left kernels of 1.2 texels and RMSE 0.087 (~0.085 / r,
+// LevelLimits::kGroundMapKernelTexels); the fit resolves the sun images to 8 texels instead:
+// measured RMSE 0.010, bias -0.00004.
+TEST_F(GpuTest, AWholeTreeAtACoarseGroundMapIsAccurate) {
+    const Sun sun{58, 137};
+    const scene::TreeParams params = small_tree();
+    const scene::Scene tree = scene::procedural_tree(params, 5);
+    const sun::SunFrame frame = sun::make_sun_frame(sun.elevation, sun.azimuth);
+    test::GroundRequest q;
+    q.elevation = sun.elevation;
+    q.azimuth = sun.azimuth;
+    q.rect = square(sun::predict_spot(frame, {0, 0.5 * (params.crown_base + params.height), 0}).centre, 1.5);
+    q.width = q.height = 128;
+    const std::string label = "whole tree at 128 px " + sun_label(sun);
+    const test::ReferenceMap ref = reference_for(tree, q, label, kTreeSamples);
+    const std::vector<test::MapErrors> e = measure(*ctx, tree, q, ref, label, {KernelMethod::Auto});
+    DappledFrame frame_auto;
+    test::render_ground(*ctx, tree, q, &frame_auto);
+    EXPECT_GE(frame_auto.ls.max_kernel_radius_texels, 7.9);
+    EXPECT_FALSE(frame_auto.ls.capped);
+    EXPECT_LE(std::abs(e[0].bias), 0.003) << label;
+    EXPECT_LE(e[0].rmse, 0.02) << label;
+}
+
 // 2. Low sun stays sharp. A sun due south (the spot's axes are x and z) and a rectangular
 // hole similar to the spot (t tan(alpha) across, t tan(alpha) / sin e along): the exact
 // map, on a rectangle framing the spot with the same pixel count, is then the same at

@@ -11,6 +11,7 @@
 #include <cmath>
 #include <cstdio>
 #include <gtest/gtest.h>
+#include <iterator>
 
 using namespace kmr;
 using kmr::test::GpuTest;
@@ -47,33 +48,48 @@ TEST_F(GpuTest, ThinningAClumpedCrownKeepsItsMeanShadeNotItsGrain) {
     q.elevation = 60;
     q.azimuth = 160;
     q.rect = {-8.0, -4.0, 8.0, 12.0};
-    // 145 mm texels, a view's level 3: the maple's 7-10 cm leaves are drawn 1 in 16, 4 times as big.
+    // 145 mm ground texels, a view's level 3; the sun map is forced to a level's light texel
+    // (~126 mm), since a ground map's own texel would resolve the sun images. The leaves 7-10 cm:
+    // one card in 4 is kept, twice as big. Each forced size puts the texel grid at another
+    // phase against the leaves: a coarse hard shadow's mean moves by ~0.01 with it, so the
+    // bias is averaged over six phases.
     q.width = q.height = 110;
     q.method = KernelMethod::Sat;
-    DappledFrame full_frame;
-    const FloatImage full = test::render_ground(*ctx, maple, q, &full_frame); // the default
     HeadlessRenderer renderer(*ctx, maple, sun::Shape::create({}), glm::dvec3(0.0, 0.0, 4.0));
-    HeadlessRequest r;
-    r.settings.sun_elevation_deg = q.elevation;
-    r.settings.sun_azimuth_deg = q.azimuth;
-    r.settings.method = q.method;
-    r.settings.receivers = q.rect;
-    r.settings.ground_texel = q.rect.width() / q.width;
-    r.settings.thin_card_crowns = true;
-    r.ground_width = q.width, r.ground_height = q.height;
-    const HeadlessResult thinned = renderer.run(r);
-    // The leaves 7-10 cm, the texel 145 mm: one card in 4, twice as big.
-    EXPECT_LT(4 * thinned.last_frame.triangles_drawn, full_frame.triangles_drawn + 4 * 2000u);
-    const FootprintError e = footprint_error(thinned.ground, full, 4);
-    std::printf("thinned - full over 4x4 texels: bias %+.4f, RMSE %.4f, max %.4f\n", e.bias, e.rmse, e.max);
+    double bias = 0.0;
+    const uint32_t sizes[] = {158, 160, 162, 164, 166, 168};
+    for (uint32_t size : sizes) {
+        q.sun_map_size = size;
+        DappledFrame full_frame;
+        const FloatImage full = test::render_ground(*ctx, maple, q, &full_frame);
+        HeadlessRequest r;
+        r.settings.sun_elevation_deg = q.elevation;
+        r.settings.sun_azimuth_deg = q.azimuth;
+        r.settings.method = q.method;
+        r.settings.receivers = q.rect;
+        r.settings.ground_texel = q.rect.width() / q.width;
+        r.settings.sun_map_size = q.sun_map_size;
+        r.settings.thin_card_crowns = true;
+        r.ground_width = q.width, r.ground_height = q.height;
+        const HeadlessResult thinned = renderer.run(r);
+        EXPECT_LT(4 * thinned.last_frame.triangles_drawn, full_frame.triangles_drawn + 4 * 2000u);
+        const FootprintError e = footprint_error(thinned.ground, full, 4);
+        std::printf("[ measured ] thinned - full at a %.1f mm sun texel, over 4x4 texels: bias %+.4f, RMSE %.4f, "
+                    "max %.4f\n",
+                    1e3 * full_frame.ls.texel, e.bias, e.rmse, e.max);
+        EXPECT_NEAR(e.bias, 0.0, 0.03);
+        EXPECT_GT(e.rmse, 0.01) << "if thinning no longer coarsens the grain, turn thin_card_crowns on by default";
+        EXPECT_LT(e.rmse, 0.09);
+        bias += e.bias / std::size(sizes);
+    }
+    std::printf("[ measured ] thinned - full, bias over the phases: %+.4f\n", bias);
     // Grown to keep the total card area, the kept cards spread out of the crown's clumps and
-    // overlapped less: more shade (measured -0.017). Calibrated, the mean shade holds
-    // (-0.0025), but the grain is coarser (RMS 0.065 over 4 x 4 texels: 16 times fewer, 4
-    // times bigger leaves), beyond the 0.01 a level may change: so the sun maps draw every
-    // card by default, and only the far field's mean (FarFieldPlan) takes the coarsest level.
-    EXPECT_NEAR(e.bias, 0.0, 0.005);
-    EXPECT_GT(e.rmse, 0.01) << "if thinning no longer coarsens the grain, turn thin_card_crowns on by default";
-    EXPECT_LT(e.rmse, 0.09);
+    // overlapped less: more shade (measured -0.017 at one phase). Calibrated, the mean shade
+    // holds within +0.011 over the phases (-0.002 to +0.020 by phase), but the grain is
+    // coarser (RMS 0.045-0.064 over 4 x 4 texels: 16 times fewer, 4 times bigger leaves),
+    // beyond the 0.01 a level may change: so the sun maps draw every card by default, and only
+    // the far field's mean (FarFieldPlan) takes the coarsest level.
+    EXPECT_NEAR(bias, 0.0, 0.012);
 }
 
 namespace {

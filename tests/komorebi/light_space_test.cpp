@@ -81,6 +81,38 @@ TEST(LightSpace, CapsTheMapSizeAndSaysSo) {
     EXPECT_LE(ls.height, 2049u);
 }
 
+TEST(LightSpace, AGroundMapResolvesItsSunImagesWhileItsPixelsCanSeeThem) {
+    for (double e : {90.0, 30.0}) {
+        LightSpaceRequest q = request(e, 180);
+        q.ground_texel = 0.02; // the 6 m crown's widest sun image: 1.4-2.8 ground pixels
+        const double plain = fit_light_space(q).max_kernel_radius_texels;
+        ASSERT_GT(plain, 1.0) << e;
+        ASSERT_LT(plain, 8.0) << e;
+        q.min_kernel_texels = 8.0;
+        const LightSpace ls = fit_light_space(q);
+        EXPECT_NEAR(ls.max_kernel_radius_texels, 8.0, 1e-9) << e;
+        EXPECT_FALSE(ls.capped) << e; // the ground's own sampling is kept
+        // Sun images under a ground pixel: refined 8x, no further (the ground aliases them).
+        q.ground_texel = 0.2;
+        EXPECT_NEAR(fit_light_space(q).texel, 0.2 * std::sin(e * M_PI / 180) / 8.0, 1e-12) << e;
+        // A ground texel finer than the sun images ask for is kept as it is.
+        q.ground_texel = 1e-3;
+        q.max_map_size = 1u << 20;
+        EXPECT_NEAR(fit_light_space(q).texel, 1e-3 * std::sin(e * M_PI / 180), 1e-15) << e;
+    }
+    // The size cap gives up the sun images before the ground's sampling, and says so
+    // only when it gives up the latter.
+    LightSpaceRequest q = request(60, 180);
+    q.ground_texel = 0.02;
+    q.min_kernel_texels = 8.0;
+    q.max_map_size = 300;
+    const LightSpace ls = fit_light_space(q);
+    EXPECT_LT(ls.max_kernel_radius_texels, 8.0);
+    EXPECT_FALSE(ls.capped);
+    q.max_map_size = 100;
+    EXPECT_TRUE(fit_light_space(q).capped);
+}
+
 TEST(LightSpace, GroundDepthLiesOnTheGround) {
     LightSpace ls = fit_light_space(request(33, 77));
     for (double a : {-1.0, 0.5})

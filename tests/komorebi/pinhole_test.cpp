@@ -9,6 +9,7 @@
 #include "komorebi/sun/frame.hpp"
 
 #include <cmath>
+#include <cstdio>
 #include <gtest/gtest.h>
 
 using namespace kmr;
@@ -70,8 +71,13 @@ TEST_P(PinholeSpot, IsThePredictedEllipse) {
     const double gx = q.rect.width() / q.width, gz = q.rect.depth() / q.height;
     const double texel = std::max(gx, gz);
 
-    EXPECT_NEAR(m.centroid.x, spot.centre.x, texel) << "centroid x";
-    EXPECT_NEAR(m.centroid.y, spot.centre.z, texel) << "centroid z";
+    // The spot sits where the geometry puts it, at a low sun as at a high one: within 0.15 of
+    // a ground pixel (measured 0.000 at 90 degrees, 0.078 at 45, 0.067 along the azimuth at 15).
+    const double off_x = (m.centroid.x - spot.centre.x) / gx, off_z = (m.centroid.y - spot.centre.z) / gz;
+    std::printf("[ measured ] pinhole e%.0f a%.0f %s: centroid off by (%.3f, %.3f) ground px\n", c.elevation, c.azimuth,
+                kernel_method_name(c.method), off_x, off_z);
+    EXPECT_LE(std::abs(off_x), 0.15) << "centroid x";
+    EXPECT_LE(std::abs(off_z), 0.15) << "centroid z";
 
     // Second moments along the horizontal R and H: a uniform ellipse gives semi^2 / 4, the
     // square hole (projected unchanged between horizontal planes) adds hole^2 / 12.

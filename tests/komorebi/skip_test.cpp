@@ -51,7 +51,7 @@ TEST_F(GpuTest, NoCasterInTheWaySkipsBothPasses) {
     EXPECT_EQ(skipped.frame.skipped, "no caster between the sun and the receivers");
     EXPECT_EQ(skipped.graph.find("sun"), std::string::npos) << skipped.graph;
     EXPECT_EQ(skipped.graph.find("kernel"), std::string::npos);
-    EXPECT_NE(full.graph.find("kernel.sat"), std::string::npos) << "with the rules off the passes run";
+    EXPECT_NE(full.graph.find("kernel."), std::string::npos) << "with the rules off the passes run";
     EXPECT_EQ(max_difference(skipped.v, full.v), 0.0);
     for (float v : skipped.v.values)
         ASSERT_EQ(v, 1.0f);
@@ -77,6 +77,7 @@ TEST_F(GpuTest, KernelsUnderHalfATexelGiveTheHardShadowWithoutConvolution) {
     q.shape.radius_deg = 0.002; // r = 2 m x 3.5e-5 = 0.07 mm, under half a 0.8 mm texel
     q.rect = {-0.03, -0.03, 0.03, 0.03};
     q.width = q.height = 72;
+    q.sun_map_size = 72; // automatic, a ground map's texel would resolve even this sun image 8x
     q.method = KernelMethod::Sat;
     const SkipRun skipped = run(*ctx, s, q, true), full = run(*ctx, s, q, false);
     ASSERT_LT(skipped.frame.ls.max_kernel_radius_texels, 0.5);

@@ -48,6 +48,7 @@ MethodChoice choose_method(const MethodQuery& q) {
     if (request.forced_map_size == 0) c.texel_scale = refined_texel_scale(c.ls);
     if (c.texel_scale < 1.0) {
         request.ground_texel *= c.texel_scale;
+        request.min_kernel_texels /= c.texel_scale; // a texel set by the sun images scales alike
         c.ls = fit_light_space(request);
     }
     // The span tables this frame needs reach ceil(r) + 1 texels; at 2 or fewer, brute's

@@ -156,6 +156,7 @@ LevelPlan plan_sun_map(const DappledSettings& s, const sun::Shape& shape, const 
     request.forced_map_size = s.sun_map_size;
     request.max_kernel_radius = limits.max_kernel_texels;
     request.edge_texels = limits.edge_texels;
+    request.min_kernel_texels = limits.min_kernel_texels;
     const MethodChoice choice = choose_method(query);
     frame.ls = choice.ls;
 
@@ -270,6 +271,7 @@ void plan_far_field(FramePlan& out, const DappledSettings& settings, const ViewP
     LevelLimits limits;
     limits.allow_layered = false;
     limits.coarsest_detail = true;
+    limits.min_kernel_texels = 0.0; // its texel is the statistic's, forced
     out.far.map = plan_sun_map(s, shape, scene, limits);
     out.far.needed = out.far.map.frame.active;
     if (out.far.needed)
@@ -326,8 +328,12 @@ FramePlan plan_view(const DappledSettings& settings, const ViewPlanInput& view, 
         }
         // Level 0 keeps every card at full detail: the sun images come from it.
         out.levels.push_back(plan_sun_map(s, shape, scene,
-                                          LevelLimits{k == 0, CascadeOptions::kMaxKernelTexels,
-                                                      CascadeOptions::kBlendTexels + 2, k > 0, false, k == 0}));
+                                          LevelLimits{.allow_layered = k == 0,
+                                                      .max_kernel_texels = CascadeOptions::kMaxKernelTexels,
+                                                      .edge_texels = CascadeOptions::kBlendTexels + 2,
+                                                      .thin_cards = k > 0,
+                                                      .off_ground_slabs = k == 0,
+                                                      .min_kernel_texels = 0.0}));
         LevelPlan& plan = out.levels.back();
         plan.keep =
             may_keep && plan.frame.active && frame_motion <= view.cascades.cache_motion_texels * plan.frame.ls.texel;

@@ -33,8 +33,15 @@ struct LevelLimits {
     /// A view's level 0: its receivers off the ground may read height slabs
     /// (choose_off_ground); the other levels' and a ground map's never do.
     bool off_ground_slabs = false;
+    /// The widest sun image spans at least this many texels (LightSpaceRequest::
+    /// min_kernel_texels); 0 on a view's levels, whose texel follows the pixel footprint.
+    double min_kernel_texels = kGroundMapKernelTexels;
     /// A sun map thins a crown once its thinned cards stay within this many texels.
     static constexpr double kTexelsPerCard = 2.0;
+    /// A ground map's sun images: sampled at a coarse ground texel, a kernel of r texels leaves
+    /// V off by ~0.085 / r RMS (whole maple, e 60 and 90; 0.115 / r at e 30) against Embree,
+    /// so 8 texels keep a whole tree's map near 0.011-0.014 (docs/design.md, Texel size).
+    static constexpr double kGroundMapKernelTexels = 8.0;
 };
 
 /// One sun map of the frame.

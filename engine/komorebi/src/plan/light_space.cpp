@@ -94,13 +94,19 @@ LightSpace fit_light_space(const LightSpaceRequest& q) {
     lo -= glm::dvec2(margin);
     hi += glm::dvec2(margin);
 
-    double texel = q.ground_texel * std::min(1.0, sin_e);
+    // The ground's own sampling, and finer where the sun images need it, but no finer than
+    // 1 / min_kernel_texels of it: past that the widest sun image is under a ground pixel, the
+    // ground's samples alias V and a finer sun map only matches the alias. The size cap may
+    // give up the refinement silently; giving up the ground's sampling is reported (capped).
+    const double ground_texel = q.ground_texel * std::min(1.0, sin_e);
+    double texel = ground_texel;
+    if (q.min_kernel_texels > 0.0) texel = std::min(ground_texel, std::max(margin, ground_texel) / q.min_kernel_texels);
     const double extent = std::max(hi.x - lo.x, hi.y - lo.y);
     if (q.forced_map_size) {
         texel = extent / q.forced_map_size;
     } else if (extent / texel > q.max_map_size) {
         texel = extent / q.max_map_size;
-        ls.capped = true;
+        ls.capped = texel > ground_texel;
     }
     // Kernels wider than the kernel pass's limit would be cut short: coarsen instead.
     const double min_texel = t_bound * tan_alpha / std::max(q.max_kernel_radius, 1.0);

@@ -37,6 +37,12 @@ struct LightSpaceRequest {
     /// Texels added on every side beyond the kernels' margin: a view's cascade level fades
     /// into the next over a band there, outside the receivers it must serve.
     uint32_t edge_texels = 0;
+    /// Non-zero: the texel is made fine enough that the widest sun image (the kernel of the
+    /// farthest caster) spans at least this many texels, and at most this many times finer
+    /// than the ground's: the sun images a ground map samples are resolved by the sun map,
+    /// not by the map's own pixels, while the map's pixels can still see them
+    /// (LevelLimits::kGroundMapKernelTexels).
+    double min_kernel_texels = 0.0;
 };
 
 /// True when a caster inside `world_bounds` (grown by `margin` metres) can lie on a ray of
@@ -53,7 +59,8 @@ inline LightSpaceGpu pack(const LightSpace& ls) {
 /// Fits the sun map to the request: the lateral rectangle covers the receivers' projection
 /// grown by the largest kernel radius, the depth range covers receivers and casters; the
 /// texel is the ground texel times sin(e) (so low suns keep the ground sampling along the
-/// sun's azimuth), clamped so neither side exceeds max_map_size and so that no kernel is
+/// sun's azimuth) or finer where min_kernel_texels asks for it, clamped so neither side
+/// exceeds max_map_size and so that no kernel is
 /// wider than max_kernel_radius texels (which overrides forced_map_size). Throws kmr::InputError
 /// for a sun at or below the horizon, an empty or inverted rectangle, or a texel <= 0.
 LightSpace fit_light_space(const LightSpaceRequest& request);
