@@ -81,7 +81,7 @@ TEST(LightSpace, CapsTheMapSizeAndSaysSo) {
     EXPECT_LE(ls.height, 2049u);
 }
 
-TEST(LightSpace, AGroundMapResolvesItsSunImagesWhileItsPixelsCanSeeThem) {
+TEST(LightSpace, AGroundMapResolvesTheSunImagesItsPixelsCanShow) {
     for (double e : {90.0, 30.0}) {
         LightSpaceRequest q = request(e, 180);
         q.ground_texel = 0.02; // the 6 m crown's widest sun image: 1.4-2.8 ground pixels
@@ -92,9 +92,9 @@ TEST(LightSpace, AGroundMapResolvesItsSunImagesWhileItsPixelsCanSeeThem) {
         const LightSpace ls = fit_light_space(q);
         EXPECT_NEAR(ls.max_kernel_radius_texels, 8.0, 1e-9) << e;
         EXPECT_FALSE(ls.capped) << e; // the ground's own sampling is kept
-        // Sun images under a ground pixel: refined 8x, no further (the ground aliases them).
+        // Sun images under a ground texel: the ground cannot show them, no refinement.
         q.ground_texel = 0.2;
-        EXPECT_NEAR(fit_light_space(q).texel, 0.2 * std::sin(e * M_PI / 180) / 8.0, 1e-12) << e;
+        EXPECT_NEAR(fit_light_space(q).texel, 0.2 * std::sin(e * M_PI / 180), 1e-12) << e;
         // A ground texel finer than the sun images ask for is kept as it is.
         q.ground_texel = 1e-3;
         q.max_map_size = 1u << 20;

@@ -94,13 +94,13 @@ LightSpace fit_light_space(const LightSpaceRequest& q) {
     lo -= glm::dvec2(margin);
     hi += glm::dvec2(margin);
 
-    // The ground's own sampling, and finer where the sun images need it, but no finer than
-    // 1 / min_kernel_texels of it: past that the widest sun image is under a ground pixel, the
-    // ground's samples alias V and a finer sun map only matches the alias. The size cap may
+    // The ground's own sampling, and finer where the sun images need it. Where even the widest
+    // sun image is under a texel of it, the ground's samples cannot show the sun images (they
+    // alias V) and a texel's coverage gives their mean instead: no refinement. The size cap may
     // give up the refinement silently; giving up the ground's sampling is reported (capped).
     const double ground_texel = q.ground_texel * std::min(1.0, sin_e);
     double texel = ground_texel;
-    if (q.min_kernel_texels > 0.0) texel = std::min(ground_texel, std::max(margin, ground_texel) / q.min_kernel_texels);
+    if (q.min_kernel_texels > 0.0 && margin >= ground_texel) texel = std::min(texel, margin / q.min_kernel_texels);
     const double extent = std::max(hi.x - lo.x, hi.y - lo.y);
     if (q.forced_map_size) {
         texel = extent / q.forced_map_size;

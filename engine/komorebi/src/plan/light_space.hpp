@@ -37,11 +37,10 @@ struct LightSpaceRequest {
     /// Texels added on every side beyond the kernels' margin: a view's cascade level fades
     /// into the next over a band there, outside the receivers it must serve.
     uint32_t edge_texels = 0;
-    /// Non-zero: the texel is made fine enough that the widest sun image (the kernel of the
-    /// farthest caster) spans at least this many texels, and at most this many times finer
-    /// than the ground's: the sun images a ground map samples are resolved by the sun map,
-    /// not by the map's own pixels, while the map's pixels can still see them
-    /// (LevelLimits::kGroundMapKernelTexels).
+    /// Non-zero: where the widest sun image (the kernel of the farthest caster) spans at least
+    /// one texel at the ground's sampling, the texel is made fine enough that it spans this
+    /// many: the sun images a ground map samples are resolved by the sun map, not by the map's
+    /// own pixels (LevelLimits::kGroundMapKernelTexels).
     double min_kernel_texels = 0.0;
 };
 
