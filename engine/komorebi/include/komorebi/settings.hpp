@@ -168,7 +168,7 @@ struct DappledSettings {
     PcssOptions pcss;           ///< tap counts of the pcss baseline
     GroundRect receivers;       ///< ground region whose visibility matters (not a view's: it fits its own)
     double ground_texel = 0.01; ///< metres per ground sample wanted
-    uint32_t sun_map_size = 0;  ///< 0: chosen from ground_texel and the sun
+    uint32_t sun_map_size = 0;  ///< 0: chosen from ground_texel, the sun and its images
     uint32_t max_sun_map_size = 4096;
     WindGpu wind; ///< make_wind_gpu(); strength 0 = still
     /// Apply the skip rules (except the sun-down one, which always applies) and the reuse of
