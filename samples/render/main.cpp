@@ -109,9 +109,8 @@ int run(int argc, char** argv) {
     request.settings.sun_azimuth_deg = o.sun_azimuth;
     request.settings.method = reference ? KernelMethod::Auto : parse_kernel_method(o.method);
     request.settings.receivers = rect;
-    // The ground map's own sampling; a view alone keeps the default finest texel (1 cm).
-    if (!o.visibility_out.empty())
-        request.settings.ground_texel = std::min(rect.width() / o.width, rect.depth() / o.height);
+    // The ground map's own sampling; the view keeps the default finest texel (1 cm).
+    request.ground_map_texel = std::min(rect.width() / o.width, rect.depth() / o.height);
     request.settings.sun_map_size = o.sun_map_size;
     request.settings.separable.rank = o.separable_rank;
     request.settings.layers = o.layers;

@@ -245,5 +245,16 @@ else
   passed=$((passed + 1))
 fi
 
+# A coarse ground map beside the view does not coarsen the view: its finest level keeps 1 cm.
+alone=$("$1/komorebi-render" --view-size 320x180 --image-out "$work/view_alone.png" 2>&1 | grep "view level 0")
+both=$("$1/komorebi-render" --view-size 320x180 --image-out "$work/view_both.png" --size 64 \
+  --visibility-out "$work/ground_64.exr" 2>&1 | grep "view level 0")
+if [ -z "$alone" ] || [ "$alone" != "$both" ] || ! cmp -s "$work/view_alone.png" "$work/view_both.png"; then
+  echo "FAIL: a 64-pixel ground map beside the view changed the view: '$alone' / '$both'"
+  failures=$((failures + 1))
+else
+  passed=$((passed + 1))
+fi
+
 echo "$passed passed, $failures failed"
 [ "$failures" -eq 0 ]

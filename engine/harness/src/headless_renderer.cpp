@@ -100,7 +100,9 @@ struct HeadlessRenderer::Impl {
         DappledFrame frame;
         bool any_output = false;
         if (ground_image) {
-            const Module::GraphFrame f = module.add_to_graph(g, r.settings);
+            DappledSettings ground_settings = r.settings;
+            if (r.ground_map_texel > 0.0) ground_settings.ground_texel = r.ground_map_texel;
+            const Module::GraphFrame f = module.add_to_graph(g, ground_settings);
             frame = f.passes;
             if (read_tiles && frame.tiles.valid()) add_tiles_readback(g, frame);
             ImageHandle ground = g.import_image("ground_visibility", import(*ground_image));

@@ -22,7 +22,11 @@ struct HeadlessRequest {
     DappledSettings settings;
     uint32_t frames = 1;
     uint32_t ground_width = 0, ground_height = 0; ///< 0: no ground map
-    uint32_t view_width = 0, view_height = 0;     ///< 0: no picture
+    /// The ground map's sampling in metres (0: settings.ground_texel). The view keeps
+    /// settings.ground_texel as its finest level's texel, so a coarse ground map beside it
+    /// does not coarsen the view.
+    double ground_map_texel = 0.0;
+    uint32_t view_width = 0, view_height = 0; ///< 0: no picture
     /// Read the view's per-pixel visibility and positions back (HeadlessResult::view_*).
     bool view_visibility = false;
     /// Render the lit picture of the view (HeadlessResult::rgba); off when only V is wanted.
