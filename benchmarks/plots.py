@@ -24,6 +24,14 @@ FAMILY_STYLE = {"brute": ("tab:red", "s"), "sat": ("tab:blue", "o"), "auto": ("t
                 "separable": ("tab:green", "^"), "layered": ("tab:purple", "v"), "pcss": ("tab:orange", "x")}
 
 
+def read_rows(path):
+    """The rows of a CSV the benchmark wrote, or None when that slice did not run."""
+    if not os.path.exists(path):
+        return None
+    with open(path, newline="") as f:
+        return list(csv.DictReader(f))
+
+
 def style(row):
     return FAMILY_STYLE.get(row["family"], ("gray", "."))
 
@@ -116,11 +124,9 @@ def line_chart(by_method, out, name, xlabel, guide_slope):
 
 def forest_chart(out):
     """Frame time and memory of the forest slice against the tree count, the garden as a guide."""
-    path = f"{out}/forest.csv"
-    if not os.path.exists(path):
+    rows = read_rows(f"{out}/forest.csv")
+    if rows is None:
         return
-    with open(path, newline="") as f:
-        rows = list(csv.DictReader(f))
     garden = [r for r in rows if r["scene"] == "garden"]
     forests = [r for r in rows if r["scene"] != "garden"]
     if not forests:
@@ -149,11 +155,9 @@ def forest_chart(out):
 
 def view_pareto_chart(out):
     """Frame ms against RMSE at the view, one panel per scene and receivers (pareto slice)."""
-    path = f"{out}/view_pareto.csv"
-    if not os.path.exists(path):
+    rows = read_rows(f"{out}/view_pareto.csv")
+    if rows is None:
         return
-    with open(path, newline="") as f:
-        rows = list(csv.DictReader(f))
     panels = OrderedDict()
     for r in rows:
         panels.setdefault((r["scene"], r["receivers"]), []).append(r)
@@ -190,10 +194,9 @@ def main():
     out = sys.argv[1]
     forest_chart(out)
     view_pareto_chart(out)
-    if not os.path.exists(f"{out}/bench.csv"):
+    rows = read_rows(f"{out}/bench.csv")
+    if rows is None:
         return
-    with open(f"{out}/bench.csv", newline="") as f:
-        rows = list(csv.DictReader(f))
     time_vs_rmse(rows, out)
     line_chart(series(rows, "size", lambda r: int(r["map_w"]) * int(r["map_h"])), out, "time_vs_pixels.png",
                "sun-map texels (random plate, fixed radius)", 1)
