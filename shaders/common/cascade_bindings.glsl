@@ -17,15 +17,16 @@
 #error "define KOMOREBI_CASCADE_BINDING, the first of the cascades' 5 bindings"
 #endif
 
-// One cascade level (kmr::CascadeLevelGpu, 112 bytes).
+// One cascade level (kmr::CascadeLevelGpu, 128 bytes).
 struct CascadeLevelGpu {
     LightSpaceGpu ls;
     float margin;             // texels at the map's edge whose V is not valid (the kernels' reach)
     float blend;              // texels over which a level fades into the next coarser one
     float uniform_visibility; // >= 0: the level was skipped and V is this everywhere in it
-    float pad0;
+    float reach_blend;        // metres over which a view level fades out before reach.w (0: none)
     vec4 slabs; // level 0's height slabs: lowest caster height, slabs per metre, count (0: none)
     vec4 off_ground; // receivers off the ground: blocker-search taps, filter taps (0: hard), 0, 0
+    vec4 reach;      // a view level: the eye (local xyz) and the distance it holds (w, metres)
 };
 
 layout(std430, set = KOMOREBI_CASCADE_SET, binding = KOMOREBI_CASCADE_BINDING) readonly buffer KomorebiLevels {

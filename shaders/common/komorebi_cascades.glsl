@@ -76,7 +76,7 @@ float komorebi_cascade_ground_visibility(vec3 p, int levels) {
     for (int k = 0; k < levels && left > 0.0; ++k) {
         CascadeLevelGpu lv = komorebi_level[k];
         vec3 l = to_light(lv.ls, p);
-        float w = komorebi_take_share(lv, l, left);
+        float w = komorebi_take_share(lv, p, l, left);
         if (w <= 0.0) continue;
         vec2 uv = light_to_texel(lv.ls, l.xy) / lv.ls.map.xy;
         float vk = lv.uniform_visibility >= 0.0 ? lv.uniform_visibility
@@ -87,6 +87,19 @@ float komorebi_cascade_ground_visibility(vec3 p, int levels) {
         v += w * vk;
     }
     return left > 0.0 ? v + left * komorebi_far_visibility(p, levels) : v;
+}
+
+// Which level serves the position p, for debugging and tests: k + the share the levels
+// after k take, where k is the finest level that holds p at all (1.25: level 1 with a
+// quarter from level 2 or the far field); `levels` where none does (the far field alone).
+float komorebi_cascade_level(vec3 p, int levels) {
+    float left = 1.0;
+    for (int k = 0; k < levels; ++k) {
+        CascadeLevelGpu lv = komorebi_level[k];
+        float w = komorebi_take_share(lv, p, to_light(lv.ls, p), left);
+        if (w > 0.0) return float(k) + left;
+    }
+    return float(levels);
 }
 
 // V at an off-ground position p on a surface of unit normal n (either side; the geometric
@@ -104,7 +117,7 @@ float komorebi_cascade_off_ground_visibility(vec3 p, vec3 n, int levels, float t
     if (levels > 0 && komorebi_level[0].slabs.z > 0.0 && komorebi_level[0].uniform_visibility < 0.0) {
         CascadeLevelGpu lv = komorebi_level[0];
         vec3 l = to_light(lv.ls, p);
-        float w = komorebi_take_share(lv, l, left);
+        float w = komorebi_take_share(lv, p, l, left);
         if (w > 0.0) v += w * komorebi_slab_visibility(lv.ls, lv.slabs, l, p.y, n, tan_alpha, rotation);
         first = 1;
     }
@@ -112,7 +125,7 @@ float komorebi_cascade_off_ground_visibility(vec3 p, vec3 n, int levels, float t
     for (int k = first; k < levels && left > 0.0; ++k) {
         CascadeLevelGpu lv = komorebi_level[k];
         vec3 l = to_light(lv.ls, p);
-        float w = komorebi_take_share(lv, l, left);
+        float w = komorebi_take_share(lv, p, l, left);
         if (w <= 0.0) continue;
         // Constant indices (no dynamic-indexing feature needed).
         float vk = k == 0   ? komorebi_level_visibility(lv, komorebi_sun_map[0], komorebi_nearest[0], n, l, tan_alpha, rotation)

@@ -15,15 +15,27 @@ vec3 to_light(LightSpaceGpu ls, vec3 p) {
     return vec3(dot(p, ls.R_a0.xyz), dot(p, ls.U_b0.xyz), dot(p, ls.L_texel.xyz));
 }
 
-// Continuous texel coordinates (texel centres at +0.5) of lateral (a, b).
+// Continuous texel coordinates (texel centres at +0.5) of lateral (a, b): in texels from the
+// local origin less the corner's whole texels (see texel_centre), so that a position's
+// coordinates in two windows differ by whole texels, as far as float allows.
 vec2 light_to_texel(LightSpaceGpu ls, vec2 ab) {
-    return vec2(ab.x - ls.R_a0.w, ls.U_b0.w - ab.y) / ls.L_texel.w;
+    vec2 corner = round(vec2(ls.R_a0.w, ls.U_b0.w) / ls.L_texel.w);
+    return vec2(ab.x / ls.L_texel.w - corner.x, corner.y - ab.y / ls.L_texel.w);
 }
 
-// Lateral (a, b) of the centre of texel `texel`.
+// Lateral (a, b) of the centre of texel `texel`. a0 and b0 are whole texels from the local
+// origin: counted from there in whole numbers (exact in float), a texel's centre is the same
+// number in every window that holds it, so a moving window keeps what each texel computes.
 vec2 texel_centre(LightSpaceGpu ls, ivec2 texel) {
-    return vec2(ls.R_a0.w + (float(texel.x) + 0.5) * ls.L_texel.w,
-                ls.U_b0.w - (float(texel.y) + 0.5) * ls.L_texel.w);
+    vec2 corner = round(vec2(ls.R_a0.w, ls.U_b0.w) / ls.L_texel.w);
+    return vec2(corner.x + (float(texel.x) + 0.5), corner.y - (float(texel.y) + 0.5)) * ls.L_texel.w;
+}
+
+// The texel's place in the world: whole texels along R and -U from the local origin, the same
+// in every window that holds it (a per-texel pattern keyed by it holds still as windows move).
+ivec2 world_texel(LightSpaceGpu ls, ivec2 texel) {
+    ivec2 corner = ivec2(round(vec2(ls.R_a0.w, -ls.U_b0.w) / ls.L_texel.w));
+    return corner + texel;
 }
 
 // Depth along L of the ground point (y = 0) on the ray through lateral (a, b). The local

@@ -17,7 +17,8 @@ layout(push_constant) uniform PushBlock { JointPush pc; };
 
 layout(local_size_x = 64) in;
 
-// The jitter of grid cell `cell` at receiver p, uniform in [0, 1)^2: pcg3d (Jarzynski and
+// The jitter of grid cell `cell` at receiver p (the texel's world_texel, so the points stay
+// with the world as a view level's window moves), uniform in [0, 1)^2: pcg3d (Jarzynski and
 // Olano 2020), an integer hash, so a still scene gives the same points every frame.
 vec2 jitter(ivec2 p, int cell) {
     uvec3 v = uvec3(uvec2(p), uint(cell)) * 1664525u + 1013904223u;
@@ -57,11 +58,12 @@ void evaluate(uint index) {
         side = float(n);
     }
     vec2 centre = vec2(p) + 0.5;
+    ivec2 world_p = world_texel(pc.ls, p);
     float num = 0.0, den = 0.0;
     for (int j = 0; j < n; ++j) {
         for (int i = 0; i < n; ++i) {
             // Over the shape's square, as brute's taps: uv = 1/2 + texel offset / (2 r).
-            vec2 uv = 0.5 + ((vec2(i, j) + jitter(p, j * n + i)) / float(n) - 0.5) * side / (2.0 * r_wide);
+            vec2 uv = 0.5 + ((vec2(i, j) + jitter(world_p, j * n + i)) / float(n) - 0.5) * side / (2.0 * r_wide);
             if (any(lessThan(uv, vec2(0.0))) || any(greaterThanEqual(uv, vec2(1.0)))) continue;
             ivec2 cell = min(ivec2(uv * float(cells)), ivec2(cells - 1));
             float w = shape_cells[cell.y * cells + cell.x];

@@ -37,11 +37,11 @@ float interleaved_gradient_noise(ivec2 p) {
 // alpha test would find no caster.
 float depth_at(ivec2 p) {
     p = clamp(p, ivec2(0), map_size() - 1);
-    return imageLoad(sun_map, p).w <= interleaved_gradient_noise(p) ? imageLoad(nearest, p).r : -1.0;
+    return imageLoad(sun_map, p).w <= interleaved_gradient_noise(world_texel(pc.ls, p)) ? imageLoad(nearest, p).r : -1.0;
 }
 
-// A per-texel rotation angle of the tap pattern.
-float rotation_angle(ivec2 p) { return 6.2831853 * interleaved_gradient_noise(p); }
+// A per-texel rotation angle of the tap pattern, keyed by the texel's place in the world.
+float rotation_angle(ivec2 p) { return 6.2831853 * interleaved_gradient_noise(world_texel(pc.ls, p)); }
 
 void main() {
     ivec2 p = ivec2(gl_GlobalInvocationID.xy);

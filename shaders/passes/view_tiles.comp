@@ -60,7 +60,7 @@ void main() {
     for (int k = 0; k < pc.levels && left > 0.0; ++k) {
         CascadeLevelGpu lv = komorebi_level[k];
         vec3 l = to_light(lv.ls, p);
-        if (komorebi_take_share(lv, l, left) <= 0.0 || !marked(k)) continue;
+        if (komorebi_take_share(lv, p, l, left) <= 0.0 || !marked(k)) continue;
         vec2 t = light_to_texel(lv.ls, l.xy);
         ivec2 last = grid_size(k) - 1;
         ivec2 lo = clamp(ivec2(floor(t - 0.51)) / kTile, ivec2(0), last);

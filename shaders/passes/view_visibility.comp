@@ -31,7 +31,9 @@ void main() {
             imageStore(mask, pixel, vec4(1.0));
             if (pc.write_positions == 1) imageStore(positions, pixel, vec4(0.0));
         } else {
-            if (pc.write_positions == 1) imageStore(positions, pixel, vec4(p + pc.origin.xyz, 1.0));
+            // w: 1 + the level that serves the pixel and its blend (ViewFrame::positions).
+            if (pc.write_positions == 1)
+                imageStore(positions, pixel, vec4(p + pc.origin.xyz, 1.0 + komorebi_cascade_level(p, pc.levels)));
             // pc.origin.w >= 0: no light space this frame (the sun is down), every surface gets it.
             if (pc.origin.w >= 0.0)
                 imageStore(mask, pixel, vec4(pc.origin.w));

@@ -11,6 +11,7 @@
 #include <cmath>
 #include <cstdio>
 #include <functional>
+#include <optional>
 
 namespace kmr::test {
 
@@ -33,6 +34,7 @@ struct ViewSetup {
     glm::dvec3 origin{0.0};
     CascadeOptions cascades;
     KernelMethod method = KernelMethod::Auto;
+    std::optional<Camera> cascade_camera; ///< HeadlessRequest::cascade_camera
 };
 
 inline ViewPixels render_view(HeadlessRenderer& renderer, const ViewSetup& setup) {
@@ -46,6 +48,7 @@ inline ViewPixels render_view(HeadlessRenderer& renderer, const ViewSetup& setup
     r.view_picture = false;
     r.camera = setup.camera;
     r.cascades = setup.cascades;
+    r.cascade_camera = setup.cascade_camera;
     const HeadlessResult result = renderer.run(r);
     return {setup.width, setup.height, result.view_visibility.values, result.view_positions, result.view};
 }

@@ -116,8 +116,9 @@ struct HeadlessRenderer::Impl {
             // Frames that are all computed anyway keep nothing, and compute only what they read.
             cascades.level_cache = cascades.level_cache && r.reuse_unchanged;
             const LitView lit =
-                add_lit_view(g, module, lighting, {r.settings, r.camera, r.curve, cascades, view_images != nullptr},
-                             color, extent, frame_index);
+                add_lit_view(g, module, lighting,
+                             {r.settings, r.camera, r.curve, cascades, view_images != nullptr, r.cascade_camera}, color,
+                             extent, frame_index);
             view_out = lit.view;
             view_instances = lit.instances_drawn, view_triangles = lit.triangles_drawn;
             if (!ground_image && !view_out.levels.empty()) frame = view_out.levels.front();

@@ -27,16 +27,22 @@ void write_view_exr(const std::string& path, const FloatImage& visibility, const
     const size_t n = size_t(visibility.width) * visibility.height;
     if (visibility.values.size() != n || positions.size() != 4 * n)
         throw RuntimeError("write_view_exr: " + std::to_string(n) + " pixels, but the channels do not match");
-    std::vector<float> vxyza(5 * n);
+    constexpr size_t kChannels = 6;
+    std::vector<float> out(kChannels * n);
     for (size_t i = 0; i < n; ++i) {
-        vxyza[5 * i] = visibility.values[i];
-        for (size_t c = 0; c < 4; ++c)
-            vxyza[5 * i + 1 + c] = positions[4 * i + c];
+        float* pixel = &out[kChannels * i];
+        const float* xyzw = &positions[4 * i];
+        const bool surface = xyzw[3] > 0.5f;
+        pixel[0] = visibility.values[i];
+        for (size_t c = 0; c < 3; ++c)
+            pixel[1 + c] = xyzw[c];
+        pixel[4] = surface ? 1.0f : 0.0f;
+        pixel[5] = surface ? xyzw[3] - 1.0f : -1.0f; // w = 1 + the level on a surface
     }
-    OIIO::ImageSpec spec(int(visibility.width), int(visibility.height), 5, OIIO::TypeDesc::FLOAT);
-    spec.channelnames = {"V", "X", "Y", "Z", "A"};
+    OIIO::ImageSpec spec(int(visibility.width), int(visibility.height), int(kChannels), OIIO::TypeDesc::FLOAT);
+    spec.channelnames = {"V", "X", "Y", "Z", "A", "L"};
     spec.alpha_channel = -1; // A marks surfaces; it is not a coverage to premultiply by
-    write(path, spec, OIIO::TypeDesc::FLOAT, vxyza.data());
+    write(path, spec, OIIO::TypeDesc::FLOAT, out.data());
 }
 
 FloatImage read_float_image(const std::string& path) {

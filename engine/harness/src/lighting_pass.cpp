@@ -194,7 +194,7 @@ LitView add_lit_view(graph::RenderGraph& graph, Module& module, LightingPass& li
                             2.0 * std::tan(glm::radians(r.camera.vertical_fov_deg) / 2.0) / double(extent.height)};
     in.draws = visible_in_view(ModuleAccess::scene(module).summary(), world_to_clip, detail);
     ViewRequest view;
-    view.camera = r.camera;
+    view.camera = r.cascade_camera.value_or(r.camera);
     view.transform = {world_to_clip, LightingPass::kReversedZ};
     view.depth = lighting.add_depth(graph, extent, in, frame_index);
     view.cascades = r.cascades;

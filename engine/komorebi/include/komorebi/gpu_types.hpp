@@ -35,22 +35,28 @@ struct InstanceGpu {
 };
 static_assert(sizeof(InstanceGpu) == 52);
 
-/// shaders/common/cascade_bindings.glsl: CascadeLevelGpu (112 bytes), one cascade level as the
+/// shaders/common/cascade_bindings.glsl: CascadeLevelGpu (128 bytes), one cascade level as the
 /// per-position evaluator reads it (ViewFrame::shader_levels).
 struct CascadeLevelGpu {
     LightSpaceGpu ls;
     float margin = 0;             ///< texels at the map's edge whose V is not valid (the kernels' reach)
     float blend = 0;              ///< texels over which a level fades into the next coarser one
     float uniform_visibility = 0; ///< >= 0: the level was skipped and V is this everywhere in it
-    float pad0 = 0;
+    /// Metres over which a view level fades into the next before `reach`'s distance (0: no
+    /// distance fade, the map's edge alone: a ground map, the far field).
+    float reach_blend = 0;
     /// layered's height slabs (LevelFrame::slab_maps), level 0 only: lowest caster height,
     /// slabs per metre, slab count (0: none; off-ground receivers read the sun map), 0.
     glm::vec4 slabs{0.0f};
     /// Receivers off the ground (OffGroundKernel): blocker-search taps, filter taps (0: hard,
     /// the transmittance above the receiver at its own position), 0, 0.
     glm::vec4 off_ground{16.0f, 64.0f, 0.0f, 0.0f};
+    /// A view level holds what lies within a distance of the eye: the eye (local x, y, z) and
+    /// that distance in metres. Its blend band is a shell around the eye, so turning the
+    /// camera moves no band and a position's level never depends on where the camera looks.
+    glm::vec4 reach{0.0f};
 };
-static_assert(sizeof(CascadeLevelGpu) == 112);
+static_assert(sizeof(CascadeLevelGpu) == 128);
 
 /// shaders/common/wind.glsl: WindGpu (32 bytes). make_wind_gpu (settings.hpp) fills it.
 struct WindGpu {

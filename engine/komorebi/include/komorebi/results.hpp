@@ -78,6 +78,10 @@ struct CascadeLevel {
     GroundRect receivers;
     double ground_texel = 0.01; ///< metres per ground sample
     double distance = 0.0;      ///< metres from the eye it covers
+    /// Metres along the longer light-space side of the largest window the level can take
+    /// (whatever the camera's direction and position): what its texel is sized by, so that a
+    /// walking or turning camera keeps it.
+    double stable_extent = 0.0;
 };
 
 /// What one sun map's passes produced (a ground map's frame, or one level of a view).
@@ -116,7 +120,10 @@ struct ViewFrame {
     std::vector<DappledFrame> levels; ///< each level's passes (finest first)
     uint32_t levels_reused = 0;       ///< levels whose kept images stood in for their passes
     graph::ImageHandle mask;          ///< R16_UNORM (kViewMaskFormat), V per pixel before n.L
-    graph::ImageHandle positions;     ///< RGBA32F world x, y, z and 1 (surface) or 0 (sky), with write_positions
+    /// RGBA32F, with write_positions: world x, y, z, and w = 0 for the sky or, on a surface,
+    /// 1 + the level that serves it plus the share the next level takes (2.25: level 1 with a
+    /// quarter from level 2; levels.size(): the far field alone).
+    graph::ImageHandle positions;
     /// For a forward shader's komorebi_cascades.glsl: its storage buffer's contents (one per
     /// level of `levels`, whose visibility, sun_map and nearest images it samples) and tan_alpha.
     std::vector<CascadeLevelGpu> shader_levels;

@@ -143,7 +143,7 @@ ViewFrame DappledLight::declare_view(graph::RenderGraph& graph, const FramePlan&
         out.levels.push_back(plan.levels[k].reused ? store->import_kept(graph, k) : plan.levels[k].frame);
     // What the shaders read of each level is fixed once its light space is: packed once for
     // the marks, the mask and a host's forward shaders (level 0's slabs once declared, below).
-    out.shader_levels = ViewVisibilityPass::shader_levels(out.levels);
+    out.shader_levels = ViewVisibilityPass::shader_levels(out.levels, out.plan, view.camera.position - scene_.origin());
     ViewTilesPass::Marks marks{};
     if (plan.mark_tiles) {
         std::array<bool, kMaxLevels> wanted{};

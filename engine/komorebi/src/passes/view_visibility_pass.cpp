@@ -75,16 +75,22 @@ glm::vec4 ViewVisibilityPass::slab_constants(const DappledFrame& f) {
     return {f.slab_plan.lowest, f.slab_plan.per_metre, float(f.slab_maps.size()), 0.0f};
 }
 
-std::vector<CascadeLevelGpu> ViewVisibilityPass::shader_levels(std::span<const DappledFrame> levels) {
+std::vector<CascadeLevelGpu> ViewVisibilityPass::shader_levels(std::span<const DappledFrame> levels,
+                                                               std::span<const CascadeLevel> cascades, glm::dvec3 eye) {
+    if (cascades.size() < levels.size())
+        throw RuntimeError("view_visibility: " + std::to_string(levels.size()) + " levels but " +
+                           std::to_string(cascades.size()) + " cascades");
     std::vector<CascadeLevelGpu> out;
-    for (const DappledFrame& f : levels) {
+    for (size_t k = 0; k < levels.size(); ++k) {
+        const DappledFrame& f = levels[k];
         CascadeLevelGpu lv{};
+        lv.reach = glm::vec4(glm::vec3(eye), float(cascades[k].distance));
+        lv.reach_blend = float(CascadeOptions::kBlendTexels * cascades[k].ground_texel);
         lv.ls = pack(f.ls);
         lv.margin = float(std::ceil(f.ls.max_kernel_radius_texels) + 1.0);
-        // A view level's band outside its receivers (CascadeOptions::kBlendTexels; the map's
-        // 2 more texels cover the margin's rounding); otherwise wide enough that the two
-        // levels' sampling differences fade out unseen, narrow enough that the finer level
-        // keeps most of its window.
+        // The map's own edge band, outside its receivers (CascadeOptions::kBlendTexels; the
+        // map's 2 more texels cover the margin's rounding): only positions the view does not
+        // see reach it, the view's own fade out at `reach`.
         lv.blend = f.ls.edge_texels > 2 ? float(f.ls.edge_texels - 2)
                                         : float(std::max(8.0, 0.05 * std::min(f.ls.width, f.ls.height)));
         lv.uniform_visibility = f.active ? -1.0f : f.uniform_visibility;

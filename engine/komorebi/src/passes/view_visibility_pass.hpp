@@ -31,13 +31,17 @@ glm::mat4 clip_to_local(const ViewTransform& view, glm::dvec3 origin);
 class ViewVisibilityPass {
   public:
     static constexpr VkFormat kMaskFormat = kViewMaskFormat;
-    static constexpr VkFormat kPositionFormat = VK_FORMAT_R32G32B32A32_SFLOAT; ///< world x, y, z; w = 1 surface, 0 sky
+    /// World x, y, z; w = 0 sky, 1 + the pixel's level and blend on a surface (ViewFrame::positions).
+    static constexpr VkFormat kPositionFormat = VK_FORMAT_R32G32B32A32_SFLOAT;
 
     ViewVisibilityPass(const vk::Context& ctx, double sun_radius_deg);
 
     /// The levels as komorebi_cascades.glsl reads them (its storage buffer), finest first,
-    /// fixed once their light spaces are; `slabs` is left zero (slab_constants).
-    static std::vector<CascadeLevelGpu> shader_levels(std::span<const DappledFrame> levels);
+    /// fixed once their light spaces are; `slabs` is left zero (slab_constants). Level k holds
+    /// what lies within cascades[k].distance of `eye` (local coordinates), fading out over
+    /// CascadeOptions::kBlendTexels of its ground texel before it.
+    static std::vector<CascadeLevelGpu> shader_levels(std::span<const DappledFrame> levels,
+                                                      std::span<const CascadeLevel> cascades, glm::dvec3 eye);
     /// CascadeLevelGpu::slabs of the finest level (only its height slabs are bound: the
     /// receivers nearest the camera, where a spot's size shows); zero without slab maps,
     /// which exist once the level's passes are declared.

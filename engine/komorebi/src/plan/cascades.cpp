@@ -9,6 +9,11 @@
 
 namespace kmr {
 
+namespace {
+/// The receiver rectangles snap outward to a world grid of this many of the level's texels.
+constexpr double kReceiverGridTexels = 32.0;
+} // namespace
+
 std::vector<CascadeLevel> plan_cascades(const Camera& camera, double aspect, uint32_t view_height,
                                         double finest_ground_texel, const CascadeScene& scene,
                                         const CascadeOptions& o) {
@@ -38,7 +43,14 @@ std::vector<CascadeLevel> plan_cascades(const Camera& camera, double aspect, uin
         CascadeLevel level;
         level.distance = distance;
         level.ground_texel = std::max(finest_ground_texel, pixel * distance);
-        const double grid = 32.0 * level.ground_texel;
+        const double grid = kReceiverGridTexels * level.ground_texel;
+        // The window holds what the view sees within `distance`: within a cylinder of that
+        // radius around the eye, between the casters' heights, whichever way it looks. Along
+        // R (horizontal) that spans 2 distance, along U 2 distance sin(e) plus the heights'
+        // cos(e); the receivers' snapping may add a grid step on either side.
+        const glm::dvec3& L = scene.sun_direction;
+        const double across = 2.0 * distance + 2.0 * grid;
+        level.stable_extent = std::max(across, across * L.y + (scene.top - scene.bottom) * std::hypot(L.x, L.z));
         level.receivers = {std::floor(seen->x0 / grid) * grid, std::floor(seen->z0 / grid) * grid,
                            std::ceil(seen->x1 / grid) * grid, std::ceil(seen->z1 / grid) * grid};
         levels.push_back(level);

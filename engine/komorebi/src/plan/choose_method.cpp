@@ -9,11 +9,13 @@ namespace kmr {
 namespace {
 
 /// Rule 1: the factor (<= 1) to scale the ground texel by, 1 for no refinement.
-double refined_texel_scale(const LightSpace& ls) {
+double refined_texel_scale(const LightSpace& ls, const LightSpaceRequest& request) {
     const double r = ls.max_kernel_radius_texels;
     if (r < kAutoRefineFrom || r >= kAutoMinKernelTexels || ls.capped || ls.kernel_capped) return 1.0;
-    // The receivers' own extent: a view level's blend band (edge_texels) does not count.
-    const double side = double(std::max(ls.width, ls.height)) - 2.0 * ls.edge_texels;
+    // The receivers' own extent: a view level's blend band (edge_texels) does not count; a
+    // stable frame's largest window, so that the window of the moment never changes the texel.
+    const double side = request.stable_extent > 0.0 ? request.stable_extent / ls.texel
+                                                    : double(std::max(ls.width, ls.height)) - 2.0 * ls.edge_texels;
     return std::min(1.0, std::max({r / kAutoMinKernelTexels, 0.5, side / kAutoRefinedMapMax}));
 }
 
@@ -45,7 +47,7 @@ MethodChoice choose_method(const MethodQuery& q) {
         c.reason = "requested";
         return c;
     }
-    if (request.forced_map_size == 0) c.texel_scale = refined_texel_scale(c.ls);
+    if (request.forced_map_size == 0) c.texel_scale = refined_texel_scale(c.ls, request);
     if (c.texel_scale < 1.0) {
         request.ground_texel *= c.texel_scale;
         request.min_kernel_texels /= c.texel_scale; // a texel set by the sun images scales alike

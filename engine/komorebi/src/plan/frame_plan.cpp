@@ -157,6 +157,7 @@ LevelPlan plan_sun_map(const DappledSettings& s, const sun::Shape& shape, const 
     request.max_kernel_radius = limits.max_kernel_texels;
     request.edge_texels = limits.edge_texels;
     request.min_kernel_texels = limits.min_kernel_texels;
+    request.stable_extent = limits.stable_extent;
     const MethodChoice choice = choose_method(query);
     frame.ls = choice.ls;
 
@@ -333,7 +334,8 @@ FramePlan plan_view(const DappledSettings& settings, const ViewPlanInput& view, 
                                                       .edge_texels = CascadeOptions::kBlendTexels + 2,
                                                       .thin_cards = k > 0,
                                                       .off_ground_slabs = k == 0,
-                                                      .min_kernel_texels = 0.0}));
+                                                      .min_kernel_texels = 0.0,
+                                                      .stable_extent = level.stable_extent}));
         LevelPlan& plan = out.levels.back();
         plan.keep =
             may_keep && plan.frame.active && frame_motion <= view.cascades.cache_motion_texels * plan.frame.ls.texel;

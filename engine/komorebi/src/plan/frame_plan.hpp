@@ -36,6 +36,9 @@ struct LevelLimits {
     /// The widest sun image spans at least this many texels (LightSpaceRequest::
     /// min_kernel_texels); 0 on a view's levels, whose texel follows the pixel footprint.
     double min_kernel_texels = kGroundMapKernelTexels;
+    /// A view level's stable frame (LightSpaceRequest::stable_extent, CascadeLevel::
+    /// stable_extent); 0 for a ground map and the far field, fitted to their rectangles.
+    double stable_extent = 0.0;
     /// A sun map thins a crown once its thinned cards stay within this many texels.
     static constexpr double kTexelsPerCard = 2.0;
     /// A ground map's sun images: sampled at a coarse ground texel, a kernel of r texels leaves

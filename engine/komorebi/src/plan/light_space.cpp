@@ -73,6 +73,7 @@ LightSpace fit_light_space(const LightSpaceRequest& q) {
     for (double x : {g.x0, g.x1})
         for (double z : {g.z0, g.z1})
             add({x, 0.0, z}, true);
+    const double receivers_lo = d_lo;
 
     // Casters only widen the depth range: the lateral extent is set by the receivers'
     // rays; a caster beside them shadows nothing we look at.
@@ -81,16 +82,33 @@ LightSpace fit_light_space(const LightSpaceRequest& q) {
             add({c & 1 ? q.casters.max.x : q.casters.min.x, c & 2 ? q.casters.max.y : q.casters.min.y,
                  c & 4 ? q.casters.max.z : q.casters.min.z},
                 false);
+    const double sin_e = std::max(q.sun.L.y, 1e-6);
+    const bool stable = q.stable_extent > 0.0;
+    if (stable) {
+        // From the receivers and the casters' lowest point alone (the casters' box reaches far
+        // beside a moving window), in whole steps: a texel's depth relative to it is then the
+        // same number in every window (an integer subtracted exactly).
+        const double below = std::min(0.0, double(q.casters.empty() ? 0.0f : q.casters.min.y)) / sin_e;
+        d_lo = (std::floor((receivers_lo + below) / kStableDepthStep) - 1.0) * kStableDepthStep;
+    }
     ls.d_min = d_lo;
     ls.d_max = std::max(d_hi, d_lo + 1e-3);
 
     // Largest distance from a receiver to an occluder, and the kernel radius it gives: no
     // caster is farther than the depth range, and from the ground no caster is farther
     // than its height over sin(e) (the tighter bound over a wide map).
-    const double sin_e = std::max(q.sun.L.y, 1e-6);
     double t_bound = ls.d_max - d_lo;
-    if (!q.casters.empty()) t_bound = std::min(t_bound, std::max(double(q.casters.max.y), 1e-3) / sin_e);
+    const double caster_bound = std::max(double(q.casters.max.y), 1e-3) / sin_e;
+    if (!q.casters.empty()) t_bound = stable ? caster_bound : std::min(t_bound, caster_bound);
     const double margin = t_bound * tan_alpha;
+    if (stable) {
+        // One depth range for every window the level takes (the kernels store depths as
+        // fractions of it): the ground under the largest window spans its extent along U
+        // times cot(e), and the casters above it t_bound more.
+        const double cot_e = std::hypot(q.sun.L.x, q.sun.L.z) / sin_e;
+        const double span = (q.stable_extent + 2.0 * margin) * cot_e + t_bound + 2.0 * kStableDepthStep;
+        ls.d_max = ls.d_min + std::ceil(span / kStableDepthStep) * kStableDepthStep;
+    }
     lo -= glm::dvec2(margin);
     hi += glm::dvec2(margin);
 
@@ -101,11 +119,15 @@ LightSpace fit_light_space(const LightSpaceRequest& q) {
     const double ground_texel = q.ground_texel * std::min(1.0, sin_e);
     double texel = ground_texel;
     if (q.min_kernel_texels > 0.0 && margin >= ground_texel) texel = std::min(texel, margin / q.min_kernel_texels);
-    const double extent = std::max(hi.x - lo.x, hi.y - lo.y);
+    // A stable frame is capped for the largest window it can have, with its blend band and
+    // snapping, so that every window it takes fits.
+    const double extent = stable ? q.stable_extent + 2.0 * margin : std::max(hi.x - lo.x, hi.y - lo.y);
+    const double cap_texels =
+        stable ? std::max(1.0, q.max_map_size - 2.0 * (q.edge_texels + kStableSnapTexels)) : double(q.max_map_size);
     if (q.forced_map_size) {
         texel = extent / q.forced_map_size;
-    } else if (extent / texel > q.max_map_size) {
-        texel = extent / q.max_map_size;
+    } else if (extent / texel > cap_texels) {
+        texel = extent / cap_texels;
         ls.capped = texel > ground_texel;
     }
     // Kernels wider than the kernel pass's limit would be cut short: coarsen instead.
@@ -118,9 +140,10 @@ LightSpace fit_light_space(const LightSpaceRequest& q) {
     ls.edge_texels = q.edge_texels;
     lo -= glm::dvec2(q.edge_texels * texel);
     hi += glm::dvec2(q.edge_texels * texel);
-    // Snap the corner to whole texels from the local origin.
-    ls.a0 = std::floor(lo.x / texel) * texel;
-    const double b_top = std::ceil(hi.y / texel) * texel;
+    // Snap the corner to whole texels from the local origin (a stable frame: whole tiles).
+    const double snap = stable ? kStableSnapTexels * texel : texel;
+    ls.a0 = std::floor(lo.x / snap) * snap;
+    const double b_top = std::ceil(hi.y / snap) * snap;
     ls.b0 = b_top;
     ls.width = static_cast<uint32_t>(std::ceil((hi.x - ls.a0) / texel));
     ls.height = static_cast<uint32_t>(std::ceil((b_top - lo.y) / texel));

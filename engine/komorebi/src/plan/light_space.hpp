@@ -42,7 +42,21 @@ struct LightSpaceRequest {
     /// many: the sun images a ground map samples are resolved by the sun map, not by the map's
     /// own pixels (LevelLimits::kGroundMapKernelTexels).
     double min_kernel_texels = 0.0;
+    /// Non-zero: a view level's stable frame (CascadeLevel::stable_extent, metres on the longer
+    /// side of the largest window the level can have, whatever the camera's position and
+    /// direction). Nothing of the frame then depends on the receivers of the moment but the
+    /// window's position: the texel's caps come from this extent and from the casters' height
+    /// (never from the window's depth range), the corner snaps to whole tiles
+    /// (kStableSnapTexels) and the depth range to whole kStableDepthStep metres, so a moving
+    /// camera keeps every texel's content where it is in the world.
+    double stable_extent = 0.0;
 };
+
+/// A stable frame's corner lies on a world-fixed grid of this many texels (the kernel's
+/// 8 x 8 tiles, so their classes are the world's too).
+constexpr double kStableSnapTexels = 8.0;
+/// A stable frame's depth range starts and ends on whole multiples of this many metres.
+constexpr double kStableDepthStep = 1.0;
 
 /// True when a caster inside `world_bounds` (grown by `margin` metres) can lie on a ray of
 /// `ls` above the ground: it may shadow a receiver the map was fitted to.

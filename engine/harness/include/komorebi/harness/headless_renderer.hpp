@@ -12,6 +12,7 @@
 #include "komorebi/profile/frame_profile.hpp"
 
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -32,6 +33,8 @@ struct HeadlessRequest {
     /// Render the lit picture of the view (HeadlessResult::rgba); off when only V is wanted.
     bool view_picture = true;
     Camera camera;
+    /// Fit the cascades around this camera instead (LitViewRequest::cascade_camera).
+    std::optional<Camera> cascade_camera;
     CascadeOptions cascades; ///< the view's sun-map levels
     DisplayCurve curve = DisplayCurve::Srgb;
     /// Read the last frame's tile classes back (HeadlessResult::tiles); adds a small copy
@@ -61,7 +64,8 @@ struct HeadlessResult {
     FloatImage ground;          ///< empty unless requested
     std::vector<uint8_t> rgba;  ///< view_width * view_height * 4, empty unless requested
     FloatImage view_visibility; ///< V per view pixel (before n.L), with HeadlessRequest::view_visibility
-    /// World x, y, z and A (1 surface, 0 sky) per view pixel, row-major, with view_visibility.
+    /// World x, y, z and w per view pixel, row-major, with view_visibility: w = 0 for the sky,
+    /// 1 + the pixel's level and blend on a surface (ViewFrame::positions).
     std::vector<float> view_positions;
     ViewFrame view;                ///< the last frame's cascade levels (handles no longer valid)
     profile::FrameProfile profile; ///< passes grouped as sun, kernel, ground_map, lighting

@@ -19,9 +19,12 @@ struct FloatImage {
 /// Writes `image` as one-channel float OpenEXR ("V"). Throws kmr::InputError naming the
 /// path when it cannot be written.
 void write_exr(const std::string& path, const FloatImage& image);
-/// Writes a view's per-pixel visibility as float OpenEXR channels V, X, Y, Z, A: V (before
-/// n.L) and the world position (metres) of the surface each pixel centre sees, A = 1 there;
-/// the sky has V = 1, X = Y = Z = 0 and A = 0. `positions` holds x, y, z, A per pixel.
+/// Writes a view's per-pixel visibility as float OpenEXR channels V, X, Y, Z, A, L: V (before
+/// n.L), the world position (metres) of the surface each pixel centre sees, A = 1 there, and
+/// L the cascade level that served it plus the next level's share (1.25: level 1 with a
+/// quarter of level 2; the level count: the far field alone); the sky has V = 1,
+/// X = Y = Z = 0, A = 0 and L = -1. `positions` holds x, y, z, w per pixel as
+/// ViewFrame::positions does (w = 0 sky, 1 + L on a surface).
 void write_view_exr(const std::string& path, const FloatImage& visibility, const std::vector<float>& positions);
 /// Reads channel 0 of any image OpenImageIO reads, as float. Throws kmr::InputError.
 FloatImage read_float_image(const std::string& path);

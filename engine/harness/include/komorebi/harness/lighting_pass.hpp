@@ -15,6 +15,7 @@
 
 #include <array>
 #include <glm/glm.hpp>
+#include <optional>
 #include <vulkan/vulkan.h>
 
 namespace kmr {
@@ -87,6 +88,10 @@ struct LitViewRequest {
     DisplayCurve curve = DisplayCurve::Srgb;
     CascadeOptions cascades;
     bool write_positions = false;
+    /// Fit the cascades around this camera instead of `camera`, whose depth buffer the module
+    /// still lights: one camera's cascades evaluated at another's pixels (a test's way to
+    /// compare two frames at the same world points).
+    std::optional<Camera> cascade_camera;
 };
 LitView add_lit_view(graph::RenderGraph& graph, Module& module, LightingPass& lighting, const LitViewRequest& request,
                      graph::ImageHandle color, VkExtent2D extent, uint64_t frame_index);
