@@ -3,6 +3,7 @@
 // rendering the view through HeadlessRenderer and comparing the pixels a test selects.
 // Shared by the receiver tests (view_visibility_test, off_ground_methods_test).
 
+#include "frame/wind_pose.hpp"
 #include "komorebi/harness/headless_renderer.hpp"
 #include "komorebi/reference/reference.hpp"
 #include "komorebi/sun/frame.hpp"
@@ -35,6 +36,9 @@ struct ViewSetup {
     CascadeOptions cascades;
     KernelMethod method = KernelMethod::Auto;
     std::optional<Camera> cascade_camera; ///< HeadlessRequest::cascade_camera
+    /// The frame's wind; the reference poses the casters with it (posed_in_wind), so a wind
+    /// frame is graded against the truth at its own time.
+    WindGpu wind;
 };
 
 inline ViewPixels render_view(HeadlessRenderer& renderer, const ViewSetup& setup) {
@@ -49,6 +53,7 @@ inline ViewPixels render_view(HeadlessRenderer& renderer, const ViewSetup& setup
     r.camera = setup.camera;
     r.cascades = setup.cascades;
     r.cascade_camera = setup.cascade_camera;
+    r.settings.wind = setup.wind;
     const HeadlessResult result = renderer.run(r);
     return {setup.width, setup.height, result.view_visibility.values, result.view_positions, result.view};
 }
@@ -76,7 +81,7 @@ inline Comparison compare_with_reference(const scene::Scene& s, const ViewPixels
                                          const sun::Shape& truth_shape = sun::Shape::disk()) {
     if (far <= 0.0) far = setup.cascades.first_distance;
     const sun::SunFrame sun = sun::make_sun_frame(setup.elevation, setup.azimuth);
-    reference::ReferenceScene ref(s);
+    const reference::ReferenceScene ref(posed_in_wind(s, setup.wind, setup.origin));
     reference::Options first, second;
     first.samples = second.samples = 256;
     second.seed = 2;

@@ -3,6 +3,7 @@
 // continuous across the time wrap, and after 30 days of simulated time the per-frame
 // motion is as smooth as at the start.
 
+#include "frame/wind_pose.hpp"
 #include "gpu_test.hpp"
 #include "komorebi/base/error.hpp"
 #include "komorebi/scene/procedural.hpp"
@@ -186,6 +187,32 @@ TEST_F(WindShader, BreezeMovesTwigsAndLeavesNotTheTrunkBase) {
     EXPECT_GT(most, 0.02f) << "the breeze should move twig tips by centimetres";
     EXPECT_LT(most, 1.0f) << "but not by metres";
     EXPECT_EQ(base, 0.0f) << "zero weights mean the vertex does not move";
+}
+
+TEST_F(WindShader, TheCpuPoseMirrorsTheShader) {
+    // frame/wind_pose.hpp poses the reference's casters: it must put every vertex where the
+    // shader does, at any time, gust and strength (fp32 on both sides, sines of arguments of a
+    // few hundred radians: 7.6 um apart at most on lavapipe, where a wrong term would be cm).
+    WindSettings gusty = breeze();
+    gusty.strength = 2.0;
+    gusty.gust_frequency_hz = 0.3;
+    const std::vector<WindGpu> winds = {make_wind_gpu(breeze(), 0.0), make_wind_gpu(breeze(), 33.0),
+                                        make_wind_gpu(gusty, 71.4), make_wind_gpu(gusty, kWindPeriod - 1e-3)};
+    const std::vector<glm::vec3> gpu = evaluate(winds);
+    float worst = 0.0f, moved = 0.0f;
+    for (size_t k = 0; k < winds.size(); ++k)
+        for (size_t i = 0; i < vertices_.size(); ++i) {
+            const EvalVertex& v = vertices_[i];
+            const glm::vec3 cpu =
+                wind_displace(glm::vec3(v.position), glm::vec3(v.pivot), glm::vec3(v.weights), winds[k]);
+            worst = std::max(worst, glm::length(cpu - gpu[k * vertices_.size() + i]));
+            moved = std::max(moved, glm::length(cpu - glm::vec3(v.position)));
+        }
+    std::printf("[ measured ] CPU pose against wind.glsl over %zu vertices and %zu winds: largest difference %.3g m "
+                "(largest motion %.3g m)\n",
+                vertices_.size(), winds.size(), double(worst), double(moved));
+    EXPECT_GT(moved, 0.02f);
+    EXPECT_LT(worst, 2e-5f);
 }
 
 TEST_F(WindShader, ContinuousAcrossTheTimeWrap) {

@@ -10,7 +10,8 @@
 // few metres of canopy are a few centimetres across) and the pixel footprint (across the
 // view) at the level's far edge, so every level costs about the same number of texels. The receiver
 // rectangles snap outward to a grid of 32 texels: a camera moving by centimetres keeps
-// every level's window, and texel snapping in the fit keeps the pattern still when it moves.
+// every level's window, and the stable fit (LightSpaceRequest::stable_extent, sized by each
+// level's stable_extent) keeps the pattern still when it moves or turns.
 
 #include "komorebi/results.hpp"
 #include "komorebi/settings.hpp"

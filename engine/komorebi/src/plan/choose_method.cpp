@@ -14,9 +14,10 @@ double refined_texel_scale(const LightSpace& ls, const LightSpaceRequest& reques
     if (r < kAutoRefineFrom || r >= kAutoMinKernelTexels || ls.capped || ls.kernel_capped) return 1.0;
     // The receivers' own extent: a view level's blend band (edge_texels) does not count; a
     // stable frame's largest window, so that the window of the moment never changes the texel.
-    const double side = request.stable_extent > 0.0 ? request.stable_extent / ls.texel
-                                                    : double(std::max(ls.width, ls.height)) - 2.0 * ls.edge_texels;
-    return std::min(1.0, std::max({r / kAutoMinKernelTexels, 0.5, side / kAutoRefinedMapMax}));
+    const double side_share = request.stable_extent > 0.0
+                                  ? request.stable_extent / ls.texel / kAutoRefinedStableMax
+                                  : (double(std::max(ls.width, ls.height)) - 2.0 * ls.edge_texels) / kAutoRefinedMapMax;
+    return std::min(1.0, std::max({r / kAutoMinKernelTexels, 0.5, side_share}));
 }
 
 } // namespace

@@ -44,6 +44,10 @@ struct MethodChoice {
 constexpr double kAutoMinKernelTexels = 10.0, kAutoRefineFrom = 2.0;
 /// A refined map stays within this many texels on its longer side.
 constexpr uint32_t kAutoRefinedMapMax = 1024;
+/// A stable frame (a view level) is refined for its largest window, the whole cylinder around
+/// the eye, within this many texels: the part a view's frustum takes is about half of it, so
+/// its map stays near kAutoRefinedMapMax.
+constexpr uint32_t kAutoRefinedStableMax = 2 * kAutoRefinedMapMax;
 /// Rule 3's threshold: the spread of the casters' ground kernels, in texels.
 constexpr double kLayeredFromSpreadTexels = 1.0;
 
