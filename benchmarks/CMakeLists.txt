@@ -5,7 +5,8 @@
 # machine.* (bandwidth and byte bounds), whole_frame.*, skip_rows.* (the skip rules on and
 # off), view_rows.* (the per-pixel view through kmr::Module), view_pareto.* (the view's run
 # time against its error, every method on three scenes), forest_rows.* (instanced forests
-# through komorebi-render, a process each), targets.cpp, report.* (CSV, JSON, Markdown); plots.py
+# through komorebi-render, a process each), walk_rows.* (walking with wind through
+# komorebi-walkthrough, a process each), targets.cpp, report.* (CSV, JSON, Markdown); plots.py
 # draws the charts.
 add_executable(komorebi-bench
   src/main.cpp
@@ -20,6 +21,7 @@ add_executable(komorebi-bench
   src/view_passes.cpp
   src/view_pareto.cpp
   src/forest_rows.cpp
+  src/walk_rows.cpp
   src/targets.cpp
   src/report.cpp)
 target_link_libraries(komorebi-bench PRIVATE komorebi_samples_common komorebi::harness komorebi::graph komorebi::profile komorebi::reference

@@ -82,8 +82,8 @@ int run(int argc, char** argv) {
     app.add_flag("--quick", o.quick, "small sweep for the smoke test (under 3 minutes on 2 cores)");
     app.add_option("--out", o.out, "output folder (created)");
     app.add_option("--device", o.device, "Vulkan device index or name substring");
-    const std::vector<std::string> slice_names{"radius", "size", "thesis", "shape",  "stacked",
-                                               "frame",  "skip", "view",   "pareto", "forest"};
+    const std::vector<std::string> slice_names{"radius", "size", "thesis", "shape",  "stacked", "frame",
+                                               "skip",   "view", "pareto", "forest", "walk"};
     std::string slices_help = "slices to run:";
     for (const std::string& name : slice_names)
         slices_help += (name == slice_names.front() ? " " : ", ") + name;
@@ -218,6 +218,18 @@ int run(int argc, char** argv) {
                         r.view_instances, r.view_triangles / 1e6, r.level_instances, r.level_triangles / 1e6);
     }
 
+    if (wanted("walk")) {
+        // komorebi-walkthrough beside this binary, one process per walk.
+        const std::string walkthrough =
+            (std::filesystem::canonical("/proc/self/exe").parent_path() / "komorebi-walkthrough");
+        rep.walk = run_walk_rows(walkthrough, o.out, o.quick, o.quick ? 4 : 24, o.quick ? "426x240" : "1280x720");
+        for (const WalkRow& r : rep.walk)
+            std::printf("  walk %-18s wind refresh %-8s frame %8.1f ms; levels computed %.2f of %.2f a frame; texels "
+                        "%.2f M rendered, at most %.2f M filtered, %.2f M kept a frame\n",
+                        r.scene.c_str(), r.wind_refresh.c_str(), r.frame_ms, r.computed, r.levels, r.rendered / 1e6,
+                        r.filtered / 1e6, r.kept / 1e6);
+    }
+
     // Everything is written after each setting, so an interrupted full run keeps what it measured.
     auto write_outputs = [&] {
         rep.load_after = load_average();
@@ -230,6 +242,7 @@ int run(int argc, char** argv) {
         if (!rep.view_passes.empty()) write_view_passes_csv(o.out + "/view_passes.csv", rep.view_passes);
         if (!rep.pareto.empty()) write_pareto_csv(o.out + "/view_pareto.csv", rep.pareto);
         if (!rep.forest.empty()) write_forest_csv(o.out + "/forest.csv", rep.forest);
+        if (!rep.walk.empty()) write_walk_csv(o.out + "/walk.csv", rep.walk);
         write_json(o.out + "/bench.json", rep);
         write_markdown(o.out + "/BENCHMARKS.section.md", rep, "");
     };

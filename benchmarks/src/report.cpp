@@ -148,6 +148,7 @@ void write_json(const std::string& path, const Report& rep) {
     j["view_passes"] = view_passes_json(rep.view_passes);
     j["view_pareto"] = pareto_json(rep.pareto);
     j["forest_rows"] = forest_json(rep.forest);
+    j["walk_rows"] = walk_json(rep.walk);
     j["pareto_counts"] = pareto_counts(rep.rows);
     nlohmann::json rows = nlohmann::json::array();
     const std::vector<bool> front = on_pareto_front(rep.rows);

@@ -12,6 +12,7 @@
 #include "view_pareto.hpp"
 #include "view_passes.hpp"
 #include "view_rows.hpp"
+#include "walk_rows.hpp"
 
 #include <map>
 #include <string>
@@ -69,6 +70,7 @@ struct Report {
     std::vector<ViewPassRow> view_passes; ///< the view slice's glade frame, pass by pass
     std::vector<ParetoRow> pareto;        ///< the view's run time against its error
     std::vector<ForestRow> forest;        ///< the forest slice, the garden first
+    std::vector<WalkRow> walk;            ///< the walk slice, every level each frame and the default in turn
     std::vector<std::string> notes;       ///< skipped settings and other caveats
     double seconds = 0;
 };

@@ -51,4 +51,24 @@ bool parse_on_off(const std::string& option, const std::string& text) {
     throw InputError(option + ": '" + text + "' is not on or off");
 }
 
+std::array<uint32_t, kMaxLevels> parse_wind_refresh(const std::string& option, const std::string& text) {
+    const std::vector<double> values = parse_numbers(option, text, kMaxLevels, kMaxLevels);
+    std::array<uint32_t, kMaxLevels> out{};
+    for (size_t k = 0; k < out.size(); ++k) {
+        const double v = values[k];
+        if (v != std::floor(v) || v < 1.0 || v > CascadeOptions::kMaxWindRefresh)
+            throw InputError(option + ": each level's refresh must be a whole number of frames in [1, " +
+                             std::to_string(CascadeOptions::kMaxWindRefresh) + "], got '" + text + "'");
+        out[k] = uint32_t(v);
+    }
+    return out;
+}
+
+std::string wind_refresh_text(const std::array<uint32_t, kMaxLevels>& refresh) {
+    std::string text;
+    for (uint32_t k : refresh)
+        text += (text.empty() ? "" : ",") + std::to_string(k);
+    return text;
+}
+
 } // namespace kmr::samples

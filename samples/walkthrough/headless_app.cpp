@@ -12,11 +12,13 @@
 #include "komorebi/harness/image_io.hpp"
 #include "komorebi/profile/frame_profile.hpp"
 #include "komorebi/vk/context.hpp"
+#include "option_values.hpp"
 #include "readback.hpp"
 #include "scene_renderer.hpp"
 #include "stage.hpp"
 #include "walk_settings.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
@@ -56,6 +58,8 @@ int run_headless(const Options& o) {
     ContactSheet sheet(o.width, o.height, o.frames);
     Animation animation(o.width, o.height, o.animation_fps);
 
+    // What the cascade levels did over the run (rendered, filtered, kept), for the profile.
+    double levels = 0, computed = 0, rendered = 0, filtered = 0, kept = 0;
     for (uint32_t f = 0; f < o.frames; ++f) {
         const double seconds = f * o.time_step; // fixed step: the same frames every run
         // --camera with the fixed path holds the view still; the other paths fly as scripted.
@@ -74,6 +78,13 @@ int run_headless(const Options& o) {
             readback.add_copy(g, color, extent, format);
         });
 
+        for (const DappledFrame& level : renderer.last_levels()) {
+            levels += 1;
+            computed += level.texels.kept == 0 ? 1 : 0;
+            rendered += double(level.texels.rendered);
+            filtered += double(level.texels.filtered);
+            kept += double(level.texels.kept);
+        }
         const std::vector<uint8_t> rgba = readback.rgba();
         write_png(frame_path(out, f), o.width, o.height, rgba.data());
         sheet.offer(f, rgba);
@@ -88,6 +99,13 @@ int run_headless(const Options& o) {
     const DappledFrame& last = renderer.last_frame();
     profile::FrameProfile profile = loop.profile();
     if (last.active) profile.set_note("level0.off_ground", last.off_ground.name);
+    profile.set_note("wind_refresh", samples::wind_refresh_text(o.wind_refresh));
+    const double frames = std::max(1.0, double(o.frames));
+    profile.set_fact("levels_per_frame", levels / frames);
+    profile.set_fact("levels_computed_per_frame", computed / frames);
+    profile.set_fact("texels_rendered_per_frame", rendered / frames);
+    profile.set_fact("texels_filtered_per_frame", filtered / frames); // at most: marked levels filter their read tiles
+    profile.set_fact("texels_kept_per_frame", kept / frames);
     profile.write_json((out / "profile.json").string(), ctx.device_info().name,
                        last.active ? kernel_method_name(last.method) : "none");
     profile.write_chrome_trace((out / "trace.json").string(), ctx.device_info().name);
@@ -104,6 +122,11 @@ int run_headless(const Options& o) {
                      profile.pass(name).p95);
     std::fprintf(stderr, "  total GPU %.2f ms median; frame (CPU, with the wait) %.2f ms median\n",
                  profile.total_gpu().median, profile.cpu().median);
+    std::fprintf(stderr,
+                 "  cascade levels per frame: %.2f computed of %.2f (wind refresh %s); texels per frame %.2f M "
+                 "rendered, at most %.2f M filtered, %.2f M kept\n",
+                 computed / frames, levels / frames, samples::wind_refresh_text(o.wind_refresh).c_str(),
+                 rendered / frames * 1e-6, filtered / frames * 1e-6, kept / frames * 1e-6);
     std::fprintf(stderr, "frames %u, validation messages %u\n", o.frames, ctx.messages().total());
     if (o.require_clean_validation && ctx.messages().total() != 0) return 1;
     return 0;

@@ -86,6 +86,10 @@ Options parse_options(int argc, char** argv) {
     std::string level_cache = "on";
     app.add_option("--level-cache", level_cache,
                    "on|off: keep the cascade levels for later frames while nothing they show changed (default on)");
+    std::string wind_refresh;
+    app.add_option("--wind-refresh", wind_refresh,
+                   "K0,K1,K2,K3: with wind, compute cascade level k anew every Kk frames, staggered (default " +
+                       samples::wind_refresh_text(CascadeOptions{}.wind_refresh) + ")");
     app.add_flag("--headless", o.headless, "no window: fly the camera path, write PNGs, a contact sheet and a profile");
     app.add_option("--out", o.out, "folder for --headless output (default walkthrough-out)");
     app.add_option("--animation", o.animation, "FILE.gif: --headless frames also as a looping animated GIF");
@@ -151,6 +155,7 @@ Options parse_options(int argc, char** argv) {
     if (o.ground_plane != "auto" && o.ground_plane != "on" && o.ground_plane != "off")
         throw InputError("--ground-plane: '" + o.ground_plane + "' is not on or off");
     o.level_cache = samples::parse_on_off("--level-cache", level_cache);
+    if (!wind_refresh.empty()) o.wind_refresh = samples::parse_wind_refresh("--wind-refresh", wind_refresh);
     if (!find_camera_path(o.camera_path))
         throw InputError("--camera-path: '" + o.camera_path + "' is not one of " + camera_path_names());
     if (!o.resize_at.empty()) {

@@ -6,6 +6,7 @@
 #include "komorebi/sun/solar_position.hpp"
 #include "plan/view_footprint.hpp"
 
+#include <array>
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -24,7 +25,8 @@ struct Options {
     std::string scene;                 ///< glTF file or builtin:NAME; empty: the sample garden
     std::string ground_plane = "auto"; ///< on | off | auto (on unless the scene has its own ground)
     bool level_cache = true;           ///< CascadeOptions::level_cache
-    std::optional<Camera> camera;      ///< set: start here (fixed path: stay here)
+    std::array<uint32_t, kMaxLevels> wind_refresh = CascadeOptions{}.wind_refresh; ///< CascadeOptions::wind_refresh
+    std::optional<Camera> camera; ///< set: start here (fixed path: stay here)
     bool headless = false;
     std::string out = "walkthrough-out"; ///< headless output folder
     std::string animation;               ///< headless: also write the frames as this animated GIF

@@ -40,6 +40,7 @@ DappledSettings dappled_settings(const WalkSettings& s, double seconds) {
 CascadeOptions cascade_options(const Options& options) {
     CascadeOptions c;
     c.level_cache = options.level_cache;
+    c.wind_refresh = options.wind_refresh;
     return c;
 }
 

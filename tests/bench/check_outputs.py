@@ -128,6 +128,20 @@ def main():
     if not os.path.exists(os.path.join(out, "view_pareto.csv")):
         fail("view_pareto.csv is missing")
 
+    # The walk with wind: with every level refreshed each frame every level is computed every
+    # frame; with the default refresh the far levels stand in on alternate frames (a count).
+    walk = {(r["scene"], r["wind_refresh"]): r for r in j.get("walk_rows", [])}
+    for (scene, refresh), r in walk.items():
+        if not (r["frame_ms_median"] > 0 and r["levels_per_frame"] > 0):
+            fail(f"walk row not well formed: {r}")
+        if refresh == "1,1,1,1" and r["levels_computed_per_frame"] != r["levels_per_frame"]:
+            fail(f"walk {scene} every frame: {r['levels_computed_per_frame']} of {r['levels_per_frame']} computed")
+        if refresh == "default" and (scene, "1,1,1,1") in walk and not (
+                r["levels_computed_per_frame"] < walk[(scene, "1,1,1,1")]["levels_computed_per_frame"]):
+            fail(f"walk {scene}: the default refresh computes as many levels as every frame: {r}")
+    if not walk:
+        fail("bench.json has no walk_rows")
+
     section = open(os.path.join(out, "BENCHMARKS.section.md")).read()
     for heading in ("#### Targets", "#### Whole frame", "#### Skip rules", "#### The per-pixel view",
                     "#### Where the glade's eye-level frame goes", "#### The view's run time against its error",

@@ -84,8 +84,9 @@ TEST_F(GpuTest, NewSunOrAnyWindRecomputesEveryLevel) {
     const HeadlessResult new_sun = renderer.run(r);
     EXPECT_EQ(new_sun.view.levels_reused, 0u);
 
-    // Wind that blew for 3 s since the still frame moved every leaf: nothing is reused; a
-    // second frame at the same time finds the levels the first kept.
+    // Wind that blew for 3 s since the still frame moved every leaf: nothing is reused, on that
+    // frame or on the next (every level following the wind each frame, the first keeps none).
+    r.cascades.wind_refresh = {1, 1, 1, 1};
     r.settings.wind = make_wind_gpu(WindSettings{}, 3.0);
     EXPECT_EQ(renderer.run(r).view.levels_reused, 0u);
     EXPECT_EQ(renderer.run(r).view.levels_reused, 0u);
@@ -102,6 +103,7 @@ TEST_F(GpuTest, TheFarFieldIsKeptWhileTheWindMovesTheLevels) {
     HeadlessRenderer renderer(*ctx, s, sun::Shape::disk(), glm::dvec3(0.0));
     HeadlessRequest r = eye_level_request();
     r.camera = {{1.0, 1.6, 1.0}, {1.0, 1.2, -20.0}, 50.0};
+    r.cascades.wind_refresh = {1, 1, 1, 1}; // every level follows the wind: the next frame computes them all
     r.settings.wind = make_wind_gpu(WindSettings{}, 0.0);
     const HeadlessResult first = renderer.run(r);
     ASSERT_TRUE(first.view.far.active);

@@ -16,8 +16,11 @@ std::string millions(uint64_t texels) {
 } // namespace
 
 std::string describe_texels(const LevelTexels& t) {
+    const std::string wind = t.wind_refresh == 0   ? "casters at rest"
+                             : t.wind_refresh == 1 ? "every frame"
+                                                   : "every " + std::to_string(t.wind_refresh) + " frames";
     return millions(t.rendered) + " rendered, " + (t.marked ? "at most " : "") + millions(t.filtered) + " filtered, " +
-           millions(t.kept) + " kept";
+           millions(t.kept) + " kept; with wind " + wind;
 }
 
 } // namespace kmr

@@ -71,6 +71,9 @@ struct LevelTexels {
     uint64_t filtered = 0; ///< under its kernel this frame: the map (with `marked`, at most: its read tiles only)
     bool marked = false;   ///< the kernel ran on the tiles the view's pixels read only
     uint64_t kept = 0;     ///< taken from the level cache: no pass ran
+    /// With wind, the level is computed anew every this many frames (CascadeOptions::
+    /// wind_refresh); 0: its casters are drawn at rest (CascadeOptions::still_casters_from).
+    uint32_t wind_refresh = 1;
 };
 
 /// One cascade level of a view: the receivers it serves and the ground texel it is fitted with.

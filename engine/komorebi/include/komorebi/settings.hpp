@@ -4,6 +4,8 @@
 
 #include "komorebi/gpu_types.hpp"
 
+#include <array>
+#include <cstdint>
 #include <glm/glm.hpp>
 #include <span>
 #include <string>
@@ -122,6 +124,8 @@ struct CascadeOptions {
     /// band each level's map adds around its receivers, so the level holds all of them at
     /// full weight.
     static constexpr uint32_t kBlendTexels = 16;
+    /// The most frames a level may lag the wind by (CascadeOptions::wind_refresh).
+    static constexpr uint32_t kMaxWindRefresh = 60;
     /// 4 levels: at eye level (1.6 m) with a 50 degree field of view, level 0 (6 m) holds the
     /// ground where sun images span several pixels; each further level doubles to triples
     /// the distance at half the pixel footprint, and the last reaches max_distance.
@@ -149,6 +153,21 @@ struct CascadeOptions {
     /// 0.0069 RMSE from a fresh frame's in the worst frame, 0.5 0.0097, 1 0.0128: one frame
     /// of the leaves' flutter shows on every level, beyond the 0.002 a cached frame may differ.
     double cache_motion_texels = 0.0;
+    /// With the level cache and wind, how often each level follows the wind: level k is
+    /// computed anew every wind_refresh[k] frames and stands in for its passes on the frames
+    /// between (its casters lag the wind by up to wind_refresh[k] - 1 frames), the levels'
+    /// refreshes staggered so that they do not fall on one frame. 1: every frame. Its window,
+    /// the sun and the settings must still hold, as for any kept level.
+    /// The default: levels 0 and 1 (to 15 m, where sun images are centimetres) every frame,
+    /// levels 2 and 3 every second frame on alternate frames. Measured on a walk through the
+    /// 150 m forest against the truth at each frame's own wind time
+    /// (tests/komorebi/level_cache_test.cpp prints each policy): no distance band's RMSE
+    /// rises (fresh 0.0060 / 0.0435 / 0.0000 / 0.0655 at 2-6 / 6-15 / 15-40 / 40-100 m,
+    /// this 0.0060 / 0.0435 / 0.0000 / 0.0636); level 1 too would add 0.0007 at 6-15 m.
+    std::array<uint32_t, kMaxLevels> wind_refresh{1, 1, 2, 2};
+    /// The levels from this one on draw their casters at rest whatever the wind, and are kept
+    /// as still levels are (kMaxLevels: every level follows the wind).
+    int still_casters_from = kMaxLevels;
     /// A level not kept computes V only on the tiles whose texels the view's ground pixels
     /// read: the mask is the same. Turn it off when a forward shader reads the cascades
     /// (komorebi_cascades.glsl) at ground positions the depth buffer handed to the module

@@ -159,10 +159,11 @@ ViewFrame DappledLight::declare_view(graph::RenderGraph& graph, const FramePlan&
         const LevelPlan& level = plan.levels[k];
         DappledFrame& f = out.levels[k];
         const uint64_t texels = uint64_t(f.ls.width) * f.ls.height;
-        if (level.reused) f.texels = {0, 0, false, texels};
+        const uint32_t refresh = level.wind_update == WindUpdate::StillCasters ? 0 : level.wind_refresh;
+        if (level.reused) f.texels = {0, 0, false, texels, refresh};
         if (level.reused || !level.frame.active) continue;
         f = declare_map(graph, level, marks[k]);
-        f.texels = {texels, texels, level.marked, 0};
+        f.texels = {texels, texels, level.marked, 0, refresh};
         if (level.keep) store->keep(graph, k, f);
     }
     if (!out.levels.empty()) // level 0's slab maps exist now that its passes are declared

@@ -26,6 +26,14 @@ std::vector<CascadeLevel> plan_cascades(const Camera& camera, double aspect, uin
         throw InputError("cascades: far_field_distance must be >= 0 metres (0: no far field) and finite");
     if (!(o.cache_motion_texels >= 0.0) || !std::isfinite(o.cache_motion_texels))
         throw InputError("cascades: cache_motion_texels must be >= 0 texels and finite");
+    for (uint32_t refresh : o.wind_refresh)
+        if (refresh < 1 || refresh > CascadeOptions::kMaxWindRefresh)
+            throw InputError("cascades: wind_refresh must lie in [1, " +
+                             std::to_string(CascadeOptions::kMaxWindRefresh) + "] frames, got " +
+                             std::to_string(refresh));
+    if (o.still_casters_from < 0 || o.still_casters_from > CascadeOptions::kMaxLevels)
+        throw InputError("cascades: still_casters_from must lie in [0, " + std::to_string(CascadeOptions::kMaxLevels) +
+                         "], got " + std::to_string(o.still_casters_from));
     if (!(finest_ground_texel > 0.0) || !(aspect > 0.0) || view_height == 0)
         throw InputError("cascades: the ground texel, the aspect and the view height must be positive");
     if (!(scene.sun_direction.y > 0.0) || !(scene.top >= scene.bottom))

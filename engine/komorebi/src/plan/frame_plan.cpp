@@ -22,6 +22,18 @@ bool kernel_reads_view_marks(KernelMethod run) {
 
 } // namespace
 
+const char* wind_update_name(WindUpdate update) {
+    switch (update) {
+    case WindUpdate::EveryFrame:
+        return "every frame";
+    case WindUpdate::EveryKFrames:
+        return "every k-th frame";
+    case WindUpdate::StillCasters:
+        return "casters at rest";
+    }
+    return "?";
+}
+
 uint32_t FramePlan::levels_reused() const {
     return uint32_t(std::count_if(levels.begin(), levels.end(), [](const LevelPlan& l) { return l.reused; }));
 }
@@ -293,7 +305,11 @@ bool same_inputs_but_wind_time(DappledSettings a, DappledSettings b) {
 FramePlan plan_view(const DappledSettings& settings, const ViewPlanInput& view, const sun::Shape& shape,
                     const SceneSummary& scene, const FramePlan* previous) {
     FramePlan out;
-    if (previous) out.kept = previous->kept, out.kept_texel = previous->kept_texel, out.kept_far = previous->kept_far;
+    if (previous) {
+        out.kept = previous->kept, out.kept_texel = previous->kept_texel, out.kept_frame = previous->kept_frame;
+        out.kept_far = previous->kept_far;
+        out.frame = previous->frame + 1;
+    }
     const sun::SunFrame sun = sun::make_sun_frame(settings.sun_elevation_deg, settings.sun_azimuth_deg);
     out.sun.direction = sun.L;
     if (sun.above_horizon()) {
@@ -318,12 +334,28 @@ FramePlan plan_view(const DappledSettings& settings, const ViewPlanInput& view, 
         s.ground_texel = level.ground_texel;
         s.sun_map_size = 0; // each level's texel comes from its footprint
         const size_t k = out.levels.size();
+        // The level's policy with wind: casters at rest (then still), or refreshed every few
+        // frames, level k on the frames where (frame + k) is a multiple of its period.
+        WindUpdate update = WindUpdate::EveryFrame;
+        const uint32_t refresh = view.cascades.wind_refresh[k];
+        if (int(k) >= view.cascades.still_casters_from) {
+            update = WindUpdate::StillCasters;
+            s.wind = {};
+        } else if (refresh > 1) {
+            update = WindUpdate::EveryKFrames;
+        }
+        const bool lagging = update == WindUpdate::EveryKFrames && !s.wind.still();
+        const bool due = (out.frame + k) % refresh == 0;
         const std::optional<DappledSettings>& kept = out.kept[k];
-        if (may_keep && kept && same_inputs_but_wind_time(*kept, s) &&
-            wind_motion_bound(kept->wind, s.wind) <= view.cascades.cache_motion_texels * out.kept_texel[k]) {
+        const bool close_enough =
+            kept && (wind_motion_bound(kept->wind, s.wind) <= view.cascades.cache_motion_texels * out.kept_texel[k] ||
+                     (lagging && !due && out.frame - out.kept_frame[k] < refresh));
+        if (may_keep && kept && same_inputs_but_wind_time(*kept, s) && close_enough) {
             LevelPlan reused;
             reused.settings = s;
             reused.reused = true;
+            reused.wind_update = update;
+            reused.wind_refresh = refresh;
             out.levels.push_back(reused); // its description comes with the kept images
             continue;
         }
@@ -337,10 +369,13 @@ FramePlan plan_view(const DappledSettings& settings, const ViewPlanInput& view, 
                                                       .min_kernel_texels = 0.0,
                                                       .stable_extent = level.stable_extent}));
         LevelPlan& plan = out.levels.back();
-        plan.keep =
-            may_keep && plan.frame.active && frame_motion <= view.cascades.cache_motion_texels * plan.frame.ls.texel;
+        plan.wind_update = update;
+        plan.wind_refresh = refresh;
+        const double level_motion = s.wind.still() ? 0.0 : frame_motion;
+        plan.keep = may_keep && plan.frame.active &&
+                    (lagging || level_motion <= view.cascades.cache_motion_texels * plan.frame.ls.texel);
         if (plan.keep)
-            out.kept[k] = s, out.kept_texel[k] = plan.frame.ls.texel;
+            out.kept[k] = s, out.kept_texel[k] = plan.frame.ls.texel, out.kept_frame[k] = out.frame;
         else
             out.kept[k].reset();       // computed anew and not kept: any copy is stale
         if (!plan.frame.sun.up) break; // fully eclipsed: one level says V = 0

@@ -48,11 +48,21 @@ struct LevelLimits {
 };
 
 /// One sun map of the frame.
+/// How a view level follows the wind (CascadeOptions::wind_refresh, still_casters_from).
+enum class WindUpdate {
+    EveryFrame,   ///< computed anew whenever its casters moved (or kept while still)
+    EveryKFrames, ///< computed every few frames, staggered, standing in between
+    StillCasters, ///< its casters drawn at rest: kept while its window holds
+};
+const char* wind_update_name(WindUpdate update);
+
 struct LevelPlan {
-    DappledSettings settings;              ///< this map's own (a view level's receivers and texel)
-    DappledFrame frame;                    ///< without handles; active: its passes are declared
-    DrawList draws;                        ///< the caster instances the sun pass draws
-    KernelMethod run = KernelMethod::Auto; ///< the kernel that runs (hard where every kernel is tiny)
+    DappledSettings settings;                        ///< this map's own (a view level's receivers and texel)
+    WindUpdate wind_update = WindUpdate::EveryFrame; ///< a view level's policy with wind
+    uint32_t wind_refresh = 1;                       ///< frames between its refreshes (EveryKFrames)
+    DappledFrame frame;                              ///< without handles; active: its passes are declared
+    DrawList draws;                                  ///< the caster instances the sun pass draws
+    KernelMethod run = KernelMethod::Auto;           ///< the kernel that runs (hard where every kernel is tiny)
     bool reused = false; ///< kept by an earlier frame and nothing changed: its kept images stand in, no pass
     bool keep = false;   ///< computed over its whole map and kept for later frames
     bool marked = false; ///< its kernel computes only the tiles view_tiles marks as read
@@ -83,8 +93,10 @@ struct FramePlan {
     /// A view: the settings each level kept for later frames was computed from (what a later
     /// plan may reuse), carried from plan to plan.
     std::array<std::optional<DappledSettings>, kMaxLevels> kept;
-    std::array<double, kMaxLevels> kept_texel{}; ///< each kept level's sun-map texel, metres
-    WindGpu wind; ///< this frame's wind (the next plan bounds the casters' motion from it)
+    std::array<double, kMaxLevels> kept_texel{};   ///< each kept level's sun-map texel, metres
+    std::array<uint64_t, kMaxLevels> kept_frame{}; ///< the view frame each kept level was computed on
+    uint64_t frame = 0; ///< this view's frames planned before this one (CascadeOptions::wind_refresh)
+    WindGpu wind;       ///< this frame's wind (the next plan bounds the casters' motion from it)
     FarFieldPlan far;
     /// The settings the kept far field was computed from, carried from plan to plan.
     std::optional<DappledSettings> kept_far;

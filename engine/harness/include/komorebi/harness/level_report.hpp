@@ -9,8 +9,9 @@
 
 namespace kmr {
 
-/// "0.94 M rendered, 0.94 M filtered, 0 kept"; a kernel that ran on the view's tiles only
-/// says "at most 0.94 M filtered"; a level taken from the cache "0 rendered, 0 filtered, 0.60 M kept".
+/// "0.94 M rendered, 0.94 M filtered, 0 kept; with wind every frame"; a kernel that ran on the
+/// view's tiles only says "at most 0.94 M filtered"; a level taken from the cache "0 rendered, 0
+/// filtered, 0.60 M kept"; the wind policy "every 2 frames" or "casters at rest".
 std::string describe_texels(const LevelTexels& texels);
 
 } // namespace kmr
