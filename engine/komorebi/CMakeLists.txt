@@ -1,9 +1,9 @@
 # komorebi_core: the dappled-light module. include/komorebi/ is its public API (what a host
-# includes, and all that is installed); src/ holds the stages of a frame, in the order it
-# runs (src/README.md): module/ (kmr::Module, what it keeps between frames), plan/ (the
-# CPU-side plan: light spaces, cascades, methods, slabs), frame/ (the passes one frame
-# declares), passes/ (each pass's pipelines and recording) and methods/ (one file per
-# sun-kernel method, listed by KMR_KERNEL_METHODS in settings.hpp).
+# includes, and all that is installed); src/ holds its layers, each including only those after
+# it (src/README.md): module/ (kmr::Module, what it keeps between frames), frame/ (the passes
+# one frame declares), methods/ (one file per sun-kernel method, listed by KMR_KERNEL_METHODS in
+# settings.hpp), passes/ (each pass's pipelines and recording), casters/ (the uploaded scene and
+# its levels of detail) and plan/ (the CPU-side plan: light spaces, cascades, methods, slabs).
 file(GLOB_RECURSE core_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
 add_library(komorebi_core ${core_sources})
 add_library(komorebi::core ALIAS komorebi_core)

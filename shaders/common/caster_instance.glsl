@@ -1,5 +1,5 @@
 // The per-instance placement every caster-drawing vertex shader applies (vertex binding 1,
-// one step per instance; GpuInstance in engine/komorebi/src/frame/gpu_scene.hpp): the rows
+// one step per instance; GpuInstance in engine/komorebi/src/casters/gpu_scene.hpp): the rows
 // of world = M * local, translation relative to the scene's local origin, and the copy's
 // wind phase. A mesh placed once is uploaded in world space with the identity and phase 0,
 // which these functions pass through bit for bit.

@@ -1,9 +1,9 @@
 // Thinned crowns of cards, judged by their outcome at the texel of a view's coarsest level:
-// what thinning a clumped crown's cards (frame/card_lods.hpp, each level's growth calibrated
+// what thinning a clumped crown's cards (casters/card_lods.hpp, each level's growth calibrated
 // to hide the sky full detail hides) does to the ground's transmittance over footprints of a
 // few texels, and that the default draws every card.
 
-#include "frame/card_lods.hpp"
+#include "casters/card_lods.hpp"
 #include "gpu_test.hpp"
 #include "ground_harness.hpp"
 #include "komorebi/scene/procedural.hpp"

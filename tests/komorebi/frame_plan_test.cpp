@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <gtest/gtest.h>
+#include <string>
 #include <vector>
 
 namespace {
@@ -34,6 +35,14 @@ ViewPlanInput eye_level() {
     v.camera = {{0.0, 1.6, 6.0}, {0.0, 1.0, 0.0}, 50.0};
     v.width = 1280;
     v.height = 720;
+    return v;
+}
+
+/// eye_level() with every level following the wind each frame (CascadeOptions::wind_refresh
+/// all 1): the motion bound alone decides what wind frames keep.
+ViewPlanInput eye_level_every_frame() {
+    ViewPlanInput v = eye_level();
+    v.cascades.wind_refresh = {1, 1, 1, 1};
     return v;
 }
 
@@ -125,7 +134,7 @@ TEST(FramePlan, AStillViewReusesEveryLevelAndWindReusesNone) {
 
     DappledSettings windy = still();
     windy.wind = make_wind_gpu(WindSettings{}, 1.0);
-    const FramePlan moving = plan_view(windy, eye_level(), kSun, grove(), &first);
+    const FramePlan moving = plan_view(windy, eye_level_every_frame(), kSun, grove(), &first);
     EXPECT_EQ(moving.levels_reused(), 0u);
     for (const LevelPlan& l : moving.levels)
         EXPECT_FALSE(l.keep);
@@ -143,7 +152,7 @@ TEST(FramePlan, WithWindTheCoarseLevelsAreKeptWhileTheirLeavesMoveLessThanTheThr
     const double per_frame = wind_speed_bound(windy.wind) / 60.0;
     EXPECT_GT(per_frame, 0.01);
     EXPECT_LT(per_frame, 0.05);
-    ViewPlanInput view = eye_level();
+    ViewPlanInput view = eye_level_every_frame();
     view.cascades.cache_motion_texels = 0.25; // the default, 0, keeps nothing the wind moves
     const double threshold = view.cascades.cache_motion_texels;
     FramePlan plan = plan_view(windy, view, kSun, grove());
@@ -178,13 +187,53 @@ TEST(FramePlan, WithWindTheCoarseLevelsAreKeptWhileTheirLeavesMoveLessThanTheThr
     // With the default threshold (0) nothing is kept while the wind blows; a wind whose time
     // holds (a paused game) moves nothing, and every level is kept and taken.
     windy.wind = make_wind_gpu(wind, 10.0 + 9 / 60.0);
-    const FramePlan blowing = plan_view(windy, eye_level(), kSun, grove(), &plans[6]);
+    const FramePlan blowing = plan_view(windy, eye_level_every_frame(), kSun, grove(), &plans[6]);
     for (const LevelPlan& l : blowing.levels)
         EXPECT_FALSE(l.keep);
-    const FramePlan held = plan_view(windy, eye_level(), kSun, grove(), &blowing);
+    const FramePlan held = plan_view(windy, eye_level_every_frame(), kSun, grove(), &blowing);
     for (const LevelPlan& l : held.levels)
         EXPECT_TRUE(l.keep);
-    EXPECT_EQ(plan_view(windy, eye_level(), kSun, grove(), &held).levels_reused(), 4u);
+    EXPECT_EQ(plan_view(windy, eye_level_every_frame(), kSun, grove(), &held).levels_reused(), 4u);
+}
+
+TEST(FramePlan, WithWindTheFarLevelsAreComputedOnAlternateFramesStaggered) {
+    // The default wind_refresh (1, 1, 2, 2): levels 0 and 1 every frame; levels 2 and 3 every
+    // second frame, never on the same frame, standing in between; casters at rest past
+    // still_casters_from are kept as still levels.
+    const CascadeOptions defaults;
+    ASSERT_EQ(defaults.wind_refresh, (std::array<uint32_t, kMaxLevels>{1, 1, 2, 2}));
+    DappledSettings windy = still();
+    const WindSettings wind;
+    windy.wind = make_wind_gpu(wind, 10.0);
+    FramePlan plan = plan_view(windy, eye_level(), kSun, grove());
+    ASSERT_EQ(plan.levels.size(), 4u);
+    int computed[4] = {0, 0, 0, 0};
+    for (int f = 1; f <= 8; ++f) {
+        windy.wind = make_wind_gpu(wind, 10.0 + f / 60.0);
+        plan = plan_view(windy, eye_level(), kSun, grove(), &plan);
+        for (size_t k = 0; k < 4; ++k) {
+            computed[k] += plan.levels[k].reused ? 0 : 1;
+            EXPECT_EQ(plan.levels[k].wind_update, k < 2 ? WindUpdate::EveryFrame : WindUpdate::EveryKFrames);
+        }
+        EXPECT_NE(plan.levels[2].reused, plan.levels[3].reused) << "frame " << f << ": the far levels alternate";
+        EXPECT_FALSE(plan.levels[0].keep) << "level 0 follows the wind: nothing to keep";
+    }
+    EXPECT_EQ(computed[0], 8);
+    EXPECT_EQ(computed[1], 8);
+    EXPECT_EQ(computed[2], 4);
+    EXPECT_EQ(computed[3], 4);
+
+    ViewPlanInput rest = eye_level();
+    rest.cascades.still_casters_from = 2;
+    windy.wind = make_wind_gpu(wind, 10.0);
+    plan = plan_view(windy, rest, kSun, grove());
+    for (int f = 1; f <= 3; ++f) {
+        windy.wind = make_wind_gpu(wind, 10.0 + f / 60.0);
+        plan = plan_view(windy, rest, kSun, grove(), &plan);
+        EXPECT_EQ(plan.levels[2].wind_update, WindUpdate::StillCasters);
+        EXPECT_TRUE(plan.levels[2].reused && plan.levels[3].reused) << "frame " << f << ": casters at rest hold still";
+        EXPECT_TRUE(plan.levels[2].settings.wind.still());
+    }
 }
 
 TEST(FramePlan, LevelsTheCameraWalksOutOfAreComputedAgain) {
@@ -302,4 +351,19 @@ TEST(FramePlan, TheFarFieldShadesGroundPastTheLastLevelAndIsKept) {
     EXPECT_FALSE(plan_view(wind, off, kSun, scene).far.needed);
     off.cascades.far_field_distance = -1.0;
     EXPECT_THROW(plan_view(wind, off, kSun, scene), InputError);
+}
+
+TEST(FramePlan, AWindPolicyOutOfRangeIsRefusedByName) {
+    ViewPlanInput view = eye_level();
+    view.cascades.wind_refresh = {1, 0, 2, 2};
+    try {
+        plan_view(still(), view, kSun, grove());
+        FAIL() << "expected InputError";
+    } catch (const InputError& e) {
+        EXPECT_NE(std::string(e.what()).find("wind_refresh must lie in [1, 60] frames, got 0"), std::string::npos)
+            << e.what();
+    }
+    view = eye_level();
+    view.cascades.still_casters_from = 5;
+    EXPECT_THROW(plan_view(still(), view, kSun, grove()), InputError);
 }

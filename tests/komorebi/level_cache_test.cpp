@@ -9,7 +9,7 @@
 //   through the casters posed at that time), levels that lag the wind by a frame or draw their
 //   casters at rest add per distance band what the policies below print.
 
-#include "frame/wind_pose.hpp"
+#include "casters/wind_pose.hpp"
 #include "gpu_test.hpp"
 #include "komorebi/harness/headless_renderer.hpp"
 #include "komorebi/reference/reference.hpp"

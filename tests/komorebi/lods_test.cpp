@@ -2,8 +2,8 @@
 // and its levels nested, a tree's wood simplified with errors that grow with the level, and
 // what is neither left alone.
 
-#include "frame/card_lods.hpp"
-#include "frame/surface_lods.hpp"
+#include "casters/card_lods.hpp"
+#include "casters/surface_lods.hpp"
 #include "komorebi/scene/procedural.hpp"
 
 #include <cmath>

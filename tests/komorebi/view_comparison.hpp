@@ -3,7 +3,7 @@
 // rendering the view through HeadlessRenderer and comparing the pixels a test selects.
 // Shared by the receiver tests (view_visibility_test, off_ground_methods_test).
 
-#include "frame/wind_pose.hpp"
+#include "casters/wind_pose.hpp"
 #include "komorebi/harness/headless_renderer.hpp"
 #include "komorebi/reference/reference.hpp"
 #include "komorebi/sun/frame.hpp"

@@ -107,6 +107,18 @@ TEST(GltfLoadErrors, MeshGpuInstancingWithMismatchedCounts) {
     }
 }
 
+TEST(GltfLoadErrors, MeshGpuInstancingWithANanTranslation) {
+    try {
+        load_gltf(data_path("scene_gpu_instancing_nan.gltf"));
+        FAIL() << "expected InputError";
+    } catch (const InputError& e) {
+        EXPECT_NE(std::string(e.what()).find("EXT_mesh_gpu_instancing TRANSLATION: accessor 2"), std::string::npos)
+            << e.what();
+        EXPECT_NE(std::string(e.what()).find("element 1 component 0 is not a finite number"), std::string::npos)
+            << e.what();
+    }
+}
+
 TEST(GltfLoad, KhrTextureTransformAppliedToUvs) {
     const Scene s = load_gltf(data_path("scene_texture_transform.gltf"));
     ASSERT_EQ(s.meshes.size(), 1u);

@@ -27,6 +27,8 @@ for name in ("sun", "kernel", "lighting"):
     assert name in p["passes"], (name, list(p["passes"]))
     assert p["passes"][name]["gpu_ms_median"] > 0, name
 assert p["total_gpu_ms_median"] > 0
+assert p["facts"]["levels_computed_per_frame"] <= p["facts"]["levels_per_frame"], p["facts"]
+assert p["notes"]["wind_refresh"] == "1,1,2,2", p["notes"]
 print("profile:", {k: round(v["gpu_ms_median"], 2) for k, v in p["passes"].items()})
 PY
   python3 - "$work/run/trace.json" <<'PY' || fail "trace JSON"
@@ -69,7 +71,9 @@ args)
   done
   # --animation: a folder that does not exist, not a GIF, without --headless.
   for a in "--headless --animation no/such/dir/a.gif:folder 'no/such/dir' does not exist" \
-           "--headless --animation a.webp:must end in .gif" "--animation a.gif:needs --headless"; do
+           "--headless --animation a.webp:must end in .gif" "--animation a.gif:needs --headless" \
+           "--wind-refresh 1,0,2,2:--wind-refresh: each level's refresh must be a whole number of frames in [1, 60]" \
+           "--wind-refresh 1,2:--wind-refresh: expected"; do
     # shellcheck disable=SC2086
     msg=$("$bin" ${a%%:*} 2>&1); rc=$?
     [ $rc -eq 2 ] || fail "'${a%%:*}' exited $rc, expected 2"

@@ -3,7 +3,7 @@
 // continuous across the time wrap, and after 30 days of simulated time the per-frame
 // motion is as smooth as at the start.
 
-#include "frame/wind_pose.hpp"
+#include "casters/wind_pose.hpp"
 #include "gpu_test.hpp"
 #include "komorebi/base/error.hpp"
 #include "komorebi/scene/procedural.hpp"
@@ -190,7 +190,7 @@ TEST_F(WindShader, BreezeMovesTwigsAndLeavesNotTheTrunkBase) {
 }
 
 TEST_F(WindShader, TheCpuPoseMirrorsTheShader) {
-    // frame/wind_pose.hpp poses the reference's casters: it must put every vertex where the
+    // casters/wind_pose.hpp poses the reference's casters: it must put every vertex where the
     // shader does, at any time, gust and strength (fp32 on both sides, sines of arguments of a
     // few hundred radians: 7.6 um apart at most on lavapipe, where a wrong term would be cm).
     WindSettings gusty = breeze();

@@ -3,6 +3,7 @@
 #include "komorebi/base/error.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <cstring>
 
 namespace kmr::scene::detail {
@@ -123,6 +124,13 @@ std::vector<float> read_float_accessor(const tinygltf::Model& model, int index, 
             read_elements(ByteView{vv.data + s * vv.stride, vv.stride}, 1, [&](size_t) { return &out[target * n]; });
         }
     }
+    // glTF's floats are finite: a NaN position or placement would reach every pass and the
+    // culling's bounds unseen.
+    for (size_t i = 0; i < out.size(); ++i)
+        if (!std::isfinite(out[i]))
+            fail(file, where, index,
+                 "element " + std::to_string(i / size_t(n)) + " component " + std::to_string(i % size_t(n)) +
+                     " is not a finite number (" + std::to_string(out[i]) + ")");
     return out;
 }
 

@@ -1,7 +1,6 @@
 #include "frame/dappled_light.hpp"
 
 #include "methods/method.hpp"
-#include "module/level_reuse.hpp"
 
 #include <array>
 #include <optional>
@@ -96,7 +95,7 @@ graph::ImageHandle DappledLight::add_ground_map(graph::RenderGraph& graph, Dappl
         .ground;
 }
 
-DappledFrame DappledLight::declare_far_field(graph::RenderGraph& graph, const FarFieldPlan& plan, LevelReuse* store) {
+DappledFrame DappledLight::declare_far_field(graph::RenderGraph& graph, const FarFieldPlan& plan, KeptLevels* store) {
     if (plan.reused) return store->import_far_field(graph);
     DappledFrame frame = plan.map.frame;
     const LightSpace ls = frame.ls;
@@ -135,7 +134,7 @@ DappledFrame DappledLight::declare_far_field(graph::RenderGraph& graph, const Fa
 }
 
 ViewFrame DappledLight::declare_view(graph::RenderGraph& graph, const FramePlan& plan, const ViewRequest& view,
-                                     VkExtent2D extent, uint64_t frame_index, LevelReuse* store) {
+                                     VkExtent2D extent, uint64_t frame_index, KeptLevels* store) {
     ViewFrame out;
     out.plan = plan.cascades;
     out.levels_reused = plan.levels_reused();

@@ -27,7 +27,8 @@
 // every caster at its coarsest detail) and far_field.mean (compute, T averaged over blocks),
 // run once and kept until the sun, the casters or the camera's neighbourhood change.
 
-#include "frame/gpu_scene.hpp"
+#include "casters/gpu_scene.hpp"
+#include "frame/kept_levels.hpp"
 #include "komorebi/graph/graph.hpp"
 #include "komorebi/results.hpp"
 #include "komorebi/settings.hpp"
@@ -51,7 +52,6 @@
 namespace kmr {
 
 class SunKernelMethod; // engine/komorebi/src/methods/method.hpp
-class LevelReuse;      // module/level_reuse.hpp
 
 class DappledLight {
   public:
@@ -77,7 +77,7 @@ class DappledLight {
     /// view_visibility, which writes the mask over the depth buffer's extent. `frame_index`
     /// picks per-frame buffer slots.
     ViewFrame declare_view(graph::RenderGraph& graph, const FramePlan& plan, const ViewRequest& view, VkExtent2D extent,
-                           uint64_t frame_index, LevelReuse* store = nullptr);
+                           uint64_t frame_index, KeptLevels* store = nullptr);
 
     const sun::Shape& shape() const { return kernel_.shape(); }
     const GpuScene& scene() const { return scene_; }
@@ -85,7 +85,7 @@ class DappledLight {
   private:
     /// The far field of a view's plan (plan.far.needed): its passes into the image `store`
     /// keeps, or the kept image where the plan reuses it.
-    DappledFrame declare_far_field(graph::RenderGraph& graph, const FarFieldPlan& plan, LevelReuse* store);
+    DappledFrame declare_far_field(graph::RenderGraph& graph, const FarFieldPlan& plan, KeptLevels* store);
 
     const vk::Context& ctx_;
     const GpuScene& scene_;

@@ -5,10 +5,14 @@
 // and is registered by its line in KMR_KERNEL_METHODS (settings.hpp), which also
 // declares its factory make_kernel_method<KernelMethod::Name> for the file to define.
 
-#include "frame/dappled_light.hpp"
+#include "casters/gpu_scene.hpp"
 #include "kernel_push.h"
+#include "komorebi/graph/graph.hpp"
+#include "komorebi/results.hpp"
 #include "komorebi/settings.hpp"
 #include "passes/sun_kernel_pass.hpp"
+#include "plan/scene_summary.hpp"
+#include "plan/slabs.hpp"
 
 #include <memory>
 #include <optional>

@@ -2,6 +2,8 @@
 
 #include "passes/copy_pass.hpp"
 #include "passes/far_field_pass.hpp"
+#include "passes/sun_kernel_pass.hpp"
+#include "passes/sun_map_pass.hpp"
 
 #include <string>
 

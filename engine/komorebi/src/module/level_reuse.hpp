@@ -6,13 +6,13 @@
 // alone. The windows snap to a grid of whole texels (plan/cascades.hpp), so a camera walking a
 // few centimetres keeps them; a level it walks out of is computed again.
 //
-// With wind the leaves move every frame, by centimetres: a level is kept only where that
-// motion over a frame stays within CascadeOptions::cache_motion_texels of its texels (the
-// coarsest levels), and a later frame takes it until the motion since it was computed exceeds them
-// (plan_view). The kept images cost 28 bytes a texel (V, sums and T, nearest depths) per
-// level, and 16 more per height slab where level 0 gives off-ground receivers its slabs.
+// With wind the leaves move every frame, by centimetres: a level is kept where it may lag the
+// wind (CascadeOptions::wind_refresh: the far levels on alternate frames by default), draws
+// its casters at rest (still_casters_from) or where the motion over a frame stays within
+// CascadeOptions::cache_motion_texels of its texels (plan_view decides). The kept images cost 28 bytes a texel (V, sums
+// and T, nearest depths) per level, and 16 more per height slab where level 0 gives off-ground receivers its slabs.
 
-#include "frame/dappled_light.hpp"
+#include "frame/kept_levels.hpp"
 #include "komorebi/vk/resources.hpp"
 
 #include <array>
@@ -21,23 +21,16 @@
 namespace kmr {
 
 /// The images of the levels a view's plan keeps (LevelPlan::keep), for the later frames that
-/// reuse them (LevelPlan::reused). What is kept and when it may be reused is the plan's to
-/// decide (plan_view, FramePlan::kept); this holds the images.
-class LevelReuse {
+/// reuse them (LevelPlan::reused): frame/kept_levels.hpp's store. What is kept and when it may
+/// be reused is the plan's to decide (plan_view, FramePlan::kept); this holds the images.
+class LevelReuse final : public KeptLevels {
   public:
     explicit LevelReuse(const vk::Context& ctx) : ctx_(ctx) {}
-    /// Level `k` as it was kept: its description, with the kept images imported into `graph`
-    /// in place of its passes'.
-    DappledFrame import_kept(graph::RenderGraph& graph, size_t k) const;
-    /// Keeps level `k`, computed by `frame`'s passes (active, over its whole map): adds the
-    /// passes that copy its images into the kept ones.
-    void keep(graph::RenderGraph& graph, size_t k, const DappledFrame& frame);
-    /// The far field's kept image (FarFieldPlan), `width` x `height`, imported into `graph`
-    /// for this frame to write; `frame` describes it to the later frames that reuse it.
+    DappledFrame import_kept(graph::RenderGraph& graph, size_t k) const override;
+    void keep(graph::RenderGraph& graph, size_t k, const DappledFrame& frame) override;
     graph::ImageHandle write_far_field(graph::RenderGraph& graph, uint32_t width, uint32_t height,
-                                       const DappledFrame& frame);
-    /// The far field as the frame that wrote it left it, imported into `graph` (visibility).
-    DappledFrame import_far_field(graph::RenderGraph& graph) const;
+                                       const DappledFrame& frame) override;
+    DappledFrame import_far_field(graph::RenderGraph& graph) const override;
 
   private:
     struct Level {

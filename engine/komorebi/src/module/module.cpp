@@ -1,5 +1,5 @@
+#include "casters/gpu_scene.hpp"
 #include "frame/dappled_light.hpp"
-#include "frame/gpu_scene.hpp"
 #include "komorebi/base/error.hpp"
 #include "komorebi/graph/executor.hpp"
 #include "komorebi/komorebi.hpp"

@@ -4,7 +4,7 @@
 // texture (binding 0) and its material, and draw its runs of instances (what culling left:
 // visible_casters and visible_in_view in plan/frame_plan.hpp).
 
-#include "frame/gpu_scene.hpp"
+#include "casters/gpu_scene.hpp"
 #include "komorebi/vk/pipeline.hpp"
 
 #include <cstdint>

@@ -4,7 +4,7 @@
 // T averaged over blocks of FarFieldPlan::kReduce texels into the R32F far field that
 // komorebi_cascades.glsl gives ground receivers past the last level.
 
-#include "frame/gpu_scene.hpp"
+#include "casters/gpu_scene.hpp"
 #include "komorebi/vk/compute_kernel.hpp"
 #include "komorebi/vk/pipeline.hpp"
 #include "komorebi/vk/resources.hpp"

@@ -4,7 +4,7 @@
 // level 0 they also give receivers off the ground one distance per slab above them
 // (slab_visibility.glsl), whichever method filters the ground.
 
-#include "frame/gpu_scene.hpp"
+#include "casters/gpu_scene.hpp"
 #include "komorebi/graph/graph.hpp"
 #include "komorebi/results.hpp"
 #include "komorebi/vk/pipeline.hpp"

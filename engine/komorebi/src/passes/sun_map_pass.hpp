@@ -9,7 +9,7 @@
 // into the mean occluder depth over any box in O(1). `nearest` serves receivers off the
 // ground, which must ignore casters below themselves and their own surface.
 
-#include "frame/gpu_scene.hpp"
+#include "casters/gpu_scene.hpp"
 #include "komorebi/gpu_types.hpp"
 #include "komorebi/vk/pipeline.hpp"
 #include "plan/light_space.hpp"

@@ -1,7 +1,7 @@
 #include "passes/view_tiles_pass.hpp"
 
-#include "frame/dappled_light.hpp"
 #include "kernel_push.h"
+#include "komorebi/results.hpp"
 #include "komorebi/vk/context.hpp"
 #include "komorebi/vk/transfer.hpp"
 #include "passes/sun_kernel_pass.hpp"

@@ -1,12 +1,13 @@
 #include "passes/view_visibility_pass.hpp"
 
-#include "frame/dappled_light.hpp"
 #include "kernel_push.h"
 #include "komorebi/base/error.hpp"
+#include "komorebi/results.hpp"
 #include "komorebi/vk/check.hpp"
 #include "komorebi/vk/context.hpp"
 #include "komorebi/vk/transfer.hpp"
 #include "passes/work_list.hpp"
+#include "plan/light_space.hpp"
 
 #include <cmath>
 #include <cstring>

@@ -26,7 +26,7 @@ struct LevelLimits {
     double max_kernel_texels = kMaxKernelRadius - 1; // the fractional blend reads r0 + 1
     uint32_t edge_texels = 0;                        ///< a view level's blend band (LightSpaceRequest::edge_texels)
     /// Crowns of cards drawn thinned where the texel is coarser than their cards
-    /// (frame/card_lods.hpp); off on a view's finest level, whose sun images need every card.
+    /// (casters/card_lods.hpp); off on a view's finest level, whose sun images need every card.
     bool thin_cards = true;
     /// The far field's map: every caster at its coarsest level of detail (far_casters).
     bool coarsest_detail = false;

@@ -3,8 +3,8 @@
 // whether it casts and whether the wind moves it, and the runs of instances a pass draws.
 // No GPU objects, so a plan is made and tested without a device.
 
-#include "frame/card_lods.hpp"
 #include "komorebi/scene/scene.hpp"
+#include "plan/detail_levels.hpp"
 
 #include <array>
 #include <glm/glm.hpp>
@@ -21,7 +21,7 @@ struct DrawRun {
     uint32_t draw = 0; ///< index into the meshes (GpuScene::draws)
     uint32_t first_instance = 0;
     uint32_t instance_count = 1;
-    uint32_t lod = 0; ///< the level of detail drawn (frame/card_lods.hpp; 0 = full detail)
+    uint32_t lod = 0; ///< the level of detail drawn (plan/detail_levels.hpp; 0 = full detail)
     bool operator==(const DrawRun&) const = default;
 };
 

@@ -3,8 +3,8 @@
 // then reads back what was asked for. A ground map runs the module fitted to its rectangle;
 // a view runs the depth pre-pass, the camera's cascades and view_visibility, then lighting.
 
+#include "casters/gpu_scene.hpp"
 #include "frame/dappled_light.hpp"
-#include "frame/gpu_scene.hpp"
 #include "komorebi/graph/executor.hpp"
 #include "komorebi/graph/traffic.hpp"
 #include "komorebi/harness/image_io.hpp"

@@ -2,8 +2,8 @@
 // The lighting pass: the camera's view of the scene, lit by sun irradiance x V x
 // max(0, n.L) plus a sky term in linear HDR, tonemapped into an sRGB colour target.
 
+#include "casters/gpu_scene.hpp"
 #include "frame/dappled_light.hpp"
-#include "frame/gpu_scene.hpp"
 #include "komorebi/gpu_types.hpp"
 #include "komorebi/graph/graph.hpp"
 #include "komorebi/harness/view_projection.hpp"

@@ -5,7 +5,7 @@
 // fp32 precision) with one identity instance; an instanced mesh is stored once in its own
 // space, its instances' translations relative to the origin.
 
-#include "frame/card_lods.hpp"
+#include "casters/card_lods.hpp"
 #include "komorebi/gpu_types.hpp"
 #include "komorebi/scene/scene.hpp"
 #include "komorebi/vk/resources.hpp"

@@ -1,4 +1,4 @@
-#include "frame/surface_lods.hpp"
+#include "casters/surface_lods.hpp"
 
 #include <algorithm>
 #include <meshoptimizer.h>

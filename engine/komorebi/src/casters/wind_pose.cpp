@@ -1,6 +1,6 @@
-#include "frame/wind_pose.hpp"
+#include "casters/wind_pose.hpp"
 
-#include "frame/gpu_scene.hpp"
+#include "casters/gpu_scene.hpp"
 #include "wind_model.h"
 
 #include <algorithm>

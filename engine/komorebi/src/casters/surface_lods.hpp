@@ -3,9 +3,9 @@
 // cards): meshoptimizer simplifies the mesh to a quarter of its triangles per level, and
 // reports how far the simplified surface strays from the original. A view draws a copy at
 // the coarsest level whose error stays under a pixel at the copy's distance. Cards do not
-// simplify like a surface (each is its own quad): frame/card_lods.hpp thins them instead.
+// simplify like a surface (each is its own quad): casters/card_lods.hpp thins them instead.
 
-#include "frame/card_lods.hpp"
+#include "casters/card_lods.hpp"
 #include "komorebi/scene/scene.hpp"
 
 #include <cstdint>

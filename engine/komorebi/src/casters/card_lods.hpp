@@ -10,18 +10,17 @@
 // crowns are clumped: sprigs overlap their neighbours, and a thinned crown overlaps less, so
 // it came out far darker (the mean T under a card-built oak's forest 0.06 for 0.14 at level
 // 3). So each level's growth is calibrated per mesh (calibrated_growth): the one that gives
-// the crown's covered area seen from above, alpha included, that full detail gives.
+// the crown's covered area seen from above, alpha included, that full detail gives. How many
+// levels there are and which one a footprint asks for is the plan's (plan/detail_levels.hpp).
 
 #include "komorebi/scene/scene.hpp"
+#include "plan/detail_levels.hpp"
 
 #include <array>
 #include <cstdint>
 #include <optional>
 
 namespace kmr {
-
-/// Levels of a card chain: 0 (every card) to kCardLods - 1 (one card in 64, 8 times as big).
-inline constexpr uint32_t kCardLods = 4;
 
 /// The mean side of `mesh`'s cards (the square root of their mean area) when its triangles
 /// are independent cards, each two triangles over four vertices of its own and the mesh
@@ -48,9 +47,5 @@ float calibrated_growth(const scene::Mesh& mesh, const scene::Material& material
 /// again (set_casters, another module, a test's next scene) does not measure them again.
 std::array<float, kCardLods> calibrated_growths(const scene::Mesh& mesh, const scene::Material& material,
                                                 const scene::Texture* texture);
-
-/// The coarsest level whose cards stay at most `texels_per_card` footprints wide when a
-/// footprint (a texel, a pixel) is `footprint` metres and a full-detail card `side` metres.
-uint32_t card_lod_for(float side, double footprint, double texels_per_card = 2.0);
 
 } // namespace kmr

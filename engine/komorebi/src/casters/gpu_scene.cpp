@@ -1,6 +1,6 @@
-#include "frame/gpu_scene.hpp"
+#include "casters/gpu_scene.hpp"
 
-#include "frame/surface_lods.hpp"
+#include "casters/surface_lods.hpp"
 #include "komorebi/base/error.hpp"
 #include "komorebi/vk/check.hpp"
 #include "komorebi/vk/context.hpp"

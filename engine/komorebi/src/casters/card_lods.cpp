@@ -1,4 +1,4 @@
-#include "frame/card_lods.hpp"
+#include "casters/card_lods.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -199,12 +199,6 @@ std::array<float, kCardLods> calibrated_growths(const scene::Mesh& mesh, const s
     const std::lock_guard<std::mutex> lock(mutex);
     known.emplace(key, growths);
     return growths;
-}
-
-uint32_t card_lod_for(float side, double footprint, double texels_per_card) {
-    if (!(side > 0.0f) || !(footprint > 0.0)) return 0;
-    const double fit = std::floor(std::log2(texels_per_card * footprint / side));
-    return uint32_t(std::clamp(fit, 0.0, double(kCardLods - 1)));
 }
 
 } // namespace kmr
