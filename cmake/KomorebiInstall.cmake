@@ -62,4 +62,4 @@ configure_package_config_file(${PROJECT_SOURCE_DIR}/cmake/komorebiConfig.cmake.i
 write_basic_package_version_file(${PROJECT_BINARY_DIR}/komorebiConfigVersion.cmake
   VERSION ${PROJECT_VERSION} COMPATIBILITY SameMinorVersion)
 install(FILES ${PROJECT_BINARY_DIR}/komorebiConfig.cmake ${PROJECT_BINARY_DIR}/komorebiConfigVersion.cmake
-  DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/komorebi)
+  ${PROJECT_SOURCE_DIR}/cmake/KomorebiSystemLibraries.cmake DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/komorebi)

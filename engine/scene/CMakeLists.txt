@@ -18,7 +18,6 @@ add_library(komorebi_scene
 )
 add_library(komorebi::scene ALIAS komorebi_scene)
 target_include_directories(komorebi_scene PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
-target_include_directories(komorebi_scene SYSTEM PRIVATE ${KOMOREBI_STB_INCLUDE})
 target_link_libraries(komorebi_scene PUBLIC glm::glm komorebi::base
-  PRIVATE TinyGLTF::TinyGLTF ${KOMOREBI_STB_LIBRARY})
+  PRIVATE TinyGLTF::TinyGLTF komorebi::stb)
 komorebi_warnings(komorebi_scene)

@@ -12,9 +12,8 @@ target_include_directories(komorebi_sun PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT
 target_link_libraries(komorebi_sun
   PUBLIC glm::glm komorebi::base
   PRIVATE Eigen3::Eigen)
-# libnova (Debian libnova-dev) for the solar ephemeris, found in third_party/dependencies.cmake.
-target_include_directories(komorebi_sun PRIVATE ${LIBNOVA_INCLUDE_DIR})
-target_link_libraries(komorebi_sun PRIVATE ${LIBNOVA_LIBRARY})
+# libnova (Debian libnova-dev) for the solar ephemeris, komorebi::nova (cmake/KomorebiSystemLibraries.cmake).
+target_link_libraries(komorebi_sun PRIVATE komorebi::nova)
 komorebi_warnings(komorebi_sun)
 
 # Generator of the small shaped-sun assets shipped in samples/assets and tests/data.

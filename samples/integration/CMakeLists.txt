@@ -5,8 +5,7 @@
 komorebi_add_shaders(TARGET komorebi_integration_shaders SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/host_ground.comp
   INCLUDE_DIRS ${PROJECT_SOURCE_DIR}/shaders/common)
 add_library(komorebi_integration_common STATIC host_ground.cpp host_vulkan_device.cpp)
-target_link_libraries(komorebi_integration_common PUBLIC komorebi::core PRIVATE ${KOMOREBI_STB_LIBRARY})
-target_include_directories(komorebi_integration_common SYSTEM PRIVATE ${KOMOREBI_STB_INCLUDE})
+target_link_libraries(komorebi_integration_common PUBLIC komorebi::core PRIVATE komorebi::stb)
 komorebi_warnings(komorebi_integration_common)
 foreach(kind graph host)
   add_executable(komorebi-integration-${kind} integration_${kind}.cpp)

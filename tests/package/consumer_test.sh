@@ -29,13 +29,19 @@ echo "komorebi.hpp pulls in $pulled_count of the package's headers:" $(echo "$pu
 # The integration samples include what a host can: the public API, the scene and base libraries,
 # and the render graph (whose executor runs on a vk::Context made from the host's device).
 internal=$(grep -h '^#include "' "$src"/samples/integration/*.cpp "$src"/samples/integration/*.hpp |
-  grep -v -E '"komorebi/(komorebi\.hpp|scene/|base/|graph/|vk/context\.hpp)' | grep '"komorebi/\|"\(plan\|frame\|passes\|module\|methods\)/' || true)
+  grep -v -E '"komorebi/(komorebi\.hpp|scene/|base/|graph/|vk/context\.hpp)' | grep '"komorebi/\|"\(plan\|frame\|passes\|module\|methods\|casters\)/' || true)
 [ -z "$internal" ] || fail "samples/integration includes headers a host cannot: $internal"
 
 # A host's forward shader compiles against the installed GLSL alone (its includes and limits.h).
 glslangValidator --target-env vulkan1.3 -I"$prefix/share/komorebi/glsl" -o "$work/forward.spv" \
   "$src/tests/komorebi/shaders/forward_cascades.frag" >/dev/null ||
   fail "tests/komorebi/shaders/forward_cascades.frag does not compile against the installed GLSL"
+
+# The exported targets name their dependencies by target, never by a path of the machine that
+# built them (a consumer's libstb and libnova may live elsewhere: they are found by name).
+if absolute=$(grep -hoE '([";]|^)/[A-Za-z][^;" ]*' "$prefix"/lib*/cmake/komorebi/komorebiTargets*.cmake); then
+  fail "the exported targets name absolute paths: $(echo $absolute | tr '\n' ' ')"
+fi
 
 # The consumer's configure and build output shows (ctest --output-on-failure) when it fails.
 cmake -S "$src/tests/package/consumer" -B "$work/build" -G Ninja -DCMAKE_BUILD_TYPE=Release \

@@ -188,6 +188,9 @@ void Context::enable_required_features(VkPhysicalDeviceFeatures& f10, VkPhysical
     f10.independentBlend = VK_TRUE;                  // the sun map blends its targets differently
     f10.shaderStorageImageExtendedFormats = VK_TRUE; // the view's R16_UNORM visibility mask
     f12.hostQueryReset = VK_TRUE;
+    // Depth-only layouts (DEPTH_ATTACHMENT_OPTIMAL, DEPTH_READ_ONLY_OPTIMAL), which the view's
+    // depth pass and a host's HostDepth state use; every Vulkan 1.3 device supports it.
+    f12.separateDepthStencilLayouts = VK_TRUE;
     f13.dynamicRendering = VK_TRUE;
     f13.synchronization2 = VK_TRUE;
     f13.maintenance4 = VK_TRUE; // glslang emits LocalSizeId for vulkan1.3 targets
