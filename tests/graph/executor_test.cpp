@@ -78,8 +78,10 @@ class GraphExecutorTest : public kmr::test::GpuTest {};
 TEST_F(GraphExecutorTest, TransferClearThenReadBackAndCacheAcrossFrames) {
     Readback readback(*ctx, 32 * 32 * 4);
     Executor executor(*ctx);
-    for (int frame = 0; frame < 4; ++frame) {
-        const uint32_t size = frame < 3 ? 16 : 32; // the last frame changes the graph's shape
+    for (int frame = 0; frame < 8; ++frame) {
+        // Frame 3 changes the graph's shape; then the two shapes alternate, as a cascade level
+        // computed on alternate frames makes them: both keep their transients, nothing rebuilds.
+        const uint32_t size = frame < 3 || frame % 2 == 0 ? 16 : 32;
         const float value = 0.25f * float(frame);
         RenderGraph g;
         BufferHandle rb = readback.import(g);
@@ -110,7 +112,7 @@ TEST_F(GraphExecutorTest, TransferClearThenReadBackAndCacheAcrossFrames) {
         EXPECT_EQ(executor.rebuilds(), frame < 3 ? 1u : 2u) << "frame " << frame;
     }
     const FrameTimings& t = executor.timings();
-    EXPECT_EQ(t.frame, 4u);
+    EXPECT_EQ(t.frame, 8u);
     EXPECT_EQ(executor.lost_timings(), 0u);
     ASSERT_EQ(t.passes.size(), 2u);
     EXPECT_EQ(t.passes[0].name, "clear");

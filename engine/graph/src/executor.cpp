@@ -1,4 +1,4 @@
-// The executor: physical transients (aliased, cached by graph shape), barrier recording,
+// The executor: physical transients (aliased, cached for the last graph shapes), barrier recording,
 // labels and timestamps per pass, and timing read-back a few frames late without waiting.
 
 #include "komorebi/graph/executor.hpp"
@@ -158,12 +158,25 @@ void Executor::prepare_transients(const CompiledGraph& graph) {
     while (!retired_.empty() && retired_.front().first + options_.frames_in_flight <= frame_)
         retired_.pop_front();
 
+    // A shape used lately keeps its transients (frames of the same queue share them in order,
+    // as consecutive frames of one shape always have); a new one is created, and the shape
+    // used longest ago beyond kCachedShapes retires.
     std::string shape = shape_of(graph);
-    if (shape != current_.shape || current_.images.size() != graph.resources.size()) {
-        retired_.emplace_back(frame_ - 1, std::move(current_));
-        current_ = create_transients(graph, std::move(shape));
+    const auto same = [&](const Transients& t) {
+        return t.shape == shape && t.images.size() == graph.resources.size();
+    };
+    const auto hit = std::find_if(cached_.begin(), cached_.end(), same);
+    if (hit != cached_.end()) {
+        std::rotate(cached_.begin(), hit, hit + 1);
+    } else {
+        cached_.push_front(create_transients(graph, std::move(shape)));
         ++rebuilds_;
+        if (cached_.size() > kCachedShapes) {
+            retired_.emplace_back(frame_ - 1, std::move(cached_.back()));
+            cached_.pop_back();
+        }
     }
+    const Transients& current = cached_.front();
 
     const size_t n = graph.resources.size();
     physical_.images.assign(n, VK_NULL_HANDLE);
@@ -176,9 +189,9 @@ void Executor::prepare_transients(const CompiledGraph& graph) {
             physical_.views[i] = d.vk_view;
             physical_.buffers[i] = d.vk_buffer;
         } else {
-            physical_.images[i] = current_.images[i].get();
-            physical_.views[i] = current_.views[i].get();
-            physical_.buffers[i] = current_.buffers[i].get();
+            physical_.images[i] = current.images[i].get();
+            physical_.views[i] = current.views[i].get();
+            physical_.buffers[i] = current.buffers[i].get();
         }
     }
 }

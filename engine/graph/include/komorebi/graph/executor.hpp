@@ -95,8 +95,13 @@ class Executor {
     const std::vector<std::string>& culled() const { return culled_; }
     /// Frames recorded so far.
     uint64_t frame() const { return frame_; }
-    /// How many times the transient resources were (re)created: once per graph shape change.
+    /// How many times the transient resources were (re)created: once per graph shape that is
+    /// not among the kCachedShapes used last (a frame loop that alternates two shapes, a
+    /// cascade level computed on alternate frames, builds two and keeps them: twice the
+    /// transient memory, no allocation each frame).
     uint64_t rebuilds() const { return rebuilds_; }
+    /// Graph shapes whose transients stay allocated for a later frame of the same shape.
+    static constexpr size_t kCachedShapes = 2;
     /// Frames whose timestamps were overwritten before they could be read (GPU too far behind).
     uint64_t lost_timings() const { return lost_timings_; }
 
@@ -137,7 +142,7 @@ class Executor {
     uint32_t device_local_types_ = 0;
     uint64_t timestamp_mask_ = ~0ull;
 
-    Transients current_;
+    std::deque<Transients> cached_;                       // the last shapes used, the current one first
     std::deque<std::pair<uint64_t, Transients>> retired_; // (last frame used, objects)
     PhysicalResources physical_;
     std::vector<QuerySlot> slots_;
