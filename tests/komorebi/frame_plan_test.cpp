@@ -367,3 +367,22 @@ TEST(FramePlan, AWindPolicyOutOfRangeIsRefusedByName) {
     view.cascades.still_casters_from = 5;
     EXPECT_THROW(plan_view(still(), view, kSun, grove()), InputError);
 }
+
+TEST(FramePlan, CastersThatCannotMoveAreStillWhateverTheWindSays) {
+    // A scene without wind data (a host's glTF tree as it comes): a blowing wind moves nothing,
+    // so the levels are kept and taken as under a still wind, and the plan carries a still wind.
+    SceneSummary rigid = grove();
+    for (SceneSummary::Mesh& m : rigid.meshes)
+        m.moves = false;
+    DappledSettings windy = still();
+    windy.wind = make_wind_gpu(WindSettings{}, 1.0);
+    const FramePlan first = plan_view(windy, eye_level_every_frame(), kSun, rigid);
+    EXPECT_TRUE(first.wind.still());
+    windy.wind = make_wind_gpu(WindSettings{}, 2.0);
+    const FramePlan second = plan_view(windy, eye_level_every_frame(), kSun, rigid, &first);
+    EXPECT_EQ(second.levels_reused(), 4u);
+    // The same casters with wind data move: nothing is taken.
+    const FramePlan moving = plan_view(windy, eye_level_every_frame(), kSun, grove(), &first);
+    EXPECT_FALSE(moving.wind.still());
+    EXPECT_EQ(moving.levels_reused(), 0u);
+}

@@ -302,8 +302,14 @@ bool same_inputs_but_wind_time(DappledSettings a, DappledSettings b) {
 
 } // namespace
 
-FramePlan plan_view(const DappledSettings& settings, const ViewPlanInput& view, const sun::Shape& shape,
+FramePlan plan_view(const DappledSettings& requested, const ViewPlanInput& view, const sun::Shape& shape,
                     const SceneSummary& scene, const FramePlan* previous) {
+    // Casters without wind data cannot move: whatever the wind's strength, the frame is a still
+    // one, and its levels are kept and taken as still levels are.
+    DappledSettings settings = requested;
+    if (std::none_of(scene.meshes.begin(), scene.meshes.end(),
+                     [](const SceneSummary::Mesh& m) { return m.casts && m.moves; }))
+        settings.wind = {};
     FramePlan out;
     if (previous) {
         out.kept = previous->kept, out.kept_texel = previous->kept_texel, out.kept_frame = previous->kept_frame;

@@ -147,7 +147,9 @@ struct ViewPlanInput {
 /// The cascades fitted to the view and each level's map. With `previous` (the last view
 /// plan of the same module), a level it kept is reused instead of computed where its window
 /// did not move, nothing but the wind's time changed, and the wind moved its casters by at
-/// most CascadeOptions::cache_motion_texels of its texels since (a still wind: not at all).
+/// most CascadeOptions::cache_motion_texels of its texels since (a still wind: not at all), or
+/// while it may lag the wind (CascadeOptions::wind_refresh). A scene whose casters carry no
+/// wind data is planned as still whatever settings.wind says: nothing of it can move.
 FramePlan plan_view(const DappledSettings& settings, const ViewPlanInput& view, const sun::Shape& shape,
                     const SceneSummary& scene, const FramePlan* previous = nullptr);
 
