@@ -163,7 +163,11 @@ struct CascadeOptions {
     /// 150 m forest against the truth at each frame's own wind time
     /// (tests/komorebi/level_cache_test.cpp prints each policy): no distance band's RMSE
     /// rises (fresh 0.0060 / 0.0435 / 0.0000 / 0.0655 at 2-6 / 6-15 / 15-40 / 40-100 m,
-    /// this 0.0060 / 0.0435 / 0.0000 / 0.0636); level 1 too would add 0.0007 at 6-15 m.
+    /// this 0.0060 / 0.0435 / 0.0000 / 0.0636); level 1 too would add 0.0007 at 6-15 m. The
+    /// walk's frame is 0.87x (the glade) and 0.79x (10 000 card oaks) what it was when every
+    /// level followed the wind each frame, for about twice the transient memory: a frame that
+    /// computes a far level and one that takes it are two graph shapes, each with its
+    /// transients (BENCHMARKS.md, "Walking with wind").
     std::array<uint32_t, kMaxLevels> wind_refresh{1, 1, 2, 2};
     /// The levels from this one on draw their casters at rest whatever the wind, and are kept
     /// as still levels are (kMaxLevels: every level follows the wind).
