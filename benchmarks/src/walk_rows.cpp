@@ -33,8 +33,6 @@ WalkRow run_one(const std::string& walkthrough, const std::string& out, const st
     r.rendered = facts["texels_rendered_per_frame"].get<double>();
     r.filtered = facts["texels_filtered_per_frame"].get<double>();
     r.kept = facts["texels_kept_per_frame"].get<double>();
-    r.startup_s = facts.value("startup_s", 0.0);
-    r.peak_rss_mib = facts.value("peak_rss_mib", 0.0);
     return r;
 }
 

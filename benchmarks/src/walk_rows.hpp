@@ -17,7 +17,6 @@ struct WalkRow {
     double frame_ms = 0;                         ///< median frame by the CPU clock (with the wait)
     double levels = 0, computed = 0;             ///< cascade levels per frame, and of them computed anew
     double rendered = 0, filtered = 0, kept = 0; ///< texels per frame (filtered: at most, marked levels)
-    double startup_s = 0, peak_rss_mib = 0;
 };
 
 /// Runs the walk with `walkthrough` (its path) for `frames` frames at `size` ("1280x720"),

@@ -22,18 +22,6 @@ bool kernel_reads_view_marks(KernelMethod run) {
 
 } // namespace
 
-const char* wind_update_name(WindUpdate update) {
-    switch (update) {
-    case WindUpdate::EveryFrame:
-        return "every frame";
-    case WindUpdate::EveryKFrames:
-        return "every k-th frame";
-    case WindUpdate::StillCasters:
-        return "casters at rest";
-    }
-    return "?";
-}
-
 uint32_t FramePlan::levels_reused() const {
     return uint32_t(std::count_if(levels.begin(), levels.end(), [](const LevelPlan& l) { return l.reused; }));
 }

@@ -47,15 +47,14 @@ struct LevelLimits {
     static constexpr double kGroundMapKernelTexels = 8.0;
 };
 
-/// One sun map of the frame.
 /// How a view level follows the wind (CascadeOptions::wind_refresh, still_casters_from).
 enum class WindUpdate {
     EveryFrame,   ///< computed anew whenever its casters moved (or kept while still)
     EveryKFrames, ///< computed every few frames, staggered, standing in between
     StillCasters, ///< its casters drawn at rest: kept while its window holds
 };
-const char* wind_update_name(WindUpdate update);
 
+/// One sun map of the frame.
 struct LevelPlan {
     DappledSettings settings;                        ///< this map's own (a view level's receivers and texel)
     WindUpdate wind_update = WindUpdate::EveryFrame; ///< a view level's policy with wind
