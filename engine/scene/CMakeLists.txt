@@ -5,6 +5,7 @@ add_library(komorebi_scene
   src/gltf_guards.cpp
   src/gltf_load.cpp
   src/gltf_save.cpp
+  src/derived_wind.cpp
   src/mesh_build.cpp
   src/leaf_texture.cpp
   src/procedural_plates.cpp

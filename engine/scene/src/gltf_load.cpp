@@ -6,6 +6,7 @@
 #include "gltf_accessor.hpp"
 #include "gltf_guards.hpp"
 #include "komorebi/base/error.hpp"
+#include "komorebi/scene/derived_wind.hpp"
 #include "komorebi/scene/gltf.hpp"
 
 #include <algorithm>
@@ -528,6 +529,12 @@ Scene load_gltf(const std::string& path, std::vector<std::string>* warnings, con
         loader.fail(model.meshes.empty()        ? "no meshes"
                     : loader.skipped_primitives ? "no triangle meshes (only points or lines)"
                                                 : "no meshes in the scene's nodes");
+    if (options.derive_wind) {
+        std::vector<std::string> notes;
+        derive_wind(loader.scene, &notes);
+        for (const std::string& note : notes)
+            loader.warn(note + " (GltfLoadOptions::derive_wind = false loads trees without wind)");
+    }
     return std::move(loader.scene);
 }
 

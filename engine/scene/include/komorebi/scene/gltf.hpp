@@ -16,6 +16,10 @@ struct GltfLoadOptions {
     /// square and silently change every sun spot. When true the problem becomes a
     /// warning and the material is loaded untextured instead.
     bool allow_missing_textures = false;
+    /// Trees whose meshes carry no _WIND_PIVOT / _WIND_PARAMS (every asset made by another
+    /// tool) get wind data from their shape (derive_wind, derived_wind.hpp), each named in
+    /// the warnings. False loads them without: they stand still in any wind.
+    bool derive_wind = true;
 };
 
 /// Loads a .gltf (with external or embedded buffers and images) or .glb file.
@@ -26,7 +30,8 @@ struct GltfLoadOptions {
 /// set the base colour texture uses (KHR_texture_transform applied), indices (generated
 /// for non-indexed primitives; strips and fans converted to lists). Points and lines are
 /// skipped with a warning. Textures are decoded to RGBA8. Komorebi's own extras
-/// (casts/receives) and wind attributes written by save_gltf are read back.
+/// (casts/receives) and wind attributes written by save_gltf are read back; trees without
+/// them get derived wind data unless options say otherwise.
 ///
 /// Throws kmr::InputError naming the file and the element at fault for a missing file,
 /// invalid JSON or GLB, a file without triangle meshes, out-of-range indices or
