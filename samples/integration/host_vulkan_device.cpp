@@ -90,22 +90,19 @@ HostDevice::HostDevice(std::string label) : label_(std::move(label)) {
         VkResult r = vkEnumeratePhysicalDevices(instance_, &n, &physical_);
         if (n == 0 || (r != VK_SUCCESS && r != VK_INCOMPLETE)) throw RuntimeError("the host found no Vulkan device");
         // The host enables what the module asks for, on top of whatever it needs itself.
-        VkPhysicalDeviceVulkan13Features f13{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_3_FEATURES};
-        VkPhysicalDeviceVulkan12Features f12{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_2_FEATURES, &f13};
-        VkPhysicalDeviceFeatures2 f2{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_FEATURES_2, &f12};
-        Module::enable_required_features(f2.features, f12, f13);
-        const std::vector<const char*> extensions = Module::required_device_extensions();
+        Module::enable_required_features(f2_.features, f12_, f13_);
         const float priority = 1.0f;
         VkDeviceQueueCreateInfo q{VK_STRUCTURE_TYPE_DEVICE_QUEUE_CREATE_INFO};
         q.queueFamilyIndex = family_; // family 0: graphics + compute on every driver these samples target
         q.queueCount = 1;
         q.pQueuePriorities = &priority;
-        VkDeviceCreateInfo d{VK_STRUCTURE_TYPE_DEVICE_CREATE_INFO, &f2};
+        VkDeviceCreateInfo& d = device_info_;
         d.queueCreateInfoCount = 1;
         d.pQueueCreateInfos = &q;
-        d.enabledExtensionCount = uint32_t(extensions.size());
-        d.ppEnabledExtensionNames = extensions.data();
+        d.enabledExtensionCount = uint32_t(extensions_.size());
+        d.ppEnabledExtensionNames = extensions_.data();
         SAMPLE_VK_CHECK(vkCreateDevice(physical_, &d, nullptr, &device_));
+        d.queueCreateInfoCount = 0, d.pQueueCreateInfos = nullptr; // q goes out of scope
         vkGetDeviceQueue(device_, family_, 0, &queue_);
     } catch (...) {
         destroy();

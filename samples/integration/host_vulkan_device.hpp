@@ -28,7 +28,7 @@ class HostDevice {
     HostDevice& operator=(const HostDevice&) = delete;
 
     /// What the host hands Komorebi (it keeps ownership).
-    vk::HostVulkan host_vulkan() const { return {instance_, physical_, device_, queue_, family_}; }
+    vk::HostVulkan host_vulkan() const { return {instance_, physical_, device_, queue_, family_, &device_info_}; }
     VkDevice device() const { return device_; }
     VkQueue queue() const { return queue_; }
     uint32_t queue_family() const { return family_; }
@@ -51,6 +51,12 @@ class HostDevice {
     VkDevice device_ = VK_NULL_HANDLE;
     VkQueue queue_ = VK_NULL_HANDLE;
     uint32_t family_ = 0;
+    // What the device was created with, kept for Komorebi's check of its features.
+    VkPhysicalDeviceVulkan13Features f13_{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_3_FEATURES};
+    VkPhysicalDeviceVulkan12Features f12_{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_2_FEATURES, &f13_};
+    VkPhysicalDeviceFeatures2 f2_{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_FEATURES_2, &f12_};
+    std::vector<const char*> extensions_ = Module::required_device_extensions();
+    VkDeviceCreateInfo device_info_{VK_STRUCTURE_TYPE_DEVICE_CREATE_INFO, &f2_};
 };
 
 /// A 2D image (one mip, optimal tiling) in device-local memory, with a view of it.

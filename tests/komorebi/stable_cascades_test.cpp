@@ -47,10 +47,6 @@ ViewSetup glade_setup(const scene::Scene& s) {
     return setup;
 }
 
-bool on_ground(const glm::dvec3& p) {
-    return std::abs(p.y) < 2e-3;
-}
-
 /// The pixel's level and blend (ViewFrame::positions' w - 1) and whether no band touches it.
 double level_of(const ViewPixels& v, size_t i) {
     return double(v.xyza[4 * i + 3]) - 1.0;

@@ -3,6 +3,7 @@
 #include "komorebi/vk/context.hpp"
 
 #include <gtest/gtest.h>
+#include <string>
 
 TEST(Check, FailureNamesTheCallAndTheResult) {
     try {
@@ -16,6 +17,19 @@ TEST(Check, FailureNamesTheCallAndTheResult) {
         FAIL() << "expected RuntimeError";
     } catch (const kmr::RuntimeError& e) {
         EXPECT_STREQ(e.what(), "vkQueueSubmit2: VK_ERROR_DEVICE_LOST (-4)");
+    }
+}
+
+TEST(Check, EveryResultOfTheHeadersIsNamed) {
+    EXPECT_STREQ(kmr::vk::result_name(VK_ERROR_VALIDATION_FAILED_EXT), "VK_ERROR_VALIDATION_FAILED_EXT");
+    EXPECT_STREQ(kmr::vk::result_name(VK_PIPELINE_COMPILE_REQUIRED), "VK_PIPELINE_COMPILE_REQUIRED");
+    try {
+        kmr::vk::check(VK_ERROR_VALIDATION_FAILED_EXT, "vkCreateGraphicsPipelines(device, ...)");
+        FAIL() << "expected RuntimeError";
+    } catch (const kmr::RuntimeError& e) {
+        EXPECT_NE(std::string(e.what()).find("vkCreateGraphicsPipelines: VK_ERROR_VALIDATION_FAILED_EXT (-1000011001)"),
+                  std::string::npos)
+            << e.what();
     }
 }
 

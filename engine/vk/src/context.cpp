@@ -2,6 +2,7 @@
 
 #include "komorebi/base/error.hpp"
 #include "komorebi/vk/check.hpp"
+#include "required_features.hpp"
 
 #include <cstdio>
 #include <cstdlib>
@@ -161,6 +162,17 @@ Context::Context(const HostVulkan& host) : borrowed_(true) {
     if (!device_info_.unsuitable_reason.empty())
         throw RuntimeError("the host's device '" + device_info_.name +
                            "' cannot run Komorebi: " + device_info_.unsuitable_reason);
+    if (!host.device_info)
+        throw RuntimeError("HostVulkan::device_info is null: hand the VkDeviceCreateInfo the device was created "
+                           "with, so that Komorebi can check the features and extensions it needs");
+    if (const std::vector<std::string> missing = missing_from(*host.device_info); !missing.empty()) {
+        std::string list;
+        for (const std::string& m : missing)
+            list += (list.empty() ? "" : ", ") + m;
+        throw RuntimeError("the host's device was created without what Komorebi needs: " + list +
+                           "; call kmr::Module::enable_required_features and required_device_extensions before "
+                           "vkCreateDevice");
+    }
     vkGetPhysicalDeviceProperties(physical_device_, &properties_);
     vkGetPhysicalDeviceMemoryProperties(physical_device_, &memory_properties_);
     // Debug names and labels only if the host enabled VK_EXT_debug_utils (null otherwise).
@@ -180,20 +192,12 @@ Context::Context(const HostVulkan& host) : borrowed_(true) {
 }
 
 std::vector<const char*> Context::required_device_extensions() {
-    return {VK_KHR_PUSH_DESCRIPTOR_EXTENSION_NAME};
+    return required_extensions();
 }
 
 void Context::enable_required_features(VkPhysicalDeviceFeatures& f10, VkPhysicalDeviceVulkan12Features& f12,
                                        VkPhysicalDeviceVulkan13Features& f13) {
-    f10.independentBlend = VK_TRUE;                  // the sun map blends its targets differently
-    f10.shaderStorageImageExtendedFormats = VK_TRUE; // the view's R16_UNORM visibility mask
-    f12.hostQueryReset = VK_TRUE;
-    // Depth-only layouts (DEPTH_ATTACHMENT_OPTIMAL, DEPTH_READ_ONLY_OPTIMAL), which the view's
-    // depth pass and a host's HostDepth state use; every Vulkan 1.3 device supports it.
-    f12.separateDepthStencilLayouts = VK_TRUE;
-    f13.dynamicRendering = VK_TRUE;
-    f13.synchronization2 = VK_TRUE;
-    f13.maintenance4 = VK_TRUE; // glslang emits LocalSizeId for vulkan1.3 targets
+    enable_features(f10, f12, f13);
 }
 
 Context::~Context() {

@@ -1,7 +1,7 @@
 #pragma once
 // Komorebi's integration API: the one header an engine includes.
 //
-//   kmr::Module komorebi(kmr::vk::HostVulkan{instance, physical, device, queue, family},
+//   kmr::Module komorebi(kmr::vk::HostVulkan{instance, physical, device, queue, family, &device_info},
 //                        casters, kmr::sun::ShapeDesc{});                 // upload once
 //   each frame:
 //     kmr::DappledSettings s;  s.sun_elevation_deg = ...;  s.wind = kmr::make_wind_gpu(...);
@@ -64,11 +64,14 @@ class Module {
     /// many frames later.
     static constexpr uint32_t kFramesInFlight = kmr::kFramesInFlight;
 
-    /// Uploads `casters` (positions relative to `local_origin`, which should lie near the
-    /// receivers; y is ignored) and validates `shape`, on the host's device. The host must
-    /// have created it with Vulkan 1.3, required_device_extensions() and the features
-    /// enable_required_features() sets. Throws kmr::InputError for a bad shape or scene,
-    /// kmr::RuntimeError naming what the device lacks.
+    /// Uploads `casters` and validates `shape`, on the host's device. The host must have
+    /// created it with Vulkan 1.3, required_device_extensions() and the features
+    /// enable_required_features() sets, and hands its create info in host.device_info.
+    /// `local_origin` is a world point near the receivers (y is ignored): the module stores
+    /// positions relative to it on the GPU so fp32 keeps millimetres kilometres from the
+    /// world's origin; the casters stay in world coordinates, the module subtracts it. Throws
+    /// kmr::InputError for a bad shape or scene, kmr::RuntimeError naming each feature or
+    /// extension the host's device was created without, or what the physical device lacks.
     Module(const vk::HostVulkan& host, const scene::Scene& casters, const sun::ShapeDesc& shape,
            glm::dvec3 local_origin = glm::dvec3(0.0));
     /// The same on a vk::Context (the module's own device, or one made from a HostVulkan);

@@ -48,8 +48,9 @@ class Context {
   public:
     explicit Context(const ContextOptions& options = {});
     /// Runs the module on a host's device. The host must have created it with Vulkan 1.3,
-    /// required_device_extensions() and the features enable_required_features() sets.
-    /// Throws kmr::RuntimeError naming what the physical device lacks.
+    /// required_device_extensions() and the features enable_required_features() sets, and
+    /// hand its create info in host.device_info. Throws kmr::RuntimeError naming what the
+    /// physical device lacks, or each feature and extension the device was created without.
     explicit Context(const HostVulkan& host);
 
     /// Device extensions the module needs (VK_KHR_push_descriptor).

@@ -14,6 +14,10 @@ struct HostVulkan {
     VkDevice device = VK_NULL_HANDLE;
     VkQueue queue = VK_NULL_HANDLE; ///< graphics + compute, with timestamps
     uint32_t queue_family = 0;
+    /// The create info `device` was made with (its pEnabledFeatures, pNext feature chain and
+    /// extensions), read while the module is constructed only: it checks that everything it
+    /// needs was enabled and names what was not.
+    const VkDeviceCreateInfo* device_info = nullptr;
 };
 
 } // namespace kmr::vk
