@@ -33,14 +33,15 @@ class DepthHost {
     explicit DepthHost(const vk::Context& ctx)
         : ctx_(ctx), executor_(ctx), frames_(ctx),
           depth_(ctx, {kExtent.width, kExtent.height, VK_FORMAT_D32_SFLOAT,
-                       VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT, 1, "host.depth"}),
+                       VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT,
+                       1, "host.depth"}),
           readback_(ctx,
                     {kExtent.width, kExtent.height, ViewVisibilityPass::kMaskFormat,
                      VK_IMAGE_USAGE_STORAGE_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT, 1,
                      "host.readback"}) {}
 
     Module::HostDepth depth() const {
-        return {depth_.handle(), depth_.view(), VK_FORMAT_D32_SFLOAT, depth_.desc().usage, kExtent, kCleared};
+        return {depth_.handle(), depth_.view(), VK_FORMAT_D32_SFLOAT, depth_.desc().usage, kExtent, kCleared, {}};
     }
 
     /// The mask through record_view(), read back.
@@ -73,6 +74,14 @@ class DepthHost {
         ViewRequest request{view, g.import_image("host.depth", depth)};
         add_readback(g, module.add_view_to_graph(g, s, request, kExtent).mask);
         return finish(cmd, g);
+    }
+
+    /// The depth buffer's values, read back from `state` (where the last frame left it).
+    std::vector<float> depth_values(const vk::ImageState& state) const {
+        const std::vector<uint8_t> bytes = vk::download_image(ctx_, depth_, state);
+        std::vector<float> v(bytes.size() / sizeof(float));
+        std::memcpy(v.data(), bytes.data(), bytes.size());
+        return v;
     }
 
     float depth_value_ = 0.0f;
@@ -171,15 +180,51 @@ TEST_F(GpuTest, RecordViewGivesTheGraphPathsMask) {
         ASSERT_EQ(v, 65535);
 }
 
+TEST_F(GpuTest, RecordViewHandsTheDepthBackAsTheHostWantsIt) {
+    // A host whose lit pass tests against the depth read-only: it asks for it back in
+    // DEPTH_READ_ONLY_OPTIMAL, visible to both fragment-test stages. Reading it from that
+    // layout passes validation (which tracks the layout the module left) and finds the host's
+    // depth untouched.
+    Module module(*ctx, test::maple_on_ground(), sun::ShapeDesc{});
+    DepthHost host(*ctx);
+    Module::HostView view;
+    view.camera = test::eye_level_under_maple();
+    view.transform = {view_projection(view.camera, double(kExtent.width) / kExtent.height, true), true};
+    view.depth = host.depth();
+    const VkPipelineStageFlags2 tests =
+        VK_PIPELINE_STAGE_2_EARLY_FRAGMENT_TESTS_BIT | VK_PIPELINE_STAGE_2_LATE_FRAGMENT_TESTS_BIT;
+    view.depth.wanted_back = graph::ResourceState{tests, VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_READ_BIT,
+                                                  VK_IMAGE_LAYOUT_DEPTH_READ_ONLY_OPTIMAL};
+    host.depth_value_ = 0.25f;
+    Module::RecordedView recorded;
+    host.record_frame(module, DappledSettings{}, view, &recorded);
+    const std::vector<float> depth = host.depth_values(
+        {VK_IMAGE_LAYOUT_DEPTH_READ_ONLY_OPTIMAL, tests, VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_READ_BIT});
+    ASSERT_EQ(depth.size(), size_t(kExtent.width) * kExtent.height);
+    for (float d : depth)
+        ASSERT_EQ(d, 0.25f);
+    EXPECT_EQ(ctx->messages().total(), 0u);
+}
+
 TEST_F(GpuTest, RecordViewRejectsAMissingDepthBuffer) {
     Module module(*ctx, test::maple_on_ground(), sun::ShapeDesc{});
     FrameSubmitter frames(*ctx);
     Module::HostView view;
+    VkCommandBuffer cmd = frames.begin();
     try {
-        module.record_view(frames.begin(), DappledSettings{}, view);
+        module.record_view(cmd, DappledSettings{}, view);
         FAIL() << "no depth buffer accepted";
     } catch (const InputError& e) {
         EXPECT_NE(std::string(e.what()).find("depth buffer"), std::string::npos) << e.what();
+    }
+    DepthHost host(*ctx);
+    view.depth = host.depth();
+    view.depth.as_left.layout = VK_IMAGE_LAYOUT_UNDEFINED; // "whatever": the depth would be lost
+    try {
+        module.record_view(cmd, DappledSettings{}, view);
+        FAIL() << "an UNDEFINED depth accepted";
+    } catch (const InputError& e) {
+        EXPECT_NE(std::string(e.what()).find("as_left.layout is UNDEFINED"), std::string::npos) << e.what();
     }
     frames.submit_and_wait();
 }

@@ -31,6 +31,7 @@
 
 #include <glm/glm.hpp>
 #include <memory>
+#include <optional>
 #include <span>
 #include <vector>
 #include <vulkan/vulkan.h>
@@ -140,17 +141,22 @@ class Module {
     ViewFrame add_view_to_graph(graph::RenderGraph& graph, const DappledSettings& settings, const ViewRequest& view,
                                 VkExtent2D extent);
 
-    /// The host's depth buffer for record_view(), as the host's commands before it left it.
+    /// The host's depth buffer for record_view(): how the host's commands left it, and how
+    /// its commands after record_view() want it back.
     struct HostDepth {
         VkImage image = VK_NULL_HANDLE;
         VkImageView view = VK_NULL_HANDLE; ///< of the depth aspect
         VkFormat format = VK_FORMAT_D32_SFLOAT;
         VkImageUsageFlags usage = 0; ///< what the image was created with (SAMPLED among them)
         VkExtent2D extent{};
-        /// Its last use (say, late fragment tests writing it in ATTACHMENT_OPTIMAL): the
-        /// module's first barrier waits for it, and its last one returns the image to this
-        /// layout, visible to the stages and accesses named here.
-        graph::ResourceState state;
+        /// Its last use before record_view() (say, late fragment tests writing it in
+        /// DEPTH_ATTACHMENT_OPTIMAL): the module's first barrier waits for it.
+        graph::ResourceState as_left;
+        /// Its next use after record_view() (say, a lit pass testing against it read-only:
+        /// early and late fragment tests, DEPTH_STENCIL_ATTACHMENT_READ, DEPTH_READ_ONLY_OPTIMAL):
+        /// the module's last barrier takes the image to this layout, visible to these stages
+        /// and accesses. Unset: as_left.
+        std::optional<graph::ResourceState> wanted_back;
     };
     /// What record_view() needs of the host's view: the view and its depth buffer.
     struct HostView : View {

@@ -311,7 +311,14 @@ Module::RecordedView Module::record_view(VkCommandBuffer cmd, const DappledSetti
     depth.image = d.image;
     depth.view = d.view;
     depth.desc = {d.extent.width, d.extent.height, d.format, 1, d.usage};
-    depth.initial = depth.final = d.state;
+    if (d.as_left.layout == VK_IMAGE_LAYOUT_UNDEFINED)
+        throw InputError("record_view: HostDepth::as_left.layout is UNDEFINED: name the layout the host's depth "
+                         "pass left the depth buffer in (its contents would be discarded)");
+    if (d.wanted_back && d.wanted_back->layout == VK_IMAGE_LAYOUT_UNDEFINED)
+        throw InputError("record_view: HostDepth::wanted_back.layout is UNDEFINED: an image cannot be taken to "
+                         "UNDEFINED; leave wanted_back unset to get the depth back as it was left");
+    depth.initial = d.as_left;
+    depth.final = d.wanted_back.value_or(d.as_left);
     ViewRequest request;
     static_cast<View&>(request) = view;
     request.depth = graph.import_image("host_depth", depth);
