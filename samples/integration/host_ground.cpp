@@ -3,7 +3,6 @@
 #include "host_vulkan_device.hpp"
 #include "komorebi/base/error.hpp"
 
-#include <fstream>
 #include <vector>
 
 namespace kmr::samples {
@@ -15,15 +14,6 @@ struct Push {
     glm::vec4 rect;
     glm::vec4 sun;
 };
-
-std::vector<uint32_t> read_spirv(const std::string& path) {
-    std::ifstream in(path, std::ios::binary | std::ios::ate);
-    if (!in) throw RuntimeError("cannot read " + path);
-    std::vector<uint32_t> words(static_cast<size_t>(in.tellg()) / 4);
-    in.seekg(0);
-    in.read(reinterpret_cast<char*>(words.data()), static_cast<std::streamsize>(words.size() * 4));
-    return words;
-}
 
 } // namespace
 
@@ -54,24 +44,17 @@ HostGroundShader::HostGroundShader(VkDevice device, const std::string& spirv_pat
     layout_info.pushConstantRangeCount = 1;
     layout_info.pPushConstantRanges = &range;
     SAMPLE_VK_CHECK(vkCreatePipelineLayout(device, &layout_info, nullptr, &layout_));
-    const std::vector<uint32_t> code = read_spirv(spirv_path);
-    VkShaderModuleCreateInfo module_info{VK_STRUCTURE_TYPE_SHADER_MODULE_CREATE_INFO};
-    module_info.codeSize = code.size() * 4;
-    module_info.pCode = code.data();
-    VkShaderModule module = VK_NULL_HANDLE;
-    SAMPLE_VK_CHECK(vkCreateShaderModule(device, &module_info, nullptr, &module));
+    const ShaderModule module(device, spirv_path);
     VkComputePipelineCreateInfo info{VK_STRUCTURE_TYPE_COMPUTE_PIPELINE_CREATE_INFO};
     info.stage = {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO,
                   nullptr,
                   0,
                   VK_SHADER_STAGE_COMPUTE_BIT,
-                  module,
+                  module.get(),
                   "main",
                   nullptr};
     info.layout = layout_;
-    VkResult r = vkCreateComputePipelines(device, VK_NULL_HANDLE, 1, &info, nullptr, &pipeline_);
-    vkDestroyShaderModule(device, module, nullptr);
-    SAMPLE_VK_CHECK(r);
+    SAMPLE_VK_CHECK(vkCreateComputePipelines(device, VK_NULL_HANDLE, 1, &info, nullptr, &pipeline_));
     VkSamplerCreateInfo sampler{VK_STRUCTURE_TYPE_SAMPLER_CREATE_INFO};
     sampler.magFilter = sampler.minFilter = VK_FILTER_LINEAR;
     sampler.addressModeU = sampler.addressModeV = sampler.addressModeW = VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE;

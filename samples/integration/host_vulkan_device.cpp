@@ -4,6 +4,7 @@
 
 #include <cstdio>
 #include <cstring>
+#include <fstream>
 #include <stb/stb_image_write.h>
 
 namespace kmr::samples {
@@ -160,7 +161,9 @@ HostImage::HostImage(const HostDevice& host, uint32_t width, uint32_t height, Vk
         view.image = image_;
         view.viewType = VK_IMAGE_VIEW_TYPE_2D;
         view.format = format;
-        view.subresourceRange = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 1, 0, 1};
+        const bool depth =
+            format == VK_FORMAT_D32_SFLOAT || format == VK_FORMAT_D16_UNORM || format == VK_FORMAT_X8_D24_UNORM_PACK32;
+        view.subresourceRange = {depth ? VK_IMAGE_ASPECT_DEPTH_BIT : VK_IMAGE_ASPECT_COLOR_BIT, 0, 1, 0, 1};
         SAMPLE_VK_CHECK(vkCreateImageView(device_, &view, nullptr, &view_));
     } catch (...) {
         destroy();
@@ -179,6 +182,22 @@ void HostImage::destroy() {
     view_ = VK_NULL_HANDLE;
     image_ = VK_NULL_HANDLE;
     memory_ = VK_NULL_HANDLE;
+}
+
+ShaderModule::ShaderModule(VkDevice device, const std::string& spirv_path) : device_(device) {
+    std::ifstream in(spirv_path, std::ios::binary | std::ios::ate);
+    if (!in) throw RuntimeError("cannot read " + spirv_path);
+    std::vector<uint32_t> words(static_cast<size_t>(in.tellg()) / 4);
+    in.seekg(0);
+    in.read(reinterpret_cast<char*>(words.data()), static_cast<std::streamsize>(words.size() * 4));
+    VkShaderModuleCreateInfo info{VK_STRUCTURE_TYPE_SHADER_MODULE_CREATE_INFO};
+    info.codeSize = words.size() * 4;
+    info.pCode = words.data();
+    SAMPLE_VK_CHECK(vkCreateShaderModule(device, &info, nullptr, &module_));
+}
+
+ShaderModule::~ShaderModule() {
+    vkDestroyShaderModule(device_, module_, nullptr);
 }
 
 std::vector<uint8_t> download_rgba8(const HostDevice& host, VkImage image, uint32_t width, uint32_t height,

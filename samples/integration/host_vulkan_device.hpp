@@ -59,7 +59,8 @@ class HostDevice {
     VkDeviceCreateInfo device_info_{VK_STRUCTURE_TYPE_DEVICE_CREATE_INFO, &f2_};
 };
 
-/// A 2D image (one mip, optimal tiling) in device-local memory, with a view of it.
+/// A 2D image (one mip, optimal tiling) in device-local memory, with a view of it (of the
+/// depth aspect for a depth format, else the colour aspect).
 class HostImage {
   public:
     HostImage(const HostDevice& host, uint32_t width, uint32_t height, VkFormat format, VkImageUsageFlags usage);
@@ -77,6 +78,20 @@ class HostImage {
     VkImage image_ = VK_NULL_HANDLE;
     VkDeviceMemory memory_ = VK_NULL_HANDLE;
     VkImageView view_ = VK_NULL_HANDLE;
+};
+
+/// A SPIR-V shader module loaded from a file; throws kmr::RuntimeError naming a file it cannot read.
+class ShaderModule {
+  public:
+    ShaderModule(VkDevice device, const std::string& spirv_path);
+    ~ShaderModule();
+    ShaderModule(const ShaderModule&) = delete;
+    ShaderModule& operator=(const ShaderModule&) = delete;
+    VkShaderModule get() const { return module_; }
+
+  private:
+    VkDevice device_;
+    VkShaderModule module_ = VK_NULL_HANDLE;
 };
 
 /// Copies an RGBA8 `image` of `width` x `height` back to the CPU: it is in `layout`, last
