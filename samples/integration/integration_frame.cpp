@@ -98,6 +98,11 @@ int run(int argc, char** argv) {
             SAMPLE_VK_CHECK(vkBeginCommandBuffer(cmd, &begin));
             renderer.depth_prepass(cmd, glm::mat4(view_proj));
             const Module::RecordedView mask = komorebi.record_view(cmd, s, view);
+            if (f == 0)
+                for (size_t k = 0; k < mask.level_reports.size(); ++k)
+                    std::printf("level %zu: %s (off the ground: %s)\n", k,
+                                kernel_method_name(mask.level_reports[k].method),
+                                mask.level_reports[k].off_ground.c_str());
             const glm::vec4 sun(glm::vec3(mask.sun.direction), mask.sun.up ? mask.sun.scale : 0.0f);
             renderer.lit_pass(cmd, glm::mat4(view_proj), sun, mask.view);
             SAMPLE_VK_CHECK(vkEndCommandBuffer(cmd));

@@ -170,9 +170,26 @@ TEST_F(GpuTest, RecordViewGivesTheGraphPathsMask) {
     EXPECT_GT(m, 0.05);
     EXPECT_LT(m, 0.95);
 
+    // What ran, per level: the method auto chose and how off-ground receivers were evaluated.
+    ASSERT_EQ(recorded.level_reports.size(), recorded.levels);
+    for (const Module::LevelReport& level : recorded.level_reports) {
+        EXPECT_NE(level.method, KernelMethod::Auto) << "auto is resolved";
+        EXPECT_FALSE(level.off_ground.empty());
+        EXPECT_FALSE(level.reused);
+        EXPECT_GT(level.texels.rendered, 0u);
+    }
+
     Module::RecordedView still;
     EXPECT_EQ(host.record_frame(module, s, view, &still), through_record);
     EXPECT_EQ(still.levels_reused, still.levels);
+    for (const Module::LevelReport& level : still.level_reports)
+        EXPECT_TRUE(level.reused && level.texels.rendered == 0);
+    // The passes of the view recorded before, which the GPU has finished, by timestamps.
+    EXPECT_GT(still.timings.frame, 0u);
+    bool visibility_timed = false;
+    for (const graph::PassTiming& pass : still.timings.passes)
+        visibility_timed |= pass.name == "view_visibility";
+    EXPECT_TRUE(visibility_timed);
 
     host.depth_value_ = 0.0f; // reversed Z: the far plane, sky everywhere
     Module::RecordedView sky;

@@ -22,6 +22,7 @@
 
 #include "komorebi/graph/handles.hpp"
 #include "komorebi/graph/resources.hpp"
+#include "komorebi/graph/timings.hpp"
 #include "komorebi/results.hpp"
 #include "komorebi/settings.hpp"
 #include "komorebi/sun/shape.hpp"
@@ -33,6 +34,7 @@
 #include <memory>
 #include <optional>
 #include <span>
+#include <string>
 #include <vector>
 #include <vulkan/vulkan.h>
 
@@ -43,7 +45,6 @@ class Context;
 }
 namespace graph {
 class RenderGraph;
-struct FrameTimings;
 } // namespace graph
 namespace scene {
 struct Scene;
@@ -165,9 +166,22 @@ class Module {
     /// The mask record_view() leaves: kViewMaskFormat of the depth's extent, an image the
     /// module owns (one of kFramesInFlight), in SHADER_READ_ONLY_OPTIMAL and visible to
     /// fragment and compute shaders after the commands.
+    /// What one cascade level of a recorded view ran.
+    struct LevelReport {
+        KernelMethod method = KernelMethod::Auto; ///< the method that ran (kernel_method_name names it)
+        std::string method_reason;                ///< why auto chose it
+        std::string off_ground;                   ///< how receivers off the ground were evaluated
+        bool reused = false;                      ///< its kept maps served: none of its passes ran
+        LevelTexels texels;                       ///< sun-map texels rendered, filtered or kept
+    };
     struct RecordedView {
         SunState sun;
         uint32_t levels = 0, levels_reused = 0; ///< cascade levels, and those whose kept maps served
+        std::vector<LevelReport> level_reports; ///< per level, finest first
+        /// GPU time per pass of the latest recorded view the GPU has finished (a few frames
+        /// late; frame 0: none yet), by timestamps. lavapipe's timestamps miss compute
+        /// dispatches: time those by the clock (the profile's --clock-passes).
+        graph::FrameTimings timings;
         VkImage image = VK_NULL_HANDLE;
         VkImageView view = VK_NULL_HANDLE;
         VkImageLayout layout = VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL;
@@ -217,7 +231,7 @@ class Module {
     void invalidate();
 
     /// GPU time of record()'s passes, a few frames late (graph::Executor::timings in
-    /// komorebi/graph/executor.hpp).
+    /// komorebi/graph/executor.hpp); record_view()'s come with each RecordedView.
     const graph::FrameTimings& timings();
     const sun::Shape& shape() const;
 

@@ -345,6 +345,10 @@ Module::RecordedView Module::record_view(VkCommandBuffer cmd, const DappledSetti
     r.sun = frame.sun;
     r.levels = uint32_t(frame.levels.size());
     r.levels_reused = frame.levels_reused;
+    for (const DappledFrame& level : frame.levels)
+        r.level_reports.push_back(
+            {level.method, level.method_reason, level.off_ground.name, level.texels.kept > 0, level.texels});
+    r.timings = impl_->view_executor.timings();
     r.image = mask.handle();
     r.view = mask.view();
     r.extent = d.extent;

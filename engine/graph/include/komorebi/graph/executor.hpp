@@ -19,6 +19,7 @@
 // executor only when the device is idle.
 
 #include "komorebi/graph/graph.hpp"
+#include "komorebi/graph/timings.hpp"
 #include "komorebi/vk/unique.hpp"
 
 #include <cstdint>
@@ -42,19 +43,6 @@ struct ExecutorOptions {
     uint32_t max_timed_passes = 64;
     /// Debug switch, for bisecting sync bugs only: compile() serialises every pass.
     bool serialize_everything = false;
-};
-
-/// GPU time of one pass.
-struct PassTiming {
-    std::string name;
-    double gpu_ms = 0.0;
-};
-
-/// What one frame did: GPU times per pass (in execution order) and the culled passes.
-struct FrameTimings {
-    uint64_t frame = 0; ///< 0: no frame has been read back yet
-    std::vector<PassTiming> passes;
-    std::vector<std::string> culled;
 };
 
 class Executor {
