@@ -4,6 +4,7 @@ add_library(komorebi_vk
   src/check.cpp
   src/compute_kernel.cpp
   src/context.cpp
+  src/deferred_uploads.cpp
   src/device_select.cpp
   src/pipeline.cpp
   src/required_features.cpp

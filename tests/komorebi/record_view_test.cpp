@@ -84,6 +84,17 @@ class DepthHost {
         return v;
     }
 
+    /// record_view() into a frame of its own; returns the submissions the module made inside it.
+    uint64_t submissions_inside_record(Module& module, const DappledSettings& s, const Module::HostView& view) {
+        VkCommandBuffer cmd = frames_.begin();
+        clear_depth(cmd, depth_value_);
+        const uint64_t before = ctx_.submissions();
+        module.record_view(cmd, s, view);
+        const uint64_t inside = ctx_.submissions() - before;
+        frames_.submit_and_wait();
+        return inside;
+    }
+
     float depth_value_ = 0.0f;
 
   private:
@@ -220,6 +231,35 @@ TEST_F(GpuTest, RecordViewHandsTheDepthBackAsTheHostWantsIt) {
     ASSERT_EQ(depth.size(), size_t(kExtent.width) * kExtent.height);
     for (float d : depth)
         ASSERT_EQ(d, 0.25f);
+    EXPECT_EQ(ctx->messages().total(), 0u);
+}
+
+TEST_F(GpuTest, RecordCallsSubmitNothingAndWaitForNothing) {
+    // Every method built on its first frame, separable's decomposition rebuilt for a new rank
+    // and the span tables grown for a low sun's long kernels: what they upload is recorded into
+    // the frame's own command buffer (komorebi.uploads), never submitted on the host's queue.
+    Module module(*ctx, test::maple_on_ground(), sun::ShapeDesc{});
+    DepthHost host(*ctx);
+    Module::HostView view;
+    view.camera = test::eye_level_under_maple();
+    view.transform = {view_projection(view.camera, double(kExtent.width) / kExtent.height, true), true};
+    view.depth = host.depth();
+    const glm::dvec4 clip = view.transform.view_proj * glm::dvec4(view.camera.target, 1.0);
+    host.depth_value_ = float(clip.z / clip.w);
+    DappledSettings s;
+    for (KernelMethod m : {KernelMethod::Sat, KernelMethod::Brute, KernelMethod::Layered, KernelMethod::Pcss,
+                           KernelMethod::Separable, KernelMethod::Hard}) {
+        s.method = m;
+        EXPECT_EQ(host.submissions_inside_record(module, s, view), 0u) << kernel_method_name(m);
+    }
+    s.separable.rank = 2;
+    EXPECT_EQ(host.submissions_inside_record(module, s, view), 0u) << "a new rank";
+    s.method = KernelMethod::Sat;
+    s.sun_elevation_deg = 20; // longer kernels: wider span tables
+    EXPECT_EQ(host.submissions_inside_record(module, s, view), 0u) << "grown span tables";
+    const uint64_t before = ctx->submissions();
+    ctx->submit_and_wait([](VkCommandBuffer) {});
+    EXPECT_EQ(ctx->submissions(), before + 1) << "the count counts";
     EXPECT_EQ(ctx->messages().total(), 0u);
 }
 

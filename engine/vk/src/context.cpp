@@ -390,6 +390,7 @@ uint32_t Context::find_memory_type(uint32_t type_bits, VkMemoryPropertyFlags fla
 }
 
 void Context::submit_and_wait(const std::function<void(VkCommandBuffer)>& record) const {
+    ++submissions_;
     VkCommandBufferAllocateInfo alloc{VK_STRUCTURE_TYPE_COMMAND_BUFFER_ALLOCATE_INFO};
     alloc.commandPool = transient_pool_;
     alloc.level = VK_COMMAND_BUFFER_LEVEL_PRIMARY;

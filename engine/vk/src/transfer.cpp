@@ -46,25 +46,24 @@ void image_barrier(VkCommandBuffer cmd, VkImage image, VkImageAspectFlags aspect
     vkCmdPipelineBarrier2(cmd, &dep);
 }
 
-void upload_buffer(const Context& ctx, const Buffer& dst, const void* data, VkDeviceSize bytes, VkDeviceSize offset) {
-    if (bytes == 0) return;
-    Buffer stage = staging(ctx, bytes, VK_BUFFER_USAGE_TRANSFER_SRC_BIT, "staging.upload");
-    std::memcpy(stage.mapped(), data, bytes);
-    ctx.submit_and_wait([&](VkCommandBuffer cmd) {
+StagedCopy stage_buffer(const Context& ctx, const Buffer& dst, const void* data, VkDeviceSize bytes,
+                        VkDeviceSize offset) {
+    StagedCopy out{staging(ctx, std::max<VkDeviceSize>(bytes, 1), VK_BUFFER_USAGE_TRANSFER_SRC_BIT, "staging.upload"),
+                   {}};
+    if (bytes) std::memcpy(out.staging.mapped(), data, bytes);
+    out.record = [from = out.staging.handle(), to = dst.handle(), bytes, offset](VkCommandBuffer cmd) {
+        if (bytes == 0) return;
         VkBufferCopy copy{0, offset, bytes};
-        vkCmdCopyBuffer(cmd, stage.handle(), dst.handle(), 1, &copy);
-        // Make the copy visible to every later reader; set-up work runs before any frame.
+        vkCmdCopyBuffer(cmd, from, to, 1, &copy);
+        // Make the copy visible to every later reader.
         memory_barrier(cmd, VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT,
                        VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT, VK_ACCESS_2_MEMORY_READ_BIT);
-    });
+    };
+    return out;
 }
 
-void upload_image(const Context& ctx, const Image& dst, const void* texels, ImageState after) {
-    upload_image_levels(ctx, dst, {texels}, after);
-}
-
-void upload_image_levels(const Context& ctx, const Image& dst, const std::vector<const void*>& levels,
-                         ImageState after) {
+StagedCopy stage_image_levels(const Context& ctx, const Image& dst, const std::vector<const void*>& levels,
+                              ImageState after) {
     const ImageDesc& d = dst.desc();
     std::vector<VkBufferImageCopy> regions;
     VkDeviceSize bytes = 0;
@@ -77,21 +76,38 @@ void upload_image_levels(const Context& ctx, const Image& dst, const std::vector
         regions.push_back(region);
         bytes += VkDeviceSize(w) * h * texel_size(d.format);
     }
-    Buffer stage = staging(ctx, bytes, VK_BUFFER_USAGE_TRANSFER_SRC_BIT, "staging.upload");
+    StagedCopy out{staging(ctx, bytes, VK_BUFFER_USAGE_TRANSFER_SRC_BIT, "staging.upload"), {}};
     for (size_t m = 0; m < regions.size(); ++m) {
         const VkExtent3D e = regions[m].imageExtent;
-        std::memcpy(static_cast<uint8_t*>(stage.mapped()) + regions[m].bufferOffset, levels[m],
+        std::memcpy(static_cast<uint8_t*>(out.staging.mapped()) + regions[m].bufferOffset, levels[m],
                     VkDeviceSize(e.width) * e.height * texel_size(d.format));
     }
-    const VkImageAspectFlags aspect = aspect_of(d.format);
-    const ImageState transfer_dst{VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, VK_PIPELINE_STAGE_2_COPY_BIT,
-                                  VK_ACCESS_2_TRANSFER_WRITE_BIT};
-    ctx.submit_and_wait([&](VkCommandBuffer cmd) {
-        image_barrier(cmd, dst.handle(), aspect, {}, transfer_dst, d.mip_levels);
-        vkCmdCopyBufferToImage(cmd, stage.handle(), dst.handle(), VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
+    out.record = [from = out.staging.handle(), to = dst.handle(), aspect = aspect_of(d.format), mips = d.mip_levels,
+                  regions, after](VkCommandBuffer cmd) {
+        const ImageState transfer_dst{VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, VK_PIPELINE_STAGE_2_COPY_BIT,
+                                      VK_ACCESS_2_TRANSFER_WRITE_BIT};
+        image_barrier(cmd, to, aspect, {}, transfer_dst, mips);
+        vkCmdCopyBufferToImage(cmd, from, to, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
                                static_cast<uint32_t>(regions.size()), regions.data());
-        image_barrier(cmd, dst.handle(), aspect, transfer_dst, after, d.mip_levels);
-    });
+        image_barrier(cmd, to, aspect, transfer_dst, after, mips);
+    };
+    return out;
+}
+
+void upload_buffer(const Context& ctx, const Buffer& dst, const void* data, VkDeviceSize bytes, VkDeviceSize offset) {
+    if (bytes == 0) return;
+    const StagedCopy copy = stage_buffer(ctx, dst, data, bytes, offset);
+    ctx.submit_and_wait(copy.record);
+}
+
+void upload_image(const Context& ctx, const Image& dst, const void* texels, ImageState after) {
+    upload_image_levels(ctx, dst, {texels}, after);
+}
+
+void upload_image_levels(const Context& ctx, const Image& dst, const std::vector<const void*>& levels,
+                         ImageState after) {
+    const StagedCopy copy = stage_image_levels(ctx, dst, levels, after);
+    ctx.submit_and_wait(copy.record);
 }
 
 std::vector<uint8_t> download_image(const Context& ctx, const Image& src, ImageState before) {

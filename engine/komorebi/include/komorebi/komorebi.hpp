@@ -3,15 +3,18 @@
 //
 //   kmr::Module komorebi(kmr::vk::HostVulkan{instance, physical, device, queue, family, &device_info},
 //                        casters, kmr::sun::ShapeDesc{});                 // upload once
-//   each frame:
+//   each frame, one of the four paths docs/integration.md names (a) to (d):
 //     kmr::DappledSettings s;  s.sun_elevation_deg = ...;  s.wind = kmr::make_wind_gpu(...);
-//     // a) per pixel, for the host's camera and depth buffer (deferred lighting's mask):
-//     kmr::ViewFrame v = komorebi.add_view_to_graph(graph, s, {{camera, transform}, depth}, extent);
-//     // b) or per pixel into the host's own command buffer:
-//     kmr::Module::RecordedView m = komorebi.record_view(cmd, s, {{camera, transform}, depth});
-//     // c) one sun map fitted to a ground rectangle, in the graph or the host's command buffer:
+//     // (a), (b) one sun map fitted to a ground rectangle, in the graph or the host's command buffer:
 //     kmr::Module::GraphFrame f = komorebi.add_to_graph(graph, s);    // sample f.visibility
 //     kmr::Module::RecordedFrame r = komorebi.record(cmd, s);         // sample r.view
+//     // (c) per pixel, for the host's camera and depth buffer, in the graph (deferred lighting's mask):
+//     kmr::ViewFrame v = komorebi.add_view_to_graph(graph, s, {{camera, transform}, depth}, extent);
+//     // (d) per pixel into the host's own command buffer:
+//     kmr::Module::RecordedView m = komorebi.record_view(cmd, s, {{camera, transform}, {depth...}});
+//   Record calls (add_to_graph, record, add_view_to_graph, record_view) submit and wait for
+//   nothing: what a frame needs anew is copied by its first pass. The constructor and the
+//   set_* calls use the host's queue and wait (docs/integration.md, "Threads and the queue").
 //   receivers' shaders: #include "komorebi_visibility.glsl" (one sun map) or
 //     "komorebi_cascades.glsl" (a view's levels) from ${KOMOREBI_GLSL_DIR}.
 //   A frame whose settings equal the last computed one's (still wind, same sun and

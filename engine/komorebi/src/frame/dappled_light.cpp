@@ -14,8 +14,9 @@ using graph::PassKind;
 using graph::Shader;
 
 DappledLight::DappledLight(const vk::Context& ctx, const GpuScene& scene, const sun::Shape& shape)
-    : ctx_(ctx), scene_(scene), sun_pass_(ctx), slab_raster_(ctx, scene), kernel_(ctx, shape), ground_pass_(ctx),
-      far_pass_(ctx), view_pass_(ctx, shape.desc().radius_deg), view_tiles_(ctx), methods_(kernel_methods().size()) {}
+    : ctx_(ctx), scene_(scene), uploads_(ctx, kFramesInFlight), sun_pass_(ctx), slab_raster_(ctx, scene),
+      kernel_(ctx, shape), ground_pass_(ctx), far_pass_(ctx), view_pass_(ctx, shape.desc().radius_deg),
+      view_tiles_(ctx), methods_(kernel_methods().size()) {}
 
 DappledLight::~DappledLight() = default;
 
@@ -24,9 +25,22 @@ DappledFrame DappledLight::add_passes(graph::RenderGraph& graph, const DappledSe
     return plan.frame.active ? declare_map(graph, plan) : plan.frame;
 }
 
+void DappledLight::add_pending_uploads(graph::RenderGraph& graph) {
+    if (!uploads_.pending()) return;
+    // Declared before the passes that read what it copies, and tied to none: the graph runs
+    // a ready pass declared earlier first, so it leads the frame.
+    graph.add_pass(
+        "komorebi.uploads", PassKind::Transfer, [](PassBuilder& b) { b.side_effect(); },
+        [this](PassContext& c) { uploads_.record(c.cmd()); });
+}
+
 DappledFrame DappledLight::declare_map(graph::RenderGraph& graph, const LevelPlan& plan, ImageHandle view_tiles) {
     DappledFrame frame = plan.frame;
-    kernel_.prepare(frame.ls);
+    kernel_.prepare(frame.ls, uploads_);
+    std::unique_ptr<SunKernelMethod>& method = methods_.at(size_t(plan.run));
+    if (!method) method = create_kernel_method(plan.run, {ctx_, scene_, kernel_, uploads_});
+    method->prepare(plan.settings);
+    add_pending_uploads(graph);
     const LightSpace ls = frame.ls;
     const uint32_t w = ls.width, h = ls.height;
     struct SunData {
@@ -45,8 +59,6 @@ DappledFrame DappledLight::declare_map(graph::RenderGraph& graph, const LevelPla
     frame.nearest = sun_data.nearest;
     frame.view_tiles = view_tiles;
 
-    std::unique_ptr<SunKernelMethod>& method = methods_.at(size_t(plan.run));
-    if (!method) method = create_kernel_method(plan.run, {ctx_, scene_, kernel_});
     KernelFrame k(graph, frame, plan.settings, plan.draws.runs, kernel_);
     const KernelOutputs out = method->add(k);
     frame.visibility = out.visibility;

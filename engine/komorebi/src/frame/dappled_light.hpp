@@ -35,6 +35,7 @@
 #include "komorebi/sun/frame.hpp"
 #include "komorebi/sun/shape.hpp"
 #include "komorebi/view.hpp"
+#include "komorebi/vk/deferred_uploads.hpp"
 #include "passes/far_field_pass.hpp"
 #include "passes/ground_map_pass.hpp"
 #include "passes/slab_raster_pass.hpp"
@@ -87,8 +88,13 @@ class DappledLight {
     /// keeps, or the kept image where the plan reuses it.
     DappledFrame declare_far_field(graph::RenderGraph& graph, const FarFieldPlan& plan, KeptLevels* store);
 
+    /// A frame's first pass copies what was staged while it was built (uploads_): nothing is
+    /// submitted or waited for during a frame.
+    void add_pending_uploads(graph::RenderGraph& graph);
+
     const vk::Context& ctx_;
     const GpuScene& scene_;
+    vk::DeferredUploads uploads_; ///< tables built during frames (methods, span tables)
     SunMapPass sun_pass_;
     SlabRasterPass slab_raster_; ///< level 0's height slabs where its method draws none
     SunKernelPass kernel_;       ///< what the methods share: SAT build, tiles, span tables

@@ -52,9 +52,9 @@ class Brute final : public SunKernelMethod {
         std::vector<const void*> levels;
         for (const auto& m : mips)
             levels.push_back(m.data());
-        vk::upload_image_levels(s.ctx, shape_, levels,
-                                {VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
-                                 VK_ACCESS_2_SHADER_SAMPLED_READ_BIT});
+        s.uploads.image_levels(shape_, levels,
+                               {VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
+                                VK_ACCESS_2_SHADER_SAMPLED_READ_BIT});
         VkSamplerCreateInfo info{VK_STRUCTURE_TYPE_SAMPLER_CREATE_INFO};
         info.magFilter = info.minFilter = VK_FILTER_LINEAR;
         info.mipmapMode = VK_SAMPLER_MIPMAP_MODE_LINEAR;

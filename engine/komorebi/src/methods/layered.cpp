@@ -110,7 +110,7 @@ class Layered final : public SunKernelMethod {
         const size_t bytes = cells.size() * sizeof(float);
         shape_cells_ = vk::Buffer(s.ctx, {bytes, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT,
                                           false, "sun.layered_shape"});
-        vk::upload_buffer(s.ctx, shape_cells_, cells.data(), bytes);
+        s.uploads.buffer(shape_cells_, cells.data(), bytes);
     }
 
     KernelOutputs add(KernelFrame& k) override {

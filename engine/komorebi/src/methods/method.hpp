@@ -10,6 +10,7 @@
 #include "komorebi/graph/graph.hpp"
 #include "komorebi/results.hpp"
 #include "komorebi/settings.hpp"
+#include "komorebi/vk/deferred_uploads.hpp"
 #include "passes/sun_kernel_pass.hpp"
 #include "plan/scene_summary.hpp"
 #include "plan/slabs.hpp"
@@ -26,6 +27,8 @@ struct MethodSetup {
     const vk::Context& ctx;
     const GpuScene& scene;     ///< the casters (layered rasterizes its own slabs)
     const SunKernelPass& core; ///< SAT build, tiles, span tables, shared by the methods
+    vk::DeferredUploads&
+        uploads; ///< a method is built during a frame: its tables reach the GPU in that frame's commands
 };
 
 /// What a method's passes give back for the frame (DappledLight puts them into DappledFrame).
@@ -70,6 +73,9 @@ class KernelFrame {
 class SunKernelMethod {
   public:
     virtual ~SunKernelMethod() = default;
+    /// Stages what this frame's settings need that the method does not hold yet (separable's
+    /// decomposition for a new rank), before the frame's passes are declared.
+    virtual void prepare(const DappledSettings&) {}
     /// Declares this frame's passes (named "kernel.<name>..."); returns what they produce.
     virtual KernelOutputs add(KernelFrame& k) = 0;
 };

@@ -85,7 +85,7 @@ class Pcss final : public SunKernelMethod {
         const VkDeviceSize bytes = all.size() * sizeof(glm::vec2);
         taps_ = vk::Buffer(s.ctx, {bytes, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT, false,
                                    "pcss.poisson_disks"});
-        vk::upload_buffer(s.ctx, taps_, all.data(), bytes);
+        s.uploads.buffer(taps_, all.data(), bytes);
     }
 
     KernelOutputs add(KernelFrame& k) override {

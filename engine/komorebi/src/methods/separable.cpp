@@ -61,13 +61,14 @@ std::vector<float> running_sums(const sun::SeparableKernel& k) {
 
 /// One decomposition with its factors on the device and the two pipelines for its rank.
 struct Decomposition {
-    Decomposition(const vk::Context& ctx, const sun::Shape& shape, const SeparableOptions& o)
+    Decomposition(const vk::Context& ctx, vk::DeferredUploads& uploads, const sun::Shape& shape,
+                  const SeparableOptions& o)
         : options(o), kernel(decompose_shape(shape, o)) {
         const std::vector<float> sums = running_sums(kernel);
         factors = vk::Buffer(ctx, {sums.size() * sizeof(float),
                                    VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT, false,
                                    "sun.separable_factors"});
-        vk::upload_buffer(ctx, factors, sums.data(), sums.size() * sizeof(float));
+        uploads.buffer(factors, sums.data(), sums.size() * sizeof(float));
         const std::vector<vk::SpecConstant> spec = {{0, uint32_t(kernel.rank)}, {1, uint32_t(kernel.n)}};
         horizontal = vk::ComputeKernel(ctx, "sun_kernel_separable_h.comp",
                                        {{"sat", Slot::StorageImage},
@@ -97,12 +98,16 @@ struct Decomposition {
 
 class Separable final : public SunKernelMethod {
   public:
-    explicit Separable(const MethodSetup& s) : ctx_(s.ctx), core_(s.core) {}
+    explicit Separable(const MethodSetup& s) : ctx_(s.ctx), core_(s.core), uploads_(s.uploads) {}
+
+    void prepare(const DappledSettings& settings) override {
+        const SeparableOptions& o = settings.separable;
+        if (d_ && d_->options.rank == o.rank && d_->options.error_budget == o.error_budget) return;
+        if (d_) uploads_.retire(d_); // frames in flight may still read its factors
+        d_ = std::make_shared<Decomposition>(ctx_, uploads_, core_.shape(), o); // one SVD, ~30 ms
+    }
 
     KernelOutputs add(KernelFrame& k) override {
-        const SeparableOptions& o = k.settings.separable;
-        if (!d_ || d_->options.rank != o.rank || d_->options.error_budget != o.error_budget)
-            d_ = std::make_shared<Decomposition>(ctx_, core_.shape(), o); // one SVD, ~30 ms
         const sun::SeparableKernel& kernel = d_->kernel;
         double peak = 0.0;
         for (int row = 0; row < kernel.n; ++row)
@@ -172,7 +177,8 @@ class Separable final : public SunKernelMethod {
   private:
     const vk::Context& ctx_;
     const SunKernelPass& core_;
-    std::shared_ptr<Decomposition> d_; ///< built on first use and when the options change
+    vk::DeferredUploads& uploads_;
+    std::shared_ptr<Decomposition> d_; ///< built by prepare() on first use and when the options change
 };
 
 } // namespace

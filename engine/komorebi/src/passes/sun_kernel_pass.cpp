@@ -58,17 +58,17 @@ SunKernelPass::SunKernelPass(const vk::Context& ctx, const sun::Shape& shape)
         {VK_IMAGE_LAYOUT_GENERAL, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_READ_BIT});
 }
 
-void SunKernelPass::prepare(const LightSpace& ls) {
+void SunKernelPass::prepare(const LightSpace& ls, vk::DeferredUploads& uploads) {
     const int wanted = std::clamp(static_cast<int>(std::ceil(ls.max_kernel_radius_texels)) + 1, 1, kMaxRadius);
     if (wanted <= table_radius_) return;
-    // Frames in flight may still read the old tables; growing them is rare (the sun or
-    // the receivers moved far), so wait rather than keep old buffers alive.
-    if (table_radius_ >= 0) vkQueueWaitIdle(ctx_.queue());
+    // Frames in flight may still read the old tables: they live until those have finished.
+    for (vk::Buffer* old : {&span_offsets_, &spans_, &span_weights_})
+        if (old->handle()) uploads.retire(std::make_shared<vk::Buffer>(std::move(*old)));
     sun::SpanTable table = sun::build_span_table(shape_, wanted);
     auto make = [&](const void* data, size_t bytes, const char* name) {
         vk::Buffer b(ctx_, {std::max<size_t>(bytes, 16),
                             VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT, false, name});
-        if (bytes) vk::upload_buffer(ctx_, b, data, bytes);
+        uploads.buffer(b, data, bytes);
         return b;
     };
     span_offsets_ = make(table.offsets.data(), table.offsets.size() * sizeof(int32_t), "sun.span_offsets");

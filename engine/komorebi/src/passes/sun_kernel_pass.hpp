@@ -18,6 +18,7 @@
 #include "komorebi/graph/graph.hpp"
 #include "komorebi/sun/shape.hpp"
 #include "komorebi/vk/compute_kernel.hpp"
+#include "komorebi/vk/deferred_uploads.hpp"
 #include "komorebi/vk/resources.hpp"
 #include "plan/light_space.hpp"
 
@@ -65,7 +66,7 @@ class SunKernelPass {
 
     /// Makes the span tables cover kernels up to `ls.max_kernel_radius_texels` (clamped to
     /// kMaxRadius). Uploads, so call it outside command recording, before recording.
-    void prepare(const LightSpace& ls);
+    void prepare(const LightSpace& ls, vk::DeferredUploads& uploads);
 
     /// Step 1 and 2 of the SAT. Images in GENERAL layout; `row_t` and `sat_t` hold
     /// row_t_bytes(ls); `sat` is height x width (transposed, see above).

@@ -105,6 +105,8 @@ class Context {
     /// Records `record` into a fresh command buffer, submits it and waits for it.
     /// For set-up work and read-backs, never inside a frame.
     void submit_and_wait(const std::function<void(VkCommandBuffer)>& record) const;
+    /// submit_and_wait calls so far: a frame's record calls make none (tests count them).
+    uint64_t submissions() const { return submissions_.load(); }
 
   private:
     void create_instance(const ContextOptions& options);
@@ -135,6 +137,7 @@ class Context {
     PFN_vkCmdEndDebugUtilsLabelEXT cmd_end_label_ = nullptr;
     PFN_vkCmdPushDescriptorSetKHR cmd_push_descriptor_set_ = nullptr;
 
+    mutable std::atomic<uint64_t> submissions_{0};
     std::atomic<uint32_t> errors_{0};
     std::atomic<uint32_t> warnings_{0};
 };

@@ -1,9 +1,14 @@
 #pragma once
 // Staging uploads and read-backs outside the frame (set-up, tests, file output). Each call
 // submits and waits; the caller states the image's layout and the last stage and access
-// that wrote or will read it, so the barriers are exact.
+// that wrote or will read it, so the barriers are exact. Uploads made while frames run go
+// through DeferredUploads (deferred_uploads.hpp) instead, which records the same copies into
+// a frame's own command buffer.
+
+#include "komorebi/vk/resources.hpp"
 
 #include <cstdint>
+#include <functional>
 #include <vector>
 #include <vulkan/vulkan.h>
 
@@ -20,6 +25,20 @@ struct ImageState {
     VkPipelineStageFlags2 stage = VK_PIPELINE_STAGE_2_NONE;
     VkAccessFlags2 access = VK_ACCESS_2_NONE;
 };
+
+/// An upload whose staging buffer is filled, and the commands that copy it to its destination
+/// and make it visible (which must run while `staging` lives).
+struct StagedCopy {
+    Buffer staging;
+    std::function<void(VkCommandBuffer)> record;
+};
+
+/// `bytes` of `data` staged for `dst` at `offset`; the copy is made visible to every later command.
+StagedCopy stage_buffer(const Context& ctx, const Buffer& dst, const void* data, VkDeviceSize bytes,
+                        VkDeviceSize offset = 0);
+/// Every mip of `dst` staged (levels[m] holds mip m's tightly packed texels), left in `after`.
+StagedCopy stage_image_levels(const Context& ctx, const Image& dst, const std::vector<const void*>& levels,
+                              ImageState after);
 
 /// Copies `bytes` into a device-local buffer at `offset` through a staging buffer.
 void upload_buffer(const Context& ctx, const Buffer& dst, const void* data, VkDeviceSize bytes,
