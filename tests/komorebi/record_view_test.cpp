@@ -151,19 +151,24 @@ double mean(const std::vector<uint16_t>& v) {
     return v.empty() ? 0.0 : s / double(v.size());
 }
 
+/// The maple at eye level through `host`'s depth buffer, reversed Z, the depth one plane through
+/// the point the camera looks at, facing it.
+Module::HostView maple_view(DepthHost& host) {
+    Module::HostView view;
+    view.camera = test::eye_level_under_maple();
+    view.transform = {view_projection(view.camera, double(kExtent.width) / kExtent.height, true), true};
+    view.depth = host.depth();
+    const glm::dvec4 clip = view.transform.view_proj * glm::dvec4(view.camera.target, 1.0);
+    host.depth_value_ = float(clip.z / clip.w);
+    return view;
+}
+
 } // namespace
 
 TEST_F(GpuTest, RecordViewGivesTheGraphPathsMask) {
     Module module(*ctx, test::maple_on_ground(), sun::ShapeDesc{});
     DepthHost host(*ctx);
-    Module::HostView view;
-    view.camera = test::eye_level_under_maple();
-    const double aspect = double(kExtent.width) / kExtent.height;
-    view.transform = {view_projection(view.camera, aspect, true), true};
-    view.depth = host.depth();
-    // One depth everywhere: the plane through the point the camera looks at, facing it.
-    const glm::dvec4 clip = view.transform.view_proj * glm::dvec4(view.camera.target, 1.0);
-    host.depth_value_ = float(clip.z / clip.w);
+    const Module::HostView view = maple_view(host);
     DappledSettings s; // still wind, sun 60 degrees south
 
     const std::vector<uint16_t> through_graph = host.graph_frame(module, s, view);
@@ -215,10 +220,7 @@ TEST_F(GpuTest, RecordViewHandsTheDepthBackAsTheHostWantsIt) {
     // depth untouched.
     Module module(*ctx, test::maple_on_ground(), sun::ShapeDesc{});
     DepthHost host(*ctx);
-    Module::HostView view;
-    view.camera = test::eye_level_under_maple();
-    view.transform = {view_projection(view.camera, double(kExtent.width) / kExtent.height, true), true};
-    view.depth = host.depth();
+    Module::HostView view = maple_view(host);
     const VkPipelineStageFlags2 tests =
         VK_PIPELINE_STAGE_2_EARLY_FRAGMENT_TESTS_BIT | VK_PIPELINE_STAGE_2_LATE_FRAGMENT_TESTS_BIT;
     view.depth.wanted_back = graph::ResourceState{tests, VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_READ_BIT,
@@ -240,12 +242,7 @@ TEST_F(GpuTest, RecordCallsSubmitNothingAndWaitForNothing) {
     // the frame's own command buffer (komorebi.uploads), never submitted on the host's queue.
     Module module(*ctx, test::maple_on_ground(), sun::ShapeDesc{});
     DepthHost host(*ctx);
-    Module::HostView view;
-    view.camera = test::eye_level_under_maple();
-    view.transform = {view_projection(view.camera, double(kExtent.width) / kExtent.height, true), true};
-    view.depth = host.depth();
-    const glm::dvec4 clip = view.transform.view_proj * glm::dvec4(view.camera.target, 1.0);
-    host.depth_value_ = float(clip.z / clip.w);
+    const Module::HostView view = maple_view(host);
     DappledSettings s;
     for (KernelMethod m : {KernelMethod::Sat, KernelMethod::Brute, KernelMethod::Layered, KernelMethod::Pcss,
                            KernelMethod::Separable, KernelMethod::Hard}) {
