@@ -12,6 +12,7 @@
 #include "maple_scene.hpp"
 #include "passes/copy_pass.hpp"
 
+#include <array>
 #include <cstring>
 #include <gtest/gtest.h>
 
@@ -82,6 +83,39 @@ class DepthHost {
         std::vector<float> v(bytes.size() / sizeof(float));
         std::memcpy(v.data(), bytes.data(), bytes.size());
         return v;
+    }
+
+    /// Two views recorded into one command buffer, each into its own host mask; returns each
+    /// mask read back.
+    std::array<std::vector<uint16_t>, 2> two_views(Module& module, const DappledSettings& s,
+                                                   const std::array<Module::HostView, 2>& views,
+                                                   const std::array<const vk::Image*, 2>& masks,
+                                                   std::array<Module::RecordedView, 2>* recorded = nullptr) {
+        const graph::ResourceState sampled{VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT, VK_ACCESS_2_SHADER_SAMPLED_READ_BIT,
+                                           VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
+        VkCommandBuffer cmd = frames_.begin();
+        clear_depth(cmd, depth_value_);
+        for (size_t v = 0; v < 2; ++v) {
+            const Module::HostMask target{masks[v]->handle(),
+                                          masks[v]->view(),
+                                          {VK_PIPELINE_STAGE_2_NONE, VK_ACCESS_2_NONE, VK_IMAGE_LAYOUT_UNDEFINED},
+                                          sampled};
+            const Module::RecordedView r = module.record_view(cmd, s, views[v], target);
+            EXPECT_EQ(r.view, masks[v]->view());
+            EXPECT_EQ(r.layout, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL);
+            if (recorded) (*recorded)[v] = r;
+        }
+        frames_.submit_and_wait();
+        std::array<std::vector<uint16_t>, 2> out;
+        for (size_t v = 0; v < 2; ++v) {
+            const std::vector<uint8_t> bytes =
+                vk::download_image(ctx_, *masks[v],
+                                   {VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT,
+                                    VK_ACCESS_2_SHADER_SAMPLED_READ_BIT});
+            out[v].resize(bytes.size() / sizeof(uint16_t));
+            std::memcpy(out[v].data(), bytes.data(), bytes.size());
+        }
+        return out;
     }
 
     /// record_view() into a frame of its own; returns the submissions the module made inside it.
@@ -258,6 +292,53 @@ TEST_F(GpuTest, RecordCallsSubmitNothingAndWaitForNothing) {
     ctx->submit_and_wait([](VkCommandBuffer) {});
     EXPECT_EQ(ctx->submissions(), before + 1) << "the count counts";
     EXPECT_EQ(ctx->messages().total(), 0u);
+}
+
+TEST_F(GpuTest, TwoViewsAFrameWriteTheHostsOwnMasks) {
+    // A split screen: two cameras in one command buffer, each with its own slot (its kept
+    // levels, its buffers) and its own mask, which the host owns and knew before recording.
+    // Each mask is what the view alone gives through the module's own mask, and a still second
+    // frame reuses both cameras' levels.
+    Module module(*ctx, test::maple_on_ground(), sun::ShapeDesc{});
+    DepthHost host(*ctx);
+    std::array<Module::HostView, 2> views = {maple_view(host), maple_view(host)};
+    views[1].slot = 1;
+    views[1].camera.position += glm::dvec3(0.7, 0.0, -0.4); // the second player, beside the first
+    views[1].camera.target += glm::dvec3(0.7, 0.0, -0.4);
+    views[1].transform.view_proj = view_projection(views[1].camera, double(kExtent.width) / kExtent.height, true);
+    const vk::ImageDesc desc{kExtent.width,
+                             kExtent.height,
+                             kViewMaskFormat,
+                             VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT |
+                                 VK_IMAGE_USAGE_TRANSFER_SRC_BIT,
+                             1,
+                             "host.mask"};
+    const vk::Image mask_a(*ctx, desc), mask_b(*ctx, desc);
+    const DappledSettings s;
+    const std::array<std::vector<uint16_t>, 2> both = host.two_views(module, s, views, {&mask_a, &mask_b});
+    std::array<Module::RecordedView, 2> again;
+    EXPECT_EQ(host.two_views(module, s, views, {&mask_a, &mask_b}, &again), both);
+    for (const Module::RecordedView& r : again)
+        EXPECT_EQ(r.levels_reused, r.levels) << "each camera keeps its own levels";
+    EXPECT_EQ(ctx->messages().total(), 0u);
+    Module::RecordedView alone;
+    module.invalidate();
+    const std::vector<uint16_t> a = host.record_frame(module, s, views[0], &alone);
+    module.invalidate();
+    const std::vector<uint16_t> b = host.record_frame(module, s, views[1], &alone);
+    EXPECT_EQ(both[0], a);
+    EXPECT_EQ(both[1], b);
+    EXPECT_NE(a, b) << "the two cameras see different light";
+    EXPECT_EQ(ctx->messages().total(), 0u);
+
+    views[1].slot = kMaxViewSlots;
+    EXPECT_THROW(module.record_view(VK_NULL_HANDLE, s, views[1]), InputError);
+    try {
+        module.record_view(VK_NULL_HANDLE, s, views[0], Module::HostMask{});
+        FAIL() << "a host mask without an image accepted";
+    } catch (const InputError& e) {
+        EXPECT_NE(std::string(e.what()).find("mask needs an image"), std::string::npos) << e.what();
+    }
 }
 
 TEST_F(GpuTest, RecordViewRejectsAMissingDepthBuffer) {

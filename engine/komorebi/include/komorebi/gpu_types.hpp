@@ -13,7 +13,9 @@ inline constexpr int kMaxLevels = KOMOREBI_MAX_LEVELS;                 ///< casc
 inline constexpr int kMaxSlabs = KOMOREBI_MAX_SLABS;                   ///< layered's height slabs
 inline constexpr int kMaxKernelRadius = KOMOREBI_MAX_KERNEL_RADIUS;    ///< texels of the widest sun kernel
 inline constexpr uint32_t kFramesInFlight = KOMOREBI_FRAMES_IN_FLIGHT; ///< frames a host may have in flight
-inline constexpr double kWindPeriod = KOMOREBI_WIND_PERIOD;            ///< seconds after which the wind repeats
+/// Cameras a module keeps apart (View::slot): each has its own kept levels and buffers.
+inline constexpr uint32_t kMaxViewSlots = 8;
+inline constexpr double kWindPeriod = KOMOREBI_WIND_PERIOD; ///< seconds after which the wind repeats
 
 /// shaders/common/light_space.glsl: LightSpaceGpu (64 bytes).
 struct LightSpaceGpu {

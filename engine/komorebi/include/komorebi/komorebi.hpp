@@ -166,9 +166,6 @@ class Module {
     struct HostView : View {
         HostDepth depth;
     };
-    /// The mask record_view() leaves: kViewMaskFormat of the depth's extent, an image the
-    /// module owns (one of kFramesInFlight), in SHADER_READ_ONLY_OPTIMAL and visible to
-    /// fragment and compute shaders after the commands.
     /// What one cascade level of a recorded view ran.
     struct LevelReport {
         KernelMethod method = KernelMethod::Auto; ///< the method that ran (kernel_method_name names it)
@@ -177,6 +174,10 @@ class Module {
         bool reused = false;                      ///< its kept maps served: none of its passes ran
         LevelTexels texels;                       ///< sun-map texels rendered, filtered or kept
     };
+    /// The mask record_view() leaves: kViewMaskFormat of the depth's extent, in an image the
+    /// module owns (one of kFramesInFlight, rewritten that many record_view() calls later) in
+    /// SHADER_READ_ONLY_OPTIMAL and visible to fragment and compute shaders after the
+    /// commands, or in the host's own (HostMask) as it asked.
     struct RecordedView {
         SunState sun;
         uint32_t levels = 0, levels_reused = 0; ///< cascade levels, and those whose kept maps served
@@ -193,6 +194,25 @@ class Module {
     /// add_view_to_graph for a host without the render graph: records the cascade levels'
     /// passes and view_visibility into `cmd` (recording, outside any rendering).
     RecordedView record_view(VkCommandBuffer cmd, const DappledSettings& settings, const HostView& view);
+
+    /// A mask image the host owns, for record_view() to write: one per view and frame in
+    /// flight, known before any frame is recorded, as many views a frame as the host likes
+    /// (split screen, a probe, an editor). kViewMaskFormat, the depth's extent, TRANSFER_DST
+    /// among its usage (the mask is copied into it whole).
+    struct HostMask {
+        VkImage image = VK_NULL_HANDLE;
+        VkImageView view = VK_NULL_HANDLE; ///< handed back in RecordedView
+        /// Its last use before record_view() (say, the previous frame's lit pass sampling it);
+        /// the layout may be UNDEFINED (it is overwritten whole).
+        graph::ResourceState as_left;
+        /// Its next use (say, the lit pass sampling it: FRAGMENT_SHADER, SHADER_SAMPLED_READ,
+        /// SHADER_READ_ONLY_OPTIMAL): the module's last barrier takes it there.
+        graph::ResourceState wanted_back;
+    };
+    /// record_view() writing the mask into `mask`. Throws kmr::InputError for a null image or
+    /// view, or wanted_back.layout UNDEFINED.
+    RecordedView record_view(VkCommandBuffer cmd, const DappledSettings& settings, const HostView& view,
+                             const HostMask& mask);
 
     /// Resamples `frame`'s light-space V onto the ground raster `rect` (pixel (i, j)
     /// centred at x0 + (i + 1/2)(x1 - x0)/W, row 0 north) into `ground` (R32F storage).

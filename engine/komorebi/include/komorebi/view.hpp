@@ -28,6 +28,10 @@ struct View {
     Camera camera;
     ViewTransform transform; ///< how the depth buffer maps back to world positions
     CascadeOptions cascades; ///< how many levels, how far
+    /// Which of the module's per-camera states this view uses, in [0, kMaxViewSlots): its
+    /// kept levels, its plan's history and its buffers. A host drawing several cameras a
+    /// frame (split screen, a probe, an editor) gives each its own slot.
+    uint32_t slot = 0;
 };
 
 /// A view to light per pixel in the host's render graph (Module::add_view_to_graph).

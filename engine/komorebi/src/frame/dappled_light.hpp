@@ -76,7 +76,8 @@ class DappledLight {
     /// Declares a view's plan (plan_view): each computed level's passes, the kept images of
     /// the reused ones (from `store`, which keeps the levels the plan keeps), view_tiles and
     /// view_visibility, which writes the mask over the depth buffer's extent. `frame_index`
-    /// picks per-frame buffer slots.
+    /// picks per-frame buffer slots: slot * kFramesInFlight + the slot's frame count, so
+    /// that each camera's last kFramesInFlight frames have buffers of their own.
     ViewFrame declare_view(graph::RenderGraph& graph, const FramePlan& plan, const ViewRequest& view, VkExtent2D extent,
                            uint64_t frame_index, KeptLevels* store = nullptr);
 

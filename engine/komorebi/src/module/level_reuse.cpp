@@ -28,21 +28,29 @@ graph::ImageHandle import(graph::RenderGraph& graph, const vk::Image& image, con
     return graph.import_image(image.desc().name, i);
 }
 
-/// `image`, reallocated when it does not have `format` and the light space's size.
-void fit(const vk::Context& ctx, vk::Image& image, const LightSpace& ls, VkFormat format, const char* name) {
-    if (image.handle() && image.desc().width == ls.width && image.desc().height == ls.height) return;
-    image = vk::Image(
-        ctx, {ls.width, ls.height, format, VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT, 1, name});
+} // namespace
+
+void LevelReuse::begin_frame() {
+    ++frame_;
+    while (!retired_.empty() && retired_.front().first + kFramesInFlight <= frame_)
+        retired_.pop_front();
 }
 
-} // namespace
+void LevelReuse::fit(vk::Image& image, const LightSpace& ls, VkFormat format, const char* name) {
+    if (image.handle() && image.desc().width == ls.width && image.desc().height == ls.height) return;
+    if (image.handle()) retired_.emplace_back(frame_, std::move(image));
+    image = vk::Image(
+        ctx_, {ls.width, ls.height, format, VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT, 1, name});
+}
 
 graph::ImageHandle LevelReuse::write_far_field(graph::RenderGraph& graph, uint32_t width, uint32_t height,
                                                const DappledFrame& frame) {
-    if (!(far_field_.handle() && far_field_.desc().width == width && far_field_.desc().height == height))
+    if (!(far_field_.handle() && far_field_.desc().width == width && far_field_.desc().height == height)) {
+        if (far_field_.handle()) retired_.emplace_back(frame_, std::move(far_field_));
         far_field_ =
             vk::Image(ctx_, {width, height, FarFieldPass::kFormat,
                              VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_STORAGE_BIT, 1, "komorebi.far_field"});
+    }
     far_frame_ = frame;
     return import(graph, far_field_, kOverwritten);
 }
@@ -72,9 +80,9 @@ DappledFrame LevelReuse::import_kept(graph::RenderGraph& graph, size_t k) const 
 
 void LevelReuse::keep(graph::RenderGraph& graph, size_t k, const DappledFrame& frame) {
     Level& level = levels_.at(k);
-    fit(ctx_, level.visibility, frame.ls, SunKernelPass::kVisibilityFormat, "komorebi.kept_visibility");
-    fit(ctx_, level.sun_map, frame.ls, SunMapPass::kSumsFormat, "komorebi.kept_sun_map");
-    fit(ctx_, level.nearest, frame.ls, SunMapPass::kNearestFormat, "komorebi.kept_nearest");
+    fit(level.visibility, frame.ls, SunKernelPass::kVisibilityFormat, "komorebi.kept_visibility");
+    fit(level.sun_map, frame.ls, SunMapPass::kSumsFormat, "komorebi.kept_sun_map");
+    fit(level.nearest, frame.ls, SunMapPass::kNearestFormat, "komorebi.kept_nearest");
     const VkExtent2D extent{frame.ls.width, frame.ls.height};
     graph.mark_output(add_copy_pass(graph, "keep.visibility", frame.visibility,
                                     import(graph, level.visibility, kOverwritten), extent));
@@ -82,10 +90,12 @@ void LevelReuse::keep(graph::RenderGraph& graph, size_t k, const DappledFrame& f
         add_copy_pass(graph, "keep.sun_map", frame.sun_map, import(graph, level.sun_map, kOverwritten), extent));
     graph.mark_output(
         add_copy_pass(graph, "keep.nearest", frame.nearest, import(graph, level.nearest, kOverwritten), extent));
+    for (size_t i = frame.slab_maps.size(); i < level.slab_maps.size(); ++i)
+        retired_.emplace_back(frame_, std::move(level.slab_maps[i]));
     level.slab_maps.resize(frame.slab_maps.size());
     for (size_t i = 0; i < frame.slab_maps.size(); ++i) {
         const std::string tag = "slab_map." + std::to_string(i);
-        fit(ctx_, level.slab_maps[i], frame.ls, SunMapPass::kSumsFormat, ("komorebi.kept_" + tag).c_str());
+        fit(level.slab_maps[i], frame.ls, SunMapPass::kSumsFormat, ("komorebi.kept_" + tag).c_str());
         graph.mark_output(add_copy_pass(graph, "keep." + tag, frame.slab_maps[i],
                                         import(graph, level.slab_maps[i], kOverwritten), extent));
     }

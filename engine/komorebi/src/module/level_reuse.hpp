@@ -16,6 +16,8 @@
 #include "komorebi/vk/resources.hpp"
 
 #include <array>
+#include <deque>
+#include <utility>
 #include <vector>
 
 namespace kmr {
@@ -26,6 +28,8 @@ namespace kmr {
 class LevelReuse final : public KeptLevels {
   public:
     explicit LevelReuse(const vk::Context& ctx) : ctx_(ctx) {}
+    /// A new frame of this camera: images replaced kFramesInFlight frames ago are freed.
+    void begin_frame();
     DappledFrame import_kept(graph::RenderGraph& graph, size_t k) const override;
     void keep(graph::RenderGraph& graph, size_t k, const DappledFrame& frame) override;
     graph::ImageHandle write_far_field(graph::RenderGraph& graph, uint32_t width, uint32_t height,
@@ -38,7 +42,13 @@ class LevelReuse final : public KeptLevels {
         vk::Image visibility, sun_map, nearest;
         std::vector<vk::Image> slab_maps; ///< as many as the kept frame's slab_maps
     };
+    /// `image` reallocated for `ls`'s size and `format` when it has another; the old one is
+    /// retired (frames in flight may still sample it).
+    void fit(vk::Image& image, const LightSpace& ls, VkFormat format, const char* name);
+
     const vk::Context& ctx_;
+    uint64_t frame_ = 0;
+    std::deque<std::pair<uint64_t, vk::Image>> retired_; ///< with the frame that replaced them
     std::array<Level, kMaxLevels> levels_;
     vk::Image far_field_;
     DappledFrame far_frame_;

@@ -35,7 +35,7 @@ struct Module::Impl {
          glm::dvec3 local_origin)
         : owned(std::move(own)), ctx(context), shape(sun::Shape::create(shape_desc)),
           origin(local_origin.x, 0.0, local_origin.z), executor(ctx, {kFramesInFlight}),
-          view_executor(ctx, {kFramesInFlight}), level_reuse(ctx) {}
+          view_executor(ctx, {kFramesInFlight}) {}
 
     /// What the last computed frame left for reuse: which path made it, its lighting and
     /// frame description, and the output image holding its V.
@@ -60,8 +60,31 @@ struct Module::Impl {
               uint32_t output);
     void forget() {
         reuse.forget();
-        last_view_plan.reset();
+        for (std::unique_ptr<ViewState>& v : views)
+            if (v) v->last_plan.reset();
     }
+    /// One camera's state between frames (View::slot).
+    struct ViewState {
+        explicit ViewState(const vk::Context& ctx) : level_reuse(ctx) {}
+        LevelReuse level_reuse; ///< the images of the levels its plan keeps
+        /// Its last plan: which levels it kept, for the next plan to reuse.
+        std::optional<FramePlan> last_plan;
+        uint64_t frames = 0; ///< its frames so far: they pick its buffers in turn
+        /// record_view()'s masks, in turn (rewritten kFramesInFlight of its frames later).
+        std::array<vk::Image, kFramesInFlight> masks;
+    };
+    /// The state of `slot`, made on first use; InputError past kMaxViewSlots.
+    ViewState& view_state(uint32_t slot) {
+        if (slot >= kMaxViewSlots)
+            throw InputError("View::slot " + std::to_string(slot) + " is outside [0, " + std::to_string(kMaxViewSlots) +
+                             ")");
+        if (views.size() <= slot) views.resize(slot + 1);
+        if (!views[slot]) views[slot] = std::make_unique<ViewState>(ctx);
+        return *views[slot];
+    }
+    /// record_view() into `target` (the module's mask or the host's, of `target_usage`).
+    RecordedView record_view(Module& module, VkCommandBuffer cmd, const DappledSettings& settings, const HostView& view,
+                             const HostMask& target, VkImageUsageFlags target_usage);
 
     std::unique_ptr<vk::Context> owned; ///< made from the host's HostVulkan (borrows its objects)
     const vk::Context& ctx;
@@ -74,14 +97,10 @@ struct Module::Impl {
     /// V of the last frames, used in turn: a frame's image is rewritten kFramesInFlight
     /// computed frames later (reused frames do not advance the turn).
     std::array<vk::Image, kFramesInFlight> outputs;
-    std::array<vk::Image, kFramesInFlight> view_masks; ///< record_view()'s masks, in turn
     uint64_t frame_count = 0;
-    uint64_t view_frame_count = 0; ///< per-frame slots of add_view_to_graph
     FrameReuse reuse;
     Kept kept;
-    LevelReuse level_reuse; ///< the images of the levels a view's plan keeps
-    /// The last view's plan: which levels it kept, for the next plan to reuse.
-    std::optional<FramePlan> last_view_plan;
+    std::vector<std::unique_ptr<ViewState>> views; ///< by View::slot
 };
 
 const char* version_string() {
@@ -278,11 +297,14 @@ Module::GraphFrame Module::add_to_graph(graph::RenderGraph& graph, const Dappled
 ViewFrame Module::add_view_to_graph(graph::RenderGraph& graph, const DappledSettings& settings, const ViewRequest& view,
                                     VkExtent2D extent) {
     Impl& m = *impl_;
+    Impl::ViewState& state = m.view_state(view.slot);
     const ViewPlanInput input{view.camera, extent.width, extent.height, view.cascades, true};
     FramePlan plan =
-        plan_view(settings, input, m.shape, m.scene->summary(), m.last_view_plan ? &*m.last_view_plan : nullptr);
-    ViewFrame frame = m.dappled->declare_view(graph, plan, view, extent, m.view_frame_count++, &m.level_reuse);
-    m.last_view_plan = std::move(plan);
+        plan_view(settings, input, m.shape, m.scene->summary(), state.last_plan ? &*state.last_plan : nullptr);
+    state.level_reuse.begin_frame();
+    const uint64_t buffers = view.slot * kFramesInFlight + state.frames++ % kFramesInFlight;
+    ViewFrame frame = m.dappled->declare_view(graph, plan, view, extent, buffers, &state.level_reuse);
+    state.last_plan = std::move(plan);
     return frame;
 }
 
@@ -302,7 +324,9 @@ void Module::set_shape(const sun::ShapeDesc& shape) {
     invalidate();
 }
 
-Module::RecordedView Module::record_view(VkCommandBuffer cmd, const DappledSettings& settings, const HostView& view) {
+Module::RecordedView Module::Impl::record_view(Module& module, VkCommandBuffer cmd, const DappledSettings& settings,
+                                               const HostView& view, const HostMask& target,
+                                               VkImageUsageFlags target_usage) {
     const HostDepth& d = view.depth;
     if (!d.image || !d.view || !d.extent.width || !d.extent.height)
         throw InputError("record_view: the depth buffer needs an image, a view and a non-zero extent");
@@ -322,24 +346,17 @@ Module::RecordedView Module::record_view(VkCommandBuffer cmd, const DappledSetti
     ViewRequest request;
     static_cast<View&>(request) = view;
     request.depth = graph.import_image("host_depth", depth);
-    const ViewFrame frame = add_view_to_graph(graph, settings, request, d.extent);
+    const ViewFrame frame = module.add_view_to_graph(graph, settings, request, d.extent);
 
-    vk::Image& mask = impl_->view_masks[impl_->view_frame_count % kFramesInFlight];
-    if (mask.desc().width != d.extent.width || mask.desc().height != d.extent.height)
-        mask = vk::Image(
-            impl_->ctx, {d.extent.width, d.extent.height, ViewVisibilityPass::kMaskFormat,
-                         VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT,
-                         1, "komorebi.view_mask"});
     graph::ImportedImage out;
-    out.image = mask.handle();
-    out.view = mask.view();
-    out.desc = {d.extent.width, d.extent.height, ViewVisibilityPass::kMaskFormat, 1, mask.desc().usage};
-    // Overwritten whole, after the reads of the frame that used it kFramesInFlight frames ago.
-    out.initial = {kReaderStages, VK_ACCESS_2_NONE, VK_IMAGE_LAYOUT_UNDEFINED};
-    out.final = kReadable;
+    out.image = target.image;
+    out.view = target.view;
+    out.desc = {d.extent.width, d.extent.height, ViewVisibilityPass::kMaskFormat, 1, target_usage};
+    out.initial = target.as_left;
+    out.final = target.wanted_back;
     graph.mark_output(add_copy_pass(graph, "view_visibility.export", frame.mask,
                                     graph.import_image("komorebi.view_mask", out), d.extent));
-    impl_->view_executor.execute(impl_->view_executor.compile(graph), cmd);
+    view_executor.execute(view_executor.compile(graph), cmd);
 
     RecordedView r;
     r.sun = frame.sun;
@@ -348,11 +365,37 @@ Module::RecordedView Module::record_view(VkCommandBuffer cmd, const DappledSetti
     for (const DappledFrame& level : frame.levels)
         r.level_reports.push_back(
             {level.method, level.method_reason, level.off_ground.name, level.texels.kept > 0, level.texels});
-    r.timings = impl_->view_executor.timings();
-    r.image = mask.handle();
-    r.view = mask.view();
+    r.timings = view_executor.timings();
+    r.image = target.image;
+    r.view = target.view;
+    r.layout = target.wanted_back.layout;
     r.extent = d.extent;
     return r;
+}
+
+Module::RecordedView Module::record_view(VkCommandBuffer cmd, const DappledSettings& settings, const HostView& view) {
+    const VkExtent2D extent = view.depth.extent;
+    Impl::ViewState& state = impl_->view_state(view.slot);
+    vk::Image& mask = state.masks[state.frames % kFramesInFlight];
+    if (extent.width && extent.height && (mask.desc().width != extent.width || mask.desc().height != extent.height))
+        // The image replaced was last written kFramesInFlight calls ago: that frame has finished.
+        mask = vk::Image(
+            impl_->ctx, {extent.width, extent.height, ViewVisibilityPass::kMaskFormat,
+                         VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT,
+                         1, "komorebi.view_mask"});
+    // Overwritten whole, after the reads of the frame that used it kFramesInFlight frames ago.
+    const HostMask own{
+        mask.handle(), mask.view(), {kReaderStages, VK_ACCESS_2_NONE, VK_IMAGE_LAYOUT_UNDEFINED}, kReadable};
+    return impl_->record_view(*this, cmd, settings, view, own, mask.desc().usage);
+}
+
+Module::RecordedView Module::record_view(VkCommandBuffer cmd, const DappledSettings& settings, const HostView& view,
+                                         const HostMask& mask) {
+    if (!mask.image || !mask.view) throw InputError("record_view: the host's mask needs an image and a view");
+    if (mask.wanted_back.layout == VK_IMAGE_LAYOUT_UNDEFINED)
+        throw InputError("record_view: HostMask::wanted_back.layout is UNDEFINED: name the layout the host's "
+                         "passes read the mask in (say SHADER_READ_ONLY_OPTIMAL)");
+    return impl_->record_view(*this, cmd, settings, view, mask, VK_IMAGE_USAGE_TRANSFER_DST_BIT);
 }
 
 Module::RecordedFrame Module::record(VkCommandBuffer cmd, const DappledSettings& settings) {

@@ -41,7 +41,7 @@ ViewTilesPass::ViewTilesPass(const vk::Context& ctx)
     vk::upload_image(
         ctx, unmarked_, &unseen,
         {VK_IMAGE_LAYOUT_GENERAL, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_READ_BIT});
-    for (uint32_t f = 0; f < kFramesInFlight; ++f)
+    for (uint32_t f = 0; f < levels_.size(); ++f)
         levels_[f] = vk::Buffer(ctx, {kLevels * sizeof(CascadeLevelGpu), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, true,
                                       "view_tiles.levels" + std::to_string(f)});
 }
@@ -82,8 +82,7 @@ ViewTilesPass::Marks ViewTilesPass::add(graph::RenderGraph& graph, const View& v
                                                                     {g.width, g.height, SunKernelPass::kTileFormat}));
                     }
             },
-            [this, push, gpu_levels, largest, slot = view.frame_index % kFramesInFlight](const Data& d,
-                                                                                         PassContext& c) {
+            [this, push, gpu_levels, largest, slot = view.frame_index % levels_.size()](const Data& d, PassContext& c) {
                 const vk::Buffer& buffer = levels_[slot];
                 std::memcpy(buffer.mapped(), gpu_levels.data(), gpu_levels.size() * sizeof(CascadeLevelGpu));
                 std::vector<vk::Bound> bound = {vk::sampled_image(c.view(d.depth), nearest_.get())};

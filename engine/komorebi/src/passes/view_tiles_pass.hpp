@@ -51,7 +51,7 @@ class ViewTilesPass {
     vk::ComputeKernel kernel_;
     vk::UniqueSampler nearest_;
     vk::Image unmarked_; ///< 1x1, bound for levels not marked (never written)
-    std::array<vk::Buffer, kFramesInFlight> levels_;
+    std::array<vk::Buffer, kFramesInFlight * kMaxViewSlots> levels_; ///< by frame slot (DappledLight::declare_view)
 };
 
 } // namespace kmr

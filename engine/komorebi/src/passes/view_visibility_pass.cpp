@@ -66,7 +66,7 @@ ViewVisibilityPass::ViewVisibilityPass(const vk::Context& ctx, double sun_radius
     vk::upload_image(
         ctx, no_positions_, one,
         {VK_IMAGE_LAYOUT_GENERAL, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT});
-    for (uint32_t i = 0; i < kFramesInFlight; ++i)
+    for (uint32_t i = 0; i < levels_.size(); ++i)
         levels_[i] = vk::Buffer(ctx, {(kMaxLevels + 1) * sizeof(CascadeLevelGpu), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT,
                                       true, "view_visibility.levels" + std::to_string(i)});
 }
@@ -176,7 +176,7 @@ ViewVisibilityPass::Written ViewVisibilityPass::add(graph::RenderGraph& graph, c
                 d.slabs[i] = b.sample(maps.slab_maps[i], Shader::Compute);
     };
     auto resources = [this, frame_index](const ViewData& d, PassContext& c) {
-        const vk::Buffer& buffer = levels_[frame_index % kFramesInFlight];
+        const vk::Buffer& buffer = levels_[frame_index % levels_.size()];
         const vk::Bound none = vk::sampled_image(dummy_.view(), nearest_.get(), VK_IMAGE_LAYOUT_GENERAL);
         std::vector<vk::Bound> r = {vk::sampled_image(c.view(d.depth), nearest_.get()),
                                     vk::storage_buffer(buffer.handle())};
@@ -207,7 +207,7 @@ ViewVisibilityPass::Written ViewVisibilityPass::add(graph::RenderGraph& graph, c
             d.off_ground = b.write_storage(empty_list);
         },
         [this, push, gpu_levels, frame_index, resources](const ViewData& d, PassContext& c) {
-            const vk::Buffer& buffer = levels_[frame_index % kFramesInFlight];
+            const vk::Buffer& buffer = levels_[frame_index % levels_.size()];
             std::memcpy(buffer.mapped(), gpu_levels.data(), gpu_levels.size() * sizeof(CascadeLevelGpu));
             const VkExtent2D e = c.extent(d.mask);
             ground_.dispatch(c.cmd(), std::span<const vk::Bound>(resources(d, c)), push,

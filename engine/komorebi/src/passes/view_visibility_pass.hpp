@@ -83,9 +83,9 @@ class ViewVisibilityPass {
   private:
     vk::ComputeKernel ground_, off_ground_; ///< view_visibility, view_visibility.off_ground
     vk::UniqueSampler linear_, nearest_;
-    vk::Image dummy_;        ///< bound for levels without maps
-    vk::Image no_positions_; ///< bound for positions when they are not written
-    std::array<vk::Buffer, kFramesInFlight> levels_;
+    vk::Image dummy_;                                                ///< bound for levels without maps
+    vk::Image no_positions_;                                         ///< bound for positions when they are not written
+    std::array<vk::Buffer, kFramesInFlight * kMaxViewSlots> levels_; ///< by frame slot (DappledLight::declare_view)
     float tan_alpha_;
 };
 
