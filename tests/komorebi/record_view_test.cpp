@@ -8,11 +8,13 @@
 #include "komorebi/base/error.hpp"
 #include "komorebi/harness/frame_submitter.hpp"
 #include "komorebi/komorebi.hpp"
+#include "komorebi/scene/scene.hpp"
 #include "komorebi/vk/transfer.hpp"
 #include "maple_scene.hpp"
 #include "passes/copy_pass.hpp"
 
 #include <array>
+#include <cmath>
 #include <cstring>
 #include <gtest/gtest.h>
 
@@ -339,6 +341,53 @@ TEST_F(GpuTest, TwoViewsAFrameWriteTheHostsOwnMasks) {
     } catch (const InputError& e) {
         EXPECT_NE(std::string(e.what()).find("mask needs an image"), std::string::npos) << e.what();
     }
+}
+
+TEST_F(GpuTest, AHostsOwnVertexBufferMovesTheCastersItDraws) {
+    // A host that animates its leaves in its own buffer: here every leaf vertex 0.3 m east.
+    // The module drawing that buffer gives the light of a maple whose leaves stand 0.3 m
+    // east, and not the light of the maple at rest.
+    const scene::Scene rest = test::maple_on_ground();
+    const size_t leaves = 1; // procedural_tree: "<name>/wood", then "<name>/leaves"
+    ASSERT_EQ(rest.meshes[leaves].name, "maple/leaves");
+    scene::Scene moved = rest;
+    for (glm::vec3& p : moved.meshes[leaves].positions)
+        p.x += 0.3f;
+    for (scene::WindVertex& w : moved.meshes[leaves].wind)
+        w.pivot.x += 0.3f;
+
+    DepthHost host(*ctx);
+    const Module::HostView view = maple_view(host);
+    const DappledSettings s;
+    Module::RecordedView r;
+    Module with_moved_leaves(*ctx, moved, sun::ShapeDesc{});
+    const std::vector<uint16_t> truth = host.record_frame(with_moved_leaves, s, view, &r);
+
+    Module module(*ctx, rest, sun::ShapeDesc{});
+    const std::vector<uint16_t> at_rest = host.record_frame(module, s, view, &r);
+    std::vector<CasterVertexGpu> records = module.vertex_records(rest.meshes[leaves]);
+    for (CasterVertexGpu& v : records)
+        v.position.x += 0.3f, v.pivot.x += 0.3f;
+    const VkDeviceSize bytes = records.size() * sizeof(CasterVertexGpu);
+    const vk::Buffer buffer(*ctx, {bytes, VK_BUFFER_USAGE_VERTEX_BUFFER_BIT, true, "host.leaves"});
+    std::memcpy(buffer.mapped(), records.data(), bytes);
+    module.use_host_vertices(leaves, {buffer.handle(), 0, 0.5f});
+    const std::vector<uint16_t> drawn = host.record_frame(module, s, view, &r);
+
+    auto mean_abs = [](const std::vector<uint16_t>& a, const std::vector<uint16_t>& b) {
+        double sum = 0;
+        for (size_t i = 0; i < a.size(); ++i)
+            sum += std::abs(double(a[i]) - double(b[i])) / 65535.0;
+        return sum / double(a.size());
+    };
+    const double off_truth = mean_abs(drawn, truth), off_rest = mean_abs(at_rest, truth);
+    std::printf("[ measured ] mean |dV| against the moved maple: the host's buffer %.4f, the maple at rest %.4f\n",
+                off_truth, off_rest);
+    EXPECT_LT(off_truth, 0.005) << "the host's motion reaches the sun rasters";
+    EXPECT_GT(off_rest, 5.0 * off_truth) << "a 0.3 m shift of the leaves shows";
+    EXPECT_THROW(module.use_host_vertices(leaves, {VK_NULL_HANDLE, 0, 0.5f}), InputError);
+    EXPECT_THROW(module.use_host_vertices(99, {buffer.handle(), 0, 0.5f}), InputError);
+    EXPECT_EQ(ctx->messages().total(), 0u);
 }
 
 TEST_F(GpuTest, RecordViewRejectsAMissingDepthBuffer) {

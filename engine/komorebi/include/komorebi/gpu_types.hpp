@@ -26,6 +26,20 @@ struct LightSpaceGpu {
 };
 static_assert(sizeof(LightSpaceGpu) == 64);
 
+/// One caster vertex as the sun rasters read it (vertex binding 0; 56 bytes, tightly packed):
+/// position and wind pivot relative to the module's local origin (a mesh placed once) or in
+/// the mesh's own space (an instanced one), the normal, the UV, and the wind's branch weight,
+/// flutter weight and phase (shaders/common/wind.glsl). The layout of a host's own vertex
+/// buffer (Module::use_host_vertices, Module::vertex_records).
+struct CasterVertexGpu {
+    glm::vec3 position;
+    glm::vec3 normal;
+    glm::vec2 uv;
+    glm::vec3 pivot;
+    glm::vec3 wind;
+};
+static_assert(sizeof(CasterVertexGpu) == 56);
+
 /// shaders/common/caster_instance.glsl: one copy of an instanced caster mesh (vertex binding
 /// 1, per instance; 52 bytes, tightly packed): the rows of its transform (world = M * local),
 /// the translation (w) relative to the module's local origin, and its wind phase in [0, 1).

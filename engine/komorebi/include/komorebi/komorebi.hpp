@@ -51,6 +51,7 @@ class RenderGraph;
 } // namespace graph
 namespace scene {
 struct Scene;
+struct Mesh;
 struct Instance;
 struct Bounds;
 } // namespace scene
@@ -250,6 +251,29 @@ class Module {
     /// `placement` as a host's instance buffer holds it: its rows relative to the module's
     /// local origin and the wind phase the module would give it.
     InstanceGpu instance_record(const scene::Instance& placement) const;
+    /// A host whose foliage moves by its own vertex code (its own wind, a skinned branch) hands
+    /// the module the same motion: its vertex buffer of the casters' mesh `mesh`, which the sun
+    /// rasters draw instead of the module's copy.
+    struct HostVertices {
+        VkBuffer buffer = VK_NULL_HANDLE; ///< VERTEX_BUFFER usage; CasterVertexGpu records from `offset`
+        VkDeviceSize offset = 0;
+        /// Metres the host's motion may take a vertex from its rest position: the module
+        /// culls by the rest bounds widened by this much.
+        float reach = 0.5f;
+    };
+    /// Draws mesh `mesh` (at full detail) from `vertices` from the next frame on: as many
+    /// records as the mesh has vertices, vertex_records(mesh) at rest. The module's own wind
+    /// still moves them by their wind fields: zero the weights if the host's positions already
+    /// move. The module cannot see when the host's buffer changes: call invalidate() on each
+    /// frame it did (kept levels would otherwise show the old pose). The host keeps the buffer
+    /// alive while frames draw it and makes its writes visible to vertex input before it
+    /// submits one. Waits for the queue first. Throws kmr::InputError for a mesh out of range or
+    /// without triangles, a null buffer or a negative reach.
+    void use_host_vertices(size_t mesh, const HostVertices& vertices);
+    /// `mesh`'s vertices as the module's vertex buffer holds them (positions relative to the
+    /// local origin for a mesh placed once, in its own space for an instanced one): where a
+    /// host's own vertex buffer starts.
+    std::vector<CasterVertexGpu> vertex_records(const scene::Mesh& mesh) const;
     /// Forgets the kept visibility, so the next frame recomputes it even if nothing changed.
     void invalidate();
 

@@ -69,7 +69,12 @@ std::vector<uint32_t> spatial_order(std::span<const scene::Instance> placements,
 }
 
 /// Appends `mesh`'s vertices, positions and pivots relative to `origin`.
-void append_vertices(std::vector<GpuVertex>& out, const scene::Mesh& mesh, glm::dvec3 origin) {
+} // namespace
+
+std::vector<GpuVertex> vertex_records(const scene::Mesh& mesh, glm::dvec3 origin) {
+    std::vector<GpuVertex> out;
+    out.reserve(mesh.positions.size());
+    if (!mesh.instances.empty()) origin = glm::dvec3(0.0); // an instanced mesh keeps its own space
     for (size_t i = 0; i < mesh.positions.size(); ++i) {
         GpuVertex v{};
         v.position = glm::vec3(glm::dvec3(mesh.positions[i]) - origin);
@@ -84,6 +89,14 @@ void append_vertices(std::vector<GpuVertex>& out, const scene::Mesh& mesh, glm::
         }
         out.push_back(v);
     }
+    return out;
+}
+
+namespace {
+
+void append_vertices(std::vector<GpuVertex>& out, const scene::Mesh& mesh, glm::dvec3 origin) {
+    const std::vector<GpuVertex> records = vertex_records(mesh, origin);
+    out.insert(out.end(), records.begin(), records.end());
 }
 
 } // namespace
@@ -260,11 +273,15 @@ GpuScene::GpuScene(const vk::Context& ctx, const scene::Scene& scene, glm::dvec3
     sampler_ = vk::UniqueSampler(ctx.device(), sampler);
 }
 
-size_t GpuScene::instanced_draw(size_t mesh, const std::string& what) const {
+size_t GpuScene::draw_of(size_t mesh, const std::string& what) const {
     if (mesh >= draw_of_mesh_.size())
         throw InputError(what + " is out of range (the scene has " + std::to_string(draw_of_mesh_.size()) + " meshes)");
     if (draw_of_mesh_[mesh] < 0) throw InputError(what + " has no triangles");
-    const auto d = size_t(draw_of_mesh_[mesh]);
+    return size_t(draw_of_mesh_[mesh]);
+}
+
+size_t GpuScene::instanced_draw(size_t mesh, const std::string& what) const {
+    const size_t d = draw_of(mesh, what);
     if (summary_.meshes[d].instances.empty())
         throw InputError(what + " is placed once (stored in world space): give it instances in set_casters");
     return d;
@@ -296,6 +313,27 @@ void GpuScene::use_host_instances(size_t mesh, VkBuffer buffer, VkDeviceSize off
         draw.bounds.extend(b);
     summary.bounds = draw.bounds;
     all_draws_[d] = {uint32_t(d), 0, draw.instance_count};
+    update_caster_bounds();
+}
+
+void GpuScene::use_host_vertices(size_t mesh, VkBuffer buffer, VkDeviceSize offset, float reach) {
+    const std::string what = "use_host_vertices: mesh " + std::to_string(mesh);
+    const size_t d = draw_of(mesh, what);
+    if (buffer == VK_NULL_HANDLE) throw InputError(what + ": the vertex buffer is null");
+    if (!(reach >= 0.0f)) throw InputError(what + ": reach " + std::to_string(reach) + " is not >= 0 metres");
+    GpuDraw& draw = draws_[d];
+    SceneSummary::Mesh& summary = summary_.meshes[d];
+    draw.host_vertices = buffer;
+    draw.host_vertex_offset = offset;
+    draw.lods[0].vertex_offset = 0;    // the host's buffer starts at the mesh's first vertex
+    draw.lod_count = summary.lods = 1; // its thinned levels would be the module's own vertices
+    draw.moves = summary.moves = true;
+    const glm::vec3 margin(reach);
+    auto widen = [&](scene::Bounds& b) { b = {b.min - margin, b.max + margin}; };
+    widen(draw.bounds);
+    widen(summary.bounds);
+    for (scene::Bounds& b : summary.instances)
+        widen(b);
     update_caster_bounds();
 }
 

@@ -20,14 +20,11 @@
 namespace kmr {
 
 /// One interleaved vertex (shaders/passes/sun_map.vert and lighting.vert locations 0-4).
-struct GpuVertex {
-    glm::vec3 position; ///< relative to GpuScene::origin
-    glm::vec3 normal;
-    glm::vec2 uv;
-    glm::vec3 pivot; ///< relative to GpuScene::origin
-    glm::vec3 wind;  ///< branch weight, flutter weight, phase
-};
-static_assert(sizeof(GpuVertex) == 56);
+using GpuVertex = CasterVertexGpu;
+
+/// `mesh`'s vertices as the vertex buffer holds them: a mesh placed once relative to `origin`,
+/// an instanced one in its own space.
+std::vector<GpuVertex> vertex_records(const scene::Mesh& mesh, glm::dvec3 origin);
 
 /// One placement as shaders/common/caster_instance.glsl reads it (vertex binding 1, per
 /// instance, locations 5-8); wind_phase is instance_wind_phase(), 0 for a mesh placed once.
@@ -76,6 +73,10 @@ struct GpuDraw {
     /// at host_offset; VK_NULL_HANDLE: GpuScene::instances().
     VkBuffer host_instances = VK_NULL_HANDLE;
     VkDeviceSize host_offset = 0;
+    /// A host's own vertex buffer this draw's vertices come from (use_host_vertices): its
+    /// GpuVertex records from host_vertex_offset, lods[0] only; VK_NULL_HANDLE: GpuScene::vertices().
+    VkBuffer host_vertices = VK_NULL_HANDLE;
+    VkDeviceSize host_vertex_offset = 0;
     int32_t texture = -1; ///< index into GpuScene::textures, -1 = none
     GpuMaterial material;
     bool casts = true;
@@ -106,6 +107,12 @@ class GpuScene {
     /// as many as `bounds`, each copy's world bounds at rest, which culling reads). Throws
     /// kmr::InputError for a mesh out of range or placed once, or a null buffer.
     void use_host_instances(size_t mesh, VkBuffer buffer, VkDeviceSize offset, std::span<const scene::Bounds> bounds);
+    /// Draws mesh `mesh`'s vertices from the host's `buffer` (GpuVertex records from
+    /// `offset`, as many as the mesh has), at full detail, its bounds widened by `reach`
+    /// metres (how far the host's motion takes a vertex from its rest position). Throws
+    /// kmr::InputError for a mesh out of range or without triangles, a null buffer or a
+    /// negative reach.
+    void use_host_vertices(size_t mesh, VkBuffer buffer, VkDeviceSize offset, float reach);
     /// Bytes of device memory its buffers and textures hold.
     VkDeviceSize device_bytes() const { return device_bytes_; }
     /// Texture views; white_texture() stands in for untextured draws.
@@ -118,7 +125,10 @@ class GpuScene {
     const SceneSummary& summary() const { return summary_; }
 
   private:
-    /// The draw of scene mesh `mesh` for `what`, instanced (throws kmr::InputError otherwise).
+    /// The draw of scene mesh `mesh` for `what` (throws kmr::InputError for one out of range or
+    /// without triangles).
+    size_t draw_of(size_t mesh, const std::string& what) const;
+    /// The same, instanced (throws kmr::InputError otherwise).
     size_t instanced_draw(size_t mesh, const std::string& what) const;
     /// The casters' bounds and the summary's, after a draw's copies changed.
     void update_caster_bounds();

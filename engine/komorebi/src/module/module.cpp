@@ -161,6 +161,17 @@ InstanceGpu Module::instance_record(const scene::Instance& placement) const {
     return gpu_instance(placement, impl_->origin);
 }
 
+void Module::use_host_vertices(size_t mesh, const HostVertices& vertices) {
+    Impl& m = *impl_;
+    vkQueueWaitIdle(m.ctx.queue()); // frames in flight may still draw the module's own vertices
+    m.scene->use_host_vertices(mesh, vertices.buffer, vertices.offset, vertices.reach);
+    invalidate();
+}
+
+std::vector<CasterVertexGpu> Module::vertex_records(const scene::Mesh& mesh) const {
+    return kmr::vertex_records(mesh, impl_->origin);
+}
+
 void Module::invalidate() {
     impl_->forget();
 }

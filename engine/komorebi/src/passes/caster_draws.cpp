@@ -37,6 +37,8 @@ void draw_casters(const vk::Context& ctx, VkCommandBuffer cmd, const GpuScene& s
     vkCmdBindVertexBuffers(cmd, 0, 2, buffers, offsets);
     VkBuffer bound = buffers[1]; // binding 1: the scene's instances, or a host's for its meshes
     VkDeviceSize bound_offset = 0;
+    VkBuffer bound_vertices = buffers[0]; // binding 0: the scene's vertices, or a host's for its meshes
+    VkDeviceSize bound_vertex_offset = 0;
     vkCmdBindIndexBuffer(cmd, scene.indices().handle(), 0, VK_INDEX_TYPE_UINT32);
     std::vector<VkWriteDescriptorSet> writes(1 + extra_writes.size());
     std::copy(extra_writes.begin(), extra_writes.end(), writes.begin() + 1);
@@ -57,6 +59,12 @@ void draw_casters(const vk::Context& ctx, VkCommandBuffer cmd, const GpuScene& s
         if (instances != bound || offset != bound_offset) {
             vkCmdBindVertexBuffers(cmd, 1, 1, &instances, &offset);
             bound = instances, bound_offset = offset;
+        }
+        const VkBuffer vertices = draw.host_vertices ? draw.host_vertices : buffers[0];
+        const VkDeviceSize vertex_offset = draw.host_vertices ? draw.host_vertex_offset : 0;
+        if (vertices != bound_vertices || vertex_offset != bound_vertex_offset) {
+            vkCmdBindVertexBuffers(cmd, 0, 1, &vertices, &vertex_offset);
+            bound_vertices = vertices, bound_vertex_offset = vertex_offset;
         }
         for (const uint32_t mesh = runs[r].draw;; ++r) {
             const GpuLod& lod = draw.lods[runs[r].lod];
