@@ -13,7 +13,7 @@ komorebi_add_test(NAME komorebi_accuracy_tests
   SOURCES accuracy_test.cpp sat_precision_test.cpp materials_test.cpp instancing_test.cpp card_lod_test.cpp
   LIBS komorebi::harness komorebi::reference LABELS vk)
 add_dependencies(komorebi_accuracy_tests komorebi_accuracy_test_shaders)
-komorebi_add_test(NAME komorebi_receiver_tests SOURCES off_ground_test.cpp off_ground_methods_test.cpp view_visibility_test.cpp level_reuse_test.cpp level_cache_test.cpp stable_cascades_test.cpp wind_truth_test.cpp record_view_test.cpp skip_test.cpp reuse_test.cpp
+komorebi_add_test(NAME komorebi_receiver_tests SOURCES off_ground_test.cpp off_ground_methods_test.cpp view_visibility_test.cpp level_reuse_test.cpp level_cache_test.cpp stable_cascades_test.cpp wind_truth_test.cpp host_shadows_test.cpp record_view_test.cpp skip_test.cpp reuse_test.cpp
   view_tiles_test.cpp clocked_passes_test.cpp
   LIBS komorebi::harness komorebi::reference komorebi_samples_common LABELS vk)
 # The procedural crowns against real ones: gap fraction seen from the sun, and the sun images
