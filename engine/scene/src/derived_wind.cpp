@@ -180,13 +180,16 @@ struct Pieces {
 Pieces connected_pieces(const Mesh& mesh) {
     struct GridHash {
         size_t operator()(const glm::i64vec3& k) const {
-            return std::hash<int64_t>()(k.x * 73856093 ^ k.y * 19349663 ^ k.z * 83492791);
+            // Unsigned: the products wrap, as a hash may.
+            const uint64_t x = uint64_t(k.x), y = uint64_t(k.y), z = uint64_t(k.z);
+            return size_t(x * 73856093u ^ y * 19349663u ^ z * 83492791u);
         }
     };
     std::unordered_map<glm::i64vec3, uint32_t, GridHash> cells;
     std::vector<uint32_t> welded(mesh.positions.size());
     for (size_t i = 0; i < mesh.positions.size(); ++i) {
-        const glm::vec3 q = mesh.positions[i] / kWeldGrid;
+        // Clamped so that far-off (or absurd) positions still round to a representable cell.
+        const glm::dvec3 q = glm::clamp(glm::dvec3(mesh.positions[i]) / double(kWeldGrid), -4e18, 4e18);
         const glm::i64vec3 key(std::llround(q.x), std::llround(q.y), std::llround(q.z));
         welded[i] = cells.try_emplace(key, uint32_t(cells.size())).first->second;
     }
