@@ -184,6 +184,67 @@ void HostImage::destroy() {
     memory_ = VK_NULL_HANDLE;
 }
 
+HostCommands::HostCommands(const HostDevice& host) : host_(host) {
+    VkCommandPoolCreateInfo pool{VK_STRUCTURE_TYPE_COMMAND_POOL_CREATE_INFO};
+    pool.flags = VK_COMMAND_POOL_CREATE_RESET_COMMAND_BUFFER_BIT;
+    pool.queueFamilyIndex = host.queue_family();
+    SAMPLE_VK_CHECK(vkCreateCommandPool(host.device(), &pool, nullptr, &pool_));
+    VkCommandBufferAllocateInfo alloc{VK_STRUCTURE_TYPE_COMMAND_BUFFER_ALLOCATE_INFO, nullptr, pool_,
+                                      VK_COMMAND_BUFFER_LEVEL_PRIMARY, 1};
+    if (const VkResult r = vkAllocateCommandBuffers(host.device(), &alloc, &cmd_); r != VK_SUCCESS) {
+        vkDestroyCommandPool(host.device(), pool_, nullptr);
+        check(r, "vkAllocateCommandBuffers");
+    }
+}
+
+HostCommands::~HostCommands() {
+    vkDestroyCommandPool(host_.device(), pool_, nullptr);
+}
+
+VkCommandBuffer HostCommands::begin() {
+    SAMPLE_VK_CHECK(vkResetCommandBuffer(cmd_, 0));
+    VkCommandBufferBeginInfo begin{VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO};
+    SAMPLE_VK_CHECK(vkBeginCommandBuffer(cmd_, &begin));
+    return cmd_;
+}
+
+void HostCommands::submit_and_wait() {
+    SAMPLE_VK_CHECK(vkEndCommandBuffer(cmd_));
+    VkSubmitInfo submit{VK_STRUCTURE_TYPE_SUBMIT_INFO};
+    submit.commandBufferCount = 1;
+    submit.pCommandBuffers = &cmd_;
+    SAMPLE_VK_CHECK(vkQueueSubmit(host_.queue(), 1, &submit, VK_NULL_HANDLE));
+    SAMPLE_VK_CHECK(vkQueueWaitIdle(host_.queue()));
+}
+
+SampleArgs parse_sample_args(int argc, char** argv, SampleArgs args) {
+    for (int i = 1; i < argc; ++i) {
+        const std::string a = argv[i];
+        if (a == "--out" && i + 1 < argc)
+            args.out = argv[++i];
+        else if (a == "--frames" && i + 1 < argc) {
+            const std::string n = argv[++i];
+            if (n.empty() || n.find_first_not_of("0123456789") != std::string::npos || n.size() > 6)
+                throw InputError("--frames: '" + n + "' is not a frame count");
+            args.frames = uint32_t(std::stoul(n));
+        } else
+            throw InputError("unknown argument '" + a + "' (use --out FILE.png, --frames N)");
+    }
+    return args;
+}
+
+int sample_main(const char* name, int argc, char** argv, int (*run)(int, char**)) {
+    try {
+        return run(argc, argv);
+    } catch (const InputError& e) {
+        std::fprintf(stderr, "%s: %s\n", name, e.what());
+        return 2;
+    } catch (const std::exception& e) {
+        std::fprintf(stderr, "%s: error: %s\n", name, e.what());
+        return 1;
+    }
+}
+
 ShaderModule::ShaderModule(VkDevice device, const std::string& spirv_path) : device_(device) {
     std::ifstream in(spirv_path, std::ios::binary | std::ios::ate);
     if (!in) throw RuntimeError("cannot read " + spirv_path);

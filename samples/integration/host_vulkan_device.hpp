@@ -59,6 +59,37 @@ class HostDevice {
     VkDeviceCreateInfo device_info_{VK_STRUCTURE_TYPE_DEVICE_CREATE_INFO, &f2_};
 };
 
+/// One primary command buffer on the host's queue, recorded and submitted a frame at a time.
+class HostCommands {
+  public:
+    explicit HostCommands(const HostDevice& host);
+    ~HostCommands();
+    HostCommands(const HostCommands&) = delete;
+    HostCommands& operator=(const HostCommands&) = delete;
+
+    /// Resets the command buffer and begins recording it.
+    VkCommandBuffer begin();
+    /// Ends it, submits it and waits for the queue (one frame at a time in these samples).
+    void submit_and_wait();
+
+  private:
+    const HostDevice& host_;
+    VkCommandPool pool_ = VK_NULL_HANDLE;
+    VkCommandBuffer cmd_ = VK_NULL_HANDLE;
+};
+
+/// The samples' arguments: --out FILE.png and --frames N (the defaults as given); an
+/// InputError names any other.
+struct SampleArgs {
+    std::string out;
+    uint32_t frames = 2;
+};
+SampleArgs parse_sample_args(int argc, char** argv, SampleArgs defaults);
+
+/// A sample's main(): `run`'s exit code; 2 for an InputError, 1 for any other error, each
+/// printed after `name`.
+int sample_main(const char* name, int argc, char** argv, int (*run)(int, char**));
+
 /// A 2D image (one mip, optimal tiling) in device-local memory, with a view of it (of the
 /// depth aspect for a depth format, else the colour aspect).
 class HostImage {

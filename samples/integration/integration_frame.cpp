@@ -34,17 +34,7 @@ glm::dmat4 host_view_proj(const Camera& camera) {
 }
 
 int run(int argc, char** argv) {
-    std::string out = "integration_frame.png";
-    uint32_t frames = 3;
-    for (int i = 1; i < argc; ++i) {
-        const std::string a = argv[i];
-        if (a == "--out" && i + 1 < argc)
-            out = argv[++i];
-        else if (a == "--frames" && i + 1 < argc)
-            frames = uint32_t(std::stoul(argv[++i]));
-        else
-            throw InputError("unknown argument '" + a + "' (use --out FILE.png, --frames N)");
-    }
+    const auto [out, frames] = samples::parse_sample_args(argc, argv, {"integration_frame.png", 3});
     samples::HostDevice host("host validation");
     double shaded_share = 0;
     {
@@ -79,23 +69,13 @@ int run(int argc, char** argv) {
                           VK_PIPELINE_STAGE_2_EARLY_FRAGMENT_TESTS_BIT | VK_PIPELINE_STAGE_2_LATE_FRAGMENT_TESTS_BIT,
                           VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_READ_BIT, samples::HostRenderer::kDepthReadOnly}};
 
-        VkCommandPool pool = VK_NULL_HANDLE;
-        VkCommandPoolCreateInfo pool_info{VK_STRUCTURE_TYPE_COMMAND_POOL_CREATE_INFO};
-        pool_info.flags = VK_COMMAND_POOL_CREATE_RESET_COMMAND_BUFFER_BIT;
-        pool_info.queueFamilyIndex = host.queue_family();
-        SAMPLE_VK_CHECK(vkCreateCommandPool(host.device(), &pool_info, nullptr, &pool));
-        VkCommandBuffer cmd = VK_NULL_HANDLE;
-        VkCommandBufferAllocateInfo alloc{VK_STRUCTURE_TYPE_COMMAND_BUFFER_ALLOCATE_INFO, nullptr, pool,
-                                          VK_COMMAND_BUFFER_LEVEL_PRIMARY, 1};
-        SAMPLE_VK_CHECK(vkAllocateCommandBuffers(host.device(), &alloc, &cmd));
+        samples::HostCommands commands(host);
         for (uint32_t f = 0; f < frames; ++f) {
             DappledSettings s;
             s.sun_elevation_deg = 60;
             s.sun_azimuth_deg = 180;
             s.wind = make_wind_gpu(WindSettings{}, 0.5 * f);
-            SAMPLE_VK_CHECK(vkResetCommandBuffer(cmd, 0));
-            VkCommandBufferBeginInfo begin{VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO};
-            SAMPLE_VK_CHECK(vkBeginCommandBuffer(cmd, &begin));
+            const VkCommandBuffer cmd = commands.begin();
             renderer.depth_prepass(cmd, glm::mat4(view_proj));
             const Module::RecordedView mask = komorebi.record_view(cmd, s, view);
             if (f == 0)
@@ -105,14 +85,8 @@ int run(int argc, char** argv) {
                                 mask.level_reports[k].off_ground.c_str());
             const glm::vec4 sun(glm::vec3(mask.sun.direction), mask.sun.up ? mask.sun.scale : 0.0f);
             renderer.lit_pass(cmd, glm::mat4(view_proj), sun, mask.view);
-            SAMPLE_VK_CHECK(vkEndCommandBuffer(cmd));
-            VkSubmitInfo submit{VK_STRUCTURE_TYPE_SUBMIT_INFO};
-            submit.commandBufferCount = 1;
-            submit.pCommandBuffers = &cmd;
-            SAMPLE_VK_CHECK(vkQueueSubmit(host.queue(), 1, &submit, VK_NULL_HANDLE));
-            SAMPLE_VK_CHECK(vkQueueWaitIdle(host.queue()));
+            commands.submit_and_wait();
         }
-        vkDestroyCommandPool(host.device(), pool, nullptr);
         const std::vector<uint8_t> rgba = samples::download_rgba8(
             host, renderer.colour_image(), kExtent.width, kExtent.height, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
             VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT, VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT);
@@ -141,13 +115,5 @@ int run(int argc, char** argv) {
 } // namespace
 
 int main(int argc, char** argv) {
-    try {
-        return run(argc, argv);
-    } catch (const kmr::InputError& e) {
-        std::fprintf(stderr, "komorebi-integration-frame: %s\n", e.what());
-        return 2;
-    } catch (const std::exception& e) {
-        std::fprintf(stderr, "komorebi-integration-frame: error: %s\n", e.what());
-        return 1;
-    }
+    return kmr::samples::sample_main("komorebi-integration-frame", argc, argv, run);
 }

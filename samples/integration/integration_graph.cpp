@@ -21,17 +21,7 @@ namespace {
 using namespace kmr;
 
 int run(int argc, char** argv) {
-    std::string out = "integration_graph.png";
-    uint32_t frames = 2;
-    for (int i = 1; i < argc; ++i) {
-        const std::string a = argv[i];
-        if (a == "--out" && i + 1 < argc)
-            out = argv[++i];
-        else if (a == "--frames" && i + 1 < argc)
-            frames = uint32_t(std::stoul(argv[++i]));
-        else
-            throw InputError("unknown argument '" + a + "' (use --out FILE.png, --frames N)");
-    }
+    const auto [out, frames] = samples::parse_sample_args(argc, argv, {"integration_graph.png", 2});
     samples::HostDevice host("validation"); // the host's instance, messenger and device
     {
         const GroundRect rect{-4.5, -7, -1.5, -4}; // under the maple of the sample garden
@@ -43,10 +33,7 @@ int run(int argc, char** argv) {
         // graph::Executor runs on a vk::Context; this one borrows the host's objects.
         const vk::Context ctx(host.host_vulkan());
         graph::Executor executor(ctx);
-        VkCommandPool pool = VK_NULL_HANDLE;
-        VkCommandPoolCreateInfo pool_info{VK_STRUCTURE_TYPE_COMMAND_POOL_CREATE_INFO};
-        pool_info.queueFamilyIndex = host.queue_family();
-        SAMPLE_VK_CHECK(vkCreateCommandPool(host.device(), &pool_info, nullptr, &pool));
+        samples::HostCommands commands(host);
 
         for (uint32_t f = 0; f < frames; ++f) {
             DappledSettings s;
@@ -78,22 +65,10 @@ int run(int argc, char** argv) {
                                     {512, 512});
                 });
             g.mark_output(h.ground);
-            VkCommandBuffer cmd = VK_NULL_HANDLE;
-            VkCommandBufferAllocateInfo alloc{VK_STRUCTURE_TYPE_COMMAND_BUFFER_ALLOCATE_INFO, nullptr, pool,
-                                              VK_COMMAND_BUFFER_LEVEL_PRIMARY, 1};
-            SAMPLE_VK_CHECK(vkAllocateCommandBuffers(host.device(), &alloc, &cmd));
-            VkCommandBufferBeginInfo begin{VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO};
-            SAMPLE_VK_CHECK(vkBeginCommandBuffer(cmd, &begin));
+            const VkCommandBuffer cmd = commands.begin();
             executor.execute(executor.compile(g), cmd);
-            SAMPLE_VK_CHECK(vkEndCommandBuffer(cmd));
-            VkSubmitInfo submit{VK_STRUCTURE_TYPE_SUBMIT_INFO};
-            submit.commandBufferCount = 1;
-            submit.pCommandBuffers = &cmd;
-            SAMPLE_VK_CHECK(vkQueueSubmit(host.queue(), 1, &submit, VK_NULL_HANDLE));
-            SAMPLE_VK_CHECK(vkQueueWaitIdle(host.queue()));
-            vkFreeCommandBuffers(host.device(), pool, 1, &cmd);
+            commands.submit_and_wait();
         }
-        vkDestroyCommandPool(host.device(), pool, nullptr);
         const std::vector<uint8_t> rgba =
             samples::download_rgba8(host, target.image(), 512, 512, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
                                     VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_NONE);
@@ -107,13 +82,5 @@ int run(int argc, char** argv) {
 } // namespace
 
 int main(int argc, char** argv) {
-    try {
-        return run(argc, argv);
-    } catch (const kmr::InputError& e) {
-        std::fprintf(stderr, "komorebi-integration-graph: %s\n", e.what());
-        return 2;
-    } catch (const std::exception& e) {
-        std::fprintf(stderr, "komorebi-integration-graph: error: %s\n", e.what());
-        return 1;
-    }
+    return kmr::samples::sample_main("komorebi-integration-graph", argc, argv, run);
 }
